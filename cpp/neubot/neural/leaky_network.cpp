@@ -1,0 +1,213 @@
+#include "neubot/neural/leaky_network.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+namespace neubot {
+
+namespace {
+
+void require(bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("LeakyNetwork: " + what);
+}
+
+bool all_finite(const std::vector<double>& v) {
+    return std::all_of(v.begin(), v.end(), [](double a) { return std::isfinite(a); });
+}
+
+inline double sigmoid(double z) { return 1.0 / (1.0 + std::exp(-z)); }
+
+std::vector<Synapse> from_dense(const std::vector<double>& w, std::size_t n) {
+    require(w.size() == n * n, "weights must be n x n (" + std::to_string(n) + " x " + std::to_string(n) +
+                                   "), got " + std::to_string(w.size()) + " values");
+    std::vector<Synapse> s;
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < n; ++j)
+            if (w[i * n + j] != 0.0) s.push_back({int(i), int(j), w[i * n + j]});
+    return s;
+}
+
+}  // namespace
+
+LeakyNetwork::LeakyNetwork(const std::vector<double>& tau, const std::vector<double>& bias, const std::vector<double>& weights,
+                           const std::vector<double>& drive_weights, int n_drive)
+    : LeakyNetwork(tau, bias, from_dense(weights, bias.size()), drive_weights, n_drive) {}
+
+LeakyNetwork::LeakyNetwork(const std::vector<double>& tau, const std::vector<double>& bias, const std::vector<Synapse>& synapses,
+                           const std::vector<double>& drive_weights, int n_drive)
+    : n_(int(tau.size())), n_drive_(n_drive), tau_(tau), bias_(bias),
+      drive_weights_(drive_weights) {
+    require(n_ > 0, "the network needs at least one neuron");
+    require(bias_.size() == tau_.size(), "tau and bias must have the same length");
+    require(n_drive_ >= 0, "the number of drive inputs must be >= 0");
+    require(drive_weights_.size() == std::size_t(n_) * std::size_t(n_drive_),
+            "drive_weights must be n x n_drive (" + std::to_string(n_) + " x " + std::to_string(n_drive_) + ")");
+    for (double t : tau_) require(std::isfinite(t) && t > 0.0, "every tau must be finite and > 0");
+    require(all_finite(bias_), "biases must be finite");
+    require(all_finite(drive_weights_), "drive weights must be finite");
+    inv_tau_.resize(n_);
+    for (int i = 0; i < n_; ++i) inv_tau_[i] = 1.0 / tau_[i];
+    build(synapses);
+    m_.assign(n_, 0.0);
+    input_.assign(n_, 0.0);
+    x_.assign(n_, 0.0);
+    k1_.assign(n_, 0.0);
+    k2_.assign(n_, 0.0);
+    k3_.assign(n_, 0.0);
+    k4_.assign(n_, 0.0);
+    tmp_.assign(n_, 0.0);
+}
+
+void LeakyNetwork::build(const std::vector<Synapse>& synapses) {
+    std::vector<double> dense(std::size_t(n_) * n_, 0.0);
+    for (const Synapse& s : synapses) {
+        require(s.target >= 0 && s.target < n_ && s.source >= 0 && s.source < n_,
+                "synapse index out of range");
+        require(std::isfinite(s.weight), "weights must be finite");
+        dense[std::size_t(s.target) * n_ + s.source] += s.weight;
+    }
+    row_start_.assign(n_ + 1, 0);
+    col_.clear();
+    val_.clear();
+    for (int i = 0; i < n_; ++i) {
+        for (int j = 0; j < n_; ++j) {
+            double w = dense[std::size_t(i) * n_ + j];
+            if (w != 0.0) {
+                col_.push_back(j);
+                val_.push_back(w);
+            }
+        }
+        row_start_[i + 1] = int(col_.size());
+    }
+}
+
+std::vector<double> LeakyNetwork::dense_weights() const {
+    std::vector<double> w(std::size_t(n_) * n_, 0.0);
+    for (int i = 0; i < n_; ++i)
+        for (int k = row_start_[i]; k < row_start_[i + 1]; ++k) w[std::size_t(i) * n_ + col_[k]] = val_[k];
+    return w;
+}
+
+std::vector<Synapse> LeakyNetwork::synapses() const {
+    std::vector<Synapse> s;
+    for (int i = 0; i < n_; ++i)
+        for (int k = row_start_[i]; k < row_start_[i + 1]; ++k) s.push_back({i, col_[k], val_[k]});
+    return s;
+}
+
+void LeakyNetwork::set_potential(const std::vector<double>& m) {
+    require(int(m.size()) == n_, "the state must have one potential per neuron (" + std::to_string(n_) + ")");
+    require(all_finite(m), "potentials must be finite");
+    m_ = m;
+}
+
+void LeakyNetwork::perturb(std::uint64_t seed, double scale) {
+    // Bits to doubles by hand: std::uniform_real_distribution differs between standard libraries.
+    std::mt19937_64 gen(seed);
+    for (double& v : m_) v = scale * (2.0 * double(gen() >> 11) * 0x1.0p-53 - 1.0);
+}
+
+void LeakyNetwork::set_drive(const std::vector<double>& drive) {
+    require(int(drive.size()) == n_drive_ || drive.size() == 1,
+            "drive must have " + std::to_string(n_drive_) + " levels (or one for all)");
+    require(all_finite(drive), "drive levels must be finite");
+    for (int i = 0; i < n_; ++i) {
+        double sum = 0.0;
+        for (int k = 0; k < n_drive_; ++k)
+            sum += drive_weights_[std::size_t(i) * n_drive_ + k] * drive[drive.size() == 1 ? 0 : k];
+        input_[i] = sum;
+    }
+}
+
+double LeakyNetwork::rate(int i) const {
+    if (i < 0 || i >= n_) throw std::out_of_range("LeakyNetwork: neuron index out of range");
+    return sigmoid(m_[i] + bias_[i]);
+}
+
+void LeakyNetwork::rates(double* x) const {
+    for (int i = 0; i < n_; ++i) x[i] = sigmoid(m_[i] + bias_[i]);
+}
+
+void LeakyNetwork::derivative(const double* m, double* dm) const {
+    double* x = x_.data();
+    const double* b = bias_.data();
+    for (int i = 0; i < n_; ++i) x[i] = sigmoid(m[i] + b[i]);
+    const int* rs = row_start_.data();
+    const int* col = col_.data();
+    const double* val = val_.data();
+    for (int i = 0; i < n_; ++i) {
+        double sum = input_[i] - m[i];
+        for (int k = rs[i]; k < rs[i + 1]; ++k) sum += val[k] * x[col[k]];
+        dm[i] = sum * inv_tau_[i];
+    }
+}
+
+void LeakyNetwork::step(double h) {
+    double* m = m_.data();
+    double* t = tmp_.data();
+    double *k1 = k1_.data(), *k2 = k2_.data(), *k3 = k3_.data(), *k4 = k4_.data();
+    derivative(m, k1);
+    for (int i = 0; i < n_; ++i) t[i] = m[i] + 0.5 * h * k1[i];
+    derivative(t, k2);
+    for (int i = 0; i < n_; ++i) t[i] = m[i] + 0.5 * h * k2[i];
+    derivative(t, k3);
+    for (int i = 0; i < n_; ++i) t[i] = m[i] + h * k3[i];
+    derivative(t, k4);
+    const double h6 = h / 6.0;
+    for (int i = 0; i < n_; ++i) m[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+}
+
+void LeakyNetwork::advance(double duration, double max_dt) {
+    require(std::isfinite(duration) && duration >= 0.0, "duration must be finite and >= 0");
+    require(std::isfinite(max_dt) && max_dt > 0.0, "the time step must be finite and > 0");
+    if (duration == 0.0) return;
+    // Equal sub-steps: ceil with a tolerance so that 7.5 ms / 2.5 ms gives 3, not 4.
+    int n = std::max(1, int(std::ceil(duration / max_dt - 1e-9)));
+    double h = duration / n;
+    for (int s = 0; s < n; ++s) step(h);
+}
+
+int LeakyNetwork::steps_for(double duration, double dt) const {
+    require(std::isfinite(dt) && dt > 0.0, "the time step dt must be finite and > 0");
+    require(std::isfinite(duration) && duration >= 0.0, "duration must be finite and >= 0");
+    double n = std::round(duration / dt);
+    require(n < 2e9, "duration / dt is too large");
+    return int(n);
+}
+
+std::vector<double> LeakyNetwork::record(double duration, double dt, int every) {
+    int steps = steps_for(duration, dt);
+    require(every >= 1, "the sampling stride must be >= 1 step");
+    std::vector<double> out;
+    out.reserve((std::size_t(steps / every) + 1) * n_);
+    std::vector<double> x(n_);
+    rates(x.data());
+    out.insert(out.end(), x.begin(), x.end());
+    for (int s = 1; s <= steps; ++s) {
+        step(dt);
+        if (s % every == 0) {
+            rates(x.data());
+            out.insert(out.end(), x.begin(), x.end());
+        }
+    }
+    return out;
+}
+
+std::vector<double> LeakyNetwork::record_difference(double duration, double dt, int every, int left, int right) {
+    int steps = steps_for(duration, dt);
+    require(every >= 1, "the sampling stride must be >= 1 step");
+    require(left >= 0 && left < n_ && right >= 0 && right < n_, "motoneuron index out of range");
+    std::vector<double> out;
+    out.reserve(std::size_t(steps / every) + 1);
+    out.push_back(rate(left) - rate(right));
+    for (int s = 1; s <= steps; ++s) {
+        step(dt);
+        if (s % every == 0) out.push_back(rate(left) - rate(right));
+    }
+    return out;
+}
+
+}  // namespace neubot
