@@ -1,0 +1,138 @@
+// Bindings of the physics: the spec structs field by field, episodes with the GIL released, results
+// as NumPy arrays. Conversions only.
+#include "neubot/episode.hpp"
+#include "neubot/obj_mesh.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+namespace py = pybind11;
+using namespace neubot;
+
+namespace {
+
+py::array_t<double> as_array(const std::vector<double>& v, std::vector<py::ssize_t> shape) {
+    py::array_t<double> a(shape);
+    std::copy(v.begin(), v.end(), a.mutable_data());
+    return a;
+}
+
+}  // namespace
+
+void bind_physics(py::module_& m) {
+    py::class_<PhysicsSettings>(m, "PhysicsSettings")
+        .def(py::init<>())
+        .def_readwrite("dt", &PhysicsSettings::dt)
+        .def_readwrite("g", &PhysicsSettings::g)
+        .def_readwrite("rho", &PhysicsSettings::rho)
+        .def_readwrite("c_d", &PhysicsSettings::c_d)
+        .def_readwrite("c_t", &PhysicsSettings::c_t)
+        .def_readwrite("module_mu", &PhysicsSettings::module_mu)
+        .def_readwrite("module_bounce", &PhysicsSettings::module_bounce)
+        .def_readwrite("module_cfm", &PhysicsSettings::module_cfm)
+        .def_readwrite("module_erp", &PhysicsSettings::module_erp)
+        .def_readwrite("joint_force_limit", &PhysicsSettings::joint_force_limit)
+        .def_readwrite("world_cfm", &PhysicsSettings::world_cfm)
+        .def_readwrite("world_erp", &PhysicsSettings::world_erp)
+        .def_readwrite("kp", &PhysicsSettings::kp)
+        .def_readwrite("ki", &PhysicsSettings::ki)
+        .def_readwrite("kd", &PhysicsSettings::kd)
+        .def_readwrite("force", &PhysicsSettings::force)
+        .def_readwrite("seabed", &PhysicsSettings::seabed)
+        .def_readwrite("seabed_z", &PhysicsSettings::seabed_z)
+        .def_readwrite("surface_z", &PhysicsSettings::surface_z)
+        .def_readwrite("max_angular_speed", &PhysicsSettings::max_angular_speed)
+        .def_readwrite("guard_interval", &PhysicsSettings::guard_interval)
+        .def_readwrite("box_ratio", &PhysicsSettings::box_ratio);
+
+    py::class_<ModuleSpec>(m, "ModuleSpec")
+        .def(py::init<>())
+        .def_readwrite("position", &ModuleSpec::position)
+        .def_readwrite("orientation", &ModuleSpec::orientation)
+        .def_readwrite("velocity", &ModuleSpec::velocity)
+        .def_readwrite("angular_velocity", &ModuleSpec::angular_velocity)
+        .def_readwrite("mass", &ModuleSpec::mass)
+        .def_readwrite("side", &ModuleSpec::side)
+        .def_readwrite("external_force", &ModuleSpec::external_force)
+        .def_readwrite("external_torque", &ModuleSpec::external_torque);
+
+    py::class_<JointSpec>(m, "JointSpec")
+        .def(py::init<>())
+        .def_readwrite("parent", &JointSpec::parent)
+        .def_readwrite("parent_face", &JointSpec::parent_face)
+        .def_readwrite("child", &JointSpec::child)
+        .def_readwrite("child_face", &JointSpec::child_face)
+        .def_readwrite("actuated", &JointSpec::actuated);
+
+    py::class_<SineSpec>(m, "SineSpec")
+        .def(py::init<>())
+        .def_readwrite("amplitude", &SineSpec::amplitude)
+        .def_readwrite("frequency", &SineSpec::frequency)
+        .def_readwrite("phase_lag", &SineSpec::phase_lag)
+        .def_readwrite("offset", &SineSpec::offset);
+
+    py::class_<ControllerSpec>(m, "ControllerSpec")
+        .def(py::init<>())
+        .def_readwrite("kind", &ControllerSpec::kind)
+        .def_readwrite("sine", &ControllerSpec::sine);
+
+    py::class_<MeshSpec>(m, "MeshSpec")
+        .def(py::init<>())
+        .def_readwrite("vertices", &MeshSpec::vertices)
+        .def_readwrite("triangles", &MeshSpec::triangles);
+
+    py::class_<RobotSpec>(m, "RobotSpec")
+        .def(py::init<>())
+        .def_readwrite("modules", &RobotSpec::modules)
+        .def_readwrite("joints", &RobotSpec::joints)
+        .def_readwrite("controller", &RobotSpec::controller)
+        .def_readwrite("mesh", &RobotSpec::mesh);
+
+    py::class_<EpisodeSpec>(m, "EpisodeSpec")
+        .def(py::init<>())
+        .def_readwrite("robot", &EpisodeSpec::robot)
+        .def_readwrite("settings", &EpisodeSpec::settings)
+        .def_readwrite("duration", &EpisodeSpec::duration)
+        .def_readwrite("sample_every", &EpisodeSpec::sample_every);
+
+    py::class_<Event>(m, "Event")
+        .def_readonly("t", &Event::t)
+        .def_readonly("kind", &Event::kind)
+        .def_readonly("joint", &Event::joint)
+        .def_readonly("detail", &Event::detail);
+
+    py::class_<EpisodeResult>(m, "EpisodeResult")
+        .def_readonly("status", &EpisodeResult::status)
+        .def_readonly("steps", &EpisodeResult::steps)
+        .def_readonly("events", &EpisodeResult::events)
+        .def_property_readonly("t", [](const EpisodeResult& r) {
+            return as_array(r.t, {static_cast<py::ssize_t>(r.samples())});
+        })
+        .def_property_readonly("com", [](const EpisodeResult& r) {
+            return as_array(r.com, {static_cast<py::ssize_t>(r.samples()), 3});
+        })
+        .def_property_readonly("positions", [](const EpisodeResult& r) {
+            return as_array(r.positions, {static_cast<py::ssize_t>(r.samples()), r.n_modules, 3});
+        })
+        .def_property_readonly("quaternions", [](const EpisodeResult& r) {
+            return as_array(r.quaternions, {static_cast<py::ssize_t>(r.samples()), r.n_modules, 4});
+        })
+        .def_property_readonly("joint_angles", [](const EpisodeResult& r) {
+            return as_array(r.joint_angles, {static_cast<py::ssize_t>(r.samples()), r.n_joints});
+        })
+        .def_property_readonly("setpoints", [](const EpisodeResult& r) {
+            return as_array(r.setpoints, {static_cast<py::ssize_t>(r.samples()), r.n_joints});
+        })
+        .def_property_readonly("depth", [](const EpisodeResult& r) {
+            return as_array(r.depth, {static_cast<py::ssize_t>(r.samples()), r.n_modules});
+        });
+
+    m.def("run_episode", &run_episode, py::arg("spec"), py::call_guard<py::gil_scoped_release>(),
+          "Run one episode in C++ with the GIL released.");
+    m.def("run_episodes", &run_episodes, py::arg("specs"), py::arg("threads"),
+          py::call_guard<py::gil_scoped_release>(), "Run independent episodes on C++ threads.");
+    m.def("find_overlaps", &find_overlaps, py::arg("spec"),
+          "Pairs of modules that interpenetrate at placement, docked pairs excepted.");
+    m.def("read_obj", &read_obj, py::arg("path"), "Read a Wavefront .obj file into a MeshSpec.");
+}

@@ -1,0 +1,19 @@
+# The neural library has no physics in it and builds on its own (see neural/CMakeLists.txt).
+add_subdirectory(neural)
+
+add_library(neubot_core STATIC
+  ode_runtime.cpp
+  water.cpp
+  cube_module.cpp
+  obj_mesh.cpp
+  motor.cpp
+  controllers/sine_controller.cpp
+  controllers/make_controller.cpp
+  world.cpp
+  episode.cpp
+)
+target_include_directories(neubot_core PUBLIC ${PROJECT_SOURCE_DIR}/cpp)
+target_link_libraries(neubot_core PUBLIC PkgConfig::ODE Eigen3::Eigen neubot_neural)
+find_package(Threads REQUIRED)
+target_link_libraries(neubot_core PUBLIC Threads::Threads)
+target_compile_options(neubot_core PRIVATE -Wall -Wextra)

@@ -1,0 +1,36 @@
+// A controller turns time and sensor values into one setpoint per actuated joint, once per physics step
+// (thesis ch. 5: "a module has one and only one controller"; here one controller drives the whole robot,
+// which is what the thesis's coupled CPGs need).
+#pragma once
+
+#include "neubot/spec.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace neubot {
+
+struct ControllerInput {
+    double t = 0.0;                          // time at the start of the step [s]
+    double dt = 0.0;                         // step [s]
+    const std::vector<double>* angles;       // current angle of each actuated joint [rad]
+};
+
+class Controller {
+public:
+    virtual ~Controller() = default;
+    // Writes the setpoint of each actuated joint [rad] into out (already sized).
+    virtual void setpoints(const ControllerInput& in, std::vector<double>& out) = 0;
+};
+
+// Holds every joint at its placement angle.
+class HoldController final : public Controller {
+public:
+    void setpoints(const ControllerInput&, std::vector<double>& out) override {
+        for (double& x : out) x = 0.0;
+    }
+};
+
+std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, int n_actuated);
+
+}  // namespace neubot

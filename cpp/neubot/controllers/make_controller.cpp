@@ -1,0 +1,14 @@
+#include "neubot/controllers/controller.hpp"
+#include "neubot/controllers/sine_controller.hpp"
+
+#include <stdexcept>
+
+namespace neubot {
+
+std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, int /*n_actuated*/) {
+    if (spec.kind == "none") return std::make_unique<HoldController>();
+    if (spec.kind == "sine") return std::make_unique<SineController>(spec.sine);
+    throw std::invalid_argument("unknown controller kind '" + spec.kind + "'");
+}
+
+}  // namespace neubot

@@ -1,0 +1,13 @@
+#include "neubot/controllers/sine_controller.hpp"
+
+#include <cmath>
+
+namespace neubot {
+
+void SineController::setpoints(const ControllerInput& in, std::vector<double>& out) {
+    const double phase = 2.0 * M_PI * spec_.frequency * in.t;
+    for (std::size_t j = 0; j < out.size(); ++j)
+        out[j] = spec_.offset + spec_.amplitude * std::sin(phase - static_cast<double>(j) * spec_.phase_lag);
+}
+
+}  // namespace neubot

@@ -1,0 +1,18 @@
+// The sine baseline of thesis ch. 8: a travelling wave along the actuated joints,
+//   setpoint_j(t) = offset + amplitude * sin(2 pi f t - j * phase_lag),  j = 0, 1, ... in joint order.
+#pragma once
+
+#include "neubot/controllers/controller.hpp"
+
+namespace neubot {
+
+class SineController final : public Controller {
+public:
+    explicit SineController(const SineSpec& spec) : spec_(spec) {}
+    void setpoints(const ControllerInput& in, std::vector<double>& out) override;
+
+private:
+    SineSpec spec_;
+};
+
+}  // namespace neubot

@@ -1,0 +1,79 @@
+#include "neubot/cube_module.hpp"
+
+#include "neubot/faces.hpp"
+
+namespace neubot {
+
+Module::Module(dWorldID world, const ModuleSpec& spec)
+    : side_(spec.side),
+      mass_(spec.mass),
+      external_force_(spec.external_force[0], spec.external_force[1], spec.external_force[2]),
+      external_torque_(spec.external_torque[0], spec.external_torque[1], spec.external_torque[2]) {
+    body_ = dBodyCreate(world);
+    dMass m;
+    dMassSetBoxTotal(&m, spec.mass, spec.side, spec.side, spec.side);
+    dBodySetMass(body_, &m);
+    dBodySetPosition(body_, spec.position[0], spec.position[1], spec.position[2]);
+    const dQuaternion q{spec.orientation[0], spec.orientation[1], spec.orientation[2], spec.orientation[3]};
+    dBodySetQuaternion(body_, q);
+    dBodySetLinearVel(body_, spec.velocity[0], spec.velocity[1], spec.velocity[2]);
+    dBodySetAngularVel(body_, spec.angular_velocity[0], spec.angular_velocity[1], spec.angular_velocity[2]);
+}
+
+Module::~Module() {
+    for (dGeomID g : geoms_) dGeomDestroy(g);
+    if (body_) dBodyDestroy(body_);
+}
+
+BodyState Module::state() const {
+    const dReal* p = dBodyGetPosition(body_);
+    const dReal* r = dBodyGetRotation(body_);  // 3x4, row-major
+    const dReal* v = dBodyGetLinearVel(body_);
+    const dReal* w = dBodyGetAngularVel(body_);
+    BodyState s;
+    s.x << p[0], p[1], p[2];
+    s.R << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
+    s.v << v[0], v[1], v[2];
+    s.w << w[0], w[1], w[2];
+    return s;
+}
+
+Eigen::Vector3d Module::face_normal_world(int face) const {
+    const Eigen::Vector3d n = face_normal(face);
+    dVector3 out;
+    dBodyVectorToWorld(body_, n.x(), n.y(), n.z(), out);
+    return {out[0], out[1], out[2]};
+}
+
+Eigen::Vector3d Module::face_centre_world(int face) const {
+    const Eigen::Vector3d c = 0.5 * side_ * face_normal(face);
+    dVector3 out;
+    dBodyGetRelPointPos(body_, c.x(), c.y(), c.z(), out);
+    return {out[0], out[1], out[2]};
+}
+
+double Module::depth(double surface_z) const { return surface_z - dBodyGetPosition(body_)[2]; }
+
+CubeModule::CubeModule(dWorldID world, dSpaceID space, const ModuleSpec& spec, double box_ratio,
+                       dTriMeshDataID mesh)
+    : Module(world, spec) {
+    if (mesh) {
+        dGeomID g = dCreateTriMesh(space, mesh, nullptr, nullptr, nullptr);
+        geoms_.push_back(g);
+    } else {
+        const double s = spec.side, a = box_ratio * spec.side;
+        geoms_.push_back(dCreateBox(space, s, a, a));
+        geoms_.push_back(dCreateBox(space, a, s, a));
+        geoms_.push_back(dCreateBox(space, a, a, s));
+    }
+    for (dGeomID g : geoms_) dGeomSetBody(g, body_);
+}
+
+Wrench CubeModule::environment_wrench(const WaterParams& water) const {
+    Wrench w = water_wrench(state(), side_, covered_, water);
+    w.force += external_force_;
+    w.torque += external_torque_;
+    return w;
+}
+
+}  // namespace neubot

@@ -1,0 +1,52 @@
+// The abstract module of thesis ch. 5: one rigid body with docking faces, collision geometry and sensors.
+// A new module type subclasses Module, builds its body and geometry in its constructor and says how the
+// environment pushes on it; the World treats every module alike.
+#pragma once
+
+#include "neubot/spec.hpp"
+#include "neubot/water.hpp"
+
+#include <ode/ode.h>
+
+#include <array>
+#include <vector>
+
+namespace neubot {
+
+class Module {
+public:
+    virtual ~Module();
+    Module(const Module&) = delete;
+    Module& operator=(const Module&) = delete;
+
+    dBodyID body() const { return body_; }
+    double side() const { return side_; }
+    double mass() const { return mass_; }
+    const std::vector<dGeomID>& geoms() const { return geoms_; }
+
+    // A face with a docked neighbour is out of the flow (ch. 6.3).
+    void set_covered(int face, bool covered) { covered_[face] = covered; }
+    const std::array<bool, 6>& covered() const { return covered_; }
+
+    BodyState state() const;
+    Eigen::Vector3d face_centre_world(int face) const;
+    Eigen::Vector3d face_normal_world(int face) const;
+
+    // Forces of the environment on this module for the coming step (water and any constant external load).
+    virtual Wrench environment_wrench(const WaterParams& water) const = 0;
+    // Pressure sensor (ch. 3.1.2): depth of the centre below the surface [m].
+    virtual double depth(double surface_z) const;
+
+protected:
+    Module(dWorldID world, const ModuleSpec& spec);
+
+    dBodyID body_ = nullptr;
+    std::vector<dGeomID> geoms_;
+    double side_;
+    double mass_;
+    Eigen::Vector3d external_force_;
+    Eigen::Vector3d external_torque_;
+    std::array<bool, 6> covered_{};
+};
+
+}  // namespace neubot

@@ -1,0 +1,27 @@
+#include "neubot/motor.hpp"
+
+namespace neubot {
+
+PidMotor::PidMotor(dJointID hinge, const PhysicsSettings& s)
+    : hinge_(hinge), kp_(s.force * s.kp), ki_(s.force * s.ki), kd_(s.force * s.kd), h_(s.dt) {
+    const double stiffness = h_ * kp_ + kd_;
+    dJointSetHingeParam(hinge_, dParamFMax, dInfinity);
+    dJointSetHingeParam(hinge_, dParamCFM, stiffness > 0 ? 1.0 / stiffness : 0.0);
+}
+
+double PidMotor::angle() const { return dJointGetHingeAngle(hinge_); }
+
+void PidMotor::drive(double setpoint) {
+    const double error = angle() - setpoint;
+    integral_ += error * h_;
+    const double stiffness = h_ * kp_ + kd_;
+    if (stiffness <= 0) {  // no gains: a free hinge
+        dJointSetHingeParam(hinge_, dParamFMax, 0.0);
+        return;
+    }
+    // ODE's hinge motor acts on body 1 relative to body 2 with the sign of the hinge angle.
+    const double target_rate = -(kp_ * error + ki_ * integral_) / stiffness;
+    dJointSetHingeParam(hinge_, dParamVel, target_rate);
+}
+
+}  // namespace neubot

@@ -1,0 +1,36 @@
+// The PID motor of thesis ch. 6.6 on a hinge joint:
+//   T = C [ -K_P (theta - theta*) - K_D dtheta/dt - K_I integral(theta - theta*) dt ]
+// (the thesis prints +K_I; with that sign the integral pushes away from the setpoint, so we use the
+// stabilising sign; K_I is tiny at the Table A.4 value, 1e-4, either way).
+//
+// Why not an explicit torque: with 0.1 m, 1 kg cubes the reduced inertia about a joint is about
+// 8.3e-4 kg m^2, and dt * C K_D / I = 0.0075 * 0.35 / 8.3e-4 = 3.2 > 2, past the stability limit of an
+// explicit damper; chains of 2 to 6 modules blow up. So the proportional and derivative parts are
+// solved implicitly by ODE, as a velocity-motor row softened by CFM (the spring-damper equivalence of
+// the ODE manual, "How do I make a spring"): with kp = C K_P, kd = C K_D, h = dt,
+//   target rate  = -kp (theta - theta*) / (h kp + kd),     CFM = 1 / (h kp + kd),
+// which makes ODE apply T = -kp (theta_next - theta*) - kd dtheta_next/dt, i.e. the PD law evaluated at
+// the end of the step (backward Euler), including all the coupling with the rest of the robot. It is
+// stable for any gains and tends to the thesis's law as dt -> 0. The small integral part is explicit.
+#pragma once
+
+#include "neubot/spec.hpp"
+
+#include <ode/ode.h>
+
+namespace neubot {
+
+class PidMotor {
+public:
+    PidMotor(dJointID hinge, const PhysicsSettings& s);
+    // Sets the motor for the coming step towards `setpoint` [rad].
+    void drive(double setpoint);
+    double angle() const;
+
+private:
+    dJointID hinge_;
+    double kp_, ki_, kd_, h_;
+    double integral_ = 0.0;
+};
+
+}  // namespace neubot

@@ -1,0 +1,278 @@
+#include "neubot/world.hpp"
+
+#include "neubot/cube_module.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+namespace neubot {
+namespace {
+
+constexpr int kMaxContacts = 4;
+// Per-step emergency bound: far past any motion of a swimming robot, reached only on the way to a
+// numerical blow-up, which it stops before ODE's assertions can abort the process.
+constexpr double kRunawaySpeed = 1e3;
+
+bool finite(const dReal* v, int n) {
+    for (int i = 0; i < n; ++i)
+        if (!std::isfinite(v[i])) return false;
+    return true;
+}
+
+bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
+
+// Geom data holds module index + 1; 0 marks the seabed.
+int module_of(dGeomID g) { return static_cast<int>(reinterpret_cast<std::intptr_t>(dGeomGetData(g))) - 1; }
+
+void check_spec(const EpisodeSpec& spec) {
+    const auto& s = spec.settings;
+    if (!(s.dt > 0) || !std::isfinite(s.dt)) throw std::invalid_argument("settings: dt must be positive");
+    if (!(spec.duration >= 0)) throw std::invalid_argument("duration must be >= 0");
+    if (!(spec.sample_every > 0)) throw std::invalid_argument("sample_every must be positive");
+    if (!(s.box_ratio > 0 && s.box_ratio <= 1)) throw std::invalid_argument("settings: box_ratio must be in (0, 1]");
+    const int m = static_cast<int>(spec.robot.modules.size());
+    if (m == 0) throw std::invalid_argument("the robot has no module");
+    for (int i = 0; i < m; ++i) {
+        const auto& ms = spec.robot.modules[i];
+        if (!(ms.side > 0)) throw std::invalid_argument("module " + std::to_string(i) + ": side must be positive");
+        if (!(ms.mass > 0)) throw std::invalid_argument("module " + std::to_string(i) + ": mass must be positive");
+    }
+    for (std::size_t j = 0; j < spec.robot.joints.size(); ++j) {
+        const auto& js = spec.robot.joints[j];
+        const std::string where = "joint " + std::to_string(j) + ": ";
+        if (js.parent < 0 || js.parent >= m || js.child < 0 || js.child >= m || js.parent == js.child)
+            throw std::invalid_argument(where + "bad module indices");
+        if (js.parent_face < 0 || js.parent_face > 5 || js.child_face < 0 || js.child_face > 5)
+            throw std::invalid_argument(where + "faces are numbered 0 to 5");
+    }
+    const auto& mesh = spec.robot.mesh;
+    const int nv = static_cast<int>(mesh.vertices.size() / 3);
+    if (mesh.vertices.size() % 3 != 0 || mesh.triangles.size() % 3 != 0)
+        throw std::invalid_argument("mesh: vertex and triangle arrays must come in triples");
+    for (int k : mesh.triangles)
+        if (k < 0 || k >= nv) throw std::invalid_argument("mesh: triangle index out of range");
+}
+
+}  // namespace
+
+World::World(const EpisodeSpec& spec) : spec_(spec) {
+    check_spec(spec_);
+    const PhysicsSettings& s = spec_.settings;
+    water_ = WaterParams{s.rho, s.g, s.c_d, s.c_t};
+
+    world_ = dWorldCreate();
+    dWorldSetGravity(world_, 0, 0, -s.g);
+    dWorldSetCFM(world_, s.world_cfm);
+    dWorldSetERP(world_, s.world_erp);
+    space_ = dSimpleSpaceCreate(nullptr);
+    contacts_ = dJointGroupCreate(0);
+    if (s.seabed) {
+        seabed_ = dCreatePlane(space_, 0, 0, 1, s.seabed_z);
+        dGeomSetData(seabed_, nullptr);
+    }
+
+    const int m = static_cast<int>(spec_.robot.modules.size());
+    const MeshSpec& mesh = spec_.robot.mesh;
+    for (int i = 0; i < m; ++i) {
+        const ModuleSpec& ms = spec_.robot.modules[i];
+        dTriMeshDataID data = nullptr;
+        if (!mesh.empty()) {  // the mesh is in units of the side: scale it per module
+            mesh_vertices_.emplace_back(mesh.vertices);
+            for (double& x : mesh_vertices_.back()) x *= ms.side;
+            data = dGeomTriMeshDataCreate();
+            dGeomTriMeshDataBuildDouble(data, mesh_vertices_.back().data(), 3 * sizeof(double),
+                                        static_cast<int>(mesh.vertices.size() / 3), mesh.triangles.data(),
+                                        static_cast<int>(mesh.triangles.size()), 3 * sizeof(int));
+            meshes_.push_back(data);
+        }
+        modules_.push_back(std::make_unique<CubeModule>(world_, space_, ms, s.box_ratio, data));
+        for (dGeomID g : modules_.back()->geoms())
+            dGeomSetData(g, reinterpret_cast<void*>(static_cast<std::intptr_t>(i + 1)));
+    }
+
+    docked_.assign(static_cast<std::size_t>(m) * m, 0);
+    joints_.resize(spec_.robot.joints.size());
+    for (std::size_t j = 0; j < spec_.robot.joints.size(); ++j) build_joint(static_cast<int>(j), spec_.robot.joints[j]);
+    for (std::size_t k = 0; k < motors_.size(); ++k) joints_[motor_joint_[k]].motor = static_cast<int>(k);
+
+    controller_ = make_controller(spec_.robot.controller, static_cast<int>(motors_.size()));
+    angles_.assign(motors_.size(), 0.0);
+    setpoints_.assign(motors_.size(), 0.0);
+    guard_every_steps_ = std::max(1L, std::lround(s.guard_interval / s.dt));
+}
+
+World::~World() {
+    modules_.clear();  // geoms and bodies first, then what they point into
+    for (dTriMeshDataID d : meshes_) dGeomTriMeshDataDestroy(d);
+    if (seabed_) dGeomDestroy(seabed_);
+    if (contacts_) dJointGroupDestroy(contacts_);
+    if (space_) dSpaceDestroy(space_);
+    if (world_) dWorldDestroy(world_);
+}
+
+void World::set_docked(int a, int b, bool on) {
+    docked_[a * n_modules() + b] = docked_[b * n_modules() + a] = on ? 1 : 0;
+}
+
+void World::build_joint(int index, const JointSpec& js) {
+    Module& parent = *modules_[js.parent];
+    Module& child = *modules_[js.child];
+    if (parent.covered()[js.parent_face] || child.covered()[js.child_face])
+        throw std::invalid_argument("joint " + std::to_string(index) + ": a face already holds another module");
+    Joint& joint = joints_[index];
+    joint.spec = js;
+    if (js.actuated) {
+        // A hinge about the parent face's outward normal, through the centre of the docked faces (ch. 3.1.2).
+        joint.id = dJointCreateHinge(world_, nullptr);
+        dJointAttach(joint.id, parent.body(), child.body());
+        const Eigen::Vector3d anchor = parent.face_centre_world(js.parent_face);
+        const Eigen::Vector3d axis = parent.face_normal_world(js.parent_face);
+        dJointSetHingeAnchor(joint.id, anchor.x(), anchor.y(), anchor.z());
+        dJointSetHingeAxis(joint.id, axis.x(), axis.y(), axis.z());
+        motors_.emplace_back(joint.id, spec_.settings);
+        motor_joint_.push_back(index);
+    } else {
+        joint.id = dJointCreateFixed(world_, nullptr);
+        dJointAttach(joint.id, parent.body(), child.body());
+        dJointSetFixed(joint.id);
+    }
+    dJointSetFeedback(joint.id, &joint.feedback);
+    parent.set_covered(js.parent_face, true);
+    child.set_covered(js.child_face, true);
+    set_docked(js.parent, js.child, true);
+}
+
+double World::joint_angle(int j) const {
+    const Joint& joint = joints_[j];
+    if (joint.broken) return std::nan("");
+    return joint.motor >= 0 ? motors_[joint.motor].angle() : 0.0;
+}
+
+double World::joint_setpoint(int j) const {
+    const Joint& joint = joints_[j];
+    return joint.motor >= 0 ? setpoints_[joint.motor] : 0.0;
+}
+
+void World::near_callback(void* data, dGeomID a, dGeomID b) { static_cast<World*>(data)->collide(a, b); }
+
+void World::collide(dGeomID a, dGeomID b) {
+    const int ia = module_of(a), ib = module_of(b);
+    if (ia == ib) return;                                  // parts of one module (or two planes)
+    if (ia >= 0 && ib >= 0 && docked(ia, ib)) return;      // docked faces touch by construction
+    dContact contact[kMaxContacts];
+    const int n = dCollide(a, b, kMaxContacts, &contact[0].geom, sizeof(dContact));
+    if (n == 0) return;
+    if (probing_) {
+        if (ia < 0 || ib < 0) return;
+        // Neighbours that merely touch are not stacked: require a real interpenetration.
+        const double tolerance = 1e-3 * std::min(modules_[ia]->side(), modules_[ib]->side());
+        for (int k = 0; k < n; ++k)
+            if (contact[k].geom.depth > tolerance) {
+                probe_pairs_.emplace_back(std::min(ia, ib), std::max(ia, ib));
+                return;
+            }
+        return;
+    }
+    const PhysicsSettings& s = spec_.settings;
+    for (int k = 0; k < n; ++k) {
+        dSurfaceParameters& sp = contact[k].surface;
+        sp.mode = dContactSoftCFM | dContactSoftERP | dContactApprox1;
+        sp.mu = s.module_mu;
+        sp.soft_cfm = s.module_cfm;
+        sp.soft_erp = s.module_erp;
+        if (s.module_bounce > 0) {
+            sp.mode |= dContactBounce;
+            sp.bounce = s.module_bounce;
+            sp.bounce_vel = 0.01;
+        }
+        dJointID c = dJointCreateContact(world_, contacts_, &contact[k]);
+        dJointAttach(c, dGeomGetBody(a), dGeomGetBody(b));
+    }
+}
+
+std::vector<std::pair<int, int>> World::overlapping_modules() {
+    probing_ = true;
+    probe_pairs_.clear();
+    dSpaceCollide(space_, this, &World::near_callback);
+    probing_ = false;
+    std::sort(probe_pairs_.begin(), probe_pairs_.end());
+    probe_pairs_.erase(std::unique(probe_pairs_.begin(), probe_pairs_.end()), probe_pairs_.end());
+    return probe_pairs_;
+}
+
+void World::end(const std::string& status, const std::string& detail) {
+    status_ = status;
+    events_.push_back(Event{t_, status, -1, detail});
+}
+
+void World::step() {
+    if (status_ != "ok") return;
+    const double dt = spec_.settings.dt;
+
+    for (std::size_t k = 0; k < motors_.size(); ++k)
+        angles_[k] = joints_[motor_joint_[k]].broken ? 0.0 : motors_[k].angle();
+    controller_->setpoints(ControllerInput{t_, dt, &angles_}, setpoints_);
+    for (std::size_t k = 0; k < motors_.size(); ++k) {
+        if (joints_[motor_joint_[k]].broken) continue;
+        if (!std::isfinite(setpoints_[k])) return end("nan", "controller gave a non-finite setpoint");
+        motors_[k].drive(setpoints_[k]);
+    }
+
+    for (const auto& m : modules_) {
+        const Wrench w = m->environment_wrench(water_);
+        // Debian's ODE aborts on NaN input: check before anything reaches it.
+        if (!finite(w.force) || !finite(w.torque)) return end("nan", "non-finite water force");
+        dBodyAddForce(m->body(), w.force.x(), w.force.y(), w.force.z());
+        dBodyAddTorque(m->body(), w.torque.x(), w.torque.y(), w.torque.z());
+    }
+
+    dSpaceCollide(space_, this, &World::near_callback);
+    dWorldStep(world_, dt);
+    dJointGroupEmpty(contacts_);
+    t_ = static_cast<double>(++steps_) * dt;
+
+    break_overloaded_joints();
+    apply_guards();
+}
+
+void World::break_overloaded_joints() {
+    const double limit = spec_.settings.joint_force_limit;
+    for (std::size_t j = 0; j < joints_.size(); ++j) {
+        Joint& joint = joints_[j];
+        if (joint.broken) continue;
+        const dReal* f = joint.feedback.f1;
+        const double force = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+        if (!(force > limit)) continue;  // NaN is left to the guards
+        // Thesis 6.4: "in case of a too strong force which separates the modules, we break the joint".
+        dJointDestroy(joint.id);
+        joint.id = nullptr;
+        joint.broken = true;
+        modules_[joint.spec.parent]->set_covered(joint.spec.parent_face, false);
+        modules_[joint.spec.child]->set_covered(joint.spec.child_face, false);
+        set_docked(joint.spec.parent, joint.spec.child, false);
+        events_.push_back(Event{t_, "joint_broken", static_cast<int>(j), "force " + std::to_string(force) + " N"});
+    }
+}
+
+void World::apply_guards() {
+    const bool periodic = steps_ % guard_every_steps_ == 0;
+    const double max_w = spec_.settings.max_angular_speed;
+    for (int i = 0; i < n_modules(); ++i) {
+        const dBodyID b = modules_[i]->body();
+        const dReal* w = dBodyGetAngularVel(b);
+        const dReal* v = dBodyGetLinearVel(b);
+        if (!finite(dBodyGetPosition(b), 3) || !finite(dBodyGetQuaternion(b), 4) || !finite(v, 3) || !finite(w, 3))
+            return end("nan", "module " + std::to_string(i) + " has a non-finite state");
+        const double speed_w = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+        const double speed_v = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+        if (speed_w > kRunawaySpeed || speed_v > kRunawaySpeed)
+            return end("unstable", "module " + std::to_string(i) + " runs away");
+        // Thesis 11.3: every simulated second, excessive angular velocity ends the episode.
+        if (periodic && speed_w > max_w)
+            return end("unstable", "module " + std::to_string(i) + " spins at " + std::to_string(speed_w) + " rad/s");
+    }
+}
+
+}  // namespace neubot

@@ -1,0 +1,97 @@
+// The mutable physics of one episode: ODE world, collision space, modules, joints, motors and guards.
+// Built from an EpisodeSpec, stepped, read, and thrown away (the model/state split of DESIGN.md).
+//
+// Each step (thesis ch. 5 and 6): controller -> PID motors -> water and external forces -> contacts ->
+// dWorldStep -> joint-break check -> guards. dWorldStep (not QuickStep) is used because QuickStep
+// reorders constraints with ODE's global random generator, which would make results depend on what ran
+// before and on thread timing; for robots of a few dozen constraints it is also fast enough.
+#pragma once
+
+#include "neubot/controllers/controller.hpp"
+#include "neubot/module.hpp"
+#include "neubot/motor.hpp"
+#include "neubot/spec.hpp"
+
+#include <ode/ode.h>
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace neubot {
+
+class World {
+public:
+    // Throws std::invalid_argument for a spec that cannot be built (bad indices, bad values).
+    explicit World(const EpisodeSpec& spec);
+    ~World();
+    World(const World&) = delete;
+    World& operator=(const World&) = delete;
+
+    // Pairs (i < j) of modules whose collision shapes interpenetrate, docked pairs excepted
+    // (thesis 11.3: modules stacked at placement).
+    std::vector<std::pair<int, int>> overlapping_modules();
+
+    // Advances one time step. Afterwards status() tells whether the episode can go on.
+    void step();
+
+    double time() const { return t_; }
+    long steps() const { return steps_; }
+    const std::string& status() const { return status_; }
+    const std::vector<Event>& events() const { return events_; }
+
+    int n_modules() const { return static_cast<int>(modules_.size()); }
+    int n_joints() const { return static_cast<int>(joints_.size()); }
+    const Module& module(int i) const { return *modules_[i]; }
+    // Hinge angle of joint j since placement; 0 for a rigid joint, NaN once broken.
+    double joint_angle(int j) const;
+    // Setpoint given to joint j in the last step (0 for rigid joints).
+    double joint_setpoint(int j) const;
+
+private:
+    struct Joint {
+        JointSpec spec;
+        dJointID id = nullptr;
+        dJointFeedback feedback{};
+        int motor = -1;            // index into motors_, or -1 for a rigid joint
+        bool broken = false;
+    };
+
+    static void near_callback(void* data, dGeomID a, dGeomID b);
+    void collide(dGeomID a, dGeomID b);
+    bool docked(int a, int b) const { return docked_[a * n_modules() + b] != 0; }
+    void set_docked(int a, int b, bool on);
+    void build_joint(int index, const JointSpec& js);
+    void break_overloaded_joints();
+    void apply_guards();
+    void end(const std::string& status, const std::string& detail);
+
+    EpisodeSpec spec_;
+    WaterParams water_;
+    dWorldID world_ = nullptr;
+    dSpaceID space_ = nullptr;
+    dJointGroupID contacts_ = nullptr;
+    dGeomID seabed_ = nullptr;
+    std::vector<dTriMeshDataID> meshes_;
+    std::vector<std::vector<double>> mesh_vertices_;  // ODE keeps pointers into these
+    std::vector<std::unique_ptr<Module>> modules_;
+    std::vector<Joint> joints_;
+    std::vector<PidMotor> motors_;
+    std::vector<int> motor_joint_;                    // joint index of each motor
+    std::vector<char> docked_;                        // M x M
+    std::unique_ptr<Controller> controller_;
+    std::vector<double> angles_, setpoints_;          // per motor
+
+    // Probe mode: collide() records overlapping pairs instead of making contacts.
+    bool probing_ = false;
+    std::vector<std::pair<int, int>> probe_pairs_;
+
+    double t_ = 0.0;
+    long steps_ = 0;
+    long guard_every_steps_ = 1;
+    std::string status_ = "ok";
+    std::vector<Event> events_;
+};
+
+}  // namespace neubot

@@ -1,0 +1,12 @@
+# GoogleTest suite, run by ctest from scripts/test.sh.
+include(GoogleTest)
+
+add_executable(test_physics
+  test_water.cpp
+  test_world.cpp
+  test_obj_mesh.cpp
+)
+target_link_libraries(test_physics PRIVATE neubot_core GTest::gtest_main)
+gtest_discover_tests(test_physics)
+
+add_subdirectory(neural)

@@ -1,0 +1,140 @@
+// Whole episodes: terminal velocity, the implicit PID, guards, joint breaking and determinism.
+#include "neubot/episode.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace neubot;
+
+namespace {
+
+// Module 1 sits on face 0 (+x) of module 0, turned half a circle about z so that its own face 0 looks back.
+EpisodeSpec bar(bool actuated) {
+    EpisodeSpec spec;
+    spec.settings.seabed = false;
+    ModuleSpec a, b;
+    b.position = {0.1, 0, 0};
+    b.orientation = {0, 0, 0, 1};
+    spec.robot.modules = {a, b};
+    spec.robot.joints = {JointSpec{0, 0, 1, 0, actuated}};
+    return spec;
+}
+
+double last_speed_x(const EpisodeResult& r) {
+    const std::size_t s = r.samples();
+    return (r.com[3 * (s - 1)] - r.com[3 * (s - 2)]) / (r.t[s - 1] - r.t[s - 2]);
+}
+
+}  // namespace
+
+TEST(Episode, LoneModuleReachesTerminalVelocity) {
+    EpisodeSpec spec;
+    spec.settings.seabed = false;
+    ModuleSpec m;
+    m.external_force = {1.0, 0, 0};
+    spec.robot.modules = {m};
+    spec.duration = 20.0;
+    spec.sample_every = 0.5;
+    const EpisodeResult r = run_episode(spec);
+    ASSERT_EQ(r.status, "ok");
+    const double expected = std::sqrt(2 * 1.0 / (1000 * 0.01 * 1.0));
+    EXPECT_NEAR(last_speed_x(r), expected, 1e-3 * expected);
+}
+
+TEST(Episode, ImplicitPidFollowsBackwardEulerLaw) {
+    EpisodeSpec spec = bar(true);
+    spec.settings.rho = 0;  // no water: the joint alone
+    spec.settings.g = 0;
+    spec.settings.ki = 0;
+    spec.settings.world_cfm = 1e-10;
+    spec.robot.controller.kind = "sine";
+    spec.robot.controller.sine.amplitude = 0;
+    spec.robot.controller.sine.offset = 0.5;  // a constant setpoint of 0.5 rad
+    spec.duration = 3.0;
+    spec.sample_every = spec.settings.dt;
+    const EpisodeResult r = run_episode(spec);
+    ASSERT_EQ(r.status, "ok");
+
+    const PhysicsSettings& s = spec.settings;
+    const double inertia = 0.5 * (1.0 * 0.01 / 6.0);  // reduced inertia of two cubes about the joint axis
+    const double kp = s.force * s.kp, kd = s.force * s.kd, h = s.dt;
+    double theta = 0, rate = 0, worst = 0;
+    for (std::size_t k = 1; k < r.samples(); ++k) {
+        rate = (inertia * rate / h - kp * (theta - 0.5)) / (inertia / h + kp * h + kd);
+        theta += h * rate;
+        worst = std::max(worst, std::abs(r.joint_angles[k] - theta));
+    }
+    EXPECT_LT(worst, 1e-4) << "largest gap to the backward-Euler PD law (rad)";
+    EXPECT_GT(r.joint_angles.back(), 0.45);  // it gets there without overshooting into instability
+    EXPECT_LT(r.joint_angles.back(), 0.5 + 1e-6);
+}
+
+TEST(Episode, ThesisGainsStayStableOnAChain) {
+    // The explicit PD at Table A.4 gains blows up on such chains (dt kd / I ~ 3); the implicit one must not.
+    EpisodeSpec spec = bar(true);
+    spec.robot.controller.kind = "sine";
+    spec.robot.controller.sine.amplitude = 1.0;
+    spec.robot.controller.sine.frequency = 2.0;
+    spec.duration = 30.0;
+    const EpisodeResult r = run_episode(spec);
+    EXPECT_EQ(r.status, "ok");
+    for (double a : r.joint_angles) EXPECT_LT(std::abs(a), 1.2);
+}
+
+TEST(Episode, StackedModulesAreReportedNotSimulated) {
+    EpisodeSpec spec;
+    ModuleSpec a, b;
+    b.position = {0.05, 0, 0};
+    spec.robot.modules = {a, b};
+    const EpisodeResult r = run_episode(spec);
+    EXPECT_EQ(r.status, "stacked");
+    EXPECT_EQ(r.steps, 0);
+    EXPECT_EQ(find_overlaps(spec).size(), 1u);
+}
+
+TEST(Episode, NonFiniteSetpointEndsWithNan) {
+    EpisodeSpec spec = bar(true);
+    spec.robot.controller.kind = "sine";
+    spec.robot.controller.sine.amplitude = std::nan("");
+    const EpisodeResult r = run_episode(spec);
+    EXPECT_EQ(r.status, "nan");
+}
+
+TEST(Episode, HugeForceEndsAsUnstableWithoutCrashing) {
+    EpisodeSpec spec;
+    ModuleSpec m;
+    m.external_force = {1e9, 0, 0};
+    spec.robot.modules = {m};
+    spec.settings.seabed = false;
+    const EpisodeResult r = run_episode(spec);
+    EXPECT_TRUE(r.status == "unstable" || r.status == "nan") << r.status;
+    EXPECT_LT(r.steps, 100);
+}
+
+TEST(Episode, OverloadedJointBreaks) {
+    EpisodeSpec spec = bar(false);
+    spec.robot.modules[0].external_force = {-30, 0, 0};
+    spec.robot.modules[1].external_force = {30, 0, 0};
+    spec.duration = 1.0;
+    const EpisodeResult r = run_episode(spec);
+    ASSERT_EQ(r.status, "ok");
+    ASSERT_FALSE(r.events.empty());
+    EXPECT_EQ(r.events[0].kind, "joint_broken");
+    EXPECT_EQ(r.events[0].joint, 0);
+    EXPECT_TRUE(std::isnan(r.joint_angles.back()));
+}
+
+TEST(Episode, DeterministicAlsoOnThreads) {
+    EpisodeSpec spec = bar(true);
+    spec.robot.controller.kind = "sine";
+    spec.robot.controller.sine.amplitude = 0.8;
+    spec.robot.modules[0].external_force = {0, 0.3, 0.1};
+    spec.duration = 5.0;
+    const EpisodeResult one = run_episode(spec);
+    const std::vector<EpisodeResult> many = run_episodes({spec, spec, spec, spec}, 2);
+    for (const EpisodeResult& r : many) {
+        EXPECT_EQ(r.positions, one.positions);
+        EXPECT_EQ(r.joint_angles, one.joint_angles);
+    }
+}

@@ -1,0 +1,18 @@
+"""neubot: simulate underwater modular robots (the Neubot thesis) and evolve how they swim.
+
+The pipeline: a Robot (plain data) -> simulate() (one C++ call) -> Trajectory (NumPy arrays)
+-> a fitness function (any Python callable).
+"""
+from . import structures
+from .controllers import SineController
+from .robot import Joint, Module, Robot
+from .settings import Settings
+from .simulation import simulate, simulate_many
+from .trajectory import Event, Trajectory
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "Settings", "Robot", "Module", "Joint", "SineController", "simulate", "simulate_many",
+    "Trajectory", "Event", "structures",
+]

@@ -1,0 +1,1 @@
+"""Readers and writers of the thesis's file formats (appendix A)."""

@@ -1,0 +1,323 @@
+"""The robot spec: modules, the joints between their faces, and the controller. Plain data.
+
+A Robot pickles, compares by value and round-trips through JSON; it holds no simulation state
+(that lives in the C++ World for one episode). Face numbering follows thesis Fig. 11.2.
+"""
+from __future__ import annotations
+
+import copy
+import json
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from . import geometry as geo
+from ._io import write_text_atomic
+from .controllers import controller_from_dict
+
+DEFAULT_SIDE = 0.1  # thesis: a cube module smaller than 1 dm^3
+
+
+def _vec(v, n, what):
+    a = np.asarray(v, dtype=float).reshape(-1)
+    if a.shape != (n,) or not np.all(np.isfinite(a)):
+        raise ValueError(f"{what} must be {n} finite numbers, got {v!r}")
+    return tuple(float(x) for x in a)
+
+
+@dataclass
+class Module:
+    """One cube module. mass None: neutral buoyancy in the simulated water (Settings.module_mass)."""
+
+    position: tuple = (0.0, 0.0, 0.0)
+    orientation: tuple = (1.0, 0.0, 0.0, 0.0)  # unit quaternion (w, x, y, z)
+    velocity: tuple = (0.0, 0.0, 0.0)
+    angular_velocity: tuple = (0.0, 0.0, 0.0)
+    mass: float | None = None
+    side: float = DEFAULT_SIDE
+    external_force: tuple = (0.0, 0.0, 0.0)  # constant, world frame [N], for experiments
+    external_torque: tuple = (0.0, 0.0, 0.0)  # constant, world frame [N m]
+
+
+@dataclass
+class Joint:
+    """Face `parent_face` of `parent` docked to face `child_face` of `child`.
+
+    An actuated joint is a hinge about the parent face's normal driven by the PID (ch. 6.6); a joint that
+    is not actuated is rigid. `offset` is the angle [rad] the child was turned about the normal at placement.
+    """
+
+    parent: int
+    parent_face: int
+    child: int
+    child_face: int = 0
+    offset: float = 0.0
+    actuated: bool = True
+
+
+@dataclass
+class Robot:
+    modules: list = field(default_factory=list)
+    joints: list = field(default_factory=list)
+    controller: object = None
+    links: list = field(default_factory=list)  # oscillator couplings (pairs of actuated-joint indices)
+
+    # --- building ------------------------------------------------------------------------------------
+    def add_module(self, position=(0, 0, 0), orientation=(1, 0, 0, 0), velocity=(0, 0, 0),
+                   angular_velocity=(0, 0, 0), mass=None, side=DEFAULT_SIDE, external_force=(0, 0, 0),
+                   external_torque=(0, 0, 0)) -> int:
+        """Add a free module; returns its index."""
+        i = len(self.modules)
+        if mass is not None and not (np.isfinite(mass) and mass > 0):
+            raise ValueError(f"module {i}: mass must be positive, got {mass!r}")
+        if not (np.isfinite(side) and side > 0):
+            raise ValueError(f"module {i}: side must be positive, got {side!r}")
+        self.modules.append(Module(
+            position=_vec(position, 3, f"module {i}: position"),
+            orientation=tuple(geo.quat_normalize(_vec(orientation, 4, f"module {i}: orientation"))),
+            velocity=_vec(velocity, 3, f"module {i}: velocity"),
+            angular_velocity=_vec(angular_velocity, 3, f"module {i}: angular_velocity"),
+            mass=None if mass is None else float(mass),
+            side=float(side),
+            external_force=_vec(external_force, 3, f"module {i}: external_force"),
+            external_torque=_vec(external_torque, 3, f"module {i}: external_torque"),
+        ))
+        return i
+
+    def attach(self, parent: int, parent_face: int, child: int, child_face: int = 0, offset: float = 0.0,
+               actuated: bool = True) -> int:
+        """Dock `child` to `parent`, moving the child so that the two faces meet; returns the joint index.
+
+        The child takes the parent's orientation, turned by the shortest rotation that makes its face
+        `child_face` look back at the parent, then by `offset` radians about the parent face's normal.
+        """
+        self._check_module(parent, "parent")
+        self._check_module(child, "child")
+        self._check_face(parent, parent_face)
+        self._check_face(child, child_face)
+        if parent == child:
+            raise ValueError(f"module {parent}: cannot be attached to itself")
+        for m, f in ((parent, parent_face), (child, child_face)):
+            other = self.neighbour(m, f)
+            if other is not None:
+                raise ValueError(f"module {m}, face {f}: already holds module {other}")
+        if self._connected(parent, child):
+            raise ValueError(f"modules {parent} and {child} are already connected: a joint would close a cycle")
+        p, c = self.modules[parent], self.modules[child]
+        n_local = geo.FACE_NORMALS[parent_face]
+        turn = _turn_face_onto(geo.FACE_NORMALS[child_face], -n_local)
+        spin = geo.quat_from_axis_angle(n_local, offset)
+        q = geo.quat_multiply(p.orientation, geo.quat_multiply(spin, turn))
+        n_world = geo.face_normal_world(p.orientation, parent_face)
+        c.orientation = tuple(geo.quat_normalize(q))
+        c.position = tuple(np.asarray(p.position) + n_world * (p.side + c.side) / 2.0)
+        self.joints.append(Joint(parent, parent_face, child, child_face, float(offset), bool(actuated)))
+        return len(self.joints) - 1
+
+    def grow(self, parent: int, parent_face: int, offset: float = 0.0, actuated: bool = True,
+             child_face: int = 0, **module) -> int:
+        """Add a new module docked by its face `child_face` (0, as in the thesis) to `parent`; returns it."""
+        child = self.add_module(**module)
+        try:
+            self.attach(parent, parent_face, child, child_face, offset, actuated)
+        except ValueError:
+            self.modules.pop()
+            raise
+        return child
+
+    def with_controller(self, controller) -> "Robot":
+        """A copy of this robot driven by `controller`."""
+        r = self.copy()
+        r.controller = controller
+        return r
+
+    def copy(self) -> "Robot":
+        return copy.deepcopy(self)
+
+    # --- queries -------------------------------------------------------------------------------------
+    @property
+    def n_modules(self) -> int:
+        return len(self.modules)
+
+    @property
+    def actuated_joints(self) -> list[int]:
+        return [k for k, j in enumerate(self.joints) if j.actuated]
+
+    def neighbour(self, module: int, face: int):
+        """The module docked on this face, or None."""
+        for j in self.joints:
+            if (j.parent, j.parent_face) == (module, face):
+                return j.child
+            if (j.child, j.child_face) == (module, face):
+                return j.parent
+        return None
+
+    def face_towards(self, module: int, direction) -> int:
+        """The face of `module` whose outward normal points most nearly along the world `direction`."""
+        self._check_module(module, "module")
+        return geo.face_towards(self.modules[module].orientation, direction)
+
+    def _connected(self, a: int, b: int) -> bool:
+        adj = {i: set() for i in range(len(self.modules))}
+        for j in self.joints:
+            adj[j.parent].add(j.child)
+            adj[j.child].add(j.parent)
+        seen, todo = {a}, [a]
+        while todo:
+            for n in adj[todo.pop()]:
+                if n not in seen:
+                    seen.add(n)
+                    todo.append(n)
+        return b in seen
+
+    def _check_module(self, i, what):
+        if not isinstance(i, (int, np.integer)) or not 0 <= i < len(self.modules):
+            raise ValueError(f"{what} module {i!r} does not exist (the robot has {len(self.modules)} modules)")
+
+    def _check_face(self, module, face):
+        if not isinstance(face, (int, np.integer)) or not 0 <= face <= 5:
+            raise ValueError(f"module {module}: face {face!r} does not exist (faces are 0 to 5, Fig. 11.2)")
+
+    # --- validation ----------------------------------------------------------------------------------
+    def validate(self, settings=None, allow_overlap: bool = False) -> None:
+        """Raise ValueError naming the module and face for anything a simulation cannot build.
+
+        Checks faces and indices, that no face holds two modules, that joints form no cycle, that docked
+        faces meet (centres within 1% of the side, normals opposite), and, unless allow_overlap, that no two
+        modules interpenetrate (the same test that gives the status "stacked" in simulate).
+        """
+        if not self.modules:
+            raise ValueError("the robot has no module")
+        used = {}
+        parent_of = {}
+        for k, j in enumerate(self.joints):
+            for role, m, f in (("parent", j.parent, j.parent_face), ("child", j.child, j.child_face)):
+                self._check_module(m, f"joint {k}: {role}")
+                self._check_face(m, f)
+                if (m, f) in used:
+                    raise ValueError(f"module {m}, face {f}: holds two modules (joints {used[(m, f)]} and {k})")
+                used[(m, f)] = k
+            if j.parent == j.child:
+                raise ValueError(f"joint {k}: module {j.parent} is attached to itself")
+            parent_of.setdefault(j.child, []).append(k)
+        if len(self.joints) >= len(self.modules) or self._has_cycle():
+            raise ValueError("the joints form a cycle: a Neubot robot is a tree (thesis 11.5)")
+        for k, j in enumerate(self.joints):
+            self._check_faces_meet(k, j)
+        if not allow_overlap:
+            pairs = self.overlaps(settings)
+            if pairs:
+                a, b = pairs[0]
+                raise ValueError(f"modules {a} and {b} overlap (stacked at the same place); "
+                                 f"{len(pairs)} overlapping pair(s) in all")
+
+    def _has_cycle(self) -> bool:
+        root = list(range(len(self.modules)))
+
+        def find(i):
+            while root[i] != i:
+                root[i] = root[root[i]]
+                i = root[i]
+            return i
+
+        for j in self.joints:
+            a, b = find(j.parent), find(j.child)
+            if a == b:
+                return True
+            root[a] = b
+        return False
+
+    def _check_faces_meet(self, k, j):
+        p, c = self.modules[j.parent], self.modules[j.child]
+        cp = np.asarray(p.position) + geo.face_normal_world(p.orientation, j.parent_face) * p.side / 2
+        cc = np.asarray(c.position) + geo.face_normal_world(c.orientation, j.child_face) * c.side / 2
+        tol = 0.01 * min(p.side, c.side)
+        normals = geo.face_normal_world(p.orientation, j.parent_face) @ geo.face_normal_world(c.orientation, j.child_face)
+        if np.linalg.norm(cp - cc) > tol or normals > -0.9999:
+            raise ValueError(f"joint {k}: module {j.parent} face {j.parent_face} and module {j.child} "
+                             f"face {j.child_face} do not meet")
+
+    def overlaps(self, settings=None) -> list[tuple[int, int]]:
+        """Pairs of modules whose collision shapes interpenetrate (docked pairs excepted)."""
+        from . import _core
+        from .simulation import episode_spec
+
+        return [tuple(p) for p in _core.find_overlaps(episode_spec(self, settings, 0.0, 1.0))]
+
+    # --- files ---------------------------------------------------------------------------------------
+    def to_dict(self) -> dict:
+        return {
+            "format": "neubot-robot",
+            "version": 1,
+            "modules": [asdict(m) for m in self.modules],
+            "joints": [asdict(j) for j in self.joints],
+            "controller": None if self.controller is None else self.controller.to_dict(),
+            "links": [list(l) for l in self.links],
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict, name: str = "<dict>") -> "Robot":
+        if d.get("format") != "neubot-robot":
+            raise ValueError(f"{name}: not a neubot robot (no \"format\": \"neubot-robot\")")
+        r = cls()
+        try:
+            for i, m in enumerate(d["modules"]):
+                r.add_module(**m)
+            r.joints = [Joint(**j) for j in d["joints"]]
+            r.controller = controller_from_dict(d.get("controller"))
+            r.links = [tuple(l) for l in d.get("links", [])]
+        except (TypeError, KeyError) as e:
+            raise ValueError(f"{name}: malformed robot ({e})") from None
+        return r
+
+    def to_json(self) -> str:
+        return json.dumps(self.to_dict(), indent=1)
+
+    @classmethod
+    def from_json(cls, text: str, name: str = "<json>") -> "Robot":
+        try:
+            d = json.loads(text)
+        except json.JSONDecodeError as e:
+            raise ValueError(f"{name}:{e.lineno}: invalid JSON ({e.msg})") from None
+        return cls.from_dict(d, name)
+
+    def __hash__(self):
+        return hash(self.to_json())
+
+    def save(self, path) -> Path:
+        """Write to `path`: JSON for .json, else the thesis's structure format (Tables A.2 / A.3)."""
+        path = Path(path)
+        if path.suffix.lower() == ".json":
+            return write_text_atomic(path, self.to_json())
+        from .formats.structure_file import dumps_structure
+
+        return write_text_atomic(path, dumps_structure(self))
+
+    @classmethod
+    def load(cls, path, settings=None) -> "Robot":
+        """Read a robot from JSON (.json) or the thesis's structure format, and validate it."""
+        path = Path(path)
+        try:
+            text = path.read_text(encoding="utf-8")
+        except OSError as e:
+            raise OSError(f"{path}: cannot read the robot file ({e.strerror})") from e
+        if path.suffix.lower() == ".json":
+            robot = cls.from_json(text, str(path))
+        else:
+            from .formats.structure_file import parse_structure
+
+            robot = parse_structure(text, str(path))
+        try:
+            robot.validate(settings)
+        except ValueError as e:
+            raise ValueError(f"{path}: {e}") from None
+        return robot
+
+
+def _turn_face_onto(u, v) -> np.ndarray:
+    """Shortest rotation taking axis-aligned unit u onto v; a half turn about a fixed frame axis if opposite."""
+    if np.dot(u, v) < -0.5:
+        axis = np.roll(np.abs(u), 1)  # x -> about y, y -> about z, z -> about x: fixed by the frame
+        return geo.quat_from_axis_angle(axis, np.pi)
+    return geo.quat_between(u, v)

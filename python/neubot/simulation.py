@@ -1,0 +1,131 @@
+"""The one call per episode: spec in, Trajectory out (DESIGN.md's pipeline).
+
+simulate() converts the plain-data Robot and Settings into the C++ spec, runs the whole episode in C++
+with the GIL released, and wraps the arrays. simulate_many() runs independent episodes on C++ threads.
+"""
+from __future__ import annotations
+
+import math
+import os
+from functools import lru_cache
+
+import numpy as np
+
+from . import _core
+from .settings import Settings
+from .trajectory import Event, Trajectory
+
+_PHYSICS_FIELDS = ("dt", "g", "rho", "c_d", "c_t", "module_mu", "module_bounce", "module_cfm", "module_erp",
+                   "joint_force_limit", "world_cfm", "world_erp", "kp", "ki", "kd", "force", "seabed",
+                   "seabed_z", "surface_z", "max_angular_speed", "guard_interval", "box_ratio")
+
+
+@lru_cache(maxsize=16)
+def _mesh(path: str, mtime_ns: int):
+    return _core.read_obj(path)
+
+
+def _controller_spec(controller, n_actuated: int):
+    spec = _core.ControllerSpec()
+    if controller is None:
+        return spec
+    if getattr(controller, "kind", None) == "sine":
+        spec.kind = "sine"
+        sine = _core.SineSpec()
+        for name in ("amplitude", "frequency", "phase_lag", "offset"):
+            setattr(sine, name, float(getattr(controller, name)))
+        spec.sine = sine
+        return spec
+    to_spec = getattr(controller, "to_core_spec", None)
+    if to_spec is None:
+        raise TypeError(f"{type(controller).__name__} is not a neubot controller")
+    return to_spec(n_actuated)
+
+
+def episode_spec(robot, settings=None, duration=30.0, sample_every=1.0):
+    """The C++ EpisodeSpec for this robot and settings (checks what the C++ side would reject)."""
+    settings = settings if settings is not None else Settings()
+    settings.validate()
+    if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration >= 0):
+        raise ValueError(f"duration must be a finite number >= 0, got {duration!r}")
+    if not (isinstance(sample_every, (int, float)) and sample_every > 0):
+        raise ValueError(f"sample_every must be positive, got {sample_every!r}")
+    spec = _core.EpisodeSpec()
+    ps = _core.PhysicsSettings()
+    for name in _PHYSICS_FIELDS:
+        setattr(ps, name, getattr(settings, name))
+    spec.settings = ps
+    rs = _core.RobotSpec()
+    modules = []
+    for i, m in enumerate(robot.modules):
+        ms = _core.ModuleSpec()
+        ms.position, ms.orientation = m.position, m.orientation
+        ms.velocity, ms.angular_velocity = m.velocity, m.angular_velocity
+        ms.side = m.side
+        ms.mass = m.mass if m.mass is not None else settings.mass_for(m.side)
+        ms.external_force, ms.external_torque = m.external_force, m.external_torque
+        modules.append(ms)
+    rs.modules = modules
+    joints = []
+    for j in robot.joints:
+        js = _core.JointSpec()
+        js.parent, js.parent_face, js.child, js.child_face = j.parent, j.parent_face, j.child, j.child_face
+        js.actuated = j.actuated
+        joints.append(js)
+    rs.joints = joints
+    rs.controller = _controller_spec(robot.controller, len(robot.actuated_joints))
+    if settings.shape:
+        path = os.path.abspath(settings.shape)
+        try:
+            rs.mesh = _mesh(path, os.stat(path).st_mtime_ns)
+        except OSError as e:
+            raise OSError(f"{settings.shape}: cannot read the .obj shape ({e.strerror})") from e
+    spec.robot = rs
+    spec.duration = float(duration)
+    spec.sample_every = float(sample_every)
+    return spec
+
+
+def _check_robot(robot, settings):
+    robot.validate(settings, allow_overlap=True)  # overlap is data ("stacked"), not an error
+    if settings.seabed:
+        for i, m in enumerate(robot.modules):
+            lowest = m.position[2] - m.side * math.sqrt(3) / 2
+            if lowest < settings.seabed_z:
+                raise ValueError(f"module {i} starts below the seabed (z = {m.position[2]:g} m, seabed at "
+                                 f"{settings.seabed_z:g} m): move the robot up or lower Settings.seabed_z")
+
+
+def _trajectory(result, robot, settings) -> Trajectory:
+    return Trajectory(
+        t=result.t, com=result.com, positions=result.positions, quaternions=result.quaternions,
+        joint_angles=result.joint_angles, setpoints=result.setpoints, sensors={"depth": result.depth},
+        events=tuple(Event(e.t, e.kind, e.joint, e.detail) for e in result.events),
+        status=result.status, steps=result.steps, robot=robot, settings=settings,
+    )
+
+
+def simulate(robot, settings=None, duration: float = 30.0, sample_every: float = 1.0) -> Trajectory:
+    """Simulate `robot` for `duration` seconds, sampling every `sample_every` seconds (one C++ call)."""
+    settings = settings if settings is not None else Settings()
+    _check_robot(robot, settings)
+    return _trajectory(_core.run_episode(episode_spec(robot, settings, duration, sample_every)), robot, settings)
+
+
+def simulate_many(robots, settings=None, duration: float = 30.0, sample_every: float = 1.0,
+                  threads: int | None = None) -> list[Trajectory]:
+    """Simulate independent robots on `threads` C++ threads (default: all cores). Results in input order,
+    bit-identical to simulate() on each."""
+    settings = settings if settings is not None else Settings()
+    robots = list(robots)
+    for k, r in enumerate(robots):
+        try:
+            _check_robot(r, settings)
+        except ValueError as e:
+            raise ValueError(f"robot {k}: {e}") from None
+    threads = (os.cpu_count() or 1) if threads is None else int(threads)
+    if threads < 1:
+        raise ValueError(f"threads must be >= 1, got {threads}")
+    specs = [episode_spec(r, settings, duration, sample_every) for r in robots]
+    results = _core.run_episodes(specs, threads)
+    return [_trajectory(res, r, settings) for res, r in zip(results, robots)]

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs everything neubot needs on a fresh Debian machine, then (re)installs the package into .venv.
+# Idempotent: a second run only rebuilds what changed (scikit-build-core keeps build/ between runs).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+APT_PACKAGES=(build-essential pkg-config libode-dev libeigen3-dev libgsl-dev libgtest-dev python3-venv)
+missing=()
+for p in "${APT_PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "[bootstrap] installing Debian packages: ${missing[*]}"
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}" >/dev/null
+fi
+
+PY=${PYTHON:-python3}
+if [ ! -x .venv/bin/python ]; then
+  echo "[bootstrap] creating virtual environment .venv"
+  "$PY" -m venv .venv
+fi
+VPY=.venv/bin/python
+$VPY -m pip install -q --upgrade pip >/dev/null
+$VPY -m pip install -q "scikit-build-core>=0.10" "pybind11>=2.12" "cmake>=3.18" ninja
+echo "[bootstrap] building and installing neubot into .venv"
+$VPY -m pip install -q --no-build-isolation ".[${NEUBOT_EXTRAS:-test}]"
