@@ -98,6 +98,12 @@ std::vector<Synapse> LeakyNetwork::synapses() const {
     return s;
 }
 
+void LeakyNetwork::set_motoneurons(int left, int right) {
+    require(left >= 0 && left < n_ && right >= 0 && right < n_, "motoneuron index out of range");
+    motor_left_ = left;
+    motor_right_ = right;
+}
+
 void LeakyNetwork::set_potential(const std::vector<double>& m) {
     require(int(m.size()) == n_, "the state must have one potential per neuron (" + std::to_string(n_) + ")");
     require(all_finite(m), "potentials must be finite");
@@ -208,6 +214,11 @@ std::vector<double> LeakyNetwork::record_difference(double duration, double dt, 
         if (s % every == 0) out.push_back(rate(left) - rate(right));
     }
     return out;
+}
+
+std::vector<double> LeakyNetwork::record_output(double duration, double dt, int every) {
+    if (motor_left_ < 0) throw std::logic_error("LeakyNetwork: no motoneurons set, the network has no output");
+    return record_difference(duration, dt, every, motor_left_, motor_right_);
 }
 
 }  // namespace neubot

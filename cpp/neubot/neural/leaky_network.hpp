@@ -40,6 +40,11 @@ public:
     std::vector<Synapse> synapses() const;       // non-zero weights, row by row
     std::size_t connection_count() const { return col_.size(); }
 
+    // Optional motoneuron pair (left, right) whose rate difference is the network's output; -1 when unset.
+    void set_motoneurons(int left, int right);
+    int motor_left() const { return motor_left_; }
+    int motor_right() const { return motor_right_; }
+
     // State: membrane potentials m and the tonic input currently applied.
     const std::vector<double>& potential() const { return m_; }
     void set_potential(const std::vector<double>& m);
@@ -60,6 +65,8 @@ public:
     std::vector<double> record(double duration, double dt, int every);
     // Same, recording only x_left - x_right (the motoneuron output of an oscillator).
     std::vector<double> record_difference(double duration, double dt, int every, int left, int right);
+    // record_difference with the motoneuron pair; throws std::logic_error if none is set.
+    std::vector<double> record_output(double duration, double dt, int every);
 
 private:
     void build(const std::vector<Synapse>& synapses);
@@ -67,6 +74,7 @@ private:
     int steps_for(double duration, double dt) const;
 
     int n_, n_drive_;
+    int motor_left_ = -1, motor_right_ = -1;
     std::vector<double> tau_, inv_tau_, bias_, drive_weights_;
     std::vector<int> row_start_, col_;   // compressed rows: synapses into i are [row_start_[i], row_start_[i+1])
     std::vector<double> val_;

@@ -73,7 +73,9 @@ LeakyNetwork decode(const std::array<double, kGenes>& g) {
         drive[k * 2 + 0] = drive[(k + 4) * 2 + 1] = g[kDriveSame + k];
         drive[(k + 4) * 2 + 0] = drive[k * 2 + 1] = g[kDriveCross + k];
     }
-    return LeakyNetwork(tau, bias, syn, drive, 2);
+    LeakyNetwork net(tau, bias, syn, drive, 2);
+    net.set_motoneurons(kMotorLeft, kMotorRight);
+    return net;
 }
 
 std::array<double, kGenes> thesis_best_genes() {

@@ -1,0 +1,91 @@
+"""The GA of ch. 9.2.2 and the real-valued genome."""
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+import pytest
+
+import neubot as nb
+from neubot import oscillators as osc
+from neubot.genome import Genome, RealGenome
+
+
+def sphere(x):  # module-level so that process pools can pickle it
+    return -float(np.sum((x - 0.3) ** 2))
+
+
+def toy_genome():
+    return RealGenome(np.full(5, -1.0), np.ones(5), prunable=[True, False, True, False, False])
+
+
+def test_real_genome_operators_respect_bounds_and_prune():
+    g = toy_genome()
+    rng = np.random.default_rng(0)
+    a, b = g.random(rng), g.random(rng)
+    c, d = g.crossover(a, b, rng)
+    assert np.all((c == a) | (c == b)) and np.array_equal(np.sort([c, d], axis=0), np.sort([a, b], axis=0))
+    kids = np.array([g.mutate(a, rng) for _ in range(2000)])
+    assert np.all(kids >= -1) and np.all(kids <= 1)
+    zero = (kids == 0).mean(axis=0)
+    assert zero[0] > 0.03 and zero[2] > 0.03 and zero[1] == 0      # only prunable genes pruned
+    assert 0.3 < (kids[:, 1] != a[1]).mean() < 0.5                  # P_M = 0.4 per gene
+    with pytest.raises(ValueError):
+        g.mutate(np.zeros(4), rng)
+    with pytest.raises(ValueError):
+        RealGenome([0, 1], [1, 0])
+
+
+def test_ga_improves_and_keeps_its_history():
+    ga = nb.GA(genome=toy_genome(), fitness=sphere, population=30, children=15, seed=3, progress=False)
+    best = ga.run(40)
+    assert best is ga.best and ga.generation == 40
+    assert len(ga.history.best) == 41 and np.all(np.diff(ga.history.best) >= 0)
+    assert ga.history.best[-1] > ga.history.best[0] and best.fitness > -0.05
+    assert np.all(ga.history.mean <= ga.history.best)
+    assert np.array_equal(best.phenotype, best.genes)
+
+
+def test_same_seed_same_history_whatever_the_executor():
+    def run(executor, seed=11):
+        ga = nb.GA(genome=toy_genome(), fitness=sphere, population=12, children=6, seed=seed, executor=executor,
+                   progress=False)
+        ga.run(5)
+        return ga.history, ga.best.genes
+
+    h1, g1 = run(None)
+    with ProcessPoolExecutor(2) as pool:
+        h2, g2 = run(pool)
+    assert np.array_equal(h1.best, h2.best) and np.array_equal(h1.mean, h2.mean) and np.array_equal(g1, g2)
+    assert not np.array_equal(run(None, seed=12)[0].mean, h1.mean)
+
+
+class Simulated(RealGenome):
+    """A genome whose fitness needs a simulation first, as robot genomes do."""
+
+    def evaluate(self, genes, fitness):
+        return fitness({"trajectory": self.decode(genes) * 2})
+
+
+def test_the_genome_owns_the_evaluation_step():
+    seen = []
+
+    def fitness(result):
+        seen.append(result)
+        return 0.0
+
+    ga = nb.GA(genome=Simulated([0.0], [1.0]), fitness=fitness, population=4, children=2, seed=0, progress=False)
+    ga.run(1)
+    assert len(seen) == 6 and all(isinstance(s, dict) for s in seen)
+
+
+def test_nan_fitness_ranks_last():
+    ga = nb.GA(genome=toy_genome(), fitness=lambda x: np.nan if x[0] > 0 else -1.0, population=10, children=5,
+               seed=0, progress=False)
+    ga.run(3)
+    assert ga.best.fitness == -1.0
+
+
+def test_small_oscillator_run_improves():
+    ga = nb.GA(genome=osc.genome(), fitness=osc.fitness, population=20, children=10, seed=2, progress=False)
+    ga.run(15)
+    assert np.all(np.diff(ga.history.best) >= 0) and ga.history.best[-1] > ga.history.best[0]
+    assert isinstance(ga.best.phenotype, nb.LeakyNetwork)
