@@ -22,6 +22,7 @@ Module::Module(dWorldID world, const ModuleSpec& spec)
 
 Module::~Module() {
     for (dGeomID g : geoms_) dGeomDestroy(g);
+    if (space_) dSpaceDestroy(space_);
     if (body_) dBodyDestroy(body_);
 }
 
@@ -57,14 +58,15 @@ double Module::depth(double surface_z) const { return surface_z - dBodyGetPositi
 CubeModule::CubeModule(dWorldID world, dSpaceID space, const ModuleSpec& spec, double box_ratio,
                        dTriMeshDataID mesh)
     : Module(world, spec) {
+    space_ = dSimpleSpaceCreate(space);
+    dSpaceSetCleanup(space_, 0);  // the geoms are destroyed by ~Module
     if (mesh) {
-        dGeomID g = dCreateTriMesh(space, mesh, nullptr, nullptr, nullptr);
-        geoms_.push_back(g);
+        geoms_.push_back(dCreateTriMesh(space_, mesh, nullptr, nullptr, nullptr));
     } else {
         const double s = spec.side, a = box_ratio * spec.side;
-        geoms_.push_back(dCreateBox(space, s, a, a));
-        geoms_.push_back(dCreateBox(space, a, s, a));
-        geoms_.push_back(dCreateBox(space, a, a, s));
+        geoms_.push_back(dCreateBox(space_, s, a, a));
+        geoms_.push_back(dCreateBox(space_, a, s, a));
+        geoms_.push_back(dCreateBox(space_, a, a, s));
     }
     for (dGeomID g : geoms_) dGeomSetBody(g, body_);
 }

@@ -23,6 +23,9 @@ public:
     double side() const { return side_; }
     double mass() const { return mass_; }
     const std::vector<dGeomID>& geoms() const { return geoms_; }
+    // The module's own collision space, holding its geoms (the World collides module spaces first, so
+    // docked pairs are skipped before any of their geoms is looked at).
+    dSpaceID space() const { return space_; }
 
     // A face with a docked neighbour is out of the flow (ch. 6.3).
     void set_covered(int face, bool covered) { covered_[face] = covered; }
@@ -41,6 +44,7 @@ protected:
     Module(dWorldID world, const ModuleSpec& spec);
 
     dBodyID body_ = nullptr;
+    dSpaceID space_ = nullptr;
     std::vector<dGeomID> geoms_;
     double side_;
     double mass_;

@@ -35,7 +35,7 @@ struct PhysicsSettings {
     double surface_z = 10.0;         // water surface, for the depth sensor only
     double max_angular_speed = 30.0; // thesis 11.3 guard [rad/s], checked every guard_interval
     double guard_interval = 1.0;     // [s]
-    double box_ratio = 0.8;          // cross-section of each of the three collision boxes / side (ch. 6.2)
+    double box_ratio = 0.7;          // cross-section of each of the three collision boxes / side (ch. 6.2)
 };
 
 struct ModuleSpec {

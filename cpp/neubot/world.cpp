@@ -63,6 +63,10 @@ World::World(const EpisodeSpec& spec) : spec_(spec) {
     water_ = WaterParams{s.rho, s.g, s.c_d, s.c_t};
 
     world_ = dWorldCreate();
+    // ODE's default stepping implementation is one object shared by every world in the process; worlds
+    // stepped on different threads would race on it. Each world gets its own (single-threaded) one.
+    threading_ = dThreadingAllocateSelfThreadedImplementation();
+    dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
     dWorldSetGravity(world_, 0, 0, -s.g);
     dWorldSetCFM(world_, s.world_cfm);
     dWorldSetERP(world_, s.world_erp);
@@ -88,8 +92,9 @@ World::World(const EpisodeSpec& spec) : spec_(spec) {
             meshes_.push_back(data);
         }
         modules_.push_back(std::make_unique<CubeModule>(world_, space_, ms, s.box_ratio, data));
-        for (dGeomID g : modules_.back()->geoms())
-            dGeomSetData(g, reinterpret_cast<void*>(static_cast<std::intptr_t>(i + 1)));
+        void* tag = reinterpret_cast<void*>(static_cast<std::intptr_t>(i + 1));
+        dGeomSetData(reinterpret_cast<dGeomID>(modules_.back()->space()), tag);
+        for (dGeomID g : modules_.back()->geoms()) dGeomSetData(g, tag);
     }
 
     docked_.assign(static_cast<std::size_t>(m) * m, 0);
@@ -110,6 +115,7 @@ World::~World() {
     if (contacts_) dJointGroupDestroy(contacts_);
     if (space_) dSpaceDestroy(space_);
     if (world_) dWorldDestroy(world_);
+    if (threading_) dThreadingFreeImplementation(threading_);
 }
 
 void World::set_docked(int a, int b, bool on) {
@@ -161,6 +167,10 @@ void World::collide(dGeomID a, dGeomID b) {
     const int ia = module_of(a), ib = module_of(b);
     if (ia == ib) return;                                  // parts of one module (or two planes)
     if (ia >= 0 && ib >= 0 && docked(ia, ib)) return;      // docked faces touch by construction
+    if (dGeomIsSpace(a) || dGeomIsSpace(b)) {              // a module's space: look at its geoms
+        dSpaceCollide2(a, b, this, &World::near_callback);
+        return;
+    }
     dContact contact[kMaxContacts];
     const int n = dCollide(a, b, kMaxContacts, &contact[0].geom, sizeof(dContact));
     if (n == 0) return;

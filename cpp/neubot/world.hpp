@@ -70,6 +70,7 @@ private:
     EpisodeSpec spec_;
     WaterParams water_;
     dWorldID world_ = nullptr;
+    dThreadingImplementationID threading_ = nullptr;
     dSpaceID space_ = nullptr;
     dJointGroupID contacts_ = nullptr;
     dGeomID seabed_ = nullptr;

@@ -110,8 +110,8 @@ class Robot:
         spin = geo.quat_from_axis_angle(n_local, offset)
         q = geo.quat_multiply(p.orientation, geo.quat_multiply(spin, turn))
         n_world = geo.face_normal_world(p.orientation, parent_face)
-        c.orientation = tuple(geo.quat_normalize(q))
-        c.position = tuple(np.asarray(p.position) + n_world * (p.side + c.side) / 2.0)
+        c.orientation = tuple(float(x) for x in geo.quat_normalize(q))
+        c.position = tuple(float(x) for x in np.asarray(p.position) + n_world * (p.side + c.side) / 2.0)
         self.joints.append(Joint(parent, parent_face, child, child_face, float(offset), bool(actuated)))
         return len(self.joints) - 1
 

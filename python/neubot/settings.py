@@ -61,7 +61,7 @@ class Settings:
     surface_z: float = _f(10.0, None, "height of the water surface, read by the depth sensor [m]")
     max_angular_speed: float = _f(30.0, None, "guard of ch. 11.3: a faster module ends the episode [rad/s]")
     guard_interval: float = _f(1.0, None, "how often the angular-speed guard looks [s]")
-    box_ratio: float = _f(0.8, None, "cross-section of each of the three collision boxes / side (ch. 6.2)")
+    box_ratio: float = _f(0.7, None, "cross-section of each of the three collision boxes / side (ch. 6.2)")
     shape: str = _f("", "shape", "Wavefront .obj file for the collision shape; empty: three boxes")
 
     def __post_init__(self):
