@@ -50,9 +50,9 @@ def main(argv=None) -> int:
 
     d = sub.add_parser("demo", help="simulate a predefined robot swimming and print what it did")
     d.add_argument("--modules", type=int, default=6)
-    d.add_argument("--amplitude", type=float, default=0.8)
+    d.add_argument("--amplitude", type=float, default=3.0)
     d.add_argument("--frequency", type=float, default=1.0)
-    d.add_argument("--phase-lag", type=float, default=0.6)
+    d.add_argument("--phase-lag", type=float, default=2.5)
     d.add_argument("--duration", type=float, default=30.0)
     d.add_argument("--settings", help="a settings file (thesis Table A.1 grammar)")
     d.set_defaults(run=_demo)

@@ -12,12 +12,14 @@ class SineController:
     """The sine baseline of thesis ch. 8: a wave travelling along the actuated joints.
 
     setpoint_j(t) = offset + amplitude * sin(2 pi frequency t - j * phase_lag), for the j-th actuated joint
-    in the robot's joint order. Angles in radians, frequency in Hz.
+    in the robot's joint order. Angles in radians, frequency in Hz. The defaults are the fastest of the
+    sweep in examples/sine_snake.py on the 6-module snake (3.3 m/min): the thesis's PID is soft, so a
+    joint reaches only about a fifth of a 1 Hz setpoint's amplitude.
     """
 
-    amplitude: float = 0.8
+    amplitude: float = 3.0
     frequency: float = 1.0
-    phase_lag: float = 0.6
+    phase_lag: float = 2.5
     offset: float = 0.0
     kind = "sine"
 

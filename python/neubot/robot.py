@@ -75,7 +75,7 @@ class Robot:
             raise ValueError(f"module {i}: side must be positive, got {side!r}")
         self.modules.append(Module(
             position=_vec(position, 3, f"module {i}: position"),
-            orientation=tuple(geo.quat_normalize(_vec(orientation, 4, f"module {i}: orientation"))),
+            orientation=tuple(float(x) for x in geo.quat_normalize(_vec(orientation, 4, f"module {i}: orientation"))),
             velocity=_vec(velocity, 3, f"module {i}: velocity"),
             angular_velocity=_vec(angular_velocity, 3, f"module {i}: angular_velocity"),
             mass=None if mass is None else float(mass),
@@ -250,7 +250,7 @@ class Robot:
         return {
             "format": "neubot-robot",
             "version": 1,
-            "modules": [asdict(m) for m in self.modules],
+            "modules": [_plain(asdict(m)) for m in self.modules],
             "joints": [asdict(j) for j in self.joints],
             "controller": None if self.controller is None else self.controller.to_dict(),
             "links": [list(l) for l in self.links],
@@ -313,6 +313,11 @@ class Robot:
         except ValueError as e:
             raise ValueError(f"{path}: {e}") from None
         return robot
+
+
+def _plain(d: dict) -> dict:
+    """Vectors as lists of floats, so that equal robots give equal JSON (and hashes)."""
+    return {k: [float(x) for x in v] if isinstance(v, (tuple, list)) else v for k, v in d.items()}
 
 
 def _turn_face_onto(u, v) -> np.ndarray:

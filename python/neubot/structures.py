@@ -3,11 +3,11 @@ from __future__ import annotations
 
 from .robot import DEFAULT_SIDE, Robot
 
-# Alternating the docking direction between +x and +z makes a staircase: the joints turn in turn about a
-# vertical axis (bending the body in the horizontal plane) and about a horizontal one. A straight line of
-# modules would only twist about its own axis (joints turn about face normals), which is why the thesis's
-# snake "is not a simple alignment of modules" (Fig. 10.1).
-_SNAKE_STEPS = ((0.0, 0.0, 1.0), (1.0, 0.0, 0.0))
+# Alternating the docking direction between +y and +x makes a staircase in the horizontal plane: the
+# joints turn in turn about the y and the x axis, so each one swings the rest of the body out of line. A
+# straight line of modules would only twist about its own axis (joints turn about face normals), which is
+# why the thesis's snake "is not a simple alignment of modules" (Fig. 10.1).
+_SNAKE_STEPS = ((0.0, 1.0, 0.0), (1.0, 0.0, 0.0))
 
 
 def snake(n: int = 6, side: float = DEFAULT_SIDE, actuated: bool = True) -> Robot:

@@ -1,0 +1,15 @@
+import numpy as np
+import pytest
+
+import neubot as nb
+
+
+@pytest.fixture
+def still_water():
+    """Thesis settings without the seabed, for free-swimming checks."""
+    return nb.Settings(seabed=False)
+
+
+def terminal_speed(force, faces=1, rho=1000.0, side=0.1, c_d=1.0):
+    """Speed at which `faces` faces of drag 1/2 rho A C_D u^2 balance `force` (thesis 6.3)."""
+    return float(np.sqrt(2.0 * force / (faces * rho * side * side * c_d)))

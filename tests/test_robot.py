@@ -1,0 +1,96 @@
+import pickle
+
+import numpy as np
+import pytest
+
+import neubot as nb
+from neubot import geometry as geo
+
+
+def faces_meet(robot, j):
+    joint = robot.joints[j]
+    p, c = robot.modules[joint.parent], robot.modules[joint.child]
+    cp = np.add(p.position, geo.face_normal_world(p.orientation, joint.parent_face) * p.side / 2)
+    cc = np.add(c.position, geo.face_normal_world(c.orientation, joint.child_face) * c.side / 2)
+    return np.allclose(cp, cc), geo.face_normal_world(p.orientation, joint.parent_face) @ \
+        geo.face_normal_world(c.orientation, joint.child_face)
+
+
+@pytest.mark.parametrize("face", range(6))
+@pytest.mark.parametrize("offset", [0.0, 0.7, np.pi / 2])
+def test_attach_places_child_face_zero_on_parent_face(face, offset):
+    r = nb.Robot()
+    a = r.add_module(position=(0, 0, 1), orientation=geo.quat_from_axis_angle((1, 2, 3), 0.4))
+    b = r.grow(a, face, offset=offset)
+    meet, dot = faces_meet(r, 0)
+    assert meet and dot == pytest.approx(-1.0)
+    assert np.linalg.norm(np.subtract(r.modules[b].position, r.modules[a].position)) == pytest.approx(0.1)
+    r.validate()
+
+
+def test_offset_turns_child_about_the_normal():
+    r = nb.Robot()
+    r.add_module()
+    r.grow(0, 0, offset=np.pi / 2)
+    # child face 0 looks back along -x; after a quarter turn about x its face 2 (+y) points along +-z
+    assert abs(geo.face_normal_world(r.modules[1].orientation, 2)[2]) == pytest.approx(1.0)
+
+
+def test_structural_errors_name_module_and_face():
+    r = nb.Robot()
+    r.add_module()
+    r.grow(0, 0)
+    with pytest.raises(ValueError, match="module 0, face 0: already holds module 1"):
+        r.grow(0, 0)
+    with pytest.raises(ValueError, match="face 6 does not exist"):
+        r.grow(0, 6)
+    with pytest.raises(ValueError, match="module 7 does not exist"):
+        r.attach(7, 1, 0)
+    with pytest.raises(ValueError, match="cycle"):
+        r.attach(1, 3, 0, 1)
+    assert r.n_modules == 2  # failed grows leave no stray module
+
+
+def test_overlap_is_rejected_by_validate_but_simulated_as_stacked():
+    r = nb.Robot()
+    r.add_module()
+    r.add_module(position=(0.03, 0, 0))
+    with pytest.raises(ValueError, match="modules 0 and 1 overlap"):
+        r.validate()
+    traj = nb.simulate(r, duration=1.0)
+    assert traj.status == "stacked" and traj.speed_m_per_min == 0.0
+
+
+def test_chain_folded_onto_itself_is_stacked():
+    # a U-turn of four modules closes on the first one's place: stacked, not a crash
+    r = nb.Robot()
+    r.add_module()
+    prev = 0
+    for d in [(1, 0, 0), (0, 1, 0), (-1, 0, 0), (0, -1, 0)]:
+        prev = r.grow(prev, r.face_towards(prev, d))
+    assert (0, 4) in r.overlaps()
+    assert nb.simulate(r, duration=1.0).status == "stacked"
+
+
+def test_json_and_pickle_round_trip(tmp_path):
+    r = nb.structures.snake(4).with_controller(nb.SineController(amplitude=2.0, frequency=0.5))
+    r.modules[1].external_force = (0.1, 0, 0)
+    r.links = [(0, 1), (1, 2)]
+    assert nb.Robot.from_json(r.to_json()) == r
+    assert pickle.loads(pickle.dumps(r)) == r
+    assert hash(nb.Robot.from_json(r.to_json())) == hash(r)
+    path = r.save(tmp_path / "snake.json")
+    assert nb.Robot.load(path) == r
+
+
+def test_bad_json_names_file_and_line(tmp_path):
+    f = tmp_path / "bad.json"
+    f.write_text('{"format": "neubot-robot",\n "modules": [}\n')
+    with pytest.raises(ValueError, match=r"bad\.json:2: invalid JSON"):
+        nb.Robot.load(f)
+
+
+def test_with_controller_leaves_original_alone():
+    r = nb.structures.snake(3)
+    r2 = r.with_controller(nb.SineController())
+    assert r.controller is None and r2.controller == nb.SineController()

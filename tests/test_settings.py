@@ -1,0 +1,58 @@
+import dataclasses
+import warnings
+
+import pytest
+
+import neubot as nb
+
+TABLE_A4 = {"dt": 0.0075, "g": 9.81, "rho": 1000, "c_d": 1, "c_t": 1, "p_magnet": 9, "module_mu": 0.4,
+            "module_bounce": 0, "module_cfm": 0.15, "module_erp": 0.2, "joint_force_limit": 11,
+            "world_cfm": 0.001, "world_erp": 0.2, "kp": 0.1, "ki": 0.0001, "kd": 0.07, "force": 5,
+            "rot_vel": 0.4, "type_osc": 2, "encode_pmut": False}
+
+
+def test_defaults_are_table_a4():
+    s = nb.Settings()
+    for name, value in TABLE_A4.items():
+        assert getattr(s, name) == value, name
+    assert s.module_mass is None and s.mass_for(0.1) == pytest.approx(1.0)  # neutral buoyancy
+
+
+def test_thesis_grammar_and_names(tmp_path):
+    f = tmp_path / "settings.txt"
+    f.write_text("#dt=0.005 a smaller step\n#c_D=1.2e0 drag\n#Neubot_MU=0.5\n#jointForceLimit=20 N\n"
+                 "$shape=module.obj the mesh\nfree text line\n#KD=0.035\n")
+    s = nb.Settings.load(f)
+    assert (s.dt, s.c_d, s.module_mu, s.joint_force_limit, s.kd, s.shape) == (0.005, 1.2, 0.5, 20, 0.035,
+                                                                              "module.obj")
+
+
+def test_unknown_name_warns_with_file_and_line(tmp_path):
+    f = tmp_path / "s.txt"
+    f.write_text("#dt=0.0075\n#not_a_setting=3\n")
+    with pytest.warns(UserWarning, match=r"s\.txt:2: unknown setting 'not_a_setting'"):
+        nb.Settings.load(f)
+
+
+def test_bad_number_names_file_and_line(tmp_path):
+    f = tmp_path / "s.txt"
+    f.write_text("#dt=0.0075\n\n#KP=fast\n")
+    with pytest.raises(ValueError, match=r"s\.txt:3: 'KP' needs a real number"):
+        nb.Settings.load(f)
+    f.write_text("#dt=-1\n")
+    with pytest.raises(ValueError, match=r"s\.txt: Settings.dt must be a positive number"):
+        nb.Settings.load(f)
+
+
+def test_save_load_round_trip(tmp_path):
+    s = nb.Settings(dt=0.004, module_mass=1.1, seabed=False, max_modules=9, shape="a.obj")
+    path = s.save(tmp_path / "out" / "settings.txt")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert nb.Settings.load(path) == s
+    assert not list(path.parent.glob(".*.tmp"))  # the atomic write left nothing behind
+
+
+def test_every_field_documented():
+    for f in dataclasses.fields(nb.Settings):
+        assert f.metadata["doc"], f.name

@@ -1,0 +1,124 @@
+"""Episodes from Python: the snake swims, results are deterministic, failures are data."""
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import neubot as nb
+
+
+def body_axis(robot):
+    a = np.subtract(robot.modules[-1].position, robot.modules[0].position)
+    return a / np.linalg.norm(a)
+
+
+def test_sine_snake_swims_along_its_body():
+    # Show (issue 2): speeds for more parameter choices are printed by examples/sine_snake.py.
+    robot = nb.structures.snake(6)
+    traj = nb.simulate(robot.with_controller(nb.SineController(amplitude=3.0, frequency=1.0, phase_lag=2.5)),
+                       duration=30.0)
+    print(f"sine snake: {traj.speed_m_per_min:.2f} m/min, displacement {np.round(traj.displacement, 3)} m")
+    assert traj.ok and not traj.events
+    assert traj.speed_m_per_min > 2.0
+    d = traj.displacement
+    assert d @ body_axis(robot) / np.linalg.norm(d) > 0.9  # straight along its own axis
+    held = nb.simulate(robot, duration=30.0)  # without a controller nothing moves
+    assert held.speed_m_per_min < 1e-6
+
+
+def test_trajectory_arrays():
+    robot = nb.structures.snake(4).with_controller(nb.SineController())
+    traj = nb.simulate(robot, duration=5.0, sample_every=0.5)
+    assert traj.t.shape == (11,) and np.allclose(traj.t, np.arange(11) * 0.5, atol=0.004)
+    assert traj.com.shape == (11, 3) and traj.positions.shape == (11, 4, 3)
+    assert traj.quaternions.shape == (11, 4, 4) and traj.joint_angles.shape == (11, 3)
+    assert traj.sensors["depth"].shape == (11, 4)
+    assert np.allclose(np.linalg.norm(traj.quaternions, axis=2), 1.0)
+    s = nb.Settings()
+    assert np.allclose(traj.com, traj.positions.mean(axis=1))  # equal masses
+    assert np.allclose(traj.sensors["depth"], s.surface_z - traj.positions[:, :, 2])
+    amp = nb.SineController().amplitude
+    assert np.max(np.abs(traj.setpoints)) <= amp + 1e-12 and np.max(np.abs(traj.setpoints)) > 0.5 * amp
+
+
+def test_same_inputs_give_identical_results_also_on_threads():
+    # Show (issue 2): bit-identical trajectories, alone and through simulate_many with 2 threads.
+    robots = [nb.structures.snake(6).with_controller(nb.SineController(amplitude=a, frequency=1.0,
+                                                                       phase_lag=2.5)) for a in (1.0, 2.0, 3.0)]
+    alone = [nb.simulate(r, duration=10.0) for r in robots]
+    again = nb.simulate(robots[2], duration=10.0)
+    assert np.array_equal(alone[2].positions, again.positions)
+    many = nb.simulate_many(robots * 2, duration=10.0, threads=2)
+    for a, b in zip(alone * 2, many):
+        for name in ("t", "com", "positions", "quaternions", "joint_angles", "setpoints"):
+            assert np.array_equal(getattr(a, name), getattr(b, name)), name
+    assert not np.array_equal(many[0].positions, many[1].positions)
+
+
+def test_unstable_and_nan_are_statuses_not_crashes():
+    r = nb.Robot()
+    r.add_module(external_force=(1e9, 0, 0))
+    assert nb.simulate(r, duration=5.0).status in ("unstable", "nan")
+    spin = nb.Robot()
+    spin.add_module(external_torque=(0, 0, 5.0))  # spins up past the guard's 30 rad/s
+    traj = nb.simulate(spin, duration=30.0)
+    assert traj.status == "unstable" and traj.events[-1].kind == "unstable"
+    assert traj.t[-1] < 30.0
+    bad = nb.structures.snake(3).with_controller(nb.SineController(amplitude=float("nan")))
+    assert nb.simulate(bad, duration=2.0).status == "nan"
+
+
+def test_joint_break_is_an_event():
+    r = nb.Robot()
+    r.add_module(external_force=(-20, 0, 0))
+    r.grow(0, 0, external_force=(20, 0, 0))
+    traj = nb.simulate(r, settings=nb.Settings(seabed=False), duration=2.0)
+    assert traj.ok
+    assert [e.kind for e in traj.events] == ["joint_broken"] and traj.events[0].joint == 0
+    assert np.isnan(traj.joint_angles[-1, 0])
+    apart = np.linalg.norm(traj.positions[-1, 1] - traj.positions[-1, 0])
+    assert apart > 0.2
+
+
+def test_bad_input_raises_clearly():
+    with pytest.raises(ValueError, match="module 0: mass must be positive"):
+        nb.Robot().add_module(mass=-1)
+    with pytest.raises(ValueError, match="position must be 3 finite numbers"):
+        nb.Robot().add_module(position=(0, float("nan"), 0))
+    low = nb.Robot()
+    low.add_module(position=(0, 0, -5))
+    with pytest.raises(ValueError, match="module 0 starts below the seabed"):
+        nb.simulate(low, duration=1.0)
+    with pytest.raises(ValueError, match="the robot has no module"):
+        nb.simulate(nb.Robot(), duration=1.0)
+    with pytest.raises(ValueError, match="duration"):
+        nb.simulate(nb.structures.snake(2), duration=-1)
+    with pytest.raises(ValueError, match="robot 1: "):
+        nb.simulate_many([nb.structures.snake(2), low], duration=1.0)
+
+
+def test_obj_mesh_shape(tmp_path):
+    # A unit cube as a trimesh, in units of the side: the pushed module behaves as with the boxes.
+    obj = tmp_path / "cube.obj"
+    v = [(x, y, z) for x in (-.5, .5) for y in (-.5, .5) for z in (-.5, .5)]
+    faces = [(1, 3, 4, 2), (5, 6, 8, 7), (1, 2, 6, 5), (3, 7, 8, 4), (1, 5, 7, 3), (2, 4, 8, 6)]
+    obj.write_text("".join(f"v {x} {y} {z}\n" for x, y, z in v) + "".join(f"f {a} {b} {c} {d}\n"
+                                                                          for a, b, c, d in faces))
+    r = nb.Robot()
+    r.add_module(position=(0, 0, -0.9))  # resting a little above the seabed, heavier: it lands
+    r.modules[0].mass = 1.5
+    traj = nb.simulate(r, settings=nb.Settings(shape=str(obj)), duration=3.0)
+    assert traj.ok
+    assert traj.positions[-1, 0, 2] == pytest.approx(-1.0 + 0.05, abs=0.01)  # on the seabed
+    bad = tmp_path / "bad.obj"
+    bad.write_text("v 0 0 0\nf 1 2 3\n")
+    with pytest.raises(ValueError, match=r"bad\.obj:2: face index 2 out of range"):
+        nb.simulate(r, settings=nb.Settings(shape=str(bad)), duration=1.0)
+
+
+def test_cli_demo_runs():
+    out = subprocess.run([sys.executable, "-m", "neubot.cli", "demo", "--duration", "3"], capture_output=True,
+                         text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert "net speed" in out.stdout and "status            ok" in out.stdout
