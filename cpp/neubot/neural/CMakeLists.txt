@@ -5,7 +5,10 @@ add_library(neubot_neural STATIC
   oscillator8.cpp
   cpg.cpp
   nonlinear_oscillator.cpp
+  kernels.cpp
 )
+# The inner loops: -ffast-math lets GCC vectorise exp through glibc's libmvec (see kernels.hpp).
+set_source_files_properties(kernels.cpp PROPERTIES COMPILE_OPTIONS "-O3;-ffast-math")
 target_include_directories(neubot_neural PUBLIC ${PROJECT_SOURCE_DIR}/cpp)
 target_link_libraries(neubot_neural PUBLIC Eigen3::Eigen GSL::gsl)
 target_compile_options(neubot_neural PRIVATE -Wall -Wextra)

@@ -1,10 +1,16 @@
 #include "neubot/neural/leaky_network.hpp"
 
+#include "neubot/neural/kernels.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 #include <string>
+
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
 
 namespace neubot {
 
@@ -18,8 +24,6 @@ bool all_finite(const std::vector<double>& v) {
     return std::all_of(v.begin(), v.end(), [](double a) { return std::isfinite(a); });
 }
 
-inline double sigmoid(double z) { return 1.0 / (1.0 + std::exp(-z)); }
-
 std::vector<Synapse> from_dense(const std::vector<double>& w, std::size_t n) {
     require(w.size() == n * n, "weights must be n x n (" + std::to_string(n) + " x " + std::to_string(n) +
                                    "), got " + std::to_string(w.size()) + " values");
@@ -29,6 +33,19 @@ std::vector<Synapse> from_dense(const std::vector<double>& w, std::size_t n) {
             if (w[i * n + j] != 0.0) s.push_back({int(i), int(j), w[i * n + j]});
     return s;
 }
+
+// A neuron without input decays towards m = 0 and reaches subnormal numbers after a few hundred seconds;
+// x86 computes with those ~100x slower. Flush them to zero while integrating, and restore the caller's mode.
+class FlushSubnormals {
+public:
+#if defined(__SSE2__)
+    FlushSubnormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040); }  // FTZ | DAZ
+    ~FlushSubnormals() { _mm_setcsr(saved_); }
+
+private:
+    unsigned saved_;
+#endif
+};
 
 }  // namespace
 
@@ -82,6 +99,14 @@ void LeakyNetwork::build(const std::vector<Synapse>& synapses) {
         }
         row_start_[i + 1] = int(col_.size());
     }
+    // Small or dense networks (the 8-neuron oscillator) run faster as a vectorised dense product.
+    if (n_ <= kDenseLimit || col_.size() * 4 >= dense.size()) {
+        w_by_column_.assign(dense.size(), 0.0);
+        for (int i = 0; i < n_; ++i)
+            for (int j = 0; j < n_; ++j) w_by_column_[std::size_t(j) * n_ + i] = dense[std::size_t(i) * n_ + j];
+    } else {
+        w_by_column_.clear();
+    }
 }
 
 std::vector<double> LeakyNetwork::dense_weights() const {
@@ -130,17 +155,20 @@ void LeakyNetwork::set_drive(const std::vector<double>& drive) {
 
 double LeakyNetwork::rate(int i) const {
     if (i < 0 || i >= n_) throw std::out_of_range("LeakyNetwork: neuron index out of range");
-    return sigmoid(m_[i] + bias_[i]);
+    double x;
+    detail::sigmoid_layer(&m_[i], &bias_[i], &x, 1);
+    return x;
 }
 
-void LeakyNetwork::rates(double* x) const {
-    for (int i = 0; i < n_; ++i) x[i] = sigmoid(m_[i] + bias_[i]);
-}
+void LeakyNetwork::rates(double* x) const { detail::sigmoid_layer(m_.data(), bias_.data(), x, n_); }
 
 void LeakyNetwork::derivative(const double* m, double* dm) const {
     double* x = x_.data();
-    const double* b = bias_.data();
-    for (int i = 0; i < n_; ++i) x[i] = sigmoid(m[i] + b[i]);
+    detail::sigmoid_layer(m, bias_.data(), x, n_);
+    if (!w_by_column_.empty()) {
+        detail::dense_derivative(m, x, w_by_column_.data(), input_.data(), inv_tau_.data(), dm, n_);
+        return;
+    }
     const int* rs = row_start_.data();
     const int* col = col_.data();
     const double* val = val_.data();
@@ -152,6 +180,7 @@ void LeakyNetwork::derivative(const double* m, double* dm) const {
 }
 
 void LeakyNetwork::step(double h) {
+    FlushSubnormals flush;
     double* m = m_.data();
     double* t = tmp_.data();
     double *k1 = k1_.data(), *k2 = k2_.data(), *k3 = k3_.data(), *k4 = k4_.data();
@@ -170,6 +199,7 @@ void LeakyNetwork::advance(double duration, double max_dt) {
     require(std::isfinite(duration) && duration >= 0.0, "duration must be finite and >= 0");
     require(std::isfinite(max_dt) && max_dt > 0.0, "the time step must be finite and > 0");
     if (duration == 0.0) return;
+    FlushSubnormals flush;
     // Equal sub-steps: ceil with a tolerance so that 7.5 ms / 2.5 ms gives 3, not 4.
     int n = std::max(1, int(std::ceil(duration / max_dt - 1e-9)));
     double h = duration / n;
@@ -187,6 +217,7 @@ int LeakyNetwork::steps_for(double duration, double dt) const {
 std::vector<double> LeakyNetwork::record(double duration, double dt, int every) {
     int steps = steps_for(duration, dt);
     require(every >= 1, "the sampling stride must be >= 1 step");
+    FlushSubnormals flush;
     std::vector<double> out;
     out.reserve((std::size_t(steps / every) + 1) * n_);
     std::vector<double> x(n_);
@@ -206,6 +237,7 @@ std::vector<double> LeakyNetwork::record_difference(double duration, double dt, 
     int steps = steps_for(duration, dt);
     require(every >= 1, "the sampling stride must be >= 1 step");
     require(left >= 0 && left < n_ && right >= 0 && right < n_, "motoneuron index out of range");
+    FlushSubnormals flush;
     std::vector<double> out;
     out.reserve(std::size_t(steps / every) + 1);
     out.push_back(rate(left) - rate(right));
