@@ -16,3 +16,12 @@ __all__ = [
     "Settings", "Robot", "Module", "Joint", "SineController", "simulate", "simulate_many",
     "Trajectory", "Event", "structures",
 ]
+
+# neural oscillators and GA
+from ._core import Cpg, CpgCoupling, LeakyNetwork, NonlinearOscillators
+from . import genome, nonlinear, oscillators
+from .ga import GA
+from .genome import Genome, RealGenome
+
+__all__ += ["LeakyNetwork", "NonlinearOscillators", "Cpg", "CpgCoupling", "GA", "Genome", "RealGenome",
+            "oscillators", "nonlinear", "genome"]
