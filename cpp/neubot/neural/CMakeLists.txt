@@ -8,7 +8,7 @@ add_library(neubot_neural STATIC
   kernels.cpp
 )
 # The inner loops: -ffast-math lets GCC vectorise exp through glibc's libmvec (see kernels.hpp).
-set_source_files_properties(kernels.cpp PROPERTIES COMPILE_OPTIONS "-O3;-ffast-math")
+set_source_files_properties(kernels.cpp PROPERTIES COMPILE_OPTIONS "-O3;-ffast-math;-Wno-psabi")
 target_include_directories(neubot_neural PUBLIC ${PROJECT_SOURCE_DIR}/cpp)
 target_link_libraries(neubot_neural PUBLIC Eigen3::Eigen GSL::gsl)
 target_compile_options(neubot_neural PRIVATE -Wall -Wextra)

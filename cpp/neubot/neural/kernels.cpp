@@ -1,21 +1,24 @@
 // Compiled with -ffast-math (see CMakeLists.txt): arithmetic only, no checks relying on NaN or inf.
 // exp overflows to +inf for very negative m + b, giving x = 0 as it should. glibc's vector exp is within
 // 4 ulp; results are bit-reproducible on one machine (the AVX2 and baseline clones may differ in the last bits).
+// The 8-neuron oscillator is the common case: a copy of each loop with a constant trip count lets GCC
+// unroll it completely.
 #include "neubot/neural/kernels.hpp"
 
 #include <cmath>
+#include <cstring>
 
 namespace neubot::detail {
 
-__attribute__((target_clones("avx2", "default")))
-void sigmoid_layer(const double* __restrict m, const double* __restrict bias, double* __restrict x, int n) {
+namespace {
+
+inline void sigmoids(const double* __restrict m, const double* __restrict bias, double* __restrict x, int n) {
     for (int i = 0; i < n; ++i) x[i] = 1.0 / (1.0 + std::exp(-(m[i] + bias[i])));
 }
 
-__attribute__((target_clones("avx2", "default")))
-void dense_derivative(const double* __restrict m, const double* __restrict x, const double* __restrict w,
-                      const double* __restrict input, const double* __restrict inv_tau, double* __restrict dm,
-                      int n) {
+inline void derivatives(const double* __restrict m, const double* __restrict x, const double* __restrict w,
+                        const double* __restrict input, const double* __restrict inv_tau, double* __restrict dm,
+                        int n) {
     for (int i = 0; i < n; ++i) dm[i] = input[i] - m[i];
     for (int j = 0; j < n; ++j) {
         const double xj = x[j];
@@ -23,6 +26,52 @@ void dense_derivative(const double* __restrict m, const double* __restrict x, co
         for (int i = 0; i < n; ++i) dm[i] += col[i] * xj;
     }
     for (int i = 0; i < n; ++i) dm[i] *= inv_tau[i];
+}
+
+// The 8 x 8 product written with GCC vector types (two 4-wide accumulators): left to itself GCC
+// vectorises the unrolled loop with transposes and is several times slower.
+typedef double v4 __attribute__((vector_size(32)));
+
+inline v4 load4(const double* p) {
+    v4 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
+inline void derivatives8(const double* __restrict m, const double* __restrict x, const double* __restrict w,
+                         const double* __restrict input, const double* __restrict inv_tau, double* __restrict dm) {
+    // Even and odd sources in separate sums: the RK4 stages are one long dependency chain, so halving the
+    // chain of additions matters more than the count of operations.
+    v4 lo = load4(input) - load4(m), hi = load4(input + 4) - load4(m + 4), lo2 = {}, hi2 = {};
+    for (int j = 0; j < 8; j += 2) {
+        lo += load4(w + 8 * j) * x[j];
+        hi += load4(w + 8 * j + 4) * x[j];
+        lo2 += load4(w + 8 * j + 8) * x[j + 1];
+        hi2 += load4(w + 8 * j + 12) * x[j + 1];
+    }
+    lo = (lo + lo2) * load4(inv_tau);
+    hi = (hi + hi2) * load4(inv_tau + 4);
+    std::memcpy(dm, &lo, sizeof lo);
+    std::memcpy(dm + 4, &hi, sizeof hi);
+}
+
+}  // namespace
+
+__attribute__((target_clones("avx2", "default")))
+void sigmoid_layer(const double* m, const double* bias, double* x, int n) {
+    if (n == 8)
+        sigmoids(m, bias, x, 8);
+    else
+        sigmoids(m, bias, x, n);
+}
+
+__attribute__((target_clones("avx2", "default")))
+void dense_derivative(const double* m, const double* x, const double* w, const double* input,
+                      const double* inv_tau, double* dm, int n) {
+    if (n == 8)
+        derivatives8(m, x, w, input, inv_tau, dm);
+    else
+        derivatives(m, x, w, input, inv_tau, dm, n);
 }
 
 }  // namespace neubot::detail

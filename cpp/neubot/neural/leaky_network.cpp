@@ -181,6 +181,10 @@ void LeakyNetwork::derivative(const double* m, double* dm) const {
 
 void LeakyNetwork::step(double h) {
     FlushSubnormals flush;
+    rk4(h);
+}
+
+void LeakyNetwork::rk4(double h) {
     double* m = m_.data();
     double* t = tmp_.data();
     double *k1 = k1_.data(), *k2 = k2_.data(), *k3 = k3_.data(), *k4 = k4_.data();
@@ -203,7 +207,7 @@ void LeakyNetwork::advance(double duration, double max_dt) {
     // Equal sub-steps: ceil with a tolerance so that 7.5 ms / 2.5 ms gives 3, not 4.
     int n = std::max(1, int(std::ceil(duration / max_dt - 1e-9)));
     double h = duration / n;
-    for (int s = 0; s < n; ++s) step(h);
+    for (int s = 0; s < n; ++s) rk4(h);
 }
 
 int LeakyNetwork::steps_for(double duration, double dt) const {
@@ -224,7 +228,7 @@ std::vector<double> LeakyNetwork::record(double duration, double dt, int every) 
     rates(x.data());
     out.insert(out.end(), x.begin(), x.end());
     for (int s = 1; s <= steps; ++s) {
-        step(dt);
+        rk4(dt);
         if (s % every == 0) {
             rates(x.data());
             out.insert(out.end(), x.begin(), x.end());
@@ -242,7 +246,7 @@ std::vector<double> LeakyNetwork::record_difference(double duration, double dt, 
     out.reserve(std::size_t(steps / every) + 1);
     out.push_back(rate(left) - rate(right));
     for (int s = 1; s <= steps; ++s) {
-        step(dt);
+        rk4(dt);
         if (s % every == 0) out.push_back(rate(left) - rate(right));
     }
     return out;

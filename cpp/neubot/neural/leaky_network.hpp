@@ -70,6 +70,7 @@ public:
 
 private:
     void build(const std::vector<Synapse>& synapses);
+    void rk4(double h);                                   // step() without the floating-point mode switch
     void derivative(const double* m, double* dm) const;  // uses scratch x_
     int steps_for(double duration, double dt) const;
 
