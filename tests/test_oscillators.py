@@ -110,3 +110,17 @@ def test_genome_bounds_and_fitness():
     assert 0.05 ** 6 <= osc.fitness(osc.thesis_best()) == f.total <= 1
     assert osc._linear(24, 24, 8) == 0.05 and osc._linear(4, 24, 8) == 1.0
     assert osc._linear(16, 24, 8) == pytest.approx(0.525)
+
+
+def test_lockstep_runs_match_single_runs():
+    net = osc.thesis_best()
+    y = net.simulate_outputs([0.0, 1.0, 1.13], 6.0, seed=3)
+    assert y.shape == (2401, 3)
+    for k, d in enumerate([0.0, 1.0, 1.13]):
+        assert np.allclose(y[:, k], net.simulate_output(d, 6.0, seed=3), atol=1e-12, rtol=0)
+    both = net.simulate_outputs(np.array([[1.0, 1.0], [0.5, 1.5]]), 1.0)
+    assert both.shape == (401, 2)
+    with pytest.raises(ValueError):
+        net.simulate_outputs(np.ones((2, 3)), 1.0)   # 3 levels for 2 drive inputs
+    with pytest.raises(ValueError):
+        net.simulate_outputs([], 1.0)

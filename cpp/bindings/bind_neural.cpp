@@ -8,6 +8,7 @@
 #include <string>
 
 #include "neubot/neural/cpg.hpp"
+#include "neubot/neural/leaky_batch.hpp"
 #include "neubot/neural/leaky_network.hpp"
 #include "neubot/neural/nonlinear_oscillator.hpp"
 #include "neubot/neural/oscillator8.hpp"
@@ -15,6 +16,7 @@
 namespace py = pybind11;
 using neubot::Cpg;
 using neubot::CpgCoupling;
+using neubot::LeakyBatch;
 using neubot::LeakyNetwork;
 using neubot::NonlinearOscillators;
 namespace osc8 = neubot::oscillator8;
@@ -133,6 +135,30 @@ small asymmetry drawn from `seed` (a symmetric network started exactly symmetric
             py::arg("drive"), py::arg("duration"), py::arg("dt") = LeakyNetwork::kDefaultDt, py::arg("every") = 1,
             py::arg("initial") = py::none(), py::arg("seed") = 1,
             "Motoneuron output x(left) - x(right) with the same sampling as simulate().")
+        .def(
+            "simulate_outputs",
+            [](const LeakyNetwork& self, const Array& drives, double duration, double dt, int every,
+               std::uint64_t seed) {
+                if (drives.ndim() != 1 && drives.ndim() != 2)
+                    throw py::value_error("drives must be 1-d (one level per run) or 2-d (runs x drive inputs)");
+                const py::ssize_t lanes = drives.shape(0), width = drives.ndim() == 2 ? drives.shape(1) : 1;
+                if (lanes < 1) throw py::value_error("drives must hold at least one run");
+                LeakyBatch batch(self, int(lanes));
+                batch.perturb(seed);
+                for (py::ssize_t l = 0; l < lanes; ++l)
+                    batch.set_drive(int(l), std::vector<double>(drives.data() + l * width, drives.data() + (l + 1) * width));
+                std::vector<double> out;
+                {
+                    py::gil_scoped_release release;
+                    out = batch.record_output(duration, dt, every);
+                }
+                return matrix(std::move(out), py::ssize_t(out.size() / lanes), lanes);
+            },
+            py::arg("drives"), py::arg("duration"), py::arg("dt") = LeakyNetwork::kDefaultDt, py::arg("every") = 1,
+            py::arg("seed") = 1,
+            R"doc(Outputs of several runs at once, shape (samples, runs): run r has drive drives[r] (a level for
+all inputs, or a row of levels) and the start simulate(seed=seed) has. The runs advance in lockstep, which
+vectorises; each equals the single run to ~1e-14.)doc")
         .def(py::pickle(
             [](const LeakyNetwork& n) {
                 return py::make_tuple(vector(n.tau()), vector(n.bias()), matrix(n.dense_weights(), n.size(), n.size()),

@@ -23,6 +23,7 @@ MIN_SWING = 1e-3          # smallest output swing counted as an optimum
 MIN_AMPLITUDE = 5e-3      # below this half peak-to-peak the network is called quiet
 SWEEP_STEP = 0.1          # drive step of the ch. 9.2.3 search
 SWEEP_MAX = 3.0           # the upward search stops here even if the network still oscillates
+SWEEP_CHUNK = 8           # levels per direction run side by side in one batch
 MIN_FREQUENCY = 0.8       # Hz, the min_freq >= 0.8 of Table 9.2
 
 
@@ -88,29 +89,46 @@ def _up_crossings(t: np.ndarray, y: np.ndarray) -> np.ndarray:
     return t[i] - y[i] * (t[i + 1] - t[i]) / (y[i + 1] - y[i])
 
 
-def analyse(activity: np.ndarray, dt: float, transient: float = TRANSIENT) -> Oscillation:
-    """Measure an 8-neuron oscillator run: activity (samples x 8) sampled every dt seconds from t = 0."""
-    activity = np.asarray(activity, dtype=float)
-    if activity.ndim != 2 or activity.shape[1] != 8:
-        raise ValueError("activity must have shape (samples, 8)")
-    y_all = activity[:, MOTOR_LEFT] - activity[:, MOTOR_RIGHT]
+def _measure(y_all: np.ndarray, dt: float, transient: float):
+    """(Oscillation without phase, the samples kept, their times, the up-crossing times) of an output."""
     optima = _optima(y_all)
     t = np.arange(len(y_all)) * dt
     keep = t >= transient
     t, y = t[keep], y_all[keep]
     quiet = Oscillation(False, 0.0, 0.0, np.nan, np.nan, optima)
     if len(y) < 3 or y.max() - y.min() < 2 * MIN_AMPLITUDE:
-        return quiet
+        return quiet, keep, t
     ups = _up_crossings(t, y)
     if len(ups) < 4:  # three full cycles at least
-        return quiet
+        return quiet, keep, t
     periods = np.diff(ups)
     cycle = np.searchsorted(t, ups)
     amps = np.array([np.ptp(y[a:b]) / 2 for a, b in zip(cycle[:-1], cycle[1:])])
     # A damped oscillation still crosses its mean: require a sustained amplitude.
     if amps[-1] < MIN_AMPLITUDE or amps[-1] < 0.8 * amps[0]:
-        return quiet
+        return quiet, keep, t
     mean_period = periods.mean()
+    return (Oscillation(True, float(1.0 / mean_period), float(amps.mean()), float(periods.std() / mean_period),
+                        np.nan, optima), keep, t)
+
+
+def analyse_output(output: np.ndarray, dt: float, transient: float = TRANSIENT) -> Oscillation:
+    """Measure x(M_l) - x(M_r) alone (sampled every dt from t = 0): everything but the phase."""
+    output = np.asarray(output, dtype=float)
+    if output.ndim != 1:
+        raise ValueError("output must be 1-d")
+    return _measure(output, dt, transient)[0]
+
+
+def analyse(activity: np.ndarray, dt: float, transient: float = TRANSIENT) -> Oscillation:
+    """Measure an 8-neuron oscillator run: activity (samples x 8) sampled every dt seconds from t = 0."""
+    activity = np.asarray(activity, dtype=float)
+    if activity.ndim != 2 or activity.shape[1] != 8:
+        raise ValueError("activity must have shape (samples, 8)")
+    o, keep, t = _measure(activity[:, MOTOR_LEFT] - activity[:, MOTOR_RIGHT], dt, transient)
+    if not o.oscillating:
+        return o
+    mean_period = 1.0 / o.frequency
     left = _up_crossings(t, activity[keep, MOTOR_LEFT])
     right = _up_crossings(t, activity[keep, MOTOR_RIGHT])
     phase = np.nan
@@ -121,13 +139,12 @@ def analyse(activity: np.ndarray, dt: float, transient: float = TRANSIENT) -> Os
             lag = ((right[j[ok]] - left[ok]) / mean_period) % 1.0
             angle = np.angle(np.mean(np.exp(2j * np.pi * lag)))  # circular mean of the lags
             phase = float((angle / (2 * np.pi)) % 1.0)
-    return Oscillation(True, float(1.0 / mean_period), float(amps.mean()), float(periods.std() / mean_period),
-                       phase, optima)
+    return Oscillation(True, o.frequency, o.amplitude, o.period_sd, phase, o.optima)
 
 
 def run(network: LeakyNetwork, drive, duration: float = EVAL_DURATION, dt: float = LeakyNetwork.default_dt,
         seed: int = 1) -> Oscillation:
-    """Simulate from a small seeded asymmetry and analyse."""
+    """Simulate from a small seeded asymmetry and analyse (phase included)."""
     _check(network)
     return analyse(network.simulate(drive, duration, dt=dt, seed=seed), dt)
 
@@ -162,35 +179,46 @@ class Sweep:
         return float(f[low]), float(f[top])
 
 
+def _outputs(network, levels, duration, dt, seed) -> list[Oscillation]:
+    """Runs at several drive levels at once (lockstep lanes in C++), measured."""
+    y = network.simulate_outputs(np.asarray(levels, dtype=float), duration, dt=dt, seed=seed)
+    return [analyse_output(y[:, k], dt) for k in range(y.shape[1])]
+
+
 def drive_sweep(network: LeakyNetwork, levels=None, duration: float = EVAL_DURATION,
                 dt: float = LeakyNetwork.default_dt, seed: int = 1) -> Sweep:
     """Frequency and amplitude of the output at several drive levels (the same level on BS_l and BS_r).
 
     levels=None runs the search of ch. 9.2.3: start at 1; if it oscillates, lower by 0.1 until the
     oscillation disappears (or 0), then raise by 0.1 from 1 until it disappears (or SWEEP_MAX).
-    Otherwise every given level is run.
+    The next SWEEP_CHUNK levels of each direction still searching run together, which gives the same
+    levels as one at a time. Otherwise every given level is run.
     """
     _check(network)
     results: dict[float, Oscillation] = {}
-
-    def at(level: float) -> Oscillation:
-        level = round(float(level), 10)
-        if level not in results:
-            results[level] = run(network, level, duration, dt, seed)
-        return results[level]
-
     if levels is None:
-        if at(1.0).oscillating:
-            for direction in (-1, 1):
-                k = 1
-                while True:
-                    level = 1.0 + direction * k * SWEEP_STEP
-                    if level < -1e-9 or level > SWEEP_MAX + 1e-9 or not at(level).oscillating:
-                        break
-                    k += 1
+        results[1.0] = _outputs(network, [1.0], duration, dt, seed)[0]
+        if results[1.0].oscillating:
+            down = [round(1.0 - k * SWEEP_STEP, 10) for k in range(1, round(1.0 / SWEEP_STEP) + 1)]
+            up = [round(1.0 + k * SWEEP_STEP, 10) for k in range(1, round((SWEEP_MAX - 1.0) / SWEEP_STEP) + 1)]
+            searching = [down, up]
+            while searching:
+                chunks = [d[:SWEEP_CHUNK] for d in searching]
+                found = _outputs(network, [v for c in chunks for v in c], duration, dt, seed)
+                still = []
+                for direction, chunk in zip(searching, chunks):
+                    measured, found = found[:len(chunk)], found[len(chunk):]
+                    for level, o in zip(chunk, measured):
+                        results[level] = o
+                        if not o.oscillating:
+                            break
+                    else:
+                        if len(direction) > len(chunk):
+                            still.append(direction[len(chunk):])
+                searching = still
     else:
-        for level in np.asarray(levels, dtype=float).ravel():
-            at(level)
+        levels = np.unique(np.round(np.asarray(levels, dtype=float).ravel(), 10))
+        results = dict(zip(levels.tolist(), _outputs(network, levels, duration, dt, seed)))
     drive = np.array(sorted(results))
     return Sweep(drive, np.array([results[d].frequency for d in drive]),
                  np.array([results[d].amplitude for d in drive]))

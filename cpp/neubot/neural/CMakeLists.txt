@@ -2,6 +2,7 @@
 # (no ODE dependency), and the GSL non-linear oscillator.
 add_library(neubot_neural STATIC
   leaky_network.cpp
+  leaky_batch.cpp
   oscillator8.cpp
   cpg.cpp
   nonlinear_oscillator.cpp

@@ -6,6 +6,7 @@
 #include "neubot/neural/kernels.hpp"
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 
 namespace neubot::detail {
@@ -72,6 +73,25 @@ void dense_derivative(const double* m, const double* x, const double* w, const d
         derivatives8(m, x, w, input, inv_tau, dm);
     else
         derivatives(m, x, w, input, inv_tau, dm, n);
+}
+
+__attribute__((target_clones("avx2", "default")))
+void lanes_derivative(const double* __restrict m, const double* __restrict x, const int* __restrict row_start,
+                      const int* __restrict col, const double* __restrict val, const double* __restrict input,
+                      const double* __restrict inv_tau, double* __restrict dm, int n, int lanes) {
+    for (int i = 0; i < n; ++i) {
+        double* d = dm + std::size_t(i) * lanes;
+        const double* mi = m + std::size_t(i) * lanes;
+        const double* in = input + std::size_t(i) * lanes;
+        for (int l = 0; l < lanes; ++l) d[l] = in[l] - mi[l];
+        for (int k = row_start[i]; k < row_start[i + 1]; ++k) {
+            const double w = val[k];
+            const double* xs = x + std::size_t(col[k]) * lanes;
+            for (int l = 0; l < lanes; ++l) d[l] += w * xs[l];
+        }
+        const double it = inv_tau[i];
+        for (int l = 0; l < lanes; ++l) d[l] *= it;
+    }
 }
 
 }  // namespace neubot::detail

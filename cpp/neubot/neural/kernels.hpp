@@ -13,4 +13,9 @@ void sigmoid_layer(const double* m, const double* bias, double* x, int n);
 void dense_derivative(const double* m, const double* x, const double* w_by_column, const double* input,
                       const double* inv_tau, double* dm, int n);
 
+// The same for `lanes` runs side by side (index i * lanes + l), with the weights as compressed rows
+// (row_start, col, val) and inv_tau per neuron: the inner loops run over lanes.
+void lanes_derivative(const double* m, const double* x, const int* row_start, const int* col, const double* val,
+                      const double* input, const double* inv_tau, double* dm, int n, int lanes);
+
 }  // namespace neubot::detail

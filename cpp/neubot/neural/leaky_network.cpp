@@ -1,16 +1,14 @@
 #include "neubot/neural/leaky_network.hpp"
 
+#include "neubot/neural/flush_subnormals.hpp"
 #include "neubot/neural/kernels.hpp"
+#include "neubot/neural/rk4.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 #include <string>
-
-#if defined(__SSE2__)
-#include <xmmintrin.h>
-#endif
 
 namespace neubot {
 
@@ -33,19 +31,6 @@ std::vector<Synapse> from_dense(const std::vector<double>& w, std::size_t n) {
             if (w[i * n + j] != 0.0) s.push_back({int(i), int(j), w[i * n + j]});
     return s;
 }
-
-// A neuron without input decays towards m = 0 and reaches subnormal numbers after a few hundred seconds;
-// x86 computes with those ~100x slower. Flush them to zero while integrating, and restore the caller's mode.
-class FlushSubnormals {
-public:
-#if defined(__SSE2__)
-    FlushSubnormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040); }  // FTZ | DAZ
-    ~FlushSubnormals() { _mm_setcsr(saved_); }
-
-private:
-    unsigned saved_;
-#endif
-};
 
 }  // namespace
 
@@ -135,11 +120,15 @@ void LeakyNetwork::set_potential(const std::vector<double>& m) {
     m_ = m;
 }
 
-void LeakyNetwork::perturb(std::uint64_t seed, double scale) {
+std::vector<double> LeakyNetwork::perturbation(int n, std::uint64_t seed, double scale) {
     // Bits to doubles by hand: std::uniform_real_distribution differs between standard libraries.
     std::mt19937_64 gen(seed);
-    for (double& v : m_) v = scale * (2.0 * double(gen() >> 11) * 0x1.0p-53 - 1.0);
+    std::vector<double> m(n);
+    for (double& v : m) v = scale * (2.0 * double(gen() >> 11) * 0x1.0p-53 - 1.0);
+    return m;
 }
+
+void LeakyNetwork::perturb(std::uint64_t seed, double scale) { m_ = perturbation(n_, seed, scale); }
 
 void LeakyNetwork::set_drive(const std::vector<double>& drive) {
     require(int(drive.size()) == n_drive_ || drive.size() == 1,
@@ -180,30 +169,20 @@ void LeakyNetwork::derivative(const double* m, double* dm) const {
 }
 
 void LeakyNetwork::step(double h) {
-    FlushSubnormals flush;
+    detail::FlushSubnormals flush;
     rk4(h);
 }
 
 void LeakyNetwork::rk4(double h) {
-    double* m = m_.data();
-    double* t = tmp_.data();
-    double *k1 = k1_.data(), *k2 = k2_.data(), *k3 = k3_.data(), *k4 = k4_.data();
-    derivative(m, k1);
-    for (int i = 0; i < n_; ++i) t[i] = m[i] + 0.5 * h * k1[i];
-    derivative(t, k2);
-    for (int i = 0; i < n_; ++i) t[i] = m[i] + 0.5 * h * k2[i];
-    derivative(t, k3);
-    for (int i = 0; i < n_; ++i) t[i] = m[i] + h * k3[i];
-    derivative(t, k4);
-    const double h6 = h / 6.0;
-    for (int i = 0; i < n_; ++i) m[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    detail::rk4_step(m_.data(), n_, h, k1_.data(), k2_.data(), k3_.data(), k4_.data(), tmp_.data(),
+                     [this](const double* m, double* dm) { derivative(m, dm); });
 }
 
 void LeakyNetwork::advance(double duration, double max_dt) {
     require(std::isfinite(duration) && duration >= 0.0, "duration must be finite and >= 0");
     require(std::isfinite(max_dt) && max_dt > 0.0, "the time step must be finite and > 0");
     if (duration == 0.0) return;
-    FlushSubnormals flush;
+    detail::FlushSubnormals flush;
     // Equal sub-steps: ceil with a tolerance so that 7.5 ms / 2.5 ms gives 3, not 4.
     int n = std::max(1, int(std::ceil(duration / max_dt - 1e-9)));
     double h = duration / n;
@@ -221,7 +200,7 @@ int LeakyNetwork::steps_for(double duration, double dt) const {
 std::vector<double> LeakyNetwork::record(double duration, double dt, int every) {
     int steps = steps_for(duration, dt);
     require(every >= 1, "the sampling stride must be >= 1 step");
-    FlushSubnormals flush;
+    detail::FlushSubnormals flush;
     std::vector<double> out;
     out.reserve((std::size_t(steps / every) + 1) * n_);
     std::vector<double> x(n_);
@@ -241,7 +220,7 @@ std::vector<double> LeakyNetwork::record_difference(double duration, double dt, 
     int steps = steps_for(duration, dt);
     require(every >= 1, "the sampling stride must be >= 1 step");
     require(left >= 0 && left < n_ && right >= 0 && right < n_, "motoneuron index out of range");
-    FlushSubnormals flush;
+    detail::FlushSubnormals flush;
     std::vector<double> out;
     out.reserve(std::size_t(steps / every) + 1);
     out.push_back(rate(left) - rate(right));

@@ -51,6 +51,7 @@ public:
     // m_i = 0.01 * U(-1, 1) from a seeded generator: a symmetric network started exactly at its symmetric
     // fixed point stays there, so every run starts from a small, reproducible asymmetry.
     void perturb(std::uint64_t seed, double scale = 0.01);
+    static std::vector<double> perturbation(int n, std::uint64_t seed, double scale = 0.01);
     void set_drive(const std::vector<double>& drive);  // length n_drive, or 1 (the same level everywhere)
     double rate(int i) const;                          // x_i at the current state
     void rates(double* x) const;                       // all x_i
@@ -69,6 +70,7 @@ public:
     std::vector<double> record_output(double duration, double dt, int every);
 
 private:
+    friend class LeakyBatch;
     void build(const std::vector<Synapse>& synapses);
     void rk4(double h);                                   // step() without the floating-point mode switch
     void derivative(const double* m, double* dm) const;  // uses scratch x_

@@ -1,6 +1,7 @@
 # GoogleTest suite of the neural library (no physics needed).
 add_executable(test_neural
   test_leaky_network.cpp
+  test_leaky_batch.cpp
   test_oscillator8.cpp
   test_cpg.cpp
   test_nonlinear_oscillator.cpp

@@ -1,0 +1,37 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "neubot/neural/leaky_batch.hpp"
+#include "neubot/neural/oscillator8.hpp"
+
+namespace osc = neubot::oscillator8;
+using neubot::LeakyBatch;
+
+TEST(LeakyBatch, EveryLaneMatchesItsSingleRun) {
+    auto net = osc::decode(osc::thesis_best_genes());
+    const double drives[] = {0.0, 0.9, 1.13};
+    LeakyBatch batch(net, 3);
+    batch.perturb(4);
+    for (int l = 0; l < 3; ++l) batch.set_drive(l, {drives[l]});
+    const auto lanes = batch.record_output(6.0, 0.0025, 2);
+    for (int l = 0; l < 3; ++l) {
+        auto one = net;
+        one.perturb(4);
+        one.set_drive({drives[l]});
+        const auto single = one.record_output(6.0, 0.0025, 2);
+        ASSERT_EQ(lanes.size(), single.size() * 3);
+        for (std::size_t k = 0; k < single.size(); ++k) EXPECT_NEAR(lanes[k * 3 + l], single[k], 1e-12);
+    }
+}
+
+TEST(LeakyBatch, RejectsBadInput) {
+    auto net = osc::decode(osc::thesis_best_genes());
+    EXPECT_THROW(LeakyBatch(net, 0), std::invalid_argument);
+    LeakyBatch batch(net, 2);
+    EXPECT_THROW(batch.set_drive(2, {1.0}), std::invalid_argument);
+    EXPECT_THROW(batch.set_drive(0, {1.0, 2.0, 3.0}), std::invalid_argument);
+    EXPECT_THROW(batch.record_output(1.0, -0.1, 1), std::invalid_argument);
+    EXPECT_THROW(batch.rate(8, 0), std::out_of_range);
+}
