@@ -72,10 +72,28 @@ void bind_physics(py::module_& m) {
         .def_readwrite("phase_lag", &SineSpec::phase_lag)
         .def_readwrite("offset", &SineSpec::offset);
 
+    // CpgCoupling is bound with the neural part (bind_neural.cpp).
+    py::class_<CpgSpec>(m, "CpgSpec")
+        .def(py::init<>())
+        .def_readwrite("tau", &CpgSpec::tau)
+        .def_readwrite("bias", &CpgSpec::bias)
+        .def_readwrite("weights", &CpgSpec::weights)
+        .def_readwrite("drive_weights", &CpgSpec::drive_weights)
+        .def_readwrite("n_drive", &CpgSpec::n_drive)
+        .def_readwrite("motor_left", &CpgSpec::motor_left)
+        .def_readwrite("motor_right", &CpgSpec::motor_right)
+        .def_readwrite("couplings", &CpgSpec::couplings)
+        .def_readwrite("drive", &CpgSpec::drive)
+        .def_readwrite("offsets", &CpgSpec::offsets)
+        .def_readwrite("gain", &CpgSpec::gain)
+        .def_readwrite("dt", &CpgSpec::dt)
+        .def_readwrite("seed", &CpgSpec::seed);
+
     py::class_<ControllerSpec>(m, "ControllerSpec")
         .def(py::init<>())
         .def_readwrite("kind", &ControllerSpec::kind)
-        .def_readwrite("sine", &ControllerSpec::sine);
+        .def_readwrite("sine", &ControllerSpec::sine)
+        .def_readwrite("cpg", &ControllerSpec::cpg);
 
     py::class_<MeshSpec>(m, "MeshSpec")
         .def(py::init<>())
@@ -126,6 +144,9 @@ void bind_physics(py::module_& m) {
         })
         .def_property_readonly("depth", [](const EpisodeResult& r) {
             return as_array(r.depth, {static_cast<py::ssize_t>(r.samples()), r.n_modules});
+        })
+        .def_property_readonly("neural", [](const EpisodeResult& r) {
+            return as_array(r.neural, {static_cast<py::ssize_t>(r.samples()), r.n_signals});
         });
 
     m.def("run_episode", &run_episode, py::arg("spec"), py::call_guard<py::gil_scoped_release>(),

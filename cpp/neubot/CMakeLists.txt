@@ -8,6 +8,7 @@ add_library(neubot_core STATIC
   obj_mesh.cpp
   motor.cpp
   controllers/sine_controller.cpp
+  controllers/cpg_controller.cpp
   controllers/make_controller.cpp
   world.cpp
   episode.cpp

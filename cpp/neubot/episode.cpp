@@ -29,6 +29,8 @@ void record(const World& w, double surface_z, EpisodeResult& r) {
         r.joint_angles.push_back(w.joint_angle(j));
         r.setpoints.push_back(w.joint_setpoint(j));
     }
+    r.neural.resize(r.neural.size() + r.n_signals);
+    w.signals(r.neural.data() + r.neural.size() - r.n_signals);
 }
 
 EpisodeResult run_in_this_thread(const EpisodeSpec& spec) {
@@ -36,6 +38,7 @@ EpisodeResult run_in_this_thread(const EpisodeSpec& spec) {
     World world(spec);
     r.n_modules = world.n_modules();
     r.n_joints = world.n_joints();
+    r.n_signals = world.n_signals();
     const double surface = spec.settings.surface_z;
 
     if (!world.overlapping_modules().empty()) {

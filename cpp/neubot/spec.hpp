@@ -3,7 +3,10 @@
 // copy Python objects into them, and nothing here refers to Python.
 #pragma once
 
+#include "neubot/neural/cpg.hpp"
+
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -65,9 +68,26 @@ struct SineSpec {
     double offset = 0.0;             // [rad]
 };
 
+// Coupled neural oscillators (thesis ch. 10): `count` copies of one unit network, one per actuated joint
+// in joint order, coupled by synaptic spreading. setpoint_k = gain * output_k + offset_k.
+struct CpgSpec {
+    std::vector<double> tau, bias;   // the unit network (LeakyNetwork's dense form)
+    std::vector<double> weights;     // n x n row-major, w[target * n + source]
+    std::vector<double> drive_weights;  // n x n_drive
+    int n_drive = 2;
+    int motor_left = 0, motor_right = 4;
+    std::vector<CpgCoupling> couplings;
+    std::vector<double> drive;       // n_drive tonic levels (BS_l, BS_r), the same for every oscillator
+    std::vector<double> offsets;     // one per oscillator [rad]
+    double gain = 5.0;               // Table A.4 'force': the output's amplification (appendix A.3)
+    double dt = 0.0025;              // the network's own integration step [s]
+    std::uint64_t seed = 0;          // the small asymmetry every episode starts from
+};
+
 struct ControllerSpec {
-    std::string kind = "none";       // "none" (hold 0) or "sine"
+    std::string kind = "none";       // "none" (hold 0), "sine" or "cpg"
     SineSpec sine;
+    CpgSpec cpg;
 };
 
 // A triangle mesh replacing the three boxes as collision shape (ch. 6.2), in module units
@@ -112,6 +132,8 @@ struct EpisodeResult {
     std::vector<double> joint_angles;// [S x J] hinge angle since placement; NaN for broken joints
     std::vector<double> setpoints;   // [S x J] controller setpoint per joint (0 for rigid ones)
     std::vector<double> depth;       // [S x M] pressure sensor: depth below the surface [m]
+    int n_signals = 0;
+    std::vector<double> neural;      // [S x n_signals] the controller's signals (CPG: each oscillator's output)
     std::vector<Event> events;
     std::size_t samples() const { return t.size(); }
 };

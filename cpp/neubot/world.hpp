@@ -48,6 +48,9 @@ public:
     double joint_angle(int j) const;
     // Setpoint given to joint j in the last step (0 for rigid joints).
     double joint_setpoint(int j) const;
+    // The controller's recordable signals (e.g. each oscillator's output).
+    int n_signals() const { return controller_->signal_count(); }
+    void signals(double* out) const { controller_->signals(out); }
 
 private:
     struct Joint {

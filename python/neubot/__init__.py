@@ -3,8 +3,8 @@
 The pipeline: a Robot (plain data) -> simulate() (one C++ call) -> Trajectory (NumPy arrays)
 -> a fitness function (any Python callable).
 """
-from . import structures
-from .controllers import SineController
+from . import fitness, structures
+from .controllers import CpgController, SineController
 from .robot import Joint, Module, Robot
 from .settings import Settings
 from .simulation import simulate, simulate_many
@@ -13,8 +13,8 @@ from .trajectory import Event, Trajectory
 __version__ = "0.1.0"
 
 __all__ = [
-    "Settings", "Robot", "Module", "Joint", "SineController", "simulate", "simulate_many",
-    "Trajectory", "Event", "structures",
+    "Settings", "Robot", "Module", "Joint", "SineController", "CpgController", "simulate", "simulate_many",
+    "Trajectory", "Event", "structures", "fitness",
 ]
 
 # neural oscillators and GA

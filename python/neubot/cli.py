@@ -1,4 +1,4 @@
-"""Command line: `neubot demo` (the README's main job) and `neubot simulate FILE`."""
+"""Command line: `neubot evolve` (the README's main job), `neubot demo` and `neubot simulate FILE`."""
 from __future__ import annotations
 
 import argparse
@@ -10,8 +10,8 @@ import numpy as np
 
 def _report(traj, wall: float) -> None:
     print(f"status            {traj.status}")
-    print(f"simulated         {traj.duration:g} s in {traj.steps} steps, {wall * 1e3:.1f} ms wall "
-          f"({traj.steps / wall:,.0f} steps/s)" if wall > 0 else "")
+    wall_text = f", {wall * 1e3:.1f} ms wall ({traj.steps / wall:,.0f} steps/s)" if wall > 0 else ""
+    print(f"simulated         {traj.duration:g} s in {traj.steps} steps{wall_text}")
     print(f"start -> end (m)  {np.round(traj.com[0], 3)} -> {np.round(traj.com[-1], 3)}")
     print(f"net speed         {traj.speed_m_per_min:.2f} m/min")
     for e in traj.events:
@@ -44,6 +44,24 @@ def _simulate(args) -> int:
     return 0 if traj.ok else 1
 
 
+def _evolve(args) -> int:
+    from . import experiments
+    from .settings import Settings
+
+    settings = Settings.load(args.settings) if args.settings else Settings()
+    out = args.out or f"runs/{args.structure}-{args.controller}-seed{args.seed}"
+    print(f"neubot evolve: the {args.controller} controller of the {args.structure} (thesis ch. "
+          f"{'10' if args.controller == 'cpg' else '8'}), fitness no. {args.fitness} of Table 10.1, "
+          f"population {args.population}, {args.children} children a generation, {args.generations} "
+          f"generations, seed {args.seed}, {args.threads} threads")
+    result = experiments.evolve(args.structure, args.controller, args.fitness, args.generations,
+                                args.population, args.children, args.seed, args.threads, settings, out=out)
+    print(result.summary())
+    _report(result.trajectory, 0.0)
+    print(f"wrote {out}/best_genes.json, best_robot.json, best_trajectory.npz and history.csv")
+    return 0
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="neubot", description="Simulate and evolve underwater modular robots.")
     sub = p.add_subparsers(dest="command", required=True)
@@ -63,6 +81,19 @@ def main(argv=None) -> int:
     s.add_argument("--sample-every", type=float, default=1.0)
     s.add_argument("--settings")
     s.set_defaults(run=_simulate)
+
+    e = sub.add_parser("evolve", help="evolve the controller of a predefined robot (thesis ch. 8, 10)")
+    e.add_argument("--structure", default="snake", choices=["snake", "tetrapod", "arrow", "spiral"])
+    e.add_argument("--controller", default="cpg", choices=["cpg", "sine"])
+    e.add_argument("--fitness", type=int, default=1, choices=[1, 2, 3, 4, 5], help="Table 10.1 number")
+    e.add_argument("--generations", type=int, default=30)
+    e.add_argument("--population", type=int, default=100)
+    e.add_argument("--children", type=int, default=50)
+    e.add_argument("--seed", type=int, default=1)
+    e.add_argument("--threads", type=int, default=2)
+    e.add_argument("--settings")
+    e.add_argument("--out", help="output folder (default runs/STRUCTURE-CONTROLLER-seedSEED)")
+    e.set_defaults(run=_evolve)
 
     args = p.parse_args(argv)
     try:

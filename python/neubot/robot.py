@@ -75,7 +75,7 @@ class Robot:
             raise ValueError(f"module {i}: side must be positive, got {side!r}")
         self.modules.append(Module(
             position=_vec(position, 3, f"module {i}: position"),
-            orientation=tuple(float(x) for x in geo.quat_normalize(_vec(orientation, 4, f"module {i}: orientation"))),
+            orientation=_unit_quaternion(orientation, f"module {i}: orientation"),
             velocity=_vec(velocity, 3, f"module {i}: velocity"),
             angular_velocity=_vec(angular_velocity, 3, f"module {i}: angular_velocity"),
             mass=None if mass is None else float(mass),
@@ -313,6 +313,22 @@ class Robot:
         except ValueError as e:
             raise ValueError(f"{path}: {e}") from None
         return robot
+
+    # --- viewing (neubot.viz) ---
+    def show(self, **options):
+        """An interactive 3D view of the robot as placed (inline in Jupyter); options as neubot.viz.show."""
+        from .viz import show
+
+        return show(self, **options)
+
+
+def _unit_quaternion(q, what) -> tuple:
+    """q as a unit quaternion; one that is already unit within 1e-12 is kept bit for bit (JSON round trips)."""
+    v = np.asarray(_vec(q, 4, what))
+    n = float(np.linalg.norm(v))
+    if abs(n - 1.0) > 1e-12:
+        v = geo.quat_normalize(v)
+    return tuple(float(x) for x in v)
 
 
 def _plain(d: dict) -> dict:

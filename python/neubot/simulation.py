@@ -25,21 +25,34 @@ def _mesh(path: str, mtime_ns: int):
     return _core.read_obj(path)
 
 
-def _controller_spec(controller, n_actuated: int):
+def _controller_spec(controller, n_actuated: int, settings):
     spec = _core.ControllerSpec()
+    kind = getattr(controller, "kind", None)
     if controller is None:
         return spec
-    if getattr(controller, "kind", None) == "sine":
+    if kind == "sine":
         spec.kind = "sine"
         sine = _core.SineSpec()
         for name in ("amplitude", "frequency", "phase_lag", "offset"):
             setattr(sine, name, float(getattr(controller, name)))
         spec.sine = sine
         return spec
-    to_spec = getattr(controller, "to_core_spec", None)
-    if to_spec is None:
-        raise TypeError(f"{type(controller).__name__} is not a neubot controller")
-    return to_spec(n_actuated)
+    if kind == "cpg":
+        if controller.n_oscillators != n_actuated:
+            raise ValueError(f"the CPG has {controller.n_oscillators} oscillators for {n_actuated} actuated joints")
+        spec.kind = "cpg"
+        cpg = _core.CpgSpec()
+        cpg.tau, cpg.bias = list(controller.tau), list(controller.bias)
+        cpg.weights, cpg.drive_weights = list(controller.weights), list(controller.drive_weights)
+        cpg.n_drive = len(controller.drive_weights) // len(controller.tau)
+        cpg.motor_left, cpg.motor_right = controller.motoneurons
+        cpg.couplings = [_core.CpgCoupling(*c) for c in controller.couplings]
+        cpg.drive, cpg.offsets = list(controller.drive), list(controller.offsets)
+        cpg.gain = settings.force if controller.gain is None else controller.gain
+        cpg.dt, cpg.seed = controller.dt, controller.seed
+        spec.cpg = cpg
+        return spec
+    raise TypeError(f"{type(controller).__name__} is not a neubot controller")
 
 
 def episode_spec(robot, settings=None, duration=30.0, sample_every=1.0):
@@ -73,7 +86,7 @@ def episode_spec(robot, settings=None, duration=30.0, sample_every=1.0):
         js.actuated = j.actuated
         joints.append(js)
     rs.joints = joints
-    rs.controller = _controller_spec(robot.controller, len(robot.actuated_joints))
+    rs.controller = _controller_spec(robot.controller, len(robot.actuated_joints), settings)
     if settings.shape:
         path = os.path.abspath(settings.shape)
         try:
@@ -100,6 +113,7 @@ def _trajectory(result, robot, settings) -> Trajectory:
     return Trajectory(
         t=result.t, com=result.com, positions=result.positions, quaternions=result.quaternions,
         joint_angles=result.joint_angles, setpoints=result.setpoints, sensors={"depth": result.depth},
+        neural=result.neural,
         events=tuple(Event(e.t, e.kind, e.joint, e.detail) for e in result.events),
         status=result.status, steps=result.steps, robot=robot, settings=settings,
     )

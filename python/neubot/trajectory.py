@@ -1,12 +1,16 @@
 """What one episode recorded: NumPy arrays sampled every `sample_every` seconds, events and a status."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+import json
+import os
+from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
 
 STATUSES = ("ok", "nan", "unstable", "stacked")
+_ARRAYS = ("t", "com", "positions", "quaternions", "joint_angles", "setpoints", "neural")
 
 
 class Event(NamedTuple):
@@ -22,7 +26,8 @@ class Trajectory:
 
     t (S,), com (S, 3) mass-weighted centre, positions (S, M, 3), quaternions (S, M, 4) as (w, x, y, z),
     joint_angles (S, J) hinge angle since placement [rad] (0 for rigid joints, NaN once broken),
-    setpoints (S, J) the controller's target per joint, sensors {"depth": (S, M)} pressure sensors [m].
+    setpoints (S, J) the controller's target per joint, sensors {"depth": (S, M)} pressure sensors [m],
+    neural (S, K) the controller's signals: for a CPG, each oscillator's output x(M_l) - x(M_r).
     status: "ok", or why the episode ended early: "nan", "unstable" (thesis 11.3), "stacked" (modules
     overlapping at placement, nothing simulated). Fitness functions give such episodes 0.
     """
@@ -34,11 +39,20 @@ class Trajectory:
     joint_angles: np.ndarray
     setpoints: np.ndarray
     sensors: dict
+    neural: np.ndarray
     events: tuple
     status: str
     steps: int = 0
     robot: object = field(default=None, repr=False)
     settings: object = field(default=None, repr=False)
+
+    def after(self, start: float) -> "Trajectory":
+        """The samples from time `start` on (e.g. to leave out the thesis's 5 s of stabilisation, ch. 11.3)."""
+        keep = self.t >= start - 1e-9
+        return replace(self, t=self.t[keep], com=self.com[keep], positions=self.positions[keep],
+                       quaternions=self.quaternions[keep], joint_angles=self.joint_angles[keep],
+                       setpoints=self.setpoints[keep], neural=self.neural[keep],
+                       sensors={k: v[keep] for k, v in self.sensors.items()})
 
     @property
     def ok(self) -> bool:
@@ -60,6 +74,54 @@ class Trajectory:
             return 0.0
         return float(np.linalg.norm(self.displacement) / self.duration * 60.0)
 
+    def save(self, path) -> Path:
+        """Write to a NumPy .npz file (atomically), robot and settings included."""
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        arrays = {k: getattr(self, k) for k in _ARRAYS}
+        arrays.update({f"sensor_{k}": v for k, v in self.sensors.items()})
+        arrays["events"] = np.array([json.dumps(e._asdict()) for e in self.events], dtype=str)
+        arrays["meta"] = np.array(json.dumps({
+            "status": self.status, "steps": self.steps,
+            "robot": None if self.robot is None else self.robot.to_dict(),
+            "settings": None if self.settings is None else self.settings.dumps()}))
+        tmp = path.with_name(f".{path.name}.tmp")
+        with open(tmp, "wb") as f:
+            np.savez_compressed(f, **arrays)
+        os.replace(tmp, path)
+        return path
+
+    @classmethod
+    def load(cls, path) -> "Trajectory":
+        from .robot import Robot
+        from .settings import Settings
+
+        with np.load(path, allow_pickle=False) as z:
+            meta = json.loads(str(z["meta"]))
+            return cls(**{k: z[k] for k in _ARRAYS},
+                       sensors={k[len("sensor_"):]: z[k] for k in z.files if k.startswith("sensor_")},
+                       events=tuple(Event(**json.loads(e)) for e in z["events"]),
+                       status=meta["status"], steps=meta["steps"],
+                       robot=None if meta["robot"] is None else Robot.from_dict(meta["robot"], str(path)),
+                       settings=None if meta["settings"] is None else Settings.parse(meta["settings"], str(path)))
+
     def __repr__(self) -> str:
         return (f"Trajectory(status={self.status!r}, samples={len(self.t)}, modules={self.positions.shape[1]}, "
                 f"duration={self.duration:g} s, speed={self.speed_m_per_min:.3g} m/min, events={len(self.events)})")
+
+    # --- viewing (neubot.viz) ---
+    def show(self, **options):
+        """An interactive 3D view of the episode (inline in Jupyter); options as neubot.viz.show."""
+        from .viz import show
+
+        return show(self, **options)
+
+    def save_html(self, path, **options):
+        """One HTML file that plays the episode in any browser, offline; returns its path."""
+        return self.show(**options).save_html(path)
+
+    def save_video(self, path, fps: int = 20, **options):
+        """The episode as a video, .mp4 or .gif by the extension of `path`; returns its path."""
+        from .viz import save_video
+
+        return save_video(self, path, fps=fps, **options)

@@ -21,6 +21,9 @@ public:
     virtual ~Controller() = default;
     // Writes the setpoint of each actuated joint [rad] into out (already sized).
     virtual void setpoints(const ControllerInput& in, std::vector<double>& out) = 0;
+    // Internal signals worth recording (e.g. neural activity): how many, and their current values.
+    virtual int signal_count() const { return 0; }
+    virtual void signals(double* /*out*/) const {}
 };
 
 // Holds every joint at its placement angle.

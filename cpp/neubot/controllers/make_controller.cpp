@@ -1,13 +1,15 @@
 #include "neubot/controllers/controller.hpp"
+#include "neubot/controllers/cpg_controller.hpp"
 #include "neubot/controllers/sine_controller.hpp"
 
 #include <stdexcept>
 
 namespace neubot {
 
-std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, int /*n_actuated*/) {
+std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, int n_actuated) {
     if (spec.kind == "none") return std::make_unique<HoldController>();
     if (spec.kind == "sine") return std::make_unique<SineController>(spec.sine);
+    if (spec.kind == "cpg") return std::make_unique<CpgController>(spec.cpg, n_actuated);
     throw std::invalid_argument("unknown controller kind '" + spec.kind + "'");
 }
 

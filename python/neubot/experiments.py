@@ -1,0 +1,95 @@
+"""Ready-made experiments of thesis ch. 8 and 10: evolve the controller of a predefined robot, and keep
+what it found in a folder (best genes, robot, trajectory, fitness history) written atomically."""
+from __future__ import annotations
+
+import json
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+from . import fitness as fitness_functions
+from . import structures
+from ._io import write_text_atomic
+from .ga import GA
+from .genome.robots import SineRobotGenome
+from .settings import Settings
+
+
+@dataclass
+class EvolutionResult:
+    structure: str
+    controller: str
+    ga: GA
+    trajectory: object       # the best individual's full episode
+    seconds: float           # wall time of the run
+    out: Path | None
+
+    @property
+    def speed_m_per_min(self) -> float:
+        return self.trajectory.speed_m_per_min
+
+    @property
+    def seconds_per_generation(self) -> float:
+        return self.seconds / max(1, self.ga.generation)
+
+    def summary(self) -> str:
+        return (f"{self.structure} ({self.controller}): best fitness {self.ga.best.fitness:.3f}, "
+                f"{self.speed_m_per_min:.2f} m/min, status {self.trajectory.status}, "
+                f"{self.ga.generation} generations in {self.seconds:.0f} s "
+                f"({self.seconds_per_generation:.2f} s/generation)")
+
+
+def make_genome(structure: str, controller: str = "cpg", settings: Settings | None = None,
+                max_range: int | None = None, duration: float = 30.0):
+    if structure not in structures.STRUCTURES:
+        raise ValueError(f"unknown structure {structure!r}; known: {sorted(structures.STRUCTURES)}")
+    robot = structures.STRUCTURES[structure]()
+    if controller == "cpg":
+        mr = structures.MAX_RANGE[structure] if max_range is None else max_range
+        return structures.genome(robot, max_range=mr, settings=settings, duration=duration)
+    if controller == "sine":
+        return SineRobotGenome(robot, settings=settings, duration=duration)
+    raise ValueError(f"controller must be 'cpg' or 'sine', got {controller!r}")
+
+
+def evolve(structure: str = "snake", controller: str = "cpg", fitness=1, generations: int = 30,
+           population: int = 100, children: int = 50, seed: int = 1, threads: int = 2,
+           settings: Settings | None = None, max_range: int | None = None, duration: float = 30.0,
+           out=None, progress: bool = True) -> EvolutionResult:
+    """Evolve the CPG (ch. 10) or sine (ch. 8) controller of a predefined structure.
+
+    fitness: a Table 10.1 number (1-5) or any callable f(trajectory) -> float. Evaluations run on
+    `threads` threads (each episode releases the GIL); the result is the same for any thread count.
+    out: a folder to write best_genes.json, best_robot.json, best_trajectory.npz and history.csv into.
+    """
+    fit = fitness_functions.TABLE_10_1[fitness] if isinstance(fitness, int) else fitness
+    genome = make_genome(structure, controller, settings, max_range, duration)
+    t0 = time.perf_counter()
+    with ThreadPoolExecutor(max_workers=max(1, threads)) as pool:
+        ga = GA(genome=genome, fitness=fit, population=population, children=children, seed=seed,
+                executor=pool, progress=progress)
+        ga.run(generations)
+    seconds = time.perf_counter() - t0
+    traj = genome.simulate(ga.best.genes)
+    result = EvolutionResult(structure, controller, ga, traj, seconds, Path(out) if out is not None else None)
+    if out is not None:
+        save(result, fit)
+    return result
+
+
+def save(result: EvolutionResult, fitness) -> None:
+    out = result.out
+    out.mkdir(parents=True, exist_ok=True)
+    best = result.ga.best
+    meta = {"structure": result.structure, "controller": result.controller,
+            "fitness_function": getattr(fitness, "__name__", repr(fitness)), "fitness": best.fitness,
+            "genes": [float(g) for g in best.genes], "generations": result.ga.generation,
+            "speed_m_per_min": result.speed_m_per_min, "status": result.trajectory.status,
+            "seconds": result.seconds}
+    write_text_atomic(out / "best_genes.json", json.dumps(meta, indent=1))
+    best.phenotype.save(out / "best_robot.json")
+    result.trajectory.save(out / "best_trajectory.npz")
+    h = result.ga.history
+    write_text_atomic(out / "history.csv", "generation,best,mean\n" + "".join(
+        f"{k},{b!r},{m!r}\n" for k, (b, m) in enumerate(zip(h.best, h.mean))))

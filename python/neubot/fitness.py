@@ -1,0 +1,72 @@
+"""The fitness functions of thesis Table 10.1, read from a trajectory's sample times `t` and centre of
+mass `com` only (the thesis records the position once a second over 30 s of evaluation).
+
+p_1 and p_N are the first and last samples, (x, y, z) = p_N - p_1 the net displacement projected on the
+axes, integrated_traj = sum_i ||p_{i+1} - p_i|| the length of the sampled path; alpha = 1, beta = 0.3
+"in order to favour the robots moving in a straight way". An episode that ended early (status other than
+"ok": NaN, unstable, stacked) scores 0, as in the thesis (ch. 11.3). Any callable f(trajectory) -> float
+can stand in for these.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+ALPHA = 1.0
+BETA = 0.3
+
+
+def _path(traj):
+    """(displacement, integrated_traj), or None for an episode that gets no score."""
+    if traj.status != "ok" or len(traj.t) < 2:
+        return None
+    com = np.asarray(traj.com, dtype=float)
+    return com[-1] - com[0], float(np.sum(np.linalg.norm(np.diff(com, axis=0), axis=1)))
+
+
+def integrated_traj(traj) -> float:
+    """Length of the sampled centre-of-mass path [m]."""
+    com = np.asarray(traj.com, dtype=float)
+    return float(np.sum(np.linalg.norm(np.diff(com, axis=0), axis=1)))
+
+
+def generic(traj, alpha: float = ALPHA, beta: float = BETA) -> float:
+    """No. 1: alpha ||p_N - p_1|| + beta integrated_traj."""
+    p = _path(traj)
+    if p is None:
+        return 0.0
+    d, length = p
+    return float(alpha * np.linalg.norm(d) + beta * length)
+
+
+def _favour(axis: int):
+    others = [k for k in range(3) if k != axis]
+    name = "xyz"[axis]
+
+    def favour(traj, alpha: float = ALPHA, beta: float = BETA) -> float:
+        p = _path(traj)
+        if p is None:
+            return 0.0
+        d, length = p
+        return float(alpha * d[axis] ** 2 - beta * length - d[others[0]] ** 2 - d[others[1]] ** 2)
+
+    favour.__name__ = f"favour_{name}"
+    favour.__doc__ = (f"Nos. 2-4 (here {name}): alpha {name}^2 - beta integrated_traj - the squares of the "
+                      "other two axes, as printed in Table 10.1.")
+    return favour
+
+
+favour_x = _favour(0)
+favour_y = _favour(1)
+favour_z = _favour(2)
+
+
+def favour_xy_plane(traj) -> float:
+    """No. 5: sqrt(x^2 + y^2) - |z| (favours the horizontal plane; no integrated distance)."""
+    p = _path(traj)
+    if p is None:
+        return 0.0
+    d, _ = p
+    return float(np.hypot(d[0], d[1]) - abs(d[2]))
+
+
+TABLE_10_1 = {1: generic, 2: favour_x, 3: favour_y, 4: favour_z, 5: favour_xy_plane}

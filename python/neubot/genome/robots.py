@@ -1,0 +1,113 @@
+"""Genomes whose phenotype is a robot: evaluating one means simulating it, then scoring the trajectory.
+
+RobotGenome does that part for every robot genome; subclasses only say how genes become a Robot.
+  CpgRobotGenome   thesis ch. 10.3: coupled oscillators on a predefined structure.
+  SineRobotGenome  thesis ch. 8: the sine baseline (amplitude, frequency, phase lag).
+"""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from ..controllers import CpgController, SineController
+from ..settings import Settings
+from ..spreading import connection_classes, link_distances, spread
+from .real import RealGenome
+
+
+class RobotGenome(RealGenome):
+    """A fixed-length real genome decoding to a Robot; `evaluate` simulates `settle + duration` seconds and
+    gives the fitness the part after `settle` (thesis ch. 11.3: 5 s of stabilisation, then 30 s), sampled
+    every `sample_every` s. An episode that ends early (NaN, unstable, stacked) scores 0, whatever the
+    fitness function."""
+
+    def __init__(self, lower, upper, *, settings: Settings | None = None, duration: float = 30.0,
+                 settle: float = 0.0, sample_every: float = 1.0, **operators):
+        operators.setdefault("p_prune", 0.0)  # ch. 10.2: "the pruning operator is not useful and removed"
+        super().__init__(lower, upper, **operators)
+        self.settings = settings if settings is not None else Settings()
+        self.duration, self.settle, self.sample_every = float(duration), float(settle), float(sample_every)
+
+    def decode(self, genes):
+        return self.robot(self.check(genes))
+
+    def robot(self, genes: np.ndarray):
+        raise NotImplementedError
+
+    def simulate(self, genes):
+        """The full trajectory of these genes (settling time included)."""
+        from ..simulation import simulate
+
+        return simulate(self.decode(genes), settings=self.settings, duration=self.settle + self.duration,
+                        sample_every=self.sample_every)
+
+    def evaluate(self, genes, fitness) -> float:
+        traj = self.simulate(genes)
+        if not traj.ok:
+            return 0.0
+        return float(fitness(traj.after(self.settle)))
+
+
+class CpgRobotGenome(RobotGenome):
+    """Thesis ch. 10.3 on a given robot: genes = [BS_l, BS_r] in [0.2, 1.12], then per oscillator an offset
+    in [-pi, pi] added to its setpoint and one projection range per internal connection of the oscillator
+    in [0, max_range] (rounded to whole links). Length 2 + (1 + n_conn) n_osc, i.e. 2 + 9 n_osc for the
+    Table 9.3 oscillator. Decodes to the robot with a CpgController whose couplings are the synaptic
+    spreading (neubot.spreading) of those ranges over the robot's link graph.
+
+    oscillator: the unit network (default: Table 9.3, neubot.oscillators.thesis_best()); mirror_half: its
+    left-right symmetry (4 for the 8-neuron oscillator; None to give every synapse its own range).
+    """
+
+    def __init__(self, robot, max_range: int = 4, oscillator=None, mirror_half: int | None = 4, seed: int = 0,
+                 **options):
+        if oscillator is None:
+            from ..oscillators import thesis_best
+
+            oscillator = thesis_best()
+        self.base = robot.with_controller(None)
+        self.n_osc = len(robot.actuated_joints)
+        if self.n_osc == 0:
+            raise ValueError("the robot has no actuated joint to put an oscillator on")
+        if not (isinstance(max_range, (int, np.integer)) and max_range >= 0):
+            raise ValueError(f"max_range must be an integer >= 0, got {max_range!r}")
+        self.max_range = int(max_range)
+        self.template = CpgController.from_network(oscillator, self.n_osc, seed=seed)
+        self.classes = connection_classes(np.reshape(self.template.weights, (len(self.template.tau),) * 2),
+                                          mirror_half)
+        self.distances = link_distances(self.n_osc, robot.links)
+        per_osc = 1 + len(self.classes)
+        lower = np.concatenate([[0.2, 0.2], np.tile([-np.pi] + [0.0] * len(self.classes), self.n_osc)])
+        upper = np.concatenate([[1.12, 1.12], np.tile([np.pi] + [float(max_range)] * len(self.classes),
+                                                      self.n_osc)])
+        self.per_osc = per_osc
+        super().__init__(lower, upper, **options)
+
+    def __len__(self) -> int:
+        return self.size
+
+    def split(self, genes):
+        """(drive (2,), offsets (n_osc,), ranges (n_osc, n_conn) as integers)."""
+        g = self.check(genes)
+        block = g[2:].reshape(self.n_osc, self.per_osc)
+        return g[:2], block[:, 0], np.rint(block[:, 1:]).astype(int)
+
+    def robot(self, genes):
+        drive, offsets, ranges = self.split(genes)
+        controller = replace(self.template, drive=tuple(map(float, drive)), offsets=tuple(map(float, offsets)),
+                             couplings=tuple(spread(self.classes, self.distances, ranges)))
+        return self.base.with_controller(controller)
+
+
+class SineRobotGenome(RobotGenome):
+    """Thesis ch. 8: genes = [amplitude in [0, amplitude_max] rad, frequency in [0.2, 3] Hz, phase lag in
+    [-pi, pi]] of a SineController on the given robot."""
+
+    def __init__(self, robot, amplitude_max: float = 5.0, **options):
+        self.base = robot.with_controller(None)
+        super().__init__([0.0, 0.2, -np.pi], [amplitude_max, 3.0, np.pi], **options)
+
+    def robot(self, genes):
+        a, f, lag = (float(x) for x in genes)
+        return self.base.with_controller(SineController(amplitude=a, frequency=f, phase_lag=lag))
