@@ -1,0 +1,26 @@
+"""See the robots: an interactive 3D view (plotly), videos, and the thesis's plots (matplotlib).
+
+Needs the extra: pip install 'neubot[viz]'. Submodules load their libraries only when used, so that
+`import neubot` stays fast:
+
+- neubot.viz.show(robot_or_trajectory) -> View (inline in Jupyter; View.save_html(path) for one offline file)
+- neubot.viz.save_video(trajectory, "run.mp4" or "run.gif", fps=...)
+- neubot.viz.plots: one function per figure, each returning a matplotlib Figure
+- neubot.viz.browser.screenshot(html, png): a page seen by headless Chromium (for tests and docs)
+"""
+from __future__ import annotations
+
+import importlib
+
+__all__ = ["show", "View", "save_video", "plots", "browser", "scene"]
+
+_LAZY = {"show": ("viewer", "show"), "View": ("viewer", "View"), "save_video": ("video", "save_video")}
+
+
+def __getattr__(name):
+    if name in _LAZY:
+        module, attr = _LAZY[name]
+        return getattr(importlib.import_module(f".{module}", __name__), attr)
+    if name in ("plots", "browser", "scene", "viewer", "video"):
+        return importlib.import_module(f".{name}", __name__)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -1,0 +1,143 @@
+"""What every view draws, as plain arrays: module poses over time, cube corners, face centres, joints.
+
+The viewer (plotly), the video (matplotlib) and the 3D snapshot all read a Scene, so that they agree on
+geometry. Face numbering follows thesis Fig. 11.2: 0 = +x, 1 = -x, 2 = +y, 3 = -y, 4 = +z, 5 = -z.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..geometry import FACE_NORMALS
+
+# Corner k of a unit cube sits at the signs of bits (x, y, z) = (k & 1, k & 2, k & 4).
+CORNER_SIGNS = np.array([[1 if k & b else -1 for b in (1, 2, 4)] for k in range(8)], dtype=float)
+# The four corners of each face, in order around it, faces in Fig. 11.2 order.
+FACE_CORNERS = np.array([[1, 3, 7, 5], [0, 4, 6, 2], [2, 6, 7, 3], [0, 1, 5, 4], [4, 5, 7, 6], [0, 2, 3, 1]])
+CUBE_EDGES = np.array([(a, a | b) for a in range(8) for b in (1, 2, 4) if not a & b])
+
+
+def rotations(q) -> np.ndarray:
+    """Rotation matrices (..., 3, 3) of unit quaternions (..., 4) in (w, x, y, z) order."""
+    q = np.asarray(q, dtype=float)
+    q = q / np.linalg.norm(q, axis=-1, keepdims=True)
+    w, x, y, z = np.moveaxis(q, -1, 0)
+    return np.stack([
+        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
+        np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
+        np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
+    ], -2)
+
+
+@dataclass(frozen=True)
+class Scene:
+    """Poses of M modules at S times. rotations (S, M, 3, 3) map module frame to world frame."""
+
+    t: np.ndarray
+    positions: np.ndarray
+    rotations: np.ndarray
+    sides: np.ndarray
+    com: np.ndarray
+    robot: object
+    seabed_z: float | None = None
+    status: str = "ok"
+
+    @classmethod
+    def from_robot(cls, robot, settings=None) -> "Scene":
+        """The robot as placed, at t = 0."""
+        if not robot.modules:
+            raise ValueError("the robot has no module to show")
+        pos = np.array([m.position for m in robot.modules], dtype=float)[None]
+        rot = rotations(np.array([m.orientation for m in robot.modules], dtype=float))[None]
+        sides = np.array([m.side for m in robot.modules], dtype=float)
+        com = (pos[0] * sides[:, None] ** 3).sum(0, keepdims=True) / (sides**3).sum()
+        return cls(np.zeros(1), pos, rot, sides, com, robot, _seabed(settings))
+
+    @classmethod
+    def from_trajectory(cls, traj, max_frames: int | None = None) -> "Scene":
+        """The recorded samples (those before any non-finite one), at most max_frames of them, evenly spread."""
+        n = len(traj.t)
+        if n == 0:
+            raise ValueError("the trajectory has no sample to show")
+        if traj.robot is None:
+            raise ValueError("the trajectory does not carry its robot (Trajectory.robot is None)")
+        finite = np.isfinite(traj.positions).all(axis=(1, 2)) & np.isfinite(traj.quaternions).all(axis=(1, 2))
+        if not finite[0]:
+            raise ValueError(f"the trajectory's first sample is not finite (status {traj.status!r})")
+        n = int(np.argmin(finite)) if not finite.all() else n
+        keep = np.arange(n)
+        if max_frames is not None and n > max_frames:
+            keep = np.unique(np.linspace(0, n - 1, max_frames).round().astype(int))
+        sides = np.array([m.side for m in traj.robot.modules], dtype=float)
+        return cls(np.asarray(traj.t, float)[keep], np.asarray(traj.positions, float)[keep],
+                   rotations(np.asarray(traj.quaternions, float)[keep]), sides,
+                   np.asarray(traj.com, float)[keep], traj.robot, _seabed(traj.settings), traj.status)
+
+    @property
+    def n_frames(self) -> int:
+        return len(self.t)
+
+    def corners(self, i: int) -> np.ndarray:
+        """(M, 8, 3) world corners of every cube at frame i."""
+        local = CORNER_SIGNS[None] * (self.sides[:, None, None] / 2)
+        return self.positions[i][:, None] + np.einsum("mij,mkj->mki", self.rotations[i], local)
+
+    def face_points(self, i: int, push: float = 1.0) -> np.ndarray:
+        """(M, 6, 3) centres of the faces at frame i, `push` half-sides out from the module centre."""
+        local = FACE_NORMALS[None] * (push * self.sides[:, None, None] / 2)
+        return self.positions[i][:, None] + np.einsum("mij,mkj->mki", self.rotations[i], local)
+
+    def joint_points(self, i: int) -> np.ndarray:
+        """(J, 3) where each joint sits at frame i: the centre of the parent's docked face."""
+        faces = self.face_points(i)
+        return np.array([faces[j.parent, j.parent_face] for j in self.robot.joints]).reshape(-1, 3)
+
+    def joint_rings(self, i: int, radius: float = 0.75, points: int = 24):
+        """Each joint drawn as a ring around the seam of its two faces (outside the cubes, so it shows), and a
+        point just above the ring for its label: (J, points, 3) rings and (J, 3) label points, at frame i."""
+        joints = self.robot.joints
+        centre = self.joint_points(i)
+        rings, tags = np.zeros((len(joints), points, 3)), np.zeros((len(joints), 3))
+        angle = np.linspace(0, 2 * np.pi, points, endpoint=False)
+        for k, j in enumerate(joints):
+            rot, side = self.rotations[i, j.parent], self.sides[j.parent]
+            axis = j.parent_face // 2                        # the hinge turns about this local axis
+            u, v = (rot[:, a] for a in range(3) if a != axis)
+            n = rot[:, axis]
+            up = u if abs(u[2]) >= abs(v[2]) else v            # the in-plane axis nearest the vertical
+            up = up if up[2] >= 0 else -up
+            w = np.cross(n, up)
+            rings[k] = centre[k] + radius * side * (np.cos(angle)[:, None] * up + np.sin(angle)[:, None] * w)
+            tags[k] = centre[k] + (radius + 0.25) * side * up
+        return rings, tags
+
+    def free_faces(self) -> np.ndarray:
+        """(K, 2) (module, face) pairs of the faces that no joint covers."""
+        docked = {(j.parent, j.parent_face) for j in self.robot.joints}
+        docked |= {(j.child, j.child_face) for j in self.robot.joints}
+        return np.array([(m, f) for m in range(len(self.sides)) for f in range(6) if (m, f) not in docked],
+                        dtype=int).reshape(-1, 2)
+
+    @property
+    def oscillators(self) -> list[int]:
+        """The joint carrying each oscillator: oscillator k drives the k-th actuated joint."""
+        return [k for k, j in enumerate(self.robot.joints) if j.actuated]
+
+    def bounds(self, seabed: bool = True) -> np.ndarray:
+        """(2, 3) lower and upper corner of a box holding every cube at every frame (and the seabed)."""
+        lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
+        for i in range(self.n_frames):
+            c = self.corners(i).reshape(-1, 3)
+            lo, hi = np.minimum(lo, c.min(0)), np.maximum(hi, c.max(0))
+        if seabed and self.seabed_z is not None:
+            lo[2] = min(lo[2], self.seabed_z)
+        return np.array([lo, hi])
+
+
+def _seabed(settings):
+    if settings is None:
+        from ..settings import Settings
+
+        settings = Settings()
+    return float(settings.seabed_z) if settings.seabed else None

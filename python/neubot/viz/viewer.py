@@ -1,0 +1,230 @@
+"""The interactive 3D view (plotly): orbit, zoom, play, pause and scrub through a trajectory.
+
+A View is one self-contained HTML page: plotly.js is embedded from the plotly package (no network at
+run time), and the animation plays on its own when the page opens. Cubes are one Mesh3d, face 0 coloured;
+the other traces hold face numbers, joints (actuated ones are the oscillators, numbered), oscillator links,
+the centre of mass's path and the seabed.
+"""
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+from .._io import write_text_atomic
+from . import style
+from ._deps import require
+from .scene import CUBE_EDGES, FACE_CORNERS, Scene
+
+MAX_FRAMES = 200  # more frames make the page heavy without looking smoother
+
+
+def _faces_triangles(n_modules: int):
+    """Triangle indices (i, j, k) of n cubes of 8 vertices each, two per face, and each triangle's face."""
+    quads = FACE_CORNERS[None] + 8 * np.arange(n_modules)[:, None, None]          # (M, 6, 4)
+    tri = np.concatenate([quads[..., [0, 1, 2]], quads[..., [0, 2, 3]]], axis=-1)  # (M, 6, 6)
+    tri = tri.reshape(n_modules, 6, 2, 3).reshape(-1, 3)
+    face = np.tile(np.repeat(np.arange(6), 2), n_modules)
+    module = np.repeat(np.arange(n_modules), 12)
+    return tri, face, module
+
+
+def _lines(segments: np.ndarray):
+    """x, y, z lists for a Scatter3d drawing (N, 2, 3) segments, separated by None."""
+    out = [[], [], []]
+    for a, b in segments:
+        for d in range(3):
+            out[d] += [a[d], b[d], None]
+    return out
+
+
+class _Builder:
+    def __init__(self, scene: Scene, labels: bool):
+        self.s, self.labels = scene, labels
+        self.go = require("plotly.graph_objects", "plotly")
+        self.osc_joints = scene.oscillators
+        self.rigid = [k for k, j in enumerate(scene.robot.joints) if not j.actuated]
+        self.free_faces = scene.free_faces()
+        m = len(scene.sides)
+        self.tri, face, module = _faces_triangles(m)
+        self.facecolor = np.where(face == 0, style.FACE0, np.where(module == 0, style.ROOT, style.MODULE))
+
+    def dynamic(self, i: int) -> list:
+        """Traces that move: cubes, edges, face numbers, joints, links, the current centre of mass."""
+        go, s = self.go, self.s
+        c = s.corners(i)
+        m = len(c)
+        v = c.reshape(-1, 3)
+        traces = [go.Mesh3d(
+            x=v[:, 0], y=v[:, 1], z=v[:, 2], i=self.tri[:, 0], j=self.tri[:, 1], k=self.tri[:, 2],
+            facecolor=self.facecolor, flatshading=True, name="modules", showlegend=True,
+            hovertext=np.repeat([f"module {k}" for k in range(m)], 8), hoverinfo="text",
+            lighting=dict(ambient=0.55, diffuse=0.7, specular=0.1), opacity=1.0)]
+        x, y, z = _lines(c[:, CUBE_EDGES].reshape(-1, 2, 3))
+        traces.append(go.Scatter3d(x=x, y=y, z=z, mode="lines", line=dict(color=style.EDGE, width=2),
+                                   name="edges", hoverinfo="skip", showlegend=False))
+        free = self.free_faces
+        f = s.face_points(i, push=1.4)[free[:, 0], free[:, 1]].reshape(-1, 3)
+        traces.append(go.Scatter3d(
+            x=f[:, 0], y=f[:, 1], z=f[:, 2], mode="text", text=[str(face) for _, face in free],
+            textfont=dict(size=11, color="#111"), name="face numbers", visible=True if self.labels else "legendonly",
+            hovertext=[f"module {m}, face {face}" for m, face in free], hoverinfo="text"))
+        rings, tags = s.joint_rings(i)
+        traces += self._rings(rings[self.osc_joints], style.ACTUATED, "oscillators (actuated joints)", 5)
+        traces += self._rings(rings[self.rigid], style.RIGID, "rigid joints", 3)
+        osc = tags[self.osc_joints].reshape(-1, 3)
+        traces.append(go.Scatter3d(
+            x=osc[:, 0], y=osc[:, 1], z=osc[:, 2], mode="text", name="oscillator numbers", showlegend=False,
+            text=[f"o{k}" for k in range(len(osc))], textfont=dict(color=style.ACTUATED, size=13),
+            hovertext=[f"oscillator {k}: joint {j}" for k, j in enumerate(self.osc_joints)], hoverinfo="text"))
+        links = [(osc[a], osc[b]) for a, b in s.robot.links if max(a, b) < len(osc)]
+        x, y, z = _lines(np.array(links).reshape(-1, 2, 3))
+        traces.append(go.Scatter3d(x=x, y=y, z=z, mode="lines", name="oscillator links",
+                                   line=dict(color=style.LINK, width=4, dash="dash"), hoverinfo="skip"))
+        traces.append(go.Scatter3d(
+            x=s.com[i:i + 1, 0], y=s.com[i:i + 1, 1], z=s.com[i:i + 1, 2], mode="markers",
+            name="centre of mass", marker=dict(size=4, color=style.PATH),
+            hovertext=[f"t = {s.t[i]:.2f} s"], hoverinfo="text"))
+        return traces
+
+    def _rings(self, rings: np.ndarray, color: str, name: str, width: int) -> list:
+        """One Scatter3d of closed rings (N, P, 3), with a legend entry even when there is none."""
+        segments = np.stack([rings, np.roll(rings, -1, axis=1)], axis=2).reshape(-1, 2, 3)
+        x, y, z = _lines(segments)
+        return [self.go.Scatter3d(x=x, y=y, z=z, mode="lines", name=name, line=dict(color=color, width=width),
+                                  hoverinfo="skip")]
+
+    def static(self, box: np.ndarray) -> list:
+        go, s = self.go, self.s
+        traces = [go.Scatter3d(x=s.com[:, 0], y=s.com[:, 1], z=s.com[:, 2], mode="lines",
+                               line=dict(color=style.PATH, width=4), name="trajectory (centre of mass)",
+                               hoverinfo="skip", showlegend=s.n_frames > 1)]
+        if s.seabed_z is not None:
+            (x0, y0, _), (x1, y1, _) = box
+            traces.append(go.Mesh3d(x=[x0, x1, x1, x0], y=[y0, y0, y1, y1], z=[s.seabed_z] * 4,
+                                    i=[0, 0], j=[1, 2], k=[2, 3], color=style.SEABED, opacity=0.7,
+                                    name="seabed", showlegend=True, hoverinfo="name", flatshading=True))
+        return traces
+
+
+def _scene_box(scene: Scene) -> np.ndarray:
+    lo, hi = scene.bounds()
+    pad = 0.6 * scene.sides.max()
+    return np.array([lo - pad, hi + pad])
+
+
+def _camera(scene: Scene, box: np.ndarray) -> dict:
+    """Look at the middle of the path from a distance that frames the robot and its path (the scene box also
+    holds the seabed, which can be far below: zoom out to see it)."""
+    mid, scale = box.mean(0), (box[1] - box[0]).max()
+    lo, hi = scene.bounds(seabed=False)
+    centre = ((lo + hi) / 2 - mid) / scale      # plotly's camera works in the box's normalised coordinates
+    reach = max(float((hi - lo).max()) / scale, 0.15)
+    eye = centre + 2.2 * reach * np.array([0.55, -0.7, 0.45])
+    return dict(center=dict(zip("xyz", centre)), eye=dict(zip("xyz", eye)))
+
+
+def figure(scene: Scene, start: int = 0, labels: bool = True, speed: float = 1.0):
+    """The plotly Figure of a Scene, showing frame `start` first; frames play at `speed` x real time."""
+    if not 0 <= start < scene.n_frames:
+        raise ValueError(f"start frame {start} is outside 0..{scene.n_frames - 1}")
+    if not speed > 0:
+        raise ValueError(f"speed must be positive, got {speed!r}")
+    b = _Builder(scene, labels)
+    go = b.go
+    box = _scene_box(scene)
+    static = b.static(box)
+    moving = list(range(len(static), len(static) + len(b.dynamic(0))))
+    fig = go.Figure(data=static + b.dynamic(start))
+    span = box[1] - box[0]
+    robot = scene.robot
+    title = (f"{len(robot.modules)} modules, {len(b.osc_joints)} oscillators"
+             + (f" (status {scene.status})" if scene.status != "ok" else ""))
+    fig.update_layout(
+        title=dict(text=title, x=0.02), margin=dict(l=0, r=0, t=40, b=0), paper_bgcolor="white",
+        legend=dict(x=0.01, y=0.92, bgcolor="rgba(255,255,255,0.7)"),
+        scene=dict(aspectmode="manual", aspectratio=dict(zip("xyz", span / span.max())),
+                   xaxis=dict(range=box[:, 0].tolist(), title="x [m]"),
+                   yaxis=dict(range=box[:, 1].tolist(), title="y [m]"),
+                   zaxis=dict(range=box[:, 2].tolist(), title="z [m]"),
+                   camera=_camera(scene, box)))
+    if scene.n_frames > 1:
+        ms = _frame_ms(scene, speed)
+        names = [f"{t:.2f}" for t in scene.t]
+        fig.frames = [go.Frame(data=b.dynamic(i), traces=moving, name=names[i]) for i in range(scene.n_frames)]
+        play = dict(frame=dict(duration=ms, redraw=True), transition=dict(duration=0), fromcurrent=True,
+                    mode="immediate")
+        fig.update_layout(
+            updatemenus=[dict(type="buttons", direction="left", x=0.02, y=0.02, xanchor="left", yanchor="bottom",
+                              pad=dict(r=10, t=10), showactive=False, buttons=[
+                                  dict(label="▶ play", method="animate", args=[None, play]),
+                                  dict(label="❚❚ pause", method="animate",
+                                       args=[[None], dict(frame=dict(duration=0, redraw=False),
+                                                          mode="immediate", transition=dict(duration=0))])])],
+            sliders=[dict(active=start, x=0.2, y=0.02, len=0.78, yanchor="bottom",
+                          currentvalue=dict(prefix="t = ", suffix=" s", font=dict(color="#333")), pad=dict(t=10),
+                          font=dict(color="rgba(0,0,0,0)"),  # one tick label per frame is unreadable
+                          steps=[dict(method="animate", label=n,
+                                      args=[[n], dict(mode="immediate", frame=dict(duration=0, redraw=True),
+                                                      transition=dict(duration=0))]) for n in names])])
+    return fig
+
+
+def _frame_ms(scene: Scene, speed: float) -> int:
+    """Milliseconds per frame for `speed` x real time (browsers redraw no faster than about 50 per s)."""
+    if scene.n_frames < 2:
+        return 100
+    return max(20, int(1000 * float(np.median(np.diff(scene.t))) / speed))
+
+
+class View:
+    """A 3D view: shows itself inline in Jupyter, or saves as one HTML file that works offline."""
+
+    def __init__(self, scene: Scene, start: int = 0, labels: bool = True, speed: float = 1.0,
+                 autoplay: bool = True):
+        self.scene = scene
+        self.frame_ms = _frame_ms(scene, speed)
+        self.figure = figure(scene, start, labels, speed)
+        self.autoplay = bool(autoplay) and scene.n_frames > 1
+
+    def to_html(self, full_html: bool = True) -> str:
+        pio = require("plotly.io", "plotly")
+        return pio.to_html(self.figure, include_plotlyjs=True, full_html=full_html, auto_play=self.autoplay,
+                           animation_opts=dict(frame=dict(duration=self.frame_ms, redraw=True), transition=dict(duration=0),
+                                               fromcurrent=True),
+                           default_height="100vh" if full_html else "600px", default_width="100%",
+                           config=dict(displaylogo=False))
+
+    def save_html(self, path):
+        """Write the page to `path` (atomically); returns the path."""
+        path = write_text_atomic(path, self.to_html())
+        os.chmod(path, 0o644)  # a page to share: readable by all, not the temp file's private mode
+        return path
+
+    def _repr_html_(self) -> str:
+        return self.to_html(full_html=False)
+
+    def __repr__(self) -> str:
+        return f"View({len(self.scene.sides)} modules, {self.scene.n_frames} frames)"
+
+
+def _frame_at(scene: Scene, t) -> int:
+    if t is None:
+        return 0
+    return int(np.argmin(np.abs(scene.t - float(t))))
+
+
+def show(obj, t=None, labels: bool = True, speed: float = 1.0, autoplay: bool = True,
+         max_frames: int = MAX_FRAMES, settings=None) -> View:
+    """A View of a Robot (as placed) or a Trajectory (animated). t: the time shown first (default the start);
+    labels: face numbers visible at first (a click on the legend toggles them); speed: x real time."""
+    from ..robot import Robot
+    from ..trajectory import Trajectory
+
+    if isinstance(obj, Robot):
+        scene = Scene.from_robot(obj, settings)
+    elif isinstance(obj, Trajectory):
+        scene = Scene.from_trajectory(obj, max_frames=max_frames)
+    else:
+        raise TypeError(f"can show a neubot Robot or Trajectory, not {type(obj).__name__}")
+    return View(scene, start=_frame_at(scene, t), labels=labels, speed=speed, autoplay=autoplay)
