@@ -1,5 +1,6 @@
 """Speed of the neural core on one core: neuron updates per second (one neuron advanced by one RK4 step)
-and the time of one Table 9.2 fitness evaluation. Run: python benchmarks/bench_neural.py"""
+and the time of one Table 9.2 fitness evaluation. Times are CPU times of this process (the simulations run
+in its calling thread), so other load on the machine disturbs them less. Run: python benchmarks/bench_neural.py"""
 import time
 
 import numpy as np
@@ -7,34 +8,45 @@ import numpy as np
 import neubot as nb
 from neubot import oscillators as osc
 
+DT = nb.LeakyNetwork.default_dt
+
 
 def best_of(fn, repeats=5):
     times = []
     for _ in range(repeats):
-        t = time.perf_counter()
+        t = time.process_time()
         fn()
-        times.append(time.perf_counter() - t)
+        times.append(time.process_time() - t)
     return min(times)
 
 
-def updates_per_second(net, duration=400.0):
-    dt = nb.LeakyNetwork.default_dt
-    seconds = best_of(lambda: net.simulate(1.0, duration, every=1000))
-    return net.size * round(duration / dt) / seconds
+def single(net, duration=400.0):
+    """One run: the RK4 stages form one dependency chain, so an 8-neuron network is latency-bound."""
+    return net.size * round(duration / DT) / best_of(lambda: net.simulate(1.0, duration, every=1000))
+
+
+def lockstep(net, lanes=16, duration=100.0):
+    """`lanes` runs at different drives side by side, as the drive sweep of the fitness runs them."""
+    drives = np.linspace(0.5, 1.5, lanes)
+    seconds = best_of(lambda: net.simulate_outputs(drives, duration, every=1000))
+    return net.size * lanes * round(duration / DT) / seconds
 
 
 def main():
     rng = np.random.default_rng(0)
-    dense = osc.decode(osc.genome().random(rng))  # all 24 internal weights non-zero
-    cpg = nb.Cpg(osc.thesis_best(), 12).network   # 96 neurons, the arrow robot of ch. 10
-    print(f"RK4 step dt = {nb.LeakyNetwork.default_dt * 1e3:g} ms")
-    for name, net in (("thesis_best (8 neurons, 16 synapses)", osc.thesis_best()),
-                      (f"random genome (8 neurons, {dense.connection_count} synapses)", dense),
-                      (f"12 uncoupled oscillators ({cpg.size} neurons)", cpg)):
-        print(f"{name:48s} {updates_per_second(net) / 1e6:7.1f} million neuron updates/s")
+    dense = osc.decode(osc.genome().random(rng))   # all 24 internal weights non-zero
+    cpg = nb.Cpg(osc.thesis_best(), 12).network    # 96 neurons, the arrow robot of ch. 10
+    print(f"RK4 step dt = {DT * 1e3:g} ms; million neuron updates per second of CPU:")
+    rows = [("thesis_best, one run", single(osc.thesis_best())),
+            (f"random genome ({dense.connection_count} synapses), one run", single(dense)),
+            (f"12 oscillators in one network ({cpg.size} neurons), one run", single(cpg)),
+            ("thesis_best, 16 runs in lockstep", lockstep(osc.thesis_best())),
+            ("random genome, 16 runs in lockstep", lockstep(dense))]
+    for name, rate in rows:
+        print(f"  {name:52s} {rate / 1e6:7.1f}")
     for name, net in (("thesis_best", osc.thesis_best()), ("random genome", dense)):
         seconds = best_of(lambda: osc.fitness(net))
-        print(f"Table 9.2 fitness evaluation, {name:14s} {seconds * 1e3:7.1f} ms "
+        print(f"Table 9.2 fitness evaluation, {name:14s} {seconds * 1e3:6.1f} ms "
               f"(sweep levels: {len(osc.drive_sweep(net).drive)})")
 
 

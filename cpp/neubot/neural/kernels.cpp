@@ -79,18 +79,27 @@ __attribute__((target_clones("avx2", "default")))
 void lanes_derivative(const double* __restrict m, const double* __restrict x, const int* __restrict row_start,
                       const int* __restrict col, const double* __restrict val, const double* __restrict input,
                       const double* __restrict inv_tau, double* __restrict dm, int n, int lanes) {
+    // Blocks of 8 lanes keep their sums in registers across the synapses of a row; a tail takes the rest.
+    constexpr int B = 8;
     for (int i = 0; i < n; ++i) {
-        double* d = dm + std::size_t(i) * lanes;
-        const double* mi = m + std::size_t(i) * lanes;
-        const double* in = input + std::size_t(i) * lanes;
-        for (int l = 0; l < lanes; ++l) d[l] = in[l] - mi[l];
-        for (int k = row_start[i]; k < row_start[i + 1]; ++k) {
-            const double w = val[k];
-            const double* xs = x + std::size_t(col[k]) * lanes;
-            for (int l = 0; l < lanes; ++l) d[l] += w * xs[l];
-        }
+        const std::size_t row = std::size_t(i) * lanes;
         const double it = inv_tau[i];
-        for (int l = 0; l < lanes; ++l) d[l] *= it;
+        int l0 = 0;
+        for (; l0 + B <= lanes; l0 += B) {
+            double acc[B];
+            for (int l = 0; l < B; ++l) acc[l] = input[row + l0 + l] - m[row + l0 + l];
+            for (int k = row_start[i]; k < row_start[i + 1]; ++k) {
+                const double w = val[k];
+                const double* xs = x + std::size_t(col[k]) * lanes + l0;
+                for (int l = 0; l < B; ++l) acc[l] += w * xs[l];
+            }
+            for (int l = 0; l < B; ++l) dm[row + l0 + l] = acc[l] * it;
+        }
+        for (int l = l0; l < lanes; ++l) {
+            double acc = input[row + l] - m[row + l];
+            for (int k = row_start[i]; k < row_start[i + 1]; ++k) acc += val[k] * x[std::size_t(col[k]) * lanes + l];
+            dm[row + l] = acc * it;
+        }
     }
 }
 
