@@ -4,7 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-APT_PACKAGES=(build-essential pkg-config libode-dev libeigen3-dev libgsl-dev libgtest-dev python3-venv)
+APT_PACKAGES=(build-essential pkg-config libode-dev libeigen3-dev libgsl-dev libgtest-dev python3-venv
+              chromium)  # chromium: the viewer's tests look at the page in a headless browser
 missing=()
 for p in "${APT_PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
