@@ -28,14 +28,15 @@ def save(fig, out: Path, name: str) -> None:
 
 def oscillator_pictures(out: Path) -> None:
     net = nb.oscillators.thesis_best()
-    act = net.simulate(DRIVE, 4.0, dt=DT, every=EVERY)
-    save(plots.oscillator_activity(act, dt=DT * EVERY, title="Table 9.3 oscillator, BS = 1"), out,
+    act = net.simulate(DRIVE, 10.0, dt=DT, every=EVERY)
+    t = np.arange(len(act)) * DT * EVERY
+    late = t >= 8.0  # past the start-up transient
+    save(plots.oscillator_activity(act[late], t=t[late], title="Table 9.3 oscillator, BS = 1"), out,
          "fig9_2_oscillator_activity.png")
     rng = np.random.default_rng(3)
-    runs = [net.simulate(DRIVE, 4.0, dt=DT, every=EVERY, initial=rng.uniform(-1, 1, 8)) for _ in range(3)]
-    runs.append(net.simulate(DRIVE, 4.0, dt=DT, every=EVERY, initial=np.zeros(8)))
-    save(plots.limit_cycle(runs, title="four starts, one limit cycle (BS = 1)"), out, "fig9_3_limit_cycle.png")
-    sweep = nb.oscillators.drive_sweep(net, levels=np.round(np.arange(0.0, 2.41, 0.1), 2), duration=8.0)
+    runs = [net.simulate(DRIVE, 6.0, dt=DT, every=EVERY, initial=rng.uniform(-1, 1, 8)) for _ in range(3)]
+    save(plots.limit_cycle(runs, title="three starts, one limit cycle (BS = 1)"), out, "fig9_3_limit_cycle.png")
+    sweep = nb.oscillators.drive_sweep(net, levels=np.round(np.arange(0.0, 2.41, 0.1), 2))
     save(plots.frequency_vs_drive(sweep, titles=["Table 9.3 oscillator"]), out, "fig9_4_frequency_vs_drive.png")
 
 

@@ -157,8 +157,10 @@ def trajectory_views(traj, modules: bool = False, title: str | None = None):
     from .scene import Scene
 
     scene = Scene.from_trajectory(traj)
-    fig = _figure(figsize=(10, 4.2))
-    axes = fig.subplots(1, 2)
+    lo, hi = scene.bounds(seabed=False)
+    extent = np.maximum(hi - lo, 0.3 * (hi - lo).max())
+    fig = _figure(figsize=(8, 1.2 + 6.5 * (extent[1] + extent[2]) / (extent[0] + extent[1] + extent[2])))
+    axes = fig.subplots(2, 1, sharex=True, height_ratios=[extent[1], extent[2]])
     for ax, (a, b), name in ((axes[0], (0, 1), "from above"), (axes[1], (0, 2), "from the side")):
         for i, color in ((0, "0.6"), (scene.n_frames - 1, style.ROOT)):
             for c in scene.corners(i)[:, :, [a, b]]:
@@ -172,10 +174,12 @@ def trajectory_views(traj, modules: bool = False, title: str | None = None):
         ax.plot(scene.com[-1, a], scene.com[-1, b], "o", color=style.PATH, ms=5, label="end")
         if b == 2 and scene.seabed_z is not None and com[:, 2].min() - scene.seabed_z < 0.5:
             ax.axhline(scene.seabed_z, color=style.SEABED, lw=3, label="seabed")
-        ax.set(xlabel="xyz"[a] + " [m]", ylabel="xyz"[b] + " [m]", title=name, aspect="equal")
+        ax.set(ylabel="xyz"[b] + " [m]", aspect="equal")
+        ax.set_title(name, loc="left", fontsize=10)
         ax.grid(alpha=0.3)
+    axes[1].set_xlabel("x [m]")
     axes[0].legend(fontsize=8, loc="best")
-    fig.suptitle(title or f"{traj.duration:g} s, {traj.speed_m_per_min:.2f} m/min", fontsize=11)
+    fig.suptitle(title or f"{traj.duration:.1f} s, {traj.speed_m_per_min:.2f} m/min", fontsize=11)
     return fig
 
 
@@ -298,38 +302,45 @@ def _face_numbers(ax, scene, m, a, b, depth, root):
         if abs(n[depth]) > 0.7:
             across.append(("⊙" if n[depth] > 0 else "⊗") + str(f))
             continue
-        p = centre[[a, b]] + 0.36 * side * n[[a, b]] / np.linalg.norm(n[[a, b]])
+        p = centre[[a, b]] + 0.3 * side * n[[a, b]] / np.linalg.norm(n[[a, b]])  # clear of the joint's disc
         ax.text(*p, str(f), ha="center", va="center", fontsize=7, color=color, zorder=3)
     if across:
-        p = centre[[a, b]] + np.array([0.3, -0.3]) * side
-        ax.text(*p, " ".join(sorted(across, key=lambda s: s[1])), ha="right", va="bottom", fontsize=6,
+        p = centre[[a, b]] + np.array([-0.45, 0.45]) * side
+        ax.text(*p, " ".join(sorted(across, key=lambda s: s[1])), ha="left", va="top", fontsize=6,
                 color=color, zorder=3)
 
 
 def face_numbering():
     """Fig. 11.2: one module and the numbers of its faces (0 = +x, 1 = -x, 2 = +y, 3 = -y, 4 = +z, 5 = -z)."""
+    from ..geometry import FACE_NAMES, FACE_NORMALS
     from ..robot import Robot
+    from ..settings import Settings
 
     r = Robot()
     r.add_module(side=1.0)
-    fig = robot_3d(r, path=False, title="face numbers of a module (Fig. 11.2)")
+    fig = robot_3d(r, path=False, title="face numbers of a module (Fig. 11.2)", settings=Settings(seabed=False))
     ax = fig.axes[0]
-    for f, n in enumerate(np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]])):
-        ax.text(*(0.5 * n), str(f), fontsize=16, weight="bold", ha="center", va="center", zorder=10,
-                color="k" if f else "white")
-        ax.quiver(*(0.5 * n), *(0.45 * n), color="0.3", lw=1, arrow_length_ratio=0.25)
+    ax.computed_zorder = False  # draw the numbers over the cube
+    ax.collections[0].set_alpha(0.55)
+    for f, n in enumerate(FACE_NORMALS):
+        ax.quiver(*(0.5 * n), *(0.4 * n), color="0.3", lw=1, arrow_length_ratio=0.25)
+        # At the arrow's tip, outside the cube: 3D text is not hidden by the faces in front of it.
+        ax.text(*(1.05 * n), f"{f} ({FACE_NAMES[f]})", fontsize=12, weight="bold", ha="center", va="center",
+                zorder=10)
     ax.set(xlim=(-1, 1), ylim=(-1, 1), zlim=(-1, 1))
     ax.set_box_aspect((1, 1, 1))
+    ax.set_axis_off()
     return fig
 
 
-def robot_3d(obj, t=None, path: bool = True, title: str | None = None, elev: float = 25, azim: float = -60):
+def robot_3d(obj, t=None, path: bool = True, title: str | None = None, elev: float = 25, azim: float = -60,
+             settings=None):
     """A still 3D picture of a Robot (as placed) or of a Trajectory at time t (default: the last sample),
     with the centre of mass's path (as thesis Fig. 10.3)."""
     from .render3d import Drawing
     from .scene import Scene
 
-    scene = Scene.from_trajectory(obj) if hasattr(obj, "positions") else Scene.from_robot(obj)
+    scene = Scene.from_trajectory(obj) if hasattr(obj, "positions") else Scene.from_robot(obj, settings)
     i = scene.n_frames - 1 if t is None else int(np.argmin(np.abs(scene.t - float(t))))
     fig = _figure(figsize=(6.4, 5))
     drawing = Drawing(fig.add_subplot(projection="3d"), scene, path=path, title=False)

@@ -11,8 +11,8 @@ def view_box(scene: Scene) -> np.ndarray:
     """(2, 3) limits framing the robot over the whole scene, with the seabed if it is close enough to matter
     (a seabed far below would shrink the robot to a dot)."""
     lo, hi = scene.bounds(seabed=False)
-    size = float((hi - lo).max())
-    if scene.seabed_z is not None and lo[2] - scene.seabed_z < 1.0 * size:
+    size = float(np.ptp(scene.corners(0).reshape(-1, 3), axis=0).max())  # the robot's, not its path's
+    if scene.seabed_z is not None and lo[2] - scene.seabed_z < size:
         lo[2] = scene.seabed_z
     mid, half = (lo + hi) / 2, (hi - lo) / 2 + 0.3 * scene.sides.max()
     half = np.maximum(half, 0.25 * half.max())  # keep a flat motion readable in 3D
