@@ -210,10 +210,13 @@ def _hull(points: np.ndarray) -> np.ndarray:
     if len(p) < 3:
         return p
 
+    def turn(o, a, b):  # z of the cross product (o->a) x (o->b): > 0 for a left turn
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
     def half(pts):
         out = []
         for q in pts:
-            while len(out) >= 2 and np.cross(out[-1] - out[-2], q - out[-2]) <= 0:
+            while len(out) >= 2 and turn(out[-2], out[-1], q) <= 0:
                 out.pop()
             out.append(q)
         return out[:-1]

@@ -120,7 +120,7 @@ def _camera(scene: Scene, box: np.ndarray) -> dict:
     lo, hi = scene.bounds(seabed=False)
     centre = ((lo + hi) / 2 - mid) / scale      # plotly's camera works in the box's normalised coordinates
     reach = max(float((hi - lo).max()) / scale, 0.15)
-    eye = centre + 2.2 * reach * np.array([0.55, -0.7, 0.45])
+    eye = centre + 3.0 * reach * np.array([0.55, -0.7, 0.45])
     return dict(center=dict(zip("xyz", centre)), eye=dict(zip("xyz", eye)))
 
 

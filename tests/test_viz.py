@@ -1,0 +1,127 @@
+"""neubot.viz without a browser: scene geometry, the plotly page, videos and the thesis's plots."""
+import numpy as np
+import pytest
+
+import neubot as nb
+
+pytest.importorskip("plotly")
+pytest.importorskip("matplotlib")
+
+from neubot.viz import plots  # noqa: E402
+from neubot.viz.scene import Scene  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def traj():
+    robot = nb.structures.snake(4).with_controller(nb.SineController())
+    return nb.simulate(robot, duration=2.0, sample_every=0.25)
+
+
+def test_cube_corners_and_faces_follow_fig_11_2():
+    r = nb.Robot()
+    r.add_module(position=(1, 2, 3))
+    s = Scene.from_robot(r)
+    assert np.allclose(np.abs(s.corners(0) - [1, 2, 3]), 0.05)
+    faces = s.face_points(0)[0] - [1, 2, 3]
+    assert np.allclose(faces, 0.05 * nb.geometry.FACE_NORMALS)
+
+
+def test_joints_sit_between_docked_modules():
+    robot = nb.structures.snake(3)
+    s = Scene.from_robot(robot)
+    for k, j in enumerate(robot.joints):
+        mid = (s.positions[0, j.parent] + s.positions[0, j.child]) / 2
+        assert np.allclose(s.joint_points(0)[k], mid)
+    rings, tags = s.joint_rings(0)
+    radius = np.linalg.norm(rings - s.joint_points(0)[:, None], axis=-1)
+    assert np.allclose(radius, 0.075)  # outside the cube's cross-section (half-diagonal 0.0707)
+    assert np.all(tags[:, 2] > s.joint_points(0)[:, 2])  # labels above their joint
+    assert len(s.free_faces()) == 3 * 6 - 2 * len(robot.joints)
+
+
+def test_trajectory_view_has_one_frame_per_sample_and_embeds_plotly(traj, tmp_path):
+    view = traj.show()
+    assert len(view.figure.frames) == len(traj.t)
+    path = traj.save_html(tmp_path / "snake.html")
+    html = path.read_text()
+    assert path.stat().st_size > 3_000_000  # plotly.js inside: no network needed
+    assert "<script src=" not in html.replace('<script src="data:', "")  # nothing fetched
+    assert "Plotly.newPlot" in html and "Plotly.animate" in html  # autoplay on load
+    assert "play" in html and "pause" in html  # the buttons
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]  # no temporary file left
+
+
+def test_view_frames_are_capped_and_start_where_asked(traj):
+    view = nb.viz.show(traj, max_frames=3, t=traj.t[-1])
+    assert len(view.figure.frames) == 3
+    assert view.figure.layout.sliders[0].active == 2
+    assert "<div" in view._repr_html_()
+
+
+def test_robot_view_is_still(tmp_path):
+    view = nb.structures.snake(3).show()
+    assert not view.figure.frames and not view.figure.layout.sliders
+    assert "oscillators (actuated joints)" in {t.name for t in view.figure.data}
+
+
+def test_bad_input_is_refused(traj):
+    with pytest.raises(ValueError, match="no sample"):
+        nb.viz.show(traj.after(traj.t[-1] + 1))
+    with pytest.raises(TypeError, match="Robot or Trajectory"):
+        nb.viz.show(42)
+    with pytest.raises(ValueError, match="unknown video format"):
+        traj.save_video("run.avi")
+    with pytest.raises(ValueError, match="fps"):
+        traj.save_video("run.gif", fps=0)
+
+
+def test_gif_and_mp4(traj, tmp_path):
+    from PIL import Image
+
+    gif = traj.save_video(tmp_path / "run.gif", fps=4)
+    with Image.open(gif) as im:
+        assert im.n_frames == 9  # 2 s at 4 frames per second, both ends included
+    mp4 = traj.save_video(tmp_path / "run.mp4", fps=4, speed=2.0)
+    assert mp4.read_bytes()[4:8] == b"ftyp"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["run.gif", "run.mp4"]
+
+
+def test_video_frames_follow_real_time():
+    from neubot.viz.video import frame_indices
+
+    t = np.arange(0, 2.01, 0.5)
+    assert list(frame_indices(t, fps=2, speed=1.0)) == [0, 1, 2, 3, 4]
+    assert list(frame_indices(t, fps=1, speed=2.0)) == [0, 4]
+
+
+def test_oscillator_plots():
+    act = nb.oscillators.thesis_best().simulate(1.0, 3.0, every=4)
+    assert len(plots.oscillator_activity(act, dt=0.01).axes) == 3
+    assert len(plots.limit_cycle([act, act[::-1]], transient=100).axes) == 1
+    sweep = nb.oscillators.drive_sweep(nb.oscillators.thesis_best(), levels=[0.5, 1.0], duration=4.0)
+    assert len(plots.frequency_vs_drive(sweep, ([0, 1], [0, 2])).axes) == 2
+    assert len(plots.neural_outputs(act[:, :3], dt=0.01).axes) == 3
+    with pytest.raises(ValueError, match="8-neuron"):
+        plots.oscillator_activity(act[:, :3])
+    with pytest.raises(ValueError, match="unknown neuron"):
+        plots.limit_cycle(act, x="Q")
+
+
+def test_robot_and_trajectory_plots(traj):
+    assert len(plots.trajectory_views(traj, modules=True).axes) == 2
+    assert len(plots.morphology(nb.structures.snake(4)).axes) == 1
+    with pytest.raises(ValueError, match="plane"):
+        plots.morphology(nb.structures.snake(4), plane="xx")
+    assert plots.face_numbering().axes
+    assert plots.robot_3d(traj, t=1.0).axes
+
+
+def test_fitness_history_from_a_ga():
+    ga = nb.GA(nb.oscillators.genome(), fitness=lambda net: float(net.bias.sum()), population=6, children=2,
+               seed=1, progress=False)
+    ga.run(3)
+    fig = plots.fitness_history(ga)
+    best = fig.axes[0].lines[0].get_ydata()
+    assert len(best) == 4 and np.all(np.diff(best) >= 0)
+    with pytest.raises(ValueError, match="empty"):
+        plots.fitness_history(([], []))
