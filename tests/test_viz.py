@@ -41,7 +41,7 @@ def test_joints_sit_between_docked_modules():
 
 def test_trajectory_view_has_one_frame_per_sample_and_embeds_plotly(traj, tmp_path):
     view = traj.show()
-    assert len(view.figure.frames) == len(traj.t)
+    assert len(view.figure["frames"]) == len(traj.t)
     path = traj.save_html(tmp_path / "snake.html")
     html = path.read_text()
     assert path.stat().st_size > 3_000_000  # plotly.js inside: no network needed
@@ -52,16 +52,19 @@ def test_trajectory_view_has_one_frame_per_sample_and_embeds_plotly(traj, tmp_pa
 
 
 def test_view_frames_are_capped_and_start_where_asked(traj):
+    import plotly.graph_objects as go
+
     view = nb.viz.show(traj, max_frames=3, t=traj.t[-1])
-    assert len(view.figure.frames) == 3
-    assert view.figure.layout.sliders[0].active == 2
+    go.Figure(view.figure)  # a valid plotly figure
+    assert len(view.figure["frames"]) == 3
+    assert view.figure["layout"]["sliders"][0]["active"] == 2
     assert "<div" in view._repr_html_()
 
 
 def test_robot_view_is_still(tmp_path):
     view = nb.structures.snake(3).show()
-    assert not view.figure.frames and not view.figure.layout.sliders
-    assert "oscillators (actuated joints)" in {t.name for t in view.figure.data}
+    assert not view.figure["frames"] and "sliders" not in view.figure["layout"]
+    assert "oscillators (actuated joints)" in {t["name"] for t in view.figure["data"]}
 
 
 def test_bad_input_is_refused(traj):

@@ -10,7 +10,7 @@ from neubot.viz import browser  # noqa: E402
 pytestmark = pytest.mark.skipif(browser.find_browser() is None, reason="no Chromium (apt-get install chromium)")
 Image = pytest.importorskip("PIL.Image")
 
-SIZE = (800, 600)
+SIZE = (640, 480)
 
 
 @pytest.fixture(scope="module")
@@ -57,7 +57,7 @@ def test_page_shows_the_robot_and_it_moves_between_two_times(traj, start, tmp_pa
 
 def test_page_plays_on_its_own(traj, start, tmp_path):
     # Chromium's virtual time runs slower than the animation's frames, but the slider has left t = 0.
-    played = shot(traj, tmp_path, "played", wait_ms=10000)
+    played = shot(traj, tmp_path, "played", wait_ms=4000)
     assert robot_pixels(played).sum() > 300
     print(f"changed after autoplay {changed(start, played):.2%}")
     assert changed(start, played) > 0.002

@@ -29,6 +29,18 @@ def _faces_triangles(n_modules: int):
     return tri, face, module
 
 
+def _trace(kind: str, **spec) -> dict:
+    """A plotly trace as a plain dict, its arrays rounded to 0.1 mm: plotly's validation of hundreds of
+    frames takes seconds, and full float precision doubles the page for nothing."""
+    for key in ("x", "y", "z"):
+        if key in spec:
+            spec[key] = [None if v is None else round(float(v), 4) for v in spec[key]]
+    for key, value in spec.items():
+        if isinstance(value, np.ndarray):
+            spec[key] = value.tolist()
+    return dict(type=kind, **spec)
+
+
 def _lines(segments: np.ndarray):
     """x, y, z lists for a Scatter3d drawing (N, 2, 3) segments, separated by None."""
     out = [[], [], []]
@@ -41,7 +53,6 @@ def _lines(segments: np.ndarray):
 class _Builder:
     def __init__(self, scene: Scene, labels: bool):
         self.s, self.labels = scene, labels
-        self.go = require("plotly.graph_objects", "plotly")
         self.osc_joints = scene.oscillators
         self.rigid = [k for k, j in enumerate(scene.robot.joints) if not j.actuated]
         self.free_faces = scene.free_faces()
@@ -51,21 +62,21 @@ class _Builder:
 
     def dynamic(self, i: int) -> list:
         """Traces that move: cubes, edges, face numbers, joints, links, the current centre of mass."""
-        go, s = self.go, self.s
+        s = self.s
         c = s.corners(i)
         m = len(c)
         v = c.reshape(-1, 3)
-        traces = [go.Mesh3d(
+        traces = [_trace("mesh3d", 
             x=v[:, 0], y=v[:, 1], z=v[:, 2], i=self.tri[:, 0], j=self.tri[:, 1], k=self.tri[:, 2],
             facecolor=self.facecolor, flatshading=True, name="modules", showlegend=True,
             hovertext=np.repeat([f"module {k}" for k in range(m)], 8), hoverinfo="text",
             lighting=dict(ambient=0.55, diffuse=0.7, specular=0.1), opacity=1.0)]
         x, y, z = _lines(c[:, CUBE_EDGES].reshape(-1, 2, 3))
-        traces.append(go.Scatter3d(x=x, y=y, z=z, mode="lines", line=dict(color=style.EDGE, width=2),
+        traces.append(_trace("scatter3d", x=x, y=y, z=z, mode="lines", line=dict(color=style.EDGE, width=2),
                                    name="edges", hoverinfo="skip", showlegend=False))
         free = self.free_faces
         f = s.face_points(i, push=1.4)[free[:, 0], free[:, 1]].reshape(-1, 3)
-        traces.append(go.Scatter3d(
+        traces.append(_trace("scatter3d", 
             x=f[:, 0], y=f[:, 1], z=f[:, 2], mode="text", text=[str(face) for _, face in free],
             textfont=dict(size=11, color="#111"), name="face numbers", visible=True if self.labels else "legendonly",
             hovertext=[f"module {m}, face {face}" for m, face in free], hoverinfo="text"))
@@ -73,15 +84,15 @@ class _Builder:
         traces += self._rings(rings[self.osc_joints], style.ACTUATED, "oscillators (actuated joints)", 5)
         traces += self._rings(rings[self.rigid], style.RIGID, "rigid joints", 3)
         osc = tags[self.osc_joints].reshape(-1, 3)
-        traces.append(go.Scatter3d(
+        traces.append(_trace("scatter3d", 
             x=osc[:, 0], y=osc[:, 1], z=osc[:, 2], mode="text", name="oscillator numbers", showlegend=False,
             text=[f"o{k}" for k in range(len(osc))], textfont=dict(color=style.ACTUATED, size=13),
             hovertext=[f"oscillator {k}: joint {j}" for k, j in enumerate(self.osc_joints)], hoverinfo="text"))
         links = [(osc[a], osc[b]) for a, b in s.robot.links if max(a, b) < len(osc)]
         x, y, z = _lines(np.array(links).reshape(-1, 2, 3))
-        traces.append(go.Scatter3d(x=x, y=y, z=z, mode="lines", name="oscillator links",
+        traces.append(_trace("scatter3d", x=x, y=y, z=z, mode="lines", name="oscillator links",
                                    line=dict(color=style.LINK, width=4, dash="dash"), hoverinfo="skip"))
-        traces.append(go.Scatter3d(
+        traces.append(_trace("scatter3d", 
             x=s.com[i:i + 1, 0], y=s.com[i:i + 1, 1], z=s.com[i:i + 1, 2], mode="markers",
             name="centre of mass", marker=dict(size=4, color=style.PATH),
             hovertext=[f"t = {s.t[i]:.2f} s"], hoverinfo="text"))
@@ -91,17 +102,17 @@ class _Builder:
         """One Scatter3d of closed rings (N, P, 3), with a legend entry even when there is none."""
         segments = np.stack([rings, np.roll(rings, -1, axis=1)], axis=2).reshape(-1, 2, 3)
         x, y, z = _lines(segments)
-        return [self.go.Scatter3d(x=x, y=y, z=z, mode="lines", name=name, line=dict(color=color, width=width),
+        return [_trace("scatter3d", x=x, y=y, z=z, mode="lines", name=name, line=dict(color=color, width=width),
                                   hoverinfo="skip")]
 
     def static(self, box: np.ndarray) -> list:
-        go, s = self.go, self.s
-        traces = [go.Scatter3d(x=s.com[:, 0], y=s.com[:, 1], z=s.com[:, 2], mode="lines",
+        s = self.s
+        traces = [_trace("scatter3d", x=s.com[:, 0], y=s.com[:, 1], z=s.com[:, 2], mode="lines",
                                line=dict(color=style.PATH, width=4), name="trajectory (centre of mass)",
                                hoverinfo="skip", showlegend=s.n_frames > 1)]
         if s.seabed_z is not None:
             (x0, y0, _), (x1, y1, _) = box
-            traces.append(go.Mesh3d(x=[x0, x1, x1, x0], y=[y0, y0, y1, y1], z=[s.seabed_z] * 4,
+            traces.append(_trace("mesh3d", x=[x0, x1, x1, x0], y=[y0, y0, y1, y1], z=[s.seabed_z] * 4,
                                     i=[0, 0], j=[1, 2], k=[2, 3], color=style.SEABED, opacity=0.7,
                                     name="seabed", showlegend=True, hoverinfo="name", flatshading=True))
         return traces
@@ -124,23 +135,23 @@ def _camera(scene: Scene, box: np.ndarray) -> dict:
     return dict(center=dict(zip("xyz", centre)), eye=dict(zip("xyz", eye)))
 
 
-def figure(scene: Scene, start: int = 0, labels: bool = True, speed: float = 1.0):
-    """The plotly Figure of a Scene, showing frame `start` first; frames play at `speed` x real time."""
+def figure(scene: Scene, start: int = 0, labels: bool = True, speed: float = 1.0) -> dict:
+    """The plotly figure of a Scene as a dict (plotly.graph_objects.Figure(it) to edit it), showing frame
+    `start` first; its frames play at `speed` x real time."""
     if not 0 <= start < scene.n_frames:
         raise ValueError(f"start frame {start} is outside 0..{scene.n_frames - 1}")
     if not speed > 0:
         raise ValueError(f"speed must be positive, got {speed!r}")
     b = _Builder(scene, labels)
-    go = b.go
     box = _scene_box(scene)
     static = b.static(box)
     moving = list(range(len(static), len(static) + len(b.dynamic(0))))
-    fig = go.Figure(data=static + b.dynamic(start))
+    fig = dict(data=static + b.dynamic(start), layout={}, frames=[])
     span = box[1] - box[0]
     robot = scene.robot
     title = (f"{len(robot.modules)} modules, {len(b.osc_joints)} oscillators"
              + (f" (status {scene.status})" if scene.status != "ok" else ""))
-    fig.update_layout(
+    fig["layout"].update(
         title=dict(text=title, x=0.02), margin=dict(l=0, r=0, t=40, b=0), paper_bgcolor="white",
         legend=dict(x=0.01, y=0.92, bgcolor="rgba(255,255,255,0.7)"),
         scene=dict(aspectmode="manual", aspectratio=dict(zip("xyz", span / span.max())),
@@ -151,10 +162,10 @@ def figure(scene: Scene, start: int = 0, labels: bool = True, speed: float = 1.0
     if scene.n_frames > 1:
         ms = _frame_ms(scene, speed)
         names = [f"{t:.2f}" for t in scene.t]
-        fig.frames = [go.Frame(data=b.dynamic(i), traces=moving, name=names[i]) for i in range(scene.n_frames)]
+        fig["frames"] = [dict(data=b.dynamic(i), traces=moving, name=names[i]) for i in range(scene.n_frames)]
         play = dict(frame=dict(duration=ms, redraw=True), transition=dict(duration=0), fromcurrent=True,
                     mode="immediate")
-        fig.update_layout(
+        fig["layout"].update(
             updatemenus=[dict(type="buttons", direction="left", x=0.02, y=0.02, xanchor="left", yanchor="bottom",
                               pad=dict(r=10, t=10), showactive=False, buttons=[
                                   dict(label="▶ play", method="animate", args=[None, play]),
@@ -189,7 +200,7 @@ class View:
 
     def to_html(self, full_html: bool = True) -> str:
         pio = require("plotly.io", "plotly")
-        return pio.to_html(self.figure, include_plotlyjs=True, full_html=full_html, auto_play=self.autoplay,
+        return pio.to_html(self.figure, validate=False, include_plotlyjs=True, full_html=full_html, auto_play=self.autoplay,
                            animation_opts=dict(frame=dict(duration=self.frame_ms, redraw=True), transition=dict(duration=0),
                                                fromcurrent=True),
                            default_height="100vh" if full_html else "600px", default_width="100%",
