@@ -43,7 +43,7 @@ py::array_t<double> matrix(std::vector<double> v, py::ssize_t rows, py::ssize_t 
     return out;
 }
 
-py::array_t<double> vector(const std::vector<double>& v) {
+py::array_t<double> to_array(const std::vector<double>& v) {
     py::array_t<double> out(py::ssize_t(v.size()));
     std::copy(v.begin(), v.end(), out.mutable_data());
     return out;
@@ -95,8 +95,8 @@ motoneurons = (left, right) names the pair whose rate difference is the output (
              py::arg("motoneurons") = py::none())
         .def_property_readonly("size", &LeakyNetwork::size)
         .def_property_readonly("drive_size", &LeakyNetwork::drive_size)
-        .def_property_readonly("tau", [](const LeakyNetwork& n) { return vector(n.tau()); })
-        .def_property_readonly("bias", [](const LeakyNetwork& n) { return vector(n.bias()); })
+        .def_property_readonly("tau", [](const LeakyNetwork& n) { return to_array(n.tau()); })
+        .def_property_readonly("bias", [](const LeakyNetwork& n) { return to_array(n.bias()); })
         .def_property_readonly("weights", [](const LeakyNetwork& n) { return matrix(n.dense_weights(), n.size(), n.size()); })
         .def_property_readonly("drive_weights",
                                [](const LeakyNetwork& n) { return matrix(n.drive_weights(), n.size(), n.drive_size()); })
@@ -130,7 +130,7 @@ small asymmetry drawn from `seed` (a symmetric network started exactly symmetric
                     py::gil_scoped_release release;
                     out = run.record_output(duration, dt, every);
                 }
-                return vector(out);
+                return to_array(out);
             },
             py::arg("drive"), py::arg("duration"), py::arg("dt") = LeakyNetwork::kDefaultDt, py::arg("every") = 1,
             py::arg("initial") = py::none(), py::arg("seed") = 1,
@@ -161,7 +161,7 @@ all inputs, or a row of levels) and the start simulate(seed=seed) has. The runs 
 vectorises; each equals the single run to ~1e-14.)doc")
         .def(py::pickle(
             [](const LeakyNetwork& n) {
-                return py::make_tuple(vector(n.tau()), vector(n.bias()), matrix(n.dense_weights(), n.size(), n.size()),
+                return py::make_tuple(to_array(n.tau()), to_array(n.bias()), matrix(n.dense_weights(), n.size(), n.size()),
                                       matrix(n.drive_weights(), n.size(), n.drive_size()), motoneurons_of(n));
             },
             [](const py::tuple& s) {
@@ -179,10 +179,10 @@ vectorises; each equals the single run to ~1e-14.)doc")
     o8.attr("GENES") = osc8::kGenes;
     o8.attr("MOTOR_LEFT") = osc8::kMotorLeft;
     o8.attr("MOTOR_RIGHT") = osc8::kMotorRight;
-    o8.def("lower_bounds", [] { auto b = osc8::lower_bounds(); return vector({b.begin(), b.end()}); });
-    o8.def("upper_bounds", [] { auto b = osc8::upper_bounds(); return vector({b.begin(), b.end()}); });
+    o8.def("lower_bounds", [] { auto b = osc8::lower_bounds(); return to_array({b.begin(), b.end()}); });
+    o8.def("upper_bounds", [] { auto b = osc8::upper_bounds(); return to_array({b.begin(), b.end()}); });
     o8.def("weight_genes", [] { auto w = osc8::weight_genes(); return std::vector<bool>(w.begin(), w.end()); });
-    o8.def("thesis_best_genes", [] { auto g = osc8::thesis_best_genes(); return vector({g.begin(), g.end()}); });
+    o8.def("thesis_best_genes", [] { auto g = osc8::thesis_best_genes(); return to_array({g.begin(), g.end()}); });
     o8.def(
         "decode",
         [](const Array& genes) {
@@ -221,7 +221,7 @@ vectorises; each equals the single run to ~1e-14.)doc")
         .def("outputs", [](const Cpg& c) {
             std::vector<double> out(c.count());
             c.outputs(out.data());
-            return vector(out);
+            return to_array(out);
         });
 
     py::class_<NonlinearOscillators>(m, "NonlinearOscillators", R"doc(
@@ -234,7 +234,7 @@ Coupled amplitude-controlled oscillators of thesis ch. 9.1, integrated by GSL (r
         .def_property_readonly("size", &NonlinearOscillators::size)
         .def_property_readonly("tau", &NonlinearOscillators::tau)
         .def_property_readonly("alpha", &NonlinearOscillators::alpha)
-        .def_property_readonly("energy", [](const NonlinearOscillators& o) { return vector(o.energy()); })
+        .def_property_readonly("energy", [](const NonlinearOscillators& o) { return to_array(o.energy()); })
         .def_property_readonly("a", [](const NonlinearOscillators& o) { return matrix(o.a(), o.size(), o.size()); })
         .def_property_readonly("b", [](const NonlinearOscillators& o) { return matrix(o.b(), o.size(), o.size()); })
         .def(
@@ -253,7 +253,7 @@ Coupled amplitude-controlled oscillators of thesis ch. 9.1, integrated by GSL (r
             py::arg("atol") = 1e-10, "x sampled every `every` s from t = 0: shape (samples, size).")
         .def(py::pickle(
             [](const NonlinearOscillators& o) {
-                return py::make_tuple(o.tau(), o.alpha(), vector(o.energy()), matrix(o.a(), o.size(), o.size()),
+                return py::make_tuple(o.tau(), o.alpha(), to_array(o.energy()), matrix(o.a(), o.size(), o.size()),
                                       matrix(o.b(), o.size(), o.size()));
             },
             [](const py::tuple& s) {

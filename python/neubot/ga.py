@@ -25,7 +25,7 @@ class SerialExecutor:
         future: Future = Future()
         try:
             future.set_result(fn(*args, **kwargs))
-        except BaseException as exc:  # handed back through the future, as a pool would
+        except Exception as exc:  # handed back through the future, as a pool would
             future.set_exception(exc)
         return future
 
