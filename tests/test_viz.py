@@ -128,3 +128,18 @@ def test_fitness_history_from_a_ga():
     assert len(best) == 4 and np.all(np.diff(best) >= 0)
     with pytest.raises(ValueError, match="empty"):
         plots.fitness_history(([], []))
+
+
+def test_a_broken_joint_loses_its_ring(traj):
+    from dataclasses import replace
+
+    angles = traj.joint_angles.copy()
+    angles[4:, 1] = np.nan  # joint 1 breaks at the fifth sample
+    view = nb.viz.show(replace(traj, joint_angles=angles))
+    first, last = view.figure["frames"][0]["data"], view.figure["frames"][-1]["data"]
+
+    def rings(data):  # trace 3 holds the oscillators' rings, 24 segments each
+        return sum(v is None for v in data[3]["x"]) // 24
+
+    assert (rings(first), rings(last)) == (3, 2)
+    assert "o1 (broken)" in last[5]["text"] and "o1" in first[5]["text"]

@@ -256,13 +256,17 @@ def morphology(robot, plane: str | None = None, faces: bool = True, title: str |
     fig = _figure(figsize=(6, 5))
     ax = fig.subplots()
     side = float(scene.sides.max())
-    # Farthest modules first, so that nearer ones cover them.
-    for m in np.argsort(scene.positions[0, :, depth]):
+    flat, near = scene.positions[0][:, [a, b]], scene.positions[0][:, depth]
+    # Farthest modules first, so that nearer ones cover them; a covered module gets no labels.
+    for m in np.argsort(near):
+        covered = np.any((np.linalg.norm(flat - flat[m], axis=1) < 0.5 * side) & (near > near[m] + 1e-9))
         hull = _hull(corners[m][:, [a, b]])
         root = m == 0
         ax.add_patch(Polygon(hull, closed=True, facecolor=style.ROOT if root else "white", edgecolor="k",
                              lw=1.2, alpha=0.95, zorder=2))
-        centre = scene.positions[0, m, [a, b]]
+        if covered:
+            continue
+        centre = flat[m]
         ax.text(*centre, "F" if root else str(m), ha="center", va="center", zorder=3,
                 fontsize=12 if root else 9, color="white" if root else "0.4", weight="bold" if root else None)
         if faces:

@@ -42,6 +42,12 @@ class Scene:
     robot: object
     seabed_z: float | None = None
     status: str = "ok"
+    broken: np.ndarray | None = None  # (S, J) True once a joint has broken (its angle is NaN)
+
+    def intact(self, i: int) -> np.ndarray:
+        """(J,) True for the joints still holding at frame i."""
+        n = len(self.robot.joints)
+        return np.ones(n, bool) if self.broken is None else ~self.broken[i]
 
     @classmethod
     def from_robot(cls, robot, settings=None) -> "Scene":
@@ -72,7 +78,8 @@ class Scene:
         sides = np.array([m.side for m in traj.robot.modules], dtype=float)
         return cls(np.asarray(traj.t, float)[keep], np.asarray(traj.positions, float)[keep],
                    rotations(np.asarray(traj.quaternions, float)[keep]), sides,
-                   np.asarray(traj.com, float)[keep], traj.robot, _seabed(traj.settings), traj.status)
+                   np.asarray(traj.com, float)[keep], traj.robot, _seabed(traj.settings), traj.status,
+                   np.isnan(np.asarray(traj.joint_angles, float))[keep])
 
     @property
     def n_frames(self) -> int:

@@ -66,55 +66,64 @@ class _Builder:
         c = s.corners(i)
         m = len(c)
         v = c.reshape(-1, 3)
-        traces = [_trace("mesh3d", 
+        traces = [_trace(
+            "mesh3d",
             x=v[:, 0], y=v[:, 1], z=v[:, 2], i=self.tri[:, 0], j=self.tri[:, 1], k=self.tri[:, 2],
             facecolor=self.facecolor, flatshading=True, name="modules", showlegend=True,
             hovertext=np.repeat([f"module {k}" for k in range(m)], 8), hoverinfo="text",
             lighting=dict(ambient=0.55, diffuse=0.7, specular=0.1), opacity=1.0)]
         x, y, z = _lines(c[:, CUBE_EDGES].reshape(-1, 2, 3))
         traces.append(_trace("scatter3d", x=x, y=y, z=z, mode="lines", line=dict(color=style.EDGE, width=2),
-                                   name="edges", hoverinfo="skip", showlegend=False))
+                             name="edges", hoverinfo="skip", showlegend=False))
         free = self.free_faces
         f = s.face_points(i, push=1.4)[free[:, 0], free[:, 1]].reshape(-1, 3)
-        traces.append(_trace("scatter3d", 
+        traces.append(_trace(
+            "scatter3d",
             x=f[:, 0], y=f[:, 1], z=f[:, 2], mode="text", text=[str(face) for _, face in free],
             textfont=dict(size=11, color="#111"), name="face numbers", visible=True if self.labels else "legendonly",
             hovertext=[f"module {m}, face {face}" for m, face in free], hoverinfo="text"))
         rings, tags = s.joint_rings(i)
-        traces += self._rings(rings[self.osc_joints], style.ACTUATED, "oscillators (actuated joints)", 5)
-        traces += self._rings(rings[self.rigid], style.RIGID, "rigid joints", 3)
+        intact = s.intact(i)
+        # A broken joint loses its ring (its label says so): the two parts now drift apart.
+        osc_on = np.array([k for k in self.osc_joints if intact[k]], dtype=int)
+        rigid_on = np.array([k for k in self.rigid if intact[k]], dtype=int)
+        traces += self._rings(rings[osc_on], style.ACTUATED, "oscillators (actuated joints)", 5)
+        traces += self._rings(rings[rigid_on], style.RIGID, "rigid joints", 3)
         osc = tags[self.osc_joints].reshape(-1, 3)
-        traces.append(_trace("scatter3d", 
+        traces.append(_trace(
+            "scatter3d",
             x=osc[:, 0], y=osc[:, 1], z=osc[:, 2], mode="text", name="oscillator numbers", showlegend=False,
-            text=[f"o{k}" for k in range(len(osc))], textfont=dict(color=style.ACTUATED, size=13),
+            text=[f"o{o}" if intact[k] else f"o{o} (broken)" for o, k in enumerate(self.osc_joints)],
+            textfont=dict(color=style.ACTUATED, size=13),
             hovertext=[f"oscillator {k}: joint {j}" for k, j in enumerate(self.osc_joints)], hoverinfo="text"))
         links = [(osc[a], osc[b]) for a, b in s.robot.links if max(a, b) < len(osc)]
         x, y, z = _lines(np.array(links).reshape(-1, 2, 3))
         traces.append(_trace("scatter3d", x=x, y=y, z=z, mode="lines", name="oscillator links",
-                                   line=dict(color=style.LINK, width=4, dash="dash"), hoverinfo="skip"))
-        traces.append(_trace("scatter3d", 
+                             line=dict(color=style.LINK, width=4, dash="dash"), hoverinfo="skip"))
+        traces.append(_trace(
+            "scatter3d",
             x=s.com[i:i + 1, 0], y=s.com[i:i + 1, 1], z=s.com[i:i + 1, 2], mode="markers",
             name="centre of mass", marker=dict(size=4, color=style.PATH),
             hovertext=[f"t = {s.t[i]:.2f} s"], hoverinfo="text"))
         return traces
 
     def _rings(self, rings: np.ndarray, color: str, name: str, width: int) -> list:
-        """One Scatter3d of closed rings (N, P, 3), with a legend entry even when there is none."""
+        """One Scatter3d of closed rings (N, P, 3); kept when empty, so that every frame has the same traces."""
         segments = np.stack([rings, np.roll(rings, -1, axis=1)], axis=2).reshape(-1, 2, 3)
         x, y, z = _lines(segments)
         return [_trace("scatter3d", x=x, y=y, z=z, mode="lines", name=name, line=dict(color=color, width=width),
-                                  hoverinfo="skip")]
+                       hoverinfo="skip")]
 
     def static(self, box: np.ndarray) -> list:
         s = self.s
         traces = [_trace("scatter3d", x=s.com[:, 0], y=s.com[:, 1], z=s.com[:, 2], mode="lines",
-                               line=dict(color=style.PATH, width=4), name="trajectory (centre of mass)",
-                               hoverinfo="skip", showlegend=s.n_frames > 1)]
+                         line=dict(color=style.PATH, width=4), name="trajectory (centre of mass)",
+                         hoverinfo="skip", showlegend=s.n_frames > 1)]
         if s.seabed_z is not None:
             (x0, y0, _), (x1, y1, _) = box
             traces.append(_trace("mesh3d", x=[x0, x1, x1, x0], y=[y0, y0, y1, y1], z=[s.seabed_z] * 4,
-                                    i=[0, 0], j=[1, 2], k=[2, 3], color=style.SEABED, opacity=0.7,
-                                    name="seabed", showlegend=True, hoverinfo="name", flatshading=True))
+                                 i=[0, 0], j=[1, 2], k=[2, 3], color=style.SEABED, opacity=0.7,
+                                 name="seabed", showlegend=True, hoverinfo="name", flatshading=True))
         return traces
 
 
