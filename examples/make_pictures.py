@@ -2,8 +2,8 @@
 
     python examples/make_pictures.py [out_dir]      # default: docs/images next to this repo's README
 
-Each picture re-creates a figure of the thesis. The 3D viewer's pictures need Chromium (skipped without).
-Takes about a minute on one core.
+Each picture re-creates a figure of the thesis. The 3D viewer's picture needs Chromium (skipped without).
+Takes about half a minute.
 """
 from __future__ import annotations
 
@@ -22,7 +22,7 @@ EVERY = 4      # keep one sample in 4: 100 samples per second
 
 
 def save(fig, out: Path, name: str) -> None:
-    fig.savefig(out / name, dpi=110)
+    fig.savefig(out / name, dpi=100)
     print(f"  {name}")
 
 
@@ -40,20 +40,39 @@ def oscillator_pictures(out: Path) -> None:
     save(plots.frequency_vs_drive(sweep, titles=["Table 9.3 oscillator"]), out, "fig9_4_frequency_vs_drive.png")
 
 
-def robot_pictures(out: Path) -> None:
-    snake = nb.structures.snake(6)
+def structure_pictures(out: Path) -> None:
     save(plots.face_numbering(), out, "fig11_2_face_numbering.png")
-    save(plots.morphology(snake), out, "fig10_2_snake_morphology.png")
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(15, 5), layout="constrained")
+    for ax, name in zip(fig.subplots(1, 3), ("snake", "tetrapod", "arrow")):
+        robot = nb.structures.STRUCTURES[name]()
+        plots.morphology(robot, ax=ax, title=f"{name}: {len(robot.actuated_joints)} oscillators, "
+                                             f"{len(robot.links)} links")
+    save(fig, out, "fig10_2_oscillator_placement.png")
+
+
+def swimming_pictures(out: Path) -> None:
+    snake = nb.structures.snake(6)
     traj = nb.simulate(snake.with_controller(nb.SineController()), duration=20.0, sample_every=0.1)
-    save(plots.trajectory_views(traj, modules=True), out, "fig10_3_snake_trajectory.png")
-    save(plots.robot_3d(traj), out, "snake_3d.png")
+    save(plots.trajectory_views(traj, modules=True, title="sine-driven snake, 20 s"), out,
+         "fig10_3_snake_trajectory.png")
+    traj.after(10.0).save_video(out / "snake.gif", fps=8, speed=2.0, size=(4.8, 3.6), dpi=80)
+    print("  snake.gif")
+    # A CPG on the snake (ch. 10): genes drawn at random, not evolved; the outputs are what Fig. 10.6 plots.
+    genome = nb.structures.genome(snake, max_range=5, duration=10.0, sample_every=0.02)
+    cpg = genome.simulate(genome.random(np.random.default_rng(4)))
+    save(plots.neural_outputs(cpg, title="CPG of the snake (random genes): oscillator outputs"), out,
+         "fig10_6_neural_outputs.png")
     if browser.find_browser() is None:
-        print("  (no Chromium: skipping the viewer's pictures)")
+        print("  (no Chromium: skipping the viewer's picture)")
         return
     html = out / "snake_view.html"
     traj.show(t=traj.t[-1], autoplay=False).save_html(html)
-    browser.screenshot(html, out / "viewer_snake.png", size=(1000, 700))
-    html.unlink()
+    try:
+        browser.screenshot(html, out / "viewer_snake.png", size=(1000, 700))
+    finally:
+        html.unlink()
     print("  viewer_snake.png")
 
 
@@ -63,7 +82,8 @@ def main() -> None:
     t0 = time.time()
     print(f"pictures in {out}")
     oscillator_pictures(out)
-    robot_pictures(out)
+    structure_pictures(out)
+    swimming_pictures(out)
     print(f"done in {time.time() - t0:.0f} s")
 
 

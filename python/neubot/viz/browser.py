@@ -46,6 +46,7 @@ def screenshot(html, png, size=(1000, 750), wait_ms: int = 3000, timeout: float 
             done = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
             if done.returncode != 0 or os.path.getsize(tmp) == 0:
                 raise RuntimeError(f"{browser} could not render {html}: {done.stderr.strip()[-500:]}")
+            os.chmod(tmp, 0o644)  # mkstemp's private mode is not what a picture to share should have
             os.replace(tmp, png)
         finally:
             if os.path.exists(tmp):

@@ -232,13 +232,15 @@ def _plane(robot) -> tuple[int, int]:
     return int(a), int(b)
 
 
-def morphology(robot, plane: str | None = None, faces: bool = True, title: str | None = None):
+def morphology(robot, plane: str | None = None, faces: bool = True, title: str | None = None, ax=None):
     """Fig. 10.2, 11.2 and 11.10: the robot as a 2D diagram. Each module is its outline seen along the
     remaining axis, the root module blue with 'F'; face numbers sit inside the modules next to their faces
     (faces towards or away from the viewer as ⊙ / ⊗ in a corner); each actuated joint holds an oscillator
     (red disc, numbered), rigid joints are grey bars, and oscillator links are purple arcs.
 
-    plane: "xy", "xz" or "yz" (default: the two axes along which the robot spreads most).
+    plane: "xy", "xz" or "yz" (default: the two axes along which the robot spreads most). ax: draw into
+    these matplotlib axes (e.g. to put several robots side by side, as Fig. 10.2 does) instead of a new
+    figure; the axes' figure is returned.
     """
     from matplotlib.patches import Circle, FancyArrowPatch, Polygon
 
@@ -253,8 +255,8 @@ def morphology(robot, plane: str | None = None, faces: bool = True, title: str |
     depth = 3 - a - b
     scene = Scene.from_robot(robot)
     corners = scene.corners(0)
-    fig = _figure(figsize=(6, 5))
-    ax = fig.subplots()
+    if ax is None:
+        ax = _figure(figsize=(6, 5)).subplots()
     side = float(scene.sides.max())
     flat, near = scene.positions[0][:, [a, b]], scene.positions[0][:, depth]
     # Farthest modules first, so that nearer ones cover them; a covered module gets no labels.
@@ -294,7 +296,7 @@ def morphology(robot, plane: str | None = None, faces: bool = True, title: str |
            aspect="equal", xlabel="xyz"[a] + " [m]", ylabel="xyz"[b] + " [m]")
     ax.set_title(title or f"{len(robot.modules)} modules, {len(osc)} oscillators, {len(robot.links)} links "
                  f"(seen along {'xyz'[depth]})", fontsize=10)
-    return fig
+    return ax.figure
 
 
 def _face_numbers(ax, scene, m, a, b, depth, root):
