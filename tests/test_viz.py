@@ -26,6 +26,13 @@ def test_cube_corners_and_faces_follow_fig_11_2():
     assert np.allclose(faces, 0.05 * nb.geometry.FACE_NORMALS)
 
 
+def test_robot_centre_of_mass_weighs_the_modules():
+    r = nb.Robot()
+    r.add_module(position=(0, 0, 0), mass=1.0)
+    r.add_module(position=(1, 0, 0), mass=3.0)
+    assert np.allclose(Scene.from_robot(r).com[0], [0.75, 0, 0])
+
+
 def test_joints_sit_between_docked_modules():
     robot = nb.structures.snake(3)
     s = Scene.from_robot(robot)

@@ -151,12 +151,10 @@ def frequency_vs_drive(*sweeps, titles=None):
 def trajectory_views(traj, modules: bool = False, title: str | None = None):
     """Fig. 10.3: the centre of mass's path seen from above (x-y) and from the side (x-z), with the robot's
     outline at the start (grey) and the end (blue); modules=True also draws each module's path."""
-    com = np.asarray(traj.com, float)
-    if len(com) == 0:
-        raise ValueError("the trajectory has no sample")
     from .scene import Scene
 
-    scene = Scene.from_trajectory(traj)
+    scene = Scene.from_trajectory(traj)  # the samples before any non-finite one
+    com = scene.com
     lo, hi = scene.bounds(seabed=False)
     extent = np.maximum(hi - lo, 0.3 * (hi - lo).max())
     fig = _figure(figsize=(8, 1.2 + 6.5 * (extent[1] + extent[2]) / (extent[0] + extent[1] + extent[2])))
@@ -171,7 +169,7 @@ def trajectory_views(traj, modules: bool = False, title: str | None = None):
                 ax.plot(scene.positions[:, m, a], scene.positions[:, m, b], lw=0.6, color="0.5", alpha=0.6)
         ax.plot(com[:, a], com[:, b], color=style.PATH, lw=1.6, label="centre of mass")
         ax.plot(com[0, a], com[0, b], "o", color=style.PATH, ms=5, mfc="white", label="start")
-        ax.plot(scene.com[-1, a], scene.com[-1, b], "o", color=style.PATH, ms=5, label="end")
+        ax.plot(com[-1, a], com[-1, b], "o", color=style.PATH, ms=5, label="end")
         if b == 2 and scene.seabed_z is not None and com[:, 2].min() - scene.seabed_z < 0.5:
             ax.axhline(scene.seabed_z, color=style.SEABED, lw=3, label="seabed")
         ax.set(ylabel="xyz"[b] + " [m]", aspect="equal")

@@ -57,7 +57,9 @@ class Scene:
         pos = np.array([m.position for m in robot.modules], dtype=float)[None]
         rot = rotations(np.array([m.orientation for m in robot.modules], dtype=float))[None]
         sides = np.array([m.side for m in robot.modules], dtype=float)
-        com = (pos[0] * sides[:, None] ** 3).sum(0, keepdims=True) / (sides**3).sum()
+        settings = _settings(settings)
+        mass = np.array([m.mass if m.mass is not None else settings.mass_for(m.side) for m in robot.modules])
+        com = (pos[0] * mass[:, None]).sum(0, keepdims=True) / mass.sum()
         return cls(np.zeros(1), pos, rot, sides, com, robot, _seabed(settings))
 
     @classmethod
@@ -142,9 +144,14 @@ class Scene:
         return np.array([lo, hi])
 
 
-def _seabed(settings):
+def _settings(settings):
     if settings is None:
         from ..settings import Settings
 
-        settings = Settings()
+        return Settings()
+    return settings
+
+
+def _seabed(settings):
+    settings = _settings(settings)
     return float(settings.seabed_z) if settings.seabed else None
