@@ -150,3 +150,12 @@ def test_a_broken_joint_loses_its_ring(traj):
 
     assert (rings(first), rings(last)) == (3, 2)
     assert "o1 (broken)" in last[5]["text"] and "o1" in first[5]["text"]
+
+
+def test_import_neubot_loads_no_plotting_library():
+    import subprocess
+    import sys
+
+    code = "import sys, neubot, neubot.viz; print(sorted(m for m in ('plotly', 'matplotlib') if m in sys.modules))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
