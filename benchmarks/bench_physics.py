@@ -15,8 +15,12 @@ REPEATS = 5
 
 
 def steps_per_second(n_modules: int) -> tuple[float, float]:
-    robot = nb.structures.snake(n_modules).with_controller(nb.SineController(amplitude=3.0, frequency=1.0,
-                                                                             phase_lag=2.5))
+    if n_modules == 1:
+        robot = nb.Robot()
+        robot.add_module()
+    else:
+        robot = nb.structures.snake(n_modules)
+    robot = robot.with_controller(nb.SineController(amplitude=3.0, frequency=1.0, phase_lag=2.5))
     best = float("inf")
     for _ in range(REPEATS):
         t0 = time.perf_counter()

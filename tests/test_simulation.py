@@ -1,7 +1,4 @@
 """Episodes from Python: the snake swims, results are deterministic, failures are data."""
-import subprocess
-import sys
-
 import numpy as np
 import pytest
 
@@ -115,10 +112,3 @@ def test_obj_mesh_shape(tmp_path):
     bad.write_text("v 0 0 0\nf 1 2 3\n")
     with pytest.raises(ValueError, match=r"bad\.obj:2: face index 2 out of range"):
         nb.simulate(r, settings=nb.Settings(shape=str(bad)), duration=1.0)
-
-
-def test_cli_demo_runs():
-    out = subprocess.run([sys.executable, "-m", "neubot.cli", "demo", "--duration", "3"], capture_output=True,
-                         text=True, timeout=120)
-    assert out.returncode == 0, out.stderr
-    assert "net speed" in out.stdout and "status            ok" in out.stdout

@@ -92,3 +92,14 @@ def test_failed_episode_scores_zero_whatever_the_fitness():
     genes = genome.random(np.random.default_rng(0))
     genome.settings = nb.Settings(max_angular_speed=1e-6)  # every module "spins": unstable at t = 1 s
     assert genome.evaluate(genes, lambda traj: 42.0) == 0.0
+
+
+def test_a_robot_that_breaks_apart_scores_zero_unless_allowed():
+    genome = nb.structures.genome(nb.structures.snake(3), duration=3.0)
+    genes = genome.random(np.random.default_rng(0))
+    weak = nb.Settings(joint_force_limit=1e-3)  # every joint breaks at once
+    genome.settings = weak
+    assert any(e.kind == "joint_broken" for e in genome.simulate(genes).events)
+    assert genome.evaluate(genes, lambda traj: 42.0) == 0.0
+    genome.keep_intact = False
+    assert genome.evaluate(genes, lambda traj: 42.0) == 42.0

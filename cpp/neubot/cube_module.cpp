@@ -2,6 +2,9 @@
 
 #include "neubot/faces.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace neubot {
 
 Module::Module(dWorldID world, const ModuleSpec& spec)
@@ -62,11 +65,17 @@ CubeModule::CubeModule(dWorldID world, dSpaceID space, const ModuleSpec& spec, d
     dSpaceSetCleanup(space_, 0);  // the geoms are destroyed by ~Module
     if (mesh) {
         geoms_.push_back(dCreateTriMesh(space_, mesh, nullptr, nullptr, nullptr));
+        dReal aabb[6];
+        dGeomGetAABB(geoms_.back(), aabb);  // not yet moved: in the module frame, about the centre
+        for (int k = 0; k < 3; ++k)
+            bounding_radius_ += std::max(aabb[2 * k] * aabb[2 * k], aabb[2 * k + 1] * aabb[2 * k + 1]);
+        bounding_radius_ = std::sqrt(bounding_radius_);
     } else {
         const double s = spec.side, a = box_ratio * spec.side;
         geoms_.push_back(dCreateBox(space_, s, a, a));
         geoms_.push_back(dCreateBox(space_, a, s, a));
         geoms_.push_back(dCreateBox(space_, a, a, s));
+        bounding_radius_ = 0.5 * std::sqrt(s * s + 2 * a * a);  // corner of one box
     }
     for (dGeomID g : geoms_) dGeomSetBody(g, body_);
 }

@@ -26,6 +26,8 @@ public:
     // The module's own collision space, holding its geoms (the World collides module spaces first, so
     // docked pairs are skipped before any of their geoms is looked at).
     dSpaceID space() const { return space_; }
+    // Radius of a sphere about the centre that holds the collision shape (a cheap first test).
+    double bounding_radius() const { return bounding_radius_; }
 
     // A face with a docked neighbour is out of the flow (ch. 6.3).
     void set_covered(int face, bool covered) { covered_[face] = covered; }
@@ -48,6 +50,7 @@ protected:
     std::vector<dGeomID> geoms_;
     double side_;
     double mass_;
+    double bounding_radius_ = 0.0;
     Eigen::Vector3d external_force_;
     Eigen::Vector3d external_torque_;
     std::array<bool, 6> covered_{};

@@ -168,6 +168,13 @@ void World::collide(dGeomID a, dGeomID b) {
     if (ia == ib) return;                                  // parts of one module (or two planes)
     if (ia >= 0 && ib >= 0 && docked(ia, ib)) return;      // docked faces touch by construction
     if (dGeomIsSpace(a) || dGeomIsSpace(b)) {              // a module's space: look at its geoms
+        if (ia >= 0 && ib >= 0) {                          // unless their bounding spheres are apart
+            const dReal* pa = dBodyGetPosition(modules_[ia]->body());
+            const dReal* pb = dBodyGetPosition(modules_[ib]->body());
+            const double r = modules_[ia]->bounding_radius() + modules_[ib]->bounding_radius();
+            const double dx = pa[0] - pb[0], dy = pa[1] - pb[1], dz = pa[2] - pb[2];
+            if (dx * dx + dy * dy + dz * dz > r * r) return;
+        }
         dSpaceCollide2(a, b, this, &World::near_callback);
         return;
     }

@@ -20,14 +20,17 @@ class RobotGenome(RealGenome):
     """A fixed-length real genome decoding to a Robot; `evaluate` simulates `settle + duration` seconds and
     gives the fitness the part after `settle` (thesis ch. 11.3: 5 s of stabilisation, then 30 s), sampled
     every `sample_every` s. An episode that ends early (NaN, unstable, stacked) scores 0, whatever the
-    fitness function."""
+    fitness function; so does, with keep_intact (the default), a robot that loses a joint (its force
+    passed jointForceLimit): the thesis is silent on it, but otherwise the GA learns to shed modules.
+    """
 
     def __init__(self, lower, upper, *, settings: Settings | None = None, duration: float = 30.0,
-                 settle: float = 0.0, sample_every: float = 1.0, **operators):
+                 settle: float = 0.0, sample_every: float = 1.0, keep_intact: bool = True, **operators):
         operators.setdefault("p_prune", 0.0)  # ch. 10.2: "the pruning operator is not useful and removed"
         super().__init__(lower, upper, **operators)
         self.settings = settings if settings is not None else Settings()
         self.duration, self.settle, self.sample_every = float(duration), float(settle), float(sample_every)
+        self.keep_intact = bool(keep_intact)
 
     def decode(self, genes):
         return self.robot(self.check(genes))
@@ -44,7 +47,7 @@ class RobotGenome(RealGenome):
 
     def evaluate(self, genes, fitness) -> float:
         traj = self.simulate(genes)
-        if not traj.ok:
+        if not traj.ok or (self.keep_intact and any(e.kind == "joint_broken" for e in traj.events)):
             return 0.0
         return float(fitness(traj.after(self.settle)))
 
