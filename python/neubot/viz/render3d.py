@@ -43,7 +43,7 @@ class Drawing:
             ax.plot(*scene.com.T, color=style.PATH, lw=1.5, label="centre of mass")
         (self.dot,) = ax.plot(*scene.com[0], "o", color=style.PATH, ms=3)
         ax.set(xlim=box[:, 0], ylim=box[:, 1], zlim=box[:, 2], xlabel="x [m]", ylabel="y [m]", zlabel="z [m]")
-        ax.set_box_aspect(box[1] - box[0])
+        ax.set_box_aspect(box[1] - box[0], zoom=1.15)  # mplot3d's default leaves wide margins
         ax.view_init(elev=25, azim=-60)
         self.update(0)
 

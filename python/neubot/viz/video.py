@@ -66,6 +66,7 @@ def save_video(trajectory, path, fps: int = 20, speed: float = 1.0, size=(6.4, 4
     from .render3d import Drawing
 
     fig = Figure(figsize=size, dpi=dpi)
+    fig.subplots_adjust(left=0, right=0.92, bottom=0.03, top=0.94)
     drawing = Drawing(fig.add_subplot(projection="3d"), scene)
     writer = _writer(suffix, int(fps))
     path.parent.mkdir(parents=True, exist_ok=True)
