@@ -13,7 +13,6 @@ from dataclasses import dataclass, field
 from typing import Any, Callable
 
 import numpy as np
-from tqdm.auto import tqdm
 
 from .genome.base import Genome
 
@@ -45,6 +44,16 @@ class Individual:
     def phenotype(self):
         """The decoded object (e.g. a LeakyNetwork), built on each access."""
         return self.genome.decode(self.genes)
+
+    @property
+    def robot(self):
+        """The decoded Robot, for robot genomes (neubot.genome.robots)."""
+        from .robot import Robot
+
+        phenotype = self.phenotype
+        if not isinstance(phenotype, Robot):
+            raise AttributeError(f"this genome decodes to a {type(phenotype).__name__}, not a Robot")
+        return phenotype
 
 
 @dataclass
@@ -125,7 +134,9 @@ class GA:
             raise ValueError("generations must be >= 0")
         if not self.population:
             self.initialise()
-        bar = tqdm(range(generations), desc="GA", disable=not self.progress, leave=False)
+        from tqdm.auto import tqdm  # here, not at import: it costs a fifth of a second to load
+
+        bar = tqdm(range(generations), desc="GA", disable=not self.progress)
         for _ in bar:
             self._keep_best(self.population + self._evaluate_all(self._offspring()))
             self.generation += 1
