@@ -139,7 +139,8 @@ def _camera(scene: Scene, box: np.ndarray) -> dict:
     mid, scale = box.mean(0), (box[1] - box[0]).max()
     lo, hi = scene.bounds(seabed=False)
     centre = ((lo + hi) / 2 - mid) / scale      # plotly's camera works in the box's normalised coordinates
-    reach = max(float((hi - lo).max()) / scale, 0.15)
+    robot = float(np.ptp(scene.corners(0).reshape(-1, 3), axis=0).max())
+    reach = max(float((hi - lo).max()), 1.8 * robot) / scale
     eye = centre + 3.0 * reach * np.array([0.55, -0.7, 0.45])
     return dict(center=dict(zip("xyz", centre)), eye=dict(zip("xyz", eye)))
 
