@@ -68,11 +68,16 @@ def swimming_pictures(out: Path) -> None:
         print("  (no Chromium: skipping the viewer's picture)")
         return
     html = out / "snake_view.html"
-    traj.show(t=traj.t[-1], autoplay=False).save_html(html)
+    traj.after(15.0).show(t=traj.t[-1], autoplay=False).save_html(html)  # the last 5 s: a closer view
     try:
-        browser.screenshot(html, out / "viewer_snake.png", size=(1000, 700))
+        png = browser.screenshot(html, out / "viewer_snake.png", size=(1000, 700))
     finally:
         html.unlink()
+    from PIL import Image, ImageOps
+
+    with Image.open(png) as im:  # headless Chromium's viewport is shorter than its window: trim the blank
+        shot = im.convert("RGB")
+    ImageOps.expand(shot.crop(ImageOps.invert(shot).getbbox()), border=10, fill="white").save(png)
     print("  viewer_snake.png")
 
 
