@@ -49,7 +49,9 @@ def frame_indices(t: np.ndarray, fps: int, speed: float) -> np.ndarray:
 def save_video(trajectory, path, fps: int = 20, speed: float = 1.0, size=(6.4, 4.8), dpi: int = 100):
     """Write `trajectory` as a video, the format chosen by the extension of `path` (.gif or .mp4).
 
-    speed: x real time; each frame shows the sample nearest its time. The file appears whole or not at all.
+    speed: x real time; each frame shows the sample nearest its time, so simulate with sample_every at most
+    speed / fps for smooth motion (a GA's 1 s samples make a jerky film). The file appears whole or not at
+    all.
     """
     path = Path(path)
     suffix = path.suffix.lower()
