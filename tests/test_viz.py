@@ -119,6 +119,8 @@ def test_oscillator_plots():
 
 def test_robot_and_trajectory_plots(traj):
     assert len(plots.trajectory_views(traj, modules=True).axes) == 2
+    with pytest.raises(ValueError, match="no neural outputs"):
+        plots.neural_outputs(traj)  # a sine controller has no oscillators
     assert len(plots.morphology(nb.structures.snake(4)).axes) == 1
     with pytest.raises(ValueError, match="plane"):
         plots.morphology(nb.structures.snake(4), plane="xx")

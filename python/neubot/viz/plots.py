@@ -77,6 +77,9 @@ def neural_outputs(outputs, t=None, dt=None, labels=None, title: str | None = No
 
     outputs: (samples, oscillators), or a Trajectory (its `neural` array and times)."""
     if hasattr(outputs, "neural") and hasattr(outputs, "t"):
+        if np.size(outputs.neural) == 0:
+            raise ValueError("the trajectory has no neural outputs: its controller has no oscillators "
+                             "(a CpgController has)")
         t, outputs = outputs.t, outputs.neural
     y = np.asarray(outputs, float)
     if y.ndim == 1:
