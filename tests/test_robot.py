@@ -90,6 +90,13 @@ def test_bad_json_names_file_and_line(tmp_path):
         nb.Robot.load(f)
 
 
+def test_links_must_join_oscillators():
+    r = nb.structures.snake(3)
+    r.links = [(0, 2)]  # two actuated joints: oscillators 0 and 1 only
+    with pytest.raises(ValueError, match=r"link \(0, 2\) does not join two of the 2 oscillators"):
+        r.validate()
+
+
 def test_with_controller_leaves_original_alone():
     r = nb.structures.snake(3)
     r2 = r.with_controller(nb.SineController())

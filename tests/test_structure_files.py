@@ -8,6 +8,7 @@ import neubot as nb
 def test_a2_round_trip(tmp_path):
     r = nb.structures.snake(5)
     r.joints[2].actuated = False
+    r.links = [(0, 1), (1, 2)]  # three oscillators left
     path = r.save(tmp_path / "snake.txt")
     back = nb.Robot.load(path)
     assert [(j.parent, j.parent_face, j.child, j.child_face, j.actuated) for j in back.joints] == \

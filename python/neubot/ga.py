@@ -134,7 +134,7 @@ class GA:
             raise ValueError("generations must be >= 0")
         if not self.population:
             self.initialise()
-        from tqdm.auto import tqdm  # here, not at import: it costs a fifth of a second to load
+        from tqdm import tqdm  # here, not at import. (tqdm.auto wants ipywidgets in notebooks, and warns)
 
         bar = tqdm(range(generations), desc="GA", disable=not self.progress)
         for _ in bar:

@@ -205,6 +205,11 @@ class Robot:
             raise ValueError("the joints form a cycle: a Neubot robot is a tree (thesis 11.5)")
         for k, j in enumerate(self.joints):
             self._check_faces_meet(k, j)
+        n_osc = len(self.actuated_joints)
+        for a, b in self.links:
+            if not (0 <= a < n_osc and 0 <= b < n_osc) or a == b:
+                raise ValueError(f"link ({a}, {b}) does not join two of the {n_osc} oscillators "
+                                 "(one per actuated joint, in joint order)")
         if not allow_overlap:
             pairs = self.overlaps(settings)
             if pairs:
