@@ -59,6 +59,15 @@ void check_spec(const EpisodeSpec& spec) {
 
 World::World(const EpisodeSpec& spec) : spec_(spec) {
     check_spec(spec_);
+    try {
+        build();
+    } catch (...) {  // a spec that fails half-way (e.g. a bad controller) must not leak the ODE objects
+        release();
+        throw;
+    }
+}
+
+void World::build() {
     const PhysicsSettings& s = spec_.settings;
     water_ = WaterParams{s.rho, s.g, s.c_d, s.c_t};
 
@@ -108,14 +117,22 @@ World::World(const EpisodeSpec& spec) : spec_(spec) {
     guard_every_steps_ = std::max(1L, std::lround(s.guard_interval / s.dt));
 }
 
-World::~World() {
+World::~World() { release(); }
+
+void World::release() {
     modules_.clear();  // geoms and bodies first, then what they point into
     for (dTriMeshDataID d : meshes_) dGeomTriMeshDataDestroy(d);
+    meshes_.clear();
     if (seabed_) dGeomDestroy(seabed_);
     if (contacts_) dJointGroupDestroy(contacts_);
     if (space_) dSpaceDestroy(space_);
-    if (world_) dWorldDestroy(world_);
+    if (world_) dWorldDestroy(world_);  // also destroys the joints
     if (threading_) dThreadingFreeImplementation(threading_);
+    seabed_ = nullptr;
+    contacts_ = nullptr;
+    space_ = nullptr;
+    world_ = nullptr;
+    threading_ = nullptr;
 }
 
 void World::set_docked(int a, int b, bool on) {

@@ -61,6 +61,8 @@ private:
         bool broken = false;
     };
 
+    void build();
+    void release();
     static void near_callback(void* data, dGeomID a, dGeomID b);
     void collide(dGeomID a, dGeomID b);
     bool docked(int a, int b) const { return docked_[a * n_modules() + b] != 0; }

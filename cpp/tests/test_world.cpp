@@ -138,3 +138,15 @@ TEST(Episode, DeterministicAlsoOnThreads) {
         EXPECT_EQ(r.joint_angles, one.joint_angles);
     }
 }
+
+TEST(Episode, BadSpecsThrowCleanly) {
+    EpisodeSpec spec = bar(true);
+    spec.robot.controller.kind = "cpg";  // no network, no offsets: the controller cannot be built
+    EXPECT_THROW(run_episode(spec), std::invalid_argument);
+    spec = bar(true);
+    spec.robot.joints.push_back(JointSpec{0, 0, 1, 1, true});  // face 0 of module 0 holds two modules
+    EXPECT_THROW(run_episode(spec), std::invalid_argument);
+    spec = bar(true);
+    spec.robot.joints[0].child_face = 7;
+    EXPECT_THROW(run_episode(spec), std::invalid_argument);
+}
