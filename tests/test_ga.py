@@ -6,7 +6,7 @@ import pytest
 
 import neubot as nb
 from neubot import oscillators as osc
-from neubot.genome import Genome, RealGenome
+from neubot.genome import RealGenome
 
 
 def sphere(x):  # module-level so that process pools can pickle it

@@ -9,7 +9,6 @@ import math
 import os
 from functools import lru_cache
 
-import numpy as np
 
 from . import _core
 from .settings import Settings
