@@ -15,18 +15,17 @@ ALPHA = 1.0
 BETA = 0.3
 
 
-def _path(traj):
-    """(displacement, integrated_traj), or None for an episode that gets no score."""
-    if traj.status != "ok" or len(traj.t) < 2:
-        return None
-    com = np.asarray(traj.com, dtype=float)
-    return com[-1] - com[0], float(np.sum(np.linalg.norm(np.diff(com, axis=0), axis=1)))
-
-
 def integrated_traj(traj) -> float:
     """Length of the sampled centre-of-mass path [m]."""
     com = np.asarray(traj.com, dtype=float)
     return float(np.sum(np.linalg.norm(np.diff(com, axis=0), axis=1)))
+
+
+def _path(traj):
+    """(displacement, integrated_traj), or None for an episode that gets no score."""
+    if traj.status != "ok" or len(traj.t) < 2:
+        return None
+    return np.asarray(traj.com[-1], float) - np.asarray(traj.com[0], float), integrated_traj(traj)
 
 
 def generic(traj, alpha: float = ALPHA, beta: float = BETA) -> float:

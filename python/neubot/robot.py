@@ -102,7 +102,7 @@ class Robot:
             other = self.neighbour(m, f)
             if other is not None:
                 raise ValueError(f"module {m}, face {f}: already holds module {other}")
-        if self._connected(parent, child):
+        if _has_cycle(len(self.modules), self.joints + [Joint(parent, parent_face, child, child_face)]):
             raise ValueError(f"modules {parent} and {child} are already connected: a joint would close a cycle")
         p, c = self.modules[parent], self.modules[child]
         n_local = geo.FACE_NORMALS[parent_face]
@@ -158,19 +158,6 @@ class Robot:
         self._check_module(module, "module")
         return geo.face_towards(self.modules[module].orientation, direction)
 
-    def _connected(self, a: int, b: int) -> bool:
-        adj = {i: set() for i in range(len(self.modules))}
-        for j in self.joints:
-            adj[j.parent].add(j.child)
-            adj[j.child].add(j.parent)
-        seen, todo = {a}, [a]
-        while todo:
-            for n in adj[todo.pop()]:
-                if n not in seen:
-                    seen.add(n)
-                    todo.append(n)
-        return b in seen
-
     def _check_module(self, i, what):
         if not isinstance(i, (int, np.integer)) or not 0 <= i < len(self.modules):
             raise ValueError(f"{what} module {i!r} does not exist (the robot has {len(self.modules)} modules)")
@@ -201,7 +188,7 @@ class Robot:
             if j.parent == j.child:
                 raise ValueError(f"joint {k}: module {j.parent} is attached to itself")
             parent_of.setdefault(j.child, []).append(k)
-        if len(self.joints) >= len(self.modules) or self._has_cycle():
+        if _has_cycle(len(self.modules), self.joints):
             raise ValueError("the joints form a cycle: a Neubot robot is a tree (thesis 11.5)")
         for k, j in enumerate(self.joints):
             self._check_faces_meet(k, j)
@@ -216,22 +203,6 @@ class Robot:
                 a, b = pairs[0]
                 raise ValueError(f"modules {a} and {b} overlap (stacked at the same place); "
                                  f"{len(pairs)} overlapping pair(s) in all")
-
-    def _has_cycle(self) -> bool:
-        root = list(range(len(self.modules)))
-
-        def find(i):
-            while root[i] != i:
-                root[i] = root[root[i]]
-                i = root[i]
-            return i
-
-        for j in self.joints:
-            a, b = find(j.parent), find(j.child)
-            if a == b:
-                return True
-            root[a] = b
-        return False
 
     def _check_faces_meet(self, k, j):
         p, c = self.modules[j.parent], self.modules[j.child]
@@ -325,6 +296,24 @@ class Robot:
         from .viz import show
 
         return show(self, **options)
+
+
+def _has_cycle(n_modules: int, joints) -> bool:
+    """Whether the joints, as edges between modules, close a loop (union-find)."""
+    root = list(range(n_modules))
+
+    def find(i):
+        while root[i] != i:
+            root[i] = root[root[i]]
+            i = root[i]
+        return i
+
+    for j in joints:
+        a, b = find(j.parent), find(j.child)
+        if a == b:
+            return True
+        root[a] = b
+    return False
 
 
 def _unit_quaternion(q, what) -> tuple:
