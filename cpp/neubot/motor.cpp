@@ -11,8 +11,8 @@ PidMotor::PidMotor(dJointID hinge, const PhysicsSettings& s)
 
 double PidMotor::angle() const { return dJointGetHingeAngle(hinge_); }
 
-void PidMotor::drive(double setpoint) {
-    const double error = angle() - setpoint;
+void PidMotor::drive(double setpoint, double angle) {
+    const double error = angle - setpoint;
     integral_ += error * h_;
     const double stiffness = h_ * kp_ + kd_;
     if (stiffness <= 0) {  // no gains: a free hinge

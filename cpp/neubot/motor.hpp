@@ -23,8 +23,8 @@ namespace neubot {
 class PidMotor {
 public:
     PidMotor(dJointID hinge, const PhysicsSettings& s);
-    // Sets the motor for the coming step towards `setpoint` [rad].
-    void drive(double setpoint);
+    // Sets the motor for the coming step towards `setpoint` [rad], the joint being at `angle` (= angle()).
+    void drive(double setpoint, double angle);
     double angle() const;
 
 private:

@@ -251,7 +251,7 @@ void World::step() {
     for (std::size_t k = 0; k < motors_.size(); ++k) {
         if (joints_[motor_joint_[k]].broken) continue;
         if (!std::isfinite(setpoints_[k])) return end("nan", "controller gave a non-finite setpoint");
-        motors_[k].drive(setpoints_[k]);
+        motors_[k].drive(setpoints_[k], angles_[k]);
     }
 
     for (const auto& m : modules_) {
