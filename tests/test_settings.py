@@ -23,8 +23,8 @@ def test_thesis_grammar_and_names(tmp_path):
     f.write_text("#dt=0.005 a smaller step\n#c_D=1.2e0 drag\n#Neubot_MU=0.5\n#jointForceLimit=20 N\n"
                  "$shape=module.obj the mesh\nfree text line\n#KD=0.035\n")
     s = nb.Settings.load(f)
-    assert (s.dt, s.c_d, s.module_mu, s.joint_force_limit, s.kd, s.shape) == (0.005, 1.2, 0.5, 20, 0.035,
-                                                                              "module.obj")
+    assert (s.dt, s.c_d, s.module_mu, s.joint_force_limit, s.kd) == (0.005, 1.2, 0.5, 20, 0.035)
+    assert s.shape == str(tmp_path / "module.obj")  # a relative file is found beside the settings file
 
 
 def test_unknown_name_warns_with_file_and_line(tmp_path):
@@ -45,7 +45,7 @@ def test_bad_number_names_file_and_line(tmp_path):
 
 
 def test_save_load_round_trip(tmp_path):
-    s = nb.Settings(dt=0.004, module_mass=1.1, seabed=False, max_modules=9, shape="a.obj")
+    s = nb.Settings(dt=0.004, module_mass=1.1, seabed=False, max_modules=9, shape=str(tmp_path / "a.obj"))
     path = s.save(tmp_path / "out" / "settings.txt")
     with warnings.catch_warnings():
         warnings.simplefilter("error")

@@ -99,7 +99,10 @@ class Settings:
             text = path.read_text(encoding="utf-8")
         except OSError as e:
             raise OSError(f"{path}: cannot read the settings file ({e.strerror})") from e
-        return cls.parse(text, name=str(path))
+        settings = cls.parse(text, name=str(path))
+        if settings.shape and not Path(settings.shape).is_absolute():  # relative to the settings file
+            settings.shape = str(path.parent / settings.shape)
+        return settings
 
     @classmethod
     def parse(cls, text: str, name: str = "<settings>") -> "Settings":
