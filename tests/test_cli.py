@@ -30,6 +30,11 @@ def test_evolve_writes_what_it_found(tmp_path):
     assert abs(traj.speed_m_per_min - meta["speed_m_per_min"]) < 1e-12
     history = (tmp_path / "run" / "history.csv").read_text().splitlines()
     assert history[0] == "generation,best,mean" and len(history) == 3
+    # the same command with more generations continues the stored run
+    run("evolve", "--structure", "snake", "--generations", "2", "--population", "4", "--children", "2",
+        "--seed", "3", "--out", str(tmp_path / "run"))
+    assert len((tmp_path / "run" / "history.csv").read_text().splitlines()) == 4
+    assert nb.GA.resume(tmp_path / "run" / "ga.sqlite", progress=False).generation == 2
 
 
 def test_bad_file_is_an_error_message_not_a_traceback(tmp_path):

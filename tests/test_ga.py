@@ -89,3 +89,26 @@ def test_small_oscillator_run_improves():
     ga.run(15)
     assert np.all(np.diff(ga.history.best) >= 0) and ga.history.best[-1] > ga.history.best[0]
     assert isinstance(ga.best.phenotype, nb.LeakyNetwork)
+
+
+def test_a_stored_run_resumes_bit_for_bit(tmp_path):
+    genome = toy_genome()
+    whole = nb.GA(genome=genome, fitness=sphere, population=8, children=4, seed=7, progress=False)
+    whole.run(4)
+    path = tmp_path / "run.sqlite"
+    first = nb.GA(genome=genome, fitness=sphere, population=8, children=4, seed=7, progress=False,
+                  store=path)
+    first.run(2)
+    del first  # as if the process had died here
+    resumed = nb.GA.resume(path, progress=False)
+    assert resumed.generation == 2 and len(resumed.history.best) == 3
+    resumed.run(2)
+    assert np.array_equal(resumed.history.best, whole.history.best)
+    assert np.array_equal(resumed.history.mean, whole.history.mean)
+    assert np.array_equal(resumed.best.genes, whole.best.genes)
+    again = nb.GA.resume(path, progress=False)
+    assert again.generation == 4
+    with pytest.raises(ValueError, match="holds a run already"):
+        nb.GA(genome=genome, fitness=sphere, population=8, children=4, store=path)
+    with pytest.raises(FileNotFoundError, match="no such GA store"):
+        nb.GA.resume(tmp_path / "missing.sqlite")

@@ -58,7 +58,8 @@ def _evolve(args) -> int:
                                 args.population, args.children, args.seed, args.threads, settings, out=out)
     print(result.summary())
     _report(result.trajectory, 0.0)
-    print(f"wrote {out}/best_genes.json, best_robot.json, best_trajectory.npz and history.csv")
+    print(f"wrote {out}/best_genes.json, best_robot.json, best_trajectory.npz, history.csv and ga.sqlite "
+          f"(the same command with more --generations continues the run)")
     return 0
 
 

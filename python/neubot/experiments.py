@@ -61,15 +61,30 @@ def evolve(structure: str = "snake", controller: str = "cpg", fitness=1, generat
 
     fitness: a Table 10.1 number (1-5) or any callable f(trajectory) -> float. Evaluations run on
     `threads` threads (each episode releases the GIL); the result is the same for any thread count.
-    out: a folder to write best_genes.json, best_robot.json, best_trajectory.npz and history.csv into.
+    out: a folder to write best_genes.json, best_robot.json, best_trajectory.npz and history.csv into,
+    and the run itself (ga.sqlite, see neubot.store): run again with the same arguments, the evolution
+    continues from its last generation up to `generations` (a crash loses at most one generation).
     """
     fit = fitness_functions.TABLE_10_1[fitness] if isinstance(fitness, int) else fitness
     genome = make_genome(structure, controller, settings, max_range, duration)
+    label = {"structure": structure, "controller": controller, "fitness": getattr(fit, "__name__", repr(fit)),
+             "population": population, "children": children, "seed": seed, "max_range": max_range,
+             "duration": duration}
+    store = Path(out) / "ga.sqlite" if out is not None else None
     t0 = time.perf_counter()
     with ThreadPoolExecutor(max_workers=max(1, threads)) as pool:
-        ga = GA(genome=genome, fitness=fit, population=population, children=children, seed=seed,
-                executor=pool, progress=progress)
-        ga.run(generations)
+        if store is not None and store.exists():
+            ga = GA.resume(store, executor=pool, progress=progress)
+            if ga.store.load_setup().get("experiment") != label:
+                raise ValueError(f"{store} holds another experiment; choose another output folder")
+            if ga.generation > generations:
+                raise ValueError(f"{store} is at generation {ga.generation}, past the {generations} asked for")
+        else:
+            ga = GA(genome=genome, fitness=fit, population=population, children=children, seed=seed,
+                    executor=pool, progress=progress, store=store)
+            if store is not None:
+                ga.store.save_setup({"experiment": label})
+        ga.run(generations - ga.generation)
     seconds = time.perf_counter() - t0
     traj = genome.simulate(ga.best.genes)
     result = EvolutionResult(structure, controller, ga, traj, seconds, Path(out) if out is not None else None)

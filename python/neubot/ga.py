@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from concurrent.futures import Future
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
@@ -80,10 +81,13 @@ class GA:
     ProcessPoolExecutor, a dask.distributed Client, ...); genome and fitness must then be picklable.
     tournament: parents are the fittest of `tournament` individuals drawn at random (the thesis does not
     name its GALib selector; binary tournament is insensitive to the scale of the fitness products).
+    store: a path; after every generation the run is saved there (neubot.store.RunStore), and
+    GA.resume(path) continues it exactly. The file must not hold a run already.
     """
 
     def __init__(self, genome: Genome, fitness: Callable, population: int = 100, children: int = 50,
-                 seed: int | None = None, executor=None, tournament: int = 2, progress: bool = True):
+                 seed: int | None = None, executor=None, tournament: int = 2, progress: bool = True,
+                 store=None):
         if not isinstance(genome, Genome):
             raise TypeError("genome must be a neubot.genome.Genome")
         if not callable(fitness):
@@ -100,6 +104,41 @@ class GA:
         self.population: list[Individual] = []
         self.history = History()
         self.generation = 0
+        self.store = None
+        if store is not None:
+            from .store import RunStore
+
+            self.store = RunStore(store)
+            if self.store.generations():
+                raise ValueError(f"{store}: holds a run already; continue it with GA.resume({str(store)!r})")
+            self.store.save_setup({"genome": genome, "fitness": fitness, "population": self.population_size,
+                                   "children": self.children, "tournament": self.tournament})
+
+    @classmethod
+    def resume(cls, store, executor=None, progress: bool = True) -> "GA":
+        """The GA saved in `store`, at its last stored generation; run() continues it as if it had not
+        stopped (same random stream, same population)."""
+        from .store import RunStore
+
+        if not Path(store).exists():
+            raise FileNotFoundError(f"{store}: no such GA store")
+        saved = RunStore(store)
+        setup = saved.load_setup()
+        ga = cls(setup["genome"], setup["fitness"], setup["population"], setup["children"],
+                 executor=executor, tournament=setup["tournament"], progress=progress)
+        ga.generation, rng_state, population = saved.last_generation()
+        ga.rng.bit_generator.state = rng_state
+        ga.population = [Individual(g, f, ga.genome) for g, f in population]
+        best, mean = saved.history()
+        ga.history = History(np.array(best, dtype=float), np.array(mean, dtype=float))
+        ga.store = saved
+        return ga
+
+    def _checkpoint(self) -> None:
+        if self.store is not None:
+            self.store.save_generation(self.generation, float(self.history.best[-1]),
+                                       float(self.history.mean[-1]), self.rng.bit_generator.state,
+                                       [(ind.genes, ind.fitness) for ind in self.population])
 
     def _evaluate_all(self, genes: list) -> list[Individual]:
         futures = [self.executor.submit(_evaluate, self.genome, g, self.fitness) for g in genes]
@@ -127,6 +166,7 @@ class GA:
         """Create and evaluate the random initial population (run() calls it when needed)."""
         genes = [self.genome.random(self.rng) for _ in range(self.population_size)]
         self._keep_best(self._evaluate_all(genes))
+        self._checkpoint()
 
     def run(self, generations: int) -> Individual:
         """Run `generations` more generations (continuing any earlier run); returns the best individual."""
@@ -140,6 +180,7 @@ class GA:
         for _ in bar:
             self._keep_best(self.population + self._evaluate_all(self._offspring()))
             self.generation += 1
+            self._checkpoint()
             bar.set_postfix(best=f"{self.history.best[-1]:.4g}", mean=f"{self.history.mean[-1]:.4g}")
         return self.best
 
