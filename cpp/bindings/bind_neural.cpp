@@ -113,7 +113,8 @@ motoneurons = (left, right) names the pair whose rate difference is the output (
                     py::gil_scoped_release release;
                     x = run.record(duration, dt, every);
                 }
-                return matrix(std::move(x), py::ssize_t(x.size() / self.size()), self.size());
+                const auto rows = py::ssize_t(x.size() / self.size());  // before x is moved from
+                return matrix(std::move(x), rows, self.size());
             },
             py::arg("drive"), py::arg("duration"), py::arg("dt") = LeakyNetwork::kDefaultDt, py::arg("every") = 1,
             py::arg("initial") = py::none(), py::arg("seed") = 1,
@@ -152,7 +153,8 @@ small asymmetry drawn from `seed` (a symmetric network started exactly symmetric
                     py::gil_scoped_release release;
                     out = batch.record_output(duration, dt, every);
                 }
-                return matrix(std::move(out), py::ssize_t(out.size() / lanes), lanes);
+                const auto rows = py::ssize_t(out.size() / lanes);  // before out is moved from
+                return matrix(std::move(out), rows, lanes);
             },
             py::arg("drives"), py::arg("duration"), py::arg("dt") = LeakyNetwork::kDefaultDt, py::arg("every") = 1,
             py::arg("seed") = 1,
@@ -247,7 +249,8 @@ Coupled amplitude-controlled oscillators of thesis ch. 9.1, integrated by GSL (r
                     py::gil_scoped_release release;
                     out = o.simulate(xs, vs, duration, every, rtol, atol);
                 }
-                return matrix(std::move(out), py::ssize_t(out.size() / o.size()), o.size());
+                const auto rows = py::ssize_t(out.size() / o.size());  // before out is moved from
+                return matrix(std::move(out), rows, o.size());
             },
             py::arg("x"), py::arg("v"), py::arg("duration"), py::arg("every"), py::arg("rtol") = 1e-8,
             py::arg("atol") = 1e-10, "x sampled every `every` s from t = 0: shape (samples, size).")
