@@ -4,7 +4,8 @@
     .venv/bin/python examples/evolve_predefined.py all        # the four, one after the other
 
 The thesis ran 1000 generations of N = 100, C = 50; the default budget here (N = 40, C = 20, 40
-generations) takes minutes on 2 cores. Results go to runs/<structure>-cpg-seed<seed>/.
+generations) takes minutes on 2 cores. Results go to runs/<structure>-<controller>-f<fitness>-seed<seed>/;
+running the same command again continues a stored run.
 """
 from __future__ import annotations
 
@@ -30,7 +31,7 @@ def main(structure: str | None = None) -> None:
     for name in names:
         r = experiments.evolve(name, args.controller, args.fitness, args.generations, args.population,
                                args.children, args.seed, args.threads,
-                               out=f"runs/{name}-{args.controller}-seed{args.seed}")
+                               out=f"runs/{name}-{args.controller}-f{args.fitness}-seed{args.seed}")
         d = r.trajectory.displacement
         print(r.summary())
         print(f"   displacement {d.round(3)} m over {r.trajectory.duration:g} s, "
