@@ -27,6 +27,13 @@ def test_table_10_1_by_hand():
     assert nb.fitness.generic(TRAJ, alpha=2, beta=0) == pytest.approx(26)
 
 
+def test_functions_pickle_for_stores_and_process_pools():
+    import pickle
+
+    for f in nb.fitness.TABLE_10_1.values():
+        assert pickle.loads(pickle.dumps(f)) is f
+
+
 def test_failed_episodes_score_zero():
     for status in ("nan", "unstable", "stacked"):
         for f in nb.fitness.TABLE_10_1.values():

@@ -37,26 +37,30 @@ def generic(traj, alpha: float = ALPHA, beta: float = BETA) -> float:
     return float(alpha * np.linalg.norm(d) + beta * length)
 
 
-def _favour(axis: int):
+def _favour(traj, axis: int, alpha: float, beta: float) -> float:
+    """alpha d_axis^2 - beta integrated_traj - the squares of the other two axes, as printed in Table 10.1."""
+    p = _path(traj)
+    if p is None:
+        return 0.0
+    d, length = p
     others = [k for k in range(3) if k != axis]
-    name = "xyz"[axis]
-
-    def favour(traj, alpha: float = ALPHA, beta: float = BETA) -> float:
-        p = _path(traj)
-        if p is None:
-            return 0.0
-        d, length = p
-        return float(alpha * d[axis] ** 2 - beta * length - d[others[0]] ** 2 - d[others[1]] ** 2)
-
-    favour.__name__ = f"favour_{name}"
-    favour.__doc__ = (f"Nos. 2-4 (here {name}): alpha {name}^2 - beta integrated_traj - the squares of the "
-                      "other two axes, as printed in Table 10.1.")
-    return favour
+    return float(alpha * d[axis] ** 2 - beta * length - d[others[0]] ** 2 - d[others[1]] ** 2)
 
 
-favour_x = _favour(0)
-favour_y = _favour(1)
-favour_z = _favour(2)
+# Module-level functions (not closures), so that they pickle: GA stores and process pools need that.
+def favour_x(traj, alpha: float = ALPHA, beta: float = BETA) -> float:
+    """No. 2: alpha x^2 - beta integrated_traj - y^2 - z^2."""
+    return _favour(traj, 0, alpha, beta)
+
+
+def favour_y(traj, alpha: float = ALPHA, beta: float = BETA) -> float:
+    """No. 3: alpha y^2 - beta integrated_traj - x^2 - z^2."""
+    return _favour(traj, 1, alpha, beta)
+
+
+def favour_z(traj, alpha: float = ALPHA, beta: float = BETA) -> float:
+    """No. 4: alpha z^2 - beta integrated_traj - x^2 - y^2."""
+    return _favour(traj, 2, alpha, beta)
 
 
 def favour_xy_plane(traj) -> float:
