@@ -110,5 +110,7 @@ def test_a_stored_run_resumes_bit_for_bit(tmp_path):
     assert again.generation == 4
     with pytest.raises(ValueError, match="holds a run already"):
         nb.GA(genome=genome, fitness=sphere, population=8, children=4, store=path)
+    with pytest.raises(TypeError, match="fitness cannot be stored"):
+        nb.GA(genome=genome, fitness=lambda x: 0.0, population=8, children=4, store=tmp_path / "other.sqlite")
     with pytest.raises(FileNotFoundError, match="no such GA store"):
         nb.GA.resume(tmp_path / "missing.sqlite")

@@ -39,9 +39,15 @@ class RunStore:
         return self._db.execute("SELECT COUNT(*) FROM generations").fetchone()[0]
 
     def save_setup(self, setup: dict) -> None:
+        rows = []
+        for k, v in setup.items():
+            try:
+                rows.append((k, pickle.dumps(v)))
+            except (pickle.PicklingError, AttributeError, TypeError) as e:
+                raise TypeError(f"{self.path}: the run's {k} cannot be stored ({e}); define it at module level "
+                                "(not as a lambda or a local function), or run the GA without a store") from None
         with self._db:
-            self._db.executemany("INSERT OR REPLACE INTO setup VALUES (?, ?)",
-                                 [(k, pickle.dumps(v)) for k, v in setup.items()])
+            self._db.executemany("INSERT OR REPLACE INTO setup VALUES (?, ?)", rows)
 
     def load_setup(self) -> dict:
         return {k: pickle.loads(v) for k, v in self._db.execute("SELECT key, value FROM setup")}
