@@ -87,19 +87,19 @@ def test_sine_genome_evolves_the_baseline():
     assert ga.best.fitness == pytest.approx(genome.evaluate(ga.best.genes, nb.fitness.generic))
 
 
-def test_failed_episode_scores_zero_whatever_the_fitness():
+def test_failed_episode_ranks_last_whatever_the_fitness():
     genome = nb.structures.genome(nb.structures.snake(3), duration=2.0)
     genes = genome.random(np.random.default_rng(0))
     genome.settings = nb.Settings(max_angular_speed=1e-6)  # every module "spins": unstable at t = 1 s
-    assert genome.evaluate(genes, lambda traj: 42.0) == 0.0
+    assert genome.evaluate(genes, lambda traj: 42.0) == -np.inf
 
 
-def test_a_robot_that_breaks_apart_scores_zero_unless_allowed():
+def test_a_robot_that_breaks_apart_ranks_last_unless_allowed():
     genome = nb.structures.genome(nb.structures.snake(3), duration=3.0)
     genes = genome.random(np.random.default_rng(0))
     weak = nb.Settings(joint_force_limit=1e-3)  # every joint breaks at once
     genome.settings = weak
     assert any(e.kind == "joint_broken" for e in genome.simulate(genes).events)
-    assert genome.evaluate(genes, lambda traj: 42.0) == 0.0
+    assert genome.evaluate(genes, lambda traj: 42.0) == -np.inf
     genome.keep_intact = False
     assert genome.evaluate(genes, lambda traj: 42.0) == 42.0

@@ -29,7 +29,8 @@ class Trajectory:
     setpoints (S, J) the controller's target per joint, sensors {"depth": (S, M)} pressure sensors [m],
     neural (S, K) the controller's signals: for a CPG, each oscillator's output x(M_l) - x(M_r).
     status: "ok", or why the episode ended early: "nan", "unstable" (thesis 11.3), "stacked" (modules
-    overlapping at placement, nothing simulated). Fitness functions give such episodes 0.
+    overlapping at placement, nothing simulated). Fitness functions give such episodes 0, and robot
+    genomes rank them last.
     """
 
     t: np.ndarray

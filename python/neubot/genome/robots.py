@@ -6,6 +6,7 @@ RobotGenome does that part for every robot genome; subclasses only say how genes
 """
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 
 import numpy as np
@@ -19,10 +20,17 @@ from .real import RealGenome
 class RobotGenome(RealGenome):
     """A fixed-length real genome decoding to a Robot; `evaluate` simulates `settle + duration` seconds and
     gives the fitness the part after `settle` (thesis ch. 11.3: 5 s of stabilisation, then 30 s), sampled
-    every `sample_every` s. An episode that ends early (NaN, unstable, stacked) scores 0, whatever the
-    fitness function; so does, with keep_intact (the default), a robot that loses a joint (its force
-    passed jointForceLimit): the thesis is silent on it, but otherwise the GA learns to shed modules.
+    every `sample_every` s.
+
+    An episode that ends early (NaN, unstable, stacked) ranks below every episode that ran, whatever the
+    fitness function: it scores -inf (the GA never prefers it; its history leaves it out). The thesis
+    gives such robots 0, which is the same with its distance fitness (never negative) but would reward
+    failing under Table 10.1's nos. 2-4, which are negative for most robots. With keep_intact (the
+    default) a robot that loses a joint (its force passed jointForceLimit) counts as failed too: the
+    thesis is silent on it, but otherwise the GA learns to shed modules.
     """
+
+    FAILED = -math.inf
 
     def __init__(self, lower, upper, *, settings: Settings | None = None, duration: float = 30.0,
                  settle: float = 0.0, sample_every: float = 1.0, keep_intact: bool = True, **operators):
@@ -48,7 +56,7 @@ class RobotGenome(RealGenome):
     def evaluate(self, genes, fitness) -> float:
         traj = self.simulate(genes)
         if not traj.ok or (self.keep_intact and any(e.kind == "joint_broken" for e in traj.events)):
-            return 0.0
+            return self.FAILED
         return float(fitness(traj.after(self.settle)))
 
 
