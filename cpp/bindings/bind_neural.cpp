@@ -82,6 +82,15 @@ LeakyNetwork prepared(const LeakyNetwork& self, const Array& drive, const py::ob
     return run;
 }
 
+// A prepared copy of `self` run by `record` (one of LeakyNetwork's recorders) with the GIL released.
+template <class Record>
+std::vector<double> recorded(const LeakyNetwork& self, const Array& drive, const py::object& initial,
+                             std::uint64_t seed, Record record) {
+    LeakyNetwork run = prepared(self, drive, initial, seed);
+    py::gil_scoped_release release;
+    return record(run);
+}
+
 }  // namespace
 
 void bind_neural(py::module_& m) {
@@ -107,12 +116,9 @@ motoneurons = (left, right) names the pair whose rate difference is the output (
             "simulate",
             [](const LeakyNetwork& self, const Array& drive, double duration, double dt, int every,
                const py::object& initial, std::uint64_t seed) {
-                LeakyNetwork run = prepared(self, drive, initial, seed);
-                std::vector<double> x;
-                {
-                    py::gil_scoped_release release;
-                    x = run.record(duration, dt, every);
-                }
+                std::vector<double> x = recorded(self, drive, initial, seed, [&](LeakyNetwork& run) {
+                    return run.record(duration, dt, every);
+                });
                 const auto rows = py::ssize_t(x.size() / self.size());  // before x is moved from
                 return matrix(std::move(x), rows, self.size());
             },
@@ -125,13 +131,9 @@ small asymmetry drawn from `seed` (a symmetric network started exactly symmetric
             "simulate_output",
             [](const LeakyNetwork& self, const Array& drive, double duration, double dt, int every,
                const py::object& initial, std::uint64_t seed) {
-                LeakyNetwork run = prepared(self, drive, initial, seed);
-                std::vector<double> out;
-                {
-                    py::gil_scoped_release release;
-                    out = run.record_output(duration, dt, every);
-                }
-                return to_array(out);
+                return to_array(recorded(self, drive, initial, seed, [&](LeakyNetwork& run) {
+                    return run.record_output(duration, dt, every);
+                }));
             },
             py::arg("drive"), py::arg("duration"), py::arg("dt") = LeakyNetwork::kDefaultDt, py::arg("every") = 1,
             py::arg("initial") = py::none(), py::arg("seed") = 1,

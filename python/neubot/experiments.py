@@ -66,7 +66,6 @@ def evolve(structure: str = "snake", controller: str = "cpg", fitness=1, generat
     continues from its last generation up to `generations` (a crash loses at most one generation).
     """
     fit = fitness_functions.TABLE_10_1[fitness] if isinstance(fitness, int) else fitness
-    genome = make_genome(structure, controller, settings, max_range, duration)
     label = {"structure": structure, "controller": controller, "fitness": getattr(fit, "__name__", repr(fit)),
              "population": population, "children": children, "seed": seed, "max_range": max_range,
              "duration": duration}
@@ -80,13 +79,14 @@ def evolve(structure: str = "snake", controller: str = "cpg", fitness=1, generat
             if ga.generation > generations:
                 raise ValueError(f"{store} is at generation {ga.generation}, past the {generations} asked for")
         else:
+            genome = make_genome(structure, controller, settings, max_range, duration)
             ga = GA(genome=genome, fitness=fit, population=population, children=children, seed=seed,
                     executor=pool, progress=progress, store=store)
             if store is not None:
                 ga.store.save_setup({"experiment": label})
         ga.run(generations - ga.generation)
     seconds = time.perf_counter() - t0
-    traj = genome.simulate(ga.best.genes)
+    traj = ga.genome.simulate(ga.best.genes)
     result = EvolutionResult(structure, controller, ga, traj, seconds, Path(out) if out is not None else None)
     if out is not None:
         save(result, fit)

@@ -15,6 +15,7 @@ import numpy as np
 from . import geometry as geo
 from ._io import write_text_atomic
 from .controllers import controller_from_dict
+from .spreading import check_links
 
 DEFAULT_SIDE = 0.1  # thesis: a cube module smaller than 1 dm^3
 
@@ -192,11 +193,7 @@ class Robot:
             raise ValueError("the joints form a cycle: a Neubot robot is a tree (thesis 11.5)")
         for k, j in enumerate(self.joints):
             self._check_faces_meet(k, j)
-        n_osc = len(self.actuated_joints)
-        for a, b in self.links:
-            if not (0 <= a < n_osc and 0 <= b < n_osc) or a == b:
-                raise ValueError(f"link ({a}, {b}) does not join two of the {n_osc} oscillators "
-                                 "(one per actuated joint, in joint order)")
+        check_links(len(self.actuated_joints), self.links)
         if not allow_overlap:
             pairs = self.overlaps(settings)
             if pairs:
@@ -206,11 +203,12 @@ class Robot:
 
     def _check_faces_meet(self, k, j):
         p, c = self.modules[j.parent], self.modules[j.child]
-        cp = np.asarray(p.position) + geo.face_normal_world(p.orientation, j.parent_face) * p.side / 2
-        cc = np.asarray(c.position) + geo.face_normal_world(c.orientation, j.child_face) * c.side / 2
+        np_ = geo.face_normal_world(p.orientation, j.parent_face)
+        nc = geo.face_normal_world(c.orientation, j.child_face)
+        cp = np.asarray(p.position) + np_ * p.side / 2
+        cc = np.asarray(c.position) + nc * c.side / 2
         tol = 0.01 * min(p.side, c.side)
-        normals = geo.face_normal_world(p.orientation, j.parent_face) @ geo.face_normal_world(c.orientation, j.child_face)
-        if np.linalg.norm(cp - cc) > tol or normals > -0.9999:
+        if np.linalg.norm(cp - cc) > tol or np_ @ nc > -0.9999:
             raise ValueError(f"joint {k}: module {j.parent} face {j.parent_face} and module {j.child} "
                              f"face {j.child_face} do not meet")
 

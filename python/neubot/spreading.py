@@ -40,12 +40,19 @@ def connection_classes(weights, mirror_half: int | None = None) -> list[list[tup
     return classes
 
 
-def link_distances(n_oscillators: int, links) -> np.ndarray:
-    """Hops between oscillators in the undirected link graph (a large number where unconnected)."""
-    adj = [[] for _ in range(n_oscillators)]
+def check_links(n_oscillators: int, links) -> None:
+    """Raise ValueError for a link that does not join two different oscillators among n_oscillators."""
     for a, b in links:
         if not (0 <= a < n_oscillators and 0 <= b < n_oscillators) or a == b:
-            raise ValueError(f"link ({a}, {b}) does not join two of the {n_oscillators} oscillators")
+            raise ValueError(f"link ({a}, {b}) does not join two of the {n_oscillators} oscillators "
+                             "(one per actuated joint, in joint order)")
+
+
+def link_distances(n_oscillators: int, links) -> np.ndarray:
+    """Hops between oscillators in the undirected link graph (a large number where unconnected)."""
+    check_links(n_oscillators, links)
+    adj = [[] for _ in range(n_oscillators)]
+    for a, b in links:
         adj[a].append(b)
         adj[b].append(a)
     far = np.iinfo(np.int32).max
