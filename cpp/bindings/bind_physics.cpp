@@ -89,11 +89,17 @@ void bind_physics(py::module_& m) {
         .def_readwrite("dt", &CpgSpec::dt)
         .def_readwrite("seed", &CpgSpec::seed);
 
+    py::class_<RotationSpec>(m, "RotationSpec")
+        .def(py::init<>())
+        .def_readwrite("speed", &RotationSpec::speed)
+        .def_readwrite("directions", &RotationSpec::directions);
+
     py::class_<ControllerSpec>(m, "ControllerSpec")
         .def(py::init<>())
         .def_readwrite("kind", &ControllerSpec::kind)
         .def_readwrite("sine", &ControllerSpec::sine)
-        .def_readwrite("cpg", &ControllerSpec::cpg);
+        .def_readwrite("cpg", &ControllerSpec::cpg)
+        .def_readwrite("rotation", &ControllerSpec::rotation);
 
     py::class_<MeshSpec>(m, "MeshSpec")
         .def(py::init<>())

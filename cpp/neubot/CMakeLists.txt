@@ -9,6 +9,7 @@ add_library(neubot_core STATIC
   motor.cpp
   controllers/sine_controller.cpp
   controllers/cpg_controller.cpp
+  controllers/rotation_controller.cpp
   controllers/make_controller.cpp
   world.cpp
   episode.cpp

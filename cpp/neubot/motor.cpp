@@ -1,5 +1,7 @@
 #include "neubot/motor.hpp"
 
+#include <cmath>
+
 namespace neubot {
 
 PidMotor::PidMotor(dJointID hinge, const PhysicsSettings& s)
@@ -9,9 +11,23 @@ PidMotor::PidMotor(dJointID hinge, const PhysicsSettings& s)
     dJointSetHingeParam(hinge_, dParamCFM, stiffness > 0 ? 1.0 / stiffness : 0.0);
 }
 
-double PidMotor::angle() const { return dJointGetHingeAngle(hinge_); }
+namespace {
+
+// A step turns a joint by far less than pi (the guards stop spins above max_angular_speed), so a jump of
+// the wrapped angle by more than pi is ODE wrapping it: a turn, whose sign the jump gives.
+long wraps(double before, double now) { return now - before > M_PI ? -1 : (now - before < -M_PI ? 1 : 0); }
+
+}  // namespace
+
+double PidMotor::angle() const {
+    const double raw = dJointGetHingeAngle(hinge_);
+    return raw + 2.0 * M_PI * static_cast<double>(turns_ + wraps(raw_, raw));
+}
 
 void PidMotor::drive(double setpoint, double angle) {
+    const double raw = dJointGetHingeAngle(hinge_);
+    turns_ += wraps(raw_, raw);
+    raw_ = raw;
     const double error = angle - setpoint;
     integral_ += error * h_;
     const double stiffness = h_ * kp_ + kd_;

@@ -84,10 +84,20 @@ struct CpgSpec {
     std::uint64_t seed = 0;          // the small asymmetry every episode starts from
 };
 
+// Continuous rotation (thesis ch. 11.6, type_osc 3): the setpoint of actuated joint k turns at
+// directions[k] * speed, so the PID makes the joint spin at that constant speed. Joints whose direction
+// is 0 are driven by the CPG of ControllerSpec::cpg instead (one oscillator each, in joint order): the
+// robots mixing oscillation and rotation that ch. 12 asks for.
+struct RotationSpec {
+    double speed = 0.8;              // [rad/s]
+    std::vector<int> directions;     // one per actuated joint: +1, -1, or 0 (oscillating)
+};
+
 struct ControllerSpec {
-    std::string kind = "none";       // "none" (hold 0), "sine" or "cpg"
+    std::string kind = "none";       // "none" (hold 0), "sine", "cpg" or "rotation"
     SineSpec sine;
     CpgSpec cpg;
+    RotationSpec rotation;
 };
 
 // A triangle mesh replacing the three boxes as collision shape (ch. 6.2), in module units

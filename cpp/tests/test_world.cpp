@@ -150,3 +150,29 @@ TEST(Episode, BadSpecsThrowCleanly) {
     spec.robot.joints[0].child_face = 7;
     EXPECT_THROW(run_episode(spec), std::invalid_argument);
 }
+
+TEST(Episode, RotatingJointTurnsPastPiAtConstantSpeed) {
+    EpisodeSpec spec = bar(true);
+    spec.robot.controller.kind = "rotation";
+    spec.robot.controller.rotation.speed = 1.0;
+    spec.robot.controller.rotation.directions = {-1};
+    spec.duration = 12.0;
+    spec.sample_every = 1.0;
+    const EpisodeResult r = run_episode(spec);
+    ASSERT_EQ(r.status, "ok");
+    // The angle is counted across turns (ODE's wraps at pi) and follows the ramp -t with a steady lag.
+    const std::size_t s = r.samples();
+    const double last = r.joint_angles[s - 1], before = r.joint_angles[s - 2];
+    EXPECT_LT(last, -2.0 * M_PI);
+    EXPECT_NEAR(last - before, -1.0, 1e-2);
+    for (std::size_t k = 1; k < s; ++k) EXPECT_LT(r.joint_angles[k], r.joint_angles[k - 1]);
+}
+
+TEST(Episode, RotationRefusesDirectionsThatDoNotFitTheJoints) {
+    EpisodeSpec spec = bar(true);
+    spec.robot.controller.kind = "rotation";
+    spec.robot.controller.rotation.directions = {1, 1};
+    EXPECT_THROW(run_episode(spec), std::invalid_argument);
+    spec.robot.controller.rotation.directions = {2};
+    EXPECT_THROW(run_episode(spec), std::invalid_argument);
+}

@@ -4,7 +4,7 @@ The pipeline: a Robot (plain data) -> simulate() (one C++ call) -> Trajectory (N
 -> a fitness function (any Python callable).
 """
 from . import fitness, structures
-from .controllers import CpgController, SineController
+from .controllers import CpgController, RotationController, SineController
 from .robot import Joint, Module, Robot
 from .settings import Settings
 from .simulation import simulate, simulate_many
@@ -13,7 +13,8 @@ from .trajectory import Event, Trajectory
 __version__ = "0.1.0"
 
 __all__ = [
-    "Settings", "Robot", "Module", "Joint", "SineController", "CpgController", "simulate", "simulate_many",
+    "Settings", "Robot", "Module", "Joint", "SineController", "CpgController", "RotationController", "simulate",
+    "simulate_many",
     "Trajectory", "Event", "structures", "fitness",
 ]
 
@@ -21,7 +22,7 @@ __all__ = [
 from ._core import Cpg, CpgCoupling, LeakyNetwork, NonlinearOscillators
 from . import genome, nonlinear, oscillators
 from .ga import GA
-from .genome import Genome, RealGenome
+from .genome import Genome, RealGenome, TreeGenome
 
 __all__ += ["LeakyNetwork", "NonlinearOscillators", "Cpg", "CpgCoupling", "GA", "Genome", "RealGenome",
-            "oscillators", "nonlinear", "genome"]
+            "TreeGenome", "oscillators", "nonlinear", "genome"]

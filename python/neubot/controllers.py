@@ -1,6 +1,7 @@
 """Controllers: plain data that the C++ core turns into setpoints for the actuated joints each step.
 
-A controller here is a description (it pickles and goes to JSON); the stepping happens in C++.
+A controller here is a description (it pickles and goes to JSON); the stepping happens in C++. Each one
+builds its own C++ spec (`to_spec`), so the simulation needs no list of kinds.
 """
 from __future__ import annotations
 
@@ -27,6 +28,17 @@ class SineController:
 
     def to_dict(self) -> dict:
         return {"kind": self.kind, **asdict(self)}
+
+    def to_spec(self, n_actuated: int, settings):
+        from . import _core
+
+        spec = _core.ControllerSpec()
+        spec.kind = "sine"
+        sine = _core.SineSpec()
+        for name in ("amplitude", "frequency", "phase_lag", "offset"):
+            setattr(sine, name, float(getattr(self, name)))
+        spec.sine = sine
+        return spec
 
 
 def _floats(x) -> tuple:
@@ -89,8 +101,100 @@ class CpgController:
                 d[k] = tuple(d[k])
         return cls(**d)
 
+    def cpg_spec(self, settings):
+        """The C++ CpgSpec (gain None: Settings.force)."""
+        from . import _core
 
-_KINDS = {"sine": SineController, "cpg": CpgController}
+        cpg = _core.CpgSpec()
+        cpg.tau, cpg.bias = list(self.tau), list(self.bias)
+        cpg.weights, cpg.drive_weights = list(self.weights), list(self.drive_weights)
+        cpg.n_drive = len(self.drive_weights) // len(self.tau)
+        cpg.motor_left, cpg.motor_right = self.motoneurons
+        cpg.couplings = [_core.CpgCoupling(*c) for c in self.couplings]
+        cpg.drive, cpg.offsets = list(self.drive), list(self.offsets)
+        cpg.gain = settings.force if self.gain is None else self.gain
+        cpg.dt, cpg.seed = self.dt, self.seed
+        return cpg
+
+    def to_spec(self, n_actuated: int, settings):
+        from . import _core
+
+        if self.n_oscillators != n_actuated:
+            raise ValueError(f"the CPG has {self.n_oscillators} oscillators for {n_actuated} actuated joints")
+        spec = _core.ControllerSpec()
+        spec.kind = "cpg"
+        spec.cpg = self.cpg_spec(settings)
+        return spec
+
+
+@dataclass(frozen=True)
+class RotationController:
+    """Continuous rotation (thesis ch. 11.6, Table A.4's type_osc 3): actuated joint k turns at constant
+    speed in the sense directions[k] (+1 or -1: the sign of its hinge angle), its setpoint advancing at
+    `speed` rad/s and its PID following. A joint whose direction is 0 oscillates instead, driven by `cpg`,
+    a CpgController with one oscillator per such joint in joint order: a robot mixing both kinds (ch. 12).
+
+    Speed, not torque: Table A.4 defines rot_vel as "the magnitude of the torque" (0.4 N m, applied in
+    opposite senses on the two modules) and then says it makes "0.8 ~ PI/4 / second"; the text of 11.6
+    speaks of "a controller which makes the motors turn at a given angular velocity", and the thesis found
+    that changing it changed the robot's speed. We drive a speed, through the same PID as oscillating
+    joints, so that one motor model serves both kinds of joint and the speed is what the genome's robot
+    gets whatever its size. Neither Table A.4 figure fixes it: measured here, 0.4 N m turns a lone pair
+    of modules at 25 rad/s relative to each other, while 0.8 rad/s moves evolved propellers at about
+    0.5 m/min. The default is one turn per second (2 pi rad/s).
+    """
+
+    directions: tuple
+    speed: float = 2.0 * np.pi
+    cpg: CpgController | None = None
+    kind = "rotation"
+
+    def __post_init__(self):
+        dirs = tuple(int(d) for d in self.directions)
+        if any(d not in (-1, 0, 1) for d in dirs) or any(d != float(e) for d, e in zip(dirs, self.directions)):
+            raise ValueError(f"directions must each be -1, 0 or 1, got {self.directions!r}")
+        object.__setattr__(self, "directions", dirs)
+        oscillating = dirs.count(0)
+        if oscillating and (self.cpg is None or self.cpg.n_oscillators != oscillating):
+            have = "no CPG" if self.cpg is None else f"a CPG of {self.cpg.n_oscillators} oscillators"
+            raise ValueError(f"{oscillating} joints have direction 0 (oscillating) but the controller has {have}")
+        if not oscillating and self.cpg is not None:
+            raise ValueError("a CPG is given but no joint has direction 0 (oscillating)")
+        if not (isinstance(self.speed, (int, float)) and np.isfinite(self.speed)):
+            raise ValueError(f"speed must be a finite number [rad/s], got {self.speed!r}")
+        object.__setattr__(self, "speed", float(self.speed))
+
+    def to_dict(self) -> dict:
+        return {"kind": self.kind, "directions": list(self.directions), "speed": self.speed,
+                "cpg": None if self.cpg is None else self.cpg.to_dict()}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "RotationController":
+        cpg = d.get("cpg")
+        if cpg is not None:
+            cpg = dict(cpg)
+            cpg.pop("kind", None)
+            cpg = CpgController.from_dict(cpg)
+        return cls(directions=tuple(d["directions"]), speed=d.get("speed", 2.0 * np.pi), cpg=cpg)
+
+    def to_spec(self, n_actuated: int, settings):
+        from . import _core
+
+        if len(self.directions) != n_actuated:
+            raise ValueError(f"the rotation controller has {len(self.directions)} directions for {n_actuated} "
+                             "actuated joints")
+        spec = _core.ControllerSpec()
+        spec.kind = "rotation"
+        rotation = _core.RotationSpec()
+        rotation.speed = self.speed
+        rotation.directions = list(self.directions)
+        spec.rotation = rotation
+        if self.cpg is not None:
+            spec.cpg = self.cpg.cpg_spec(settings)
+        return spec
+
+
+_KINDS = {"sine": SineController, "cpg": CpgController, "rotation": RotationController}
 
 
 def controller_from_dict(d: dict | None):

@@ -22,8 +22,9 @@ class EvolutionResult:
     controller: str
     ga: GA
     trajectory: object       # the best individual's full episode
-    seconds: float           # wall time of the run
+    seconds: float           # wall time of this call
     out: Path | None
+    generations_run: int = 0  # by this call (a continued run did the others before)
 
     @property
     def speed_m_per_min(self) -> float:
@@ -31,12 +32,12 @@ class EvolutionResult:
 
     @property
     def seconds_per_generation(self) -> float:
-        return self.seconds / max(1, self.ga.generation)
+        return self.seconds / max(1, self.generations_run)
 
     def summary(self) -> str:
         return (f"{self.structure} ({self.controller}): best fitness {self.ga.best.fitness:.3f}, "
-                f"{self.speed_m_per_min:.2f} m/min, status {self.trajectory.status}, "
-                f"{self.ga.generation} generations in {self.seconds:.0f} s "
+                f"{self.speed_m_per_min:.2f} m/min, status {self.trajectory.status}, generation "
+                f"{self.ga.generation}; this call ran {self.generations_run} generations in {self.seconds:.0f} s "
                 f"({self.seconds_per_generation:.2f} s/generation)")
 
 
@@ -72,22 +73,20 @@ def evolve(structure: str = "snake", controller: str = "cpg", fitness=1, generat
     store = Path(out) / "ga.sqlite" if out is not None else None
     t0 = time.perf_counter()
     with ThreadPoolExecutor(max_workers=max(1, threads)) as pool:
-        if store is not None and store.exists():
-            ga = GA.resume(store, executor=pool, progress=progress)
-            if ga.store.load_setup().get("experiment") != label:
-                raise ValueError(f"{store} holds another experiment; choose another output folder")
-            if ga.generation > generations:
-                raise ValueError(f"{store} is at generation {ga.generation}, past the {generations} asked for")
-        else:
+        def start():
             genome = make_genome(structure, controller, settings, max_range, duration)
-            ga = GA(genome=genome, fitness=fit, population=population, children=children, seed=seed,
-                    executor=pool, progress=progress, store=store)
-            if store is not None:
-                ga.store.save_setup({"experiment": label})
+            return GA(genome=genome, fitness=fit, population=population, children=children, seed=seed,
+                      executor=pool, progress=progress, store=store)
+
+        ga = resume_or_start(store, {"experiment": label}, start, pool, progress)
+        if ga.generation > generations:
+            raise ValueError(f"{store} is at generation {ga.generation}, past the {generations} asked for")
+        start_generation = ga.generation
         ga.run(generations - ga.generation)
     seconds = time.perf_counter() - t0
     traj = ga.genome.simulate(ga.best.genes)
-    result = EvolutionResult(structure, controller, ga, traj, seconds, Path(out) if out is not None else None)
+    result = EvolutionResult(structure, controller, ga, traj, seconds, Path(out) if out is not None else None,
+                             ga.generation - start_generation)
     if out is not None:
         save(result, fit)
     return result
@@ -105,6 +104,25 @@ def save(result: EvolutionResult, fitness) -> None:
     write_text_atomic(out / "best_genes.json", json.dumps(meta, indent=1))
     best.phenotype.save(out / "best_robot.json")
     result.trajectory.save(out / "best_trajectory.npz")
-    h = result.ga.history
-    write_text_atomic(out / "history.csv", "generation,best,mean\n" + "".join(
-        f"{k},{b!r},{m!r}\n" for k, (b, m) in enumerate(zip(h.best, h.mean))))
+    write_history(result.ga.history, out / "history.csv")
+
+
+def write_history(history, path) -> Path:
+    """Best and mean fitness per generation as CSV (plain numbers; generation 0: the first population)."""
+    return write_text_atomic(path, "generation,best,mean\n" + "".join(
+        f"{k},{float(b)!r},{float(m)!r}\n" for k, (b, m) in enumerate(zip(history.best, history.mean))))
+
+
+def resume_or_start(store, label: dict, start, executor, progress: bool) -> GA:
+    """The GA stored at `store`, continued (after checking that it holds the experiment `label`
+    describes), or a new one from start() when there is no store yet; a new store records `label`."""
+    if store is not None and Path(store).exists():
+        ga = GA.resume(store, executor=executor, progress=progress)
+        setup = ga.store.load_setup()
+        if any(setup.get(k) != v for k, v in label.items()):
+            raise ValueError(f"{store} holds another experiment; choose another output folder")
+        return ga
+    ga = start()
+    if ga.store is not None:
+        ga.store.save_setup(label)
+    return ga

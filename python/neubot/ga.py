@@ -1,9 +1,10 @@
-"""The genetic algorithm of thesis ch. 9.2.2 (Table 9.1), reused unchanged in ch. 10 and 11.
+"""The genetic algorithm of thesis ch. 9.2.2 (Table 9.1), reused unchanged in ch. 10 and 11 (11.2).
 
-Steady-state scheme: N individuals; each generation C children are made (two parents by tournament,
-the genome's crossover, then its mutation), evaluated, and the C worst of parents + children are dropped.
+Steady-state scheme: N individuals; each generation C children are made (two parents by selection, the
+genome's crossover, then its mutation), evaluated, and the C worst of parents + children are dropped.
 Everything random is drawn in this process from one seeded numpy Generator, and evaluations are
-collected in submission order, so a seed gives a bit-identical history whatever the executor.
+collected in submission order, so a seed gives a bit-identical history whatever the executor and however
+many workers it has.
 """
 from __future__ import annotations
 
@@ -15,7 +16,9 @@ from typing import Any, Callable
 
 import numpy as np
 
-from .genome.base import Genome
+from .genome.base import Genome, Outcome
+
+SELECTIONS = ("tournament", "roulette", "rank")
 
 
 class SerialExecutor:
@@ -30,16 +33,24 @@ class SerialExecutor:
         return future
 
 
-def _evaluate(genome: Genome, genes: Any, fitness: Callable) -> float:
+def _assess(genome: Genome, genes: Any, fitness: Callable) -> Outcome:
     """The unit of work sent to executors: module-level so that it pickles."""
-    return genome.evaluate(genes, fitness)
+    return genome.assess(genes, fitness)
 
 
 @dataclass(eq=False)
 class Individual:
+    """One evaluated gene set. id: its number in the run (0, 1, ... in order of creation); parents: the
+    ids it was made from; ops: the operators that made it; outcome: what its evaluation saw."""
+
     genes: Any
     fitness: float
     genome: Genome = field(repr=False)
+    id: int = -1
+    generation: int = 0
+    parents: tuple = ()
+    ops: tuple = ()
+    outcome: Outcome | None = field(default=None, repr=False)
 
     @property
     def phenotype(self):
@@ -69,25 +80,39 @@ class History:
         self.mean = np.append(self.mean, finite.mean() if finite.size else np.nan)
 
 
+def _saved(ind: Individual) -> dict:
+    """What the store keeps of a member of the population to rebuild it on resume."""
+    return {"genes": ind.genes, "fitness": ind.fitness, "id": ind.id, "generation": ind.generation,
+            "parents": ind.parents, "ops": ind.ops, "outcome": ind.outcome}
+
+
 def _rank_key(fitness: float) -> float:
     return fitness if math.isfinite(fitness) else -math.inf  # NaN or inf fitness: never selected first
 
 
 class GA:
-    """GA(genome, fitness, population=100, children=50, seed=None, executor=None, tournament=2, progress=True)
+    """GA(genome, fitness, population=100, children=50, seed=None, executor=None, selection="tournament",
+    tournament=2, progress=True, store=None)
 
     genome: a neubot.genome.Genome; fitness: any callable, given what genome.evaluate passes it (the
-    decoded phenotype by default). executor: anything with concurrent.futures' submit() (a
-    ProcessPoolExecutor, a dask.distributed Client, ...); genome and fitness must then be picklable.
-    tournament: parents are the fittest of `tournament` individuals drawn at random (the thesis does not
-    name its GALib selector; binary tournament is insensitive to the scale of the fitness products).
-    store: a path; after every generation the run is saved there (neubot.store.RunStore), and
-    GA.resume(path) continues it exactly. The file must not hold a run already.
+    decoded phenotype by default, the trajectory for robot genomes). executor: anything with
+    concurrent.futures' submit() (a ThreadPoolExecutor: robot episodes release the GIL; a
+    ProcessPoolExecutor; a dask.distributed Client for a cluster, which also runs again the episodes of a
+    worker that dies); genome and fitness must then be picklable.
+    selection: how parents are drawn.
+      "tournament"  the fittest of `tournament` individuals drawn at random (binary by default: it is
+                    insensitive to the scale of the fitness; ch. 9 and 10 do not name their GAlib selector)
+      "roulette"    ch. 11.2: p = fitness / sum of fitnesses (the text calls it "rank-proportional" but
+                    gives this fitness-proportional formula); negative and failed (-inf) fitnesses weigh 0,
+                    and when all weigh 0 the draw is uniform
+      "rank"        p proportional to the rank (N for the best, 1 for the worst): GAlib's rank selector
+    store: a path; after every generation the run is saved there (neubot.store.RunStore) with every
+    individual evaluated, and GA.resume(path) continues it exactly. The file must not hold a run already.
     """
 
     def __init__(self, genome: Genome, fitness: Callable, population: int = 100, children: int = 50,
                  seed: int | None = None, executor=None, tournament: int = 2, progress: bool = True,
-                 store=None):
+                 store=None, selection: str = "tournament"):
         if not isinstance(genome, Genome):
             raise TypeError("genome must be a neubot.genome.Genome")
         if not callable(fitness):
@@ -96,14 +121,17 @@ class GA:
             raise ValueError("need population >= 2 and children >= 1")
         if tournament < 1:
             raise ValueError("tournament size must be >= 1")
+        if selection not in SELECTIONS:
+            raise ValueError(f"selection must be one of {SELECTIONS}, got {selection!r}")
         self.genome, self.fitness = genome, fitness
         self.population_size, self.children = int(population), int(children)
-        self.tournament, self.progress = int(tournament), progress
+        self.tournament, self.progress, self.selection = int(tournament), progress, selection
         self.executor = executor if executor is not None else SerialExecutor()
         self.rng = np.random.default_rng(seed)
         self.population: list[Individual] = []
         self.history = History()
         self.generation = 0
+        self.evaluations = 0  # individuals evaluated so far; the next one gets this id
         self.store = None
         if store is not None:
             from .store import RunStore
@@ -112,7 +140,8 @@ class GA:
             if self.store.generations():
                 raise ValueError(f"{store}: holds a run already; continue it with GA.resume({str(store)!r})")
             self.store.save_setup({"genome": genome, "fitness": fitness, "population": self.population_size,
-                                   "children": self.children, "tournament": self.tournament})
+                                   "children": self.children, "tournament": self.tournament,
+                                   "selection": selection})
 
     @classmethod
     def resume(cls, store, executor=None, progress: bool = True) -> "GA":
@@ -125,35 +154,64 @@ class GA:
         saved = RunStore(store)
         setup = saved.load_setup()
         ga = cls(setup["genome"], setup["fitness"], setup["population"], setup["children"],
-                 executor=executor, tournament=setup["tournament"], progress=progress)
+                 executor=executor, tournament=setup["tournament"], progress=progress,
+                 selection=setup.get("selection", "tournament"))
         ga.generation, rng_state, population = saved.last_generation()
         ga.rng.bit_generator.state = rng_state
-        ga.population = [Individual(g, f, ga.genome) for g, f in population]
+        ga.population = [Individual(genome=ga.genome, **fields) for fields in population]
+        ga.evaluations = saved.evaluations()
         best, mean = saved.history()
         ga.history = History(np.array(best, dtype=float), np.array(mean, dtype=float))
         ga.store = saved
         return ga
 
-    def _checkpoint(self) -> None:
+    def _checkpoint(self, new: list[Individual]) -> None:
         if self.store is not None:
             self.store.save_generation(self.generation, float(self.history.best[-1]),
                                        float(self.history.mean[-1]), self.rng.bit_generator.state,
-                                       [(ind.genes, ind.fitness) for ind in self.population])
+                                       [_saved(ind) for ind in self.population],
+                                       [(ind, self.genome.to_json(ind.genes)) for ind in new])
 
-    def _evaluate_all(self, genes: list) -> list[Individual]:
-        futures = [self.executor.submit(_evaluate, self.genome, g, self.fitness) for g in genes]
-        return [Individual(g, float(f.result()), self.genome) for g, f in zip(genes, futures)]
+    def _evaluate_all(self, made: list[tuple[Any, tuple, tuple]]) -> list[Individual]:
+        """Evaluate (genes, parents, ops) triples through the executor; Individuals in submission order."""
+        futures = [self.executor.submit(_assess, self.genome, g, self.fitness) for g, _, _ in made]
+        out = []
+        for (genes, parents, ops), future in zip(made, futures):
+            outcome = future.result()
+            out.append(Individual(genes, float(outcome.fitness), self.genome, self.evaluations, self.generation,
+                                  parents, ops, outcome))
+            self.evaluations += 1
+        return out
 
-    def _select(self) -> Individual:
+    def _selection_weights(self) -> np.ndarray | None:
+        """Roulette or rank probabilities over the population (best first), None for a tournament."""
+        if self.selection == "tournament":
+            return None
+        if self.selection == "rank":
+            w = np.arange(len(self.population), 0, -1, dtype=float)
+        else:
+            f = np.array([_rank_key(ind.fitness) for ind in self.population])
+            w = np.where(np.isfinite(f) & (f > 0), f, 0.0)
+            if not w.sum() > 0:
+                w = np.ones(len(self.population))
+        return w / w.sum()
+
+    def _select(self, weights: np.ndarray | None) -> Individual:
+        if weights is not None:
+            return self.population[int(self.rng.choice(len(self.population), p=weights))]
         picks = self.rng.integers(len(self.population), size=self.tournament)
         return max((self.population[i] for i in picks), key=lambda ind: _rank_key(ind.fitness))
 
-    def _offspring(self) -> list:
+    def _offspring(self) -> list[tuple[Any, tuple, tuple]]:
+        """The children of this generation: (genes, parent ids, operator names)."""
+        weights = self._selection_weights()
         kids: list = []
         while len(kids) < self.children:
-            a, b = self._select(), self._select()
-            for child in self.genome.crossover(a.genes, b.genes, self.rng):
-                kids.append(self.genome.mutate(child, self.rng))
+            a, b = self._select(weights), self._select(weights)
+            ops: list = []
+            for child in self.genome.crossover(a.genes, b.genes, self.rng, ops=ops):
+                child_ops = list(ops)
+                kids.append((self.genome.mutate(child, self.rng, ops=child_ops), (a.id, b.id), tuple(child_ops)))
         return kids[: self.children]
 
     def _keep_best(self, individuals: list[Individual]) -> None:
@@ -164,9 +222,10 @@ class GA:
 
     def initialise(self) -> None:
         """Create and evaluate the random initial population (run() calls it when needed)."""
-        genes = [self.genome.random(self.rng) for _ in range(self.population_size)]
-        self._keep_best(self._evaluate_all(genes))
-        self._checkpoint()
+        made = [(self.genome.random(self.rng), (), ("random",)) for _ in range(self.population_size)]
+        new = self._evaluate_all(made)
+        self._keep_best(new)
+        self._checkpoint(new)
 
     def run(self, generations: int) -> Individual:
         """Run `generations` more generations (continuing any earlier run); returns the best individual."""
@@ -176,12 +235,24 @@ class GA:
             self.initialise()
         from tqdm import tqdm  # here, not at import. (tqdm.auto wants ipywidgets in notebooks, and warns)
 
-        bar = tqdm(range(generations), desc="GA", disable=not self.progress)
+        bar = tqdm(range(generations), desc="GA", unit="gen", disable=not self.progress)
         for _ in bar:
-            self._keep_best(self.population + self._evaluate_all(self._offspring()))
-            self.generation += 1
-            self._checkpoint()
-            bar.set_postfix(best=f"{self.history.best[-1]:.4g}", mean=f"{self.history.mean[-1]:.4g}")
+            before = (self.generation, self.evaluations, self.rng.bit_generator.state, self.population)
+            try:
+                self.generation += 1
+                new = self._evaluate_all(self._offspring())
+                self._keep_best(self.population + new)
+                self._checkpoint(new)
+            except BaseException:
+                # A generation that did not finish (a fitness raised, Ctrl-C, a lost executor) leaves no
+                # trace: run() again repeats it from the same random state, as a resume from the store would.
+                self.generation, self.evaluations, self.rng.bit_generator.state, self.population = before
+                if len(self.history.best) > self.generation + 1:
+                    self.history.best, self.history.mean = (self.history.best[:-1], self.history.mean[:-1])
+                raise
+            rate = bar.format_dict["n"] and self.children * bar.format_dict["n"] / bar.format_dict["elapsed"]
+            bar.set_postfix(best=f"{self.history.best[-1]:.4g}", mean=f"{self.history.mean[-1]:.4g}",
+                            evals_per_s=f"{rate:.1f}" if rate else "-")
         return self.best
 
     @property

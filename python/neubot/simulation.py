@@ -25,33 +25,11 @@ def _mesh(path: str, mtime_ns: int):
 
 
 def _controller_spec(controller, n_actuated: int, settings):
-    spec = _core.ControllerSpec()
-    kind = getattr(controller, "kind", None)
     if controller is None:
-        return spec
-    if kind == "sine":
-        spec.kind = "sine"
-        sine = _core.SineSpec()
-        for name in ("amplitude", "frequency", "phase_lag", "offset"):
-            setattr(sine, name, float(getattr(controller, name)))
-        spec.sine = sine
-        return spec
-    if kind == "cpg":
-        if controller.n_oscillators != n_actuated:
-            raise ValueError(f"the CPG has {controller.n_oscillators} oscillators for {n_actuated} actuated joints")
-        spec.kind = "cpg"
-        cpg = _core.CpgSpec()
-        cpg.tau, cpg.bias = list(controller.tau), list(controller.bias)
-        cpg.weights, cpg.drive_weights = list(controller.weights), list(controller.drive_weights)
-        cpg.n_drive = len(controller.drive_weights) // len(controller.tau)
-        cpg.motor_left, cpg.motor_right = controller.motoneurons
-        cpg.couplings = [_core.CpgCoupling(*c) for c in controller.couplings]
-        cpg.drive, cpg.offsets = list(controller.drive), list(controller.offsets)
-        cpg.gain = settings.force if controller.gain is None else controller.gain
-        cpg.dt, cpg.seed = controller.dt, controller.seed
-        spec.cpg = cpg
-        return spec
-    raise TypeError(f"{type(controller).__name__} is not a neubot controller")
+        return _core.ControllerSpec()  # "none": every joint holds its placement angle
+    if not hasattr(controller, "to_spec"):
+        raise TypeError(f"{type(controller).__name__} is not a neubot controller (it has no to_spec method)")
+    return controller.to_spec(n_actuated, settings)
 
 
 def episode_spec(robot, settings=None, duration=30.0, sample_every=1.0):

@@ -1,6 +1,7 @@
 """Genomes for the GA: the operators live on the genome object (DEAP-style), so the GA works unchanged
 for fixed-length real genomes (ch. 9, 10) and the tree genomes of ch. 11."""
-from .base import Genome
+from .base import Genome, Outcome
 from .real import RealGenome
+from .tree import TreeGenome
 
-__all__ = ["Genome", "RealGenome"]
+__all__ = ["Genome", "Outcome", "RealGenome", "TreeGenome"]

@@ -1,9 +1,22 @@
 """The interface every genome offers the GA (thesis ch. 9.2.2)."""
 from __future__ import annotations
 
+import json
+import math
+from dataclasses import dataclass
 from typing import Any, Callable
 
 import numpy as np
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What one evaluation gave: the fitness, and for robots what the episode did (for the run store)."""
+
+    fitness: float
+    status: str = "ok"             # the episode's status ("ok", "stacked", "nan", "unstable", "broken")
+    speed: float = math.nan        # net speed of the centre of mass over the evaluation [m/min]
+    modules: int = 0               # modules of the robot (0: not a robot)
 
 
 class Genome:
@@ -17,12 +30,14 @@ class Genome:
         """A new random gene set."""
         raise NotImplementedError
 
-    def crossover(self, a: Any, b: Any, rng: np.random.Generator) -> tuple[Any, Any]:
-        """Two children of parents a and b (the parents are not modified)."""
+    def crossover(self, a: Any, b: Any, rng: np.random.Generator, ops: list | None = None) -> tuple:
+        """One or two children of parents a and b (the parents are not modified). `ops`, when given, is a
+        list to append the names of the operators that acted to (the run store keeps them)."""
         raise NotImplementedError
 
-    def mutate(self, genes: Any, rng: np.random.Generator) -> Any:
-        """A mutated copy of genes (every variation operator other than crossover: mutation, pruning, ...)."""
+    def mutate(self, genes: Any, rng: np.random.Generator, ops: list | None = None) -> Any:
+        """A mutated copy of genes (every variation operator other than crossover: mutation, pruning, ...);
+        `ops` as for crossover."""
         raise NotImplementedError
 
     def decode(self, genes: Any) -> Any:
@@ -33,3 +48,11 @@ class Genome:
         """The fitness of genes. Robot genomes override this to simulate the robot first and give the
         trajectory to `fitness`; here the fitness reads the phenotype directly."""
         return float(fitness(self.decode(genes)))
+
+    def assess(self, genes: Any, fitness: Callable[[Any], float]) -> Outcome:
+        """The fitness of genes and what else the evaluation saw (the GA calls this)."""
+        return Outcome(self.evaluate(genes, fitness))
+
+    def to_json(self, genes: Any) -> str:
+        """Genes as JSON, for the run store (arrays as lists)."""
+        return json.dumps(np.asarray(genes).tolist() if isinstance(genes, np.ndarray) else genes)

@@ -58,18 +58,23 @@ class RealGenome(Genome):
     def random(self, rng: np.random.Generator) -> np.ndarray:
         return rng.uniform(self.lower, self.upper)
 
-    def crossover(self, a, b, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    def crossover(self, a, b, rng: np.random.Generator, ops: list | None = None) -> tuple[np.ndarray, np.ndarray]:
         a, b = self.check(a), self.check(b)
         swap = rng.random(self.size) < self.p_crossover
+        if ops is not None and swap.any():
+            ops.append("crossover")
         return np.where(swap, b, a), np.where(swap, a, b)
 
-    def mutate(self, genes, rng: np.random.Generator) -> np.ndarray:
+    def mutate(self, genes, rng: np.random.Generator, ops: list | None = None) -> np.ndarray:
         g = self.check(genes).copy()
         hit = rng.random(self.size) < self.p_mutation
         step = rng.normal(0.0, self.sigma * (self.upper - self.lower))
         g[hit] += step[hit]
         np.clip(g, self.lower, self.upper, out=g)
-        g[self.prunable & (rng.random(self.size) < self.p_prune)] = 0.0
+        pruned = self.prunable & (rng.random(self.size) < self.p_prune)
+        g[pruned] = 0.0
+        if ops is not None:
+            ops.extend(name for name, done in (("gaussian", hit.any()), ("prune", pruned.any())) if done)
         return g
 
     def decode(self, genes):

@@ -1,8 +1,10 @@
 """Genomes whose phenotype is a robot: evaluating one means simulating it, then scoring the trajectory.
 
-RobotGenome does that part for every robot genome; subclasses only say how genes become a Robot.
+SimulatedRobot does that part for every robot genome; subclasses only say how genes become a Robot.
+  RobotGenome      a fixed-length real genome decoding to a robot; its subclasses:
   CpgRobotGenome   thesis ch. 10.3: coupled oscillators on a predefined structure.
   SineRobotGenome  thesis ch. 8: the sine baseline (amplitude, frequency, phase lag).
+  TreeGenome       thesis ch. 11 (neubot.genome.tree): body and brain together.
 """
 from __future__ import annotations
 
@@ -14,50 +16,68 @@ import numpy as np
 from ..controllers import CpgController, SineController
 from ..settings import Settings
 from ..spreading import connection_classes, link_distances, spread
+from .base import Outcome
 from .real import RealGenome
 
 
-class RobotGenome(RealGenome):
-    """A fixed-length real genome decoding to a Robot; `evaluate` simulates `settle + duration` seconds and
-    gives the fitness the part after `settle` (thesis ch. 11.3: 5 s of stabilisation, then 30 s), sampled
-    every `sample_every` s.
+class SimulatedRobot:
+    """Evaluation by simulation: `evaluate` simulates `settle + duration` seconds and gives the fitness the
+    part after `settle` (thesis ch. 11.3: 5 s of stabilisation, then 30 s), sampled every `sample_every` s.
 
     An episode that ends early (NaN, unstable, stacked) ranks below every episode that ran, whatever the
     fitness function: it scores -inf (the GA never prefers it; its history leaves it out). The thesis
     gives such robots 0, which is the same with its distance fitness (never negative) but would reward
     failing under Table 10.1's nos. 2-4, which are negative for most robots. With keep_intact (the
-    default) a robot that loses a joint (its force passed jointForceLimit) counts as failed too: the
-    thesis is silent on it, but otherwise the GA learns to shed modules.
+    default) a robot that loses a joint (its force passed jointForceLimit) counts as failed too, with
+    status "broken": the thesis is silent on it, but otherwise the GA learns to shed modules.
     """
 
     FAILED = -math.inf
 
-    def __init__(self, lower, upper, *, settings: Settings | None = None, duration: float = 30.0,
-                 settle: float = 0.0, sample_every: float = 1.0, keep_intact: bool = True, **operators):
-        operators.setdefault("p_prune", 0.0)  # ch. 10.2: "the pruning operator is not useful and removed"
-        super().__init__(lower, upper, **operators)
+    def __init__(self, *, settings: Settings | None = None, duration: float = 30.0, settle: float = 0.0,
+                 sample_every: float = 1.0, keep_intact: bool = True, **rest):
+        super().__init__(**rest)
         self.settings = settings if settings is not None else Settings()
         self.duration, self.settle, self.sample_every = float(duration), float(settle), float(sample_every)
         self.keep_intact = bool(keep_intact)
+
+    def simulate(self, genes, sample_every: float | None = None):
+        """The full trajectory of these genes (settling time included), sampled every `sample_every` s
+        (default: the genome's, what the fitness sees)."""
+        from ..simulation import simulate
+
+        return simulate(self.decode(genes), settings=self.settings, duration=self.settle + self.duration,
+                        sample_every=self.sample_every if sample_every is None else sample_every)
+
+    def assess(self, genes, fitness) -> Outcome:
+        traj = self.simulate(genes)
+        n = traj.robot.n_modules
+        if not traj.ok:
+            return Outcome(self.FAILED, traj.status, math.nan, n)
+        scored = traj.after(self.settle)
+        if self.keep_intact and any(e.kind == "joint_broken" for e in traj.events):
+            return Outcome(self.FAILED, "broken", scored.speed_m_per_min, n)
+        return Outcome(float(fitness(scored)), traj.status, scored.speed_m_per_min, n)
+
+    def evaluate(self, genes, fitness) -> float:
+        return self.assess(genes, fitness).fitness
+
+
+class RobotGenome(SimulatedRobot, RealGenome):
+    """A fixed-length real genome decoding to a Robot (subclasses implement robot(genes)), evaluated by
+    simulation (SimulatedRobot: settle, duration, sample_every, keep_intact)."""
+
+    def __init__(self, lower, upper, *, settings: Settings | None = None, duration: float = 30.0,
+                 settle: float = 0.0, sample_every: float = 1.0, keep_intact: bool = True, **operators):
+        operators.setdefault("p_prune", 0.0)  # ch. 10.2: "the pruning operator is not useful and removed"
+        super().__init__(lower=lower, upper=upper, settings=settings, duration=duration, settle=settle,
+                         sample_every=sample_every, keep_intact=keep_intact, **operators)
 
     def decode(self, genes):
         return self.robot(self.check(genes))
 
     def robot(self, genes: np.ndarray):
         raise NotImplementedError
-
-    def simulate(self, genes):
-        """The full trajectory of these genes (settling time included)."""
-        from ..simulation import simulate
-
-        return simulate(self.decode(genes), settings=self.settings, duration=self.settle + self.duration,
-                        sample_every=self.sample_every)
-
-    def evaluate(self, genes, fitness) -> float:
-        traj = self.simulate(genes)
-        if not traj.ok or (self.keep_intact and any(e.kind == "joint_broken" for e in traj.events)):
-            return self.FAILED
-        return float(fitness(traj.after(self.settle)))
 
 
 class CpgRobotGenome(RobotGenome):

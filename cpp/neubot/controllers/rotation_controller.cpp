@@ -1,0 +1,33 @@
+#include "neubot/controllers/rotation_controller.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace neubot {
+
+RotationController::RotationController(const ControllerSpec& spec, int n_actuated) : spec_(spec.rotation) {
+    if (static_cast<int>(spec_.directions.size()) != n_actuated)
+        throw std::invalid_argument("rotation: " + std::to_string(spec_.directions.size()) +
+                                    " directions for " + std::to_string(n_actuated) + " actuated joints");
+    if (!std::isfinite(spec_.speed)) throw std::invalid_argument("rotation: the speed must be finite");
+    for (int k = 0; k < n_actuated; ++k) {
+        const int d = spec_.directions[k];
+        if (d < -1 || d > 1)
+            throw std::invalid_argument("rotation: direction of joint " + std::to_string(k) + " must be -1, 0 or 1");
+        if (d == 0) oscillating_.push_back(k);
+    }
+    if (!oscillating_.empty()) {
+        cpg_ = std::make_unique<CpgController>(spec.cpg, static_cast<int>(oscillating_.size()));
+        cpg_setpoints_.assign(oscillating_.size(), 0.0);
+    }
+}
+
+void RotationController::setpoints(const ControllerInput& in, std::vector<double>& out) {
+    for (std::size_t k = 0; k < out.size(); ++k) out[k] = spec_.directions[k] * spec_.speed * in.t;
+    if (!cpg_) return;
+    cpg_->setpoints(in, cpg_setpoints_);
+    for (std::size_t i = 0; i < oscillating_.size(); ++i) out[oscillating_[i]] = cpg_setpoints_[i];
+}
+
+}  // namespace neubot
