@@ -365,14 +365,12 @@ class TreeGenome(SimulatedRobot, Genome):
         self.check(genes)
         robot = Robot()
         robot.add_module(side=self.side)
-        nodes = [genes["tree"]]          # nodes[m] is module m's node (depth-first order)
+        nodes = [genes["tree"]]          # nodes[m] is module m's node, numbered depth-first (preorder)
         father = [-1]
         motors = [None]                  # the head has no joint
-        stack = [0]
-        while stack:
-            m = stack.pop()
+
+        def grow(m: int) -> None:
             node = nodes[m]
-            made = []
             for slot, child in enumerate(node["children"]):
                 if child is None:
                     continue
@@ -382,8 +380,9 @@ class TreeGenome(SimulatedRobot, Genome):
                 nodes.append(child)
                 father.append(m)
                 motors.append(motor)
-                made.append(c)
-            stack.extend(reversed(made))
+                grow(c)
+
+        grow(0)
         _centre(robot)
         # Module m > 0 is joined to its father by joint m - 1: the actuated ones in joint order carry the
         # controller's channels, and the oscillating ones among them one oscillator each.

@@ -1,0 +1,208 @@
+"""The tree genome of ch. 11: operators keep trees valid, decoding puts modules where the genes say, the
+oscillator links follow ch. 11.3, stacked trees are caught before simulating."""
+import json
+import pickle
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+import neubot as nb
+from neubot import geometry as geo
+from neubot.genome.tree import SLOTS, TreeGenome, shape
+
+
+def node(children=None, pos=(1, 2, 3, 4, 5), offset=0.0, ranges=1.0, **genes):
+    """A hand-made node: children as {slot: node}."""
+    slots = [None] * SLOTS
+    for slot, child in (children or {}).items():
+        slots[slot] = child
+    return {"pos": list(pos), "offset": offset, "ranges": [float(ranges)] * 8, **genes, "children": slots}
+
+
+def depth(n):
+    return 1 + max((depth(c) for c in n["children"] if c is not None), default=-1)
+
+
+OPTIONS = [dict(), dict(controller="rotation"), dict(controller="mixed", solid_gene=True),
+           dict(solid_gene=True, zero_new_ranges=True, build="width"), dict(encode_pmut=True, struct_scope="tree"),
+           dict(crossover_children=1)]
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), which=st.integers(0, len(OPTIONS) - 1),
+       max_modules=st.integers(2, 9), max_depth=st.integers(1, 6))
+def test_every_operator_keeps_trees_valid_and_within_limits(seed, which, max_modules, max_depth):
+    # Structural mutation 20 times the thesis's rate, so that every operator acts often.
+    g = TreeGenome(init_modules=min(5, max_modules), max_modules=max_modules, max_depth=max_depth,
+                   p_struct=0.5, **OPTIONS[which])
+    rng = np.random.default_rng(seed)
+    pop = [g.random(rng) for _ in range(6)]
+    seen = set()
+    for _ in range(30):
+        a, b = pop[rng.integers(len(pop))], pop[rng.integers(len(pop))]
+        before = json.dumps(a), json.dumps(b)
+        ops = []
+        kids = [g.mutate(k, rng, ops=ops) for k in g.crossover(a, b, rng, ops=ops)]
+        assert (json.dumps(a), json.dumps(b)) == before          # parents untouched
+        seen.update(ops)
+        for kid in kids:
+            g.check(kid)
+            assert 1 <= g.n_modules(kid) <= max_modules and depth(kid["tree"]) <= max_depth
+            assert g.from_json(g.to_json(kid)) == kid and pickle.loads(pickle.dumps(kid)) == kid
+            robot = g.decode(kid)
+            robot.validate(allow_overlap=True)
+            assert robot.n_modules == g.n_modules(kid)
+            pop[rng.integers(len(pop))] = kid
+    assert {"destructive", "productive", "gaussian"} <= seen
+
+
+def test_random_trees_respect_init_modules_and_build_order():
+    for build in ("depth", "width"):
+        g = TreeGenome(init_modules=8, build=build)
+        rng = np.random.default_rng(0)
+        trees = [g.random(rng) for _ in range(300)]
+        sizes = [g.n_modules(t) for t in trees]
+        assert min(sizes) >= 2 and max(sizes) == 8
+        if build == "depth":
+            deep = np.mean([depth(t["tree"]) for t in trees])
+        else:
+            wide = np.mean([depth(t["tree"]) for t in trees])
+    assert deep > wide + 0.5  # in depth: long limbs; in width: bushy (ch. 11.5)
+
+
+def test_decoding_puts_each_child_on_its_face_with_its_offset():
+    g = TreeGenome()
+    tree = node(pos=(2, 4, 1, 3, 5), children={
+        0: node(offset=0.3, children={1: node(pos=(5, 1, 2, 3, 4), offset=-1.0)}),
+        2: node(offset=1.2)})
+    robot = g.decode({"drive": [1.0, 1.0], "tree": tree})
+    # preorder: 1 = head's slot 0 (face 2), 2 = its slot 1 (its face 2), 3 = head's slot 2 (face 1)
+    assert [(j.parent, j.parent_face, j.child, j.child_face) for j in robot.joints] == [
+        (0, 2, 1, 0), (1, 2, 2, 0), (0, 1, 3, 0)]
+    assert [j.offset for j in robot.joints] == [0.3, -1.0, 1.2]
+    for j in robot.joints:
+        p, c = robot.modules[j.parent], robot.modules[j.child]
+        normal = geo.face_normal_world(p.orientation, j.parent_face)
+        assert np.allclose(np.asarray(c.position) - p.position, 0.1 * normal)
+        # the child looks back with its face 0
+        assert np.allclose(geo.face_normal_world(c.orientation, 0), -normal)
+    # the offset turns the child about the joint axis: its face 2 is the unturned one rotated by the offset
+    unturned = TreeGenome().decode({"drive": [1.0, 1.0], "tree": node(children={0: node(offset=0.0)})})
+    turned = TreeGenome().decode({"drive": [1.0, 1.0], "tree": node(children={0: node(offset=0.7)})})
+    a = geo.face_normal_world(unturned.modules[1].orientation, 2)
+    b = geo.face_normal_world(turned.modules[1].orientation, 2)
+    assert np.isclose(np.arccos(np.clip(a @ b, -1, 1)), 0.7)
+    assert np.allclose(np.mean([m.position for m in robot.modules], axis=0), 0.0)  # centred
+    assert shape({"tree": tree}) == "H(2(2),1)"
+
+
+def test_links_follow_the_father_and_join_the_head_children():
+    g = TreeGenome()
+    # H with children A (slot 0), B (slot 1); A has child C, C has child D.
+    tree = node(children={0: node(children={0: node(children={0: node()})}), 1: node()})
+    robot = g.decode({"drive": [1.0, 1.0], "tree": tree})
+    # modules: 1 A, 2 C, 3 D, 4 B -> oscillators 0 A, 1 C, 2 D, 3 B
+    assert sorted(robot.links) == [(0, 1), (0, 3), (1, 2)]
+    assert robot.controller.n_oscillators == 4 and robot.actuated_joints == [0, 1, 2, 3]
+
+
+def test_links_with_solid_modules_search_grandfathers_and_grandchildren():
+    """Fig. 11.3: D's father C is solid, so D links to B; around the head A, B and (E being solid) E's
+    children F and G are linked together."""
+    g = TreeGenome(solid_gene=True)
+    D = node(solid=False)
+    C = node(solid=True, children={0: D})
+    B = node(solid=False, children={0: C})
+    F, G = node(solid=False), node(solid=False)
+    E = node(solid=True, children={0: F, 1: G})
+    A = node(solid=False)
+    tree = node(solid=False, children={0: A, 1: B, 2: E})
+    robot = g.decode({"drive": [1.0, 1.0], "tree": tree})
+    # preorder modules: 1 A, 2 B, 3 C, 4 D, 5 E, 6 F, 7 G; actuated (channels): A0 B1 D2 F3 G4
+    assert robot.actuated_joints == [0, 1, 3, 5, 6]
+    assert not robot.joints[2].actuated and not robot.joints[4].actuated
+    links = {tuple(sorted(l)) for l in robot.links}
+    around_head = {(0, 1), (0, 3), (0, 4), (1, 3), (1, 4), (3, 4)}   # A, B, F, G together
+    assert links == around_head | {(1, 2)}                          # and D to B
+    assert robot.controller.n_oscillators == 5
+
+
+def test_spreading_weights_come_from_the_ranges():
+    g = TreeGenome()
+    zero = g.decode({"drive": [1.0, 1.0], "tree": node(ranges=0, children={0: node(ranges=0), 1: node(ranges=0)})})
+    one = g.decode({"drive": [1.0, 1.0], "tree": node(ranges=1, children={0: node(ranges=1.4), 1: node(ranges=0.6)})})
+    assert zero.controller.couplings == ()
+    # ranges are rounded: both oscillators project all 8 connections (both synapses of each) onto each other
+    assert len(g.classes) == 8
+    assert len(one.controller.couplings) == 2 * sum(len(c) for c in g.classes) == 32
+    assert one.controller.drive == (1.0, 1.0)
+
+
+def test_rotation_nodes_have_seven_genes_and_decode_to_a_rotation_controller():
+    g = TreeGenome(controller="rotation")
+    rng = np.random.default_rng(1)
+    genes = g.random(rng)
+    root = genes["tree"]
+    assert set(root) == {"pos", "offset", "turn", "children"}  # 5 + 1 + 1 genes
+    tree = node(children={0: node(turn=1), 1: node(turn=0, children={0: node(turn=-1)})}, turn=0)
+    for n in (tree, *[c for c in tree["children"] if c]):
+        n.pop("ranges")
+    tree["children"][1]["children"][0].pop("ranges")
+    robot = g.decode({"drive": [1.0, 1.0], "tree": tree})
+    assert [j.actuated for j in robot.joints] == [True, False, True]   # turn 0: rigid
+    assert robot.controller == nb.RotationController(directions=(1, -1))
+    traj = nb.simulate(robot, duration=4.0, sample_every=1.0)
+    assert traj.status == "ok"
+    turned = traj.joint_angles[-1, [0, 2]] - traj.joint_angles[-2, [0, 2]]
+    assert turned[0] > 2.0 and turned[1] < -2.0  # about one turn (2 pi rad) a second, each its way
+
+
+def test_mixed_robots_oscillate_some_joints_and_rotate_others():
+    g = TreeGenome(controller="mixed")
+    tree = node(turn=0, children={0: node(turn=0), 1: node(turn=1), 2: node(turn=0)})
+    robot = g.decode({"drive": [1.0, 1.0], "tree": tree})
+    assert robot.controller.directions == (0, 1, 0) and robot.controller.cpg.n_oscillators == 2
+    assert robot.links == [(0, 2)]  # the rotating module has no oscillator to link
+    traj = nb.simulate(robot, duration=4.0, sample_every=0.5)
+    assert traj.status == "ok" and traj.neural.shape[1] == 2
+    assert traj.joint_angles[-1, 1] > 2 * np.pi * 2.5         # rotating
+    assert np.all(np.abs(traj.joint_angles[:, [0, 2]]) < np.pi)  # oscillating
+    assert nb.Robot.from_json(robot.to_json()) == robot
+
+
+def test_a_stacked_tree_is_caught_before_simulating():
+    g = TreeGenome(init_modules=10)
+    rng = np.random.default_rng(4)
+    stacked = next(t for t in (g.random(rng) for _ in range(200)) if g.decode(t).overlaps())
+    outcome = g.assess(stacked, nb.fitness.generic)
+    assert outcome.status == "stacked" and outcome.fitness == -np.inf
+    assert g.simulate(stacked).steps == 0       # caught by collision detection at placement
+
+
+def test_bad_genes_and_options_are_clear_errors():
+    g = TreeGenome()
+    genes = {"drive": [1.0, 1.0], "tree": node(pos=(1, 1, 2, 3, 4))}
+    with pytest.raises(ValueError, match="node 0: 'pos' must be a permutation"):
+        g.decode(genes)
+    with pytest.raises(ValueError, match="more than max_modules"):
+        TreeGenome(max_modules=2, init_modules=2).decode({"drive": [1, 1], "tree": node(children={0: node(), 1: node()})})
+    with pytest.raises(ValueError, match="controller must be one of"):
+        TreeGenome(controller="jets")
+    with pytest.raises(ValueError, match="init_modules .* exceeds max_modules"):
+        TreeGenome(init_modules=20)
+    with pytest.raises(ValueError, match="p_mut must be in"):
+        TreeGenome(p_mut=1.5)
+
+
+def test_the_gene_probabilities_evolve_with_encode_pmut():
+    g = TreeGenome(encode_pmut=True)
+    rng = np.random.default_rng(2)
+    genes = g.random(rng)
+    assert genes["p"] == [0.025, 0.6, 0.5]
+    later = genes
+    for _ in range(50):
+        later = g.mutate(later, rng)
+    assert later["p"] != genes["p"] and all(0 <= p <= 1 for p in later["p"])
+    frozen = dict(genes, p=[0.0, 0.0, 0.0])
+    assert g.mutate(frozen, rng) == frozen  # an individual whose probabilities are 0 never changes
