@@ -43,3 +43,59 @@ def test_bad_file_is_an_error_message_not_a_traceback(tmp_path):
     out = subprocess.run([sys.executable, "-m", "neubot.cli", "simulate", str(bad)], capture_output=True,
                          text=True, timeout=120)
     assert out.returncode == 2 and "robot.json:1: invalid JSON" in out.stderr and "Traceback" not in out.stderr
+
+
+def small_run_file(tmp_path, **extra):
+    lines = ['name = "tiny"', "generations = 2", "population = 6", "children = 3", "seeds = [4, 5]",
+             "workers = 2", "[genome]", "init_modules = [3, 4]", "max_modules = 6", "duration = 3.0",
+             "settle = 1.0"] + [f"{k} = {v}" for k, v in extra.items()]
+    path = tmp_path / "tiny.toml"
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def test_evolve_a_run_file_then_resume_best_and_runs(tmp_path):
+    cfg = small_run_file(tmp_path)
+    out = run("evolve", str(cfg), "--out", str(tmp_path / "set"), "--no-views")
+    assert "tiny seed 4: generation 2" in out and "tiny seed 5: generation 2" in out
+    for seed, inm in ((4, 3), (5, 4)):
+        folder = tmp_path / "set" / f"seed{seed}"
+        ga = nb.GA.resume(folder / "ga.sqlite", progress=False)
+        assert ga.generation == 2 and ga.genome.init_modules == inm
+        robot = nb.Robot.load(folder / "best_robot.json")
+        assert robot == ga.best.robot
+        assert nb.Robot.load(folder / "best_robot.txt").n_modules == robot.n_modules
+        meta = json.loads((folder / "best_genes.json").read_text())
+        assert meta["genes"] == ga.best.genes and meta["modules"] == robot.n_modules
+    # resume continues one run to more generations; runs lists both
+    out = run("resume", str(tmp_path / "set" / "seed4"), "--generations", "3", "--no-views")
+    assert "generation 3" in out and "1 generations in" in out
+    table = run("runs", str(tmp_path / "set"))
+    assert table.splitlines()[0].split()[:2] == ["run", "gens"]
+    assert "seed4  3" in table and "seed5  2" in table and "H(" in table
+    # best writes the views too
+    out = run("best", str(tmp_path / "set" / "seed5"), "--out", str(tmp_path / "best"))
+    assert (tmp_path / "best" / "best.html").stat().st_size > 10_000
+    assert (tmp_path / "best" / "best.gif").read_bytes()[:3] == b"GIF"
+    assert "m/min" in out
+
+
+def test_run_file_errors_name_the_file_and_key(tmp_path):
+    cfg = small_run_file(tmp_path, bogus=1)
+    out = subprocess.run([sys.executable, "-m", "neubot.cli", "evolve", str(cfg)], capture_output=True,
+                         text=True, timeout=120)
+    assert out.returncode == 2 and "Traceback" not in out.stderr
+    assert "tiny.toml: seed 4:" in out.stderr and "'bogus'" in out.stderr  # an unknown genome option
+    cfg.write_text('seeds = [1]\ngenerashuns = 3\n')
+    out = subprocess.run([sys.executable, "-m", "neubot.cli", "evolve", str(cfg)], capture_output=True,
+                         text=True, timeout=120)
+    assert out.returncode == 2 and "tiny.toml: unknown key(s) ['generashuns']" in out.stderr
+    cfg.write_text('seeds = [1]\n[genome]\ninit_modules = "five"\n')
+    out = subprocess.run([sys.executable, "-m", "neubot.cli", "evolve", str(cfg)], capture_output=True,
+                         text=True, timeout=120)
+    assert out.returncode == 2 and "tiny.toml: seed 1: TreeGenome: init_modules must be an integer" in out.stderr
+
+
+def test_every_option_shows_its_default():
+    text = " ".join(run("evolve", "--help").split())
+    assert "(default: None)" in text and "(default: snake)" in text and "(default: 100)" in text

@@ -165,3 +165,34 @@ def test_import_neubot_loads_no_plotting_library():
     code = "import sys, neubot, neubot.viz; print(sorted(m for m in ('plotly', 'matplotlib') if m in sys.modules))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
+
+
+def test_coevolution_plots(tmp_path):
+    from neubot import coevolution
+
+    ga = nb.GA(genome=nb.TreeGenome(init_modules=4, settle=1.0, duration=2.0), fitness=nb.fitness.generic,
+               population=6, children=3, seed=2, progress=False, store=tmp_path / "run.sqlite")
+    ga.run(2)
+    fig = plots.runs_fitness([ga, ga.history], ["a", "b"])
+    assert len(fig.axes[0].lines) == 4
+    fig = plots.gallery([ind.robot for ind in ga.population[:3]])
+    assert len([ax for ax in fig.axes if ax.get_visible() and ax.axison]) == 3
+    fig = plots.run_statistics(ga.store.individuals())
+    assert len(fig.axes) == 2
+    with pytest.raises(ValueError):
+        plots.gallery([])
+    # the example writes every picture of a set from its stores
+    import importlib.util
+    import sys
+    from pathlib import Path
+
+    spec = importlib.util.spec_from_file_location(
+        "coevolution_pictures", Path(__file__).parents[1] / "examples" / "coevolution_pictures.py")
+    example = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(example)
+    run = coevolution.Run(name="t", seed=2, generations=2, population=6, children=3,
+                          genome={"init_modules": 4, "settle": 1.0, "duration": 2.0})
+    coevolution.evolve(run, tmp_path / "set" / "seed2", progress=False)
+    example.main([str(tmp_path / "set"), "--out", str(tmp_path / "pictures")])
+    names = {p.name for p in (tmp_path / "pictures").iterdir()}
+    assert {"fitness.png", "gallery.png", "t-seed2_morphology.png", "t-seed2_trajectory.png"} <= names

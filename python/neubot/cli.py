@@ -140,21 +140,21 @@ def main(argv=None) -> int:
     fmt = argparse.ArgumentDefaultsHelpFormatter  # every option's help shows its default
 
     d = sub.add_parser("demo", help="simulate a predefined robot swimming and print what it did", formatter_class=fmt)
-    d.add_argument("--modules", type=int, default=6)
-    d.add_argument("--amplitude", type=float, default=3.0)
-    d.add_argument("--frequency", type=float, default=1.0)
-    d.add_argument("--phase-lag", type=float, default=2.5)
-    d.add_argument("--duration", type=float, default=30.0)
+    d.add_argument("--modules", type=int, default=6, help="modules of the snake")
+    d.add_argument("--amplitude", type=float, default=3.0, help="of the sine setpoint [rad]")
+    d.add_argument("--frequency", type=float, default=1.0, help="[Hz]")
+    d.add_argument("--phase-lag", type=float, default=2.5, help="between successive joints [rad]")
+    d.add_argument("--duration", type=float, default=30.0, help="[s]")
     d.add_argument("--settings", help="a settings file (thesis Table A.1 grammar)")
-    d.set_defaults(run=_demo)
+    d.set_defaults(handler=_demo)
 
     s = sub.add_parser("simulate", help="simulate a robot file (.json or thesis structure format)",
                        formatter_class=fmt)
-    s.add_argument("robot")
-    s.add_argument("--duration", type=float, default=30.0)
-    s.add_argument("--sample-every", type=float, default=1.0)
-    s.add_argument("--settings")
-    s.set_defaults(run=_simulate)
+    s.add_argument("robot", help="a robot file")
+    s.add_argument("--duration", type=float, default=30.0, help="[s]")
+    s.add_argument("--sample-every", type=float, default=1.0, help="[s] between recorded samples")
+    s.add_argument("--settings", help="a settings file (thesis Table A.1 grammar)")
+    s.set_defaults(handler=_simulate)
 
     e = sub.add_parser("evolve", formatter_class=fmt,
                        help="co-evolve body and brain from a run file (thesis ch. 11), or evolve the controller "
@@ -171,35 +171,37 @@ def main(argv=None) -> int:
     e.add_argument("--executor", choices=["threads", "processes", "dask"], default=None,
                    help="with CONFIG: where evaluations run (the file's)")
     e.add_argument("--no-views", action="store_true", help="with CONFIG: skip best.html and best.gif")
-    e.add_argument("--structure", default="snake", choices=["snake", "tetrapod", "arrow", "spiral"])
-    e.add_argument("--controller", default="cpg", choices=["cpg", "sine"])
-    e.add_argument("--fitness", type=int, default=1, choices=[1, 2, 3, 4, 5], help="Table 10.1 number")
-    e.add_argument("--population", type=int, default=100)
-    e.add_argument("--children", type=int, default=50)
-    e.add_argument("--threads", type=int, default=2)
-    e.add_argument("--settings", help="a settings file (thesis Table A.1 grammar)")
-    e.set_defaults(run=_evolve)
+    e.add_argument("--structure", default="snake", choices=["snake", "tetrapod", "arrow", "spiral"],
+                   help="without CONFIG: the predefined robot (ch. 10)")
+    e.add_argument("--controller", default="cpg", choices=["cpg", "sine"], help="without CONFIG: ch. 10 or 8")
+    e.add_argument("--fitness", type=int, default=1, choices=[1, 2, 3, 4, 5],
+                   help="without CONFIG: the Table 10.1 number")
+    e.add_argument("--population", type=int, default=100, help="without CONFIG: N")
+    e.add_argument("--children", type=int, default=50, help="without CONFIG: C, children a generation")
+    e.add_argument("--threads", type=int, default=2, help="without CONFIG: evaluations in parallel")
+    e.add_argument("--settings", help="without CONFIG: a settings file (thesis Table A.1 grammar)")
+    e.set_defaults(handler=_evolve)
 
     r = sub.add_parser("resume", formatter_class=fmt, help="continue a stored co-evolution run")
     r.add_argument("run", help="a run folder (holding ga.sqlite) or its ga.sqlite")
     r.add_argument("--generations", type=int, default=None, help="generations in all (default: the run's)")
     r.add_argument("--no-views", action="store_true", help="skip best.html and best.gif")
-    r.set_defaults(run=_resume)
+    r.set_defaults(handler=_resume)
 
     b = sub.add_parser("best", formatter_class=fmt, help="write the best robot of a stored run")
     b.add_argument("run", help="a run folder (holding ga.sqlite) or its ga.sqlite")
     b.add_argument("--out", required=True, help="folder for best_robot.json, .txt, best.html, best.gif, ...")
     b.add_argument("--no-views", action="store_true", help="skip best.html and best.gif")
-    b.set_defaults(run=_best)
+    b.set_defaults(handler=_best)
 
     t = sub.add_parser("runs", formatter_class=fmt, help="a table of the runs stored under a folder")
     t.add_argument("folder")
     t.add_argument("--csv", action="store_true", help="CSV instead of aligned text")
-    t.set_defaults(run=_runs)
+    t.set_defaults(handler=_runs)
 
     args = p.parse_args(argv)
     try:
-        return args.run(args)
+        return args.handler(args)
     except (ValueError, OSError) as e:
         print(f"neubot: error: {e}", file=sys.stderr)
         return 2

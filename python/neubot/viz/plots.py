@@ -187,11 +187,7 @@ def trajectory_views(traj, modules: bool = False, title: str | None = None):
 def fitness_history(history, title: str | None = None):
     """Best and mean fitness of the population per generation, from a GA, its `history`, or arrays
     (best, mean); generation 0 is the initial population."""
-    history = getattr(history, "history", history)
-    if hasattr(history, "best"):
-        best, mean = np.asarray(history.best, float), np.asarray(history.mean, float)
-    else:
-        best, mean = (np.asarray(h, float) for h in history)
+    best, mean = _best_mean(history)
     if len(best) == 0:
         raise ValueError("the history is empty: run the GA first")
     fig = _figure(figsize=(6, 3.8))
@@ -200,8 +196,92 @@ def fitness_history(history, title: str | None = None):
     ax.plot(gen, best, "-", color="C3", lw=1.6, label="best", marker="o" if len(gen) < 30 else None, ms=3)
     ax.plot(gen, mean, "-", color="C0", lw=1.2, label="mean", marker="o" if len(gen) < 30 else None, ms=3)
     ax.set(xlabel="generation", ylabel="fitness", title=title or "fitness over generations")
+    _integer_ticks(ax)
     ax.grid(alpha=0.3)
     ax.legend()
+    return fig
+
+
+def _integer_ticks(ax) -> None:
+    from matplotlib.ticker import MaxNLocator
+
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+
+
+def _best_mean(history):
+    history = getattr(history, "history", history)
+    if hasattr(history, "best"):
+        return np.asarray(history.best, float), np.asarray(history.mean, float)
+    best, mean = (np.asarray(h, float) for h in history)
+    return best, mean
+
+
+def runs_fitness(histories, labels=None, title: str | None = None):
+    """Best (solid) and mean (dashed) fitness per generation of several runs, one colour each (ch. 11.4):
+    histories are GAs, their `history`, or (best, mean) arrays."""
+    histories = list(histories)
+    if not histories:
+        raise ValueError("no run to plot")
+    labels = labels or [f"run {k + 1}" for k in range(len(histories))]
+    fig = _figure(figsize=(7, 4.2))
+    ax = fig.subplots()
+    for k, (h, label) in enumerate(zip(histories, labels)):
+        best, mean = _best_mean(h)
+        gen = np.arange(len(best))
+        ax.plot(gen, best, "-", color=f"C{k % 10}", lw=1.5, label=label)
+        ax.plot(gen, mean, "--", color=f"C{k % 10}", lw=0.9, alpha=0.7)
+    ax.set(xlabel="generation", ylabel="fitness (solid: best, dashed: mean)",
+           title=title or "best and mean fitness per generation")
+    _integer_ticks(ax)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, ncol=2)
+    return fig
+
+
+def run_statistics(individuals, title: str | None = None):
+    """What ch. 11.5 discusses, per generation of one run: the modules of the robots evaluated (mean and
+    range) and the share of them that stacked at placement. individuals: RunStore.individuals() rows."""
+    rows = list(individuals)
+    if not rows:
+        raise ValueError("no individual recorded")
+    gens = np.array([r["generation"] for r in rows])
+    modules = np.array([r["modules"] or 0 for r in rows], float)
+    stacked = np.array([r["status"] == "stacked" for r in rows])
+    g = np.unique(gens)
+    mean = np.array([modules[gens == k].mean() for k in g])
+    lo = np.array([modules[gens == k].min() for k in g])
+    hi = np.array([modules[gens == k].max() for k in g])
+    share = np.array([stacked[gens == k].mean() for k in g])
+    fig = _figure(figsize=(7, 3.6))
+    ax = fig.subplots()
+    ax.fill_between(g, lo, hi, color="C0", alpha=0.2, lw=0, label="range")
+    ax.plot(g, mean, color="C0", lw=1.5, label="mean modules")
+    ax.set(xlabel="generation", ylabel="modules of the robots evaluated", title=title or "robot size and stacking")
+    _integer_ticks(ax)
+    ax2 = ax.twinx()
+    ax2.plot(g, 100 * share, color="C3", lw=1.0, label="stacked [%]")
+    ax2.set(ylabel="stacked at placement [%]", ylim=(0, 100))
+    lines = ax.get_legend_handles_labels(), ax2.get_legend_handles_labels()
+    ax.legend(lines[0][0] + lines[1][0], lines[0][1] + lines[1][1], fontsize=8, loc="upper right")
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def gallery(robots, titles=None, columns: int = 4, faces: bool = False):
+    """The best robots of a set side by side (Fig. 11.5, 11.8, 11.12), each as its morphology diagram."""
+    robots = list(robots)
+    if not robots:
+        raise ValueError("no robot to show")
+    titles = titles or [f"{r.n_modules} modules" for r in robots]
+    columns = max(1, min(columns, len(robots)))
+    rows = -(-len(robots) // columns)
+    fig = _figure(figsize=(3.2 * columns, 3.2 * rows))
+    axes = np.atleast_1d(fig.subplots(rows, columns)).ravel()
+    for ax, robot, label in zip(axes, robots, titles):
+        morphology(robot, faces=faces, ax=ax)
+        ax.set_title(label, fontsize=9)
+    for ax in axes[len(robots):]:
+        ax.set_axis_off()
     return fig
 
 

@@ -1,0 +1,93 @@
+"""Evaluations per second of the default co-evolution (thesis ch. 11), and memory over many of them.
+
+Each evaluation is what the GA does for one robot: decode a random tree of up to 15 modules (TreeGenome,
+init_modules=15), place it (stacked trees stop there), simulate 5 s + 30 s at dt 0.0075 and score the last
+30 s with Table 10.1 no. 1. Evaluations go through the GA's executor, a thread pool (episodes release the
+GIL), on 1 and 2 threads. A second figure runs the GA itself (N 100, C 50: selection, crossover, mutation,
+the SQLite store) for a few generations from a first population of such trees.
+
+Target (issue 8): >= 30 evaluations/s on 2 threads (the thesis's run of 100 + 1000 x 50 evaluations in under
+28 minutes), and resident memory growing by under 10 MB over 20,000 evaluations. Prints; asserts nothing.
+Run: .venv/bin/python benchmarks/bench_coevolution.py [--evaluations 1000] [--memory 20000]
+"""
+from __future__ import annotations
+
+import argparse
+import collections
+import resource
+import tempfile
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+import neubot as nb
+from neubot.ga import _assess
+
+
+def rss_mb() -> float:
+    """Resident memory now [MB] (Linux /proc)."""
+    for line in Path("/proc/self/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1]) / 1024
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
+def evaluate(genome, trees, threads: int):
+    with ThreadPoolExecutor(threads) as pool:
+        futures = [pool.submit(_assess, genome, g, nb.fitness.generic) for g in trees]
+        return [f.result() for f in futures]
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--evaluations", type=int, default=1000, help="random trees timed per thread count")
+    p.add_argument("--generations", type=int, default=10, help="GA generations timed")
+    p.add_argument("--memory", type=int, default=20000, help="evaluations watched for memory (0: skip)")
+    args = p.parse_args()
+
+    genome = nb.TreeGenome(init_modules=15, max_modules=15, settle=5.0, duration=30.0)
+    rng = np.random.default_rng(1)
+    trees = [genome.random(rng) for _ in range(args.evaluations)]
+    sizes = [genome.n_modules(t) for t in trees]
+    print(f"{args.evaluations} random trees of {min(sizes)}-{max(sizes)} modules (mean {np.mean(sizes):.1f}), "
+          "35 s episodes")
+    outcomes = None
+    for threads in (1, 2):
+        t0 = time.perf_counter()
+        outcomes = evaluate(genome, trees, threads)
+        wall = time.perf_counter() - t0
+        print(f"  {threads} thread(s): {len(trees) / wall:6.1f} evaluations/s  ({wall:.1f} s)")
+    counts = collections.Counter(o.status for o in outcomes)
+    print("  statuses: " + ", ".join(f"{k} {v} ({100 * v / len(outcomes):.0f}%)" for k, v in counts.most_common()))
+
+    with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(2) as pool:
+        ga = nb.GA(genome=genome, fitness=nb.fitness.generic, population=100, children=50, seed=1,
+                   executor=pool, selection="roulette", progress=False, store=Path(tmp) / "run.sqlite")
+        ga.initialise()
+        t0 = time.perf_counter()
+        ga.run(args.generations)
+        wall = time.perf_counter() - t0
+        print(f"GA (N 100, C 50, store on), 2 threads: {args.generations * 50 / wall:6.1f} evaluations/s over "
+              f"{args.generations} generations ({wall / args.generations:.2f} s/generation)")
+    print("target: >= 30 evaluations/s on 2 threads (50,100 evaluations in < 28 min)")
+
+    if args.memory:
+        print(f"resident memory over {args.memory} evaluations of random trees (2 threads):")
+        done, first = 0, None
+        step = max(1, args.memory // 10)
+        with ThreadPoolExecutor(2) as pool:
+            while done < args.memory:
+                batch = [genome.random(rng) for _ in range(step)]
+                list(pool.map(lambda g: genome.assess(g, nb.fitness.generic), batch))
+                done += step
+                now = rss_mb()
+                first = now if first is None else first
+                print(f"  {done:>7} evaluations: {now:8.1f} MB (growth since the first {step}: {now - first:+.2f} MB)",
+                      flush=True)
+        print("target: growth under 10 MB")
+
+
+if __name__ == "__main__":
+    main()
