@@ -33,5 +33,5 @@ def test_notebook_is_stored_without_outputs(path):
 
 
 def test_there_are_notebooks():
-    assert {"01_quickstart", "02_oscillator", "03_water_and_joints", "04_predefined_robots"} <= {
+    assert {"01_quickstart", "02_oscillator", "03_water_and_joints", "04_predefined_robots", "05_coevolution"} <= {
         p.stem for p in NOTEBOOKS}
