@@ -34,7 +34,7 @@ def test_evolve_writes_what_it_found(tmp_path):
     run("evolve", "--structure", "snake", "--generations", "2", "--population", "4", "--children", "2",
         "--seed", "3", "--out", str(tmp_path / "run"))
     assert len((tmp_path / "run" / "history.csv").read_text().splitlines()) == 4
-    assert nb.GA.resume(tmp_path / "run" / "ga.sqlite", progress=False).generation == 2
+    assert nb.GA.resume(tmp_path / "run" / "ga.sqlite", progress=False, read_only=True).generation == 2
 
 
 def test_bad_file_is_an_error_message_not_a_traceback(tmp_path):
@@ -60,7 +60,7 @@ def test_evolve_a_run_file_then_resume_best_and_runs(tmp_path):
     assert "tiny seed 4: generation 2" in out and "tiny seed 5: generation 2" in out
     for seed, inm in ((4, 3), (5, 4)):
         folder = tmp_path / "set" / f"seed{seed}"
-        ga = nb.GA.resume(folder / "ga.sqlite", progress=False)
+        ga = nb.GA.resume(folder / "ga.sqlite", progress=False, read_only=True)
         assert ga.generation == 2 and ga.genome.init_modules == inm
         robot = nb.Robot.load(folder / "best_robot.json")
         assert robot == ga.best.robot

@@ -138,7 +138,7 @@ def test_kill_9_then_resume_gives_the_uninterrupted_run(tmp_path):
         time.sleep(0.05)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
-    stopped_at = nb.GA.resume(store, progress=False).generation
+    stopped_at = nb.GA.resume(store, progress=False, read_only=True).generation
     assert 3 <= stopped_at < 40  # killed mid-run
     subprocess.run([sys.executable, str(script), str(store), "40"], check=True, timeout=300)
     resumed = nb.GA.resume(store, progress=False)

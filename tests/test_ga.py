@@ -80,8 +80,9 @@ def test_the_genome_owns_the_evaluation_step():
 def test_nan_fitness_ranks_last():
     ga = nb.GA(genome=toy_genome(), fitness=lambda x: np.nan if x[0] > 0 else -1.0, population=10, children=5,
                seed=0, progress=False)
-    ga.run(3)
-    assert ga.best.fitness == -1.0
+    with pytest.warns(RuntimeWarning, match="rank last"):
+        ga.run(3)
+    assert ga.best.fitness == -1.0 and ga.nonfinite > 0
 
 
 def test_small_oscillator_run_improves():

@@ -7,6 +7,8 @@ import time
 
 import numpy as np
 
+from .ga import EvaluationError
+
 
 def _report(traj, wall: float) -> None:
     print(f"status            {traj.status}")
@@ -202,7 +204,7 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
     try:
         return args.handler(args)
-    except (ValueError, OSError) as e:
+    except (ValueError, OSError, EvaluationError) as e:
         print(f"neubot: error: {e}", file=sys.stderr)
         return 2
 

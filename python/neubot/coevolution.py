@@ -270,7 +270,7 @@ def load_result(folder):
     store = store_path(folder)
     if not store.exists():
         raise FileNotFoundError(f"{store}: no run store here")
-    ga = GA.resume(store, progress=False)
+    ga = GA.resume(store, progress=False, read_only=True)
     cfg = ga.store.load_setup().get("run_config")
     if cfg is None:
         raise ValueError(f"{store}: not a co-evolution run (no run configuration stored)")

@@ -9,6 +9,7 @@ many workers it has.
 from __future__ import annotations
 
 import math
+import warnings
 from concurrent.futures import Future
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -19,6 +20,10 @@ import numpy as np
 from .genome.base import Genome, Outcome
 
 SELECTIONS = ("tournament", "roulette", "rank")
+
+
+class EvaluationError(RuntimeError):
+    """An evaluation raised; the message names the generation and the individual, the cause is chained."""
 
 
 class SerialExecutor:
@@ -132,6 +137,7 @@ class GA:
         self.history = History()
         self.generation = 0
         self.evaluations = 0  # individuals evaluated so far; the next one gets this id
+        self.nonfinite = 0    # fitness values that were NaN or +inf (ranked last)
         self.store = None
         if store is not None:
             from .store import RunStore
@@ -144,14 +150,18 @@ class GA:
                                    "selection": selection})
 
     @classmethod
-    def resume(cls, store, executor=None, progress: bool = True) -> "GA":
+    def resume(cls, store, executor=None, progress: bool = True, read_only: bool = False) -> "GA":
         """The GA saved in `store`, at its last stored generation; run() continues it as if it had not
-        stopped (same random stream, same population)."""
+        stopped (same random stream, same population). Its stored generations are checked first
+        (neubot.store). read_only: to look at a run, even one that another process is writing; run()
+        then refuses to go on."""
         from .store import RunStore
 
         if not Path(store).exists():
             raise FileNotFoundError(f"{store}: no such GA store")
-        saved = RunStore(store)
+        saved = RunStore(store, writer=not read_only)
+        if not read_only:
+            saved.verify()
         setup = saved.load_setup()
         ga = cls(setup["genome"], setup["fitness"], setup["population"], setup["children"],
                  executor=executor, tournament=setup["tournament"], progress=progress,
@@ -173,15 +183,40 @@ class GA:
                                        [(ind, self.genome.to_json(ind.genes)) for ind in new])
 
     def _evaluate_all(self, made: list[tuple[Any, tuple, tuple]]) -> list[Individual]:
-        """Evaluate (genes, parents, ops) triples through the executor; Individuals in submission order."""
+        """Evaluate (genes, parents, ops) triples through the executor; Individuals in submission order.
+
+        A fitness that raises stops the generation with an error naming the individual; one that gives
+        NaN or +inf ranks that individual last (as a failed episode's -inf does), is counted in
+        `nonfinite` and warned about once per GA. Futures not yet started are cancelled on any error
+        (Ctrl-C included), so that the executor stops soon."""
         futures = [self.executor.submit(_assess, self.genome, g, self.fitness) for g, _, _ in made]
         out = []
-        for (genes, parents, ops), future in zip(made, futures):
-            outcome = future.result()
-            out.append(Individual(genes, float(outcome.fitness), self.genome, self.evaluations, self.generation,
-                                  parents, ops, outcome))
-            self.evaluations += 1
+        try:
+            for k, ((genes, parents, ops), future) in enumerate(zip(made, futures)):
+                ident = self.evaluations + k
+                try:
+                    outcome = future.result()
+                except Exception as e:
+                    of = f" (child of {parents[0]} and {parents[1]})" if len(parents) == 2 else ""
+                    raise EvaluationError(f"generation {self.generation}, individual {ident}{of}: "
+                                          f"{type(e).__name__}: {e}") from e
+                fitness = float(outcome.fitness)
+                if math.isnan(fitness) or fitness == math.inf:
+                    self._nonfinite(fitness, ident)
+                out.append(Individual(genes, fitness, self.genome, ident, self.generation, parents, ops, outcome))
+        except BaseException:
+            for f in futures:
+                f.cancel()
+            raise
+        self.evaluations += len(out)
         return out
+
+    def _nonfinite(self, fitness: float, ident: int) -> None:
+        if not self.nonfinite:
+            warnings.warn(f"the fitness function returned {fitness} for individual {ident} (generation "
+                          f"{self.generation}); such individuals rank last (counted in GA.nonfinite; warned once)",
+                          RuntimeWarning, stacklevel=4)
+        self.nonfinite += 1
 
     def _selection_weights(self) -> np.ndarray | None:
         """Roulette or rank probabilities over the population (best first), None for a tournament."""
@@ -231,6 +266,8 @@ class GA:
         """Run `generations` more generations (continuing any earlier run); returns the best individual."""
         if generations < 0:
             raise ValueError("generations must be >= 0")
+        if self.store is not None and not self.store.writer:
+            raise ValueError(f"{self.store.path}: this GA was resumed read-only; GA.resume(path) to continue it")
         if not self.population:
             self.initialise()
         from tqdm import tqdm  # here, not at import. (tqdm.auto wants ipywidgets in notebooks, and warns)

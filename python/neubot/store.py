@@ -13,14 +13,32 @@ Tables:
   individuals  one row per evaluation: id, generation, genes (JSON), fitness, status, speed [m/min],
                modules, parents (JSON list of ids), ops (JSON list of operator names)
 e.g. pandas.read_sql("SELECT generation, MAX(speed) FROM individuals GROUP BY generation", sqlite3.connect(p)).
+
+What the store promises, and how:
+  one writer      a writing RunStore holds an exclusive lock (flock on PATH.lock, which holds its pid)
+                  for its whole life: a writer in another process gets an error naming the file and that
+                  process; the lock goes with the process, so a killed run leaves none behind. Within one
+                  process the newest writer takes the store over and the older one is closed (as when a
+                  notebook resumes the run it has just made). Readers need no lock.
+  its own files   SQLite's application_id marks a run store: a foreign database, or a file that holds no
+                  run, is refused by name.
+  intact history  each generation row carries a SHA-256 of itself and of its individuals, checked when
+                  the store is opened to continue it (and SQLite's own quick_check of its pages).
 """
 from __future__ import annotations
 
+import fcntl
+import hashlib
 import json
 import math
+import os
 import pickle
 import sqlite3
+import weakref
 from pathlib import Path
+
+_WRITERS: dict[str, weakref.ref] = {}  # realpath -> the RunStore of this process that holds its lock
+APPLICATION_ID = 0x4E42_5354  # "NBST"
 
 _SCHEMA = """
 CREATE TABLE IF NOT EXISTS setup (key TEXT PRIMARY KEY, value BLOB NOT NULL);
@@ -28,7 +46,8 @@ CREATE TABLE IF NOT EXISTS generations (
     generation INTEGER PRIMARY KEY,
     best REAL, mean REAL,
     rng TEXT NOT NULL,          -- numpy bit generator state, JSON
-    population BLOB NOT NULL    -- pickled [{genes, fitness, id, ...}, ...], best first
+    population BLOB NOT NULL,   -- pickled [{genes, fitness, id, ...}, ...], best first
+    checksum TEXT               -- SHA-256 of this row and of the generation's individuals
 );
 CREATE TABLE IF NOT EXISTS individuals (
     id INTEGER PRIMARY KEY,
@@ -45,19 +64,116 @@ CREATE INDEX IF NOT EXISTS individuals_generation ON individuals (generation);
 """
 
 
+_COLUMNS = "id, generation, genes, fitness, status, speed, modules, parents, ops"
+
+
 def _real(x) -> float | None:
     return float(x) if x is not None and math.isfinite(x) else None
 
 
+def _checksum(generation, best, mean, rng: str, population: bytes, individuals) -> str:
+    h = hashlib.sha256()
+    h.update(json.dumps([generation, best, mean, rng]).encode())
+    h.update(population)
+    h.update(json.dumps([list(r) for r in individuals]).encode())
+    return h.hexdigest()
+
+
+def _take_lock(path: Path) -> int:
+    """An exclusive lock on PATH.lock, which then holds our pid; StoreError if another process has it."""
+    lock = path.with_name(path.name + ".lock")
+    fd = os.open(lock, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        other = os.pread(fd, 32, 0).decode(errors="replace").strip() or "unknown"
+        os.close(fd)
+        raise StoreError(f"{path}: another process (pid {other}) is writing this run store; wait for it to "
+                         "end, or use another file") from None
+    os.ftruncate(fd, 0)
+    os.pwrite(fd, str(os.getpid()).encode(), 0)
+    return fd
+
+
+class StoreError(ValueError):
+    """A file that is not a usable run store: foreign, empty, damaged, or held by another writer."""
+
+
 class RunStore:
-    def __init__(self, path):
+    """RunStore(path, writer=True): the run store at `path`, created if need be. A writer holds the
+    store's lock; writer=False opens an existing store to read it, even while a run writes it."""
+
+    def __init__(self, path, writer: bool = True):
         self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._db = sqlite3.connect(self.path)
-        self._db.executescript(_SCHEMA)
+        self.writer = bool(writer)
+        self._lock = None
+        self._db = None
+        if writer:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            key = os.path.realpath(self.path)
+            earlier = _WRITERS.get(key)
+            earlier = earlier() if earlier is not None else None
+            if earlier is not None and earlier._lock is not None:
+                self._lock, earlier._lock = earlier._lock, None  # this process's newest writer takes over
+                earlier.close()
+            else:
+                self._lock = _take_lock(self.path)
+            _WRITERS[key] = weakref.ref(self)
+        elif not self.path.exists():
+            raise FileNotFoundError(f"{self.path}: no such run store")
+        try:
+            self._db = sqlite3.connect(self.path if writer else f"file:{self.path}?mode=ro", uri=not writer)
+            app = self._db.execute("PRAGMA application_id").fetchone()[0]
+            tables = {r[0] for r in self._db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
+            if app != APPLICATION_ID and (app != 0 or tables):
+                raise StoreError(f"{self.path}: not a neubot run store (a foreign SQLite database)")
+            if writer:
+                with self._db:
+                    self._db.execute(f"PRAGMA application_id = {APPLICATION_ID}")
+                    self._db.executescript(_SCHEMA)
+            elif not tables:
+                raise StoreError(f"{self.path}: holds no run (an empty file)")
+        except sqlite3.DatabaseError as e:
+            self.close()
+            raise StoreError(f"{self.path}: not a readable run store ({e})") from None
+        except BaseException:
+            self.close()
+            raise
 
     def close(self) -> None:
-        self._db.close()
+        if getattr(self, "_db", None) is not None:
+            self._db.close()
+            self._db = None
+        if getattr(self, "_lock", None) is not None:
+            os.close(self._lock)  # releases the flock
+            self._lock = None
+
+    __del__ = close
+
+    def _writable(self):
+        if not self.writer:
+            raise StoreError(f"{self.path}: opened to read only")
+        if self._db is None:
+            raise StoreError(f"{self.path}: this store was closed (another GA of this process took it over)")
+        return self._db
+
+    def verify(self) -> None:
+        """Raise StoreError naming the generation when a stored generation is not what was written."""
+        try:
+            problems = self._db.execute("PRAGMA quick_check").fetchall()
+            if problems != [("ok",)]:
+                raise StoreError(f"{self.path}: damaged SQLite file ({problems[0][0]})")
+            rows = self._db.execute("SELECT generation, best, mean, rng, population, checksum FROM generations "
+                                    "ORDER BY generation").fetchall()
+            for generation, best, mean, rng, population, checksum in rows:
+                individuals = self._db.execute(f"SELECT {_COLUMNS} FROM individuals WHERE generation = ? "
+                                               "ORDER BY id", (generation,)).fetchall()
+                if checksum is not None and checksum != _checksum(generation, best, mean, rng, population,
+                                                                   individuals):
+                    raise StoreError(f"{self.path}: generation {generation} does not match its checksum "
+                                     "(the file was changed after it was written)")
+        except sqlite3.DatabaseError as e:
+            raise StoreError(f"{self.path}: damaged SQLite file ({e})") from None
 
     def generations(self) -> int:
         """How many generations are stored (0: none, not even the initial population)."""
@@ -76,11 +192,22 @@ class RunStore:
             except (pickle.PicklingError, AttributeError, TypeError) as e:
                 raise TypeError(f"{self.path}: the run's {k} cannot be stored ({e}); define it at module level "
                                 "(not as a lambda or a local function), or run the GA without a store") from None
-        with self._db:
-            self._db.executemany("INSERT OR REPLACE INTO setup VALUES (?, ?)", rows)
+        db = self._writable()
+        with db:
+            db.executemany("INSERT OR REPLACE INTO setup VALUES (?, ?)", rows)
 
     def load_setup(self) -> dict:
-        return {k: pickle.loads(v) for k, v in self._db.execute("SELECT key, value FROM setup")}
+        setup = {}
+        for k, v in self._db.execute("SELECT key, value FROM setup"):
+            try:
+                setup[k] = pickle.loads(v)
+            except Exception as e:
+                raise StoreError(f"{self.path}: the run's {k} cannot be loaded ({type(e).__name__}: {e}); it "
+                                 "must be importable here as where the run started (a module-level function "
+                                 "of an importable module)") from None
+        if "genome" not in setup:
+            raise StoreError(f"{self.path}: holds no run (no GA was started in it)")
+        return setup
 
     def save_generation(self, generation: int, best: float, mean: float, rng_state: dict, population,
                         individuals=()) -> None:
@@ -91,10 +218,13 @@ class RunStore:
             rows.append((ind.id, ind.generation, genes_json, _real(ind.fitness), o.status if o else None,
                          _real(o.speed) if o else None, o.modules if o else None, json.dumps(list(ind.parents)),
                          json.dumps(list(ind.ops))))
-        with self._db:
-            self._db.execute("INSERT OR REPLACE INTO generations VALUES (?, ?, ?, ?, ?)",
-                             (generation, best, mean, json.dumps(rng_state), pickle.dumps(population)))
-            self._db.executemany("INSERT OR REPLACE INTO individuals VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)", rows)
+        rng, blob = json.dumps(rng_state), pickle.dumps(population)
+        checksum = _checksum(generation, best, mean, rng, blob, sorted(rows))
+        db = self._writable()
+        with db:
+            db.execute("INSERT OR REPLACE INTO generations VALUES (?, ?, ?, ?, ?, ?)",
+                       (generation, best, mean, rng, blob, checksum))
+            db.executemany("INSERT OR REPLACE INTO individuals VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)", rows)
 
     def history(self) -> tuple[list[float], list[float]]:
         rows = self._db.execute("SELECT best, mean FROM generations ORDER BY generation").fetchall()
@@ -113,11 +243,11 @@ class RunStore:
 
     def individuals(self, generation: int | None = None) -> list[dict]:
         """The recorded evaluations (of one generation, or all), genes decoded from JSON."""
-        query = "SELECT id, generation, genes, fitness, status, speed, modules, parents, ops FROM individuals"
+        query = f"SELECT {_COLUMNS} FROM individuals"
         args = ()
         if generation is not None:
             query, args = query + " WHERE generation = ?", (generation,)
-        keys = ("id", "generation", "genes", "fitness", "status", "speed", "modules", "parents", "ops")
+        keys = tuple(k.strip() for k in _COLUMNS.split(","))
         out = []
         for row in self._db.execute(query + " ORDER BY id", args):
             d = dict(zip(keys, row))

@@ -9,6 +9,14 @@ from typing import Any, Callable
 import numpy as np
 
 
+def fitness_value(value) -> float:
+    """A fitness function's result as a float; TypeError for anything but a real number (a str, None, an
+    array, a bool). NaN and infinities pass: the GA ranks them last (see neubot.ga)."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"the fitness function returned {value!r} ({type(value).__name__}), not a real number")
+    return float(value)
+
+
 @dataclass(frozen=True)
 class Outcome:
     """What one evaluation gave: the fitness, and for robots what the episode did (for the run store)."""
@@ -47,7 +55,7 @@ class Genome:
     def evaluate(self, genes: Any, fitness: Callable[[Any], float]) -> float:
         """The fitness of genes. Robot genomes override this to simulate the robot first and give the
         trajectory to `fitness`; here the fitness reads the phenotype directly."""
-        return float(fitness(self.decode(genes)))
+        return fitness_value(fitness(self.decode(genes)))
 
     def assess(self, genes: Any, fitness: Callable[[Any], float]) -> Outcome:
         """The fitness of genes and what else the evaluation saw (the GA calls this)."""

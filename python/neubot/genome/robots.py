@@ -16,7 +16,7 @@ import numpy as np
 from ..controllers import CpgController, SineController
 from ..settings import Settings
 from ..spreading import connection_classes, link_distances, spread
-from .base import Outcome
+from .base import Outcome, fitness_value
 from .real import RealGenome
 
 
@@ -57,7 +57,7 @@ class SimulatedRobot:
         scored = traj.after(self.settle)
         if self.keep_intact and any(e.kind == "joint_broken" for e in traj.events):
             return Outcome(self.FAILED, "broken", scored.speed_m_per_min, n)
-        return Outcome(float(fitness(scored)), traj.status, scored.speed_m_per_min, n)
+        return Outcome(fitness_value(fitness(scored)), traj.status, scored.speed_m_per_min, n)
 
     def evaluate(self, genes, fitness) -> float:
         return self.assess(genes, fitness).fitness
