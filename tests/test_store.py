@@ -149,3 +149,27 @@ def test_nan_and_inf_fitness_rank_last_and_are_counted_and_warned_once():
     assert ga.nonfinite == sum(1 for k in range(1, calls["n"] + 1) if k % 3 == 0 or k % 7 == 0)
     assert all(np.isfinite(ind.fitness) for ind in ga.population[:3])
     assert np.all(np.isfinite(ga.history.best))
+
+
+def test_a_store_of_the_earlier_format_is_upgraded(tmp_path):
+    """neubot 0.1 stores: no application id, no individuals table, no checksums, (genes, fitness) pairs."""
+    import pickle
+
+    path = tmp_path / "old.sqlite"
+    ga = toy()
+    ga.run(2)
+    with sqlite3.connect(path) as db:
+        db.executescript("CREATE TABLE setup (key TEXT PRIMARY KEY, value BLOB NOT NULL);"
+                         "CREATE TABLE generations (generation INTEGER PRIMARY KEY, best REAL, mean REAL, "
+                         "rng TEXT NOT NULL, population BLOB NOT NULL);")
+        setup = {"genome": ga.genome, "fitness": square, "population": 6, "children": 3, "tournament": 2}
+        db.executemany("INSERT INTO setup VALUES (?, ?)", [(k, pickle.dumps(v)) for k, v in setup.items()])
+        import json
+        db.execute("INSERT INTO generations VALUES (?, ?, ?, ?, ?)",
+                   (2, ga.history.best[-1], ga.history.mean[-1], json.dumps(ga.rng.bit_generator.state),
+                    pickle.dumps([(i.genes, i.fitness) for i in ga.population])))
+    resumed = nb.GA.resume(path)
+    resumed.run(1)
+    ga.run(1)
+    assert [i.fitness for i in resumed.population] == [i.fitness for i in ga.population]
+    assert nb.GA.resume(path, read_only=True).generation == 3

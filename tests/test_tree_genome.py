@@ -185,6 +185,12 @@ def test_bad_genes_and_options_are_clear_errors():
     genes = {"drive": [1.0, 1.0], "tree": node(pos=(1, 1, 2, 3, 4))}
     with pytest.raises(ValueError, match="node 0: 'pos' must be a permutation"):
         g.decode(genes)
+    with pytest.raises(ValueError, match=r"node 0.1: 'offset' must be a finite angle"):
+        g.decode({"drive": [1.0, 1.0], "tree": node(children={1: node(offset=float("nan"))})})
+    with pytest.raises(ValueError, match=r"node 0.0: must be a dict"):
+        g.decode({"drive": [1.0, 1.0], "tree": node(children={0: 7})})
+    with pytest.raises(ValueError, match="'drive' must be two finite numbers"):
+        g.decode({"drive": [1.0], "tree": node()})
     with pytest.raises(ValueError, match="more than max_modules"):
         TreeGenome(max_modules=2, init_modules=2).decode({"drive": [1, 1], "tree": node(children={0: node(), 1: node()})})
     with pytest.raises(ValueError, match="controller must be one of"):

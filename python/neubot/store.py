@@ -23,7 +23,9 @@ What the store promises, and how:
   its own files   SQLite's application_id marks a run store: a foreign database, or a file that holds no
                   run, is refused by name.
   intact history  each generation row carries a SHA-256 of itself and of its individuals, checked when
-                  the store is opened to continue it (and SQLite's own quick_check of its pages).
+                  the store is opened to continue it (and SQLite's own quick_check of its pages). Stores
+                  written before these checks (neubot 0.1) are upgraded when opened to write; their old
+                  rows have no checksum and are not checked.
 """
 from __future__ import annotations
 
@@ -125,12 +127,17 @@ class RunStore:
             self._db = sqlite3.connect(self.path if writer else f"file:{self.path}?mode=ro", uri=not writer)
             app = self._db.execute("PRAGMA application_id").fetchone()[0]
             tables = {r[0] for r in self._db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
-            if app != APPLICATION_ID and (app != 0 or tables):
+            # A store of neubot 0.1 had no application id, no individuals and no checksums: it is upgraded.
+            earlier = app == 0 and "setup" in tables and tables <= {"setup", "generations", "individuals"}
+            if app != APPLICATION_ID and (app != 0 or tables) and not earlier:
                 raise StoreError(f"{self.path}: not a neubot run store (a foreign SQLite database)")
             if writer:
                 with self._db:
                     self._db.execute(f"PRAGMA application_id = {APPLICATION_ID}")
                     self._db.executescript(_SCHEMA)
+                    columns = {r[1] for r in self._db.execute("PRAGMA table_info(generations)")}
+                    if "checksum" not in columns:
+                        self._db.execute("ALTER TABLE generations ADD COLUMN checksum TEXT")
             elif not tables:
                 raise StoreError(f"{self.path}: holds no run (an empty file)")
         except sqlite3.DatabaseError as e:

@@ -176,24 +176,37 @@ class TreeGenome(SimulatedRobot, Genome):
         return genes
 
     def check(self, genes) -> dict:
-        """Raise ValueError naming the node for genes this genome cannot decode; returns them."""
+        """Raise ValueError naming the node ("0" the head, "0.2" its child in slot 2, ...) for genes this
+        genome cannot decode; returns them."""
         if not isinstance(genes, dict) or "tree" not in genes or "drive" not in genes:
             raise ValueError("tree genes must be a dict with 'drive' and 'tree'")
-        if len(genes["drive"]) != 2:
-            raise ValueError("'drive' must hold BS_l and BS_r")
+        drive = genes["drive"]
+        if not (isinstance(drive, (list, tuple)) and len(drive) == 2 and all(_finite(x) for x in drive)):
+            raise ValueError(f"'drive' must be two finite numbers (BS_l, BS_r), got {drive!r}")
+        if "p" in genes and not (len(genes["p"]) == 3 and all(_finite(x) and 0 <= x <= 1 for x in genes["p"])):
+            raise ValueError(f"'p' must be three probabilities (P_struct, P_mut, P_cross), got {genes['p']!r}")
         count = 0
-        for path, node, depth in _walk(genes["tree"]):
+        todo = [("0", genes["tree"], 0)]
+        while todo:
+            path, node, depth = todo.pop()
             count += 1
+            if not isinstance(node, dict) or not {"pos", "offset", "children"} <= set(node):
+                raise ValueError(f"node {path}: must be a dict with 'pos', 'offset' and 'children'")
             if sorted(node["pos"]) != list(range(1, SLOTS + 1)):
                 raise ValueError(f"node {path}: 'pos' must be a permutation of 1..5, got {node['pos']}")
-            if len(node["children"]) != SLOTS:
-                raise ValueError(f"node {path}: 'children' must have {SLOTS} slots")
+            if not _finite(node["offset"]):
+                raise ValueError(f"node {path}: 'offset' must be a finite angle, got {node['offset']!r}")
+            if not (isinstance(node["children"], list) and len(node["children"]) == SLOTS):
+                raise ValueError(f"node {path}: 'children' must be a list of {SLOTS} slots")
             if depth > self.max_depth:
                 raise ValueError(f"node {path}: depth {depth} exceeds max_depth {self.max_depth}")
-            if self.oscillates and len(node.get("ranges", ())) != len(self.classes):
-                raise ValueError(f"node {path}: needs {len(self.classes)} ranges")
+            if self.oscillates:
+                ranges = node.get("ranges", ())
+                if len(ranges) != len(self.classes) or not all(_finite(r) and r >= 0 for r in ranges):
+                    raise ValueError(f"node {path}: needs {len(self.classes)} finite ranges >= 0, got {ranges!r}")
             if self.controller != "cpg" and node.get("turn") not in (-1, 0, 1):
-                raise ValueError(f"node {path}: 'turn' must be -1, 0 or 1")
+                raise ValueError(f"node {path}: 'turn' must be -1, 0 or 1, got {node.get('turn')!r}")
+            todo.extend((f"{path}.{k}", c, depth + 1) for k, c in enumerate(node["children"]) if c is not None)
         if count > self.max_modules:
             raise ValueError(f"the tree has {count} modules, more than max_modules {self.max_modules}")
         return genes
@@ -473,6 +486,10 @@ def _depth(root) -> int:
 
 def _contains(tree, node) -> bool:
     return any(n is node for _, n, _ in _walk(tree))
+
+
+def _finite(x) -> bool:
+    return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, bool) and math.isfinite(x)
 
 
 def _wrap(angle: float) -> float:
