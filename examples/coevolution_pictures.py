@@ -11,7 +11,10 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from neubot import coevolution
+import numpy as np
+
+from neubot import coevolution, fitness
+from neubot.genome.tree import shape
 from neubot.viz import plots
 
 
@@ -42,9 +45,18 @@ def main(argv=None) -> None:
         histories.append(ga.history)
         robots.append(best.robot)
         titles.append(label)
-        plots.run_statistics(ga.store.individuals(), title=f"{name}: robot size and stacking").savefig(
+        rows = ga.store.individuals()
+        plots.run_statistics(rows, title=f"{name}: robot size and stacking").savefig(
             out / f"{name}_statistics.png", dpi=110)
-        print(f"{name}: generation {ga.generation}, {label}")
+        # straightness: net displacement over the path's length, from the 1 s samples the fitness sees
+        coarse = ga.genome.simulate(best.genes).after(ga.genome.settle)
+        straight = np.linalg.norm(coarse.com[-1] - coarse.com[0]) / max(fitness.integrated_traj(coarse), 1e-12)
+        first = [r["modules"] for r in rows if r["generation"] == 0]
+        last = [r["modules"] for r in rows if r["generation"] == ga.generation]
+        stacked = np.mean([r["status"] == "stacked" for r in rows])
+        print(f"{name}: generation {ga.generation}, {best.outcome.speed:.2f} m/min, {best.robot.n_modules} modules "
+              f"{shape(best.genes)}, straightness {straight:.2f} (net / path), modules evaluated: "
+              f"{np.mean(first):.1f} at generation 0, {np.mean(last):.1f} at the last; {100 * stacked:.0f}% stacked")
     labels = [t.split(":")[0] for t in titles]
     plots.runs_fitness(histories, labels).savefig(out / "fitness.png", dpi=110)
     plots.gallery(robots, titles).savefig(out / "gallery.png", dpi=110)

@@ -50,6 +50,7 @@ def test_every_operator_keeps_trees_valid_and_within_limits(seed, which, max_mod
             g.check(kid)
             assert 1 <= g.n_modules(kid) <= max_modules and depth(kid["tree"]) <= max_depth
             assert g.from_json(g.to_json(kid)) == kid and pickle.loads(pickle.dumps(kid)) == kid
+            assert g.digest(json.loads(json.dumps(kid))) == g.digest(kid)
             robot = g.decode(kid)
             robot.validate(allow_overlap=True)
             assert robot.n_modules == g.n_modules(kid)

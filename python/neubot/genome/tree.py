@@ -40,6 +40,7 @@ Choices where the thesis is silent, each a parameter:
 from __future__ import annotations
 
 import copy
+import hashlib
 import json
 import math
 from collections import deque
@@ -213,6 +214,10 @@ class TreeGenome(SimulatedRobot, Genome):
 
     def to_json(self, genes) -> str:
         return json.dumps(genes, separators=(",", ":"))
+
+    def digest(self, genes) -> str:
+        """A hash of the genes (SHA-256 of their JSON): equal genes, equal digest, in any process."""
+        return hashlib.sha256(self.to_json(genes).encode()).hexdigest()
 
     def from_json(self, text: str) -> dict:
         return self.check(json.loads(text))
