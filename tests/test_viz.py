@@ -196,3 +196,22 @@ def test_coevolution_plots(tmp_path):
     example.main([str(tmp_path / "set"), "--out", str(tmp_path / "pictures")])
     names = {p.name for p in (tmp_path / "pictures").iterdir()}
     assert {"fitness.png", "gallery.png", "t-seed2_morphology.png", "t-seed2_trajectory.png"} <= names
+
+
+def test_the_view_follows_the_robot(traj):
+    from neubot.viz.scene import Scene
+
+    view = traj.show()
+    scene = Scene.from_trajectory(traj, max_frames=200)
+    layout = view.figure["layout"]["scene"]
+    assert layout["domain"]["y"][0] > 0.1 and layout["domain"]["x"][1] < 1  # controls and legend outside
+    sides = set()
+    for i, frame in enumerate(view.figure["frames"]):
+        ranges = [frame["layout"]["scene"][f"{a}axis"]["range"] for a in "xyz"]
+        centre = [(lo + hi) / 2 for lo, hi in ranges]
+        assert np.allclose(centre, scene.com[i], atol=1e-3)               # centred on the centre of mass
+        sides.add(ranges[0][1] - ranges[0][0])
+    reach = np.ptp(scene.corners(0).reshape(-1, 3), axis=0).max()
+    assert max(sides) - min(sides) < 1e-3 and max(sides) < 3 * reach      # one cube, about the robot's size
+    whole = traj.show(follow=False).figure
+    assert "layout" not in whole["frames"][0]

@@ -61,3 +61,17 @@ def test_page_plays_on_its_own(traj, start, tmp_path):
     assert robot_pixels(played).sum() > 300
     print(f"changed after autoplay {changed(start, played):.2%}")
     assert changed(start, played) > 0.002
+
+
+def edge_pixels(img):
+    """The cubes' dark blue-grey edges (style.EDGE): their count grows with the robot's size on screen."""
+    r, g, b = img[..., 0], img[..., 1], img[..., 2]
+    return (b > r + 12) & (r < 90) & (b < 130)
+
+
+def test_the_robot_fills_the_view(tmp_path):
+    swim = nb.simulate(nb.structures.snake(6).with_controller(nb.SineController()), duration=20.0, sample_every=0.5)
+    near = edge_pixels(shot(swim, tmp_path, "near", t=10.0, autoplay=False)).sum()
+    far = edge_pixels(shot(swim, tmp_path, "far", t=10.0, autoplay=False, follow=False)).sum()  # the whole path
+    print(f"edge pixels: {near} with the following box, {far} with the whole path's")
+    assert near > 3 * far

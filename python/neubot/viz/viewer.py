@@ -4,6 +4,10 @@ A View is one self-contained HTML page: plotly.js is embedded from the plotly pa
 run time), and the animation plays on its own when the page opens. Cubes are one Mesh3d, face 0 coloured;
 the other traces hold face numbers, joints (actuated ones are the oscillators, numbered), oscillator links,
 the centre of mass's path and the seabed.
+
+Framing: the 3D box is a cube a little larger than the robot, centred on its centre of mass, and follows
+it from frame to frame (follow=False: one box for the whole path instead), so the robot fills the view
+however far it swims. The play buttons, the time slider and the legend sit below the 3D area.
 """
 from __future__ import annotations
 
@@ -133,6 +137,22 @@ def _scene_box(scene: Scene) -> np.ndarray:
     return np.array([lo - pad, hi + pad])
 
 
+def _follow_half(scene: Scene) -> float:
+    """Half the side of the cube that follows the robot: its largest extent from its centre of mass over
+    the episode, plus a module and a half."""
+    reach = max(float(np.abs(scene.corners(i).reshape(-1, 3) - scene.com[i]).max()) for i in range(scene.n_frames))
+    return reach + 1.5 * float(scene.sides.max())
+
+
+def _follow_box(scene: Scene, i: int, half: float) -> np.ndarray:
+    return np.array([scene.com[i] - half, scene.com[i] + half])
+
+
+def _ranges(box: np.ndarray) -> dict:
+    return {f"{a}axis": dict(range=[round(float(box[0, k]), 4), round(float(box[1, k]), 4)])
+            for k, a in enumerate("xyz")}
+
+
 def _camera(scene: Scene, box: np.ndarray) -> dict:
     """Look at the middle of the path from a distance that frames the robot and its path (the scene box also
     holds the seabed, which can be far below: zoom out to see it)."""
@@ -145,34 +165,45 @@ def _camera(scene: Scene, box: np.ndarray) -> dict:
     return dict(center=dict(zip("xyz", centre)), eye=dict(zip("xyz", eye)))
 
 
-def figure(scene: Scene, start: int = 0, labels: bool = True, speed: float = 1.0) -> dict:
+CONTROLS = 0.18  # below the 3D box: the slider and the buttons
+LEGEND = 0.8     # right of the 3D box: the legend
+
+
+def figure(scene: Scene, start: int = 0, labels: bool | None = None, speed: float = 1.0,
+           follow: bool = True) -> dict:
     """The plotly figure of a Scene as a dict (plotly.graph_objects.Figure(it) to edit it), showing frame
-    `start` first; its frames play at `speed` x real time."""
+    `start` first; its frames play at `speed` x real time. labels: face numbers shown at first (None: for
+    robots of up to 3 modules; they crowd larger ones); follow: the box follows the robot."""
     if not 0 <= start < scene.n_frames:
         raise ValueError(f"start frame {start} is outside 0..{scene.n_frames - 1}")
     if not speed > 0:
         raise ValueError(f"speed must be positive, got {speed!r}")
-    b = _Builder(scene, labels)
-    box = _scene_box(scene)
-    static = b.static(box)
+    b = _Builder(scene, len(scene.sides) <= 3 if labels is None else labels)
+    whole = _scene_box(scene)
+    static = b.static(whole)
     moving = list(range(len(static), len(static) + len(b.dynamic(0))))
     fig = dict(data=static + b.dynamic(start), layout={}, frames=[])
+    half = _follow_half(scene) if follow else None
+    box = _follow_box(scene, start, half) if follow else whole
     span = box[1] - box[0]
     robot = scene.robot
     title = (f"{len(robot.modules)} modules, {len(b.osc_joints)} oscillators"
              + (f" (status {scene.status})" if scene.status != "ok" else ""))
+    axes = _ranges(box)
+    for a in "xyz":
+        axes[f"{a}axis"]["title"] = f"{a} [m]"
+    camera = (dict(center=dict(x=0, y=0, z=0), eye=dict(x=1.1, y=-1.4, z=0.9)) if follow else _camera(scene, box))
     fig["layout"].update(
         title=dict(text=title, x=0.02), margin=dict(l=0, r=0, t=40, b=0), paper_bgcolor="white",
-        legend=dict(x=0.01, y=0.92, bgcolor="rgba(255,255,255,0.7)"),
+        legend=dict(x=LEGEND + 0.01, y=0.95, xanchor="left", yanchor="top", font=dict(size=11)),
         scene=dict(aspectmode="manual", aspectratio=dict(zip("xyz", span / span.max())),
-                   xaxis=dict(range=box[:, 0].tolist(), title="x [m]"),
-                   yaxis=dict(range=box[:, 1].tolist(), title="y [m]"),
-                   zaxis=dict(range=box[:, 2].tolist(), title="z [m]"),
-                   camera=_camera(scene, box)))
+                   domain=dict(x=[0, LEGEND], y=[CONTROLS, 1]), camera=camera, **axes))
     if scene.n_frames > 1:
         ms = _frame_ms(scene, speed)
         names = [f"{t:.2f}" for t in scene.t]
-        fig["frames"] = [dict(data=b.dynamic(i), traces=moving, name=names[i]) for i in range(scene.n_frames)]
+        fig["frames"] = [dict(data=b.dynamic(i), traces=moving, name=names[i],
+                              **({"layout": dict(scene=_ranges(_follow_box(scene, i, half)))} if follow else {}))
+                         for i in range(scene.n_frames)]
         play = dict(frame=dict(duration=ms, redraw=True), transition=dict(duration=0), fromcurrent=True,
                     mode="immediate")
         fig["layout"].update(
@@ -182,7 +213,7 @@ def figure(scene: Scene, start: int = 0, labels: bool = True, speed: float = 1.0
                                   dict(label="❚❚ pause", method="animate",
                                        args=[[None], dict(frame=dict(duration=0, redraw=False),
                                                           mode="immediate", transition=dict(duration=0))])])],
-            sliders=[dict(active=start, x=0.2, y=0.02, len=0.78, yanchor="bottom",
+            sliders=[dict(active=start, x=0.2, y=0.02, len=0.75, yanchor="bottom",
                           currentvalue=dict(prefix="t = ", suffix=" s", font=dict(color="#333")), pad=dict(t=10),
                           font=dict(color="rgba(0,0,0,0)"),  # one tick label per frame is unreadable
                           steps=[dict(method="animate", label=n,
@@ -201,11 +232,11 @@ def _frame_ms(scene: Scene, speed: float) -> int:
 class View:
     """A 3D view: shows itself inline in Jupyter, or saves as one HTML file that works offline."""
 
-    def __init__(self, scene: Scene, start: int = 0, labels: bool = True, speed: float = 1.0,
-                 autoplay: bool = True):
+    def __init__(self, scene: Scene, start: int = 0, labels: bool | None = None, speed: float = 1.0,
+                 autoplay: bool = True, follow: bool = True):
         self.scene = scene
         self.frame_ms = _frame_ms(scene, speed)
-        self.figure = figure(scene, start, labels, speed)
+        self.figure = figure(scene, start, labels, speed, follow)
         self.autoplay = bool(autoplay) and scene.n_frames > 1
 
     def to_html(self, full_html: bool = True) -> str:
@@ -235,10 +266,11 @@ def _frame_at(scene: Scene, t) -> int:
     return int(np.argmin(np.abs(scene.t - float(t))))
 
 
-def show(obj, t=None, labels: bool = True, speed: float = 1.0, autoplay: bool = True,
-         max_frames: int = MAX_FRAMES, settings=None) -> View:
+def show(obj, t=None, labels: bool | None = None, speed: float = 1.0, autoplay: bool = True,
+         max_frames: int = MAX_FRAMES, settings=None, follow: bool = True) -> View:
     """A View of a Robot (as placed) or a Trajectory (animated). t: the time shown first (default the start);
-    labels: face numbers visible at first (a click on the legend toggles them); speed: x real time."""
+    labels: face numbers visible at first (a click on the legend toggles them; None: for robots of up to 3
+    modules); speed: x real time; follow: the box follows the robot (False: it holds the whole path)."""
     from ..robot import Robot
     from ..trajectory import Trajectory
 
@@ -248,4 +280,4 @@ def show(obj, t=None, labels: bool = True, speed: float = 1.0, autoplay: bool = 
         scene = Scene.from_trajectory(obj, max_frames=max_frames)
     else:
         raise TypeError(f"can show a neubot Robot or Trajectory, not {type(obj).__name__}")
-    return View(scene, start=_frame_at(scene, t), labels=labels, speed=speed, autoplay=autoplay)
+    return View(scene, start=_frame_at(scene, t), labels=labels, speed=speed, autoplay=autoplay, follow=follow)
