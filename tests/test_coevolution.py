@@ -187,3 +187,17 @@ def test_a_killed_dask_worker_loses_nothing(dask_client, tmp_path):
     clustered.run(3)
     assert marker.exists()  # a worker did die mid-generation, and its episode was run again elsewhere
     assert population(clustered) == population(serial)
+
+
+def test_a_failed_first_population_leaves_no_trace():
+    flaky = Flaky()
+    flaky.fail = True
+    ga = small_ga(fitness=flaky)
+    with pytest.raises(RuntimeError, match="fitness failed"):
+        ga.run(1)
+    assert ga.population == [] and ga.evaluations == 0
+    flaky.fail = False
+    ga.run(1)
+    reference = small_ga()
+    reference.run(1)
+    assert population(ga) == population(reference)

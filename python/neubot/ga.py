@@ -9,6 +9,7 @@ many workers it has.
 from __future__ import annotations
 
 import math
+import time
 import warnings
 from concurrent.futures import Future
 from dataclasses import dataclass, field
@@ -256,11 +257,17 @@ class GA:
         self.history.append(np.array([ind.fitness for ind in self.population]))
 
     def initialise(self) -> None:
-        """Create and evaluate the random initial population (run() calls it when needed)."""
-        made = [(self.genome.random(self.rng), (), ("random",)) for _ in range(self.population_size)]
-        new = self._evaluate_all(made)
-        self._keep_best(new)
-        self._checkpoint(new)
+        """Create and evaluate the random initial population (run() calls it when needed); if it fails,
+        the GA is as before and calling it again makes the same population."""
+        state = self.rng.bit_generator.state
+        try:
+            made = [(self.genome.random(self.rng), (), ("random",)) for _ in range(self.population_size)]
+            new = self._evaluate_all(made)
+            self._keep_best(new)
+            self._checkpoint(new)
+        except BaseException:
+            self.rng.bit_generator.state, self.population, self.history = state, [], History()
+            raise
 
     def run(self, generations: int) -> Individual:
         """Run `generations` more generations (continuing any earlier run); returns the best individual."""
@@ -273,7 +280,8 @@ class GA:
         from tqdm import tqdm  # here, not at import. (tqdm.auto wants ipywidgets in notebooks, and warns)
 
         bar = tqdm(range(generations), desc="GA", unit="gen", disable=not self.progress)
-        for _ in bar:
+        t0 = time.perf_counter()
+        for done, _ in enumerate(bar, start=1):
             before = (self.generation, self.evaluations, self.rng.bit_generator.state, self.population)
             try:
                 self.generation += 1
@@ -287,9 +295,9 @@ class GA:
                 if len(self.history.best) > self.generation + 1:
                     self.history.best, self.history.mean = (self.history.best[:-1], self.history.mean[:-1])
                 raise
-            rate = bar.format_dict["n"] and self.children * bar.format_dict["n"] / bar.format_dict["elapsed"]
+            rate = self.children * done / max(time.perf_counter() - t0, 1e-9)
             bar.set_postfix(best=f"{self.history.best[-1]:.4g}", mean=f"{self.history.mean[-1]:.4g}",
-                            evals_per_s=f"{rate:.1f}" if rate else "-")
+                            evals_per_s=f"{rate:.1f}")
         return self.best
 
     @property
