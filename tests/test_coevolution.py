@@ -201,3 +201,17 @@ def test_a_failed_first_population_leaves_no_trace():
     reference = small_ga()
     reference.run(1)
     assert population(ga) == population(reference)
+
+
+def test_a_process_pool_run_equals_the_serial_one():
+    from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+
+    serial = small_ga()
+    serial.run(2)
+    with ProcessPoolExecutor(2) as pool:
+        processes = small_ga(executor=pool)
+        processes.run(2)
+    with ThreadPoolExecutor(2) as pool:
+        threads = small_ga(executor=pool)
+        threads.run(2)
+    assert population(processes) == population(serial) == population(threads)
