@@ -40,7 +40,7 @@ def test_bad_number_names_file_and_line(tmp_path):
     with pytest.raises(ValueError, match=r"s\.txt:3: 'KP' needs a real number"):
         nb.Settings.load(f)
     f.write_text("#dt=-1\n")
-    with pytest.raises(ValueError, match=r"s\.txt: Settings.dt must be a positive number"):
+    with pytest.raises(ValueError, match=r"s\.txt:1: Settings.dt must be in \[1e-06, 0.1\], got -1"):
         nb.Settings.load(f)
 
 

@@ -79,7 +79,7 @@ def test_joint_break_is_an_event():
 
 
 def test_bad_input_raises_clearly():
-    with pytest.raises(ValueError, match="module 0: mass must be positive"):
+    with pytest.raises(ValueError, match=r"module 0: mass must be None or in \[1e-06, 1e\+09\] kg"):
         nb.Robot().add_module(mass=-1)
     with pytest.raises(ValueError, match="position must be 3 finite numbers"):
         nb.Robot().add_module(position=(0, float("nan"), 0))

@@ -1,5 +1,6 @@
 // Bindings of the physics: the spec structs field by field, episodes with the GIL released, results
 // as NumPy arrays. Conversions only.
+#include "neubot/check_spec.hpp"
 #include "neubot/episode.hpp"
 #include "neubot/obj_mesh.hpp"
 
@@ -155,10 +156,36 @@ void bind_physics(py::module_& m) {
             return as_array(r.neural, {static_cast<py::ssize_t>(r.samples()), r.n_signals});
         });
 
-    m.def("run_episode", &run_episode, py::arg("spec"), py::call_guard<py::gil_scoped_release>(),
+    // Ctrl-C: between chunks of steps the C++ side asks Python's signal handlers (with the GIL taken
+    // back for that moment); a raised KeyboardInterrupt stops the episodes and is re-raised here.
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const Interrupted&) {
+            if (!PyErr_Occurred()) PyErr_SetNone(PyExc_KeyboardInterrupt);
+        }
+    });
+    static const KeepGoing python_signals = [] {
+        py::gil_scoped_acquire gil;
+        return PyErr_CheckSignals() == 0;
+    };
+    m.def("run_episode", [](const EpisodeSpec& spec) { return run_episode(spec, python_signals); },
+          py::arg("spec"), py::call_guard<py::gil_scoped_release>(),
           "Run one episode in C++ with the GIL released.");
-    m.def("run_episodes", &run_episodes, py::arg("specs"), py::arg("threads"),
-          py::call_guard<py::gil_scoped_release>(), "Run independent episodes on C++ threads.");
+    m.def("run_episodes",
+          [](const std::vector<EpisodeSpec>& specs, int threads) { return run_episodes(specs, threads, python_signals); },
+          py::arg("specs"), py::arg("threads"), py::call_guard<py::gil_scoped_release>(),
+          "Run independent episodes on C++ threads.");
+    m.attr("BOUNDS") = py::dict(
+        py::arg("min_dt") = bounds::kMinDt, py::arg("max_dt") = bounds::kMaxDt, py::arg("max_steps") = bounds::kMaxSteps,
+        py::arg("max_samples") = bounds::kMaxSamples, py::arg("max_gain") = bounds::kMaxGain,
+        py::arg("max_coefficient") = bounds::kMaxCoefficient, py::arg("max_length") = bounds::kMaxLength,
+        py::arg("min_side") = bounds::kMinSide, py::arg("max_side") = bounds::kMaxSide,
+        py::arg("min_mass") = bounds::kMinMass, py::arg("max_mass") = bounds::kMaxMass,
+        py::arg("max_speed") = bounds::kMaxSpeed, py::arg("max_load") = bounds::kMaxLoad,
+        py::arg("max_setpoint") = bounds::kMaxSetpoint, py::arg("max_mesh_extent") = bounds::kMaxMeshExtent);
+    m.def("check_physics", &check_physics, py::arg("settings"),
+          "Raise ValueError naming the field if the settings are outside the bounds ODE can take.");
     m.def("find_overlaps", &find_overlaps, py::arg("spec"),
           "Pairs of modules that interpenetrate at placement, docked pairs excepted.");
     m.def("read_obj", &read_obj, py::arg("path"), "Read a Wavefront .obj file into a MeshSpec.");

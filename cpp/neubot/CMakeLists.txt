@@ -3,6 +3,7 @@ add_subdirectory(neural)
 
 add_library(neubot_core STATIC
   ode_runtime.cpp
+  check_spec.cpp
   water.cpp
   cube_module.cpp
   obj_mesh.cpp

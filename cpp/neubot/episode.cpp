@@ -1,15 +1,23 @@
 #include "neubot/episode.hpp"
 
+#include "neubot/check_spec.hpp"
 #include "neubot/ode_runtime.hpp"
 #include "neubot/world.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <exception>
+#include <mutex>
 #include <thread>
 
 namespace neubot {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr auto kPollPeriod = std::chrono::milliseconds(50);
+constexpr long kStepsPerClockRead = 32;  // reading the clock costs ~20 ns; a step costs ~1-50 us
 
 void record(const World& w, double surface_z, EpisodeResult& r) {
     r.t.push_back(w.time());
@@ -33,7 +41,9 @@ void record(const World& w, double surface_z, EpisodeResult& r) {
     w.signals(r.neural.data() + r.neural.size() - r.n_signals);
 }
 
-EpisodeResult run_in_this_thread(const EpisodeSpec& spec) {
+// Runs one episode; asks keep_going (if any) every kPollPeriod of wall time and throws Interrupted when
+// it says no. Polling reads no physics, so results do not depend on it.
+EpisodeResult run_in_this_thread(const EpisodeSpec& spec, const KeepGoing& keep_going) {
     EpisodeResult r;
     World world(spec);
     r.n_modules = world.n_modules();
@@ -46,34 +56,38 @@ EpisodeResult run_in_this_thread(const EpisodeSpec& spec) {
         record(world, surface, r);
     } else {
         const double dt = spec.settings.dt;
-        const long n_steps = std::lround(spec.duration / dt);
-        long next_sample = 0;
-        int k = 0;
-        try {
-            while (true) {
-                if (world.steps() == next_sample) {
-                    record(world, surface, r);
-                    next_sample = std::lround(++k * spec.sample_every / dt);
-                }
-                if (world.steps() >= n_steps || world.status() != "ok") break;
-                world.step();
+        const long n_steps = episode_steps(spec);
+        // Sample k is taken at the step nearest k * sample_every (check_spec keeps sample_every >= dt).
+        auto sample_step = [&](long k) {
+            const double s = static_cast<double>(k) * spec.sample_every / dt;
+            return s > static_cast<double>(n_steps) + 1 ? n_steps + 1 : std::lround(s);  // no overflow
+        };
+        long next_sample = 0, k = 0;
+        auto last_poll = Clock::now();
+        while (true) {
+            if (world.steps() == next_sample) {
+                record(world, surface, r);
+                next_sample = sample_step(++k);
             }
-        } catch (const OdeError& e) {
-            r.status = "nan";
-            r.events.push_back(Event{world.time(), "ode_error", -1, e.what()});
+            if (world.steps() >= n_steps || world.status() != "ok") break;
+            if (keep_going && world.steps() % kStepsPerClockRead == 0 && Clock::now() - last_poll > kPollPeriod) {
+                if (!keep_going()) throw Interrupted();
+                last_poll = Clock::now();
+            }
+            world.step();
         }
-        if (r.status == "ok") r.status = world.status();
+        r.status = world.status();
     }
     r.steps = world.steps();
-    r.events.insert(r.events.begin(), world.events().begin(), world.events().end());
+    r.events = world.events();
     return r;
 }
 
 }  // namespace
 
-EpisodeResult run_episode(const EpisodeSpec& spec) {
+EpisodeResult run_episode(const EpisodeSpec& spec, const KeepGoing& keep_going) {
     OdeThreadScope ode;
-    return run_in_this_thread(spec);
+    return run_in_this_thread(spec, keep_going);
 }
 
 std::vector<std::pair<int, int>> find_overlaps(const EpisodeSpec& spec) {
@@ -82,31 +96,49 @@ std::vector<std::pair<int, int>> find_overlaps(const EpisodeSpec& spec) {
     return world.overlapping_modules();
 }
 
-std::vector<EpisodeResult> run_episodes(const std::vector<EpisodeSpec>& specs, int threads) {
+std::vector<EpisodeResult> run_episodes(const std::vector<EpisodeSpec>& specs, int threads,
+                                        const KeepGoing& keep_going) {
     std::vector<EpisodeResult> results(specs.size());
-    for (const EpisodeSpec& s : specs)
-        if (!s.robot.mesh.empty()) threads = 1;
     threads = std::max(1, std::min<int>(threads, static_cast<int>(specs.size())));
 
+    // Workers take episodes in turn and stop between chunks of steps once `stop` is set; the calling
+    // thread only waits and polls keep_going (Python's signal handlers run on the main thread only).
     std::atomic<std::size_t> next{0};
+    std::atomic<bool> stop{false};
     std::vector<std::exception_ptr> errors(specs.size());
+    std::mutex mutex;
+    std::condition_variable done_cv;
+    int running = threads;
+    const KeepGoing not_stopped = [&] { return !stop.load(); };
     auto worker = [&] {
-        OdeThreadScope ode;
-        for (std::size_t i; (i = next.fetch_add(1)) < specs.size();) {
-            try {
-                results[i] = run_in_this_thread(specs[i]);
-            } catch (...) {
-                errors[i] = std::current_exception();
+        {
+            OdeThreadScope ode;
+            for (std::size_t i; !stop.load() && (i = next.fetch_add(1)) < specs.size();) {
+                try {
+                    results[i] = run_in_this_thread(specs[i], not_stopped);
+                } catch (const Interrupted&) {
+                } catch (...) {
+                    errors[i] = std::current_exception();
+                }
             }
         }
+        std::lock_guard<std::mutex> lock(mutex);
+        --running;
+        done_cv.notify_all();
     };
-    if (threads == 1) {
-        worker();
-    } else {
-        std::vector<std::thread> pool;
-        for (int k = 0; k < threads; ++k) pool.emplace_back(worker);
-        for (auto& t : pool) t.join();
+    std::vector<std::thread> pool;
+    for (int k = 0; k < threads; ++k) pool.emplace_back(worker);
+    {
+        std::unique_lock<std::mutex> lock(mutex);
+        while (!done_cv.wait_for(lock, kPollPeriod, [&] { return running == 0; }))
+            if (keep_going && !stop.load()) {
+                lock.unlock();
+                if (!keep_going()) stop = true;
+                lock.lock();
+            }
     }
+    for (auto& t : pool) t.join();
+    if (stop) throw Interrupted();
     for (const auto& e : errors)
         if (e) std::rethrow_exception(e);
     return results;

@@ -21,7 +21,8 @@ void init_ode_once() {
     static std::once_flag once;
     std::call_once(once, [] {
         dInitODE2(0);
-        // ODE's default handlers print and abort(); an exception lets the episode end with a status.
+        // ODE's default handlers print and abort(), and ODE aborts anyway when a handler returns: the
+        // exception is the only way out (see OdeError).
         dSetErrorHandler(throw_ode);
         dSetDebugHandler(throw_ode);
         dSetMessageHandler(silent_message);
@@ -36,5 +37,10 @@ OdeThreadScope::OdeThreadScope() {
 }
 
 OdeThreadScope::~OdeThreadScope() { dCleanupODEAllDataForThread(); }
+
+std::mutex& trimesh_mutex() {
+    static std::mutex m;
+    return m;
+}
 
 }  // namespace neubot

@@ -1,12 +1,17 @@
-// ODE's global initialisation and per-thread data, and ODE's error reports turned into exceptions.
+// ODE's global initialisation and per-thread data, ODE's error reports, and the lock that Debian's ODE
+// needs around trimesh collision.
 #pragma once
 
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
 namespace neubot {
 
-// Thrown where ODE would otherwise call abort(): Debian's libode is built with assertions on.
+// ODE reported an error or a failed assertion. Debian's libode is built with assertions on, and its
+// dError/dDebug call exit()/abort() as soon as the handler returns, so the handler cannot return: it
+// throws. That is a last resort (check_spec and the World's guards keep ODE from asserting); a World
+// whose ODE call threw is not used again and its ODE objects are not destroyed (see World::release).
 struct OdeError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
@@ -20,5 +25,9 @@ public:
     OdeThreadScope(const OdeThreadScope&) = delete;
     OdeThreadScope& operator=(const OdeThreadScope&) = delete;
 };
+
+// Debian's ODE is built without thread-local storage: the trimesh colliders (OPCODE) and their caches are
+// process globals. Every creation, collision and destruction of a trimesh holds this lock.
+std::mutex& trimesh_mutex();
 
 }  // namespace neubot

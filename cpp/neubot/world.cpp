@@ -1,6 +1,8 @@
 #include "neubot/world.hpp"
 
+#include "neubot/check_spec.hpp"
 #include "neubot/cube_module.hpp"
+#include "neubot/ode_runtime.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -26,41 +28,16 @@ bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 // Geom data holds module index + 1; 0 marks the seabed.
 int module_of(dGeomID g) { return static_cast<int>(reinterpret_cast<std::intptr_t>(dGeomGetData(g))) - 1; }
 
-void check_spec(const EpisodeSpec& spec) {
-    const auto& s = spec.settings;
-    if (!(s.dt > 0) || !std::isfinite(s.dt)) throw std::invalid_argument("settings: dt must be positive");
-    if (!(spec.duration >= 0)) throw std::invalid_argument("duration must be >= 0");
-    if (!(spec.sample_every > 0)) throw std::invalid_argument("sample_every must be positive");
-    if (!(s.box_ratio > 0 && s.box_ratio <= 1)) throw std::invalid_argument("settings: box_ratio must be in (0, 1]");
-    const int m = static_cast<int>(spec.robot.modules.size());
-    if (m == 0) throw std::invalid_argument("the robot has no module");
-    for (int i = 0; i < m; ++i) {
-        const auto& ms = spec.robot.modules[i];
-        if (!(ms.side > 0)) throw std::invalid_argument("module " + std::to_string(i) + ": side must be positive");
-        if (!(ms.mass > 0)) throw std::invalid_argument("module " + std::to_string(i) + ": mass must be positive");
-    }
-    for (std::size_t j = 0; j < spec.robot.joints.size(); ++j) {
-        const auto& js = spec.robot.joints[j];
-        const std::string where = "joint " + std::to_string(j) + ": ";
-        if (js.parent < 0 || js.parent >= m || js.child < 0 || js.child >= m || js.parent == js.child)
-            throw std::invalid_argument(where + "bad module indices");
-        if (js.parent_face < 0 || js.parent_face > 5 || js.child_face < 0 || js.child_face > 5)
-            throw std::invalid_argument(where + "faces are numbered 0 to 5");
-    }
-    const auto& mesh = spec.robot.mesh;
-    const int nv = static_cast<int>(mesh.vertices.size() / 3);
-    if (mesh.vertices.size() % 3 != 0 || mesh.triangles.size() % 3 != 0)
-        throw std::invalid_argument("mesh: vertex and triangle arrays must come in triples");
-    for (int k : mesh.triangles)
-        if (k < 0 || k >= nv) throw std::invalid_argument("mesh: triangle index out of range");
-}
-
 }  // namespace
 
 World::World(const EpisodeSpec& spec) : spec_(spec) {
     check_spec(spec_);
     try {
         build();
+    } catch (const OdeError&) {
+        ode_failed_ = true;  // see release()
+        release();
+        throw;
     } catch (...) {  // a spec that fails half-way (e.g. a bad controller) must not leak the ODE objects
         release();
         throw;
@@ -88,6 +65,7 @@ void World::build() {
 
     const int m = static_cast<int>(spec_.robot.modules.size());
     const MeshSpec& mesh = spec_.robot.mesh;
+    const auto lock = trimesh_lock();
     for (int i = 0; i < m; ++i) {
         const ModuleSpec& ms = spec_.robot.modules[i];
         dTriMeshDataID data = nullptr;
@@ -120,6 +98,14 @@ void World::build() {
 World::~World() { release(); }
 
 void World::release() {
+    if (ode_failed_) {
+        // ODE threw out of the middle of a call: its internal state (job lists, locked spaces) is not
+        // consistent, and destroying it would assert again, in a destructor. Leak it instead (this path is
+        // a last resort that the guards keep out of reach).
+        for (auto& m : modules_) m.release();
+        return;
+    }
+    const auto lock = trimesh_lock();
     modules_.clear();  // geoms and bodies first, then what they point into
     for (dTriMeshDataID d : meshes_) dGeomTriMeshDataDestroy(d);
     meshes_.clear();
@@ -229,11 +215,30 @@ void World::collide(dGeomID a, dGeomID b) {
 std::vector<std::pair<int, int>> World::overlapping_modules() {
     probing_ = true;
     probe_pairs_.clear();
-    dSpaceCollide(space_, this, &World::near_callback);
+    ode_call([&] {
+        const auto lock = trimesh_lock();
+        dSpaceCollide(space_, this, &World::near_callback);
+    });
     probing_ = false;
     std::sort(probe_pairs_.begin(), probe_pairs_.end());
     probe_pairs_.erase(std::unique(probe_pairs_.begin(), probe_pairs_.end()), probe_pairs_.end());
     return probe_pairs_;
+}
+
+std::unique_lock<std::mutex> World::trimesh_lock() const {
+    return spec_.robot.mesh.empty() ? std::unique_lock<std::mutex>() : std::unique_lock<std::mutex>(trimesh_mutex());
+}
+
+template <class F>
+bool World::ode_call(F&& f) {
+    try {
+        f();
+        return true;
+    } catch (const OdeError& e) {
+        ode_failed_ = true;
+        end("ode_error", e.what());
+        return false;
+    }
 }
 
 void World::end(const std::string& status, const std::string& detail) {
@@ -251,6 +256,8 @@ void World::step() {
     for (std::size_t k = 0; k < motors_.size(); ++k) {
         if (joints_[motor_joint_[k]].broken) continue;
         if (!std::isfinite(setpoints_[k])) return end("nan", "controller gave a non-finite setpoint");
+        // A setpoint this far out would make the motor's target rate overflow inside ODE.
+        if (std::abs(setpoints_[k]) > bounds::kMaxSetpoint) return end("unstable", "controller setpoint runs away");
         motors_[k].drive(setpoints_[k], angles_[k]);
     }
 
@@ -262,9 +269,15 @@ void World::step() {
         dBodyAddTorque(m->body(), w.torque.x(), w.torque.y(), w.torque.z());
     }
 
-    dSpaceCollide(space_, this, &World::near_callback);
-    dWorldStep(world_, dt);
-    dJointGroupEmpty(contacts_);
+    const bool stepped = ode_call([&] {
+        {
+            const auto lock = trimesh_lock();
+            dSpaceCollide(space_, this, &World::near_callback);
+        }
+        dWorldStep(world_, dt);
+        dJointGroupEmpty(contacts_);
+    });
+    if (!stepped) return;
     t_ = static_cast<double>(++steps_) * dt;
 
     break_overloaded_joints();

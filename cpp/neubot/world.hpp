@@ -15,6 +15,7 @@
 #include <ode/ode.h>
 
 #include <memory>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -71,6 +72,11 @@ private:
     void break_overloaded_joints();
     void apply_guards();
     void end(const std::string& status, const std::string& detail);
+    // Held around trimesh creation, collision and destruction (a no-op lock without a mesh).
+    std::unique_lock<std::mutex> trimesh_lock() const;
+    // Runs ODE calls; an OdeError (see ode_runtime.hpp) ends the episode with status "ode_error".
+    template <class F>
+    bool ode_call(F&& f);
 
     EpisodeSpec spec_;
     WaterParams water_;
@@ -97,6 +103,7 @@ private:
     long steps_ = 0;
     long guard_every_steps_ = 1;
     std::string status_ = "ok";
+    bool ode_failed_ = false;                         // an ODE call threw: see release()
     std::vector<Event> events_;
 };
 

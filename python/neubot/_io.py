@@ -1,4 +1,5 @@
-"""Atomic file writing: a crash or a full disk never leaves a half-written file in place of a good one."""
+"""File input and output: atomic writes (a crash or a full disk never leaves a half-written file in place
+of a good one) and reading UTF-8 text with errors that name the file and line."""
 from __future__ import annotations
 
 import os
@@ -28,3 +29,17 @@ def write_text_atomic(path, text: str) -> Path:
             os.unlink(tmp)
         raise
     return path
+
+
+def read_text(path, what: str) -> str:
+    """The text of a UTF-8 file. Errors name the file, and for bytes that are not UTF-8 also the line."""
+    path = Path(path)
+    try:
+        data = path.read_bytes()
+    except OSError as e:
+        raise OSError(f"{path}: cannot read the {what} ({e.strerror})") from e
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        line = data.count(b"\n", 0, e.start) + 1
+        raise ValueError(f"{path}:{line}: not UTF-8 text (byte 0x{data[e.start]:02x}) in the {what}") from None

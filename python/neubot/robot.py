@@ -7,17 +7,24 @@ from __future__ import annotations
 
 import copy
 import json
+import numbers
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from . import _core
 from . import geometry as geo
-from ._io import write_text_atomic
+from ._io import read_text, write_text_atomic
 from .controllers import controller_from_dict
+from .formats.robot_json import check_robot_dict
 from .spreading import check_links
 
 DEFAULT_SIDE = 0.1  # thesis: a cube module smaller than 1 dm^3
+
+
+def _real(v) -> bool:
+    return isinstance(v, numbers.Real) and not isinstance(v, bool)
 
 
 def _vec(v, n, what):
@@ -70,10 +77,12 @@ class Robot:
                    external_torque=(0, 0, 0)) -> int:
         """Add a free module; returns its index."""
         i = len(self.modules)
-        if mass is not None and not (np.isfinite(mass) and mass > 0):
-            raise ValueError(f"module {i}: mass must be positive, got {mass!r}")
-        if not (np.isfinite(side) and side > 0):
-            raise ValueError(f"module {i}: side must be positive, got {side!r}")
+        b = _core.BOUNDS
+        if mass is not None and not (_real(mass) and b["min_mass"] <= mass <= b["max_mass"]):
+            raise ValueError(f"module {i}: mass must be None or in [{b['min_mass']:g}, {b['max_mass']:g}] kg, "
+                             f"got {mass!r}")
+        if not (_real(side) and b["min_side"] <= side <= b["max_side"]):
+            raise ValueError(f"module {i}: side must be in [{b['min_side']:g}, {b['max_side']:g}] m, got {side!r}")
         self.modules.append(Module(
             position=_vec(position, 3, f"module {i}: position"),
             orientation=_unit_quaternion(orientation, f"module {i}: orientation"),
@@ -232,8 +241,7 @@ class Robot:
 
     @classmethod
     def from_dict(cls, d: dict, name: str = "<dict>") -> "Robot":
-        if d.get("format") != "neubot-robot":
-            raise ValueError(f"{name}: not a neubot robot (no \"format\": \"neubot-robot\")")
+        check_robot_dict(d, name)
         r = cls()
         try:
             for i, m in enumerate(d["modules"]):
@@ -241,8 +249,8 @@ class Robot:
             r.joints = [Joint(**j) for j in d["joints"]]
             r.controller = controller_from_dict(d.get("controller"))
             r.links = [tuple(l) for l in d.get("links", [])]
-        except (TypeError, KeyError) as e:
-            raise ValueError(f"{name}: malformed robot ({e})") from None
+        except (TypeError, KeyError, ValueError) as e:
+            raise ValueError(f"{name}: {e}") from None
         return r
 
     def to_json(self) -> str:
@@ -272,10 +280,7 @@ class Robot:
     def load(cls, path, settings=None) -> "Robot":
         """Read a robot from JSON (.json) or the thesis's structure format, and validate it."""
         path = Path(path)
-        try:
-            text = path.read_text(encoding="utf-8")
-        except OSError as e:
-            raise OSError(f"{path}: cannot read the robot file ({e.strerror})") from e
+        text = read_text(path, "robot file")
         if path.suffix.lower() == ".json":
             robot = cls.from_json(text, str(path))
         else:

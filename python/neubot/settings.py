@@ -12,12 +12,25 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import numbers
 import re
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ._io import write_text_atomic
+from . import _core
+from ._io import read_text, write_text_atomic
+
+# The fields the C++ physics reads (neubot::PhysicsSettings), in its order.
+PHYSICS_FIELDS = ("dt", "g", "rho", "c_d", "c_t", "module_mu", "module_bounce", "module_cfm", "module_erp",
+                  "joint_force_limit", "world_cfm", "world_erp", "kp", "ki", "kd", "force", "seabed",
+                  "seabed_z", "surface_z", "max_angular_speed", "guard_interval", "box_ratio")
+_KIND_NAMES = {"bool": "True or False", "int": "an integer", "str": "a string",
+               "float | None": "None or a real number"}
+
+
+def _real(v) -> bool:
+    return isinstance(v, numbers.Real) and not isinstance(v, bool)
 
 
 def _f(default, thesis=None, doc=""):
@@ -68,21 +81,44 @@ class Settings:
         self.validate()
 
     def validate(self) -> None:
-        positive = ("dt", "guard_interval", "max_angular_speed")
-        for name in positive:
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise ValueError(f"Settings.{name} must be a positive number, got {v!r}")
-        non_negative = ("g", "rho", "c_d", "c_t", "kp", "ki", "kd", "force", "module_mu", "module_bounce",
-                        "module_cfm", "module_erp", "world_cfm", "world_erp", "joint_force_limit")
-        for name in non_negative:
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and not math.isnan(v) and v >= 0):
-                raise ValueError(f"Settings.{name} must be a number >= 0, got {v!r}")
-        if self.module_mass is not None and not self.module_mass > 0:
-            raise ValueError(f"Settings.module_mass must be positive or None, got {self.module_mass!r}")
-        if not 0 < self.box_ratio <= 1:
-            raise ValueError(f"Settings.box_ratio must be in (0, 1], got {self.box_ratio!r}")
+        """Raise ValueError naming the field ("Settings.kp ...") for a value of the wrong type or range.
+
+        The physics fields are checked by the C++ core (the bounds within which ODE cannot fail, see
+        docs/physics.md), the rest here.
+        """
+        for f in dataclasses.fields(self):
+            v = getattr(self, f.name)
+            kind = f.type if isinstance(f.type, str) else f.type.__name__
+            ok = {"bool": lambda: isinstance(v, bool),
+                  "int": lambda: isinstance(v, numbers.Integral) and not isinstance(v, bool),
+                  "str": lambda: isinstance(v, str),
+                  "float | None": lambda: v is None or _real(v)}.get(kind, lambda: _real(v))()
+            if not ok:
+                raise ValueError(f"Settings.{f.name} must be {_KIND_NAMES.get(kind, 'a real number')}, got {v!r}")
+        b = _core.BOUNDS
+        if self.module_mass is not None and not b["min_mass"] <= self.module_mass <= b["max_mass"]:
+            raise ValueError(f"Settings.module_mass must be None or in [{b['min_mass']:g}, {b['max_mass']:g}] kg, "
+                             f"got {self.module_mass!r}")
+        for name, lo in (("max_depth", 1), ("max_modules", 1), ("init_modules", 1)):
+            if getattr(self, name) < lo:
+                raise ValueError(f"Settings.{name} must be at least {lo}, got {getattr(self, name)!r}")
+        if self.init_modules > self.max_modules:
+            raise ValueError(f"Settings.init_modules ({self.init_modules}) must not exceed max_modules "
+                             f"({self.max_modules})")
+        if self.type_osc not in (2, 3):
+            raise ValueError(f"Settings.type_osc must be 2 (oscillators) or 3 (continuous rotation), got "
+                             f"{self.type_osc!r}")
+        for name in ("p_magnet", "rot_vel"):
+            if not (math.isfinite(getattr(self, name)) and getattr(self, name) >= 0):
+                raise ValueError(f"Settings.{name} must be a finite number >= 0, got {getattr(self, name)!r}")
+        _core.check_physics(self.physics_spec())
+
+    def physics_spec(self):
+        """The C++ PhysicsSettings: the fields the physics reads."""
+        ps = _core.PhysicsSettings()
+        for name in PHYSICS_FIELDS:
+            setattr(ps, name, getattr(self, name))
+        return ps
 
     def mass_for(self, side: float) -> float:
         """Mass of a module of this side that sets none: module_mass, or neutral buoyancy."""
@@ -95,11 +131,7 @@ class Settings:
     @classmethod
     def load(cls, path) -> "Settings":
         path = Path(path)
-        try:
-            text = path.read_text(encoding="utf-8")
-        except OSError as e:
-            raise OSError(f"{path}: cannot read the settings file ({e.strerror})") from e
-        settings = cls.parse(text, name=str(path))
+        settings = cls.parse(read_text(path, "settings file"), name=str(path))
         if settings.shape and not Path(settings.shape).is_absolute():  # relative to the settings file
             settings.shape = str(path.parent / settings.shape)
         return settings
@@ -108,7 +140,7 @@ class Settings:
     def parse(cls, text: str, name: str = "<settings>") -> "Settings":
         fields = {f.name: f for f in dataclasses.fields(cls)}
         by_thesis = {f.metadata["thesis"]: f.name for f in fields.values() if f.metadata["thesis"]}
-        values = {}
+        values, lines = {}, {}
         for lineno, line in enumerate(text.splitlines(), start=1):
             m = re.match(r"\s*([#$])\s*([A-Za-z_]\w*)\s*=\s*(\S*)", line)
             if not m:
@@ -119,19 +151,25 @@ class Settings:
             if fname is None:
                 warnings.warn(f"{where}: unknown setting '{key}' ignored", stacklevel=2)
                 continue
+            lines[fname] = lineno
+            is_str = fields[fname].type in ("str", str)
             if kind == "$":
-                if fields[fname].type not in ("str", str):
+                if not is_str:
                     raise ValueError(f"{where}: '{key}' is a number: write it as #{key}=value")
                 values[fname] = raw
                 continue
+            if is_str:
+                raise ValueError(f"{where}: '{key}' is a string: write it as ${key}=value")
             num = re.match(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?", raw)
             if not num:
                 raise ValueError(f"{where}: '{key}' needs a real number, got '{raw}'")
             values[fname] = _convert(fields[fname], float(num.group(0)), where, key)
         try:
             return cls(**values)
-        except ValueError as e:
-            raise ValueError(f"{name}: {e}") from None
+        except ValueError as e:  # name the line of the field the message is about
+            field_name = re.match(r"Settings\.(\w+)", str(e))
+            line = lines.get(field_name.group(1)) if field_name else None
+            raise ValueError(f"{name}:{line}: {e}" if line else f"{name}: {e}") from None
 
     def dumps(self) -> str:
         lines = ["Neubot settings (thesis Table A.1 grammar: #name=real, $name=string; the rest is ignored)"]
@@ -154,9 +192,11 @@ class Settings:
 def _convert(f: dataclasses.Field, value: float, where: str, key: str):
     kind = f.type if isinstance(f.type, str) else f.type.__name__
     if kind == "bool":
+        if value not in (0, 1):
+            raise ValueError(f"{where}: '{key}' is a switch: 0 or 1, got {value:g}")
         return value != 0
     if kind.startswith("int"):
-        if value != int(value):
-            raise ValueError(f"{where}: '{key}' must be an integer, got {value}")
+        if not (math.isfinite(value) and value == int(value)):
+            raise ValueError(f"{where}: '{key}' must be an integer, got {value:g}")
         return int(value)
     return value

@@ -14,10 +14,6 @@ from . import _core
 from .settings import Settings
 from .trajectory import Event, Trajectory
 
-_PHYSICS_FIELDS = ("dt", "g", "rho", "c_d", "c_t", "module_mu", "module_bounce", "module_cfm", "module_erp",
-                   "joint_force_limit", "world_cfm", "world_erp", "kp", "ki", "kd", "force", "seabed",
-                   "seabed_z", "surface_z", "max_angular_speed", "guard_interval", "box_ratio")
-
 
 @lru_cache(maxsize=16)
 def _mesh(path: str, mtime_ns: int):
@@ -38,13 +34,10 @@ def episode_spec(robot, settings=None, duration=30.0, sample_every=1.0):
     settings.validate()
     if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration >= 0):
         raise ValueError(f"duration must be a finite number >= 0, got {duration!r}")
-    if not (isinstance(sample_every, (int, float)) and sample_every > 0):
-        raise ValueError(f"sample_every must be positive, got {sample_every!r}")
+    if not (isinstance(sample_every, (int, float)) and math.isfinite(sample_every) and sample_every > 0):
+        raise ValueError(f"sample_every must be a finite number > 0, got {sample_every!r}")
     spec = _core.EpisodeSpec()
-    ps = _core.PhysicsSettings()
-    for name in _PHYSICS_FIELDS:
-        setattr(ps, name, getattr(settings, name))
-    spec.settings = ps
+    spec.settings = settings.physics_spec()
     rs = _core.RobotSpec()
     modules = []
     for i, m in enumerate(robot.modules):

@@ -1,0 +1,128 @@
+"""Types of every field of a JSON robot (Robot.to_dict's form), checked before anything is built from it.
+
+JSON gives no line per value, so messages name the file and the field's path ("modules[2].mass").
+Values are checked for range where they are built (Robot.add_module, the controllers, Robot.validate).
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+import numbers
+
+_MODULE_VECTORS = {"position": 3, "orientation": 4, "velocity": 3, "angular_velocity": 3,
+                   "external_force": 3, "external_torque": 3}
+_JOINT_INTS = ("parent", "parent_face", "child", "child_face")
+# Controller fields that hold integers or integer tuples (the rest of a tuple field holds reals).
+_INT_TUPLES = {"motoneurons"}
+_COUPLING = ("int", "int", "int", "int", "real")  # (from_osc, source, to_osc, target, weight)
+
+
+class _Bad(ValueError):
+    pass
+
+
+def _real(v) -> bool:
+    return isinstance(v, numbers.Real) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def _int(v) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
+def _need(ok: bool, path: str, what: str, v) -> None:
+    if not ok:
+        raise _Bad(f"{path} must be {what}, got {v!r}")
+
+
+def _object(d, path: str, required=(), optional=()) -> None:
+    _need(isinstance(d, dict), path, "an object", d)
+    for k in required:
+        if k not in d:
+            raise _Bad(f"{path} has no \"{k}\"")
+    unknown = sorted(set(d) - set(required) - set(optional))
+    if unknown:
+        raise _Bad(f"{path}: unknown field \"{unknown[0]}\"")
+
+
+def _list(v, path: str) -> list:
+    _need(isinstance(v, list), path, "a list", v)
+    return v
+
+
+def _module(m, path: str) -> None:
+    _object(m, path, optional=(*_MODULE_VECTORS, "mass", "side"))
+    for k, n in _MODULE_VECTORS.items():
+        if k in m:
+            v = m[k]
+            _need(isinstance(v, list) and len(v) == n and all(_real(x) for x in v), f"{path}.{k}",
+                  f"a list of {n} finite numbers", v)
+    if m.get("mass") is not None:
+        _need(_real(m["mass"]), f"{path}.mass", "null or a finite number", m["mass"])
+    if "side" in m:
+        _need(_real(m["side"]), f"{path}.side", "a finite number", m["side"])
+
+
+def _joint(j, path: str) -> None:
+    _object(j, path, required=("parent", "parent_face", "child"), optional=("child_face", "offset", "actuated"))
+    for k in _JOINT_INTS:
+        if k in j:
+            _need(_int(j[k]), f"{path}.{k}", "an integer", j[k])
+    if "offset" in j:
+        _need(_real(j["offset"]), f"{path}.offset", "a finite number", j["offset"])
+    if "actuated" in j:
+        _need(isinstance(j["actuated"], bool), f"{path}.actuated", "true or false", j["actuated"])
+
+
+def _controller(c, path: str) -> None:
+    from ..controllers import _KINDS
+
+    _need(isinstance(c, dict), path, "null or an object", c)
+    cls = _KINDS.get(c.get("kind"))
+    if cls is None:
+        raise _Bad(f"{path}.kind: unknown controller kind {c.get('kind')!r}; known: {sorted(_KINDS)}")
+    if not dataclasses.is_dataclass(cls):
+        return  # a registered class of another shape checks its own fields
+    fields = {f.name: f for f in dataclasses.fields(cls)}
+    required = [n for n, f in fields.items()
+                if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING]
+    _object(c, path, required=("kind", *required), optional=fields)
+    for name, v in c.items():
+        if name == "kind":
+            continue
+        kind, where = str(fields[name].type), f"{path}.{name}"
+        if name == "couplings":
+            for k, row in enumerate(_list(v, where)):
+                _need(isinstance(row, list) and len(row) == 5
+                      and all(_int(x) if t == "int" else _real(x) for x, t in zip(row, _COUPLING)),
+                      f"{where}[{k}]", "[from_osc, source, to_osc, target, weight] (four integers, a number)", row)
+        elif kind == "tuple":
+            ints = name in _INT_TUPLES
+            _need(all(_int(x) if ints else _real(x) for x in _list(v, where)), where,
+                  "a list of integers" if ints else "a list of finite numbers", v)
+        elif kind == "int":
+            _need(_int(v), where, "an integer", v)
+        elif kind == "float | None":
+            _need(v is None or _real(v), where, "null or a finite number", v)
+        elif kind == "float":
+            _need(_real(v), where, "a finite number", v)
+
+
+def check_robot_dict(d, name: str) -> None:
+    """Raise ValueError("NAME: field ...") for a field of the wrong type."""
+    try:
+        _need(isinstance(d, dict), "the top level", "an object", type(d).__name__)
+        if d.get("format") != "neubot-robot":
+            raise _Bad("not a neubot robot (no \"format\": \"neubot-robot\")")
+        _object(d, "the robot", required=("format", "modules", "joints"),
+                optional=("version", "controller", "links"))
+        for k, m in enumerate(_list(d["modules"], "modules")):
+            _module(m, f"modules[{k}]")
+        for k, j in enumerate(_list(d["joints"], "joints")):
+            _joint(j, f"joints[{k}]")
+        if d.get("controller") is not None:
+            _controller(d["controller"], "controller")
+        for k, link in enumerate(_list(d.get("links", []), "links")):
+            _need(isinstance(link, list) and len(link) == 2 and all(_int(x) for x in link), f"links[{k}]",
+                  "a pair of oscillator indices", link)
+    except _Bad as e:
+        raise ValueError(f"{name}: {e}") from None
