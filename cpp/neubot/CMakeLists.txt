@@ -7,6 +7,7 @@ add_library(neubot_core STATIC
   water.cpp
   cube_module.cpp
   obj_mesh.cpp
+  mesh_overlap.cpp
   motor.cpp
   controllers/sine_controller.cpp
   controllers/cpg_controller.cpp

@@ -1,5 +1,7 @@
 #include "neubot/check_spec.hpp"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -32,6 +34,17 @@ void vector_bound(const std::string& where, const Vec3& v, double bound, const c
         norm2 += x * x;
     }
     if (std::sqrt(norm2) > bound) fail(where + " must be at most " + num(bound) + " " + unit + " in size");
+}
+
+Eigen::Vector3d corner(const MeshSpec& mesh, int t, int k) {
+    const double* v = &mesh.vertices[3 * static_cast<std::size_t>(mesh.triangles[3 * static_cast<std::size_t>(t) + k])];
+    return {v[0], v[1], v[2]};
+}
+
+// Twice the area, along the normal given by the winding.
+Eigen::Vector3d triangle_normal(const MeshSpec& mesh, int t) {
+    const Eigen::Vector3d a = corner(mesh, t, 0);
+    return (corner(mesh, t, 1) - a).cross(corner(mesh, t, 2) - a);
 }
 
 void check_module(int i, const ModuleSpec& m) {
@@ -96,19 +109,13 @@ std::string mesh_problem(const MeshSpec& mesh, int* triangle) {
     if (nt < kMinMeshTriangles)
         return std::to_string(nt) + " triangle(s): a closed collision mesh needs at least " +
                std::to_string(kMinMeshTriangles);
-    auto vertex = [&](int k) { return &mesh.vertices[3 * static_cast<std::size_t>(mesh.triangles[k])]; };
     std::map<std::pair<int, int>, int> directed;  // edge (a, b) of a triangle, as wound -> triangle
-    double volume6 = 0;                           // six times the signed enclosed volume
     for (int t = 0; t < nt; ++t) {
         *triangle = t;
         const int* c = &mesh.triangles[3 * static_cast<std::size_t>(t)];
         for (int k = 0; k < 3; ++k)
             if (c[k] < 0 || c[k] >= nv) return "triangle index out of range";
-        const double *a = vertex(3 * t), *b = vertex(3 * t + 1), *d = vertex(3 * t + 2);
-        const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-        const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-        if (std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) < 1e-9) return "a triangle has no area";
-        volume6 += a[0] * n[0] + a[1] * n[1] + a[2] * n[2];
+        if (triangle_normal(mesh, t).norm() < 1e-9) return "a triangle has no area";
         for (int k = 0; k < 3; ++k)
             if (!directed.emplace(std::pair{c[k], c[(k + 1) % 3]}, t).second)
                 return "an edge is used twice in the same direction (faces overlap or are wound inconsistently)";
@@ -120,9 +127,19 @@ std::string mesh_problem(const MeshSpec& mesh, int* triangle) {
                    std::to_string(edge.second + 1) + " belongs to one triangle only";
         }
     *triangle = -1;
-    if (!(std::abs(volume6) / 6 >= kMinMeshVolume))
-        return "the mesh encloses a volume of " + num(std::abs(volume6) / 6) + " side^3, below " + num(kMinMeshVolume);
+    const double volume = signed_volume(mesh);
+    if (!(std::abs(volume) >= kMinMeshVolume))
+        return "the mesh encloses a volume of " + num(std::abs(volume)) + " side^3, below " + num(kMinMeshVolume);
+    // ODE's trimesh collider needs outward normals (counter-clockwise seen from outside).
+    if (volume < 0) return "the faces are wound inward (clockwise seen from outside)";
     return "";
+}
+
+double signed_volume(const MeshSpec& mesh) {
+    double volume6 = 0;  // the divergence theorem: sum over triangles of a . (b - a) x (c - a)
+    for (int t = 0; t < static_cast<int>(mesh.triangles.size() / 3); ++t)
+        volume6 += corner(mesh, t, 0).dot(triangle_normal(mesh, t));
+    return volume6 / 6;
 }
 
 void check_spec(const EpisodeSpec& spec) {

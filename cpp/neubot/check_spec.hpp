@@ -43,6 +43,8 @@ void check_spec(const EpisodeSpec& spec);
 // kMaxMeshExtent, enough non-degenerate triangles, closed (every edge shared by exactly two triangles,
 // once in each direction) and enclosing a volume. *triangle is set to the offending triangle, or -1.
 std::string mesh_problem(const MeshSpec& mesh, int* triangle);
+// The enclosed volume, negative when the faces are wound inward; indices must be in range.
+double signed_volume(const MeshSpec& mesh);
 
 // Steps of an episode, after check_spec: duration / dt rounded to the nearest step.
 long episode_steps(const EpisodeSpec& spec);

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace neubot {
 namespace {
@@ -93,6 +94,8 @@ MeshSpec read_obj(const std::string& path) {
     if (!in) throw std::invalid_argument(path + ": cannot open the .obj file");
     std::vector<int> lines;
     MeshSpec mesh = parse_obj(in, path, &lines);
+    if (signed_volume(mesh) < 0)  // many files wind their faces inward: turn every face
+        for (std::size_t k = 0; k + 2 < mesh.triangles.size(); k += 3) std::swap(mesh.triangles[k + 1], mesh.triangles[k + 2]);
     int t;
     const std::string problem = mesh_problem(mesh, &t);
     if (!problem.empty()) throw std::invalid_argument(path + (t >= 0 ? ":" + std::to_string(lines[t]) : "") + ": " + problem);

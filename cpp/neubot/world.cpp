@@ -2,6 +2,7 @@
 
 #include "neubot/check_spec.hpp"
 #include "neubot/cube_module.hpp"
+#include "neubot/mesh_overlap.hpp"
 #include "neubot/ode_runtime.hpp"
 
 #include <algorithm>
@@ -177,6 +178,11 @@ void World::collide(dGeomID a, dGeomID b) {
             const double r = modules_[ia]->bounding_radius() + modules_[ib]->bounding_radius();
             const double dx = pa[0] - pb[0], dy = pa[1] - pb[1], dz = pa[2] - pb[2];
             if (dx * dx + dy * dy + dz * dz > r * r) return;
+            if (probing_ && !spec_.robot.mesh.empty()) {  // OPCODE cannot tell (mesh_overlap.hpp)
+                if (meshes_overlap(spec_.robot.mesh, placement(ia), placement(ib)))
+                    probe_pairs_.emplace_back(std::min(ia, ib), std::max(ia, ib));
+                return;
+            }
         }
         dSpaceCollide2(a, b, this, &World::near_callback);
         return;
@@ -223,6 +229,11 @@ std::vector<std::pair<int, int>> World::overlapping_modules() {
     std::sort(probe_pairs_.begin(), probe_pairs_.end());
     probe_pairs_.erase(std::unique(probe_pairs_.begin(), probe_pairs_.end()), probe_pairs_.end());
     return probe_pairs_;
+}
+
+Placement World::placement(int i) const {
+    const BodyState s = modules_[i]->state();
+    return Placement{s.x, s.R, modules_[i]->side()};
 }
 
 std::unique_lock<std::mutex> World::trimesh_lock() const {

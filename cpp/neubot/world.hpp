@@ -8,6 +8,7 @@
 #pragma once
 
 #include "neubot/controllers/controller.hpp"
+#include "neubot/mesh_overlap.hpp"
 #include "neubot/module.hpp"
 #include "neubot/motor.hpp"
 #include "neubot/spec.hpp"
@@ -74,6 +75,7 @@ private:
     void end(const std::string& status, const std::string& detail);
     // Held around trimesh creation, collision and destruction (a no-op lock without a mesh).
     std::unique_lock<std::mutex> trimesh_lock() const;
+    Placement placement(int module) const;
     // Runs ODE calls; an OdeError (see ode_runtime.hpp) ends the episode with status "ode_error".
     template <class F>
     bool ode_call(F&& f);
