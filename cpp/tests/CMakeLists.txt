@@ -5,6 +5,7 @@ add_executable(test_physics
   test_water.cpp
   test_world.cpp
   test_obj_mesh.cpp
+  test_check_spec.cpp
 )
 target_link_libraries(test_physics PRIVATE neubot_core GTest::gtest_main)
 gtest_discover_tests(test_physics)
