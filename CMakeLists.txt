@@ -5,6 +5,9 @@ project(neubot LANGUAGES CXX)
 # scripts/test.sh configures the C++ library alone with its GoogleTest suite (NEUBOT_TESTS=ON).
 option(NEUBOT_PYTHON "Build the Python extension neubot._core" OFF)
 option(NEUBOT_TESTS "Build the GoogleTest suite" OFF)
+# AddressSanitizer and UndefinedBehaviorSanitizer over neubot's own code (ODE and GoogleTest come from
+# Debian uninstrumented); any report fails the test that caused it. See docs/architecture.md.
+option(NEUBOT_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -34,6 +37,11 @@ endif()
 find_package(GSL QUIET)
 if(NOT GSL_FOUND)
   message(FATAL_ERROR "GSL not found: install it with 'apt-get install libgsl-dev'")
+endif()
+
+if(NEUBOT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 add_subdirectory(cpp/neubot)

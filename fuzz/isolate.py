@@ -13,6 +13,9 @@ import time
 from dataclasses import dataclass
 
 
+_DEADLY = (signal.SIGSEGV, signal.SIGABRT, signal.SIGBUS, signal.SIGFPE, signal.SIGILL)
+
+
 @dataclass
 class Outcome:
     kind: str            # "returned", "raised", "signal" (abort, segfault...) or "hang"
@@ -29,6 +32,8 @@ def run(fn, *args, timeout: float = 60.0) -> Outcome:
     if pid == 0:  # the child: never returns into the caller's code
         try:
             os.close(r)
+            for sig in _DEADLY:  # a fuzzer's own crash handlers are not the child's business
+                signal.signal(sig, signal.SIG_DFL)
             try:
                 result = ("returned", fn(*args))
             except BaseException as e:  # noqa: BLE001 - every exception is an outcome

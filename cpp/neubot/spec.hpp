@@ -131,7 +131,7 @@ struct Event {
 
 // Everything recorded in one episode. Arrays are row-major, one row per sample.
 struct EpisodeResult {
-    std::string status = "ok";       // "ok", "nan", "unstable", "stacked"
+    std::string status = "ok";       // "ok", "nan", "unstable", "stacked", "ode_error"
     int n_modules = 0;
     int n_joints = 0;
     long steps = 0;                  // physics steps taken

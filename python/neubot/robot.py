@@ -21,6 +21,7 @@ from .formats.robot_json import check_robot_dict
 from .spreading import check_links
 
 DEFAULT_SIDE = 0.1  # thesis: a cube module smaller than 1 dm^3
+_MODULE_VECTORS = ("position", "orientation", "velocity", "angular_velocity", "external_force", "external_torque")
 
 
 def _real(v) -> bool:
@@ -28,8 +29,11 @@ def _real(v) -> bool:
 
 
 def _vec(v, n, what):
-    a = np.asarray(v, dtype=float).reshape(-1)
-    if a.shape != (n,) or not np.all(np.isfinite(a)):
+    try:
+        a = np.asarray(v, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        a = None
+    if a is None or a.shape != (n,) or not np.all(np.isfinite(a)):
         raise ValueError(f"{what} must be {n} finite numbers, got {v!r}")
     return tuple(float(x) for x in a)
 
@@ -186,6 +190,11 @@ class Robot:
         """
         if not self.modules:
             raise ValueError("the robot has no module")
+        for i, m in enumerate(self.modules):  # fields may have been set after add_module checked them
+            for name in _MODULE_VECTORS:
+                _vec(getattr(m, name), 4 if name == "orientation" else 3, f"module {i}: {name}")
+            if not ((m.mass is None or _real(m.mass)) and _real(m.side)):
+                raise ValueError(f"module {i}: mass and side must be numbers, got {m.mass!r} and {m.side!r}")
         used = {}
         parent_of = {}
         for k, j in enumerate(self.joints):

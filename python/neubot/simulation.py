@@ -90,7 +90,10 @@ def _trajectory(result, robot, settings) -> Trajectory:
 
 
 def simulate(robot, settings=None, duration: float = 30.0, sample_every: float = 1.0) -> Trajectory:
-    """Simulate `robot` for `duration` seconds, sampling every `sample_every` seconds (one C++ call)."""
+    """Simulate `robot` for `duration` seconds, sampling every `sample_every` seconds (one C++ call).
+
+    Values outside the bounds of docs/physics.md raise ValueError naming the field; Ctrl-C stops the
+    episode and raises KeyboardInterrupt."""
     settings = settings if settings is not None else Settings()
     _check_robot(robot, settings)
     return _trajectory(_core.run_episode(episode_spec(robot, settings, duration, sample_every)), robot, settings)

@@ -9,7 +9,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-STATUSES = ("ok", "nan", "unstable", "stacked")
+STATUSES = ("ok", "nan", "unstable", "stacked", "ode_error")
 _ARRAYS = ("t", "com", "positions", "quaternions", "joint_angles", "setpoints", "neural")
 
 
@@ -29,8 +29,8 @@ class Trajectory:
     setpoints (S, J) the controller's target per joint, sensors {"depth": (S, M)} pressure sensors [m],
     neural (S, K) the controller's signals: for a CPG, each oscillator's output x(M_l) - x(M_r).
     status: "ok", or why the episode ended early: "nan", "unstable" (thesis 11.3), "stacked" (modules
-    overlapping at placement, nothing simulated). Fitness functions give such episodes 0, and robot
-    genomes rank them last.
+    overlapping at placement, nothing simulated), "ode_error" (ODE itself reported an error: a last
+    resort, see docs/physics.md). Fitness functions give such episodes 0, and robot genomes rank them last.
     """
 
     t: np.ndarray

@@ -1,0 +1,130 @@
+"""Coverage-guided fuzzing (atheris, libFuzzer) of every reader, and of simulate() on what a reader accepts.
+
+    python fuzz/fuzz_readers.py READER -n INPUTS [--stats FILE] [--crashes DIR] [libFuzzer options...]
+
+READER is settings, structure, json or obj. The seeds are fuzz/corpus/READER (copied to a scratch folder,
+so that the repo's corpus is not changed). Each input is written to a file and, in a forked child
+(isolate.py), read and, if accepted, simulated for a short episode: an abort, a segfault or a hang is
+then an outcome that is counted and saved to --crashes, not the end of the run. After a child that did
+not crash, the reader runs again in this process, so that libFuzzer sees the Python coverage it reached.
+
+Outcomes: "clean" (ValueError or OSError, the documented errors of bad input), "unclear:TYPE" (any other
+exception), "status:S" (accepted and simulated to status S), "crash" and "hang". After INPUTS inputs the
+counts are written as JSON to --stats (and printed) and the process exits 0; it exits 1 if any input
+crashed or hung.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import sys
+import tempfile
+import warnings
+from collections import Counter
+from pathlib import Path
+
+import atheris
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+import isolate  # noqa: E402
+
+with atheris.instrument_imports():
+    import neubot as nb
+
+warnings.simplefilter("ignore")  # unknown settings are warned about: a fuzzer makes thousands
+SUFFIX = {"settings": ".txt", "structure": ".txt", "json": ".json", "obj": ".obj"}
+EPISODE = {"duration": 0.5, "sample_every": 0.1}  # short: the point is what reaches ODE, not swimming
+CHILD_TIMEOUT = 60.0
+
+
+def read(reader: str, path: str):
+    """The reader's result: Settings, a Robot, or Settings with the mesh as shape (read_obj runs in simulate)."""
+    if reader == "settings":
+        return nb.Settings.load(path)
+    if reader in ("structure", "json"):
+        return nb.Robot.load(path)
+    return nb.Settings(shape=path)
+
+
+def read_and_simulate(reader: str, path: str) -> str:
+    got = read(reader, path)
+    if reader == "settings":
+        got.shape = ""  # a settings file may name any file: keep the episode about the settings
+        robot = nb.structures.snake(3).with_controller(nb.SineController())
+        return nb.simulate(robot, settings=got, **EPISODE).status
+    if reader == "obj":
+        lands = nb.Robot()
+        lands.add_module(position=(0, 0, -0.85), mass=1.5)  # meets the seabed within the episode
+        statuses = [nb.simulate(r, settings=got, **EPISODE).status
+                    for r in (nb.structures.snake(3).with_controller(nb.SineController()), lands)]
+        return "/".join(statuses)
+    return nb.simulate(got, **EPISODE).status
+
+
+def classify(out: isolate.Outcome) -> str:
+    if out.kind == "returned":
+        return f"status:{out.value}"
+    if out.kind == "raised":
+        return "clean" if out.value[0] in ("ValueError", "OSError", "FileNotFoundError") else f"unclear:{out.value[0]}"
+    return "crash" if out.kind == "signal" else "hang"
+
+
+class Run:
+    def __init__(self, reader: str, inputs: int, stats: Path, crashes: Path):
+        self.reader, self.inputs, self.stats, self.crashes = reader, inputs, stats, crashes
+        self.counts: Counter = Counter()
+        self.examples: dict[str, str] = {}
+        self.scratch = Path(tempfile.mkdtemp(prefix=f"neubot-fuzz-{reader}-"))
+        self.path = str(self.scratch / f"input{SUFFIX[reader]}")
+
+    def one(self, data: bytes) -> None:
+        with open(self.path, "wb") as f:
+            f.write(data)
+        out = isolate.run(read_and_simulate, self.reader, self.path, timeout=CHILD_TIMEOUT)
+        kind = classify(out)
+        self.counts[kind] += 1
+        if kind.startswith("unclear") and kind not in self.examples:
+            self.examples[kind] = f"{out.value[1]} <- {data[:200]!r}"
+        if out.crashed:
+            self.crashes.mkdir(parents=True, exist_ok=True)
+            (self.crashes / f"{self.reader}-{sum(self.counts.values())}{SUFFIX[self.reader]}").write_bytes(data)
+        else:
+            try:  # again in this process, for coverage
+                read(self.reader, self.path)
+            except Exception:  # noqa: BLE001 - the child has classified it
+                pass
+        if sum(self.counts.values()) >= self.inputs:
+            self.finish()
+
+    def finish(self) -> None:
+        report = {"reader": self.reader, "inputs": sum(self.counts.values()), "counts": dict(sorted(self.counts.items())),
+                  "unclear_examples": self.examples}
+        self.stats.parent.mkdir(parents=True, exist_ok=True)
+        self.stats.write_text(json.dumps(report, indent=1))
+        print(json.dumps(report), flush=True)
+        shutil.rmtree(self.scratch, ignore_errors=True)
+        bad = self.counts["crash"] + self.counts["hang"]
+        os._exit(1 if bad else 0)  # libFuzzer would otherwise go on
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("reader", choices=sorted(SUFFIX))
+    parser.add_argument("-n", "--inputs", type=int, default=1000)
+    parser.add_argument("--stats", type=Path, default=None)
+    parser.add_argument("--crashes", type=Path, default=HERE / "crashes")
+    args, libfuzzer = parser.parse_known_args(argv)
+    stats = args.stats or Path(tempfile.gettempdir()) / f"neubot-fuzz-{args.reader}.json"
+    run = Run(args.reader, args.inputs, stats, args.crashes)
+    corpus = run.scratch / "corpus"
+    shutil.copytree(HERE / "corpus" / args.reader, corpus)
+    atheris.Setup([sys.argv[0], "-max_len=4096", "-rss_limit_mb=4096", *libfuzzer, str(corpus)],
+                  run.one)
+    atheris.Fuzz()
+
+
+if __name__ == "__main__":
+    main()
