@@ -110,3 +110,18 @@ TEST(OdeError, AnAssertionInsideOdeEndsTheStepAndTheWorldIsLeftNotDestroyed) {
     }  // ~World must not abort
     EXPECT_EQ(run_episode(spec).status, "ok");  // and ODE still works afterwards
 }
+
+TEST(Interrupt, KeepGoingFalseStopsOneEpisodeAndABatch) {
+    EpisodeSpec spec;
+    spec.robot.modules.resize(1);
+    spec.duration = 1e5;  // hours of simulated time: only the callback can end it
+    int asked = 0;
+    const KeepGoing stop_on_second = [&] { return ++asked < 2; };
+    EXPECT_THROW(run_episode(spec, stop_on_second), Interrupted);
+    EXPECT_EQ(asked, 2);
+    asked = 0;
+    EXPECT_THROW(run_episodes({spec, spec, spec}, 2, stop_on_second), Interrupted);
+    spec.duration = 1.0;  // a callback that says go on changes nothing
+    const EpisodeResult plain = run_episode(spec);
+    EXPECT_EQ(run_episode(spec, [] { return true; }).positions, plain.positions);
+}
