@@ -26,6 +26,15 @@ bool finite(const dReal* v, int n) {
 
 bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 
+// Where a World whose ODE call threw leaves its objects (see release()): kept, so never freed twice or
+// reported as leaks, and never touched again.
+void abandon(void* p) {
+    static std::mutex mutex;
+    static std::vector<void*> kept;
+    std::lock_guard<std::mutex> lock(mutex);
+    kept.push_back(p);
+}
+
 // Geom data holds module index + 1; 0 marks the seabed.
 int module_of(dGeomID g) { return static_cast<int>(reinterpret_cast<std::intptr_t>(dGeomGetData(g))) - 1; }
 
@@ -101,9 +110,13 @@ World::~World() { release(); }
 void World::release() {
     if (ode_failed_) {
         // ODE threw out of the middle of a call: its internal state (job lists, locked spaces) is not
-        // consistent, and destroying it would assert again, in a destructor. Leak it instead (this path is
-        // a last resort that the guards keep out of reach).
-        for (auto& m : modules_) m.release();
+        // consistent, and destroying it would assert again, in a destructor. Keep it instead, reachable
+        // and never used again (a last resort that the bounds and guards keep out of reach).
+        for (auto& m : modules_) abandon(m.release());
+        for (dTriMeshDataID d : meshes_) abandon(d);
+        for (void* p : {static_cast<void*>(world_), static_cast<void*>(space_), static_cast<void*>(contacts_),
+                        static_cast<void*>(seabed_), static_cast<void*>(threading_)})
+            abandon(p);
         return;
     }
     const auto lock = trimesh_lock();
