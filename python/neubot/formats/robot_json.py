@@ -13,7 +13,7 @@ _MODULE_VECTORS = {"position": 3, "orientation": 4, "velocity": 3, "angular_velo
                    "external_force": 3, "external_torque": 3}
 _JOINT_INTS = ("parent", "parent_face", "child", "child_face")
 # Controller fields that hold integers or integer tuples (the rest of a tuple field holds reals).
-_INT_TUPLES = {"motoneurons"}
+_INT_TUPLES = {"motoneurons", "directions"}
 _COUPLING = ("int", "int", "int", "int", "real")  # (from_osc, source, to_osc, target, weight)
 
 
