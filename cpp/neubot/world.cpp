@@ -30,9 +30,9 @@ bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 // reported as leaks, and never touched again.
 void abandon(void* p) {
     static std::mutex mutex;
-    static std::vector<void*> kept;
+    static auto* kept = new std::vector<void*>;  // never destroyed: reachable to the end of the process
     std::lock_guard<std::mutex> lock(mutex);
-    kept.push_back(p);
+    kept->push_back(p);
 }
 
 // Geom data holds module index + 1; 0 marks the seabed.

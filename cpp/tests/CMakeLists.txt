@@ -8,6 +8,10 @@ add_executable(test_physics
   test_check_spec.cpp
 )
 target_link_libraries(test_physics PRIVATE neubot_core GTest::gtest_main)
-gtest_discover_tests(test_physics)
+if(NEUBOT_SANITIZE)
+  gtest_discover_tests(test_physics PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+else()
+  gtest_discover_tests(test_physics)
+endif()
 
 add_subdirectory(neural)
