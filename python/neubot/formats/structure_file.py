@@ -80,6 +80,8 @@ def parse_structure(text: str, name: str = "<structure>") -> Robot:
         vel, _ = lines.take(3, f"module {i} velocity")
         ang, _ = lines.take(3, f"module {i} angular velocity")
         bits, ln_bits = lines.take(6, f"module {i} enabled motors", integer=True)
+        if any(b not in (0, 1) for b in bits):
+            raise ValueError(f"{name}:{ln_bits}: module {i} enabled motors: each is 0 or 1")
         try:
             robot.add_module(position=pos, orientation=quat, velocity=vel, angular_velocity=ang, mass=mass,
                              side=side)
