@@ -11,13 +11,16 @@ not crash, the reader runs again in this process, so that libFuzzer sees the Pyt
 Outcomes: "clean" (ValueError or OSError, the documented errors of bad input), "unclear:TYPE" (any other
 exception), "status:S" (accepted and simulated to status S), "crash" and "hang". After INPUTS inputs the
 counts are written as JSON to --stats (and printed) and the process exits 0; it exits 1 if any input
-crashed or hung.
+crashed or hung. Half of the mutations are token-level (one number or literal replaced by an extreme
+value, a line dropped or repeated), and each outcome class feeds back as coverage (see feedback()).
 """
 from __future__ import annotations
 
 import argparse
 import json
 import os
+import random
+import re
 import shutil
 import sys
 import tempfile
@@ -64,6 +67,50 @@ def read_and_simulate(reader: str, path: str) -> str:
     return nb.simulate(got, **EPISODE).status
 
 
+# Token-level mutation: byte flips rarely keep a JSON or .obj file well-formed, so half of the mutations
+# replace one number or literal by an extreme value, or drop or repeat a line, and keep the rest intact.
+TOKEN = re.compile(rb"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|true|false|null")
+EXTREME_TOKENS = [b"0", b"-0", b"1", b"-1", b"2", b"7", b"0.5", b"1.5", b"0.25", b"-0.25", b"0.45", b"1e-300",
+                  b"5e-324", b"1e-9", b"1e6", b"1e9", b"1e150", b"1e300", b"1e308", b"-1e308", b"1e999", b"nan",
+                  b"inf", b"-inf", b"NaN", b"Infinity", b"true", b"false", b"null", b'"x"', b"[]", b"{}",
+                  b"99999999999999999999"]
+
+
+def mutate(data: bytes, max_size: int, seed: int) -> bytes:
+    rng = random.Random(seed)
+    if rng.random() < 0.5:
+        return atheris.Mutate(data, max_size)
+    lines = data.split(b"\n")
+    if rng.random() < 0.2 and lines:  # drop or repeat a line
+        k = rng.randrange(len(lines))
+        lines[k:k + 1] = [] if rng.random() < 0.5 else [lines[k], lines[k]]
+        return b"\n".join(lines)[:max_size]
+    tokens = list(TOKEN.finditer(data))
+    if not tokens:
+        return atheris.Mutate(data, max_size)
+    t = rng.choice(tokens)
+    return (data[:t.start()] + rng.choice(EXTREME_TOKENS) + data[t.end():])[:max_size]
+
+
+@atheris.instrument_func
+def feedback(kind: str, message: str) -> None:
+    """Branches per outcome class, so that libFuzzer keeps inputs that reach a new check or status even
+    where the check is C++ (the .obj reader, the bounds), whose coverage atheris cannot see."""
+    for word in ("UTF-8", "face index", "vertex", "triangle", "closed", "outside", "wound", "volume", "area",
+                 "edge", "integer", "number", "finite", "must be in", "at most", "unknown", "module", "joint",
+                 "link", "controller", "overlap", "below the seabed", "cycle", "do not meet", "mass", "side"):
+        if word in message:
+            return
+    if kind.startswith("status:"):
+        if "nan" in kind:
+            return
+        if "unstable" in kind:
+            return
+        if "stacked" in kind:
+            return
+        return
+
+
 def classify(out: isolate.Outcome) -> str:
     if out.kind == "returned":
         return f"status:{out.value}"
@@ -86,6 +133,7 @@ class Run:
         out = isolate.run(read_and_simulate, self.reader, self.path, timeout=CHILD_TIMEOUT)
         kind = classify(out)
         self.counts[kind] += 1
+        feedback(kind, out.value[1] if out.kind == "raised" else "")
         if kind.startswith("unclear") and kind not in self.examples:
             self.examples[kind] = f"{out.value[1]} <- {data[:200]!r}"
         if out.crashed:
@@ -122,7 +170,7 @@ def main(argv=None) -> None:
     corpus = run.scratch / "corpus"
     shutil.copytree(HERE / "corpus" / args.reader, corpus)
     atheris.Setup([sys.argv[0], "-max_len=4096", "-rss_limit_mb=4096", *libfuzzer, str(corpus)],
-                  run.one)
+                  run.one, custom_mutator=mutate)
     atheris.Fuzz()
 
 
