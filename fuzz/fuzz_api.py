@@ -68,7 +68,8 @@ def call(seed: int):
         field = rng.choice(MODULE_VECTORS + ["mass", "side"])
         m.__dict__[field] = tuple(value(rng) for _ in range(3)) if field in MODULE_VECTORS else value(rng)
     if rng.random() < 0.8:
-        params = {k: value(rng) for k in rng.sample(["amplitude", "frequency", "phase_lag", "offset"], rng.randint(0, 2))}
+        names = rng.sample(["amplitude", "frequency", "phase_lag", "offset"], rng.randint(0, 2))
+        params = {k: value(rng) for k in names}
         robot = robot.with_controller(nb.SineController(**params))
     changes = {k: value(rng) for k in rng.sample(SETTINGS_FIELDS, rng.randint(0, 3))}
     if rng.random() < 0.3:

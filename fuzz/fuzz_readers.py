@@ -148,8 +148,8 @@ class Run:
             self.finish()
 
     def finish(self) -> None:
-        report = {"reader": self.reader, "inputs": sum(self.counts.values()), "counts": dict(sorted(self.counts.items())),
-                  "unclear_examples": self.examples}
+        report = {"reader": self.reader, "inputs": sum(self.counts.values()),
+                  "counts": dict(sorted(self.counts.items())), "unclear_examples": self.examples}
         self.stats.parent.mkdir(parents=True, exist_ok=True)
         self.stats.write_text(json.dumps(report, indent=1))
         print(json.dumps(report), flush=True)

@@ -111,7 +111,8 @@ def cube_obj(path, far=None):
     if far:
         v[7] = far
     faces = [(1, 3, 4, 2), (5, 6, 8, 7), (1, 2, 6, 5), (3, 7, 8, 4), (1, 5, 7, 3), (2, 4, 8, 6)]
-    path.write_text("".join(f"v {x} {y} {z}\n" for x, y, z in v) + "".join(f"f {a} {b} {c} {d}\n" for a, b, c, d in faces))
+    path.write_text("".join(f"v {x} {y} {z}\n" for x, y, z in v)
+                    + "".join(f"f {a} {b} {c} {d}\n" for a, b, c, d in faces))
     return str(path)
 
 
