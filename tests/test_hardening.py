@@ -236,7 +236,7 @@ def test_ctrl_c_stops_episodes_and_raises_keyboard_interrupt(call):
 def test_structure_file_motor_flags_are_switches(tmp_path):
     path = tmp_path / "snake.txt"
     nb.structures.snake(2).save(path)
-    text = path.read_text().replace("#1 0 0 0 0 0 // enabled", "#7 0 0 0 0 0 // enabled", 1)
-    assert "#7 0 0 0 0 0" in text
+    text = path.read_text().replace("#0 0 0 0 0 0 // enabled", "#0 0 0 0 0 7 // enabled", 1)
+    assert "#0 0 0 0 0 7" in text
     path.write_text(text)
     raises_value_error(lambda: nb.Robot.load(path), "enabled motors: each is 0 or 1")
