@@ -25,12 +25,19 @@ from ._io import read_text, write_text_atomic
 PHYSICS_FIELDS = ("dt", "g", "rho", "c_d", "c_t", "module_mu", "module_bounce", "module_cfm", "module_erp",
                   "joint_force_limit", "world_cfm", "world_erp", "kp", "ki", "kd", "force", "seabed",
                   "seabed_z", "surface_z", "max_angular_speed", "guard_interval", "box_ratio")
-_KIND_NAMES = {"bool": "True or False", "int": "an integer", "str": "a string",
-               "float | None": "None or a real number"}
 
 
 def _real(v) -> bool:
     return isinstance(v, numbers.Real) and not isinstance(v, bool)
+
+
+_TYPE_CHECKS = {  # field annotation -> (test, what the value must be)
+    "float": (_real, "a real number"),
+    "float | None": (lambda v: v is None or _real(v), "None or a real number"),
+    "int": (lambda v: isinstance(v, numbers.Integral) and not isinstance(v, bool), "an integer"),
+    "bool": (lambda v: isinstance(v, bool), "True or False"),
+    "str": (lambda v: isinstance(v, str), "a string"),
+}
 
 
 def _f(default, thesis=None, doc=""):
@@ -87,14 +94,9 @@ class Settings:
         docs/physics.md), the rest here.
         """
         for f in dataclasses.fields(self):
-            v = getattr(self, f.name)
-            kind = f.type if isinstance(f.type, str) else f.type.__name__
-            ok = {"bool": lambda: isinstance(v, bool),
-                  "int": lambda: isinstance(v, numbers.Integral) and not isinstance(v, bool),
-                  "str": lambda: isinstance(v, str),
-                  "float | None": lambda: v is None or _real(v)}.get(kind, lambda: _real(v))()
-            if not ok:
-                raise ValueError(f"Settings.{f.name} must be {_KIND_NAMES.get(kind, 'a real number')}, got {v!r}")
+            test, what = _TYPE_CHECKS[f.type]
+            if not test(getattr(self, f.name)):
+                raise ValueError(f"Settings.{f.name} must be {what}, got {getattr(self, f.name)!r}")
         b = _core.BOUNDS
         if self.module_mass is not None and not b["min_mass"] <= self.module_mass <= b["max_mass"]:
             raise ValueError(f"Settings.module_mass must be None or in [{b['min_mass']:g}, {b['max_mass']:g}] kg, "
