@@ -1,7 +1,6 @@
 """Issue 9's reproducers: each once killed the interpreter or gave silent nonsense. Each runs in a forked
 child (fuzz/isolate.py), so that an abort fails the test instead of ending pytest."""
 import json
-import math
 import signal
 import subprocess
 import sys

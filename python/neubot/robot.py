@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import copy
 import json
-import numbers
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -16,16 +15,13 @@ import numpy as np
 from . import _core
 from . import geometry as geo
 from ._io import read_text, write_text_atomic
+from ._types import is_real
 from .controllers import controller_from_dict
 from .formats.robot_json import check_robot_dict
 from .spreading import check_links
 
 DEFAULT_SIDE = 0.1  # thesis: a cube module smaller than 1 dm^3
 _MODULE_VECTORS = ("position", "orientation", "velocity", "angular_velocity", "external_force", "external_torque")
-
-
-def _real(v) -> bool:
-    return isinstance(v, numbers.Real) and not isinstance(v, bool)
 
 
 def _vec(v, n, what):
@@ -82,10 +78,10 @@ class Robot:
         """Add a free module; returns its index."""
         i = len(self.modules)
         b = _core.BOUNDS
-        if mass is not None and not (_real(mass) and b["min_mass"] <= mass <= b["max_mass"]):
+        if mass is not None and not (is_real(mass) and b["min_mass"] <= mass <= b["max_mass"]):
             raise ValueError(f"module {i}: mass must be None or in [{b['min_mass']:g}, {b['max_mass']:g}] kg, "
                              f"got {mass!r}")
-        if not (_real(side) and b["min_side"] <= side <= b["max_side"]):
+        if not (is_real(side) and b["min_side"] <= side <= b["max_side"]):
             raise ValueError(f"module {i}: side must be in [{b['min_side']:g}, {b['max_side']:g}] m, got {side!r}")
         self.modules.append(Module(
             position=_vec(position, 3, f"module {i}: position"),
@@ -193,7 +189,7 @@ class Robot:
         for i, m in enumerate(self.modules):  # fields may have been set after add_module checked them
             for name in _MODULE_VECTORS:
                 _vec(getattr(m, name), 4 if name == "orientation" else 3, f"module {i}: {name}")
-            if not ((m.mass is None or _real(m.mass)) and _real(m.side)):
+            if not ((m.mass is None or is_real(m.mass)) and is_real(m.side)):
                 raise ValueError(f"module {i}: mass and side must be numbers, got {m.mass!r} and {m.side!r}")
         used = {}
         parent_of = {}

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import numbers
 import re
 import warnings
 from dataclasses import dataclass, field
@@ -20,21 +19,17 @@ from pathlib import Path
 
 from . import _core
 from ._io import read_text, write_text_atomic
+from ._types import is_int, is_real
 
 # The fields the C++ physics reads (neubot::PhysicsSettings), in its order.
 PHYSICS_FIELDS = ("dt", "g", "rho", "c_d", "c_t", "module_mu", "module_bounce", "module_cfm", "module_erp",
                   "joint_force_limit", "world_cfm", "world_erp", "kp", "ki", "kd", "force", "seabed",
                   "seabed_z", "surface_z", "max_angular_speed", "guard_interval", "box_ratio")
 
-
-def _real(v) -> bool:
-    return isinstance(v, numbers.Real) and not isinstance(v, bool)
-
-
 _TYPE_CHECKS = {  # field annotation -> (test, what the value must be)
-    "float": (_real, "a real number"),
-    "float | None": (lambda v: v is None or _real(v), "None or a real number"),
-    "int": (lambda v: isinstance(v, numbers.Integral) and not isinstance(v, bool), "an integer"),
+    "float": (is_real, "a real number"),
+    "float | None": (lambda v: v is None or is_real(v), "None or a real number"),
+    "int": (is_int, "an integer"),
     "bool": (lambda v: isinstance(v, bool), "True or False"),
     "str": (lambda v: isinstance(v, str), "a string"),
 }

@@ -11,11 +11,11 @@ per oscillator (ch. 10.3); both synapses of a pair spread over the same range.
 """
 from __future__ import annotations
 
-import numbers
-
 from collections import deque
 
 import numpy as np
+
+from ._types import is_int
 
 
 def connection_classes(weights, mirror_half: int | None = None) -> list[list[tuple[int, int, float]]]:
@@ -45,7 +45,7 @@ def connection_classes(weights, mirror_half: int | None = None) -> list[list[tup
 def check_links(n_oscillators: int, links) -> None:
     """Raise ValueError for a link that does not join two different oscillators among n_oscillators."""
     for link in links:
-        if len(link) != 2 or not all(isinstance(x, numbers.Integral) and not isinstance(x, bool) for x in link):
+        if len(link) != 2 or not all(is_int(x) for x in link):
             raise ValueError(f"link {tuple(link)!r} must be a pair of oscillator indices (integers)")
         a, b = link
         if not (0 <= a < n_oscillators and 0 <= b < n_oscillators) or a == b:

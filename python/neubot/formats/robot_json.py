@@ -6,8 +6,8 @@ Values are checked for range where they are built (Robot.add_module, the control
 from __future__ import annotations
 
 import dataclasses
-import math
-import numbers
+
+from .._types import is_finite_real, is_int
 
 _MODULE_VECTORS = {"position": 3, "orientation": 4, "velocity": 3, "angular_velocity": 3,
                    "external_force": 3, "external_torque": 3}
@@ -19,14 +19,6 @@ _COUPLING = ("int", "int", "int", "int", "real")  # (from_osc, source, to_osc, t
 
 class _Bad(ValueError):
     pass
-
-
-def _real(v) -> bool:
-    return isinstance(v, numbers.Real) and not isinstance(v, bool) and math.isfinite(v)
-
-
-def _int(v) -> bool:
-    return isinstance(v, int) and not isinstance(v, bool)
 
 
 def _need(ok: bool, path: str, what: str, v) -> None:
@@ -54,21 +46,21 @@ def _module(m, path: str) -> None:
     for k, n in _MODULE_VECTORS.items():
         if k in m:
             v = m[k]
-            _need(isinstance(v, list) and len(v) == n and all(_real(x) for x in v), f"{path}.{k}",
+            _need(isinstance(v, list) and len(v) == n and all(is_finite_real(x) for x in v), f"{path}.{k}",
                   f"a list of {n} finite numbers", v)
     if m.get("mass") is not None:
-        _need(_real(m["mass"]), f"{path}.mass", "null or a finite number", m["mass"])
+        _need(is_finite_real(m["mass"]), f"{path}.mass", "null or a finite number", m["mass"])
     if "side" in m:
-        _need(_real(m["side"]), f"{path}.side", "a finite number", m["side"])
+        _need(is_finite_real(m["side"]), f"{path}.side", "a finite number", m["side"])
 
 
 def _joint(j, path: str) -> None:
     _object(j, path, required=("parent", "parent_face", "child"), optional=("child_face", "offset", "actuated"))
     for k in _JOINT_INTS:
         if k in j:
-            _need(_int(j[k]), f"{path}.{k}", "an integer", j[k])
+            _need(is_int(j[k]), f"{path}.{k}", "an integer", j[k])
     if "offset" in j:
-        _need(_real(j["offset"]), f"{path}.offset", "a finite number", j["offset"])
+        _need(is_finite_real(j["offset"]), f"{path}.offset", "a finite number", j["offset"])
     if "actuated" in j:
         _need(isinstance(j["actuated"], bool), f"{path}.actuated", "true or false", j["actuated"])
 
@@ -93,18 +85,18 @@ def _controller(c, path: str) -> None:
         if name == "couplings":
             for k, row in enumerate(_list(v, where)):
                 _need(isinstance(row, list) and len(row) == 5
-                      and all(_int(x) if t == "int" else _real(x) for x, t in zip(row, _COUPLING)),
+                      and all(is_int(x) if t == "int" else is_finite_real(x) for x, t in zip(row, _COUPLING)),
                       f"{where}[{k}]", "[from_osc, source, to_osc, target, weight] (four integers, a number)", row)
         elif kind == "tuple":
             ints = name in _INT_TUPLES
-            _need(all(_int(x) if ints else _real(x) for x in _list(v, where)), where,
+            _need(all(is_int(x) if ints else is_finite_real(x) for x in _list(v, where)), where,
                   "a list of integers" if ints else "a list of finite numbers", v)
         elif kind == "int":
-            _need(_int(v), where, "an integer", v)
+            _need(is_int(v), where, "an integer", v)
         elif kind == "float | None":
-            _need(v is None or _real(v), where, "null or a finite number", v)
+            _need(v is None or is_finite_real(v), where, "null or a finite number", v)
         elif kind == "float":
-            _need(_real(v), where, "a finite number", v)
+            _need(is_finite_real(v), where, "a finite number", v)
 
 
 def check_robot_dict(d, name: str) -> None:
@@ -122,7 +114,7 @@ def check_robot_dict(d, name: str) -> None:
         if d.get("controller") is not None:
             _controller(d["controller"], "controller")
         for k, link in enumerate(_list(d.get("links", []), "links")):
-            _need(isinstance(link, list) and len(link) == 2 and all(_int(x) for x in link), f"links[{k}]",
+            _need(isinstance(link, list) and len(link) == 2 and all(is_int(x) for x in link), f"links[{k}]",
                   "a pair of oscillator indices", link)
     except _Bad as e:
         raise ValueError(f"{name}: {e}") from None
