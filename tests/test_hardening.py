@@ -193,6 +193,13 @@ def test_bytes_that_are_not_utf8_name_file_and_line(tmp_path, name, text, read):
      "controller.couplings[0] must be [from_osc, source, to_osc, target, weight]"),
     ({"format": "neubot-robot", "modules": [{}], "joints": [], "controller": {"kind": "sine", "amplitude": "3"}},
      "controller.amplitude must be a finite number"),
+    ({"format": "neubot-robot", "modules": [{}], "joints": [],  # found by the fuzzer: no C++ int holds it
+      "controller": {"kind": "cpg", "tau": [1], "bias": [0], "weights": [0], "drive_weights": [0, 0],
+                     "couplings": [[1, 3, 0, 99999999999999999999, -10.0]]}},
+     "controller.couplings[0] must be [from_osc, source, to_osc, target, weight]"),
+    ({"format": "neubot-robot", "modules": [{}], "joints": [],
+      "controller": {"kind": "cpg", "tau": [1], "bias": [0], "weights": [0], "drive_weights": [0, 0], "seed": 2**70}},
+     "controller.seed must be an integer in [0, 18446744073709551616)"),
 ])
 def test_json_fields_are_checked_with_the_file_name(tmp_path, robot, message):
     path = tmp_path / "robot.json"

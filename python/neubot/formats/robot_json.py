@@ -15,10 +15,17 @@ _JOINT_INTS = ("parent", "parent_face", "child", "child_face")
 # Controller fields that hold integers or integer tuples (the rest of a tuple field holds reals).
 _INT_TUPLES = {"motoneurons", "directions"}
 _COUPLING = ("int", "int", "int", "int", "real")  # (from_osc, source, to_osc, target, weight)
+_INT_RANGES = {"seed": (0, 2**64)}  # [lo, hi); every other integer is a C++ int (indices, counts, flags)
+_INT32 = (-2**31, 2**31)
 
 
 class _Bad(ValueError):
     pass
+
+
+def _fits(v, name: str = "") -> bool:
+    lo, hi = _INT_RANGES.get(name, _INT32)
+    return is_int(v) and lo <= v < hi
 
 
 def _need(ok: bool, path: str, what: str, v) -> None:
@@ -58,7 +65,7 @@ def _joint(j, path: str) -> None:
     _object(j, path, required=("parent", "parent_face", "child"), optional=("child_face", "offset", "actuated"))
     for k in _JOINT_INTS:
         if k in j:
-            _need(is_int(j[k]), f"{path}.{k}", "an integer", j[k])
+            _need(_fits(j[k]), f"{path}.{k}", "an integer (a C++ int)", j[k])
     if "offset" in j:
         _need(is_finite_real(j["offset"]), f"{path}.offset", "a finite number", j["offset"])
     if "actuated" in j:
@@ -85,14 +92,15 @@ def _controller(c, path: str) -> None:
         if name == "couplings":
             for k, row in enumerate(_list(v, where)):
                 _need(isinstance(row, list) and len(row) == 5
-                      and all(is_int(x) if t == "int" else is_finite_real(x) for x, t in zip(row, _COUPLING)),
+                      and all(_fits(x) if t == "int" else is_finite_real(x) for x, t in zip(row, _COUPLING)),
                       f"{where}[{k}]", "[from_osc, source, to_osc, target, weight] (four integers, a number)", row)
         elif kind == "tuple":
             ints = name in _INT_TUPLES
-            _need(all(is_int(x) if ints else is_finite_real(x) for x in _list(v, where)), where,
+            _need(all(_fits(x) if ints else is_finite_real(x) for x in _list(v, where)), where,
                   "a list of integers" if ints else "a list of finite numbers", v)
         elif kind == "int":
-            _need(is_int(v), where, "an integer", v)
+            lo, hi = _INT_RANGES.get(name, _INT32)
+            _need(_fits(v, name), where, f"an integer in [{lo}, {hi})", v)
         elif kind == "float | None":
             _need(v is None or is_finite_real(v), where, "null or a finite number", v)
         elif kind == "float":
@@ -114,7 +122,7 @@ def check_robot_dict(d, name: str) -> None:
         if d.get("controller") is not None:
             _controller(d["controller"], "controller")
         for k, link in enumerate(_list(d.get("links", []), "links")):
-            _need(isinstance(link, list) and len(link) == 2 and all(is_int(x) for x in link), f"links[{k}]",
+            _need(isinstance(link, list) and len(link) == 2 and all(_fits(x) for x in link), f"links[{k}]",
                   "a pair of oscillator indices", link)
     except _Bad as e:
         raise ValueError(f"{name}: {e}") from None
