@@ -3,9 +3,11 @@ add_subdirectory(neural)
 
 add_library(neubot_core STATIC
   ode_runtime.cpp
+  check_spec.cpp
   water.cpp
   cube_module.cpp
   obj_mesh.cpp
+  mesh_overlap.cpp
   motor.cpp
   controllers/sine_controller.cpp
   controllers/cpg_controller.cpp

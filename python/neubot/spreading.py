@@ -15,6 +15,8 @@ from collections import deque
 
 import numpy as np
 
+from ._types import is_int
+
 
 def connection_classes(weights, mirror_half: int | None = None) -> list[list[tuple[int, int, float]]]:
     """The unit's internal connections, each a list of (source, target, weight) synapses.
@@ -42,7 +44,10 @@ def connection_classes(weights, mirror_half: int | None = None) -> list[list[tup
 
 def check_links(n_oscillators: int, links) -> None:
     """Raise ValueError for a link that does not join two different oscillators among n_oscillators."""
-    for a, b in links:
+    for link in links:
+        if len(link) != 2 or not all(is_int(x) for x in link):
+            raise ValueError(f"link {tuple(link)!r} must be a pair of oscillator indices (integers)")
+        a, b = link
         if not (0 <= a < n_oscillators and 0 <= b < n_oscillators) or a == b:
             raise ValueError(f"link ({a}, {b}) does not join two of the {n_oscillators} oscillators "
                              "(one per actuated joint, in joint order)")
