@@ -33,6 +33,7 @@ from pathlib import Path
 
 from . import fitness as fitness_functions
 from ._io import write_text_atomic
+from ._types import is_int
 from .experiments import resume_or_start, write_history
 from .ga import GA, SELECTIONS
 from .genome.tree import TreeGenome, shape
@@ -79,7 +80,7 @@ class Run:
 
 def fitness_function(spec):
     """A Table 10.1 number (1-5), or "package.module:function" for a function of the user's."""
-    if isinstance(spec, int) and not isinstance(spec, bool):
+    if is_int(spec):
         if spec not in fitness_functions.TABLE_10_1:
             raise ValueError(f"fitness {spec}: Table 10.1 has the functions 1 to 5")
         return fitness_functions.TABLE_10_1[spec]
@@ -108,7 +109,7 @@ def load_runs(path) -> list[Run]:
     if unknown:
         raise ValueError(f"{path}: unknown key(s) {sorted(unknown)}; known: {sorted(_RUN_KEYS)}")
     seeds = cfg.get("seeds", [1])
-    if not (isinstance(seeds, list) and seeds and all(isinstance(s, int) and not isinstance(s, bool) for s in seeds)):
+    if not (isinstance(seeds, list) and seeds and all(is_int(s) for s in seeds)):
         raise ValueError(f"{path}: seeds must be a non-empty list of integers, got {seeds!r}")
     if len(set(seeds)) != len(seeds):
         raise ValueError(f"{path}: seeds must differ (each names a run's folder), got {seeds}")
@@ -137,7 +138,7 @@ def check_run(run: Run) -> None:
     """Raise ValueError for what would fail later (an unknown option, a bad number, ...)."""
     for k in ("generations", "population", "children", "workers", "tournament"):
         v = getattr(run, k)
-        if not (isinstance(v, int) and not isinstance(v, bool) and v >= (0 if k == "generations" else 1)):
+        if not (is_int(v) and v >= (0 if k == "generations" else 1)):
             raise ValueError(f"{k} must be a whole number >= {0 if k == 'generations' else 1}, got {v!r}")
     if run.selection not in SELECTIONS:
         raise ValueError(f"selection must be one of {SELECTIONS}, got {run.selection!r}")

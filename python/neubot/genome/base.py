@@ -8,11 +8,13 @@ from typing import Any, Callable
 
 import numpy as np
 
+from .._types import is_real
+
 
 def fitness_value(value) -> float:
     """A fitness function's result as a float; TypeError for anything but a real number (a str, None, an
     array, a bool). NaN and infinities pass: the GA ranks them last (see neubot.ga)."""
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
+    if not is_real(value):
         raise TypeError(f"the fitness function returned {value!r} ({type(value).__name__}), not a real number")
     return float(value)
 

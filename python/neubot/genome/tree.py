@@ -48,6 +48,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from .._types import is_finite_real, is_int, is_real
 from ..controllers import CpgController, RotationController
 from ..robot import DEFAULT_SIDE, Robot
 from ..spreading import connection_classes, link_distances, spread
@@ -91,7 +92,7 @@ class TreeGenome(SimulatedRobot, Genome):
         for name, v, lo in (("max_modules", max_modules, 1), ("init_modules", init_modules, 1),
                             ("max_depth", max_depth, 0), ("max_range", max_range, 0),
                             ("crossover_tries", crossover_tries, 1)):
-            if not (isinstance(v, (int, np.integer)) and not isinstance(v, bool) and v >= lo):
+            if not (is_int(v) and v >= lo):
                 raise ValueError(f"TreeGenome: {name} must be an integer >= {lo}, got {v!r}")
         if init_modules > max_modules:
             raise ValueError(f"TreeGenome: init_modules ({init_modules}) exceeds max_modules ({max_modules})")
@@ -104,11 +105,11 @@ class TreeGenome(SimulatedRobot, Genome):
         if crossover_children not in (1, 2):
             raise ValueError(f"TreeGenome: crossover_children must be 1 or 2, got {crossover_children!r}")
         for name, p in (("p_struct", p_struct), ("p_mut", p_mut), ("p_cross", p_cross)):
-            if not (isinstance(p, (int, float)) and 0.0 <= p <= 1.0):
+            if not (is_real(p) and 0.0 <= p <= 1.0):
                 raise ValueError(f"TreeGenome: {name} must be in [0, 1], got {p!r}")
         for name, s in (("sigma_offset", sigma_offset), ("sigma_range", sigma_range),
                         ("sigma_drive", sigma_drive), ("sigma_p", sigma_p)):
-            if not (isinstance(s, (int, float)) and math.isfinite(s) and s >= 0):
+            if not (is_finite_real(s) and s >= 0):
                 raise ValueError(f"TreeGenome: {name} must be a finite number >= 0, got {s!r}")
         super().__init__(settings=settings, duration=duration, settle=settle, sample_every=sample_every,
                          keep_intact=keep_intact)
@@ -182,9 +183,10 @@ class TreeGenome(SimulatedRobot, Genome):
         if not isinstance(genes, dict) or "tree" not in genes or "drive" not in genes:
             raise ValueError("tree genes must be a dict with 'drive' and 'tree'")
         drive = genes["drive"]
-        if not (isinstance(drive, (list, tuple)) and len(drive) == 2 and all(_finite(x) for x in drive)):
+        if not (isinstance(drive, (list, tuple)) and len(drive) == 2 and all(is_finite_real(x) for x in drive)):
             raise ValueError(f"'drive' must be two finite numbers (BS_l, BS_r), got {drive!r}")
-        if "p" in genes and not (len(genes["p"]) == 3 and all(_finite(x) and 0 <= x <= 1 for x in genes["p"])):
+        p = genes.get("p", [0.0] * 3)
+        if not (len(p) == 3 and all(is_finite_real(x) and 0 <= x <= 1 for x in p)):
             raise ValueError(f"'p' must be three probabilities (P_struct, P_mut, P_cross), got {genes['p']!r}")
         count = 0
         todo = [("0", genes["tree"], 0)]
@@ -195,7 +197,7 @@ class TreeGenome(SimulatedRobot, Genome):
                 raise ValueError(f"node {path}: must be a dict with 'pos', 'offset' and 'children'")
             if sorted(node["pos"]) != list(range(1, SLOTS + 1)):
                 raise ValueError(f"node {path}: 'pos' must be a permutation of 1..5, got {node['pos']}")
-            if not _finite(node["offset"]):
+            if not is_finite_real(node["offset"]):
                 raise ValueError(f"node {path}: 'offset' must be a finite angle, got {node['offset']!r}")
             if not (isinstance(node["children"], list) and len(node["children"]) == SLOTS):
                 raise ValueError(f"node {path}: 'children' must be a list of {SLOTS} slots")
@@ -203,7 +205,7 @@ class TreeGenome(SimulatedRobot, Genome):
                 raise ValueError(f"node {path}: depth {depth} exceeds max_depth {self.max_depth}")
             if self.oscillates:
                 ranges = node.get("ranges", ())
-                if len(ranges) != len(self.classes) or not all(_finite(r) and r >= 0 for r in ranges):
+                if len(ranges) != len(self.classes) or not all(is_finite_real(r) and r >= 0 for r in ranges):
                     raise ValueError(f"node {path}: needs {len(self.classes)} finite ranges >= 0, got {ranges!r}")
             if self.controller != "cpg" and node.get("turn") not in (-1, 0, 1):
                 raise ValueError(f"node {path}: 'turn' must be -1, 0 or 1, got {node.get('turn')!r}")
@@ -491,10 +493,6 @@ def _depth(root) -> int:
 
 def _contains(tree, node) -> bool:
     return any(n is node for _, n, _ in _walk(tree))
-
-
-def _finite(x) -> bool:
-    return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, bool) and math.isfinite(x)
 
 
 def _wrap(angle: float) -> float:
