@@ -173,3 +173,44 @@ def test_a_store_of_the_earlier_format_is_upgraded(tmp_path):
     ga.run(1)
     assert [i.fitness for i in resumed.population] == [i.fitness for i in ga.population]
     assert nb.GA.resume(path, read_only=True).generation == 3
+
+
+INTERRUPTED = textwrap.dedent("""
+    import sys
+    from concurrent.futures import ThreadPoolExecutor
+    import neubot as nb
+    store, threads = sys.argv[1], int(sys.argv[2])
+    genome = nb.TreeGenome(init_modules=4, settle=1.0, duration=5.0)
+    pool = ThreadPoolExecutor(threads) if threads else None
+    ga = nb.GA(genome=genome, fitness=nb.fitness.generic, population=8, children=4, seed=3, progress=False,
+               store=store, executor=pool)
+    ga.run(1)
+    print("running", flush=True)
+    try:
+        ga.run(100000)
+    except KeyboardInterrupt:
+        print(f"interrupted at generation {ga.generation}", flush=True)
+        sys.exit(130)
+""")
+
+
+@pytest.mark.parametrize("threads", [0, 2])
+def test_ctrl_c_stops_a_ga_run_and_leaves_its_store_whole(tmp_path, threads):
+    import signal
+    import time
+
+    store = tmp_path / "run.sqlite"
+    child = subprocess.Popen([sys.executable, "-c", INTERRUPTED, str(store), str(threads)],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert child.stdout.readline().strip() == "running"
+    time.sleep(1.0)
+    child.send_signal(signal.SIGINT)
+    sent = time.perf_counter()
+    code = child.wait(timeout=60)
+    took = time.perf_counter() - sent
+    out = child.stdout.read()
+    print(f"{threads} threads: stopped {took * 1e3:.0f} ms after SIGINT; {out.strip()}")
+    assert code == 130 and "interrupted at generation" in out, child.stderr.read()
+    stopped = int(out.split()[-1])
+    ga = nb.GA.resume(store)  # verified: every stored generation is whole
+    assert ga.generation == stopped >= 1

@@ -193,7 +193,8 @@ def test_bad_genes_and_options_are_clear_errors():
     with pytest.raises(ValueError, match="'drive' must be two finite numbers"):
         g.decode({"drive": [1.0], "tree": node()})
     with pytest.raises(ValueError, match="more than max_modules"):
-        TreeGenome(max_modules=2, init_modules=2).decode({"drive": [1, 1], "tree": node(children={0: node(), 1: node()})})
+        three = {"drive": [1, 1], "tree": node(children={0: node(), 1: node()})}
+        TreeGenome(max_modules=2, init_modules=2).decode(three)
     with pytest.raises(ValueError, match="controller must be one of"):
         TreeGenome(controller="jets")
     with pytest.raises(ValueError, match="init_modules .* exceeds max_modules"):
