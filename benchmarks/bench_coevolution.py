@@ -45,6 +45,7 @@ def main() -> None:
     p.add_argument("--evaluations", type=int, default=1000, help="random trees timed per thread count")
     p.add_argument("--generations", type=int, default=10, help="GA generations timed")
     p.add_argument("--memory", type=int, default=20000, help="evaluations watched for memory (0: skip)")
+    p.add_argument("--store", help="also time the last population of this run store (evolved robots)")
     args = p.parse_args()
 
     genome = nb.TreeGenome(init_modules=15, max_modules=15, settle=5.0, duration=30.0)
@@ -71,6 +72,18 @@ def main() -> None:
         wall = time.perf_counter() - t0
         print(f"GA (N 100, C 50, store on), 2 threads: {args.generations * 50 / wall:6.1f} evaluations/s over "
               f"{args.generations} generations ({wall / args.generations:.2f} s/generation)")
+    if args.store:
+        stored = nb.GA.resume(args.store, read_only=True)
+        evolved = [ind.genes for ind in stored.population]
+        sizes = [stored.genome.n_modules(g) for g in evolved]
+        for threads in (1, 2):
+            t0 = time.perf_counter()
+            outcomes = evaluate(stored.genome, evolved, threads)
+            wall = time.perf_counter() - t0
+            print(f"the population of {args.store} at generation {stored.generation} ({len(evolved)} robots of "
+                  f"{min(sizes)}-{max(sizes)} modules, mean {np.mean(sizes):.1f}; "
+                  f"{sum(o.status == 'stacked' for o in outcomes)} stacked), {threads} thread(s): "
+                  f"{len(evolved) / wall:6.1f} evaluations/s")
     print("target: >= 30 evaluations/s on 2 threads (50,100 evaluations in < 28 min)")
 
     if args.memory:
