@@ -35,15 +35,14 @@ HOLD = textwrap.dedent("""
 
 def test_a_second_writer_is_refused_by_name(tmp_path):
     path = tmp_path / "run.sqlite"
-    holder = subprocess.Popen([sys.executable, "-c", HOLD, str(path)], stdout=subprocess.PIPE, text=True)
-    try:
-        assert holder.stdout.readline().strip() == "holding"
-        with pytest.raises(StoreError, match=rf"another process \(pid {holder.pid}\) is writing this run store"):
-            toy(store=path)
-        RunStore(path, writer=False).close()  # readers are welcome
-    finally:
-        holder.kill()
-        holder.wait()
+    with subprocess.Popen([sys.executable, "-c", HOLD, str(path)], stdout=subprocess.PIPE, text=True) as holder:
+        try:
+            assert holder.stdout.readline().strip() == "holding"
+            with pytest.raises(StoreError, match=rf"another process \(pid {holder.pid}\) is writing this run store"):
+                toy(store=path)
+            RunStore(path, writer=False).close()  # readers are welcome
+        finally:
+            holder.kill()
     toy(store=path).run(1)  # the lock went with the process
 
 
@@ -59,8 +58,8 @@ def test_two_gas_started_at_once_never_splice(tmp_path):
     """)
     procs = [subprocess.Popen([sys.executable, "-c", script, str(seed)], stderr=subprocess.PIPE, text=True)
              for seed in (1, 2)]
-    codes = [p.wait(timeout=120) for p in procs]
-    errors = [p.stderr.read() for p in procs]
+    errors = [p.communicate(timeout=120)[1] for p in procs]
+    codes = [p.returncode for p in procs]
     assert sorted(codes) == [0, 1]  # one ran, the other was refused
     assert "is writing this run store" in errors[codes.index(1)] or "holds a run already" in errors[codes.index(1)]
     winner = 1 + codes.index(0)
@@ -82,7 +81,8 @@ def test_the_same_process_may_resume_the_run_it_made(tmp_path):
     second.run(1)
     with pytest.raises(StoreError, match="closed"):
         first.run(1)
-    assert nb.GA.resume(path, read_only=True).generation == 3
+    again = nb.GA.resume(path, read_only=True)
+    assert again.generation == 3 and [i.fitness for i in again.population] == [i.fitness for i in second.population]
 
 
 def test_foreign_empty_truncated_and_changed_files_are_refused(tmp_path):
@@ -172,7 +172,8 @@ def test_a_store_of_the_earlier_format_is_upgraded(tmp_path):
     resumed.run(1)
     ga.run(1)
     assert [i.fitness for i in resumed.population] == [i.fitness for i in ga.population]
-    assert nb.GA.resume(path, read_only=True).generation == 3
+    again = nb.GA.resume(path, read_only=True)
+    assert again.generation == 3 and [i.fitness for i in again.population] == [i.fitness for i in ga.population]
 
 
 INTERRUPTED = textwrap.dedent("""
@@ -200,17 +201,17 @@ def test_ctrl_c_stops_a_ga_run_and_leaves_its_store_whole(tmp_path, threads):
     import time
 
     store = tmp_path / "run.sqlite"
-    child = subprocess.Popen([sys.executable, "-c", INTERRUPTED, str(store), str(threads)],
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    assert child.stdout.readline().strip() == "running"
-    time.sleep(1.0)
-    child.send_signal(signal.SIGINT)
-    sent = time.perf_counter()
-    code = child.wait(timeout=60)
-    took = time.perf_counter() - sent
-    out = child.stdout.read()
+    with subprocess.Popen([sys.executable, "-c", INTERRUPTED, str(store), str(threads)],
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) as child:
+        assert child.stdout.readline().strip() == "running"
+        time.sleep(1.0)
+        child.send_signal(signal.SIGINT)
+        sent = time.perf_counter()
+        code = child.wait(timeout=60)
+        took = time.perf_counter() - sent
+        out, err = child.communicate()
     print(f"{threads} threads: stopped {took * 1e3:.0f} ms after SIGINT; {out.strip()}")
-    assert code == 130 and "interrupted at generation" in out, child.stderr.read()
+    assert code == 130 and "interrupted at generation" in out, err
     stopped = int(out.split()[-1])
     ga = nb.GA.resume(store)  # verified: every stored generation is whole
     assert ga.generation == stopped >= 1

@@ -86,12 +86,6 @@ class History:
         self.mean = np.append(self.mean, finite.mean() if finite.size else np.nan)
 
 
-def _saved(ind: Individual) -> dict:
-    """What the store keeps of a member of the population to rebuild it on resume."""
-    return {"genes": ind.genes, "fitness": ind.fitness, "id": ind.id, "generation": ind.generation,
-            "parents": ind.parents, "ops": ind.ops, "outcome": ind.outcome}
-
-
 def _rank_key(fitness: float) -> float:
     return fitness if math.isfinite(fitness) else -math.inf  # NaN or inf fitness: never selected first
 
@@ -139,6 +133,7 @@ class GA:
         self.generation = 0
         self.evaluations = 0  # individuals evaluated so far; the next one gets this id
         self.nonfinite = 0    # fitness values that were NaN or +inf (ranked last)
+        self._unrecorded: list[Individual] = []  # members not yet in the store's individuals table
         self.store = None
         if store is not None:
             from .store import RunStore
@@ -167,10 +162,15 @@ class GA:
         ga = cls(setup["genome"], setup["fitness"], setup["population"], setup["children"],
                  executor=executor, tournament=setup["tournament"], progress=progress,
                  selection=setup.get("selection", "tournament"))
-        ga.generation, rng_state, population = saved.last_generation()
+        ga.generation, rng_state, population = saved.last_generation(ga.genome.from_json)
         ga.rng.bit_generator.state = rng_state
         ga.population = [Individual(genome=ga.genome, **fields) for fields in population]
         ga.evaluations = saved.evaluations()
+        for ind in ga.population:  # a store of neubot 0.1 kept no individuals: number and record them now
+            if ind.id < 0:
+                ind.id, ind.generation = ga.evaluations, ga.generation
+                ga.evaluations += 1
+                ga._unrecorded.append(ind)
         best, mean = saved.history()
         ga.history = History(np.array(best, dtype=float), np.array(mean, dtype=float))
         ga.store = saved
@@ -180,8 +180,9 @@ class GA:
         if self.store is not None:
             self.store.save_generation(self.generation, float(self.history.best[-1]),
                                        float(self.history.mean[-1]), self.rng.bit_generator.state,
-                                       [_saved(ind) for ind in self.population],
-                                       [(ind, self.genome.to_json(ind.genes)) for ind in new])
+                                       [(ind.id, ind.fitness) for ind in self.population],
+                                       [(ind, self.genome.to_json(ind.genes)) for ind in self._unrecorded + new])
+            self._unrecorded = []
 
     def _evaluate_all(self, made: list[tuple[Any, tuple, tuple]]) -> list[Individual]:
         """Evaluate (genes, parents, ops) triples through the executor; Individuals in submission order.

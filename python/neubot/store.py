@@ -48,7 +48,7 @@ CREATE TABLE IF NOT EXISTS generations (
     generation INTEGER PRIMARY KEY,
     best REAL, mean REAL,
     rng TEXT NOT NULL,          -- numpy bit generator state, JSON
-    population BLOB NOT NULL,   -- pickled [{genes, fitness, id, ...}, ...], best first
+    population BLOB NOT NULL,   -- pickled {"ids": [...], "fitness": [...]}, best first (the rest is in individuals)
     checksum TEXT               -- SHA-256 of this row and of the generation's individuals
 );
 CREATE TABLE IF NOT EXISTS individuals (
@@ -71,6 +71,17 @@ _COLUMNS = "id, generation, genes, fitness, status, speed, modules, parents, ops
 
 def _real(x) -> float | None:
     return float(x) if x is not None and math.isfinite(x) else None
+
+
+def _individual(row, fitness: float, genes_from_json) -> dict:
+    """The fields of an Individual from its row in `individuals` (fitness: the exact value kept with the
+    population, since the column holds NULL for the non-finite ones)."""
+    from .genome.base import Outcome
+
+    _, generation, genes, _, status, speed, modules, parents, ops = row
+    outcome = Outcome(fitness, status, math.nan if speed is None else speed, modules or 0)
+    return {"genes": genes_from_json(genes), "fitness": fitness, "id": row[0], "generation": generation,
+            "parents": tuple(json.loads(parents)), "ops": tuple(json.loads(ops)), "outcome": outcome}
 
 
 def _checksum(generation, best, mean, rng: str, population: bytes, individuals) -> str:
@@ -218,14 +229,16 @@ class RunStore:
 
     def save_generation(self, generation: int, best: float, mean: float, rng_state: dict, population,
                         individuals=()) -> None:
-        """One transaction: the generation and the individuals (Individual, genes as JSON) it evaluated."""
+        """One transaction: the generation, its population as (id, fitness) pairs (best first), and the
+        individuals (Individual, genes as JSON) it evaluated."""
         rows = []
         for ind, genes_json in individuals:
             o = ind.outcome
             rows.append((ind.id, ind.generation, genes_json, _real(ind.fitness), o.status if o else None,
                          _real(o.speed) if o else None, o.modules if o else None, json.dumps(list(ind.parents)),
                          json.dumps(list(ind.ops))))
-        rng, blob = json.dumps(rng_state), pickle.dumps(population)
+        ids, fitness = zip(*population) if population else ((), ())
+        rng, blob = json.dumps(rng_state), pickle.dumps({"ids": list(ids), "fitness": list(fitness)})
         checksum = _checksum(generation, best, mean, rng, blob, sorted(rows))
         db = self._writable()
         with db:
@@ -237,15 +250,25 @@ class RunStore:
         rows = self._db.execute("SELECT best, mean FROM generations ORDER BY generation").fetchall()
         return [r[0] for r in rows], [r[1] for r in rows]
 
-    def last_generation(self) -> tuple[int, dict, list[dict]]:
-        """(generation, random state, population as dicts of Individual fields)."""
+    def last_generation(self, genes_from_json=json.loads) -> tuple[int, dict, list[dict]]:
+        """(generation, random state, population as dicts of Individual fields), the genes read back
+        with genes_from_json (the genome's from_json)."""
         row = self._db.execute("SELECT generation, rng, population FROM generations "
                                "ORDER BY generation DESC LIMIT 1").fetchone()
         if row is None:
             raise ValueError(f"{self.path}: the store holds no generation yet")
-        population = pickle.loads(row[2])
-        # stores written before individuals were recorded hold (genes, fitness) pairs
-        population = [p if isinstance(p, dict) else {"genes": p[0], "fitness": p[1]} for p in population]
+        saved = pickle.loads(row[2])
+        if isinstance(saved, dict):  # ids and exact fitnesses; each individual's row holds the rest
+            rows = {r[0]: r for r in self._db.execute(
+                f"SELECT {_COLUMNS} FROM individuals WHERE id IN ({','.join('?' * len(saved['ids']))})",
+                saved["ids"])}
+            missing = [i for i in saved["ids"] if i not in rows]
+            if missing:
+                raise StoreError(f"{self.path}: generation {row[0]} names individuals {missing[:5]} that are "
+                                 "not stored")
+            population = [_individual(rows[i], f, genes_from_json) for i, f in zip(saved["ids"], saved["fitness"])]
+        else:  # earlier stores held whole individuals, or (genes, fitness) pairs (neubot 0.1)
+            population = [p if isinstance(p, dict) else {"genes": p[0], "fitness": p[1]} for p in saved]
         return row[0], json.loads(row[1]), population
 
     def individuals(self, generation: int | None = None) -> list[dict]:

@@ -64,5 +64,9 @@ class Genome:
         return Outcome(self.evaluate(genes, fitness))
 
     def to_json(self, genes: Any) -> str:
-        """Genes as JSON, for the run store (arrays as lists)."""
+        """Genes as JSON, for the run store (arrays as lists; floats written exactly)."""
         return json.dumps(np.asarray(genes).tolist() if isinstance(genes, np.ndarray) else genes)
+
+    def from_json(self, text: str) -> Any:
+        """The genes to_json wrote (a resumed run rebuilds its population from them)."""
+        return json.loads(text)

@@ -1,6 +1,7 @@
 """Fixed-length real-valued genomes with per-gene bounds (thesis ch. 9.2.2, Table 9.1)."""
 from __future__ import annotations
 
+import json
 from typing import Any, Callable
 
 import numpy as np
@@ -76,6 +77,9 @@ class RealGenome(Genome):
         if ops is not None:
             ops.extend(name for name, done in (("gaussian", hit.any()), ("prune", pruned.any())) if done)
         return g
+
+    def from_json(self, text: str) -> np.ndarray:
+        return self.check(json.loads(text))
 
     def decode(self, genes):
         g = self.check(genes)
