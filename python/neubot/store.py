@@ -135,7 +135,10 @@ class RunStore:
         elif not self.path.exists():
             raise FileNotFoundError(f"{self.path}: no such run store")
         try:
-            self._db = sqlite3.connect(self.path if writer else f"file:{self.path}?mode=ro", uri=not writer)
+            # Readers connect read-write too, though they never write: after a writer was killed mid-way,
+            # SQLite must roll its hot journal back before anyone can read, which a read-only connection
+            # cannot do. SQLite's own locks keep a live writer's transaction safe from them.
+            self._db = sqlite3.connect(self.path)
             app = self._db.execute("PRAGMA application_id").fetchone()[0]
             tables = {r[0] for r in self._db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
             # A store of neubot 0.1 had no application id, no individuals and no checksums: it is upgraded.
