@@ -85,7 +85,7 @@ def test_run_file_errors_name_the_file_and_key(tmp_path):
     out = subprocess.run([sys.executable, "-m", "neubot.cli", "evolve", str(cfg)], capture_output=True,
                          text=True, timeout=120)
     assert out.returncode == 2 and "Traceback" not in out.stderr
-    assert "tiny.toml: seed 4:" in out.stderr and "'bogus'" in out.stderr  # an unknown genome option
+    assert "tiny.toml: [genome] 'bogus' is not a TreeGenome option; known: build," in out.stderr
     cfg.write_text('seeds = [1]\ngenerashuns = 3\n')
     out = subprocess.run([sys.executable, "-m", "neubot.cli", "evolve", str(cfg)], capture_output=True,
                          text=True, timeout=120)

@@ -22,13 +22,14 @@ from __future__ import annotations
 import contextlib
 import csv
 import importlib
+import inspect
 import io
 import json
 import math
 import sqlite3
 import time
 import tomllib
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 
 from . import fitness as fitness_functions
@@ -117,6 +118,12 @@ def load_runs(path) -> list[Run]:
     for key, table in (("genome", genome), ("settings", settings)):
         if not isinstance(table, dict):
             raise ValueError(f"{path}: [{key}] must be a table")
+    tables = (("genome", genome, _options(TreeGenome), "a TreeGenome option"),
+              ("settings", settings, {f.name for f in fields(Settings)}, "a Settings field"))
+    for key, table, known, what in tables:
+        unknown = sorted(set(table) - known)
+        if unknown:
+            raise ValueError(f"{path}: [{key}] {unknown[0]!r} is not {what}; known: {', '.join(sorted(known))}")
     for k, v in genome.items():
         if isinstance(v, list) and len(v) != len(seeds):
             raise ValueError(f"{path}: genome.{k} has {len(v)} values for {len(seeds)} seeds")
@@ -132,6 +139,11 @@ def load_runs(path) -> list[Run]:
             raise ValueError(f"{path}: seed {seed}: {e}") from None
         runs.append(run)
     return runs
+
+
+def _options(cls) -> set[str]:
+    """The keyword options of cls's constructor, those a run file may set (settings come in their own table)."""
+    return set(inspect.signature(cls.__init__).parameters) - {"self", "settings"}
 
 
 def check_run(run: Run) -> None:
