@@ -1,5 +1,6 @@
-// Bindings of the physics: the spec structs field by field, episodes with the GIL released, results
-// as NumPy arrays. Conversions only.
+// Bindings of the physics: the spec structs field by field (PhysicsSettings and the recorded arrays
+// from the lists of neubot/fields.hpp), episodes with the GIL released, results as NumPy arrays.
+// Conversions only.
 #include "neubot/check_spec.hpp"
 #include "neubot/episode.hpp"
 #include "neubot/obj_mesh.hpp"
@@ -22,30 +23,20 @@ py::array_t<double> as_array(const std::vector<double>& v, std::vector<py::ssize
 }  // namespace
 
 void bind_physics(py::module_& m) {
-    py::class_<PhysicsSettings>(m, "PhysicsSettings")
-        .def(py::init<>())
-        .def_readwrite("dt", &PhysicsSettings::dt)
-        .def_readwrite("g", &PhysicsSettings::g)
-        .def_readwrite("rho", &PhysicsSettings::rho)
-        .def_readwrite("c_d", &PhysicsSettings::c_d)
-        .def_readwrite("c_t", &PhysicsSettings::c_t)
-        .def_readwrite("module_mu", &PhysicsSettings::module_mu)
-        .def_readwrite("module_bounce", &PhysicsSettings::module_bounce)
-        .def_readwrite("module_cfm", &PhysicsSettings::module_cfm)
-        .def_readwrite("module_erp", &PhysicsSettings::module_erp)
-        .def_readwrite("joint_force_limit", &PhysicsSettings::joint_force_limit)
-        .def_readwrite("world_cfm", &PhysicsSettings::world_cfm)
-        .def_readwrite("world_erp", &PhysicsSettings::world_erp)
-        .def_readwrite("kp", &PhysicsSettings::kp)
-        .def_readwrite("ki", &PhysicsSettings::ki)
-        .def_readwrite("kd", &PhysicsSettings::kd)
-        .def_readwrite("force", &PhysicsSettings::force)
-        .def_readwrite("seabed", &PhysicsSettings::seabed)
-        .def_readwrite("seabed_z", &PhysicsSettings::seabed_z)
-        .def_readwrite("surface_z", &PhysicsSettings::surface_z)
-        .def_readwrite("max_angular_speed", &PhysicsSettings::max_angular_speed)
-        .def_readwrite("guard_interval", &PhysicsSettings::guard_interval)
-        .def_readwrite("box_ratio", &PhysicsSettings::box_ratio);
+    // Generated from NEUBOT_PHYSICS_FIELDS; `fields` and `defaults` let Python loop over them.
+    py::class_<PhysicsSettings> physics(m, "PhysicsSettings");
+    physics.def(py::init<>());
+    py::list physics_fields;
+    py::dict physics_defaults;
+    const PhysicsSettings defaults;
+#define NEUBOT_BIND(type, name, value, doc)                      \
+    physics.def_readwrite(#name, &PhysicsSettings::name, doc);   \
+    physics_fields.append(#name);                                \
+    physics_defaults[#name] = defaults.name;
+    NEUBOT_PHYSICS_FIELDS(NEUBOT_BIND)
+#undef NEUBOT_BIND
+    physics.attr("fields") = py::tuple(physics_fields);
+    physics.attr("defaults") = physics_defaults;
 
     py::class_<ModuleSpec>(m, "ModuleSpec")
         .def(py::init<>())
@@ -127,34 +118,22 @@ void bind_physics(py::module_& m) {
         .def_readonly("joint", &Event::joint)
         .def_readonly("detail", &Event::detail);
 
-    py::class_<EpisodeResult>(m, "EpisodeResult")
-        .def_readonly("status", &EpisodeResult::status)
+    // The arrays are generated from NEUBOT_RECORDED_ARRAYS, each as (samples, *shape of one sample).
+    py::class_<EpisodeResult> result(m, "EpisodeResult");
+    result.def_readonly("status", &EpisodeResult::status)
         .def_readonly("steps", &EpisodeResult::steps)
-        .def_readonly("events", &EpisodeResult::events)
-        .def_property_readonly("t", [](const EpisodeResult& r) {
-            return as_array(r.t, {static_cast<py::ssize_t>(r.samples())});
-        })
-        .def_property_readonly("com", [](const EpisodeResult& r) {
-            return as_array(r.com, {static_cast<py::ssize_t>(r.samples()), 3});
-        })
-        .def_property_readonly("positions", [](const EpisodeResult& r) {
-            return as_array(r.positions, {static_cast<py::ssize_t>(r.samples()), r.n_modules, 3});
-        })
-        .def_property_readonly("quaternions", [](const EpisodeResult& r) {
-            return as_array(r.quaternions, {static_cast<py::ssize_t>(r.samples()), r.n_modules, 4});
-        })
-        .def_property_readonly("joint_angles", [](const EpisodeResult& r) {
-            return as_array(r.joint_angles, {static_cast<py::ssize_t>(r.samples()), r.n_joints});
-        })
-        .def_property_readonly("setpoints", [](const EpisodeResult& r) {
-            return as_array(r.setpoints, {static_cast<py::ssize_t>(r.samples()), r.n_joints});
-        })
-        .def_property_readonly("depth", [](const EpisodeResult& r) {
-            return as_array(r.depth, {static_cast<py::ssize_t>(r.samples()), r.n_modules});
-        })
-        .def_property_readonly("neural", [](const EpisodeResult& r) {
-            return as_array(r.neural, {static_cast<py::ssize_t>(r.samples()), r.n_signals});
-        });
+        .def_readonly("events", &EpisodeResult::events);
+    py::list arrays;
+#define NEUBOT_SHAPE(...) __VA_ARGS__
+#define NEUBOT_BIND(name, shape, doc)                                                          \
+    result.def_property_readonly(#name, [](const EpisodeResult& r) {                           \
+        return as_array(r.name, {static_cast<py::ssize_t>(r.samples()), NEUBOT_SHAPE shape}); \
+    }, doc);                                                                                   \
+    arrays.append(#name);
+    NEUBOT_RECORDED_ARRAYS(NEUBOT_BIND)
+#undef NEUBOT_BIND
+#undef NEUBOT_SHAPE
+    result.attr("arrays") = py::tuple(arrays);
 
     // Ctrl-C: between chunks of steps the C++ side asks Python's signal handlers (with the GIL taken
     // back for that moment); a raised KeyboardInterrupt stops the episodes and is re-raised here.

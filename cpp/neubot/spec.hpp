@@ -1,8 +1,10 @@
 // Plain data describing one episode: the robot, the physics settings and what to record.
 // These structs mirror the Python spec (neubot.Robot, neubot.Settings) field by field; the bindings
-// copy Python objects into them, and nothing here refers to Python.
+// copy Python objects into them, and nothing here refers to Python. PhysicsSettings and the recorded
+// arrays of EpisodeResult are generated from the field lists of fields.hpp.
 #pragma once
 
+#include "neubot/fields.hpp"
 #include "neubot/neural/cpg.hpp"
 
 #include <array>
@@ -15,30 +17,10 @@ namespace neubot {
 using Vec3 = std::array<double, 3>;
 using Quat = std::array<double, 4>;  // (w, x, y, z), as ODE stores it
 
-// Thesis Table A.4 plus what the thesis leaves implicit (module size, seabed, guards).
 struct PhysicsSettings {
-    double dt = 0.0075;              // time step [s]
-    double g = 9.81;                 // gravitational acceleration [m/s^2]
-    double rho = 1000.0;             // density of water [kg/m^3]
-    double c_d = 1.0;                // translational drag coefficient (ch. 6.3)
-    double c_t = 1.0;                // rotational drag coefficient (ch. 6.3)
-    double module_mu = 0.4;          // contact friction coefficient
-    double module_bounce = 0.0;      // contact restitution
-    double module_cfm = 0.15;        // contact constraint force mixing
-    double module_erp = 0.2;         // contact error reduction
-    double joint_force_limit = 11.0; // a joint whose constraint force exceeds this breaks [N]
-    double world_cfm = 0.001;
-    double world_erp = 0.2;
-    double kp = 0.1;                 // PID gains (ch. 6.6)
-    double ki = 0.0001;
-    double kd = 0.07;
-    double force = 5.0;              // C, the PID output multiplier
-    bool seabed = true;              // a horizontal plane at z = seabed_z
-    double seabed_z = -1.0;
-    double surface_z = 10.0;         // water surface, for the depth sensor only
-    double max_angular_speed = 30.0; // thesis 11.3 guard [rad/s], checked every guard_interval
-    double guard_interval = 1.0;     // [s]
-    double box_ratio = 0.7;          // cross-section of each of the three collision boxes / side (ch. 6.2)
+#define NEUBOT_MEMBER(type, name, value, doc) type name = value;
+    NEUBOT_PHYSICS_FIELDS(NEUBOT_MEMBER)
+#undef NEUBOT_MEMBER
 };
 
 struct ModuleSpec {
@@ -135,15 +117,10 @@ struct EpisodeResult {
     int n_modules = 0;
     int n_joints = 0;
     long steps = 0;                  // physics steps taken
-    std::vector<double> t;           // [S]
-    std::vector<double> com;         // [S x 3] mass-weighted centre
-    std::vector<double> positions;   // [S x M x 3]
-    std::vector<double> quaternions; // [S x M x 4] (w, x, y, z)
-    std::vector<double> joint_angles;// [S x J] hinge angle since placement; NaN for broken joints
-    std::vector<double> setpoints;   // [S x J] controller setpoint per joint (0 for rigid ones)
-    std::vector<double> depth;       // [S x M] pressure sensor: depth below the surface [m]
     int n_signals = 0;
-    std::vector<double> neural;      // [S x n_signals] the controller's signals (CPG: each oscillator's output)
+#define NEUBOT_ARRAY(name, shape, doc) std::vector<double> name;
+    NEUBOT_RECORDED_ARRAYS(NEUBOT_ARRAY)
+#undef NEUBOT_ARRAY
     std::vector<Event> events;
     std::size_t samples() const { return t.size(); }
 };

@@ -21,11 +21,6 @@ from . import _core
 from ._io import read_text, write_text_atomic
 from ._types import is_int, is_real
 
-# The fields the C++ physics reads (neubot::PhysicsSettings), in its order.
-PHYSICS_FIELDS = ("dt", "g", "rho", "c_d", "c_t", "module_mu", "module_bounce", "module_cfm", "module_erp",
-                  "joint_force_limit", "world_cfm", "world_erp", "kp", "ki", "kd", "force", "seabed",
-                  "seabed_z", "surface_z", "max_angular_speed", "guard_interval", "box_ratio")
-
 _TYPE_CHECKS = {  # field annotation -> (test, what the value must be)
     "float": (is_real, "a real number"),
     "float | None": (lambda v: v is None or is_real(v), "None or a real number"),
@@ -39,28 +34,34 @@ def _f(default, thesis=None, doc=""):
     return field(default=default, metadata={"thesis": thesis, "doc": doc})
 
 
+def _physics(name, thesis=None, doc=""):
+    """A field the C++ physics reads (cpp/neubot/fields.hpp), with the default written there."""
+    return _f(_core.PhysicsSettings.defaults[name], thesis, doc)
+
+
 @dataclass
 class Settings:
     # Physics simulation (Table A.4)
-    dt: float = _f(0.0075, "dt", "time step of the simulation [s]")
-    g: float = _f(9.81, "g", "gravitational acceleration [m/s^2]")
-    rho: float = _f(1000.0, "rho", "density of the fluid [kg/m^3]")
-    c_d: float = _f(1.0, "c_D", "dimensionless translational drag coefficient")
-    c_t: float = _f(1.0, "c_T", "dimensionless rotational drag coefficient")
+    dt: float = _physics("dt", "dt", "time step of the simulation [s]")
+    g: float = _physics("g", "g", "gravitational acceleration [m/s^2]")
+    rho: float = _physics("rho", "rho", "density of the fluid [kg/m^3]")
+    c_d: float = _physics("c_d", "c_D", "dimensionless translational drag coefficient")
+    c_t: float = _physics("c_t", "c_T", "dimensionless rotational drag coefficient")
     # Contact between modules
     p_magnet: float = _f(9.0, "p_magnet", "maximum force of a magnet [N]")
-    module_mu: float = _f(0.4, "Neubot_MU", "friction coefficient of the module")
-    module_bounce: float = _f(0.0, "Neubot_EPSN", "bounce constant")
-    module_cfm: float = _f(0.15, "Neubot_CFM", "CFM of module contacts")
-    module_erp: float = _f(0.2, "Neubot_ERP", "ERP of module contacts")
-    joint_force_limit: float = _f(11.0, "jointForceLimit", "a joint breaks above this constraint force [N]")
-    world_cfm: float = _f(0.001, "World_CFM", "global CFM")
-    world_erp: float = _f(0.2, "World_ERP", "global ERP")
+    module_mu: float = _physics("module_mu", "Neubot_MU", "friction coefficient of the module")
+    module_bounce: float = _physics("module_bounce", "Neubot_EPSN", "bounce constant")
+    module_cfm: float = _physics("module_cfm", "Neubot_CFM", "CFM of module contacts")
+    module_erp: float = _physics("module_erp", "Neubot_ERP", "ERP of module contacts")
+    joint_force_limit: float = _physics("joint_force_limit", "jointForceLimit",
+                                        "a joint breaks above this constraint force [N]")
+    world_cfm: float = _physics("world_cfm", "World_CFM", "global CFM")
+    world_erp: float = _physics("world_erp", "World_ERP", "global ERP")
     # Motors (ch. 6.6)
-    kp: float = _f(0.1, "KP", "PID proportional gain")
-    ki: float = _f(0.0001, "KI", "PID integral gain")
-    kd: float = _f(0.07, "KD", "PID derivative gain")
-    force: float = _f(5.0, "force", "C: the PID's response is multiplied by this factor")
+    kp: float = _physics("kp", "KP", "PID proportional gain")
+    ki: float = _physics("ki", "KI", "PID integral gain")
+    kd: float = _physics("kd", "KD", "PID derivative gain")
+    force: float = _physics("force", "force", "C: the PID's response is multiplied by this factor")
     # Genetic algorithm (Table A.4; 'variable' in the thesis, here the values of ch. 11.4)
     encode_pmut: bool = _f(False, "encode_pmut", "evolve the mutation parameters during co-evolution")
     max_depth: int = _f(15, "max_depth", "maximum depth of the tree genome")
@@ -71,12 +72,15 @@ class Settings:
     # What the thesis leaves implicit
     # The side of each module belongs to the robot (as in the thesis's structure files): see Robot.add_module.
     module_mass: float | None = _f(None, None, "mass of modules that set none [kg]; None: neutral, rho * side^3")
-    seabed: bool = _f(True, None, "simulate a horizontal seabed plane")
-    seabed_z: float = _f(-1.0, None, "height of the seabed [m]; robots start above it")
-    surface_z: float = _f(10.0, None, "height of the water surface, read by the depth sensor [m]")
-    max_angular_speed: float = _f(30.0, None, "guard of ch. 11.3: a faster module ends the episode [rad/s]")
-    guard_interval: float = _f(1.0, None, "how often the angular-speed guard looks [s]")
-    box_ratio: float = _f(0.7, None, "cross-section of each of the three collision boxes / side (ch. 6.2)")
+    seabed: bool = _physics("seabed", None, "simulate a horizontal seabed plane")
+    seabed_z: float = _physics("seabed_z", None, "height of the seabed [m]; robots start above it")
+    surface_z: float = _physics("surface_z", None,
+                                "height of the water surface, read by the depth sensor [m]")
+    max_angular_speed: float = _physics("max_angular_speed", None,
+                                        "guard of ch. 11.3: a faster module ends the episode [rad/s]")
+    guard_interval: float = _physics("guard_interval", None, "how often the angular-speed guard looks [s]")
+    box_ratio: float = _physics("box_ratio", None,
+                                "cross-section of each of the three collision boxes / side (ch. 6.2)")
     shape: str = _f("", "shape", "Wavefront .obj file for the collision shape; empty: three boxes")
 
     def __post_init__(self):
@@ -113,7 +117,7 @@ class Settings:
     def physics_spec(self):
         """The C++ PhysicsSettings: the fields the physics reads."""
         ps = _core.PhysicsSettings()
-        for name in PHYSICS_FIELDS:
+        for name in _core.PhysicsSettings.fields:
             setattr(ps, name, getattr(self, name))
         return ps
 

@@ -12,7 +12,7 @@ from functools import lru_cache
 
 from . import _core
 from .settings import Settings
-from .trajectory import Event, Trajectory
+from .trajectory import ARRAYS, SENSORS, Event, Trajectory
 
 
 @lru_cache(maxsize=16)
@@ -81,9 +81,8 @@ def _check_robot(robot, settings):
 
 def _trajectory(result, robot, settings) -> Trajectory:
     return Trajectory(
-        t=result.t, com=result.com, positions=result.positions, quaternions=result.quaternions,
-        joint_angles=result.joint_angles, setpoints=result.setpoints, sensors={"depth": result.depth},
-        neural=result.neural,
+        **{name: getattr(result, name) for name in ARRAYS},
+        sensors={name: getattr(result, name) for name in SENSORS},
         events=tuple(Event(e.t, e.kind, e.joint, e.detail) for e in result.events),
         status=result.status, steps=result.steps, robot=robot, settings=settings,
     )

@@ -9,8 +9,13 @@ from typing import NamedTuple
 
 import numpy as np
 
+from . import _core
+
 STATUSES = ("ok", "nan", "unstable", "stacked", "ode_error")
-_ARRAYS = ("t", "com", "positions", "quaternions", "joint_angles", "setpoints", "neural")
+# The recorded arrays come from C++ (cpp/neubot/fields.hpp); these go into the `sensors` dict, the rest
+# are fields of Trajectory.
+SENSORS = ("depth",)
+ARRAYS = tuple(name for name in _core.EpisodeResult.arrays if name not in SENSORS)
 
 
 class Event(NamedTuple):
@@ -50,9 +55,7 @@ class Trajectory:
     def after(self, start: float) -> "Trajectory":
         """The samples from time `start` on (e.g. to leave out the thesis's 5 s of stabilisation, ch. 11.3)."""
         keep = self.t >= start - 1e-9
-        return replace(self, t=self.t[keep], com=self.com[keep], positions=self.positions[keep],
-                       quaternions=self.quaternions[keep], joint_angles=self.joint_angles[keep],
-                       setpoints=self.setpoints[keep], neural=self.neural[keep],
+        return replace(self, **{k: getattr(self, k)[keep] for k in ARRAYS},
                        sensors={k: v[keep] for k, v in self.sensors.items()})
 
     @property
@@ -79,7 +82,7 @@ class Trajectory:
         """Write to a NumPy .npz file (atomically), robot and settings included."""
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
-        arrays = {k: getattr(self, k) for k in _ARRAYS}
+        arrays = {k: getattr(self, k) for k in ARRAYS}
         arrays.update({f"sensor_{k}": v for k, v in self.sensors.items()})
         arrays["events"] = np.array([json.dumps(e._asdict()) for e in self.events], dtype=str)
         arrays["meta"] = np.array(json.dumps({
@@ -99,7 +102,7 @@ class Trajectory:
 
         with np.load(path, allow_pickle=False) as z:
             meta = json.loads(str(z["meta"]))
-            return cls(**{k: z[k] for k in _ARRAYS},
+            return cls(**{k: z[k] for k in ARRAYS},
                        sensors={k[len("sensor_"):]: z[k] for k in z.files if k.startswith("sensor_")},
                        events=tuple(Event(**json.loads(e)) for e in z["events"]),
                        status=meta["status"], steps=meta["steps"],
