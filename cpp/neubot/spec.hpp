@@ -62,7 +62,7 @@ struct CpgSpec {
     std::vector<double> drive;       // n_drive tonic levels (BS_l, BS_r), the same for every oscillator
     std::vector<double> offsets;     // one per oscillator [rad]
     double gain = 5.0;               // Table A.4 'force': the output's amplification (appendix A.3)
-    double dt = 0.0025;              // the network's own integration step [s]
+    double dt = LeakyNetwork::kDefaultDt;  // the network's own integration step [s]
     std::uint64_t seed = 0;          // the small asymmetry every episode starts from
 };
 

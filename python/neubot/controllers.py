@@ -9,6 +9,11 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
+from . import _core
+
+# The C++ CpgSpec's defaults (spec.hpp), written there once.
+_CPG = _core.CpgSpec()
+
 
 @dataclass(frozen=True)
 class SineController:
@@ -30,8 +35,6 @@ class SineController:
         return {"kind": self.kind, **asdict(self)}
 
     def to_spec(self, n_actuated: int, settings):
-        from . import _core
-
         spec = _core.ControllerSpec()
         spec.kind = "sine"
         sine = _core.SineSpec()
@@ -61,12 +64,12 @@ class CpgController:
     bias: tuple
     weights: tuple
     drive_weights: tuple
-    motoneurons: tuple = (0, 4)
+    motoneurons: tuple = (_CPG.motor_left, _CPG.motor_right)
     couplings: tuple = ()
     drive: tuple = (1.0, 1.0)
     offsets: tuple = ()
     gain: float | None = None
-    dt: float = 0.0025
+    dt: float = _CPG.dt
     seed: int = 0
     kind = "cpg"
 
@@ -76,7 +79,7 @@ class CpgController:
         offsets = np.zeros(n_oscillators) if offsets is None else np.asarray(offsets, dtype=float)
         if offsets.shape != (n_oscillators,):
             raise ValueError(f"need one offset per oscillator ({n_oscillators}), got {offsets.shape}")
-        motor = getattr(network, "motoneurons", None) or (0, 4)
+        motor = getattr(network, "motoneurons", None) or cls.motoneurons
         return cls(tau=_floats(network.tau), bias=_floats(network.bias), weights=_floats(network.weights),
                    drive_weights=_floats(network.drive_weights), motoneurons=tuple(int(m) for m in motor),
                    couplings=tuple((int(a), int(b), int(c), int(d), float(w)) for a, b, c, d, w in couplings),
@@ -103,8 +106,6 @@ class CpgController:
 
     def cpg_spec(self, settings):
         """The C++ CpgSpec (gain None: Settings.force)."""
-        from . import _core
-
         cpg = _core.CpgSpec()
         cpg.tau, cpg.bias = list(self.tau), list(self.bias)
         cpg.weights, cpg.drive_weights = list(self.weights), list(self.drive_weights)
@@ -117,8 +118,6 @@ class CpgController:
         return cpg
 
     def to_spec(self, n_actuated: int, settings):
-        from . import _core
-
         if self.n_oscillators != n_actuated:
             raise ValueError(f"the CPG has {self.n_oscillators} oscillators for {n_actuated} actuated joints")
         spec = _core.ControllerSpec()
@@ -178,8 +177,6 @@ class RotationController:
         return cls(directions=tuple(d["directions"]), speed=d.get("speed", 2.0 * np.pi), cpg=cpg)
 
     def to_spec(self, n_actuated: int, settings):
-        from . import _core
-
         if len(self.directions) != n_actuated:
             raise ValueError(f"the rotation controller has {len(self.directions)} directions for {n_actuated} "
                              "actuated joints")
