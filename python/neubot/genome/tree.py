@@ -255,7 +255,7 @@ class TreeGenome(SimulatedRobot, Genome):
 
     def _destructive(self, root, rng, p) -> bool:
         done = False
-        for parent, slot in self._hits([(n, s) for n, s in _slots(root) if n["children"][s] is not None], rng, p):
+        for parent, slot in self._hits(_occupied(root), rng, p):
             if parent["children"][slot] is not None and _contains(root, parent):
                 parent["children"][slot] = None
                 done = True
@@ -291,8 +291,8 @@ class TreeGenome(SimulatedRobot, Genome):
 
     def _swap_subtree(self, root, rng, p) -> bool:
         done = False
-        for pa, sa in self._hits([(n, s) for n, s in _slots(root) if n["children"][s] is not None], rng, p):
-            places = [(n, s) for n, s in _slots(root) if n["children"][s] is not None]
+        for pa, sa in self._hits(_occupied(root), rng, p):
+            places = _occupied(root)
             pb, sb = places[int(rng.integers(len(places)))]
             a, b = pa["children"][sa], pb["children"][sb]
             if a is None or b is None or a is b or _contains(a, pb) or _contains(b, pa):
@@ -347,8 +347,8 @@ class TreeGenome(SimulatedRobot, Genome):
         a, b = copy.deepcopy(a), copy.deepcopy(b)
         if rng.random() < p_cross:
             for _ in range(self.crossover_tries):
-                pa = [(n, s) for n, s in _slots(a["tree"]) if n["children"][s] is not None]
-                pb = [(n, s) for n, s in _slots(b["tree"]) if n["children"][s] is not None]
+                pa = _occupied(a["tree"])
+                pb = _occupied(b["tree"])
                 if not pa or not pb:
                     break
                 na, sa = pa[int(rng.integers(len(pa)))]
@@ -378,10 +378,7 @@ class TreeGenome(SimulatedRobot, Genome):
         return "rot+" if turn > 0 else "rot-"
 
     def decode(self, genes) -> Robot:
-        """The robot the genes describe, with its controller (see robot() for what else comes out)."""
-        return self.robot(genes)
-
-    def robot(self, genes) -> Robot:
+        """The robot the genes describe, with its controller and oscillator links."""
         self.check(genes)
         robot = Robot()
         robot.add_module(side=self.side)
@@ -478,9 +475,9 @@ def _walk(root):
                 stack.append((f"{path}.{slot}", child, depth + 1))
 
 
-def _slots(root):
-    """(node, slot) for every slot of every node."""
-    return [(n, s) for _, n, _ in _walk(root) for s in range(SLOTS)]
+def _occupied(root):
+    """(node, slot) for every slot that holds a child, depth-first: the places subtrees hang from."""
+    return [(n, s) for _, n, _ in _walk(root) for s in range(SLOTS) if n["children"][s] is not None]
 
 
 def _count(root) -> int:
