@@ -39,6 +39,7 @@ from .experiments import resume_or_start, write_history
 from .ga import GA, SELECTIONS
 from .genome.tree import TreeGenome, shape
 from .settings import Settings
+from .store import RunStore, StoreError
 
 EXECUTORS = ("threads", "processes", "dask")
 FILM_SAMPLE = 0.25  # [s] between the frames of the best robot's view and film (4x real time at 10 fps)
@@ -295,18 +296,17 @@ def runs_table(folder) -> list[dict]:
     rows = []
     for store in sorted(Path(folder).rglob("ga.sqlite")):
         try:
-            with contextlib.closing(sqlite3.connect(f"file:{store}?mode=ro", uri=True)) as db:
-                generations = db.execute("SELECT MAX(generation) FROM generations").fetchone()[0]
-                best = db.execute("SELECT genes, fitness, speed, modules FROM individuals "
-                                  "WHERE fitness IS NOT NULL ORDER BY fitness DESC, id LIMIT 1").fetchone()
-        except sqlite3.Error as e:
+            stored = RunStore(store, writer=False)  # refuses foreign files; rolls back a killed writer's journal
+            generations, best = stored.generations() - 1, stored.best_recorded()
+            stored.close()
+        except (StoreError, sqlite3.Error) as e:
             rows.append({"run": str(store.parent), "error": str(e)})
             continue
         row = {"run": str(store.parent.relative_to(folder)) if store.parent != Path(folder) else ".",
                "generations": generations}
         if best is not None:
-            genes = json.loads(best[0])
-            row.update(fitness=best[1], speed=best[2], modules=best[3],
+            genes = best["genes"]
+            row.update(fitness=best["fitness"], speed=best["speed"], modules=best["modules"],
                        shape=shape(genes) if isinstance(genes, dict) and "tree" in genes else "")
         rows.append(row)
     return rows

@@ -276,13 +276,19 @@ class RunStore:
 
     def individuals(self, generation: int | None = None) -> list[dict]:
         """The recorded evaluations (of one generation, or all), genes decoded from JSON."""
-        query = f"SELECT {_COLUMNS} FROM individuals"
-        args = ()
-        if generation is not None:
-            query, args = query + " WHERE generation = ?", (generation,)
+        if generation is None:
+            return self._rows("ORDER BY id")
+        return self._rows("WHERE generation = ? ORDER BY id", (generation,))
+
+    def best_recorded(self) -> dict | None:
+        """The fittest individual ever recorded (the first of equals), or None."""
+        rows = self._rows("WHERE fitness IS NOT NULL ORDER BY fitness DESC, id LIMIT 1")
+        return rows[0] if rows else None
+
+    def _rows(self, where: str, args=()) -> list[dict]:
         keys = tuple(k.strip() for k in _COLUMNS.split(","))
         out = []
-        for row in self._db.execute(query + " ORDER BY id", args):
+        for row in self._db.execute(f"SELECT {_COLUMNS} FROM individuals {where}", args):
             d = dict(zip(keys, row))
             for k in ("genes", "parents", "ops"):
                 d[k] = json.loads(d[k])
