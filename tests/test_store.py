@@ -215,3 +215,33 @@ def test_ctrl_c_stops_a_ga_run_and_leaves_its_store_whole(tmp_path, threads):
     stopped = int(out.split()[-1])
     ga = nb.GA.resume(store)  # verified: every stored generation is whole
     assert ga.generation == stopped >= 1
+
+
+@pytest.mark.parametrize("after_commit", [False, True])
+@pytest.mark.parametrize("done", [0, 2])
+def test_an_interrupt_either_side_of_the_commit_leaves_memory_and_store_agreeing(tmp_path, after_commit, done):
+    """The race the subprocess test above can hit: Ctrl-C just before, or just after, a generation's commit
+    (`done` generations after the initial one, so 0 is initialise())."""
+    path = tmp_path / "run.sqlite"
+    ga, twin = toy(store=path), toy()
+    if done:
+        ga.run(done)
+    twin.run(done + 2)
+    save = ga.store.save_generation
+
+    def interrupted(*args, **kw):
+        if after_commit:
+            save(*args, **kw)
+        raise KeyboardInterrupt
+
+    ga.store.save_generation = interrupted
+    with pytest.raises(KeyboardInterrupt):
+        ga.run(1) if done else ga.initialise()
+    ga.store.save_generation = save
+    stored = ga.store.generations()
+    assert stored == done + after_commit + (1 if done else 0)
+    assert (ga.generation + 1 if ga.population else 0) == stored
+    assert ga.evaluations == ga.store.evaluations()
+    ga.run(done + 2 - ga.generation)
+    assert [i.fitness for i in ga.population] == [i.fitness for i in twin.population]
+    assert [i.fitness for i in nb.GA.resume(path, read_only=True).population] == [i.fitness for i in twin.population]

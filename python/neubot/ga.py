@@ -267,8 +267,18 @@ class GA:
             self._keep_best(new)
             self._checkpoint(new)
         except BaseException:
-            self.rng.bit_generator.state, self.population, self.history = state, [], History()
+            if not self._committed():
+                self.rng.bit_generator.state, self.population, self.history = state, [], History()
+                self.evaluations = 0
             raise
+
+    def _committed(self) -> bool:
+        """Whether the store holds the generation being made: an interrupt that lands just after the commit
+        leaves it done, on disk and here, so that memory and store never disagree."""
+        if self.store is not None and self.store.holds(self.generation):
+            self._unrecorded = []
+            return True
+        return False
 
     def run(self, generations: int) -> Individual:
         """Run `generations` more generations (continuing any earlier run); returns the best individual."""
@@ -290,6 +300,8 @@ class GA:
                 self._keep_best(self.population + new)
                 self._checkpoint(new)
             except BaseException:
+                if self._committed():
+                    raise
                 # A generation that did not finish (a fitness raised, Ctrl-C, a lost executor) leaves no
                 # trace: run() again repeats it from the same random state, as a resume from the store would.
                 self.generation, self.evaluations, self.rng.bit_generator.state, self.population = before

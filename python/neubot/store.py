@@ -200,6 +200,11 @@ class RunStore:
         """How many generations are stored (0: none, not even the initial population)."""
         return self._db.execute("SELECT COUNT(*) FROM generations").fetchone()[0]
 
+    def holds(self, generation: int) -> bool:
+        """Whether `generation` was committed here (False once the store is closed: nothing more commits)."""
+        return self._db is not None and self._db.execute(
+            "SELECT 1 FROM generations WHERE generation = ?", (generation,)).fetchone() is not None
+
     def evaluations(self) -> int:
         """How many individuals were evaluated (the next id)."""
         last = self._db.execute("SELECT MAX(id) FROM individuals").fetchone()[0]
