@@ -10,6 +10,7 @@ Target (issue 8): >= 30 evaluations/s on 2 threads (the thesis's run of 100 + 10
 28 minutes), and resident memory growing by under 10 MB over 20,000 evaluations. Prints; asserts nothing.
 Run: .venv/bin/python benchmarks/bench_coevolution.py [--evaluations 1000] [--memory 20000]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -52,8 +53,10 @@ def main() -> None:
     rng = np.random.default_rng(1)
     trees = [genome.random(rng) for _ in range(args.evaluations)]
     sizes = [genome.n_modules(t) for t in trees]
-    print(f"{args.evaluations} random trees of {min(sizes)}-{max(sizes)} modules (mean {np.mean(sizes):.1f}), "
-          "35 s episodes")
+    print(
+        f"{args.evaluations} random trees of {min(sizes)}-{max(sizes)} modules (mean {np.mean(sizes):.1f}), "
+        "35 s episodes"
+    )
     outcomes = None
     for threads in (1, 2):
         t0 = time.perf_counter()
@@ -64,14 +67,25 @@ def main() -> None:
     print("  statuses: " + ", ".join(f"{k} {v} ({100 * v / len(outcomes):.0f}%)" for k, v in counts.most_common()))
 
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(2) as pool:
-        ga = nb.GA(genome=genome, fitness=nb.fitness.generic, population=100, children=50, seed=1,
-                   executor=pool, selection="roulette", progress=False, store=Path(tmp) / "run.sqlite")
+        ga = nb.GA(
+            genome=genome,
+            fitness=nb.fitness.generic,
+            population=100,
+            children=50,
+            seed=1,
+            executor=pool,
+            selection="roulette",
+            progress=False,
+            store=Path(tmp) / "run.sqlite",
+        )
         ga.initialise()
         t0 = time.perf_counter()
         ga.run(args.generations)
         wall = time.perf_counter() - t0
-        print(f"GA (N 100, C 50, store on), 2 threads: {args.generations * 50 / wall:6.1f} evaluations/s over "
-              f"{args.generations} generations ({wall / args.generations:.2f} s/generation)")
+        print(
+            f"GA (N 100, C 50, store on), 2 threads: {args.generations * 50 / wall:6.1f} evaluations/s over "
+            f"{args.generations} generations ({wall / args.generations:.2f} s/generation)"
+        )
     if args.store:
         stored = nb.GA.resume(args.store, read_only=True)
         evolved = [ind.genes for ind in stored.population]
@@ -80,10 +94,12 @@ def main() -> None:
             t0 = time.perf_counter()
             outcomes = evaluate(stored.genome, evolved, threads)
             wall = time.perf_counter() - t0
-            print(f"the population of {args.store} at generation {stored.generation} ({len(evolved)} robots of "
-                  f"{min(sizes)}-{max(sizes)} modules, mean {np.mean(sizes):.1f}; "
-                  f"{sum(o.status == 'stacked' for o in outcomes)} stacked), {threads} thread(s): "
-                  f"{len(evolved) / wall:6.1f} evaluations/s")
+            print(
+                f"the population of {args.store} at generation {stored.generation} ({len(evolved)} robots of "
+                f"{min(sizes)}-{max(sizes)} modules, mean {np.mean(sizes):.1f}; "
+                f"{sum(o.status == 'stacked' for o in outcomes)} stacked), {threads} thread(s): "
+                f"{len(evolved) / wall:6.1f} evaluations/s"
+            )
     print("target: >= 30 evaluations/s on 2 threads (50,100 evaluations in < 28 min)")
 
     if args.memory:
@@ -97,8 +113,10 @@ def main() -> None:
                 done += step
                 now = rss_mb()
                 first = now if first is None else first
-                print(f"  {done:>7} evaluations: {now:8.1f} MB (growth since the first {step}: {now - first:+.2f} MB)",
-                      flush=True)
+                print(
+                    f"  {done:>7} evaluations: {now:8.1f} MB (growth since the first {step}: {now - first:+.2f} MB)",
+                    flush=True,
+                )
         print("target: growth under 10 MB")
 
 

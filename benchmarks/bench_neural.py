@@ -1,6 +1,7 @@
 """Speed of the neural core on one core: neuron updates per second (one neuron advanced by one RK4 step)
 and the time of one Table 9.2 fitness evaluation. Times are CPU times of this process (the simulations run
 in its calling thread), so other load on the machine disturbs them less. Run: python benchmarks/bench_neural.py"""
+
 import time
 
 import numpy as np
@@ -34,20 +35,24 @@ def lockstep(net, lanes=16, duration=100.0):
 
 def main():
     rng = np.random.default_rng(0)
-    dense = osc.decode(osc.genome().random(rng))   # all 24 internal weights non-zero
-    cpg = nb.Cpg(osc.thesis_best(), 12).network    # 96 neurons, the arrow robot of ch. 10
+    dense = osc.decode(osc.genome().random(rng))  # all 24 internal weights non-zero
+    cpg = nb.Cpg(osc.thesis_best(), 12).network  # 96 neurons, the arrow robot of ch. 10
     print(f"RK4 step dt = {DT * 1e3:g} ms; million neuron updates per second of CPU:")
-    rows = [("thesis_best, one run", single(osc.thesis_best())),
-            (f"random genome ({dense.connection_count} synapses), one run", single(dense)),
-            (f"12 oscillators in one network ({cpg.size} neurons), one run", single(cpg)),
-            ("thesis_best, 16 runs in lockstep", lockstep(osc.thesis_best())),
-            ("random genome, 16 runs in lockstep", lockstep(dense))]
+    rows = [
+        ("thesis_best, one run", single(osc.thesis_best())),
+        (f"random genome ({dense.connection_count} synapses), one run", single(dense)),
+        (f"12 oscillators in one network ({cpg.size} neurons), one run", single(cpg)),
+        ("thesis_best, 16 runs in lockstep", lockstep(osc.thesis_best())),
+        ("random genome, 16 runs in lockstep", lockstep(dense)),
+    ]
     for name, rate in rows:
         print(f"  {name:52s} {rate / 1e6:7.1f}")
     for name, net in (("thesis_best", osc.thesis_best()), ("random genome", dense)):
-        seconds = best_of(lambda: osc.fitness(net))
-        print(f"Table 9.2 fitness evaluation, {name:14s} {seconds * 1e3:6.1f} ms "
-              f"(sweep levels: {len(osc.drive_sweep(net).drive)})")
+        seconds = best_of(lambda net=net: osc.fitness(net))
+        print(
+            f"Table 9.2 fitness evaluation, {name:14s} {seconds * 1e3:6.1f} ms "
+            f"(sweep levels: {len(osc.drive_sweep(net).drive)})"
+        )
 
 
 if __name__ == "__main__":

@@ -4,6 +4,7 @@ Target (issue 2): at least 100,000 steps/s for a 6-module robot (a 35 s episode 
 per step growing no faster than linearly with the number of modules. Prints a table; asserts nothing.
 Run: .venv/bin/python benchmarks/bench_physics.py
 """
+
 from __future__ import annotations
 
 import time

@@ -5,9 +5,11 @@ with a random sine controller (amplitude up to 6 rad, so some episodes fail phys
 settings within the documented bounds (masses 0.5 to 2 kg, the seabed on or off, gains up to 10 times the
 thesis's), for 1.5 s (200 steps) sampled every 0.5 s; every tenth episode goes through simulate_many.
 Prints the resident memory every 10,000 episodes and, at the end, the growth since the first episode and
-since episode 10,000, past the warm-up of allocators and caches (target: under 10 MB) and the count of each status. Asserts nothing.
+since episode 10,000, past the warm-up of allocators and caches (target: under 10 MB) and the count of
+each status. Asserts nothing.
 Run: nice -n 19 .venv/bin/python benchmarks/bench_soak.py [--episodes N]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -31,17 +33,32 @@ def random_robot(rng: random.Random) -> nb.Robot:
     robot.add_module(position=(0, 0, 0), mass=rng.choice([None, rng.uniform(0.5, 2.0)]))
     for _ in range(rng.randint(0, 9)):
         try:
-            robot.grow(rng.randrange(robot.n_modules), rng.randrange(6), offset=rng.choice([0.0, 1.5708, 3.1416]),
-                       actuated=rng.random() < 0.8)
+            robot.grow(
+                rng.randrange(robot.n_modules),
+                rng.randrange(6),
+                offset=rng.choice([0.0, 1.5708, 3.1416]),
+                actuated=rng.random() < 0.8,
+            )
         except ValueError:
             pass  # that face is taken
-    return robot.with_controller(nb.SineController(amplitude=rng.uniform(0, 6), frequency=rng.uniform(0.1, 3),
-                                                   phase_lag=rng.uniform(-3, 3), offset=rng.uniform(-0.5, 0.5)))
+    return robot.with_controller(
+        nb.SineController(
+            amplitude=rng.uniform(0, 6),
+            frequency=rng.uniform(0.1, 3),
+            phase_lag=rng.uniform(-3, 3),
+            offset=rng.uniform(-0.5, 0.5),
+        )
+    )
 
 
 def random_settings(rng: random.Random) -> nb.Settings:
-    return nb.Settings(seabed=rng.random() < 0.5, kp=0.1 * rng.uniform(0.1, 10), kd=0.07 * rng.uniform(0.1, 10),
-                       c_d=rng.uniform(0.5, 2), joint_force_limit=rng.choice([11.0, 1e9]))
+    return nb.Settings(
+        seabed=rng.random() < 0.5,
+        kp=0.1 * rng.uniform(0.1, 10),
+        kd=0.07 * rng.uniform(0.1, 10),
+        c_d=rng.uniform(0.5, 2),
+        joint_force_limit=rng.choice([11.0, 1e9]),
+    )
 
 
 def main() -> None:
@@ -66,8 +83,10 @@ def main() -> None:
                 marks[done] = rss_mb()
                 print(f"{done:>9,} {marks[done]:>8.2f} {time.perf_counter() - t0:>7.0f}", flush=True)
     end = rss_mb()
-    print(f"growth: {end - marks[1]:+.2f} MB since episode 1, "
-          f"{end - marks.get(10_000, marks[1]):+.2f} MB since episode 10,000 (target: under 10 MB)")
+    print(
+        f"growth: {end - marks[1]:+.2f} MB since episode 1, "
+        f"{end - marks.get(10_000, marks[1]):+.2f} MB since episode 10,000 (target: under 10 MB)"
+    )
     print("statuses: " + ", ".join(f"{k} {v:,}" for k, v in statuses.most_common()))
 
 

@@ -2,6 +2,7 @@
 was never stopped (issue 9's store promises). Prints one line per kill and a summary; asserts nothing.
 Run: .venv/bin/python benchmarks/kill_store.py [--kills 20] [--generations 30] [--seed 0]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -46,8 +47,9 @@ def main() -> None:
         script = Path(tmp) / "runner.py"
         script.write_text(RUNNER)
         t0 = time.perf_counter()
-        subprocess.run([sys.executable, str(script), str(Path(tmp) / "whole.sqlite"), str(args.generations)],
-                       check=True)
+        subprocess.run(
+            [sys.executable, str(script), str(Path(tmp) / "whole.sqlite"), str(args.generations)], check=True
+        )
         whole_s = time.perf_counter() - t0
         reference = nb.GA.resume(Path(tmp) / "whole.sqlite", read_only=True)
         store = Path(tmp) / "killed.sqlite"
@@ -64,11 +66,14 @@ def main() -> None:
             print(f"kill {k + 1:2d} after {delay:5.2f} s: the store is at generation {at}", flush=True)
         subprocess.run([sys.executable, str(script), str(store), str(args.generations)], check=True)
         resumed = nb.GA.resume(store)  # verifies every stored generation's checksum
-        same = population(resumed) == population(reference) and np.array_equal(resumed.history.best,
-                                                                               reference.history.best)
-        print(f"{args.kills} kills, then finished: generation {resumed.generation}, "
-              f"{'the same population and history as the run never stopped' if same else 'DIFFERENT from the run never stopped'}"
-              f" (an uninterrupted run takes {whole_s:.1f} s)")
+        same = population(resumed) == population(reference) and np.array_equal(
+            resumed.history.best, reference.history.best
+        )
+        verdict = "the same population and history as" if same else "DIFFERENT from"
+        print(
+            f"{args.kills} kills, then finished: generation {resumed.generation}, {verdict} the run never "
+            f"stopped (an uninterrupted run takes {whole_s:.1f} s)"
+        )
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@ share stacked per generation (ch. 11.5).
 Run: .venv/bin/python examples/coevolution_pictures.py runs/set1 --out docs/images/set1
 (the runs as written by `neubot evolve examples/runs/set1.toml`).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -35,28 +36,34 @@ def main(argv=None) -> None:
         best = ga.best
         traj = ga.genome.simulate(best.genes, sample_every=0.05)
         scored = traj.after(ga.genome.settle)
-        label = (f"seed {run.seed} (INM {run.genome.get('init_modules', '?')}): "
-                 f"{best.outcome.speed:.1f} m/min, {best.robot.n_modules} modules")
+        label = (
+            f"seed {run.seed} (INM {run.genome.get('init_modules', '?')}): "
+            f"{best.outcome.speed:.1f} m/min, {best.robot.n_modules} modules"
+        )
         plots.morphology(best.robot, title=label).savefig(out / f"{name}_morphology.png", dpi=110)
         plots.trajectory_views(scored, title=label).savefig(out / f"{name}_trajectory.png", dpi=110)
         if scored.neural.shape[1]:
             plots.neural_outputs(scored.neural[-200:], t=scored.t[-200:], title=label).savefig(
-                out / f"{name}_neural.png", dpi=110)
+                out / f"{name}_neural.png", dpi=110
+            )
         histories.append(ga.history)
         robots.append(best.robot)
         titles.append(label)
         rows = ga.store.individuals()
         plots.run_statistics(rows, title=f"{name}: robot size and stacking").savefig(
-            out / f"{name}_statistics.png", dpi=110)
+            out / f"{name}_statistics.png", dpi=110
+        )
         # straightness: net displacement over the path's length, from the 1 s samples the fitness sees
         coarse = ga.genome.simulate(best.genes).after(ga.genome.settle)
         straight = np.linalg.norm(coarse.com[-1] - coarse.com[0]) / max(fitness.integrated_traj(coarse), 1e-12)
         first = [r["modules"] for r in rows if r["generation"] == 0]
         last = [r["modules"] for r in rows if r["generation"] == ga.generation]
         stacked = np.mean([r["status"] == "stacked" for r in rows])
-        print(f"{name}: generation {ga.generation}, {best.outcome.speed:.2f} m/min, {best.robot.n_modules} modules "
-              f"{shape(best.genes)}, straightness {straight:.2f} (net / path), modules evaluated: "
-              f"{np.mean(first):.1f} at generation 0, {np.mean(last):.1f} at the last; {100 * stacked:.0f}% stacked")
+        print(
+            f"{name}: generation {ga.generation}, {best.outcome.speed:.2f} m/min, {best.robot.n_modules} modules "
+            f"{shape(best.genes)}, straightness {straight:.2f} (net / path), modules evaluated: "
+            f"{np.mean(first):.1f} at generation 0, {np.mean(last):.1f} at the last; {100 * stacked:.0f}% stacked"
+        )
     labels = [t.split(":")[0] for t in titles]
     plots.runs_fitness(histories, labels).savefig(out / "fitness.png", dpi=110)
     plots.gallery(robots, titles).savefig(out / "gallery.png", dpi=110)

@@ -5,6 +5,7 @@
 Each picture re-creates a figure of the thesis. The 3D viewer's picture needs Chromium (skipped without).
 Takes about half a minute.
 """
+
 from __future__ import annotations
 
 import sys
@@ -16,9 +17,9 @@ import numpy as np
 import neubot as nb
 from neubot.viz import browser, plots
 
-DRIVE = 1.0    # tonic drive of the ch. 9 oscillator pictures
-DT = 0.0025    # the network's default step
-EVERY = 4      # keep one sample in 4: 100 samples per second
+DRIVE = 1.0  # tonic drive of the ch. 9 oscillator pictures
+DT = 0.0025  # the network's default step
+EVERY = 4  # keep one sample in 4: 100 samples per second
 
 
 def save(fig, out: Path, name: str) -> None:
@@ -31,8 +32,11 @@ def oscillator_pictures(out: Path) -> None:
     act = net.simulate(DRIVE, 10.0, dt=DT, every=EVERY)
     t = np.arange(len(act)) * DT * EVERY
     late = t >= 8.0  # past the start-up transient
-    save(plots.oscillator_activity(act[late], t=t[late], title="Table 9.3 oscillator, BS = 1"), out,
-         "fig9_2_oscillator_activity.png")
+    save(
+        plots.oscillator_activity(act[late], t=t[late], title="Table 9.3 oscillator, BS = 1"),
+        out,
+        "fig9_2_oscillator_activity.png",
+    )
     rng = np.random.default_rng(3)
     runs = [net.simulate(DRIVE, 6.0, dt=DT, every=EVERY, initial=rng.uniform(-1, 1, 8)) for _ in range(3)]
     save(plots.limit_cycle(runs, title="three starts, one limit cycle (BS = 1)"), out, "fig9_3_limit_cycle.png")
@@ -47,23 +51,28 @@ def structure_pictures(out: Path) -> None:
     fig = Figure(figsize=(15, 5), layout="constrained")
     for ax, name in zip(fig.subplots(1, 3), ("snake", "tetrapod", "arrow")):
         robot = nb.structures.STRUCTURES[name]()
-        plots.morphology(robot, ax=ax, title=f"{name}: {len(robot.actuated_joints)} oscillators, "
-                                             f"{len(robot.links)} links")
+        plots.morphology(
+            robot, ax=ax, title=f"{name}: {len(robot.actuated_joints)} oscillators, {len(robot.links)} links"
+        )
     save(fig, out, "fig10_2_oscillator_placement.png")
 
 
 def swimming_pictures(out: Path) -> None:
     snake = nb.structures.snake(6)
     traj = nb.simulate(snake.with_controller(nb.SineController()), duration=20.0, sample_every=0.1)
-    save(plots.trajectory_views(traj, modules=True, title="sine-driven snake, 20 s"), out,
-         "fig10_3_snake_trajectory.png")
+    save(
+        plots.trajectory_views(traj, modules=True, title="sine-driven snake, 20 s"), out, "fig10_3_snake_trajectory.png"
+    )
     traj.after(10.0).save_video(out / "snake.gif", fps=8, speed=2.0, size=(4.8, 3.6), dpi=80)
     print("  snake.gif")
     # A CPG on the snake (ch. 10): genes drawn at random, not evolved; the outputs are what Fig. 10.6 plots.
     genome = nb.structures.genome(snake, max_range=5, duration=10.0, sample_every=0.02)
     cpg = genome.simulate(genome.random(np.random.default_rng(4)))
-    save(plots.neural_outputs(cpg, title="CPG of the snake (random genes): oscillator outputs"), out,
-         "fig10_6_neural_outputs.png")
+    save(
+        plots.neural_outputs(cpg, title="CPG of the snake (random genes): oscillator outputs"),
+        out,
+        "fig10_6_neural_outputs.png",
+    )
     if browser.find_browser() is None:
         print("  (no Chromium: skipping the viewer's picture)")
         return

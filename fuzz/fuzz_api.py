@@ -8,6 +8,7 @@ huge, inf, nan, negative, wrong types) and runs simulate or simulate_many. Outco
 fuzz_readers.py ("clean" for ValueError/TypeError naming the value, "status:S", "crash", "hang"); exits 1
 if any call crashed or hung.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -22,19 +23,65 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import isolate  # noqa: E402
-import neubot as nb  # noqa: E402
 from fuzz_readers import classify  # noqa: E402
 
+import neubot as nb  # noqa: E402
+
 warnings.simplefilter("ignore")
-EXTREMES = [0.0, -0.0, 1e-300, -1e-300, 1e-9, 1e-6, 1e-3, 0.5, 1.0, 2.0, 3.0, 7.0, -1.0, 1e6, 1e9, 1e150,
-            1e300, 1e308, -1e308, float("inf"), float("-inf"), float("nan"), 5e-324]
+EXTREMES = [
+    0.0,
+    -0.0,
+    1e-300,
+    -1e-300,
+    1e-9,
+    1e-6,
+    1e-3,
+    0.5,
+    1.0,
+    2.0,
+    3.0,
+    7.0,
+    -1.0,
+    1e6,
+    1e9,
+    1e150,
+    1e300,
+    1e308,
+    -1e308,
+    float("inf"),
+    float("-inf"),
+    float("nan"),
+    5e-324,
+]
 ODD = [True, "x", None, 3, -3, [1.0]]
 DT = [1e-5, 1e-3, 0.0075, 0.05, 0.1, 0.0, -1.0, 1e-300, 10.0, float("inf"), float("nan")]
 DURATION = [0.0, 1e-3, 0.05, 0.5, 2.0, 1e9, 1e20, float("inf"), float("nan"), -1.0]
-SETTINGS_FIELDS = ["g", "rho", "c_d", "c_t", "module_mu", "module_bounce", "module_cfm", "module_erp",
-                   "joint_force_limit", "world_cfm", "world_erp", "kp", "ki", "kd", "force", "seabed_z",
-                   "surface_z", "max_angular_speed", "guard_interval", "box_ratio", "module_mass", "max_modules",
-                   "type_osc", "seabed"]
+SETTINGS_FIELDS = [
+    "g",
+    "rho",
+    "c_d",
+    "c_t",
+    "module_mu",
+    "module_bounce",
+    "module_cfm",
+    "module_erp",
+    "joint_force_limit",
+    "world_cfm",
+    "world_erp",
+    "kp",
+    "ki",
+    "kd",
+    "force",
+    "seabed_z",
+    "surface_z",
+    "max_angular_speed",
+    "guard_interval",
+    "box_ratio",
+    "module_mass",
+    "max_modules",
+    "type_osc",
+    "seabed",
+]
 MODULE_VECTORS = ["position", "velocity", "angular_velocity", "external_force", "external_torque"]
 
 
@@ -53,8 +100,12 @@ def random_robot(rng: random.Random) -> nb.Robot:
     if kind == "tree":
         for _ in range(rng.randint(1, 8)):
             try:
-                robot.grow(rng.randrange(robot.n_modules), rng.randrange(6), offset=rng.choice([0, 1.5708]),
-                           actuated=rng.random() < 0.7)
+                robot.grow(
+                    rng.randrange(robot.n_modules),
+                    rng.randrange(6),
+                    offset=rng.choice([0, 1.5708]),
+                    actuated=rng.random() < 0.7,
+                )
             except ValueError:
                 pass  # that face is taken
     return robot
@@ -78,8 +129,12 @@ def call(seed: int):
     duration = rng.choice(DURATION) if rng.random() < 0.3 else 0.5
     sample_every = rng.choice(EXTREMES + [settings.dt]) if rng.random() < 0.2 else 0.1
     if rng.random() < 0.2:
-        return "/".join(t.status for t in nb.simulate_many([robot, robot], settings=settings, duration=duration,
-                                                             sample_every=sample_every, threads=2))
+        return "/".join(
+            t.status
+            for t in nb.simulate_many(
+                [robot, robot], settings=settings, duration=duration, sample_every=sample_every, threads=2
+            )
+        )
     return nb.simulate(robot, settings=settings, duration=duration, sample_every=sample_every).status
 
 

@@ -14,6 +14,7 @@ counts are written as JSON to --stats (and printed) and the process exits 0; it 
 crashed or hung. Half of the mutations are token-level (one number or literal replaced by an extreme
 value, a line dropped or repeated), and each outcome class feeds back as coverage (see feedback()).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -61,8 +62,10 @@ def read_and_simulate(reader: str, path: str) -> str:
     if reader == "obj":
         lands = nb.Robot()
         lands.add_module(position=(0, 0, -0.85), mass=1.5)  # meets the seabed within the episode
-        statuses = [nb.simulate(r, settings=got, **EPISODE).status
-                    for r in (nb.structures.snake(3).with_controller(nb.SineController()), lands)]
+        statuses = [
+            nb.simulate(r, settings=got, **EPISODE).status
+            for r in (nb.structures.snake(3).with_controller(nb.SineController()), lands)
+        ]
         return "/".join(statuses)
     return nb.simulate(got, **EPISODE).status
 
@@ -70,10 +73,41 @@ def read_and_simulate(reader: str, path: str) -> str:
 # Token-level mutation: byte flips rarely keep a JSON or .obj file well-formed, so half of the mutations
 # replace one number or literal by an extreme value, or drop or repeat a line, and keep the rest intact.
 TOKEN = re.compile(rb"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|true|false|null")
-EXTREME_TOKENS = [b"0", b"-0", b"1", b"-1", b"2", b"7", b"0.5", b"1.5", b"0.25", b"-0.25", b"0.45", b"1e-300",
-                  b"5e-324", b"1e-9", b"1e6", b"1e9", b"1e150", b"1e300", b"1e308", b"-1e308", b"1e999", b"nan",
-                  b"inf", b"-inf", b"NaN", b"Infinity", b"true", b"false", b"null", b'"x"', b"[]", b"{}",
-                  b"99999999999999999999"]
+EXTREME_TOKENS = [
+    b"0",
+    b"-0",
+    b"1",
+    b"-1",
+    b"2",
+    b"7",
+    b"0.5",
+    b"1.5",
+    b"0.25",
+    b"-0.25",
+    b"0.45",
+    b"1e-300",
+    b"5e-324",
+    b"1e-9",
+    b"1e6",
+    b"1e9",
+    b"1e150",
+    b"1e300",
+    b"1e308",
+    b"-1e308",
+    b"1e999",
+    b"nan",
+    b"inf",
+    b"-inf",
+    b"NaN",
+    b"Infinity",
+    b"true",
+    b"false",
+    b"null",
+    b'"x"',
+    b"[]",
+    b"{}",
+    b"99999999999999999999",
+]
 
 
 def mutate(data: bytes, max_size: int, seed: int) -> bytes:
@@ -83,22 +117,47 @@ def mutate(data: bytes, max_size: int, seed: int) -> bytes:
     lines = data.split(b"\n")
     if rng.random() < 0.2 and lines:  # drop or repeat a line
         k = rng.randrange(len(lines))
-        lines[k:k + 1] = [] if rng.random() < 0.5 else [lines[k], lines[k]]
+        lines[k : k + 1] = [] if rng.random() < 0.5 else [lines[k], lines[k]]
         return b"\n".join(lines)[:max_size]
     tokens = list(TOKEN.finditer(data))
     if not tokens:
         return atheris.Mutate(data, max_size)
     t = rng.choice(tokens)
-    return (data[:t.start()] + rng.choice(EXTREME_TOKENS) + data[t.end():])[:max_size]
+    return (data[: t.start()] + rng.choice(EXTREME_TOKENS) + data[t.end() :])[:max_size]
 
 
 @atheris.instrument_func
 def feedback(kind: str, message: str) -> None:
     """Branches per outcome class, so that libFuzzer keeps inputs that reach a new check or status even
     where the check is C++ (the .obj reader, the bounds), whose coverage atheris cannot see."""
-    for word in ("UTF-8", "face index", "vertex", "triangle", "closed", "outside", "wound", "volume", "area",
-                 "edge", "integer", "number", "finite", "must be in", "at most", "unknown", "module", "joint",
-                 "link", "controller", "overlap", "below the seabed", "cycle", "do not meet", "mass", "side"):
+    for word in (
+        "UTF-8",
+        "face index",
+        "vertex",
+        "triangle",
+        "closed",
+        "outside",
+        "wound",
+        "volume",
+        "area",
+        "edge",
+        "integer",
+        "number",
+        "finite",
+        "must be in",
+        "at most",
+        "unknown",
+        "module",
+        "joint",
+        "link",
+        "controller",
+        "overlap",
+        "below the seabed",
+        "cycle",
+        "do not meet",
+        "mass",
+        "side",
+    ):
         if word in message:
             return
     if kind.startswith("status:"):
@@ -142,14 +201,18 @@ class Run:
         else:
             try:  # again in this process, for coverage
                 read(self.reader, self.path)
-            except Exception:  # noqa: BLE001 - the child has classified it
+            except Exception:
                 pass
         if sum(self.counts.values()) >= self.inputs:
             self.finish()
 
     def finish(self) -> None:
-        report = {"reader": self.reader, "inputs": sum(self.counts.values()),
-                  "counts": dict(sorted(self.counts.items())), "unclear_examples": self.examples}
+        report = {
+            "reader": self.reader,
+            "inputs": sum(self.counts.values()),
+            "counts": dict(sorted(self.counts.items())),
+            "unclear_examples": self.examples,
+        }
         self.stats.parent.mkdir(parents=True, exist_ok=True)
         self.stats.write_text(json.dumps(report, indent=1))
         print(json.dumps(report), flush=True)
@@ -169,8 +232,9 @@ def main(argv=None) -> None:
     run = Run(args.reader, args.inputs, stats, args.crashes)
     corpus = run.scratch / "corpus"
     shutil.copytree(HERE / "corpus" / args.reader, corpus)
-    atheris.Setup([sys.argv[0], "-max_len=4096", "-rss_limit_mb=4096", *libfuzzer, str(corpus)],
-                  run.one, custom_mutator=mutate)
+    atheris.Setup(
+        [sys.argv[0], "-max_len=4096", "-rss_limit_mb=4096", *libfuzzer, str(corpus)], run.one, custom_mutator=mutate
+    )
     atheris.Fuzz()
 
 

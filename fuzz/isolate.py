@@ -3,6 +3,7 @@
 Used by the fuzzers and by the tests of issue 9's reproducers. The child inherits everything imported so
 far (fork is fast: no new interpreter); call it while no other threads run.
 """
+
 from __future__ import annotations
 
 import os
@@ -12,13 +13,12 @@ import signal
 import time
 from dataclasses import dataclass
 
-
 _DEADLY = (signal.SIGSEGV, signal.SIGABRT, signal.SIGBUS, signal.SIGFPE, signal.SIGILL)
 
 
 @dataclass
 class Outcome:
-    kind: str            # "returned", "raised", "signal" (abort, segfault...) or "hang"
+    kind: str  # "returned", "raised", "signal" (abort, segfault...) or "hang"
     value: object = None  # what fn returned; for "raised" (type name, message); for "signal" its number
 
     @property
@@ -36,11 +36,11 @@ def run(fn, *args, timeout: float = 60.0) -> Outcome:
                 signal.signal(sig, signal.SIG_DFL)
             try:
                 result = ("returned", fn(*args))
-            except BaseException as e:  # noqa: BLE001 - every exception is an outcome
+            except BaseException as e:
                 result = ("raised", (type(e).__name__, str(e)))
             try:
                 data = pickle.dumps(result)
-            except Exception as e:  # noqa: BLE001
+            except Exception as e:
                 data = pickle.dumps(("raised", ("PicklingError", str(e))))
             with os.fdopen(w, "wb") as f:
                 f.write(data)

@@ -3,6 +3,7 @@ compares the simulator against. Run it only on purpose, after a change that is m
 physics (say which and why in the commit), as Box2D keeps a fixed hash in test_determinism.c:
     .venv/bin/python scripts/regenerate_references.py
 """
+
 from __future__ import annotations
 
 import io
@@ -12,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from test_reference import CASES, OUT, record  # noqa: E402
+from test_reference import CASES, OUT, record
 
 
 def main() -> None:

@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# The whole test suite: C++ (GoogleTest through ctest), then Python (pytest). Sets up the machine first.
+# The whole test suite: lint and format checks, C++ (GoogleTest through ctest), then Python (pytest).
+# Sets up the machine first.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/bootstrap.sh
 export PATH="$PWD/.venv/bin:$PATH"
+
+bash scripts/lint.sh
 
 echo "[test] C++ suite"
 cmake -S . -B build/cpp-tests -G Ninja -DNEUBOT_TESTS=ON -DCMAKE_BUILD_TYPE=Release >/dev/null

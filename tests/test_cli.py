@@ -1,4 +1,5 @@
 """The command line: the README's main job (`neubot evolve`) and the demo, with small budgets."""
+
 import json
 import subprocess
 import sys
@@ -7,8 +8,9 @@ import neubot as nb
 
 
 def run(*args, cwd=None):
-    out = subprocess.run([sys.executable, "-m", "neubot.cli", *args], capture_output=True, text=True,
-                         timeout=300, cwd=cwd)
+    out = subprocess.run(
+        [sys.executable, "-m", "neubot.cli", *args], capture_output=True, text=True, timeout=300, cwd=cwd
+    )
     assert out.returncode == 0, out.stderr
     return out.stdout
 
@@ -19,8 +21,21 @@ def test_demo_runs():
 
 
 def test_evolve_writes_what_it_found(tmp_path):
-    out = run("evolve", "--structure", "snake", "--generations", "1", "--population", "4", "--children", "2",
-              "--seed", "3", "--out", str(tmp_path / "run"))
+    out = run(
+        "evolve",
+        "--structure",
+        "snake",
+        "--generations",
+        "1",
+        "--population",
+        "4",
+        "--children",
+        "2",
+        "--seed",
+        "3",
+        "--out",
+        str(tmp_path / "run"),
+    )
     assert "best fitness" in out and str(tmp_path / "run") in out
     meta = json.loads((tmp_path / "run" / "best_genes.json").read_text())
     robot = nb.Robot.load(tmp_path / "run" / "best_robot.json")
@@ -31,8 +46,21 @@ def test_evolve_writes_what_it_found(tmp_path):
     history = (tmp_path / "run" / "history.csv").read_text().splitlines()
     assert history[0] == "generation,best,mean" and len(history) == 3
     # the same command with more generations continues the stored run
-    run("evolve", "--structure", "snake", "--generations", "2", "--population", "4", "--children", "2",
-        "--seed", "3", "--out", str(tmp_path / "run"))
+    run(
+        "evolve",
+        "--structure",
+        "snake",
+        "--generations",
+        "2",
+        "--population",
+        "4",
+        "--children",
+        "2",
+        "--seed",
+        "3",
+        "--out",
+        str(tmp_path / "run"),
+    )
     assert len((tmp_path / "run" / "history.csv").read_text().splitlines()) == 4
     assert nb.GA.resume(tmp_path / "run" / "ga.sqlite", progress=False, read_only=True).generation == 2
 
@@ -40,15 +68,26 @@ def test_evolve_writes_what_it_found(tmp_path):
 def test_bad_file_is_an_error_message_not_a_traceback(tmp_path):
     bad = tmp_path / "robot.json"
     bad.write_text("{")
-    out = subprocess.run([sys.executable, "-m", "neubot.cli", "simulate", str(bad)], capture_output=True,
-                         text=True, timeout=120)
+    out = subprocess.run(
+        [sys.executable, "-m", "neubot.cli", "simulate", str(bad)], capture_output=True, text=True, timeout=120
+    )
     assert out.returncode == 2 and "robot.json:1: invalid JSON" in out.stderr and "Traceback" not in out.stderr
 
 
 def small_run_file(tmp_path, **extra):
-    lines = ['name = "tiny"', "generations = 2", "population = 6", "children = 3", "seeds = [4, 5]",
-             "workers = 2", "[genome]", "init_modules = [3, 4]", "max_modules = 6", "duration = 3.0",
-             "settle = 1.0"] + [f"{k} = {v}" for k, v in extra.items()]
+    lines = [
+        'name = "tiny"',
+        "generations = 2",
+        "population = 6",
+        "children = 3",
+        "seeds = [4, 5]",
+        "workers = 2",
+        "[genome]",
+        "init_modules = [3, 4]",
+        "max_modules = 6",
+        "duration = 3.0",
+        "settle = 1.0",
+    ] + [f"{k} = {v}" for k, v in extra.items()]
     path = tmp_path / "tiny.toml"
     path.write_text("\n".join(lines) + "\n")
     return path
@@ -82,17 +121,20 @@ def test_evolve_a_run_file_then_resume_best_and_runs(tmp_path):
 
 def test_run_file_errors_name_the_file_and_key(tmp_path):
     cfg = small_run_file(tmp_path, bogus=1)
-    out = subprocess.run([sys.executable, "-m", "neubot.cli", "evolve", str(cfg)], capture_output=True,
-                         text=True, timeout=120)
+    out = subprocess.run(
+        [sys.executable, "-m", "neubot.cli", "evolve", str(cfg)], capture_output=True, text=True, timeout=120
+    )
     assert out.returncode == 2 and "Traceback" not in out.stderr
     assert "tiny.toml: [genome] 'bogus' is not a TreeGenome option; known: build," in out.stderr
-    cfg.write_text('seeds = [1]\ngenerashuns = 3\n')
-    out = subprocess.run([sys.executable, "-m", "neubot.cli", "evolve", str(cfg)], capture_output=True,
-                         text=True, timeout=120)
+    cfg.write_text("seeds = [1]\ngenerashuns = 3\n")
+    out = subprocess.run(
+        [sys.executable, "-m", "neubot.cli", "evolve", str(cfg)], capture_output=True, text=True, timeout=120
+    )
     assert out.returncode == 2 and "tiny.toml: unknown key(s) ['generashuns']" in out.stderr
     cfg.write_text('seeds = [1]\n[genome]\ninit_modules = "five"\n')
-    out = subprocess.run([sys.executable, "-m", "neubot.cli", "evolve", str(cfg)], capture_output=True,
-                         text=True, timeout=120)
+    out = subprocess.run(
+        [sys.executable, "-m", "neubot.cli", "evolve", str(cfg)], capture_output=True, text=True, timeout=120
+    )
     assert out.returncode == 2 and "tiny.toml: seed 1: TreeGenome: init_modules must be an integer" in out.stderr
 
 

@@ -1,5 +1,6 @@
 """Co-evolution runs (ch. 11.2): selection, the run store's records, resuming after kill -9, and the same
 run on a Dask cluster, even when one of its workers dies."""
+
 import os
 import signal
 import sqlite3
@@ -26,8 +27,15 @@ def small_genome():
 
 
 def small_ga(**options):
-    defaults = dict(genome=small_genome(), fitness=nb.fitness.generic, population=8, children=4, seed=5,
-                    selection="roulette", progress=False)
+    defaults = dict(
+        genome=small_genome(),
+        fitness=nb.fitness.generic,
+        population=8,
+        children=4,
+        seed=5,
+        selection="roulette",
+        progress=False,
+    )
     return nb.GA(**{**defaults, **options})
 
 
@@ -40,7 +48,7 @@ def test_roulette_and_rank_probabilities():
     ga.population = [Individual(None, f, ga.genome) for f in (3.0, 1.0, 0.0, -2.0, -np.inf)]
     assert np.allclose(ga._selection_weights(), [0.75, 0.25, 0, 0, 0])  # p = f / sum f; <= 0 weighs 0
     ga.population = [Individual(None, f, ga.genome) for f in (0.0, -np.inf)]
-    assert np.allclose(ga._selection_weights(), [0.5, 0.5])            # nothing positive: uniform
+    assert np.allclose(ga._selection_weights(), [0.5, 0.5])  # nothing positive: uniform
     ga.selection = "rank"
     ga.population = [Individual(None, f, ga.genome) for f in (9.0, 5.0, 1.0)]
     assert np.allclose(ga._selection_weights(), [3 / 6, 2 / 6, 1 / 6])
@@ -74,7 +82,7 @@ def test_the_store_records_every_individual(tmp_path):
     assert rows[best.id]["fitness"] == best.fitness and rows[best.id]["genes"] == best.genes
     # plain SQL works on it
     with sqlite3.connect(store) as db:
-        n, = db.execute("SELECT COUNT(*) FROM individuals WHERE generation = 2").fetchone()
+        (n,) = db.execute("SELECT COUNT(*) FROM individuals WHERE generation = 2").fetchone()
     assert n == 4
 
 
@@ -165,8 +173,12 @@ class KillWorkerOnce:
 @pytest.fixture(scope="module")
 def dask_client():
     distributed = pytest.importorskip("dask.distributed")
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
-                                  silence_logs=50) as cluster, distributed.Client(cluster) as client:
+    with (
+        distributed.LocalCluster(
+            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=50
+        ) as cluster,
+        distributed.Client(cluster) as client,
+    ):
         yield client
 
 

@@ -1,5 +1,6 @@
 """The code in the README and in docs/coevolution.md runs as written (each file's Python blocks in order,
 in one fresh interpreter, in an empty folder)."""
+
 import re
 import subprocess
 import sys
@@ -21,6 +22,12 @@ def test_code_blocks_run_as_written(document, tmp_path):
     assert blocks, f"{document} has no Python block"
     script = tmp_path / "blocks.py"
     script.write_text("\n".join(f"# --- block {k + 1}\n{b}" for k, b in enumerate(blocks)))
-    out = subprocess.run([sys.executable, str(script)], cwd=tmp_path, capture_output=True, text=True,
-                         timeout=600, env={"MPLBACKEND": "Agg", "PATH": "/usr/bin:/bin"})
+    out = subprocess.run(
+        [sys.executable, str(script)],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env={"MPLBACKEND": "Agg", "PATH": "/usr/bin:/bin"},
+    )
     assert out.returncode == 0, f"{document}:\n{out.stderr[-3000:]}"

@@ -1,4 +1,5 @@
 """Each Table 10.1 function gives the hand-computed value on a synthetic trajectory."""
+
 import numpy as np
 import pytest
 

@@ -1,5 +1,6 @@
 """A short round of the fuzzers (fuzz/): no input may crash or hang a child, and every error that an input
 provokes must be a clean one (ValueError or OSError naming the file). The long run is fuzz/long_run.sh."""
+
 import json
 import subprocess
 import sys
@@ -13,9 +14,23 @@ FUZZ = Path(__file__).resolve().parent.parent / "fuzz"
 @pytest.mark.parametrize("reader", ["settings", "structure", "json", "obj"])
 def test_reader_fuzzing_finds_no_crash_and_no_unclear_error(reader, tmp_path):
     stats = tmp_path / "stats.json"
-    run = subprocess.run([sys.executable, str(FUZZ / "fuzz_readers.py"), reader, "-n", "400", "--stats", str(stats),
-                          "--crashes", str(tmp_path / "crashes"), "-seed=1"], capture_output=True, text=True,
-                         timeout=600)
+    run = subprocess.run(
+        [
+            sys.executable,
+            str(FUZZ / "fuzz_readers.py"),
+            reader,
+            "-n",
+            "400",
+            "--stats",
+            str(stats),
+            "--crashes",
+            str(tmp_path / "crashes"),
+            "-seed=1",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert stats.exists(), run.stderr[-2000:]
     report = json.loads(stats.read_text())
     counts = report["counts"]
@@ -28,8 +43,12 @@ def test_reader_fuzzing_finds_no_crash_and_no_unclear_error(reader, tmp_path):
 
 def test_api_fuzzing_finds_no_crash(tmp_path):
     stats = tmp_path / "api.json"
-    run = subprocess.run([sys.executable, str(FUZZ / "fuzz_api.py"), "-n", "600", "--seed", "7", "--stats", str(stats)],
-                         capture_output=True, text=True, timeout=600)
+    run = subprocess.run(
+        [sys.executable, str(FUZZ / "fuzz_api.py"), "-n", "600", "--seed", "7", "--stats", str(stats)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     report = json.loads(stats.read_text())
     assert run.returncode == 0 and not report["examples"], report
     assert report["counts"].get("status:ok", 0) > 0

@@ -1,4 +1,5 @@
 """The GA of ch. 9.2.2 and the real-valued genome."""
+
 from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
@@ -26,8 +27,8 @@ def test_real_genome_operators_respect_bounds_and_prune():
     kids = np.array([g.mutate(a, rng) for _ in range(2000)])
     assert np.all(kids >= -1) and np.all(kids <= 1)
     zero = (kids == 0).mean(axis=0)
-    assert zero[0] > 0.03 and zero[2] > 0.03 and zero[1] == 0      # only prunable genes pruned
-    assert 0.3 < (kids[:, 1] != a[1]).mean() < 0.5                  # P_M = 0.4 per gene
+    assert zero[0] > 0.03 and zero[2] > 0.03 and zero[1] == 0  # only prunable genes pruned
+    assert 0.3 < (kids[:, 1] != a[1]).mean() < 0.5  # P_M = 0.4 per gene
     with pytest.raises(ValueError):
         g.mutate(np.zeros(4), rng)
     with pytest.raises(ValueError):
@@ -46,8 +47,9 @@ def test_ga_improves_and_keeps_its_history():
 
 def test_same_seed_same_history_whatever_the_executor():
     def run(executor, seed=11):
-        ga = nb.GA(genome=toy_genome(), fitness=sphere, population=12, children=6, seed=seed, executor=executor,
-                   progress=False)
+        ga = nb.GA(
+            genome=toy_genome(), fitness=sphere, population=12, children=6, seed=seed, executor=executor, progress=False
+        )
         ga.run(5)
         return ga.history, ga.best.genes
 
@@ -78,8 +80,14 @@ def test_the_genome_owns_the_evaluation_step():
 
 
 def test_nan_fitness_ranks_last():
-    ga = nb.GA(genome=toy_genome(), fitness=lambda x: np.nan if x[0] > 0 else -1.0, population=10, children=5,
-               seed=0, progress=False)
+    ga = nb.GA(
+        genome=toy_genome(),
+        fitness=lambda x: np.nan if x[0] > 0 else -1.0,
+        population=10,
+        children=5,
+        seed=0,
+        progress=False,
+    )
     with pytest.warns(RuntimeWarning, match="rank last"):
         ga.run(3)
     assert ga.best.fitness == -1.0 and ga.nonfinite > 0
@@ -97,8 +105,7 @@ def test_a_stored_run_resumes_bit_for_bit(tmp_path):
     whole = nb.GA(genome=genome, fitness=sphere, population=8, children=4, seed=7, progress=False)
     whole.run(4)
     path = tmp_path / "run.sqlite"
-    first = nb.GA(genome=genome, fitness=sphere, population=8, children=4, seed=7, progress=False,
-                  store=path)
+    first = nb.GA(genome=genome, fitness=sphere, population=8, children=4, seed=7, progress=False, store=path)
     first.run(2)
     del first  # as if the process had died here
     resumed = nb.GA.resume(path, progress=False)

@@ -1,5 +1,6 @@
 """Issue 9's reproducers: each once killed the interpreter or gave silent nonsense. Each runs in a forked
 child (fuzz/isolate.py), so that an abort fails the test instead of ending pytest."""
+
 import json
 import signal
 import subprocess
@@ -7,10 +8,10 @@ import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 
+import isolate
 import numpy as np
 import pytest
 
-import isolate
 import neubot as nb
 from neubot import _core
 
@@ -49,18 +50,24 @@ REPRODUCERS = {  # each: (code that once crashed or said "ok" for nothing, what 
     "module_mass=1e300": (lambda: nb.Settings(module_mass=1e300), "Settings.module_mass"),
     "add_module(mass=1e300)": (lambda: lone(mass=1e300), "module 0: mass must be None or in"),
     "side=1e-300": (lambda: lone(side=1e-300), "module 0: side must be in [0.001, 1000] m"),
-    "angular_velocity": (lambda: nb.simulate(lone(angular_velocity=(1e150,) * 3), duration=2),
-                         "module 0: angular_velocity must be at most 1000 rad/s"),
-    "external_torque": (lambda: nb.simulate(lone(external_torque=(1e308, 0, 0)), duration=2),
-                        "module 0: external_torque must be at most 1e+09 N m"),
+    "angular_velocity": (
+        lambda: nb.simulate(lone(angular_velocity=(1e150,) * 3), duration=2),
+        "module 0: angular_velocity must be at most 1000 rad/s",
+    ),
+    "external_torque": (
+        lambda: nb.simulate(lone(external_torque=(1e308, 0, 0)), duration=2),
+        "module 0: external_torque must be at most 1e+09 N m",
+    ),
     "duration=1e20": (lambda: nb.simulate(snake(), duration=1e20), "at most 1e+08 steps"),
     "duration=1e9": (lambda: nb.simulate(snake(), duration=1e9), "at most 1e+08 steps"),
     "dt=1e-300": (lambda: nb.Settings(dt=1e-300), "Settings.dt must be in [1e-06, 0.1]"),
     "dt=1e-9": (lambda: nb.Settings(dt=1e-9), "Settings.dt must be in [1e-06, 0.1]"),
     "dt=10": (lambda: nb.Settings(dt=10), "Settings.dt must be in [1e-06, 0.1]"),
     "duration<dt": (lambda: nb.simulate(snake(), duration=0.001), "shorter than half a step"),
-    "sample_every<dt": (lambda: nb.simulate(snake(), duration=2, sample_every=0.001),
-                        "sample_every must be finite and at least dt"),
+    "sample_every<dt": (
+        lambda: nb.simulate(snake(), duration=2, sample_every=0.001),
+        "sample_every must be finite and at least dt",
+    ),
     "bounce>1": (lambda: nb.Settings(module_bounce=1.5), "Settings.module_bounce must be in [0, 1]"),
     "type_osc=7": (lambda: nb.Settings(type_osc=7), "Settings.type_osc must be 2"),
     "max_modules=-3": (lambda: nb.Settings(max_modules=-3), "Settings.max_modules must be at least 1"),
@@ -95,39 +102,51 @@ def test_the_lowest_level_checks_too():
 
 def test_huge_but_bounded_inputs_end_with_a_status():
     # Within the bounds, physical failure is data: a status, never a crash.
-    cases = [lone(external_force=(1e9, 0, 0)), lone(external_torque=(0, 0, 1e9), mass=1e-6),
-             lone(angular_velocity=(1000, 0, 0), mass=1e-6, side=1e-3, position=(0, 0, 5))]
+    cases = [
+        lone(external_force=(1e9, 0, 0)),
+        lone(external_torque=(0, 0, 1e9), mass=1e-6),
+        lone(angular_velocity=(1000, 0, 0), mass=1e-6, side=1e-3, position=(0, 0, 5)),
+    ]
     for robot in cases:
-        out = outcome(lambda: nb.simulate(robot, duration=2).status)
+        out = outcome(lambda robot=robot: nb.simulate(robot, duration=2).status)
         assert out.kind == "returned" and out.value in ("unstable", "nan"), out
-    out = outcome(lambda: nb.simulate(nb.structures.snake(6).with_controller(nb.SineController(amplitude=1e300)),
-                                      duration=1).status)
+    out = outcome(
+        lambda: (
+            nb.simulate(nb.structures.snake(6).with_controller(nb.SineController(amplitude=1e300)), duration=1).status
+        )
+    )
     assert out.value == "unstable"
 
 
 def cube_obj(path, far=None):
-    v = [(x, y, z) for x in (-.5, .5) for y in (-.5, .5) for z in (-.5, .5)]
+    v = [(x, y, z) for x in (-0.5, 0.5) for y in (-0.5, 0.5) for z in (-0.5, 0.5)]
     if far:
         v[7] = far
     faces = [(1, 3, 4, 2), (5, 6, 8, 7), (1, 2, 6, 5), (3, 7, 8, 4), (1, 5, 7, 3), (2, 4, 8, 6)]
-    path.write_text("".join(f"v {x} {y} {z}\n" for x, y, z in v)
-                    + "".join(f"f {a} {b} {c} {d}\n" for a, b, c, d in faces))
+    path.write_text(
+        "".join(f"v {x} {y} {z}\n" for x, y, z in v) + "".join(f"f {a} {b} {c} {d}\n" for a, b, c, d in faces)
+    )
     return str(path)
 
 
 def test_meshes_are_validated_when_read(tmp_path):
     one = tmp_path / "one.obj"
     one.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
-    raises_value_error(lambda: nb.simulate(lone(), settings=nb.Settings(shape=str(one)), duration=1),
-                       "one.obj: 1 triangle(s): a closed collision mesh needs at least 4")
+    raises_value_error(
+        lambda: nb.simulate(lone(), settings=nb.Settings(shape=str(one)), duration=1),
+        "one.obj: 1 triangle(s): a closed collision mesh needs at least 4",
+    )
     far = cube_obj(tmp_path / "far.obj", far=(0.5, 0.5, 1e6))
-    raises_value_error(lambda: nb.simulate(lone(), settings=nb.Settings(shape=far), duration=1),
-                       "far.obj: a vertex lies outside [-1, 1]")
+    raises_value_error(
+        lambda: nb.simulate(lone(), settings=nb.Settings(shape=far), duration=1),
+        "far.obj: a vertex lies outside [-1, 1]",
+    )
     open_box = tmp_path / "open.obj"
     cube_obj(open_box)
     open_box.write_text("\n".join(open_box.read_text().splitlines()[:-1]))  # one face less
-    raises_value_error(lambda: nb.simulate(lone(), settings=nb.Settings(shape=str(open_box)), duration=1),
-                       "the mesh is not closed")
+    raises_value_error(
+        lambda: nb.simulate(lone(), settings=nb.Settings(shape=str(open_box)), duration=1), "the mesh is not closed"
+    )
 
 
 def test_mesh_overlap_agrees_with_the_boxes(tmp_path):
@@ -166,70 +185,128 @@ def test_mesh_episodes_from_python_threads_match_serial_ones(tmp_path):
 NOT_UTF8 = b"\xff\xfe bad"
 
 
-@pytest.mark.parametrize("name, text, read", [
-    ("s.txt", b"#dt=0.0075\n#KP=0.1 " + NOT_UTF8 + b"\n", nb.Settings.load),
-    ("r.txt", b"#1\n" + NOT_UTF8 + b"\n", nb.Robot.load),
-    ("r.json", b'{"format": "neubot-robot",\n"x": "' + NOT_UTF8 + b'"}', nb.Robot.load),
-    ("m.obj", b"v 0 0 0\n" + NOT_UTF8 + b"\n", lambda p: nb.simulate(lone(), settings=nb.Settings(shape=str(p)))),
-])
+@pytest.mark.parametrize(
+    "name, text, read",
+    [
+        ("s.txt", b"#dt=0.0075\n#KP=0.1 " + NOT_UTF8 + b"\n", nb.Settings.load),
+        ("r.txt", b"#1\n" + NOT_UTF8 + b"\n", nb.Robot.load),
+        ("r.json", b'{"format": "neubot-robot",\n"x": "' + NOT_UTF8 + b'"}', nb.Robot.load),
+        ("m.obj", b"v 0 0 0\n" + NOT_UTF8 + b"\n", lambda p: nb.simulate(lone(), settings=nb.Settings(shape=str(p)))),
+    ],
+)
 def test_bytes_that_are_not_utf8_name_file_and_line(tmp_path, name, text, read):
     path = tmp_path / name
     path.write_bytes(text)
     raises_value_error(lambda: read(path), f"{name}:2: not UTF-8 text")
 
 
-@pytest.mark.parametrize("robot, message", [
-    ([], "the top level must be an object"),
-    ({"format": "neubot-robot", "modules": [{}, {}], "joints": [{"parent": 0, "parent_face": 0, "child": 1,
-                                                                  "actuated": "no"}]},
-     "joints[0].actuated must be true or false, got 'no'"),
-    ({"format": "neubot-robot", "modules": [{"mass": "1"}], "joints": []}, "modules[0].mass must be null or a"),
-    ({"format": "neubot-robot", "modules": [{"mass": -1}], "joints": []}, "module 0: mass must be None or in"),
-    ({"format": "neubot-robot", "modules": [{"colour": 1}], "joints": []}, "modules[0]: unknown field \"colour\""),
-    ({"format": "neubot-robot", "modules": [{}], "joints": [], "links": [[0.5, 1]]}, "links[0] must be a pair"),
-    ({"format": "neubot-robot", "modules": [{}], "joints": [],
-      "controller": {"kind": "cpg", "tau": [1], "bias": [0], "weights": [0], "drive_weights": [0, 0],
-                     "couplings": [[0, 1.5, 1, 2, 0.3]]}},
-     "controller.couplings[0] must be [from_osc, source, to_osc, target, weight]"),
-    ({"format": "neubot-robot", "modules": [{}], "joints": [], "controller": {"kind": "sine", "amplitude": "3"}},
-     "controller.amplitude must be a finite number"),
-    ({"format": "neubot-robot", "modules": [{}], "joints": [],  # found by the fuzzer: no C++ int holds it
-      "controller": {"kind": "cpg", "tau": [1], "bias": [0], "weights": [0], "drive_weights": [0, 0],
-                     "couplings": [[1, 3, 0, 99999999999999999999, -10.0]]}},
-     "controller.couplings[0] must be [from_osc, source, to_osc, target, weight]"),
-    ({"format": "neubot-robot", "modules": [{}], "joints": [],
-      "controller": {"kind": "cpg", "tau": [1], "bias": [0], "weights": [0], "drive_weights": [0, 0], "seed": 2**70}},
-     "controller.seed must be an integer in [0, 18446744073709551616)"),
-])
+@pytest.mark.parametrize(
+    "robot, message",
+    [
+        ([], "the top level must be an object"),
+        (
+            {
+                "format": "neubot-robot",
+                "modules": [{}, {}],
+                "joints": [{"parent": 0, "parent_face": 0, "child": 1, "actuated": "no"}],
+            },
+            "joints[0].actuated must be true or false, got 'no'",
+        ),
+        ({"format": "neubot-robot", "modules": [{"mass": "1"}], "joints": []}, "modules[0].mass must be null or a"),
+        ({"format": "neubot-robot", "modules": [{"mass": -1}], "joints": []}, "module 0: mass must be None or in"),
+        ({"format": "neubot-robot", "modules": [{"colour": 1}], "joints": []}, 'modules[0]: unknown field "colour"'),
+        ({"format": "neubot-robot", "modules": [{}], "joints": [], "links": [[0.5, 1]]}, "links[0] must be a pair"),
+        (
+            {
+                "format": "neubot-robot",
+                "modules": [{}],
+                "joints": [],
+                "controller": {
+                    "kind": "cpg",
+                    "tau": [1],
+                    "bias": [0],
+                    "weights": [0],
+                    "drive_weights": [0, 0],
+                    "couplings": [[0, 1.5, 1, 2, 0.3]],
+                },
+            },
+            "controller.couplings[0] must be [from_osc, source, to_osc, target, weight]",
+        ),
+        (
+            {"format": "neubot-robot", "modules": [{}], "joints": [], "controller": {"kind": "sine", "amplitude": "3"}},
+            "controller.amplitude must be a finite number",
+        ),
+        (
+            {
+                "format": "neubot-robot",
+                "modules": [{}],
+                "joints": [],  # found by the fuzzer: no C++ int holds it
+                "controller": {
+                    "kind": "cpg",
+                    "tau": [1],
+                    "bias": [0],
+                    "weights": [0],
+                    "drive_weights": [0, 0],
+                    "couplings": [[1, 3, 0, 99999999999999999999, -10.0]],
+                },
+            },
+            "controller.couplings[0] must be [from_osc, source, to_osc, target, weight]",
+        ),
+        (
+            {
+                "format": "neubot-robot",
+                "modules": [{}],
+                "joints": [],
+                "controller": {
+                    "kind": "cpg",
+                    "tau": [1],
+                    "bias": [0],
+                    "weights": [0],
+                    "drive_weights": [0, 0],
+                    "seed": 2**70,
+                },
+            },
+            "controller.seed must be an integer in [0, 18446744073709551616)",
+        ),
+    ],
+)
 def test_json_fields_are_checked_with_the_file_name(tmp_path, robot, message):
     path = tmp_path / "robot.json"
     path.write_text(json.dumps(robot))
     raises_value_error(lambda: nb.Robot.load(path), f"robot.json: {message}")
 
 
-@pytest.mark.parametrize("line, message", [
-    ("#shape=1", "s.txt:2: 'shape' is a string: write it as $shape=value"),
-    ("#max_depth=1e999", "s.txt:2: 'max_depth' must be an integer, got inf"),
-    ("#max_modules=-3", "s.txt:2: Settings.max_modules must be at least 1"),
-    ("#type_osc=7", "s.txt:2: Settings.type_osc must be 2"),
-    ("#Neubot_EPSN=1.5", "s.txt:2: Settings.module_bounce must be in [0, 1]"),
-    ("#KP=1e308", "s.txt:2: Settings.kp must be in"),
-    ("#seabed=2", "s.txt:2: 'seabed' is a switch: 0 or 1"),
-])
+@pytest.mark.parametrize(
+    "line, message",
+    [
+        ("#shape=1", "s.txt:2: 'shape' is a string: write it as $shape=value"),
+        ("#max_depth=1e999", "s.txt:2: 'max_depth' must be an integer, got inf"),
+        ("#max_modules=-3", "s.txt:2: Settings.max_modules must be at least 1"),
+        ("#type_osc=7", "s.txt:2: Settings.type_osc must be 2"),
+        ("#Neubot_EPSN=1.5", "s.txt:2: Settings.module_bounce must be in [0, 1]"),
+        ("#KP=1e308", "s.txt:2: Settings.kp must be in"),
+        ("#seabed=2", "s.txt:2: 'seabed' is a switch: 0 or 1"),
+    ],
+)
 def test_settings_files_name_the_line_of_a_bad_value(tmp_path, line, message):
     path = tmp_path / "s.txt"
     path.write_text(f"#dt=0.0075\n{line}\n")
     raises_value_error(lambda: nb.Settings.load(path), message)
 
 
-@pytest.mark.parametrize("call", [
-    "nb.simulate(robot, duration=1e5)",
-    "nb.simulate_many([robot] * 600, duration=35.0, threads=2)",
-])
+@pytest.mark.parametrize(
+    "call",
+    [
+        "nb.simulate(robot, duration=1e5)",
+        "nb.simulate_many([robot] * 600, duration=35.0, threads=2)",
+    ],
+)
 def test_ctrl_c_stops_episodes_and_raises_keyboard_interrupt(call):
-    code = ("import neubot as nb\nrobot = nb.structures.snake(6).with_controller(nb.SineController())\n"
-            f"print('running', flush=True)\ntry:\n    {call}\nexcept KeyboardInterrupt:\n"
-            "    print('interrupted', flush=True)\n    raise\n")
+    code = (
+        "import neubot as nb\nrobot = nb.structures.snake(6).with_controller(nb.SineController())\n"
+        f"print('running', flush=True)\ntry:\n    {call}\nexcept KeyboardInterrupt:\n"
+        "    print('interrupted', flush=True)\n    raise\n"
+    )
     child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     assert child.stdout.readline().strip() == "running"
     time.sleep(0.5)  # into the C++ call

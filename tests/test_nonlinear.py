@@ -1,4 +1,5 @@
 """The GSL non-linear oscillators of ch. 9.1 and the Python view of the C++ CPG."""
+
 import pickle
 
 import numpy as np
@@ -21,7 +22,7 @@ def test_coupling_locks_phases_and_pickles():
     a = np.array([[0.0, 0.5], [0.5, 0.0]])
     o = nb.NonlinearOscillators(0.1, 2.0, [1.0, 1.0], np.zeros((2, 2)), a)
     x = o.simulate([1.0, -0.3], [0.0, 0.5], 30.0, 0.005)[-2000:]
-    assert np.corrcoef(x[:, 0], x[:, 1])[0, 1] > 0.99          # positive velocity coupling: in phase
+    assert np.corrcoef(x[:, 0], x[:, 1])[0, 1] > 0.99  # positive velocity coupling: in phase
     same = pickle.loads(pickle.dumps(o))
     assert np.array_equal(same.simulate([1, 0], [0, 0], 1.0, 0.1), o.simulate([1, 0], [0, 0], 1.0, 0.1))
     with pytest.raises(ValueError):

@@ -1,4 +1,5 @@
 """Every notebook in notebooks/ runs end to end (headless, fresh kernel), and is stored without outputs."""
+
 import time
 from pathlib import Path
 
@@ -16,8 +17,9 @@ BUDGET = 30.0  # s per notebook: they are tours, not experiments
 def test_notebook_runs(path, tmp_path):
     nb = nbformat.read(path, as_version=4)
     t0 = time.perf_counter()
-    nbclient.NotebookClient(nb, timeout=120, kernel_name="python3",
-                            resources={"metadata": {"path": str(tmp_path)}}).execute()
+    nbclient.NotebookClient(
+        nb, timeout=120, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}
+    ).execute()
     took = time.perf_counter() - t0
     print(f"{path.name}: {took:.1f} s")
     errors = [o for c in nb.cells for o in c.get("outputs", []) if o.output_type == "error"]
@@ -34,4 +36,5 @@ def test_notebook_is_stored_without_outputs(path):
 
 def test_there_are_notebooks():
     assert {"01_quickstart", "02_oscillator", "03_water_and_joints", "04_predefined_robots", "05_coevolution"} <= {
-        p.stem for p in NOTEBOOKS}
+        p.stem for p in NOTEBOOKS
+    }

@@ -1,6 +1,7 @@
 """The simulator against fixed reference episodes stored in the repo (not only run against run): a change
 to the water, the motors, the oscillators or the controllers that alters trajectories fails here, and
 only scripts/regenerate_references.py, run on purpose, changes the references."""
+
 from pathlib import Path
 
 import numpy as np
@@ -28,10 +29,18 @@ def _cpg_snake():
 
 
 def _rotating_tree():
-    tree = {"pos": [1, 2, 3, 4, 5], "offset": 0.0, "turn": 0, "children": [
-        {"pos": [1, 2, 3, 4, 5], "offset": 0.5, "turn": 1, "children": [None] * 5},
-        {"pos": [1, 2, 3, 4, 5], "offset": -0.4, "turn": -1, "children": [None] * 5},
-        None, None, None]}
+    tree = {
+        "pos": [1, 2, 3, 4, 5],
+        "offset": 0.0,
+        "turn": 0,
+        "children": [
+            {"pos": [1, 2, 3, 4, 5], "offset": 0.5, "turn": 1, "children": [None] * 5},
+            {"pos": [1, 2, 3, 4, 5], "offset": -0.4, "turn": -1, "children": [None] * 5},
+            None,
+            None,
+            None,
+        ],
+    }
     return nb.TreeGenome(controller="rotation").decode({"drive": [1.0, 1.0], "tree": tree})
 
 
@@ -46,8 +55,7 @@ CASES = {
 def record(name: str, settings=None) -> dict:
     traj = nb.simulate(CASES[name](), settings=settings, duration=DURATION, sample_every=SAMPLE)
     assert traj.ok, f"{name}: {traj.status}"
-    return {"com": traj.com, "positions": traj.positions, "joint_angles": traj.joint_angles,
-            "neural": traj.neural}
+    return {"com": traj.com, "positions": traj.positions, "joint_angles": traj.joint_angles, "neural": traj.neural}
 
 
 @pytest.fixture(scope="module")
@@ -70,7 +78,8 @@ def test_episode_matches_its_reference(name, reference):
 def test_a_one_percent_change_of_the_drag_would_fail(name, reference):
     """c_d enters water.cpp's drag linearly, so this is what a 1% edit of the drag there does."""
     changed = record(name, nb.Settings(c_d=1.01))
-    worst = max(float(np.max(np.abs(changed[k] - reference[f"{name}/{k}"]))) for k in ("com", "joint_angles")
-                if changed[k].size)
+    worst = max(
+        float(np.max(np.abs(changed[k] - reference[f"{name}/{k}"]))) for k in ("com", "joint_angles") if changed[k].size
+    )
     print(f"{name}: c_d + 1% changes the centre of mass or a joint angle by {worst:.3g} (m, rad) in {DURATION:g} s")
     assert worst > 100 * ATOL

@@ -12,8 +12,9 @@ def faces_meet(robot, j):
     p, c = robot.modules[joint.parent], robot.modules[joint.child]
     cp = np.add(p.position, geo.face_normal_world(p.orientation, joint.parent_face) * p.side / 2)
     cc = np.add(c.position, geo.face_normal_world(c.orientation, joint.child_face) * c.side / 2)
-    return np.allclose(cp, cc), geo.face_normal_world(p.orientation, joint.parent_face) @ \
-        geo.face_normal_world(c.orientation, joint.child_face)
+    return np.allclose(cp, cc), geo.face_normal_world(p.orientation, joint.parent_face) @ geo.face_normal_world(
+        c.orientation, joint.child_face
+    )
 
 
 @pytest.mark.parametrize("face", range(6))

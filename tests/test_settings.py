@@ -5,10 +5,28 @@ import pytest
 
 import neubot as nb
 
-TABLE_A4 = {"dt": 0.0075, "g": 9.81, "rho": 1000, "c_d": 1, "c_t": 1, "p_magnet": 9, "module_mu": 0.4,
-            "module_bounce": 0, "module_cfm": 0.15, "module_erp": 0.2, "joint_force_limit": 11,
-            "world_cfm": 0.001, "world_erp": 0.2, "kp": 0.1, "ki": 0.0001, "kd": 0.07, "force": 5,
-            "rot_vel": 0.4, "type_osc": 2, "encode_pmut": False}
+TABLE_A4 = {
+    "dt": 0.0075,
+    "g": 9.81,
+    "rho": 1000,
+    "c_d": 1,
+    "c_t": 1,
+    "p_magnet": 9,
+    "module_mu": 0.4,
+    "module_bounce": 0,
+    "module_cfm": 0.15,
+    "module_erp": 0.2,
+    "joint_force_limit": 11,
+    "world_cfm": 0.001,
+    "world_erp": 0.2,
+    "kp": 0.1,
+    "ki": 0.0001,
+    "kd": 0.07,
+    "force": 5,
+    "rot_vel": 0.4,
+    "type_osc": 2,
+    "encode_pmut": False,
+}
 
 
 def test_defaults_are_table_a4():
@@ -20,8 +38,10 @@ def test_defaults_are_table_a4():
 
 def test_thesis_grammar_and_names(tmp_path):
     f = tmp_path / "settings.txt"
-    f.write_text("#dt=0.005 a smaller step\n#c_D=1.2e0 drag\n#Neubot_MU=0.5\n#jointForceLimit=20 N\n"
-                 "$shape=module.obj the mesh\nfree text line\n#KD=0.035\n")
+    f.write_text(
+        "#dt=0.005 a smaller step\n#c_D=1.2e0 drag\n#Neubot_MU=0.5\n#jointForceLimit=20 N\n"
+        "$shape=module.obj the mesh\nfree text line\n#KD=0.035\n"
+    )
     s = nb.Settings.load(f)
     assert (s.dt, s.c_d, s.module_mu, s.joint_force_limit, s.kd) == (0.005, 1.2, 0.5, 20, 0.035)
     assert s.shape == str(tmp_path / "module.obj")  # a relative file is found beside the settings file

@@ -1,4 +1,5 @@
 """Episodes from Python: the snake swims, results are deterministic, failures are data."""
+
 import numpy as np
 import pytest
 
@@ -13,8 +14,9 @@ def body_axis(robot):
 def test_sine_snake_swims_along_its_body():
     # Show (issue 2): speeds for more parameter choices are printed by examples/sine_snake.py.
     robot = nb.structures.snake(6)
-    traj = nb.simulate(robot.with_controller(nb.SineController(amplitude=3.0, frequency=1.0, phase_lag=2.5)),
-                       duration=30.0)
+    traj = nb.simulate(
+        robot.with_controller(nb.SineController(amplitude=3.0, frequency=1.0, phase_lag=2.5)), duration=30.0
+    )
     print(f"sine snake: {traj.speed_m_per_min:.2f} m/min, displacement {np.round(traj.displacement, 3)} m")
     assert traj.ok and not traj.events
     assert traj.speed_m_per_min > 2.0
@@ -41,8 +43,10 @@ def test_trajectory_arrays():
 
 def test_same_inputs_give_identical_results_also_on_threads():
     # Show (issue 2): bit-identical trajectories, alone and through simulate_many with 2 threads.
-    robots = [nb.structures.snake(6).with_controller(nb.SineController(amplitude=a, frequency=1.0,
-                                                                       phase_lag=2.5)) for a in (1.0, 2.0, 3.0)]
+    robots = [
+        nb.structures.snake(6).with_controller(nb.SineController(amplitude=a, frequency=1.0, phase_lag=2.5))
+        for a in (1.0, 2.0, 3.0)
+    ]
     alone = [nb.simulate(r, duration=10.0) for r in robots]
     again = nb.simulate(robots[2], duration=10.0)
     assert np.array_equal(alone[2].positions, again.positions)
@@ -98,10 +102,11 @@ def test_bad_input_raises_clearly():
 def test_obj_mesh_shape(tmp_path):
     # A unit cube as a trimesh, in units of the side: the pushed module behaves as with the boxes.
     obj = tmp_path / "cube.obj"
-    v = [(x, y, z) for x in (-.5, .5) for y in (-.5, .5) for z in (-.5, .5)]
+    v = [(x, y, z) for x in (-0.5, 0.5) for y in (-0.5, 0.5) for z in (-0.5, 0.5)]
     faces = [(1, 3, 4, 2), (5, 6, 8, 7), (1, 2, 6, 5), (3, 7, 8, 4), (1, 5, 7, 3), (2, 4, 8, 6)]
-    obj.write_text("".join(f"v {x} {y} {z}\n" for x, y, z in v) + "".join(f"f {a} {b} {c} {d}\n"
-                                                                          for a, b, c, d in faces))
+    obj.write_text(
+        "".join(f"v {x} {y} {z}\n" for x, y, z in v) + "".join(f"f {a} {b} {c} {d}\n" for a, b, c, d in faces)
+    )
     r = nb.Robot()
     r.add_module(position=(0, 0, -0.9))  # resting a little above the seabed, heavier: it lands
     r.modules[0].mass = 1.5

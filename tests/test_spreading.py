@@ -1,4 +1,5 @@
 """Synaptic spreading connects exactly what the rule of ch. 10 says."""
+
 import numpy as np
 import pytest
 
@@ -23,13 +24,17 @@ def test_spread_projects_each_connection_over_its_range():
     classes = connection_classes(w)
     assert classes == [[(0, 1, 2.0)], [(1, 0, -3.0)]]
     d = link_distances(3, [(0, 1), (1, 2)])
-    ranges = np.array([[1, 0],    # osc 0 projects 0->1 onto osc 1 only
-                       [0, 2],    # osc 1 projects 1->0 onto osc 0 and 2 (both 1 link away)
-                       [2, 0]])   # osc 2 projects 0->1 onto osc 1 (1 link) and osc 0 (2 links)
+    ranges = np.array(
+        [
+            [1, 0],  # osc 0 projects 0->1 onto osc 1 only
+            [0, 2],  # osc 1 projects 1->0 onto osc 0 and 2 (both 1 link away)
+            [2, 0],
+        ]
+    )  # osc 2 projects 0->1 onto osc 1 (1 link) and osc 0 (2 links)
     got = sorted(spread(classes, d, ranges))
-    assert got == sorted([(0, 0, 1, 1, 2.0),
-                          (1, 1, 0, 0, -3.0), (1, 1, 2, 0, -3.0),
-                          (2, 0, 1, 1, 2.0), (2, 0, 0, 1, 2.0)])
+    assert got == sorted(
+        [(0, 0, 1, 1, 2.0), (1, 1, 0, 0, -3.0), (1, 1, 2, 0, -3.0), (2, 0, 1, 1, 2.0), (2, 0, 0, 1, 2.0)]
+    )
     assert spread(classes, d, np.zeros((3, 2), int)) == []
 
 

@@ -1,5 +1,6 @@
 """The run store keeps SQLite's promises (one writer, its own files, an intact history), and fitness values
 that are not real numbers are named errors or a documented rule."""
+
 import sqlite3
 import subprocess
 import sys
@@ -16,12 +17,20 @@ from neubot.store import RunStore, StoreError
 
 
 def square(x):
-    return -float(np.sum(x ** 2))
+    return -float(np.sum(x**2))
 
 
 def toy(store=None, fitness=square, **kw):
-    return nb.GA(genome=RealGenome(-np.ones(3), np.ones(3)), fitness=fitness, population=6, children=3, seed=1,
-                 progress=False, store=store, **kw)
+    return nb.GA(
+        genome=RealGenome(-np.ones(3), np.ones(3)),
+        fitness=fitness,
+        population=6,
+        children=3,
+        seed=1,
+        progress=False,
+        store=store,
+        **kw,
+    )
 
 
 HOLD = textwrap.dedent("""
@@ -56,15 +65,23 @@ def test_two_gas_started_at_once_never_splice(tmp_path):
                    seed=int(sys.argv[1]), progress=False, store={str(path)!r})
         ga.run(200)
     """)
-    procs = [subprocess.Popen([sys.executable, "-c", script, str(seed)], stderr=subprocess.PIPE, text=True)
-             for seed in (1, 2)]
+    procs = [
+        subprocess.Popen([sys.executable, "-c", script, str(seed)], stderr=subprocess.PIPE, text=True)
+        for seed in (1, 2)
+    ]
     errors = [p.communicate(timeout=120)[1] for p in procs]
     codes = [p.returncode for p in procs]
     assert sorted(codes) == [0, 1]  # one ran, the other was refused
     assert "is writing this run store" in errors[codes.index(1)] or "holds a run already" in errors[codes.index(1)]
     winner = 1 + codes.index(0)
-    alone = nb.GA(genome=RealGenome(-np.ones(3), np.ones(3)), fitness=square, population=6, children=3,
-                  seed=winner, progress=False)
+    alone = nb.GA(
+        genome=RealGenome(-np.ones(3), np.ones(3)),
+        fitness=square,
+        population=6,
+        children=3,
+        seed=winner,
+        progress=False,
+    )
     alone.run(200)
     stored = RunStore(path, writer=False)
     assert stored.history()[0] == list(alone.history.best) and stored.evaluations() == 6 + 200 * 3
@@ -118,7 +135,7 @@ def test_foreign_empty_truncated_and_changed_files_are_refused(tmp_path):
         nb.GA.resume(changed)
     data = bytearray(good.read_bytes())
     blob_at = data.find(b"\x80\x04")  # inside a pickled population
-    data[blob_at + 40: blob_at + 72] = b"\x00" * 32
+    data[blob_at + 40 : blob_at + 72] = b"\x00" * 32
     overwritten = tmp_path / "overwritten.sqlite"
     overwritten.write_bytes(bytes(data))
     with pytest.raises(StoreError, match="overwritten.sqlite"):
@@ -129,8 +146,11 @@ def test_foreign_empty_truncated_and_changed_files_are_refused(tmp_path):
 @pytest.mark.parametrize("value", ["abc", "1.5", None, np.zeros(3), True, [1.0]])
 def test_a_fitness_that_is_not_a_number_names_the_individual(value):
     ga = toy(fitness=lambda x: value)
-    with pytest.raises(EvaluationError, match=r"generation 0, individual 0: TypeError: the fitness function "
-                                              r"returned .* not a real number"):
+    with pytest.raises(
+        EvaluationError,
+        match=r"generation 0, individual 0: TypeError: the fitness function "
+        r"returned .* not a real number",
+    ):
         ga.run(1)
 
 
@@ -159,15 +179,25 @@ def test_a_store_of_the_earlier_format_is_upgraded(tmp_path):
     ga = toy()
     ga.run(2)
     with sqlite3.connect(path) as db:
-        db.executescript("CREATE TABLE setup (key TEXT PRIMARY KEY, value BLOB NOT NULL);"
-                         "CREATE TABLE generations (generation INTEGER PRIMARY KEY, best REAL, mean REAL, "
-                         "rng TEXT NOT NULL, population BLOB NOT NULL);")
+        db.executescript(
+            "CREATE TABLE setup (key TEXT PRIMARY KEY, value BLOB NOT NULL);"
+            "CREATE TABLE generations (generation INTEGER PRIMARY KEY, best REAL, mean REAL, "
+            "rng TEXT NOT NULL, population BLOB NOT NULL);"
+        )
         setup = {"genome": ga.genome, "fitness": square, "population": 6, "children": 3, "tournament": 2}
         db.executemany("INSERT INTO setup VALUES (?, ?)", [(k, pickle.dumps(v)) for k, v in setup.items()])
         import json
-        db.execute("INSERT INTO generations VALUES (?, ?, ?, ?, ?)",
-                   (2, ga.history.best[-1], ga.history.mean[-1], json.dumps(ga.rng.bit_generator.state),
-                    pickle.dumps([(i.genes, i.fitness) for i in ga.population])))
+
+        db.execute(
+            "INSERT INTO generations VALUES (?, ?, ?, ?, ?)",
+            (
+                2,
+                ga.history.best[-1],
+                ga.history.mean[-1],
+                json.dumps(ga.rng.bit_generator.state),
+                pickle.dumps([(i.genes, i.fitness) for i in ga.population]),
+            ),
+        )
     resumed = nb.GA.resume(path)
     resumed.run(1)
     ga.run(1)
@@ -201,8 +231,12 @@ def test_ctrl_c_stops_a_ga_run_and_leaves_its_store_whole(tmp_path, threads):
     import time
 
     store = tmp_path / "run.sqlite"
-    with subprocess.Popen([sys.executable, "-c", INTERRUPTED, str(store), str(threads)],
-                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) as child:
+    with subprocess.Popen(
+        [sys.executable, "-c", INTERRUPTED, str(store), str(threads)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    ) as child:
         assert child.stdout.readline().strip() == "running"
         time.sleep(1.0)
         child.send_signal(signal.SIGINT)

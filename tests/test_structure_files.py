@@ -1,4 +1,5 @@
 """The thesis's structure formats (Tables A.2 and A.3)."""
+
 import numpy as np
 import pytest
 
@@ -11,8 +12,9 @@ def test_a2_round_trip(tmp_path):
     r.links = [(0, 1), (1, 2)]  # three oscillators left
     path = r.save(tmp_path / "snake.txt")
     back = nb.Robot.load(path)
-    assert [(j.parent, j.parent_face, j.child, j.child_face, j.actuated) for j in back.joints] == \
-        [(j.parent, j.parent_face, j.child, j.child_face, j.actuated) for j in r.joints]
+    assert [(j.parent, j.parent_face, j.child, j.child_face, j.actuated) for j in back.joints] == [
+        (j.parent, j.parent_face, j.child, j.child_face, j.actuated) for j in r.joints
+    ]
     for m, n in zip(back.modules, r.modules):
         assert np.allclose(m.position, n.position) and np.allclose(m.orientation, n.orientation)
     assert back.modules[0].mass == pytest.approx(1.0)

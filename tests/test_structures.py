@@ -1,4 +1,5 @@
 """The predefined robots of ch. 10, their genomes, and short seeded evolutions."""
+
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -23,8 +24,10 @@ def test_structures_are_valid_with_links_on_their_oscillators(name):
 def test_structure_facts_from_the_text():
     snake = nb.structures.snake(6)
     assert all(j.actuated for j in snake.joints) and len(snake.joints) == 5
-    axes = {tuple(np.round(np.abs(nb.geometry.face_normal_world(snake.modules[j.parent].orientation,
-                                                                  j.parent_face)))) for j in snake.joints}
+    axes = {
+        tuple(np.round(np.abs(nb.geometry.face_normal_world(snake.modules[j.parent].orientation, j.parent_face))))
+        for j in snake.joints
+    }
     assert len(axes) == 2  # not a straight line: the joints turn about two different axes
     tetra = nb.structures.tetrapod()
     assert len(tetra.actuated_joints) == 6
@@ -62,8 +65,15 @@ def test_structure_file_keeps_links(tmp_path):
 
 
 def small_ga(genome, seed, executor=None):
-    ga = nb.GA(genome=genome, fitness=nb.fitness.generic, population=6, children=3, seed=seed,
-               executor=executor, progress=False)
+    ga = nb.GA(
+        genome=genome,
+        fitness=nb.fitness.generic,
+        population=6,
+        children=3,
+        seed=seed,
+        executor=executor,
+        progress=False,
+    )
     ga.run(2)
     return ga
 

@@ -1,11 +1,13 @@
 """The tree genome of ch. 11: operators keep trees valid, decoding puts modules where the genes say, the
 oscillator links follow ch. 11.3, stacked trees are caught before simulating."""
+
 import json
 import pickle
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import neubot as nb
 from neubot import geometry as geo
@@ -24,18 +26,28 @@ def depth(n):
     return 1 + max((depth(c) for c in n["children"] if c is not None), default=-1)
 
 
-OPTIONS = [dict(), dict(controller="rotation"), dict(controller="mixed", solid_gene=True),
-           dict(solid_gene=True, zero_new_ranges=True, build="width"), dict(encode_pmut=True, struct_scope="tree"),
-           dict(crossover_children=1)]
+OPTIONS = [
+    dict(),
+    dict(controller="rotation"),
+    dict(controller="mixed", solid_gene=True),
+    dict(solid_gene=True, zero_new_ranges=True, build="width"),
+    dict(encode_pmut=True, struct_scope="tree"),
+    dict(crossover_children=1),
+]
 
 
 @settings(max_examples=40, deadline=None)
-@given(seed=st.integers(0, 2**32 - 1), which=st.integers(0, len(OPTIONS) - 1),
-       max_modules=st.integers(2, 9), max_depth=st.integers(1, 6))
+@given(
+    seed=st.integers(0, 2**32 - 1),
+    which=st.integers(0, len(OPTIONS) - 1),
+    max_modules=st.integers(2, 9),
+    max_depth=st.integers(1, 6),
+)
 def test_every_operator_keeps_trees_valid_and_within_limits(seed, which, max_modules, max_depth):
     # Structural mutation 20 times the thesis's rate, so that every operator acts often.
-    g = TreeGenome(init_modules=min(5, max_modules), max_modules=max_modules, max_depth=max_depth,
-                   p_struct=0.5, **OPTIONS[which])
+    g = TreeGenome(
+        init_modules=min(5, max_modules), max_modules=max_modules, max_depth=max_depth, p_struct=0.5, **OPTIONS[which]
+    )
     rng = np.random.default_rng(seed)
     pop = [g.random(rng) for _ in range(6)]
     seen = set()
@@ -44,7 +56,7 @@ def test_every_operator_keeps_trees_valid_and_within_limits(seed, which, max_mod
         before = json.dumps(a), json.dumps(b)
         ops = []
         kids = [g.mutate(k, rng, ops=ops) for k in g.crossover(a, b, rng, ops=ops)]
-        assert (json.dumps(a), json.dumps(b)) == before          # parents untouched
+        assert (json.dumps(a), json.dumps(b)) == before  # parents untouched
         seen.update(ops)
         for kid in kids:
             g.check(kid)
@@ -74,13 +86,17 @@ def test_random_trees_respect_init_modules_and_build_order():
 
 def test_decoding_puts_each_child_on_its_face_with_its_offset():
     g = TreeGenome()
-    tree = node(pos=(2, 4, 1, 3, 5), children={
-        0: node(offset=0.3, children={1: node(pos=(5, 1, 2, 3, 4), offset=-1.0)}),
-        2: node(offset=1.2)})
+    tree = node(
+        pos=(2, 4, 1, 3, 5),
+        children={0: node(offset=0.3, children={1: node(pos=(5, 1, 2, 3, 4), offset=-1.0)}), 2: node(offset=1.2)},
+    )
     robot = g.decode({"drive": [1.0, 1.0], "tree": tree})
     # preorder: 1 = head's slot 0 (face 2), 2 = its slot 1 (its face 2), 3 = head's slot 2 (face 1)
     assert [(j.parent, j.parent_face, j.child, j.child_face) for j in robot.joints] == [
-        (0, 2, 1, 0), (1, 2, 2, 0), (0, 1, 3, 0)]
+        (0, 2, 1, 0),
+        (1, 2, 2, 0),
+        (0, 1, 3, 0),
+    ]
     assert [j.offset for j in robot.joints] == [0.3, -1.0, 1.2]
     for j in robot.joints:
         p, c = robot.modules[j.parent], robot.modules[j.child]
@@ -124,8 +140,8 @@ def test_links_with_solid_modules_search_grandfathers_and_grandchildren():
     assert robot.actuated_joints == [0, 1, 3, 5, 6]
     assert not robot.joints[2].actuated and not robot.joints[4].actuated
     links = {tuple(sorted(l)) for l in robot.links}
-    around_head = {(0, 1), (0, 3), (0, 4), (1, 3), (1, 4), (3, 4)}   # A, B, F, G together
-    assert links == around_head | {(1, 2)}                          # and D to B
+    around_head = {(0, 1), (0, 3), (0, 4), (1, 3), (1, 4), (3, 4)}  # A, B, F, G together
+    assert links == around_head | {(1, 2)}  # and D to B
     assert robot.controller.n_oscillators == 5
 
 
@@ -151,7 +167,7 @@ def test_rotation_nodes_have_seven_genes_and_decode_to_a_rotation_controller():
         n.pop("ranges")
     tree["children"][1]["children"][0].pop("ranges")
     robot = g.decode({"drive": [1.0, 1.0], "tree": tree})
-    assert [j.actuated for j in robot.joints] == [True, False, True]   # turn 0: rigid
+    assert [j.actuated for j in robot.joints] == [True, False, True]  # turn 0: rigid
     assert robot.controller == nb.RotationController(directions=(1, -1))
     traj = nb.simulate(robot, duration=4.0, sample_every=1.0)
     assert traj.status == "ok"
@@ -167,7 +183,7 @@ def test_mixed_robots_oscillate_some_joints_and_rotate_others():
     assert robot.links == [(0, 2)]  # the rotating module has no oscillator to link
     traj = nb.simulate(robot, duration=4.0, sample_every=0.5)
     assert traj.status == "ok" and traj.neural.shape[1] == 2
-    assert traj.joint_angles[-1, 1] > 2 * np.pi * 2.5         # rotating
+    assert traj.joint_angles[-1, 1] > 2 * np.pi * 2.5  # rotating
     assert np.all(np.abs(traj.joint_angles[:, [0, 2]]) < np.pi)  # oscillating
     assert nb.Robot.from_json(robot.to_json()) == robot
 
@@ -178,7 +194,7 @@ def test_a_stacked_tree_is_caught_before_simulating():
     stacked = next(t for t in (g.random(rng) for _ in range(200)) if g.decode(t).overlaps())
     outcome = g.assess(stacked, nb.fitness.generic)
     assert outcome.status == "stacked" and outcome.fitness == -np.inf
-    assert g.simulate(stacked).steps == 0       # caught by collision detection at placement
+    assert g.simulate(stacked).steps == 0  # caught by collision detection at placement
 
 
 def test_bad_genes_and_options_are_clear_errors():

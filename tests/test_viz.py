@@ -1,4 +1,5 @@
 """neubot.viz without a browser: scene geometry, the plotly page, videos and the thesis's plots."""
+
 import numpy as np
 import pytest
 
@@ -7,8 +8,8 @@ import neubot as nb
 pytest.importorskip("plotly")
 pytest.importorskip("matplotlib")
 
-from neubot.viz import plots  # noqa: E402
-from neubot.viz.scene import Scene  # noqa: E402
+from neubot.viz import plots
+from neubot.viz.scene import Scene
 
 
 @pytest.fixture(scope="module")
@@ -133,8 +134,14 @@ def test_robot_and_trajectory_plots(traj):
 
 
 def test_fitness_history_from_a_ga():
-    ga = nb.GA(nb.oscillators.genome(), fitness=lambda net: float(net.bias.sum()), population=6, children=2,
-               seed=1, progress=False)
+    ga = nb.GA(
+        nb.oscillators.genome(),
+        fitness=lambda net: float(net.bias.sum()),
+        population=6,
+        children=2,
+        seed=1,
+        progress=False,
+    )
     ga.run(3)
     fig = plots.fitness_history(ga)
     best = fig.axes[0].lines[0].get_ydata()
@@ -170,8 +177,15 @@ def test_import_neubot_loads_no_plotting_library():
 def test_coevolution_plots(tmp_path):
     from neubot import coevolution
 
-    ga = nb.GA(genome=nb.TreeGenome(init_modules=4, settle=1.0, duration=2.0), fitness=nb.fitness.generic,
-               population=6, children=3, seed=2, progress=False, store=tmp_path / "run.sqlite")
+    ga = nb.GA(
+        genome=nb.TreeGenome(init_modules=4, settle=1.0, duration=2.0),
+        fitness=nb.fitness.generic,
+        population=6,
+        children=3,
+        seed=2,
+        progress=False,
+        store=tmp_path / "run.sqlite",
+    )
     ga.run(2)
     fig = plots.runs_fitness([ga, ga.history], ["a", "b"])
     assert len(fig.axes[0].lines) == 4
@@ -183,15 +197,21 @@ def test_coevolution_plots(tmp_path):
         plots.gallery([])
     # the example writes every picture of a set from its stores
     import importlib.util
-    import sys
     from pathlib import Path
 
     spec = importlib.util.spec_from_file_location(
-        "coevolution_pictures", Path(__file__).parents[1] / "examples" / "coevolution_pictures.py")
+        "coevolution_pictures", Path(__file__).parents[1] / "examples" / "coevolution_pictures.py"
+    )
     example = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(example)
-    run = coevolution.Run(name="t", seed=2, generations=2, population=6, children=3,
-                          genome={"init_modules": 4, "settle": 1.0, "duration": 2.0})
+    run = coevolution.Run(
+        name="t",
+        seed=2,
+        generations=2,
+        population=6,
+        children=3,
+        genome={"init_modules": 4, "settle": 1.0, "duration": 2.0},
+    )
     coevolution.evolve(run, tmp_path / "set" / "seed2", progress=False)
     example.main([str(tmp_path / "set"), "--out", str(tmp_path / "pictures")])
     names = {p.name for p in (tmp_path / "pictures").iterdir()}
@@ -209,9 +229,9 @@ def test_the_view_follows_the_robot(traj):
     for i, frame in enumerate(view.figure["frames"]):
         ranges = [frame["layout"]["scene"][f"{a}axis"]["range"] for a in "xyz"]
         centre = [(lo + hi) / 2 for lo, hi in ranges]
-        assert np.allclose(centre, scene.com[i], atol=1e-3)               # centred on the centre of mass
+        assert np.allclose(centre, scene.com[i], atol=1e-3)  # centred on the centre of mass
         sides.add(ranges[0][1] - ranges[0][0])
     reach = np.ptp(scene.corners(0).reshape(-1, 3), axis=0).max()
-    assert max(sides) - min(sides) < 1e-3 and max(sides) < 3 * reach      # one cube, about the robot's size
+    assert max(sides) - min(sides) < 1e-3 and max(sides) < 3 * reach  # one cube, about the robot's size
     whole = traj.show(follow=False).figure
     assert "layout" not in whole["frames"][0]

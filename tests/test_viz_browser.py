@@ -1,11 +1,12 @@
 """The saved page as a person sees it: headless Chromium renders the robot, and it moves."""
+
 import numpy as np
 import pytest
 
 import neubot as nb
 
 pytest.importorskip("plotly")
-from neubot.viz import browser  # noqa: E402
+from neubot.viz import browser
 
 pytestmark = pytest.mark.skipif(browser.find_browser() is None, reason="no Chromium (apt-get install chromium)")
 Image = pytest.importorskip("PIL.Image")
@@ -49,8 +50,8 @@ def start(traj, tmp_path_factory):
 def test_page_shows_the_robot_and_it_moves_between_two_times(traj, start, tmp_path):
     end = shot(traj, tmp_path, "end", t=traj.t[-1], autoplay=False)
     for img in (start, end):
-        assert img.std() > 10                       # not a blank page
-        assert robot_pixels(img).sum() > 300        # the cubes are drawn (WebGL ran)
+        assert img.std() > 10  # not a blank page
+        assert robot_pixels(img).sum() > 300  # the cubes are drawn (WebGL ran)
     print(f"robot pixels {robot_pixels(start).sum()}, {robot_pixels(end).sum()}; changed {changed(start, end):.2%}")
     assert changed(start, end) > 0.002
 
@@ -65,7 +66,7 @@ def test_page_plays_on_its_own(traj, start, tmp_path):
 
 def edge_pixels(img):
     """The cubes' dark blue-grey edges (style.EDGE): their count grows with the robot's size on screen."""
-    r, g, b = img[..., 0], img[..., 1], img[..., 2]
+    r, b = img[..., 0], img[..., 2]
     return (b > r + 12) & (r < 90) & (b < 130)
 
 

@@ -1,9 +1,10 @@
 """Show (issue 2): the water model of ch. 6.3 against its analytic terminal velocities."""
+
 import numpy as np
 import pytest
+from conftest import terminal_speed
 
 import neubot as nb
-from conftest import terminal_speed
 
 
 def last_velocity(traj):

@@ -106,9 +106,10 @@ motoneurons = (left, right) names the pair whose rate difference is the output (
         .def_property_readonly("drive_size", &LeakyNetwork::drive_size)
         .def_property_readonly("tau", [](const LeakyNetwork& n) { return to_array(n.tau()); })
         .def_property_readonly("bias", [](const LeakyNetwork& n) { return to_array(n.bias()); })
-        .def_property_readonly("weights", [](const LeakyNetwork& n) { return matrix(n.dense_weights(), n.size(), n.size()); })
-        .def_property_readonly("drive_weights",
-                               [](const LeakyNetwork& n) { return matrix(n.drive_weights(), n.size(), n.drive_size()); })
+        .def_property_readonly("weights",
+                               [](const LeakyNetwork& n) { return matrix(n.dense_weights(), n.size(), n.size()); })
+        .def_property_readonly(
+            "drive_weights", [](const LeakyNetwork& n) { return matrix(n.drive_weights(), n.size(), n.drive_size()); })
         .def_property_readonly("connection_count", &LeakyNetwork::connection_count)
         .def_property_readonly("motoneurons", &motoneurons_of)
         .def_readonly_static("default_dt", &LeakyNetwork::kDefaultDt)
@@ -116,9 +117,8 @@ motoneurons = (left, right) names the pair whose rate difference is the output (
             "simulate",
             [](const LeakyNetwork& self, const Array& drive, double duration, double dt, int every,
                const py::object& initial, std::uint64_t seed) {
-                std::vector<double> x = recorded(self, drive, initial, seed, [&](LeakyNetwork& run) {
-                    return run.record(duration, dt, every);
-                });
+                std::vector<double> x = recorded(self, drive, initial, seed,
+                                                 [&](LeakyNetwork& run) { return run.record(duration, dt, every); });
                 const auto rows = py::ssize_t(x.size() / self.size());  // before x is moved from
                 return matrix(std::move(x), rows, self.size());
             },
@@ -131,9 +131,8 @@ small asymmetry drawn from `seed` (a symmetric network started exactly symmetric
             "simulate_output",
             [](const LeakyNetwork& self, const Array& drive, double duration, double dt, int every,
                const py::object& initial, std::uint64_t seed) {
-                return to_array(recorded(self, drive, initial, seed, [&](LeakyNetwork& run) {
-                    return run.record_output(duration, dt, every);
-                }));
+                return to_array(recorded(self, drive, initial, seed,
+                                         [&](LeakyNetwork& run) { return run.record_output(duration, dt, every); }));
             },
             py::arg("drive"), py::arg("duration"), py::arg("dt") = LeakyNetwork::kDefaultDt, py::arg("every") = 1,
             py::arg("initial") = py::none(), py::arg("seed") = 1,
@@ -149,7 +148,8 @@ small asymmetry drawn from `seed` (a symmetric network started exactly symmetric
                 LeakyBatch batch(self, int(lanes));
                 batch.perturb(seed);
                 for (py::ssize_t l = 0; l < lanes; ++l)
-                    batch.set_drive(int(l), std::vector<double>(drives.data() + l * width, drives.data() + (l + 1) * width));
+                    batch.set_drive(int(l),
+                                    std::vector<double>(drives.data() + l * width, drives.data() + (l + 1) * width));
                 std::vector<double> out;
                 {
                     py::gil_scoped_release release;
@@ -165,7 +165,8 @@ all inputs, or a row of levels) and the start simulate(seed=seed) has. The runs 
 vectorises; each equals the single run to ~1e-14.)doc")
         .def(py::pickle(
             [](const LeakyNetwork& n) {
-                return py::make_tuple(to_array(n.tau()), to_array(n.bias()), matrix(n.dense_weights(), n.size(), n.size()),
+                return py::make_tuple(to_array(n.tau()), to_array(n.bias()),
+                                      matrix(n.dense_weights(), n.size(), n.size()),
                                       matrix(n.drive_weights(), n.size(), n.drive_size()), motoneurons_of(n));
             },
             [](const py::tuple& s) {
@@ -183,10 +184,22 @@ vectorises; each equals the single run to ~1e-14.)doc")
     o8.attr("GENES") = osc8::kGenes;
     o8.attr("MOTOR_LEFT") = osc8::kMotorLeft;
     o8.attr("MOTOR_RIGHT") = osc8::kMotorRight;
-    o8.def("lower_bounds", [] { auto b = osc8::lower_bounds(); return to_array({b.begin(), b.end()}); });
-    o8.def("upper_bounds", [] { auto b = osc8::upper_bounds(); return to_array({b.begin(), b.end()}); });
-    o8.def("weight_genes", [] { auto w = osc8::weight_genes(); return std::vector<bool>(w.begin(), w.end()); });
-    o8.def("thesis_best_genes", [] { auto g = osc8::thesis_best_genes(); return to_array({g.begin(), g.end()}); });
+    o8.def("lower_bounds", [] {
+        auto b = osc8::lower_bounds();
+        return to_array({b.begin(), b.end()});
+    });
+    o8.def("upper_bounds", [] {
+        auto b = osc8::upper_bounds();
+        return to_array({b.begin(), b.end()});
+    });
+    o8.def("weight_genes", [] {
+        auto w = osc8::weight_genes();
+        return std::vector<bool>(w.begin(), w.end());
+    });
+    o8.def("thesis_best_genes", [] {
+        auto g = osc8::thesis_best_genes();
+        return to_array({g.begin(), g.end()});
+    });
     o8.def(
         "decode",
         [](const Array& genes) {
@@ -208,7 +221,8 @@ vectorises; each equals the single run to ~1e-14.)doc")
         .def_readonly("target", &CpgCoupling::target)
         .def_readonly("weight", &CpgCoupling::weight);
 
-    py::class_<Cpg>(m, "Cpg", "Coupled copies of one oscillator, stepped like the physics controller does (C++ neubot::Cpg).")
+    py::class_<Cpg>(m, "Cpg",
+                    "Coupled copies of one oscillator, stepped like the physics controller does (C++ neubot::Cpg).")
         .def(py::init<const LeakyNetwork&, int, const std::vector<CpgCoupling>&, int, int, double>(), py::arg("unit"),
              py::arg("count"), py::arg("couplings") = std::vector<CpgCoupling>{},
              py::arg("motor_left") = osc8::kMotorLeft, py::arg("motor_right") = osc8::kMotorRight,
@@ -217,9 +231,11 @@ vectorises; each equals the single run to ~1e-14.)doc")
                     py::arg("source"), py::arg("target"))
         .def_property_readonly("count", &Cpg::count)
         .def_property_readonly("network", &Cpg::network)
-        .def("set_drive", [](Cpg& c, int osc, const Array& d) { c.set_drive(osc, levels(d)); }, py::arg("osc"),
-             py::arg("drive"))
-        .def("set_drive_all", [](Cpg& c, const Array& d) { c.set_drive_all(levels(d)); }, py::arg("drive"))
+        .def(
+            "set_drive", [](Cpg& c, int osc, const Array& d) { c.set_drive(osc, levels(d)); }, py::arg("osc"),
+            py::arg("drive"))
+        .def(
+            "set_drive_all", [](Cpg& c, const Array& d) { c.set_drive_all(levels(d)); }, py::arg("drive"))
         .def("reset", &Cpg::reset, py::arg("seed"))
         .def("step", &Cpg::step, py::arg("dt"))
         .def("outputs", [](const Cpg& c) {

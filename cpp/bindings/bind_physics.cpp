@@ -29,9 +29,9 @@ void bind_physics(py::module_& m) {
     py::list physics_fields;
     py::dict physics_defaults;
     const PhysicsSettings defaults;
-#define NEUBOT_BIND(type, name, value, doc)                      \
-    physics.def_readwrite(#name, &PhysicsSettings::name, doc);   \
-    physics_fields.append(#name);                                \
+#define NEUBOT_BIND(type, name, value, doc)                    \
+    physics.def_readwrite(#name, &PhysicsSettings::name, doc); \
+    physics_fields.append(#name);                              \
     physics_defaults[#name] = defaults.name;
     NEUBOT_PHYSICS_FIELDS(NEUBOT_BIND)
 #undef NEUBOT_BIND
@@ -125,10 +125,13 @@ void bind_physics(py::module_& m) {
         .def_readonly("events", &EpisodeResult::events);
     py::list arrays;
 #define NEUBOT_SHAPE(...) __VA_ARGS__
-#define NEUBOT_BIND(name, shape, doc)                                                          \
-    result.def_property_readonly(#name, [](const EpisodeResult& r) {                           \
-        return as_array(r.name, {static_cast<py::ssize_t>(r.samples()), NEUBOT_SHAPE shape}); \
-    }, doc);                                                                                   \
+#define NEUBOT_BIND(name, shape, doc)                                                             \
+    result.def_property_readonly(                                                                 \
+        #name,                                                                                    \
+        [](const EpisodeResult& r) {                                                              \
+            return as_array(r.name, {static_cast<py::ssize_t>(r.samples()), NEUBOT_SHAPE shape}); \
+        },                                                                                        \
+        doc);                                                                                     \
     arrays.append(#name);
     NEUBOT_RECORDED_ARRAYS(NEUBOT_BIND)
 #undef NEUBOT_BIND
@@ -148,21 +151,23 @@ void bind_physics(py::module_& m) {
         py::gil_scoped_acquire gil;
         return PyErr_CheckSignals() == 0;
     };
-    m.def("run_episode", [](const EpisodeSpec& spec) { return run_episode(spec, python_signals); },
-          py::arg("spec"), py::call_guard<py::gil_scoped_release>(),
-          "Run one episode in C++ with the GIL released.");
-    m.def("run_episodes",
-          [](const std::vector<EpisodeSpec>& specs, int threads) { return run_episodes(specs, threads, python_signals); },
-          py::arg("specs"), py::arg("threads"), py::call_guard<py::gil_scoped_release>(),
-          "Run independent episodes on C++ threads.");
-    m.attr("BOUNDS") = py::dict(
-        py::arg("min_dt") = bounds::kMinDt, py::arg("max_dt") = bounds::kMaxDt, py::arg("max_steps") = bounds::kMaxSteps,
-        py::arg("max_samples") = bounds::kMaxSamples, py::arg("max_gain") = bounds::kMaxGain,
-        py::arg("max_coefficient") = bounds::kMaxCoefficient, py::arg("max_length") = bounds::kMaxLength,
-        py::arg("min_side") = bounds::kMinSide, py::arg("max_side") = bounds::kMaxSide,
-        py::arg("min_mass") = bounds::kMinMass, py::arg("max_mass") = bounds::kMaxMass,
-        py::arg("max_speed") = bounds::kMaxSpeed, py::arg("max_load") = bounds::kMaxLoad,
-        py::arg("max_setpoint") = bounds::kMaxSetpoint, py::arg("max_mesh_extent") = bounds::kMaxMeshExtent);
+    m.def(
+        "run_episode", [](const EpisodeSpec& spec) { return run_episode(spec, python_signals); }, py::arg("spec"),
+        py::call_guard<py::gil_scoped_release>(), "Run one episode in C++ with the GIL released.");
+    m.def(
+        "run_episodes",
+        [](const std::vector<EpisodeSpec>& specs, int threads) { return run_episodes(specs, threads, python_signals); },
+        py::arg("specs"), py::arg("threads"), py::call_guard<py::gil_scoped_release>(),
+        "Run independent episodes on C++ threads.");
+    m.attr("BOUNDS") =
+        py::dict(py::arg("min_dt") = bounds::kMinDt, py::arg("max_dt") = bounds::kMaxDt,
+                 py::arg("max_steps") = bounds::kMaxSteps, py::arg("max_samples") = bounds::kMaxSamples,
+                 py::arg("max_gain") = bounds::kMaxGain, py::arg("max_coefficient") = bounds::kMaxCoefficient,
+                 py::arg("max_length") = bounds::kMaxLength, py::arg("min_side") = bounds::kMinSide,
+                 py::arg("max_side") = bounds::kMaxSide, py::arg("min_mass") = bounds::kMinMass,
+                 py::arg("max_mass") = bounds::kMaxMass, py::arg("max_speed") = bounds::kMaxSpeed,
+                 py::arg("max_load") = bounds::kMaxLoad, py::arg("max_setpoint") = bounds::kMaxSetpoint,
+                 py::arg("max_mesh_extent") = bounds::kMaxMeshExtent);
     m.def("check_physics", &check_physics, py::arg("settings"),
           "Raise ValueError naming the field if the settings are outside the bounds ODE can take.");
     m.def("find_overlaps", &find_overlaps, py::arg("spec"),

@@ -92,8 +92,7 @@ void check_physics(const PhysicsSettings& s) {
     in_range("surface_z", s.surface_z, -kMaxLength, kMaxLength);
     in_range("max_angular_speed", s.max_angular_speed, 1e-9, kMaxCoefficient);
     in_range("guard_interval", s.guard_interval, 1e-9, kMaxLength);
-    if (!(s.box_ratio > 0 && s.box_ratio <= 1))
-        fail("Settings.box_ratio must be in (0, 1], got " + num(s.box_ratio));
+    if (!(s.box_ratio > 0 && s.box_ratio <= 1)) fail("Settings.box_ratio must be in (0, 1], got " + num(s.box_ratio));
 }
 
 std::string mesh_problem(const MeshSpec& mesh, int* triangle) {
@@ -146,8 +145,8 @@ void check_spec(const EpisodeSpec& spec) {
     check_physics(spec.settings);
     const double dt = spec.settings.dt;
     if (!(spec.duration >= 0 && spec.duration / dt <= kMaxSteps))
-        fail("duration must be in [0, " + num(kMaxSteps) + " dt] (at most " + num(kMaxSteps) +
-             " steps), got " + num(spec.duration) + " s at dt = " + num(dt) + " s");
+        fail("duration must be in [0, " + num(kMaxSteps) + " dt] (at most " + num(kMaxSteps) + " steps), got " +
+             num(spec.duration) + " s at dt = " + num(dt) + " s");
     if (spec.duration > 0 && episode_steps(spec) == 0)
         fail("duration " + num(spec.duration) + " s is shorter than half a step (dt = " + num(dt) + " s)");
     // Samples are taken at steps (the step nearest each multiple of sample_every): no finer than dt.

@@ -58,8 +58,7 @@ Eigen::Vector3d Module::face_centre_world(int face) const {
 
 double Module::depth(double surface_z) const { return surface_z - dBodyGetPosition(body_)[2]; }
 
-CubeModule::CubeModule(dWorldID world, dSpaceID space, const ModuleSpec& spec, double box_ratio,
-                       dTriMeshDataID mesh)
+CubeModule::CubeModule(dWorldID world, dSpaceID space, const ModuleSpec& spec, double box_ratio, dTriMeshDataID mesh)
     : Module(world, spec) {
     space_ = dSimpleSpaceCreate(space);
     dSpaceSetCleanup(space_, 0);  // the geoms are destroyed by ~Module

@@ -13,8 +13,7 @@ namespace neubot {
 
 class CubeModule final : public Module {
 public:
-    CubeModule(dWorldID world, dSpaceID space, const ModuleSpec& spec, double box_ratio,
-               dTriMeshDataID mesh);
+    CubeModule(dWorldID world, dSpaceID space, const ModuleSpec& spec, double box_ratio, dTriMeshDataID mesh);
     Wrench environment_wrench(const WaterParams& water) const override;
 };
 

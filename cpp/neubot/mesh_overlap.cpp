@@ -38,8 +38,8 @@ bool inside(const Eigen::Vector3d& q, const Points& v, const std::vector<int>& t
 }
 
 // Whether segment pq crosses triangle abc strictly inside both (Moller-Trumbore).
-bool crosses(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& a,
-             const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+bool crosses(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+             const Eigen::Vector3d& c) {
     const Eigen::Vector3d d = q - p, e1 = b - a, e2 = c - a;
     const Eigen::Vector3d h = d.cross(e2);
     const double det = e1.dot(h);

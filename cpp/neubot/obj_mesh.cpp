@@ -23,11 +23,16 @@ bool utf8(const std::string& s) {
         const unsigned c = byte(i);
         int n;
         unsigned lo = 0x80, hi = 0xBF;  // allowed range of the second byte
-        if (c < 0x80) n = 0;
-        else if (c >= 0xC2 && c <= 0xDF) n = 1;
-        else if (c >= 0xE0 && c <= 0xEF) n = 2, lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
-        else if (c >= 0xF0 && c <= 0xF4) n = 3, lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
-        else return false;
+        if (c < 0x80)
+            n = 0;
+        else if (c >= 0xC2 && c <= 0xDF)
+            n = 1;
+        else if (c >= 0xE0 && c <= 0xEF)
+            n = 2, lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
+        else if (c >= 0xF0 && c <= 0xF4)
+            n = 3, lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
+        else
+            return false;
         if (i + n >= s.size()) return false;
         for (int k = 1; k <= n; ++k) {
             const unsigned b = byte(i + k);
@@ -51,8 +56,9 @@ int corner_index(const std::string& token, int n_vertices, const std::string& na
     if (used != head.size()) fail(name, line, "bad face index '" + token + "'");
     const long resolved = idx > 0 ? idx - 1 : n_vertices + idx;  // negative indices count from the end
     if (idx == 0 || resolved < 0 || resolved >= n_vertices)
-        fail(name, line, "face index " + std::to_string(idx) + " out of range (" + std::to_string(n_vertices) +
-                             " vertices so far)");
+        fail(
+            name, line,
+            "face index " + std::to_string(idx) + " out of range (" + std::to_string(n_vertices) + " vertices so far)");
     return static_cast<int>(resolved);
 }
 
@@ -95,10 +101,12 @@ MeshSpec read_obj(const std::string& path) {
     std::vector<int> lines;
     MeshSpec mesh = parse_obj(in, path, &lines);
     if (signed_volume(mesh) < 0)  // many files wind their faces inward: turn every face
-        for (std::size_t k = 0; k + 2 < mesh.triangles.size(); k += 3) std::swap(mesh.triangles[k + 1], mesh.triangles[k + 2]);
+        for (std::size_t k = 0; k + 2 < mesh.triangles.size(); k += 3)
+            std::swap(mesh.triangles[k + 1], mesh.triangles[k + 2]);
     int t;
     const std::string problem = mesh_problem(mesh, &t);
-    if (!problem.empty()) throw std::invalid_argument(path + (t >= 0 ? ":" + std::to_string(lines[t]) : "") + ": " + problem);
+    if (!problem.empty())
+        throw std::invalid_argument(path + (t >= 0 ? ":" + std::to_string(lines[t]) : "") + ": " + problem);
     return mesh;
 }
 

@@ -28,10 +28,10 @@ struct ModuleSpec {
     Quat orientation{1, 0, 0, 0};
     Vec3 velocity{0, 0, 0};
     Vec3 angular_velocity{0, 0, 0};
-    double mass = 1.0;               // resolved by Python (neutral buoyancy unless set)
+    double mass = 1.0;  // resolved by Python (neutral buoyancy unless set)
     double side = 0.1;
-    Vec3 external_force{0, 0, 0};    // constant, world frame, at the centre [N]
-    Vec3 external_torque{0, 0, 0};   // constant, world frame [N m]
+    Vec3 external_force{0, 0, 0};   // constant, world frame, at the centre [N]
+    Vec3 external_torque{0, 0, 0};  // constant, world frame [N m]
 };
 
 // Two docked faces. The joint is a hinge about the parent face's outward normal.
@@ -40,30 +40,30 @@ struct JointSpec {
     int parent_face = 0;
     int child = 1;
     int child_face = 0;
-    bool actuated = true;            // a joint that is not actuated is rigid
+    bool actuated = true;  // a joint that is not actuated is rigid
 };
 
 struct SineSpec {
-    double amplitude = 0.0;          // [rad]
-    double frequency = 1.0;          // [Hz]
-    double phase_lag = 0.0;          // [rad] between successive actuated joints
-    double offset = 0.0;             // [rad]
+    double amplitude = 0.0;  // [rad]
+    double frequency = 1.0;  // [Hz]
+    double phase_lag = 0.0;  // [rad] between successive actuated joints
+    double offset = 0.0;     // [rad]
 };
 
 // Coupled neural oscillators (thesis ch. 10): `count` copies of one unit network, one per actuated joint
 // in joint order, coupled by synaptic spreading. setpoint_k = gain * output_k + offset_k.
 struct CpgSpec {
-    std::vector<double> tau, bias;   // the unit network (LeakyNetwork's dense form)
-    std::vector<double> weights;     // n x n row-major, w[target * n + source]
+    std::vector<double> tau, bias;      // the unit network (LeakyNetwork's dense form)
+    std::vector<double> weights;        // n x n row-major, w[target * n + source]
     std::vector<double> drive_weights;  // n x n_drive
     int n_drive = 2;
     int motor_left = 0, motor_right = 4;
     std::vector<CpgCoupling> couplings;
-    std::vector<double> drive;       // n_drive tonic levels (BS_l, BS_r), the same for every oscillator
-    std::vector<double> offsets;     // one per oscillator [rad]
-    double gain = 5.0;               // Table A.4 'force': the output's amplification (appendix A.3)
+    std::vector<double> drive;             // n_drive tonic levels (BS_l, BS_r), the same for every oscillator
+    std::vector<double> offsets;           // one per oscillator [rad]
+    double gain = 5.0;                     // Table A.4 'force': the output's amplification (appendix A.3)
     double dt = LeakyNetwork::kDefaultDt;  // the network's own integration step [s]
-    std::uint64_t seed = 0;          // the small asymmetry every episode starts from
+    std::uint64_t seed = 0;                // the small asymmetry every episode starts from
 };
 
 // Continuous rotation (thesis ch. 11.6, type_osc 3): the setpoint of actuated joint k turns at
@@ -71,12 +71,12 @@ struct CpgSpec {
 // is 0 are driven by the CPG of ControllerSpec::cpg instead (one oscillator each, in joint order): the
 // robots mixing oscillation and rotation that ch. 12 asks for.
 struct RotationSpec {
-    double speed = 0.8;              // [rad/s]
-    std::vector<int> directions;     // one per actuated joint: +1, -1, or 0 (oscillating)
+    double speed = 0.8;           // [rad/s]
+    std::vector<int> directions;  // one per actuated joint: +1, -1, or 0 (oscillating)
 };
 
 struct ControllerSpec {
-    std::string kind = "none";       // "none" (hold 0), "sine", "cpg" or "rotation"
+    std::string kind = "none";  // "none" (hold 0), "sine", "cpg" or "rotation"
     SineSpec sine;
     CpgSpec cpg;
     RotationSpec rotation;
@@ -85,8 +85,8 @@ struct ControllerSpec {
 // A triangle mesh replacing the three boxes as collision shape (ch. 6.2), in module units
 // (vertices scaled so that the module's side maps to 1).
 struct MeshSpec {
-    std::vector<double> vertices;    // x0 y0 z0 x1 ...
-    std::vector<int> triangles;      // i0 j0 k0 i1 ...
+    std::vector<double> vertices;  // x0 y0 z0 x1 ...
+    std::vector<int> triangles;    // i0 j0 k0 i1 ...
     bool empty() const { return triangles.empty(); }
 };
 
@@ -100,23 +100,23 @@ struct RobotSpec {
 struct EpisodeSpec {
     RobotSpec robot;
     PhysicsSettings settings;
-    double duration = 30.0;          // [s]
-    double sample_every = 1.0;       // [s]
+    double duration = 30.0;     // [s]
+    double sample_every = 1.0;  // [s]
 };
 
 struct Event {
     double t = 0.0;
-    std::string kind;                // "joint_broken", "unstable", "nan", "ode_error"
-    int joint = -1;                  // the joint concerned, or -1
+    std::string kind;  // "joint_broken", "unstable", "nan", "ode_error"
+    int joint = -1;    // the joint concerned, or -1
     std::string detail;
 };
 
 // Everything recorded in one episode. Arrays are row-major, one row per sample.
 struct EpisodeResult {
-    std::string status = "ok";       // "ok", "nan", "unstable", "stacked", "ode_error"
+    std::string status = "ok";  // "ok", "nan", "unstable", "stacked", "ode_error"
     int n_modules = 0;
     int n_joints = 0;
-    long steps = 0;                  // physics steps taken
+    long steps = 0;  // physics steps taken
     int n_signals = 0;
 #define NEUBOT_ARRAY(name, shape, doc) std::vector<double> name;
     NEUBOT_RECORDED_ARRAYS(NEUBOT_ARRAY)

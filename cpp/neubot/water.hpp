@@ -32,10 +32,10 @@ struct WaterParams {
 
 // Kinematic state of one rigid module, world frame.
 struct BodyState {
-    Eigen::Vector3d x;   // centre
-    Eigen::Matrix3d R;   // module frame -> world
-    Eigen::Vector3d v;   // linear velocity of the centre
-    Eigen::Vector3d w;   // angular velocity
+    Eigen::Vector3d x;  // centre
+    Eigen::Matrix3d R;  // module frame -> world
+    Eigen::Vector3d v;  // linear velocity of the centre
+    Eigen::Vector3d w;  // angular velocity
 };
 
 struct Wrench {

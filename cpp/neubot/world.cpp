@@ -182,10 +182,10 @@ void World::near_callback(void* data, dGeomID a, dGeomID b) { static_cast<World*
 
 void World::collide(dGeomID a, dGeomID b) {
     const int ia = module_of(a), ib = module_of(b);
-    if (ia == ib) return;                                  // parts of one module (or two planes)
-    if (ia >= 0 && ib >= 0 && docked(ia, ib)) return;      // docked faces touch by construction
-    if (dGeomIsSpace(a) || dGeomIsSpace(b)) {              // a module's space: look at its geoms
-        if (ia >= 0 && ib >= 0) {                          // unless their bounding spheres are apart
+    if (ia == ib) return;                              // parts of one module (or two planes)
+    if (ia >= 0 && ib >= 0 && docked(ia, ib)) return;  // docked faces touch by construction
+    if (dGeomIsSpace(a) || dGeomIsSpace(b)) {          // a module's space: look at its geoms
+        if (ia >= 0 && ib >= 0) {                      // unless their bounding spheres are apart
             const dReal* pa = dBodyGetPosition(modules_[ia]->body());
             const dReal* pb = dBodyGetPosition(modules_[ib]->body());
             const double r = modules_[ia]->bounding_radius() + modules_[ib]->bounding_radius();

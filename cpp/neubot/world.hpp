@@ -59,7 +59,7 @@ private:
         JointSpec spec;
         dJointID id = nullptr;
         dJointFeedback feedback{};
-        int motor = -1;            // index into motors_, or -1 for a rigid joint
+        int motor = -1;  // index into motors_, or -1 for a rigid joint
         bool broken = false;
     };
 
@@ -92,10 +92,10 @@ private:
     std::vector<std::unique_ptr<Module>> modules_;
     std::vector<Joint> joints_;
     std::vector<PidMotor> motors_;
-    std::vector<int> motor_joint_;                    // joint index of each motor
-    std::vector<char> docked_;                        // M x M
+    std::vector<int> motor_joint_;  // joint index of each motor
+    std::vector<char> docked_;      // M x M
     std::unique_ptr<Controller> controller_;
-    std::vector<double> angles_, setpoints_;          // per motor
+    std::vector<double> angles_, setpoints_;  // per motor
 
     // Probe mode: collide() records overlapping pairs instead of making contacts.
     bool probing_ = false;
@@ -105,7 +105,7 @@ private:
     long steps_ = 0;
     long guard_every_steps_ = 1;
     std::string status_ = "ok";
-    bool ode_failed_ = false;                         // an ODE call threw: see release()
+    bool ode_failed_ = false;  // an ODE call threw: see release()
     std::vector<Event> events_;
 };
 

@@ -3,6 +3,7 @@
 The pipeline: a Robot (plain data) -> simulate() (one C++ call) -> Trajectory (NumPy arrays)
 -> a fitness function (any Python callable).
 """
+
 from . import fitness, structures
 from .controllers import CpgController, RotationController, SineController
 from .robot import Joint, Module, Robot
@@ -13,16 +14,37 @@ from .trajectory import Event, Trajectory
 __version__ = "0.1.0"
 
 __all__ = [
-    "Settings", "Robot", "Module", "Joint", "SineController", "CpgController", "RotationController", "simulate",
+    "CpgController",
+    "Event",
+    "Joint",
+    "Module",
+    "Robot",
+    "RotationController",
+    "Settings",
+    "SineController",
+    "Trajectory",
+    "fitness",
+    "simulate",
     "simulate_many",
-    "Trajectory", "Event", "structures", "fitness",
+    "structures",
 ]
 
 # neural oscillators and GA
-from ._core import Cpg, CpgCoupling, LeakyNetwork, NonlinearOscillators
 from . import genome, nonlinear, oscillators
+from ._core import Cpg, CpgCoupling, LeakyNetwork, NonlinearOscillators
 from .ga import GA
 from .genome import Genome, RealGenome, TreeGenome
 
-__all__ += ["LeakyNetwork", "NonlinearOscillators", "Cpg", "CpgCoupling", "GA", "Genome", "RealGenome",
-            "TreeGenome", "oscillators", "nonlinear", "genome"]
+__all__ += [
+    "GA",
+    "Cpg",
+    "CpgCoupling",
+    "Genome",
+    "LeakyNetwork",
+    "NonlinearOscillators",
+    "RealGenome",
+    "TreeGenome",
+    "genome",
+    "nonlinear",
+    "oscillators",
+]

@@ -1,5 +1,6 @@
 """File input and output: atomic writes (a crash or a full disk never leaves a half-written file in place
 of a good one) and reading UTF-8 text with errors that name the file and line."""
+
 from __future__ import annotations
 
 import os

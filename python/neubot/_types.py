@@ -1,4 +1,5 @@
 """Type tests shared by the validators: bools are not numbers here, although Python counts them as ints."""
+
 from __future__ import annotations
 
 import math

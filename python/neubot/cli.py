@@ -1,4 +1,5 @@
 """Command line: `neubot evolve` (the README's main job), `resume`, `best`, `runs`, `demo`, `simulate`."""
+
 from __future__ import annotations
 
 import argparse
@@ -25,10 +26,13 @@ def _demo(args) -> int:
 
     settings = nb.Settings.load(args.settings) if args.settings else nb.Settings()
     robot = nb.structures.snake(args.modules).with_controller(
-        nb.SineController(amplitude=args.amplitude, frequency=args.frequency, phase_lag=args.phase_lag))
-    print(f"neubot demo: a {args.modules}-module snake with a sine controller "
-          f"(amplitude {args.amplitude} rad, {args.frequency} Hz, phase lag {args.phase_lag} rad), "
-          f"{args.duration:g} s in water")
+        nb.SineController(amplitude=args.amplitude, frequency=args.frequency, phase_lag=args.phase_lag)
+    )
+    print(
+        f"neubot demo: a {args.modules}-module snake with a sine controller "
+        f"(amplitude {args.amplitude} rad, {args.frequency} Hz, phase lag {args.phase_lag} rad), "
+        f"{args.duration:g} s in water"
+    )
     t0 = time.perf_counter()
     traj = nb.simulate(robot, settings=settings, duration=args.duration, sample_every=1.0)
     _report(traj, time.perf_counter() - t0)
@@ -56,16 +60,30 @@ def _evolve(args) -> int:
     generations = 30 if args.generations is None else args.generations
     seed = 1 if args.seed is None else args.seed
     out = args.out or f"runs/{args.structure}-{args.controller}-seed{seed}"
-    print(f"neubot evolve: the {args.controller} controller of the {args.structure} (thesis ch. "
-          f"{'10' if args.controller == 'cpg' else '8'}), fitness no. {args.fitness} of Table 10.1, "
-          f"population {args.population}, {args.children} children a generation, {generations} "
-          f"generations in all, seed {seed}, {args.threads} threads")
-    result = experiments.evolve(args.structure, args.controller, args.fitness, generations,
-                                args.population, args.children, seed, args.threads, settings, out=out)
+    print(
+        f"neubot evolve: the {args.controller} controller of the {args.structure} (thesis ch. "
+        f"{'10' if args.controller == 'cpg' else '8'}), fitness no. {args.fitness} of Table 10.1, "
+        f"population {args.population}, {args.children} children a generation, {generations} "
+        f"generations in all, seed {seed}, {args.threads} threads"
+    )
+    result = experiments.evolve(
+        args.structure,
+        args.controller,
+        args.fitness,
+        generations,
+        args.population,
+        args.children,
+        seed,
+        args.threads,
+        settings,
+        out=out,
+    )
     print(result.summary())
     _report(result.trajectory, 0.0)
-    print(f"wrote {out}/best_genes.json, best_robot.json, best_trajectory.npz, history.csv and ga.sqlite "
-          f"(the same command with a larger --generations continues the run)")
+    print(
+        f"wrote {out}/best_genes.json, best_robot.json, best_trajectory.npz, history.csv and ga.sqlite "
+        f"(the same command with a larger --generations continues the run)"
+    )
     return 0
 
 
@@ -87,13 +105,18 @@ def _evolve_config(args) -> int:
     for run in runs:
         out = f"{base}/seed{run.seed}"
         total = run.generations if args.generations is None else args.generations
-        print(f"neubot evolve: {run.name}, seed {run.seed} (thesis ch. 11): N {run.population}, C {run.children}, "
-              f"{total} generations in all, {run.selection} selection, fitness {run.fitness}, genome "
-              f"{run.genome}, {run.workers} {run.executor} -> {out}", flush=True)
+        print(
+            f"neubot evolve: {run.name}, seed {run.seed} (thesis ch. 11): N {run.population}, C {run.children}, "
+            f"{total} generations in all, {run.selection} selection, fitness {run.fitness}, genome "
+            f"{run.genome}, {run.workers} {run.executor} -> {out}",
+            flush=True,
+        )
         result = coevolution.evolve(run, out, generations=total, views=not args.no_views)
         print(result.summary())
-        print(f"wrote {out}: ga.sqlite (every individual), best_robot.json, best_robot.txt, best_genes.json, "
-              f"best_trajectory.npz, history.csv{'' if args.no_views else ', best.html, best.gif'}")
+        print(
+            f"wrote {out}: ga.sqlite (every individual), best_robot.json, best_robot.txt, best_genes.json, "
+            f"best_trajectory.npz, history.csv{'' if args.no_views else ', best.html, best.gif'}"
+        )
     if len(runs) > 1:
         print(coevolution.format_table(coevolution.runs_table(base)))
     return 0
@@ -118,8 +141,10 @@ def _best(args) -> int:
     traj = ga.genome.simulate(ga.best.genes)
     written = coevolution.write_best(ga, traj, args.out, views=not args.no_views)
     best = ga.best
-    print(f"best of {args.run} at generation {ga.generation}: individual {best.id}, fitness {best.fitness:.3f}, "
-          f"{traj.after(ga.genome.settle).speed_m_per_min:.2f} m/min, {best.robot.n_modules} modules")
+    print(
+        f"best of {args.run} at generation {ga.generation}: individual {best.id}, fitness {best.fitness:.3f}, "
+        f"{traj.after(ga.genome.settle).speed_m_per_min:.2f} m/min, {best.robot.n_modules} modules"
+    )
     for path in written:
         print(f"wrote {path}")
     return 0
@@ -150,34 +175,49 @@ def main(argv=None) -> int:
     d.add_argument("--settings", help="a settings file (thesis Table A.1 grammar)")
     d.set_defaults(handler=_demo)
 
-    s = sub.add_parser("simulate", help="simulate a robot file (.json or thesis structure format)",
-                       formatter_class=fmt)
+    s = sub.add_parser("simulate", help="simulate a robot file (.json or thesis structure format)", formatter_class=fmt)
     s.add_argument("robot", help="a robot file")
     s.add_argument("--duration", type=float, default=30.0, help="[s]")
     s.add_argument("--sample-every", type=float, default=1.0, help="[s] between recorded samples")
     s.add_argument("--settings", help="a settings file (thesis Table A.1 grammar)")
     s.set_defaults(handler=_simulate)
 
-    e = sub.add_parser("evolve", formatter_class=fmt,
-                       help="co-evolve body and brain from a run file (thesis ch. 11), or evolve the controller "
-                            "of a predefined robot (ch. 8, 10)",
-                       description="With CONFIG (a TOML run file, e.g. examples/runs/set1.toml): every run of it "
-                                   "(or the one of --seed) into OUT/seedN, each continued where it stopped if its "
-                                   "store exists. Without: the --structure options.")
+    e = sub.add_parser(
+        "evolve",
+        formatter_class=fmt,
+        help="co-evolve body and brain from a run file (thesis ch. 11), or evolve the controller "
+        "of a predefined robot (ch. 8, 10)",
+        description="With CONFIG (a TOML run file, e.g. examples/runs/set1.toml): every run of it "
+        "(or the one of --seed) into OUT/seedN, each continued where it stopped if its "
+        "store exists. Without: the --structure options.",
+    )
     e.add_argument("config", nargs="?", help="a TOML run file (see neubot.coevolution)")
-    e.add_argument("--generations", type=int, default=None,
-                   help="generations in all (a stored run continues up to this); default: the run file's, or 30")
+    e.add_argument(
+        "--generations",
+        type=int,
+        default=None,
+        help="generations in all (a stored run continues up to this); default: the run file's, or 30",
+    )
     e.add_argument("--seed", type=int, default=None, help="with CONFIG: only the run of this seed; else the seed (1)")
     e.add_argument("--out", help="output folder (default runs/NAME, or runs/STRUCTURE-CONTROLLER-seedSEED)")
     e.add_argument("--workers", type=int, default=None, help="with CONFIG: evaluations in parallel (the file's)")
-    e.add_argument("--executor", choices=["threads", "processes", "dask"], default=None,
-                   help="with CONFIG: where evaluations run (the file's)")
+    e.add_argument(
+        "--executor",
+        choices=["threads", "processes", "dask"],
+        default=None,
+        help="with CONFIG: where evaluations run (the file's)",
+    )
     e.add_argument("--no-views", action="store_true", help="with CONFIG: skip best.html and best.gif")
-    e.add_argument("--structure", default="snake", choices=["snake", "tetrapod", "arrow", "spiral"],
-                   help="without CONFIG: the predefined robot (ch. 10)")
+    e.add_argument(
+        "--structure",
+        default="snake",
+        choices=["snake", "tetrapod", "arrow", "spiral"],
+        help="without CONFIG: the predefined robot (ch. 10)",
+    )
     e.add_argument("--controller", default="cpg", choices=["cpg", "sine"], help="without CONFIG: ch. 10 or 8")
-    e.add_argument("--fitness", type=int, default=1, choices=[1, 2, 3, 4, 5],
-                   help="without CONFIG: the Table 10.1 number")
+    e.add_argument(
+        "--fitness", type=int, default=1, choices=[1, 2, 3, 4, 5], help="without CONFIG: the Table 10.1 number"
+    )
     e.add_argument("--population", type=int, default=100, help="without CONFIG: N")
     e.add_argument("--children", type=int, default=50, help="without CONFIG: C, children a generation")
     e.add_argument("--threads", type=int, default=2, help="without CONFIG: evaluations in parallel")

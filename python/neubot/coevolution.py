@@ -17,6 +17,7 @@ A run file (examples/runs/set1.toml is the thesis's first set)::
     init_modules = [5, 5, 3]      # ... here INM 5, 5 and 3
     [settings]                    # neubot.Settings fields to change
 """
+
 from __future__ import annotations
 
 import contextlib
@@ -28,9 +29,10 @@ import json
 import math
 import sqlite3
 import time
-import tomllib
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
+
+import tomllib
 
 from . import fitness as fitness_functions
 from ._io import write_text_atomic
@@ -43,8 +45,22 @@ from .store import RunStore, StoreError
 
 EXECUTORS = ("threads", "processes", "dask")
 FILM_SAMPLE = 0.25  # [s] between the frames of the best robot's view and film (4x real time at 10 fps)
-_RUN_KEYS = {"name", "generations", "population", "children", "selection", "tournament", "fitness", "seeds",
-             "executor", "workers", "scheduler", "genome", "settings", "description"}
+_RUN_KEYS = {
+    "name",
+    "generations",
+    "population",
+    "children",
+    "selection",
+    "tournament",
+    "fitness",
+    "seeds",
+    "executor",
+    "workers",
+    "scheduler",
+    "genome",
+    "settings",
+    "description",
+}
 
 
 @dataclass
@@ -119,8 +135,10 @@ def load_runs(path) -> list[Run]:
     for key, table in (("genome", genome), ("settings", settings)):
         if not isinstance(table, dict):
             raise ValueError(f"{path}: [{key}] must be a table")
-    tables = (("genome", genome, _options(TreeGenome), "a TreeGenome option"),
-              ("settings", settings, {f.name for f in fields(Settings)}, "a Settings field"))
+    tables = (
+        ("genome", genome, _options(TreeGenome), "a TreeGenome option"),
+        ("settings", settings, {f.name for f in fields(Settings)}, "a Settings field"),
+    )
     for key, table, known, what in tables:
         unknown = sorted(set(table) - known)
         if unknown:
@@ -131,9 +149,27 @@ def load_runs(path) -> list[Run]:
     runs = []
     for i, seed in enumerate(seeds):
         options = {k: (v[i] if isinstance(v, list) else v) for k, v in genome.items()}
-        run = Run(name=str(cfg.get("name", path.stem)), seed=seed, genome=options, settings=dict(settings),
-                  **{k: cfg[k] for k in ("generations", "population", "children", "selection", "tournament",
-                                         "fitness", "executor", "workers", "scheduler") if k in cfg})
+        run = Run(
+            name=str(cfg.get("name", path.stem)),
+            seed=seed,
+            genome=options,
+            settings=dict(settings),
+            **{
+                k: cfg[k]
+                for k in (
+                    "generations",
+                    "population",
+                    "children",
+                    "selection",
+                    "tournament",
+                    "fitness",
+                    "executor",
+                    "workers",
+                    "scheduler",
+                )
+                if k in cfg
+            },
+        )
         try:
             check_run(run)
         except (TypeError, ValueError) as e:
@@ -186,8 +222,12 @@ def executor_for(run: Run):
             with Client(run.scheduler) as client:
                 yield client
         else:
-            with LocalCluster(n_workers=run.workers, threads_per_worker=1, processes=True,
-                              dashboard_address=None) as cluster, Client(cluster) as client:
+            with (
+                LocalCluster(
+                    n_workers=run.workers, threads_per_worker=1, processes=True, dashboard_address=None
+                ) as cluster,
+                Client(cluster) as client,
+            ):
                 yield client
 
 
@@ -195,9 +235,9 @@ def executor_for(run: Run):
 class RunResult:
     run: Run
     ga: GA
-    trajectory: object        # the best robot's whole episode (settling included)
-    generations_run: int      # by this call
-    seconds: float            # wall time of this call
+    trajectory: object  # the best robot's whole episode (settling included)
+    generations_run: int  # by this call
+    seconds: float  # wall time of this call
     out: Path
 
     @property
@@ -207,17 +247,20 @@ class RunResult:
     def summary(self) -> str:
         best = self.ga.best
         per = f" ({self.seconds / self.generations_run:.2f} s/generation)" if self.generations_run else ""
-        return (f"{self.run.name} seed {self.run.seed}: generation {self.ga.generation}, best fitness "
-                f"{best.fitness:.3f}, {self.best_speed:.2f} m/min with {self.ga.genome.n_modules(best.genes)} "
-                f"modules {shape(best.genes)}; {self.generations_run} generations in {self.seconds:.0f} s{per}")
+        return (
+            f"{self.run.name} seed {self.run.seed}: generation {self.ga.generation}, best fitness "
+            f"{best.fitness:.3f}, {self.best_speed:.2f} m/min with {self.ga.genome.n_modules(best.genes)} "
+            f"modules {shape(best.genes)}; {self.generations_run} generations in {self.seconds:.0f} s{per}"
+        )
 
 
 def run_folder(run: Run, out=None) -> Path:
     return Path(out) if out is not None else Path("runs") / run.name / f"seed{run.seed}"
 
 
-def evolve(run: Run, out=None, generations: int | None = None, progress: bool = True, executor=None,
-           views: bool = False) -> RunResult:
+def evolve(
+    run: Run, out=None, generations: int | None = None, progress: bool = True, executor=None, views: bool = False
+) -> RunResult:
     """Start or continue `run` in its folder up to `generations` in all (default: the run's), then write
     the best robot (see write_best). executor: one to use instead of the run's own."""
     total = run.generations if generations is None else int(generations)
@@ -228,9 +271,18 @@ def evolve(run: Run, out=None, generations: int | None = None, progress: bool = 
         pool = executor if executor is not None else stack.enter_context(executor_for(run))
 
         def start():
-            return GA(genome=run.make_genome(), fitness=run.fitness_function(), population=run.population,
-                      children=run.children, seed=run.seed, executor=pool, tournament=run.tournament,
-                      selection=run.selection, progress=progress, store=store)
+            return GA(
+                genome=run.make_genome(),
+                fitness=run.fitness_function(),
+                population=run.population,
+                children=run.children,
+                seed=run.seed,
+                executor=pool,
+                tournament=run.tournament,
+                selection=run.selection,
+                progress=progress,
+                store=store,
+            )
 
         ga = resume_or_start(store, {"run": run.label}, start, pool, progress)
         if ga.generation > total:
@@ -238,8 +290,9 @@ def evolve(run: Run, out=None, generations: int | None = None, progress: bool = 
         ga.store.save_setup({"run_config": asdict(run)})
         start_generation = ga.generation
         ga.run(total - ga.generation)
-    result = RunResult(run, ga, ga.genome.simulate(ga.best.genes), ga.generation - start_generation,
-                       time.perf_counter() - t0, out)
+    result = RunResult(
+        run, ga, ga.genome.simulate(ga.best.genes), ga.generation - start_generation, time.perf_counter() - t0, out
+    )
     write_best(result.ga, result.trajectory, out, views=views)
     return result
 
@@ -253,9 +306,16 @@ def write_best(ga: GA, trajectory, out, views: bool = True) -> list[Path]:
     robot = best.robot
     written = [robot.save(out / "best_robot.json")]
     written.append(write_text_atomic(out / "best_robot.txt", _structure_text(robot)))
-    meta = {"generation": ga.generation, "id": best.id, "fitness": best.fitness, "modules": robot.n_modules,
-            "shape": shape(best.genes), "speed_m_per_min": best.outcome.speed if best.outcome else None,
-            "status": trajectory.status, "genes": best.genes}
+    meta = {
+        "generation": ga.generation,
+        "id": best.id,
+        "fitness": best.fitness,
+        "modules": robot.n_modules,
+        "shape": shape(best.genes),
+        "speed_m_per_min": best.outcome.speed if best.outcome else None,
+        "status": trajectory.status,
+        "genes": best.genes,
+    }
     written.append(write_text_atomic(out / "best_genes.json", json.dumps(meta, indent=1)))
     written.append(trajectory.save(out / "best_trajectory.npz"))
     written.append(write_history(ga.history, out / "history.csv"))
@@ -302,12 +362,18 @@ def runs_table(folder) -> list[dict]:
         except (StoreError, sqlite3.Error) as e:
             rows.append({"run": str(store.parent), "error": str(e)})
             continue
-        row = {"run": str(store.parent.relative_to(folder)) if store.parent != Path(folder) else ".",
-               "generations": generations}
+        row = {
+            "run": str(store.parent.relative_to(folder)) if store.parent != Path(folder) else ".",
+            "generations": generations,
+        }
         if best is not None:
             genes = best["genes"]
-            row.update(fitness=best["fitness"], speed=best["speed"], modules=best["modules"],
-                       shape=shape(genes) if isinstance(genes, dict) and "tree" in genes else "")
+            row.update(
+                fitness=best["fitness"],
+                speed=best["speed"],
+                modules=best["modules"],
+                shape=shape(genes) if isinstance(genes, dict) and "tree" in genes else "",
+            )
         rows.append(row)
     return rows
 
@@ -328,8 +394,9 @@ def format_table(rows: list[dict]) -> str:
 
 def table_csv(rows: list[dict]) -> str:
     buf = io.StringIO()
-    w = csv.DictWriter(buf, fieldnames=["run", "generations", "fitness", "speed", "modules", "shape", "error"],
-                       extrasaction="ignore")
+    w = csv.DictWriter(
+        buf, fieldnames=["run", "generations", "fitness", "speed", "modules", "shape", "error"], extrasaction="ignore"
+    )
     w.writeheader()
     w.writerows(rows)
     return buf.getvalue()

@@ -3,6 +3,7 @@
 A controller here is a description (it pickles and goes to JSON); the stepping happens in C++. Each one
 builds its own C++ spec (`to_spec`), so the simulation needs no list of kinds.
 """
+
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
@@ -74,17 +75,25 @@ class CpgController:
     kind = "cpg"
 
     @classmethod
-    def from_network(cls, network, n_oscillators: int, couplings=(), drive=(1.0, 1.0), offsets=None,
-                     gain=None, seed: int = 0) -> "CpgController":
+    def from_network(
+        cls, network, n_oscillators: int, couplings=(), drive=(1.0, 1.0), offsets=None, gain=None, seed: int = 0
+    ) -> CpgController:
         offsets = np.zeros(n_oscillators) if offsets is None else np.asarray(offsets, dtype=float)
         if offsets.shape != (n_oscillators,):
             raise ValueError(f"need one offset per oscillator ({n_oscillators}), got {offsets.shape}")
         motor = getattr(network, "motoneurons", None) or cls.motoneurons
-        return cls(tau=_floats(network.tau), bias=_floats(network.bias), weights=_floats(network.weights),
-                   drive_weights=_floats(network.drive_weights), motoneurons=tuple(int(m) for m in motor),
-                   couplings=tuple((int(a), int(b), int(c), int(d), float(w)) for a, b, c, d, w in couplings),
-                   drive=_floats(drive), offsets=_floats(offsets), gain=None if gain is None else float(gain),
-                   seed=int(seed))
+        return cls(
+            tau=_floats(network.tau),
+            bias=_floats(network.bias),
+            weights=_floats(network.weights),
+            drive_weights=_floats(network.drive_weights),
+            motoneurons=tuple(int(m) for m in motor),
+            couplings=tuple((int(a), int(b), int(c), int(d), float(w)) for a, b, c, d, w in couplings),
+            drive=_floats(drive),
+            offsets=_floats(offsets),
+            gain=None if gain is None else float(gain),
+            seed=int(seed),
+        )
 
     @property
     def n_oscillators(self) -> int:
@@ -96,7 +105,7 @@ class CpgController:
         return {"kind": self.kind, **{k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}}
 
     @classmethod
-    def from_dict(cls, d: dict) -> "CpgController":
+    def from_dict(cls, d: dict) -> CpgController:
         d = dict(d)
         d["couplings"] = tuple(tuple(c) for c in d.get("couplings", ()))
         for k in ("tau", "bias", "weights", "drive_weights", "motoneurons", "drive", "offsets"):
@@ -164,11 +173,15 @@ class RotationController:
         object.__setattr__(self, "speed", float(self.speed))
 
     def to_dict(self) -> dict:
-        return {"kind": self.kind, "directions": list(self.directions), "speed": self.speed,
-                "cpg": None if self.cpg is None else self.cpg.to_dict()}
+        return {
+            "kind": self.kind,
+            "directions": list(self.directions),
+            "speed": self.speed,
+            "cpg": None if self.cpg is None else self.cpg.to_dict(),
+        }
 
     @classmethod
-    def from_dict(cls, d: dict) -> "RotationController":
+    def from_dict(cls, d: dict) -> RotationController:
         cpg = d.get("cpg")
         if cpg is not None:
             cpg = dict(cpg)
@@ -178,8 +191,9 @@ class RotationController:
 
     def to_spec(self, n_actuated: int, settings):
         if len(self.directions) != n_actuated:
-            raise ValueError(f"the rotation controller has {len(self.directions)} directions for {n_actuated} "
-                             "actuated joints")
+            raise ValueError(
+                f"the rotation controller has {len(self.directions)} directions for {n_actuated} actuated joints"
+            )
         spec = _core.ControllerSpec()
         spec.kind = "rotation"
         rotation = _core.RotationSpec()

@@ -1,5 +1,6 @@
 """Ready-made experiments of thesis ch. 8 and 10: evolve the controller of a predefined robot, and keep
 what it found in a folder (best genes, robot, trajectory, fitness history) written atomically."""
+
 from __future__ import annotations
 
 import json
@@ -21,8 +22,8 @@ class EvolutionResult:
     structure: str
     controller: str
     ga: GA
-    trajectory: object       # the best individual's full episode
-    seconds: float           # wall time of this call
+    trajectory: object  # the best individual's full episode
+    seconds: float  # wall time of this call
     out: Path | None
     generations_run: int = 0  # by this call (a continued run did the others before)
 
@@ -35,14 +36,21 @@ class EvolutionResult:
         return self.seconds / max(1, self.generations_run)
 
     def summary(self) -> str:
-        return (f"{self.structure} ({self.controller}): best fitness {self.ga.best.fitness:.3f}, "
-                f"{self.speed_m_per_min:.2f} m/min, status {self.trajectory.status}, generation "
-                f"{self.ga.generation}; this call ran {self.generations_run} generations in {self.seconds:.0f} s "
-                f"({self.seconds_per_generation:.2f} s/generation)")
+        return (
+            f"{self.structure} ({self.controller}): best fitness {self.ga.best.fitness:.3f}, "
+            f"{self.speed_m_per_min:.2f} m/min, status {self.trajectory.status}, generation "
+            f"{self.ga.generation}; this call ran {self.generations_run} generations in {self.seconds:.0f} s "
+            f"({self.seconds_per_generation:.2f} s/generation)"
+        )
 
 
-def make_genome(structure: str, controller: str = "cpg", settings: Settings | None = None,
-                max_range: int | None = None, duration: float = 30.0):
+def make_genome(
+    structure: str,
+    controller: str = "cpg",
+    settings: Settings | None = None,
+    max_range: int | None = None,
+    duration: float = 30.0,
+):
     if structure not in structures.STRUCTURES:
         raise ValueError(f"unknown structure {structure!r}; known: {sorted(structures.STRUCTURES)}")
     robot = structures.STRUCTURES[structure]()
@@ -54,10 +62,21 @@ def make_genome(structure: str, controller: str = "cpg", settings: Settings | No
     raise ValueError(f"controller must be 'cpg' or 'sine', got {controller!r}")
 
 
-def evolve(structure: str = "snake", controller: str = "cpg", fitness=1, generations: int = 30,
-           population: int = 100, children: int = 50, seed: int = 1, threads: int = 2,
-           settings: Settings | None = None, max_range: int | None = None, duration: float = 30.0,
-           out=None, progress: bool = True) -> EvolutionResult:
+def evolve(
+    structure: str = "snake",
+    controller: str = "cpg",
+    fitness=1,
+    generations: int = 30,
+    population: int = 100,
+    children: int = 50,
+    seed: int = 1,
+    threads: int = 2,
+    settings: Settings | None = None,
+    max_range: int | None = None,
+    duration: float = 30.0,
+    out=None,
+    progress: bool = True,
+) -> EvolutionResult:
     """Evolve the CPG (ch. 10) or sine (ch. 8) controller of a predefined structure.
 
     fitness: a Table 10.1 number (1-5) or any callable f(trajectory) -> float. Evaluations run on
@@ -67,16 +86,32 @@ def evolve(structure: str = "snake", controller: str = "cpg", fitness=1, generat
     continues from its last generation up to `generations` (a crash loses at most one generation).
     """
     fit = fitness_functions.TABLE_10_1[fitness] if isinstance(fitness, int) else fitness
-    label = {"structure": structure, "controller": controller, "fitness": getattr(fit, "__name__", repr(fit)),
-             "population": population, "children": children, "seed": seed, "max_range": max_range,
-             "duration": duration}
+    label = {
+        "structure": structure,
+        "controller": controller,
+        "fitness": getattr(fit, "__name__", repr(fit)),
+        "population": population,
+        "children": children,
+        "seed": seed,
+        "max_range": max_range,
+        "duration": duration,
+    }
     store = Path(out) / "ga.sqlite" if out is not None else None
     t0 = time.perf_counter()
     with ThreadPoolExecutor(max_workers=max(1, threads)) as pool:
+
         def start():
             genome = make_genome(structure, controller, settings, max_range, duration)
-            return GA(genome=genome, fitness=fit, population=population, children=children, seed=seed,
-                      executor=pool, progress=progress, store=store)
+            return GA(
+                genome=genome,
+                fitness=fit,
+                population=population,
+                children=children,
+                seed=seed,
+                executor=pool,
+                progress=progress,
+                store=store,
+            )
 
         ga = resume_or_start(store, {"experiment": label}, start, pool, progress)
         if ga.generation > generations:
@@ -85,8 +120,15 @@ def evolve(structure: str = "snake", controller: str = "cpg", fitness=1, generat
         ga.run(generations - ga.generation)
     seconds = time.perf_counter() - t0
     traj = ga.genome.simulate(ga.best.genes)
-    result = EvolutionResult(structure, controller, ga, traj, seconds, Path(out) if out is not None else None,
-                             ga.generation - start_generation)
+    result = EvolutionResult(
+        structure,
+        controller,
+        ga,
+        traj,
+        seconds,
+        Path(out) if out is not None else None,
+        ga.generation - start_generation,
+    )
     if out is not None:
         save(result, fit)
     return result
@@ -96,11 +138,17 @@ def save(result: EvolutionResult, fitness) -> None:
     out = result.out
     out.mkdir(parents=True, exist_ok=True)
     best = result.ga.best
-    meta = {"structure": result.structure, "controller": result.controller,
-            "fitness_function": getattr(fitness, "__name__", repr(fitness)), "fitness": best.fitness,
-            "genes": [float(g) for g in best.genes], "generations": result.ga.generation,
-            "speed_m_per_min": result.speed_m_per_min, "status": result.trajectory.status,
-            "seconds": result.seconds}
+    meta = {
+        "structure": result.structure,
+        "controller": result.controller,
+        "fitness_function": getattr(fitness, "__name__", repr(fitness)),
+        "fitness": best.fitness,
+        "genes": [float(g) for g in best.genes],
+        "generations": result.ga.generation,
+        "speed_m_per_min": result.speed_m_per_min,
+        "status": result.trajectory.status,
+        "seconds": result.seconds,
+    }
     write_text_atomic(out / "best_genes.json", json.dumps(meta, indent=1))
     best.phenotype.save(out / "best_robot.json")
     result.trajectory.save(out / "best_trajectory.npz")
@@ -109,8 +157,11 @@ def save(result: EvolutionResult, fitness) -> None:
 
 def write_history(history, path) -> Path:
     """Best and mean fitness per generation as CSV (plain numbers; generation 0: the first population)."""
-    return write_text_atomic(path, "generation,best,mean\n" + "".join(
-        f"{k},{float(b)!r},{float(m)!r}\n" for k, (b, m) in enumerate(zip(history.best, history.mean))))
+    return write_text_atomic(
+        path,
+        "generation,best,mean\n"
+        + "".join(f"{k},{float(b)!r},{float(m)!r}\n" for k, (b, m) in enumerate(zip(history.best, history.mean))),
+    )
 
 
 def resume_or_start(store, label: dict, start, executor, progress: bool) -> GA:

@@ -8,6 +8,7 @@ axes, integrated_traj = sum_i ||p_{i+1} - p_i|| the length of the sampled path; 
 episodes below all others whatever the function (neubot.genome.robots). Any callable f(trajectory) -> float
 can stand in for these.
 """
+
 from __future__ import annotations
 
 import numpy as np

@@ -6,15 +6,17 @@ Everything random is drawn in this process from one seeded numpy Generator, and 
 collected in submission order, so a seed gives a bit-identical history whatever the executor and however
 many workers it has.
 """
+
 from __future__ import annotations
 
 import math
 import time
 import warnings
+from collections.abc import Callable
 from concurrent.futures import Future
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
@@ -77,6 +79,7 @@ class Individual:
 @dataclass
 class History:
     """Best and mean fitness of the population after each generation (index 0: the initial population)."""
+
     best: np.ndarray = field(default_factory=lambda: np.empty(0))
     mean: np.ndarray = field(default_factory=lambda: np.empty(0))
 
@@ -110,9 +113,19 @@ class GA:
     individual evaluated, and GA.resume(path) continues it exactly. The file must not hold a run already.
     """
 
-    def __init__(self, genome: Genome, fitness: Callable, population: int = 100, children: int = 50,
-                 seed: int | None = None, executor=None, tournament: int = 2, progress: bool = True,
-                 store=None, selection: str = "tournament"):
+    def __init__(
+        self,
+        genome: Genome,
+        fitness: Callable,
+        population: int = 100,
+        children: int = 50,
+        seed: int | None = None,
+        executor=None,
+        tournament: int = 2,
+        progress: bool = True,
+        store=None,
+        selection: str = "tournament",
+    ):
         if not isinstance(genome, Genome):
             raise TypeError("genome must be a neubot.genome.Genome")
         if not callable(fitness):
@@ -132,7 +145,7 @@ class GA:
         self.history = History()
         self.generation = 0
         self.evaluations = 0  # individuals evaluated so far; the next one gets this id
-        self.nonfinite = 0    # fitness values that were NaN or +inf (ranked last)
+        self.nonfinite = 0  # fitness values that were NaN or +inf (ranked last)
         self._unrecorded: list[Individual] = []  # members not yet in the store's individuals table
         self.store = None
         if store is not None:
@@ -141,12 +154,19 @@ class GA:
             self.store = RunStore(store)
             if self.store.generations():
                 raise ValueError(f"{store}: holds a run already; continue it with GA.resume({str(store)!r})")
-            self.store.save_setup({"genome": genome, "fitness": fitness, "population": self.population_size,
-                                   "children": self.children, "tournament": self.tournament,
-                                   "selection": selection})
+            self.store.save_setup(
+                {
+                    "genome": genome,
+                    "fitness": fitness,
+                    "population": self.population_size,
+                    "children": self.children,
+                    "tournament": self.tournament,
+                    "selection": selection,
+                }
+            )
 
     @classmethod
-    def resume(cls, store, executor=None, progress: bool = True, read_only: bool = False) -> "GA":
+    def resume(cls, store, executor=None, progress: bool = True, read_only: bool = False) -> GA:
         """The GA saved in `store`, at its last stored generation; run() continues it as if it had not
         stopped (same random stream, same population). Its stored generations are checked first
         (neubot.store). read_only: to look at a run, even one that another process is writing; run()
@@ -159,9 +179,16 @@ class GA:
         if not read_only:
             saved.verify()
         setup = saved.load_setup()
-        ga = cls(setup["genome"], setup["fitness"], setup["population"], setup["children"],
-                 executor=executor, tournament=setup["tournament"], progress=progress,
-                 selection=setup.get("selection", "tournament"))
+        ga = cls(
+            setup["genome"],
+            setup["fitness"],
+            setup["population"],
+            setup["children"],
+            executor=executor,
+            tournament=setup["tournament"],
+            progress=progress,
+            selection=setup.get("selection", "tournament"),
+        )
         ga.generation, rng_state, population = saved.last_generation(ga.genome.from_json)
         ga.rng.bit_generator.state = rng_state
         ga.population = [Individual(genome=ga.genome, **fields) for fields in population]
@@ -178,10 +205,14 @@ class GA:
 
     def _checkpoint(self, new: list[Individual]) -> None:
         if self.store is not None:
-            self.store.save_generation(self.generation, float(self.history.best[-1]),
-                                       float(self.history.mean[-1]), self.rng.bit_generator.state,
-                                       [(ind.id, ind.fitness) for ind in self.population],
-                                       [(ind, self.genome.to_json(ind.genes)) for ind in self._unrecorded + new])
+            self.store.save_generation(
+                self.generation,
+                float(self.history.best[-1]),
+                float(self.history.mean[-1]),
+                self.rng.bit_generator.state,
+                [(ind.id, ind.fitness) for ind in self.population],
+                [(ind, self.genome.to_json(ind.genes)) for ind in self._unrecorded + new],
+            )
             self._unrecorded = []
 
     def _evaluate_all(self, made: list[tuple[Any, tuple, tuple]]) -> list[Individual]:
@@ -200,8 +231,9 @@ class GA:
                     outcome = future.result()
                 except Exception as e:
                     of = f" (child of {parents[0]} and {parents[1]})" if len(parents) == 2 else ""
-                    raise EvaluationError(f"generation {self.generation}, individual {ident}{of}: "
-                                          f"{type(e).__name__}: {e}") from e
+                    raise EvaluationError(
+                        f"generation {self.generation}, individual {ident}{of}: {type(e).__name__}: {e}"
+                    ) from e
                 fitness = float(outcome.fitness)
                 if math.isnan(fitness) or fitness == math.inf:
                     self._nonfinite(fitness, ident)
@@ -215,9 +247,12 @@ class GA:
 
     def _nonfinite(self, fitness: float, ident: int) -> None:
         if not self.nonfinite:
-            warnings.warn(f"the fitness function returned {fitness} for individual {ident} (generation "
-                          f"{self.generation}); such individuals rank last (counted in GA.nonfinite; warned once)",
-                          RuntimeWarning, stacklevel=4)
+            warnings.warn(
+                f"the fitness function returned {fitness} for individual {ident} (generation "
+                f"{self.generation}); such individuals rank last (counted in GA.nonfinite; warned once)",
+                RuntimeWarning,
+                stacklevel=4,
+            )
         self.nonfinite += 1
 
     def _selection_weights(self) -> np.ndarray | None:
@@ -309,8 +344,9 @@ class GA:
                     self.history.best, self.history.mean = (self.history.best[:-1], self.history.mean[:-1])
                 raise
             rate = self.children * done / max(time.perf_counter() - t0, 1e-9)
-            bar.set_postfix(best=f"{self.history.best[-1]:.4g}", mean=f"{self.history.mean[-1]:.4g}",
-                            evals_per_s=f"{rate:.1f}")
+            bar.set_postfix(
+                best=f"{self.history.best[-1]:.4g}", mean=f"{self.history.mean[-1]:.4g}", evals_per_s=f"{rate:.1f}"
+            )
         return self.best
 
     @property

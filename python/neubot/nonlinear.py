@@ -3,6 +3,7 @@
 The thesis evolved their amplitude (E), central angle (x0) and couplings (a_ij, b_ij) with a simple GA
 before choosing neural oscillators; `genome(n)` encodes exactly those. The C++ class integrates with GSL.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -14,9 +15,9 @@ from .genome.real import RealGenome
 
 NonlinearOscillators = _core.NonlinearOscillators
 
-TAU = 1.0 / (2 * np.pi)   # s: uncoupled angular frequency 1/tau, i.e. 1 Hz
-ALPHA = 5.0               # speed of convergence to the limit cycle
-ENERGY = (0.01, 1.0)      # bounds of E: amplitudes sqrt(E) from 0.1 to 1 rad
+TAU = 1.0 / (2 * np.pi)  # s: uncoupled angular frequency 1/tau, i.e. 1 Hz
+ALPHA = 5.0  # speed of convergence to the limit cycle
+ENERGY = (0.01, 1.0)  # bounds of E: amplitudes sqrt(E) from 0.1 to 1 rad
 OFFSET = (-np.pi / 4, np.pi / 4)
 COUPLING = (-1.0, 1.0)
 
@@ -24,6 +25,7 @@ COUPLING = (-1.0, 1.0)
 @dataclass(frozen=True)
 class NonlinearController:
     """Oscillators plus the central angle x0 of each output (setpoint_i = x0_i + x_i)."""
+
     oscillators: NonlinearOscillators
     offset: np.ndarray
 
@@ -42,9 +44,9 @@ class _Decoder:
 
     def __call__(self, genes: np.ndarray) -> NonlinearController:
         n = self.n
-        energy, offset = genes[:n], genes[n:2 * n]
-        a = genes[2 * n:2 * n + n * n].reshape(n, n)
-        b = genes[2 * n + n * n:].reshape(n, n)
+        energy, offset = genes[:n], genes[n : 2 * n]
+        a = genes[2 * n : 2 * n + n * n].reshape(n, n)
+        b = genes[2 * n + n * n :].reshape(n, n)
         return NonlinearController(NonlinearOscillators(TAU, ALPHA, energy, a, b), offset.copy())
 
 

@@ -4,8 +4,10 @@ analysis of its oscillations, the drive sweep of ch. 9.2.3 and the fitness of Ta
 Neurons are ordered M_l A_l B_l C_l M_r A_r B_r C_r (M: motoneuron); the two drive inputs are BS_l, BS_r.
 The output of an oscillator is x(M_l) - x(M_r) (ch. 10.1). See docs/oscillators.md.
 """
+
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -17,14 +19,14 @@ LeakyNetwork = _core.LeakyNetwork
 _o8 = _core.oscillator8
 GENES = _o8.GENES
 MOTOR_LEFT, MOTOR_RIGHT = _o8.MOTOR_LEFT, _o8.MOTOR_RIGHT
-EVAL_DURATION = 12.0      # s, one evaluation run (ch. 9.2.3)
-TRANSIENT = 6.0           # s ignored before measuring: the first half of an evaluation run
-MIN_SWING = 1e-3          # smallest output swing counted as an optimum
-MIN_AMPLITUDE = 5e-3      # below this half peak-to-peak the network is called quiet
-SWEEP_STEP = 0.1          # drive step of the ch. 9.2.3 search
-SWEEP_MAX = 3.0           # the upward search stops here even if the network still oscillates
-SWEEP_CHUNK = 8           # levels per direction run side by side in one batch
-MIN_FREQUENCY = 0.8       # Hz, the min_freq >= 0.8 of Table 9.2
+EVAL_DURATION = 12.0  # s, one evaluation run (ch. 9.2.3)
+TRANSIENT = 6.0  # s ignored before measuring: the first half of an evaluation run
+MIN_SWING = 1e-3  # smallest output swing counted as an optimum
+MIN_AMPLITUDE = 5e-3  # below this half peak-to-peak the network is called quiet
+SWEEP_STEP = 0.1  # drive step of the ch. 9.2.3 search
+SWEEP_MAX = 3.0  # the upward search stops here even if the network still oscillates
+SWEEP_CHUNK = 8  # levels per direction run side by side in one batch
+MIN_FREQUENCY = 0.8  # Hz, the min_freq >= 0.8 of Table 9.2
 
 
 def decode(genes) -> LeakyNetwork:
@@ -35,8 +37,9 @@ def decode(genes) -> LeakyNetwork:
 def genome(**operators) -> RealGenome:
     """The 43-gene genome of ch. 9.2.3 with the operators of Table 9.1 (override with keyword arguments
     of RealGenome: p_crossover, p_mutation, p_prune, sigma). Only the 24 internal weights are prunable."""
-    return RealGenome(_o8.lower_bounds(), _o8.upper_bounds(), decoder=decode,
-                      prunable=np.array(_o8.weight_genes()), **operators)
+    return RealGenome(
+        _o8.lower_bounds(), _o8.upper_bounds(), decoder=decode, prunable=np.array(_o8.weight_genes()), **operators
+    )
 
 
 def thesis_genes() -> np.ndarray:
@@ -62,12 +65,13 @@ def connection_count(network: LeakyNetwork) -> int:
 @dataclass(frozen=True)
 class Oscillation:
     """What one run of an oscillator shows (after the transient, except `optima`)."""
+
     oscillating: bool
-    frequency: float      # Hz, 0 when quiet
-    amplitude: float      # mean half peak-to-peak of x(M_l) - x(M_r) per cycle
-    period_sd: float      # SD of the periods relative to their mean (dimensionless)
-    phase: float          # left-to-right lag as a fraction of the cycle (0.5: anti-phase); nan when quiet
-    optima: int           # local extrema of the output over the whole run (swings > MIN_SWING)
+    frequency: float  # Hz, 0 when quiet
+    amplitude: float  # mean half peak-to-peak of x(M_l) - x(M_r) per cycle
+    period_sd: float  # SD of the periods relative to their mean (dimensionless)
+    phase: float  # left-to-right lag as a fraction of the cycle (0.5: anti-phase); nan when quiet
+    optima: int  # local extrema of the output over the whole run (swings > MIN_SWING)
 
 
 def _optima(y: np.ndarray) -> int:
@@ -103,13 +107,18 @@ def _measure(y_all: np.ndarray, dt: float, transient: float):
         return quiet, keep, t
     periods = np.diff(ups)
     cycle = np.searchsorted(t, ups)
-    amps = np.array([np.ptp(y[a:b]) / 2 for a, b in zip(cycle[:-1], cycle[1:])])
+    amps = np.array([np.ptp(y[a:b]) / 2 for a, b in itertools.pairwise(cycle)])
     # A damped oscillation still crosses its mean: require a sustained amplitude.
     if amps[-1] < MIN_AMPLITUDE or amps[-1] < 0.8 * amps[0]:
         return quiet, keep, t
     mean_period = periods.mean()
-    return (Oscillation(True, float(1.0 / mean_period), float(amps.mean()), float(periods.std() / mean_period),
-                        np.nan, optima), keep, t)
+    return (
+        Oscillation(
+            True, float(1.0 / mean_period), float(amps.mean()), float(periods.std() / mean_period), np.nan, optima
+        ),
+        keep,
+        t,
+    )
 
 
 def analyse_output(output: np.ndarray, dt: float, transient: float = TRANSIENT) -> Oscillation:
@@ -142,8 +151,9 @@ def analyse(activity: np.ndarray, dt: float, transient: float = TRANSIENT) -> Os
     return Oscillation(True, o.frequency, o.amplitude, o.period_sd, phase, o.optima)
 
 
-def run(network: LeakyNetwork, drive, duration: float = EVAL_DURATION, dt: float = LeakyNetwork.default_dt,
-        seed: int = 1) -> Oscillation:
+def run(
+    network: LeakyNetwork, drive, duration: float = EVAL_DURATION, dt: float = LeakyNetwork.default_dt, seed: int = 1
+) -> Oscillation:
     """Simulate from a small seeded asymmetry and analyse (phase included)."""
     _check(network)
     return analyse(network.simulate(drive, duration, dt=dt, seed=seed), dt)
@@ -152,6 +162,7 @@ def run(network: LeakyNetwork, drive, duration: float = EVAL_DURATION, dt: float
 @dataclass(frozen=True)
 class Sweep:
     """Frequency and amplitude against the tonic drive (0 where the network is quiet), drive ascending."""
+
     drive: np.ndarray
     frequency: np.ndarray
     amplitude: np.ndarray
@@ -185,8 +196,13 @@ def _outputs(network, levels, duration, dt, seed) -> list[Oscillation]:
     return [analyse_output(y[:, k], dt) for k in range(y.shape[1])]
 
 
-def drive_sweep(network: LeakyNetwork, levels=None, duration: float = EVAL_DURATION,
-                dt: float = LeakyNetwork.default_dt, seed: int = 1) -> Sweep:
+def drive_sweep(
+    network: LeakyNetwork,
+    levels=None,
+    duration: float = EVAL_DURATION,
+    dt: float = LeakyNetwork.default_dt,
+    seed: int = 1,
+) -> Sweep:
     """Frequency and amplitude of the output at several drive levels (the same level on BS_l and BS_r).
 
     levels=None runs the search of ch. 9.2.3: start at 1; if it oscillates, lower by 0.1 until the
@@ -207,21 +223,22 @@ def drive_sweep(network: LeakyNetwork, levels=None, duration: float = EVAL_DURAT
                 found = _outputs(network, [v for c in chunks for v in c], duration, dt, seed)
                 still = []
                 for direction, chunk in zip(searching, chunks):
-                    measured, found = found[:len(chunk)], found[len(chunk):]
+                    measured, found = found[: len(chunk)], found[len(chunk) :]
                     for level, o in zip(chunk, measured):
                         results[level] = o
                         if not o.oscillating:
                             break
                     else:
                         if len(direction) > len(chunk):
-                            still.append(direction[len(chunk):])
+                            still.append(direction[len(chunk) :])
                 searching = still
     else:
         levels = np.unique(np.round(np.asarray(levels, dtype=float).ravel(), 10))
         results = dict(zip(levels.tolist(), _outputs(network, levels, duration, dt, seed)))
     drive = np.array(sorted(results))
-    return Sweep(drive, np.array([results[d].frequency for d in drive]),
-                 np.array([results[d].amplitude for d in drive]))
+    return Sweep(
+        drive, np.array([results[d].frequency for d in drive]), np.array([results[d].amplitude for d in drive])
+    )
 
 
 def _linear(value: float, bad: float, good: float) -> float:
@@ -242,8 +259,7 @@ class FitnessFactors:
 
     @property
     def total(self) -> float:
-        return (self.nb_connect * self.oscil * self.regularity * self.oscil_phase * self.freq_range
-                * self.ampl)
+        return self.nb_connect * self.oscil * self.regularity * self.oscil_phase * self.freq_range * self.ampl
 
 
 def fitness_factors(network: LeakyNetwork) -> FitnessFactors:

@@ -3,6 +3,7 @@
 A Robot pickles, compares by value and round-trips through JSON; it holds no simulation state
 (that lives in the C++ World for one episode). Face numbering follows thesis Fig. 11.2.
 """
+
 from __future__ import annotations
 
 import copy
@@ -72,31 +73,43 @@ class Robot:
     links: list = field(default_factory=list)  # oscillator couplings (pairs of actuated-joint indices)
 
     # --- building ------------------------------------------------------------------------------------
-    def add_module(self, position=(0, 0, 0), orientation=(1, 0, 0, 0), velocity=(0, 0, 0),
-                   angular_velocity=(0, 0, 0), mass=None, side=DEFAULT_SIDE, external_force=(0, 0, 0),
-                   external_torque=(0, 0, 0)) -> int:
+    def add_module(
+        self,
+        position=(0, 0, 0),
+        orientation=(1, 0, 0, 0),
+        velocity=(0, 0, 0),
+        angular_velocity=(0, 0, 0),
+        mass=None,
+        side=DEFAULT_SIDE,
+        external_force=(0, 0, 0),
+        external_torque=(0, 0, 0),
+    ) -> int:
         """Add a free module; returns its index."""
         i = len(self.modules)
         b = _core.BOUNDS
         if mass is not None and not (is_real(mass) and b["min_mass"] <= mass <= b["max_mass"]):
-            raise ValueError(f"module {i}: mass must be None or in [{b['min_mass']:g}, {b['max_mass']:g}] kg, "
-                             f"got {mass!r}")
+            raise ValueError(
+                f"module {i}: mass must be None or in [{b['min_mass']:g}, {b['max_mass']:g}] kg, got {mass!r}"
+            )
         if not (is_real(side) and b["min_side"] <= side <= b["max_side"]):
             raise ValueError(f"module {i}: side must be in [{b['min_side']:g}, {b['max_side']:g}] m, got {side!r}")
-        self.modules.append(Module(
-            position=_vec(position, 3, f"module {i}: position"),
-            orientation=_unit_quaternion(orientation, f"module {i}: orientation"),
-            velocity=_vec(velocity, 3, f"module {i}: velocity"),
-            angular_velocity=_vec(angular_velocity, 3, f"module {i}: angular_velocity"),
-            mass=None if mass is None else float(mass),
-            side=float(side),
-            external_force=_vec(external_force, 3, f"module {i}: external_force"),
-            external_torque=_vec(external_torque, 3, f"module {i}: external_torque"),
-        ))
+        self.modules.append(
+            Module(
+                position=_vec(position, 3, f"module {i}: position"),
+                orientation=_unit_quaternion(orientation, f"module {i}: orientation"),
+                velocity=_vec(velocity, 3, f"module {i}: velocity"),
+                angular_velocity=_vec(angular_velocity, 3, f"module {i}: angular_velocity"),
+                mass=None if mass is None else float(mass),
+                side=float(side),
+                external_force=_vec(external_force, 3, f"module {i}: external_force"),
+                external_torque=_vec(external_torque, 3, f"module {i}: external_torque"),
+            )
+        )
         return i
 
-    def attach(self, parent: int, parent_face: int, child: int, child_face: int = 0, offset: float = 0.0,
-               actuated: bool = True) -> int:
+    def attach(
+        self, parent: int, parent_face: int, child: int, child_face: int = 0, offset: float = 0.0, actuated: bool = True
+    ) -> int:
         """Dock `child` to `parent`, moving the child so that the two faces meet; returns the joint index.
 
         The child takes the parent's orientation, turned by the shortest rotation that makes its face
@@ -125,8 +138,9 @@ class Robot:
         self.joints.append(Joint(parent, parent_face, child, child_face, float(offset), bool(actuated)))
         return len(self.joints) - 1
 
-    def grow(self, parent: int, parent_face: int, offset: float = 0.0, actuated: bool = True,
-             child_face: int = 0, **module) -> int:
+    def grow(
+        self, parent: int, parent_face: int, offset: float = 0.0, actuated: bool = True, child_face: int = 0, **module
+    ) -> int:
         """Add a new module docked by its face `child_face` (0, as in the thesis) to `parent`; returns it."""
         child = self.add_module(**module)
         try:
@@ -136,13 +150,13 @@ class Robot:
             raise
         return child
 
-    def with_controller(self, controller) -> "Robot":
+    def with_controller(self, controller) -> Robot:
         """A copy of this robot driven by `controller`."""
         r = self.copy()
         r.controller = controller
         return r
 
-    def copy(self) -> "Robot":
+    def copy(self) -> Robot:
         return copy.deepcopy(self)
 
     # --- queries -------------------------------------------------------------------------------------
@@ -212,8 +226,9 @@ class Robot:
             pairs = self.overlaps(settings)
             if pairs:
                 a, b = pairs[0]
-                raise ValueError(f"modules {a} and {b} overlap (stacked at the same place); "
-                                 f"{len(pairs)} overlapping pair(s) in all")
+                raise ValueError(
+                    f"modules {a} and {b} overlap (stacked at the same place); {len(pairs)} overlapping pair(s) in all"
+                )
 
     def _check_faces_meet(self, k, j):
         p, c = self.modules[j.parent], self.modules[j.child]
@@ -223,8 +238,10 @@ class Robot:
         cc = np.asarray(c.position) + nc * c.side / 2
         tol = 0.01 * min(p.side, c.side)
         if np.linalg.norm(cp - cc) > tol or np_ @ nc > -0.9999:
-            raise ValueError(f"joint {k}: module {j.parent} face {j.parent_face} and module {j.child} "
-                             f"face {j.child_face} do not meet")
+            raise ValueError(
+                f"joint {k}: module {j.parent} face {j.parent_face} and module {j.child} "
+                f"face {j.child_face} do not meet"
+            )
 
     def overlaps(self, settings=None) -> list[tuple[int, int]]:
         """Pairs of modules whose collision shapes interpenetrate (docked pairs excepted)."""
@@ -245,11 +262,11 @@ class Robot:
         }
 
     @classmethod
-    def from_dict(cls, d: dict, name: str = "<dict>") -> "Robot":
+    def from_dict(cls, d: dict, name: str = "<dict>") -> Robot:
         check_robot_dict(d, name)
         r = cls()
         try:
-            for i, m in enumerate(d["modules"]):
+            for m in d["modules"]:
                 r.add_module(**m)
             r.joints = [Joint(**j) for j in d["joints"]]
             r.controller = controller_from_dict(d.get("controller"))
@@ -262,7 +279,7 @@ class Robot:
         return json.dumps(self.to_dict(), indent=1)
 
     @classmethod
-    def from_json(cls, text: str, name: str = "<json>") -> "Robot":
+    def from_json(cls, text: str, name: str = "<json>") -> Robot:
         try:
             d = json.loads(text)
         except json.JSONDecodeError as e:
@@ -282,7 +299,7 @@ class Robot:
         return write_text_atomic(path, dumps_structure(self))
 
     @classmethod
-    def load(cls, path, settings=None) -> "Robot":
+    def load(cls, path, settings=None) -> Robot:
         """Read a robot from JSON (.json) or the thesis's structure format, and validate it."""
         path = Path(path)
         text = read_text(path, "robot file")

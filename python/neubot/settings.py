@@ -8,6 +8,7 @@ Settings files use the thesis grammar (Table A.1)::
 Other lines are ignored. Names may be the thesis's (``c_D``, ``Neubot_MU``, ``jointForceLimit``, ...) or
 the field names of :class:`Settings`; unknown names are reported with a warning naming file and line.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -53,8 +54,9 @@ class Settings:
     module_bounce: float = _physics("module_bounce", "Neubot_EPSN", "bounce constant")
     module_cfm: float = _physics("module_cfm", "Neubot_CFM", "CFM of module contacts")
     module_erp: float = _physics("module_erp", "Neubot_ERP", "ERP of module contacts")
-    joint_force_limit: float = _physics("joint_force_limit", "jointForceLimit",
-                                        "a joint breaks above this constraint force [N]")
+    joint_force_limit: float = _physics(
+        "joint_force_limit", "jointForceLimit", "a joint breaks above this constraint force [N]"
+    )
     world_cfm: float = _physics("world_cfm", "World_CFM", "global CFM")
     world_erp: float = _physics("world_erp", "World_ERP", "global ERP")
     # Motors (ch. 6.6)
@@ -74,13 +76,14 @@ class Settings:
     module_mass: float | None = _f(None, None, "mass of modules that set none [kg]; None: neutral, rho * side^3")
     seabed: bool = _physics("seabed", None, "simulate a horizontal seabed plane")
     seabed_z: float = _physics("seabed_z", None, "height of the seabed [m]; robots start above it")
-    surface_z: float = _physics("surface_z", None,
-                                "height of the water surface, read by the depth sensor [m]")
-    max_angular_speed: float = _physics("max_angular_speed", None,
-                                        "guard of ch. 11.3: a faster module ends the episode [rad/s]")
+    surface_z: float = _physics("surface_z", None, "height of the water surface, read by the depth sensor [m]")
+    max_angular_speed: float = _physics(
+        "max_angular_speed", None, "guard of ch. 11.3: a faster module ends the episode [rad/s]"
+    )
     guard_interval: float = _physics("guard_interval", None, "how often the angular-speed guard looks [s]")
-    box_ratio: float = _physics("box_ratio", None,
-                                "cross-section of each of the three collision boxes / side (ch. 6.2)")
+    box_ratio: float = _physics(
+        "box_ratio", None, "cross-section of each of the three collision boxes / side (ch. 6.2)"
+    )
     shape: str = _f("", "shape", "Wavefront .obj file for the collision shape; empty: three boxes")
 
     def __post_init__(self):
@@ -98,17 +101,21 @@ class Settings:
                 raise ValueError(f"Settings.{f.name} must be {what}, got {getattr(self, f.name)!r}")
         b = _core.BOUNDS
         if self.module_mass is not None and not b["min_mass"] <= self.module_mass <= b["max_mass"]:
-            raise ValueError(f"Settings.module_mass must be None or in [{b['min_mass']:g}, {b['max_mass']:g}] kg, "
-                             f"got {self.module_mass!r}")
+            raise ValueError(
+                f"Settings.module_mass must be None or in [{b['min_mass']:g}, {b['max_mass']:g}] kg, "
+                f"got {self.module_mass!r}"
+            )
         for name, lo in (("max_depth", 1), ("max_modules", 1), ("init_modules", 1)):
             if getattr(self, name) < lo:
                 raise ValueError(f"Settings.{name} must be at least {lo}, got {getattr(self, name)!r}")
         if self.init_modules > self.max_modules:
-            raise ValueError(f"Settings.init_modules ({self.init_modules}) must not exceed max_modules "
-                             f"({self.max_modules})")
+            raise ValueError(
+                f"Settings.init_modules ({self.init_modules}) must not exceed max_modules ({self.max_modules})"
+            )
         if self.type_osc not in (2, 3):
-            raise ValueError(f"Settings.type_osc must be 2 (oscillators) or 3 (continuous rotation), got "
-                             f"{self.type_osc!r}")
+            raise ValueError(
+                f"Settings.type_osc must be 2 (oscillators) or 3 (continuous rotation), got {self.type_osc!r}"
+            )
         for name in ("p_magnet", "rot_vel"):
             if not (math.isfinite(getattr(self, name)) and getattr(self, name) >= 0):
                 raise ValueError(f"Settings.{name} must be a finite number >= 0, got {getattr(self, name)!r}")
@@ -125,12 +132,12 @@ class Settings:
         """Mass of a module of this side that sets none: module_mass, or neutral buoyancy."""
         return self.module_mass if self.module_mass is not None else self.rho * side**3
 
-    def replace(self, **changes) -> "Settings":
+    def replace(self, **changes) -> Settings:
         return dataclasses.replace(self, **changes)
 
     # --- files (thesis Table A.1) ------------------------------------------------------------------
     @classmethod
-    def load(cls, path) -> "Settings":
+    def load(cls, path) -> Settings:
         path = Path(path)
         settings = cls.parse(read_text(path, "settings file"), name=str(path))
         if settings.shape and not Path(settings.shape).is_absolute():  # relative to the settings file
@@ -138,7 +145,7 @@ class Settings:
         return settings
 
     @classmethod
-    def parse(cls, text: str, name: str = "<settings>") -> "Settings":
+    def parse(cls, text: str, name: str = "<settings>") -> Settings:
         fields = {f.name: f for f in dataclasses.fields(cls)}
         by_thesis = {f.metadata["thesis"]: f.name for f in fields.values() if f.metadata["thesis"]}
         values, lines = {}, {}

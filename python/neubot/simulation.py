@@ -3,12 +3,12 @@
 simulate() converts the plain-data Robot and Settings into the C++ spec, runs the whole episode in C++
 with the GIL released, and wraps the arrays. simulate_many() runs independent episodes on C++ threads.
 """
+
 from __future__ import annotations
 
 import math
 import os
 from functools import lru_cache
-
 
 from . import _core
 from .settings import Settings
@@ -40,7 +40,7 @@ def episode_spec(robot, settings=None, duration=30.0, sample_every=1.0):
     spec.settings = settings.physics_spec()
     rs = _core.RobotSpec()
     modules = []
-    for i, m in enumerate(robot.modules):
+    for m in robot.modules:
         ms = _core.ModuleSpec()
         ms.position, ms.orientation = m.position, m.orientation
         ms.velocity, ms.angular_velocity = m.velocity, m.angular_velocity
@@ -75,8 +75,10 @@ def _check_robot(robot, settings):
         for i, m in enumerate(robot.modules):
             lowest = m.position[2] - m.side * math.sqrt(3) / 2
             if lowest < settings.seabed_z:
-                raise ValueError(f"module {i} starts below the seabed (z = {m.position[2]:g} m, seabed at "
-                                 f"{settings.seabed_z:g} m): move the robot up or lower Settings.seabed_z")
+                raise ValueError(
+                    f"module {i} starts below the seabed (z = {m.position[2]:g} m, seabed at "
+                    f"{settings.seabed_z:g} m): move the robot up or lower Settings.seabed_z"
+                )
 
 
 def _trajectory(result, robot, settings) -> Trajectory:
@@ -84,7 +86,10 @@ def _trajectory(result, robot, settings) -> Trajectory:
         **{name: getattr(result, name) for name in ARRAYS},
         sensors={name: getattr(result, name) for name in SENSORS},
         events=tuple(Event(e.t, e.kind, e.joint, e.detail) for e in result.events),
-        status=result.status, steps=result.steps, robot=robot, settings=settings,
+        status=result.status,
+        steps=result.steps,
+        robot=robot,
+        settings=settings,
     )
 
 
@@ -98,8 +103,9 @@ def simulate(robot, settings=None, duration: float = 30.0, sample_every: float =
     return _trajectory(_core.run_episode(episode_spec(robot, settings, duration, sample_every)), robot, settings)
 
 
-def simulate_many(robots, settings=None, duration: float = 30.0, sample_every: float = 1.0,
-                  threads: int | None = None) -> list[Trajectory]:
+def simulate_many(
+    robots, settings=None, duration: float = 30.0, sample_every: float = 1.0, threads: int | None = None
+) -> list[Trajectory]:
     """Simulate independent robots on `threads` C++ threads (default: all cores). Results in input order,
     bit-identical to simulate() on each."""
     settings = settings if settings is not None else Settings()

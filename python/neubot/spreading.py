@@ -9,6 +9,7 @@ The 8-neuron oscillator is left-right symmetric, so a connection is a mirrored p
 right copies): the thesis counts 8 connections for the Table 9.3 network and gives each one range gene
 per oscillator (ch. 10.3); both synapses of a pair spread over the same range.
 """
+
 from __future__ import annotations
 
 from collections import deque
@@ -49,8 +50,10 @@ def check_links(n_oscillators: int, links) -> None:
             raise ValueError(f"link {tuple(link)!r} must be a pair of oscillator indices (integers)")
         a, b = link
         if not (0 <= a < n_oscillators and 0 <= b < n_oscillators) or a == b:
-            raise ValueError(f"link ({a}, {b}) does not join two of the {n_oscillators} oscillators "
-                             "(one per actuated joint, in joint order)")
+            raise ValueError(
+                f"link ({a}, {b}) does not join two of the {n_oscillators} oscillators "
+                "(one per actuated joint, in joint order)"
+            )
 
 
 def link_distances(n_oscillators: int, links) -> np.ndarray:

@@ -27,6 +27,7 @@ What the store promises, and how:
                   written before these checks (neubot 0.1) are upgraded when opened to write; their old
                   rows have no checksum and are not checked.
 """
+
 from __future__ import annotations
 
 import fcntl
@@ -80,8 +81,15 @@ def _individual(row, fitness: float, genes_from_json) -> dict:
 
     _, generation, genes, _, status, speed, modules, parents, ops = row
     outcome = Outcome(fitness, status, math.nan if speed is None else speed, modules or 0)
-    return {"genes": genes_from_json(genes), "fitness": fitness, "id": row[0], "generation": generation,
-            "parents": tuple(json.loads(parents)), "ops": tuple(json.loads(ops)), "outcome": outcome}
+    return {
+        "genes": genes_from_json(genes),
+        "fitness": fitness,
+        "id": row[0],
+        "generation": generation,
+        "parents": tuple(json.loads(parents)),
+        "ops": tuple(json.loads(ops)),
+        "outcome": outcome,
+    }
 
 
 def _checksum(generation, best, mean, rng: str, population: bytes, individuals) -> str:
@@ -101,8 +109,9 @@ def _take_lock(path: Path) -> int:
     except BlockingIOError:
         other = os.pread(fd, 32, 0).decode(errors="replace").strip() or "unknown"
         os.close(fd)
-        raise StoreError(f"{path}: another process (pid {other}) is writing this run store; wait for it to "
-                         "end, or use another file") from None
+        raise StoreError(
+            f"{path}: another process (pid {other}) is writing this run store; wait for it to end, or use another file"
+        ) from None
     os.ftruncate(fd, 0)
     os.pwrite(fd, str(os.getpid()).encode(), 0)
     return fd
@@ -184,15 +193,18 @@ class RunStore:
             problems = self._db.execute("PRAGMA quick_check").fetchall()
             if problems != [("ok",)]:
                 raise StoreError(f"{self.path}: damaged SQLite file ({problems[0][0]})")
-            rows = self._db.execute("SELECT generation, best, mean, rng, population, checksum FROM generations "
-                                    "ORDER BY generation").fetchall()
+            rows = self._db.execute(
+                "SELECT generation, best, mean, rng, population, checksum FROM generations ORDER BY generation"
+            ).fetchall()
             for generation, best, mean, rng, population, checksum in rows:
-                individuals = self._db.execute(f"SELECT {_COLUMNS} FROM individuals WHERE generation = ? "
-                                               "ORDER BY id", (generation,)).fetchall()
-                if checksum is not None and checksum != _checksum(generation, best, mean, rng, population,
-                                                                   individuals):
-                    raise StoreError(f"{self.path}: generation {generation} does not match its checksum "
-                                     "(the file was changed after it was written)")
+                individuals = self._db.execute(
+                    f"SELECT {_COLUMNS} FROM individuals WHERE generation = ? ORDER BY id", (generation,)
+                ).fetchall()
+                if checksum is not None and checksum != _checksum(generation, best, mean, rng, population, individuals):
+                    raise StoreError(
+                        f"{self.path}: generation {generation} does not match its checksum "
+                        "(the file was changed after it was written)"
+                    )
         except sqlite3.DatabaseError as e:
             raise StoreError(f"{self.path}: damaged SQLite file ({e})") from None
 
@@ -202,8 +214,10 @@ class RunStore:
 
     def holds(self, generation: int) -> bool:
         """Whether `generation` was committed here (False once the store is closed: nothing more commits)."""
-        return self._db is not None and self._db.execute(
-            "SELECT 1 FROM generations WHERE generation = ?", (generation,)).fetchone() is not None
+        return (
+            self._db is not None
+            and self._db.execute("SELECT 1 FROM generations WHERE generation = ?", (generation,)).fetchone() is not None
+        )
 
     def evaluations(self) -> int:
         """How many individuals were evaluated (the next id)."""
@@ -216,8 +230,10 @@ class RunStore:
             try:
                 rows.append((k, pickle.dumps(v)))
             except (pickle.PicklingError, AttributeError, TypeError) as e:
-                raise TypeError(f"{self.path}: the run's {k} cannot be stored ({e}); define it at module level "
-                                "(not as a lambda or a local function), or run the GA without a store") from None
+                raise TypeError(
+                    f"{self.path}: the run's {k} cannot be stored ({e}); define it at module level "
+                    "(not as a lambda or a local function), or run the GA without a store"
+                ) from None
         db = self._writable()
         with db:
             db.executemany("INSERT OR REPLACE INTO setup VALUES (?, ?)", rows)
@@ -228,30 +244,45 @@ class RunStore:
             try:
                 setup[k] = pickle.loads(v)
             except Exception as e:
-                raise StoreError(f"{self.path}: the run's {k} cannot be loaded ({type(e).__name__}: {e}); it "
-                                 "must be importable here as where the run started (a module-level function "
-                                 "of an importable module)") from None
+                raise StoreError(
+                    f"{self.path}: the run's {k} cannot be loaded ({type(e).__name__}: {e}); it "
+                    "must be importable here as where the run started (a module-level function "
+                    "of an importable module)"
+                ) from None
         if "genome" not in setup:
             raise StoreError(f"{self.path}: holds no run (no GA was started in it)")
         return setup
 
-    def save_generation(self, generation: int, best: float, mean: float, rng_state: dict, population,
-                        individuals=()) -> None:
+    def save_generation(
+        self, generation: int, best: float, mean: float, rng_state: dict, population, individuals=()
+    ) -> None:
         """One transaction: the generation, its population as (id, fitness) pairs (best first), and the
         individuals (Individual, genes as JSON) it evaluated."""
         rows = []
         for ind, genes_json in individuals:
             o = ind.outcome
-            rows.append((ind.id, ind.generation, genes_json, _real(ind.fitness), o.status if o else None,
-                         _real(o.speed) if o else None, o.modules if o else None, json.dumps(list(ind.parents)),
-                         json.dumps(list(ind.ops))))
+            rows.append(
+                (
+                    ind.id,
+                    ind.generation,
+                    genes_json,
+                    _real(ind.fitness),
+                    o.status if o else None,
+                    _real(o.speed) if o else None,
+                    o.modules if o else None,
+                    json.dumps(list(ind.parents)),
+                    json.dumps(list(ind.ops)),
+                )
+            )
         ids, fitness = zip(*population) if population else ((), ())
         rng, blob = json.dumps(rng_state), pickle.dumps({"ids": list(ids), "fitness": list(fitness)})
         checksum = _checksum(generation, best, mean, rng, blob, sorted(rows))
         db = self._writable()
         with db:
-            db.execute("INSERT OR REPLACE INTO generations VALUES (?, ?, ?, ?, ?, ?)",
-                       (generation, best, mean, rng, blob, checksum))
+            db.execute(
+                "INSERT OR REPLACE INTO generations VALUES (?, ?, ?, ?, ?, ?)",
+                (generation, best, mean, rng, blob, checksum),
+            )
             db.executemany("INSERT OR REPLACE INTO individuals VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)", rows)
 
     def history(self) -> tuple[list[float], list[float]]:
@@ -261,19 +292,25 @@ class RunStore:
     def last_generation(self, genes_from_json=json.loads) -> tuple[int, dict, list[dict]]:
         """(generation, random state, population as dicts of Individual fields), the genes read back
         with genes_from_json (the genome's from_json)."""
-        row = self._db.execute("SELECT generation, rng, population FROM generations "
-                               "ORDER BY generation DESC LIMIT 1").fetchone()
+        row = self._db.execute(
+            "SELECT generation, rng, population FROM generations ORDER BY generation DESC LIMIT 1"
+        ).fetchone()
         if row is None:
             raise ValueError(f"{self.path}: the store holds no generation yet")
         saved = pickle.loads(row[2])
         if isinstance(saved, dict):  # ids and exact fitnesses; each individual's row holds the rest
-            rows = {r[0]: r for r in self._db.execute(
-                f"SELECT {_COLUMNS} FROM individuals WHERE id IN ({','.join('?' * len(saved['ids']))})",
-                saved["ids"])}
+            rows = {
+                r[0]: r
+                for r in self._db.execute(
+                    f"SELECT {_COLUMNS} FROM individuals WHERE id IN ({','.join('?' * len(saved['ids']))})",
+                    saved["ids"],
+                )
+            }
             missing = [i for i in saved["ids"] if i not in rows]
             if missing:
-                raise StoreError(f"{self.path}: generation {row[0]} names individuals {missing[:5]} that are "
-                                 "not stored")
+                raise StoreError(
+                    f"{self.path}: generation {row[0]} names individuals {missing[:5]} that are not stored"
+                )
             population = [_individual(rows[i], f, genes_from_json) for i, f in zip(saved["ids"], saved["fitness"])]
         else:  # earlier stores held whole individuals, or (genes, fitness) pairs (neubot 0.1)
             population = [p if isinstance(p, dict) else {"genes": p[0], "fitness": p[1]} for p in saved]

@@ -12,6 +12,7 @@ follows). The thesis shows these robots only in pictures; the text fixes what is
   spiral   a snake twisted by a constant angular offset at every joint (Fig. 10.7).
 Where the pictures hold details the text does not, the choice is written at the builder.
 """
+
 from __future__ import annotations
 
 import numpy as np

@@ -1,9 +1,10 @@
 """What one episode recorded: NumPy arrays sampled every `sample_every` seconds, events and a status."""
+
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
 import json
 import os
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import NamedTuple
 
@@ -19,9 +20,9 @@ ARRAYS = tuple(name for name in _core.EpisodeResult.arrays if name not in SENSOR
 
 
 class Event(NamedTuple):
-    t: float       # simulated time [s]
-    kind: str      # "joint_broken", "nan", "unstable", "ode_error"
-    joint: int     # joint index, or -1
+    t: float  # simulated time [s]
+    kind: str  # "joint_broken", "nan", "unstable", "ode_error"
+    joint: int  # joint index, or -1
     detail: str
 
 
@@ -52,11 +53,12 @@ class Trajectory:
     robot: object = field(default=None, repr=False)
     settings: object = field(default=None, repr=False)
 
-    def after(self, start: float) -> "Trajectory":
+    def after(self, start: float) -> Trajectory:
         """The samples from time `start` on (e.g. to leave out the thesis's 5 s of stabilisation, ch. 11.3)."""
         keep = self.t >= start - 1e-9
-        return replace(self, **{k: getattr(self, k)[keep] for k in ARRAYS},
-                       sensors={k: v[keep] for k, v in self.sensors.items()})
+        return replace(
+            self, **{k: getattr(self, k)[keep] for k in ARRAYS}, sensors={k: v[keep] for k, v in self.sensors.items()}
+        )
 
     @property
     def ok(self) -> bool:
@@ -85,10 +87,16 @@ class Trajectory:
         arrays = {k: getattr(self, k) for k in ARRAYS}
         arrays.update({f"sensor_{k}": v for k, v in self.sensors.items()})
         arrays["events"] = np.array([json.dumps(e._asdict()) for e in self.events], dtype=str)
-        arrays["meta"] = np.array(json.dumps({
-            "status": self.status, "steps": self.steps,
-            "robot": None if self.robot is None else self.robot.to_dict(),
-            "settings": None if self.settings is None else self.settings.dumps()}))
+        arrays["meta"] = np.array(
+            json.dumps(
+                {
+                    "status": self.status,
+                    "steps": self.steps,
+                    "robot": None if self.robot is None else self.robot.to_dict(),
+                    "settings": None if self.settings is None else self.settings.dumps(),
+                }
+            )
+        )
         tmp = path.with_name(f".{path.name}.tmp")
         with open(tmp, "wb") as f:
             np.savez_compressed(f, **arrays)
@@ -96,22 +104,27 @@ class Trajectory:
         return path
 
     @classmethod
-    def load(cls, path) -> "Trajectory":
+    def load(cls, path) -> Trajectory:
         from .robot import Robot
         from .settings import Settings
 
         with np.load(path, allow_pickle=False) as z:
             meta = json.loads(str(z["meta"]))
-            return cls(**{k: z[k] for k in ARRAYS},
-                       sensors={k[len("sensor_"):]: z[k] for k in z.files if k.startswith("sensor_")},
-                       events=tuple(Event(**json.loads(e)) for e in z["events"]),
-                       status=meta["status"], steps=meta["steps"],
-                       robot=None if meta["robot"] is None else Robot.from_dict(meta["robot"], str(path)),
-                       settings=None if meta["settings"] is None else Settings.parse(meta["settings"], str(path)))
+            return cls(
+                **{k: z[k] for k in ARRAYS},
+                sensors={k[len("sensor_") :]: z[k] for k in z.files if k.startswith("sensor_")},
+                events=tuple(Event(**json.loads(e)) for e in z["events"]),
+                status=meta["status"],
+                steps=meta["steps"],
+                robot=None if meta["robot"] is None else Robot.from_dict(meta["robot"], str(path)),
+                settings=None if meta["settings"] is None else Settings.parse(meta["settings"], str(path)),
+            )
 
     def __repr__(self) -> str:
-        return (f"Trajectory(status={self.status!r}, samples={len(self.t)}, modules={self.positions.shape[1]}, "
-                f"duration={self.duration:g} s, speed={self.speed_m_per_min:.3g} m/min, events={len(self.events)})")
+        return (
+            f"Trajectory(status={self.status!r}, samples={len(self.t)}, modules={self.positions.shape[1]}, "
+            f"duration={self.duration:g} s, speed={self.speed_m_per_min:.3g} m/min, events={len(self.events)})"
+        )
 
     # --- viewing (neubot.viz) ---
     def show(self, **options):

@@ -11,9 +11,9 @@
 namespace neubot {
 
 struct ControllerInput {
-    double t = 0.0;                          // time at the start of the step [s]
-    double dt = 0.0;                         // step [s]
-    const std::vector<double>* angles;       // current angle of each actuated joint [rad]
+    double t = 0.0;                     // time at the start of the step [s]
+    double dt = 0.0;                    // step [s]
+    const std::vector<double>* angles;  // current angle of each actuated joint [rad]
 };
 
 class Controller {

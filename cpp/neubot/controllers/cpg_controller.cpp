@@ -23,7 +23,8 @@ Cpg build(const CpgSpec& s, int n_actuated) {
 CpgController::CpgController(const CpgSpec& spec, int n_actuated) : spec_(spec), cpg_(build(spec, n_actuated)) {}
 
 void CpgController::setpoints(const ControllerInput& in, std::vector<double>& out) {
-    for (std::size_t k = 0; k < out.size(); ++k) out[k] = spec_.gain * cpg_.output(static_cast<int>(k)) + spec_.offsets[k];
+    for (std::size_t k = 0; k < out.size(); ++k)
+        out[k] = spec_.gain * cpg_.output(static_cast<int>(k)) + spec_.offsets[k];
     cpg_.step(in.dt);
 }
 

@@ -8,8 +8,8 @@ namespace neubot {
 
 RotationController::RotationController(const ControllerSpec& spec, int n_actuated) : spec_(spec.rotation) {
     if (static_cast<int>(spec_.directions.size()) != n_actuated)
-        throw std::invalid_argument("rotation: " + std::to_string(spec_.directions.size()) +
-                                    " directions for " + std::to_string(n_actuated) + " actuated joints");
+        throw std::invalid_argument("rotation: " + std::to_string(spec_.directions.size()) + " directions for " +
+                                    std::to_string(n_actuated) + " actuated joints");
     if (!std::isfinite(spec_.speed)) throw std::invalid_argument("rotation: the speed must be finite");
     for (int k = 0; k < n_actuated; ++k) {
         const int d = spec_.directions[k];

@@ -26,8 +26,8 @@ public:
 
 private:
     RotationSpec spec_;
-    std::vector<int> oscillating_;          // the actuated joints the CPG drives, in joint order
-    std::unique_ptr<CpgController> cpg_;    // null when every joint rotates
+    std::vector<int> oscillating_;        // the actuated joints the CPG drives, in joint order
+    std::unique_ptr<CpgController> cpg_;  // null when every joint rotates
     std::vector<double> cpg_setpoints_;
 };
 

@@ -30,8 +30,7 @@ LeakyNetwork assemble(const LeakyNetwork& unit, int count, const std::vector<Cpg
     for (const CpgCoupling& c : couplings) {
         require(c.from_osc >= 0 && c.from_osc < count && c.to_osc >= 0 && c.to_osc < count,
                 "coupling oscillator index out of range");
-        require(c.source >= 0 && c.source < n && c.target >= 0 && c.target < n,
-                "coupling neuron index out of range");
+        require(c.source >= 0 && c.source < n && c.target >= 0 && c.target < n, "coupling neuron index out of range");
         require(std::isfinite(c.weight), "coupling weights must be finite");
         syn.push_back({c.to_osc * n + c.target, c.from_osc * n + c.source, c.weight});
     }
@@ -42,8 +41,13 @@ LeakyNetwork assemble(const LeakyNetwork& unit, int count, const std::vector<Cpg
 
 Cpg::Cpg(const LeakyNetwork& unit, int count, const std::vector<CpgCoupling>& couplings, int motor_left,
          int motor_right, double dt)
-    : net_(assemble(unit, count, couplings)), count_(count), unit_size_(unit.size()),
-      unit_drives_(unit.drive_size()), left_(motor_left), right_(motor_right), dt_(dt),
+    : net_(assemble(unit, count, couplings)),
+      count_(count),
+      unit_size_(unit.size()),
+      unit_drives_(unit.drive_size()),
+      left_(motor_left),
+      right_(motor_right),
+      dt_(dt),
       drive_(std::size_t(unit.drive_size()) * count, 0.0) {
     require(left_ >= 0 && left_ < unit_size_ && right_ >= 0 && right_ < unit_size_, "motoneuron index out of range");
     require(std::isfinite(dt_) && dt_ > 0.0, "the time step must be finite and > 0");

@@ -16,10 +16,10 @@
 namespace neubot {
 
 struct CpgCoupling {
-    int from_osc;   // oscillator holding the source neuron
-    int source;     // neuron index inside the unit (0..unit_size-1)
-    int to_osc;     // oscillator holding the target neuron
-    int target;     // neuron index inside the unit
+    int from_osc;  // oscillator holding the source neuron
+    int source;    // neuron index inside the unit (0..unit_size-1)
+    int to_osc;    // oscillator holding the target neuron
+    int target;    // neuron index inside the unit
     double weight;
 };
 
@@ -45,9 +45,9 @@ public:
     // Membrane potentials to a small seeded asymmetry (see LeakyNetwork::perturb); call before an episode.
     void reset(std::uint64_t seed);
 
-    void step(double physics_dt);           // advance by physics_dt in sub-steps of at most dt()
-    double output(int osc) const;           // x(M_l) - x(M_r) of oscillator osc
-    void outputs(double* out) const;        // all count() outputs
+    void step(double physics_dt);     // advance by physics_dt in sub-steps of at most dt()
+    double output(int osc) const;     // x(M_l) - x(M_r) of oscillator osc
+    void outputs(double* out) const;  // all count() outputs
 
 private:
     LeakyNetwork net_;

@@ -58,27 +58,27 @@ inline void derivatives8(const double* __restrict m, const double* __restrict x,
 
 }  // namespace
 
-__attribute__((target_clones("avx2", "default")))
-void sigmoid_layer(const double* m, const double* bias, double* x, int n) {
+__attribute__((target_clones("avx2", "default"))) void sigmoid_layer(const double* m, const double* bias, double* x,
+                                                                     int n) {
     if (n == 8)
         sigmoids(m, bias, x, 8);
     else
         sigmoids(m, bias, x, n);
 }
 
-__attribute__((target_clones("avx2", "default")))
-void dense_derivative(const double* m, const double* x, const double* w, const double* input,
-                      const double* inv_tau, double* dm, int n) {
+__attribute__((target_clones("avx2", "default"))) void dense_derivative(const double* m, const double* x,
+                                                                        const double* w, const double* input,
+                                                                        const double* inv_tau, double* dm, int n) {
     if (n == 8)
         derivatives8(m, x, w, input, inv_tau, dm);
     else
         derivatives(m, x, w, input, inv_tau, dm, n);
 }
 
-__attribute__((target_clones("avx2", "default")))
-void lanes_derivative(const double* __restrict m, const double* __restrict x, const int* __restrict row_start,
-                      const int* __restrict col, const double* __restrict val, const double* __restrict input,
-                      const double* __restrict inv_tau, double* __restrict dm, int n, int lanes) {
+__attribute__((target_clones("avx2", "default"))) void lanes_derivative(
+    const double* __restrict m, const double* __restrict x, const int* __restrict row_start, const int* __restrict col,
+    const double* __restrict val, const double* __restrict input, const double* __restrict inv_tau,
+    double* __restrict dm, int n, int lanes) {
     // Blocks of 8 lanes keep their sums in registers across the synapses of a row; a tail takes the rest.
     constexpr int B = 8;
     for (int i = 0; i < n; ++i) {

@@ -63,8 +63,8 @@ double LeakyBatch::rate(int neuron, int lane) const {
 
 void LeakyBatch::derivative(const double* m, double* dm) const {
     detail::sigmoid_layer(m, bias_.data(), x_.data(), n_ * lanes_);
-    detail::lanes_derivative(m, x_.data(), net_.row_start_.data(), net_.col_.data(), net_.val_.data(),
-                             input_.data(), net_.inv_tau_.data(), dm, n_, lanes_);
+    detail::lanes_derivative(m, x_.data(), net_.row_start_.data(), net_.col_.data(), net_.val_.data(), input_.data(),
+                             net_.inv_tau_.data(), dm, n_, lanes_);
 }
 
 void LeakyBatch::step(double h) {
@@ -85,8 +85,7 @@ std::vector<double> LeakyBatch::record_output(double duration, double dt, int ev
     std::vector<double> xl(lanes_), xr(lanes_);
     auto sample = [&] {
         detail::sigmoid_layer(&m_[std::size_t(left) * lanes_], &bias_[std::size_t(left) * lanes_], xl.data(), lanes_);
-        detail::sigmoid_layer(&m_[std::size_t(right) * lanes_], &bias_[std::size_t(right) * lanes_], xr.data(),
-                              lanes_);
+        detail::sigmoid_layer(&m_[std::size_t(right) * lanes_], &bias_[std::size_t(right) * lanes_], xr.data(), lanes_);
         for (int l = 0; l < lanes_; ++l) out.push_back(xl[l] - xr[l]);
     };
     sample();

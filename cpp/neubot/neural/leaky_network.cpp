@@ -23,8 +23,8 @@ bool all_finite(const std::vector<double>& v) {
 }
 
 std::vector<Synapse> from_dense(const std::vector<double>& w, std::size_t n) {
-    require(w.size() == n * n, "weights must be n x n (" + std::to_string(n) + " x " + std::to_string(n) +
-                                   "), got " + std::to_string(w.size()) + " values");
+    require(w.size() == n * n, "weights must be n x n (" + std::to_string(n) + " x " + std::to_string(n) + "), got " +
+                                   std::to_string(w.size()) + " values");
     std::vector<Synapse> s;
     for (std::size_t i = 0; i < n; ++i)
         for (std::size_t j = 0; j < n; ++j)
@@ -34,14 +34,13 @@ std::vector<Synapse> from_dense(const std::vector<double>& w, std::size_t n) {
 
 }  // namespace
 
-LeakyNetwork::LeakyNetwork(const std::vector<double>& tau, const std::vector<double>& bias, const std::vector<double>& weights,
-                           const std::vector<double>& drive_weights, int n_drive)
+LeakyNetwork::LeakyNetwork(const std::vector<double>& tau, const std::vector<double>& bias,
+                           const std::vector<double>& weights, const std::vector<double>& drive_weights, int n_drive)
     : LeakyNetwork(tau, bias, from_dense(weights, bias.size()), drive_weights, n_drive) {}
 
-LeakyNetwork::LeakyNetwork(const std::vector<double>& tau, const std::vector<double>& bias, const std::vector<Synapse>& synapses,
-                           const std::vector<double>& drive_weights, int n_drive)
-    : n_(int(tau.size())), n_drive_(n_drive), tau_(tau), bias_(bias),
-      drive_weights_(drive_weights) {
+LeakyNetwork::LeakyNetwork(const std::vector<double>& tau, const std::vector<double>& bias,
+                           const std::vector<Synapse>& synapses, const std::vector<double>& drive_weights, int n_drive)
+    : n_(int(tau.size())), n_drive_(n_drive), tau_(tau), bias_(bias), drive_weights_(drive_weights) {
     require(n_ > 0, "the network needs at least one neuron");
     require(bias_.size() == tau_.size(), "tau and bias must have the same length");
     require(n_drive_ >= 0, "the number of drive inputs must be >= 0");
@@ -66,8 +65,7 @@ LeakyNetwork::LeakyNetwork(const std::vector<double>& tau, const std::vector<dou
 void LeakyNetwork::build(const std::vector<Synapse>& synapses) {
     std::vector<double> dense(std::size_t(n_) * n_, 0.0);
     for (const Synapse& s : synapses) {
-        require(s.target >= 0 && s.target < n_ && s.source >= 0 && s.source < n_,
-                "synapse index out of range");
+        require(s.target >= 0 && s.target < n_ && s.source >= 0 && s.source < n_, "synapse index out of range");
         require(std::isfinite(s.weight), "weights must be finite");
         dense[std::size_t(s.target) * n_ + s.source] += s.weight;
     }

@@ -36,8 +36,8 @@ public:
     const std::vector<double>& tau() const { return tau_; }
     const std::vector<double>& bias() const { return bias_; }
     const std::vector<double>& drive_weights() const { return drive_weights_; }
-    std::vector<double> dense_weights() const;   // n x n row-major
-    std::vector<Synapse> synapses() const;       // non-zero weights, row by row
+    std::vector<double> dense_weights() const;  // n x n row-major
+    std::vector<Synapse> synapses() const;      // non-zero weights, row by row
     std::size_t connection_count() const { return col_.size(); }
 
     // Optional motoneuron pair (left, right) whose rate difference is the network's output; -1 when unset.
@@ -72,19 +72,19 @@ public:
 private:
     friend class LeakyBatch;
     void build(const std::vector<Synapse>& synapses);
-    void rk4(double h);                                   // step() without the floating-point mode switch
+    void rk4(double h);                                  // step() without the floating-point mode switch
     void derivative(const double* m, double* dm) const;  // uses scratch x_
     int steps_for(double duration, double dt) const;
 
     int n_, n_drive_;
     int motor_left_ = -1, motor_right_ = -1;
     std::vector<double> tau_, inv_tau_, bias_, drive_weights_;
-    std::vector<int> row_start_, col_;   // compressed rows: synapses into i are [row_start_[i], row_start_[i+1])
+    std::vector<int> row_start_, col_;  // compressed rows: synapses into i are [row_start_[i], row_start_[i+1])
     std::vector<double> val_;
-    static constexpr int kDenseLimit = 16;  // up to this size the weights are also kept dense
-    std::vector<double> w_by_column_;       // dense copy, column-major; empty for large sparse networks
-    std::vector<double> m_, input_;       // state and tonic input sum_k d_ik s_k
-    mutable std::vector<double> x_;       // scratch: firing rates of the stage being evaluated
+    static constexpr int kDenseLimit = 16;         // up to this size the weights are also kept dense
+    std::vector<double> w_by_column_;              // dense copy, column-major; empty for large sparse networks
+    std::vector<double> m_, input_;                // state and tonic input sum_k d_ik s_k
+    mutable std::vector<double> x_;                // scratch: firing rates of the stage being evaluated
     std::vector<double> k1_, k2_, k3_, k4_, tmp_;  // RK4 scratch
 };
 

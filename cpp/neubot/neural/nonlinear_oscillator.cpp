@@ -34,10 +34,9 @@ struct QuietGsl {
 
 }  // namespace
 
-NonlinearOscillators::NonlinearOscillators(double tau, double alpha, std::vector<double> energy,
-                                           std::vector<double> a, std::vector<double> b)
-    : n_(int(energy.size())), tau_(tau), alpha_(alpha), energy_(std::move(energy)), a_(std::move(a)),
-      b_(std::move(b)) {
+NonlinearOscillators::NonlinearOscillators(double tau, double alpha, std::vector<double> energy, std::vector<double> a,
+                                           std::vector<double> b)
+    : n_(int(energy.size())), tau_(tau), alpha_(alpha), energy_(std::move(energy)), a_(std::move(a)), b_(std::move(b)) {
     require(n_ > 0, "at least one oscillator is needed");
     require(std::isfinite(tau_) && tau_ > 0.0, "tau must be finite and > 0");
     require(std::isfinite(alpha_), "alpha must be finite");

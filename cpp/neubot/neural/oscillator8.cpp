@@ -82,19 +82,32 @@ std::array<double, kGenes> thesis_best_genes() {
     std::array<double, kGenes> g{};
     // Rows tau, beta, sign of Table 9.3 (columns M_l, A_l, B_l, C_l).
     const int A = type_offset(0), B = type_offset(1), C = type_offset(2);
-    g[kMotorTau] = 234.0;  g[kMotorBias] = 8.64;
-    g[A + kTypeTau] = 37.0;  g[A + kTypeBias] = 1.4;   g[A + kTypeSign] = -1.0;
-    g[B + kTypeTau] = 280.0; g[B + kTypeBias] = -10.0; g[B + kTypeSign] = 1.0;
-    g[C + kTypeTau] = 346.0; g[C + kTypeBias] = -3.07; g[C + kTypeSign] = -1.0;
+    g[kMotorTau] = 234.0;
+    g[kMotorBias] = 8.64;
+    g[A + kTypeTau] = 37.0;
+    g[A + kTypeBias] = 1.4;
+    g[A + kTypeSign] = -1.0;
+    g[B + kTypeTau] = 280.0;
+    g[B + kTypeBias] = -10.0;
+    g[B + kTypeSign] = 1.0;
+    g[C + kTypeTau] = 346.0;
+    g[C + kTypeBias] = -3.07;
+    g[C + kTypeSign] = -1.0;
     // Column A_l: rows M_l 4.4, A_l 1.4, C_l 10 (same side) and A_r 5.4 (other side).
-    g[A + kTypeSame + 0] = 4.4;  g[A + kTypeSame + 1] = 1.4;  g[A + kTypeSame + 3] = 10.0;
+    g[A + kTypeSame + 0] = 4.4;
+    g[A + kTypeSame + 1] = 1.4;
+    g[A + kTypeSame + 3] = 10.0;
     g[A + kTypeCross + 1] = 5.4;
     // Column C_l: row M_l 10 (same side) and rows M_r 1.3, A_r 9.9, C_r 10 (other side). Column B_l is empty.
     g[C + kTypeSame + 0] = 10.0;
-    g[C + kTypeCross + 0] = 1.3; g[C + kTypeCross + 1] = 9.9; g[C + kTypeCross + 3] = 10.0;
+    g[C + kTypeCross + 0] = 1.3;
+    g[C + kTypeCross + 1] = 9.9;
+    g[C + kTypeCross + 3] = 10.0;
     // Column BS_l: rows A_l 2.8, C_l 1.4 (same side) and A_r 3, C_r 10 (other side).
-    g[kDriveSame + 1] = 2.8;  g[kDriveSame + 3] = 1.4;
-    g[kDriveCross + 1] = 3.0; g[kDriveCross + 3] = 10.0;
+    g[kDriveSame + 1] = 2.8;
+    g[kDriveSame + 3] = 1.4;
+    g[kDriveCross + 1] = 3.0;
+    g[kDriveCross + 3] = 10.0;
     return g;
 }
 

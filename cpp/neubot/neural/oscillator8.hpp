@@ -17,7 +17,7 @@ namespace neubot::oscillator8 {
 
 constexpr int kNeurons = 8;
 constexpr int kGenes = 43;
-constexpr int kMotorLeft = 0;   // x(M_l) - x(M_r) is the oscillator's output
+constexpr int kMotorLeft = 0;  // x(M_l) - x(M_r) is the oscillator's output
 constexpr int kMotorRight = 4;
 
 // Gene positions.

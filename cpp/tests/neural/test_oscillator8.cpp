@@ -15,10 +15,10 @@ TEST(Oscillator8, ThesisBestHasEightInternalConnections) {
     // Eight connections per side, from A and C only (Table 9.3 read with source columns).
     EXPECT_EQ(net.connection_count(), 16u);
     const auto w = net.dense_weights();
-    EXPECT_DOUBLE_EQ(w[0 * 8 + 1], -4.4);   // A_l -> M_l, inhibitory
-    EXPECT_DOUBLE_EQ(w[5 * 8 + 1], -5.4);   // A_l -> A_r crosses
-    EXPECT_DOUBLE_EQ(w[1 * 8 + 5], -5.4);   // mirrored: A_r -> A_l
-    EXPECT_DOUBLE_EQ(w[4 * 8 + 3], -1.3);   // C_l -> M_r
+    EXPECT_DOUBLE_EQ(w[0 * 8 + 1], -4.4);                      // A_l -> M_l, inhibitory
+    EXPECT_DOUBLE_EQ(w[5 * 8 + 1], -5.4);                      // A_l -> A_r crosses
+    EXPECT_DOUBLE_EQ(w[1 * 8 + 5], -5.4);                      // mirrored: A_r -> A_l
+    EXPECT_DOUBLE_EQ(w[4 * 8 + 3], -1.3);                      // C_l -> M_r
     for (int i = 0; i < 8; ++i) EXPECT_EQ(w[i * 8 + 2], 0.0);  // B sends nothing
     EXPECT_DOUBLE_EQ(net.tau()[1], 0.037);
 }

@@ -3,20 +3,27 @@
 JSON gives no line per value, so messages name the file and the field's path ("modules[2].mass").
 Values are checked for range where they are built (Robot.add_module, the controllers, Robot.validate).
 """
+
 from __future__ import annotations
 
 import dataclasses
 
 from .._types import is_finite_real, is_int
 
-_MODULE_VECTORS = {"position": 3, "orientation": 4, "velocity": 3, "angular_velocity": 3,
-                   "external_force": 3, "external_torque": 3}
+_MODULE_VECTORS = {
+    "position": 3,
+    "orientation": 4,
+    "velocity": 3,
+    "angular_velocity": 3,
+    "external_force": 3,
+    "external_torque": 3,
+}
 _JOINT_INTS = ("parent", "parent_face", "child", "child_face")
 # Controller fields that hold integers or integer tuples (the rest of a tuple field holds reals).
 _INT_TUPLES = {"motoneurons", "directions"}
 _COUPLING = ("int", "int", "int", "int", "real")  # (from_osc, source, to_osc, target, weight)
 _INT_RANGES = {"seed": (0, 2**64)}  # [lo, hi); every other integer is a C++ int (indices, counts, flags)
-_INT32 = (-2**31, 2**31)
+_INT32 = (-(2**31), 2**31)
 
 
 class _Bad(ValueError):
@@ -37,10 +44,10 @@ def _object(d, path: str, required=(), optional=()) -> None:
     _need(isinstance(d, dict), path, "an object", d)
     for k in required:
         if k not in d:
-            raise _Bad(f"{path} has no \"{k}\"")
+            raise _Bad(f'{path} has no "{k}"')
     unknown = sorted(set(d) - set(required) - set(optional))
     if unknown:
-        raise _Bad(f"{path}: unknown field \"{unknown[0]}\"")
+        raise _Bad(f'{path}: unknown field "{unknown[0]}"')
 
 
 def _list(v, path: str) -> list:
@@ -53,8 +60,12 @@ def _module(m, path: str) -> None:
     for k, n in _MODULE_VECTORS.items():
         if k in m:
             v = m[k]
-            _need(isinstance(v, list) and len(v) == n and all(is_finite_real(x) for x in v), f"{path}.{k}",
-                  f"a list of {n} finite numbers", v)
+            _need(
+                isinstance(v, list) and len(v) == n and all(is_finite_real(x) for x in v),
+                f"{path}.{k}",
+                f"a list of {n} finite numbers",
+                v,
+            )
     if m.get("mass") is not None:
         _need(is_finite_real(m["mass"]), f"{path}.mass", "null or a finite number", m["mass"])
     if "side" in m:
@@ -82,8 +93,9 @@ def _controller(c, path: str) -> None:
     if not dataclasses.is_dataclass(cls):
         return  # a registered class of another shape checks its own fields
     fields = {f.name: f for f in dataclasses.fields(cls)}
-    required = [n for n, f in fields.items()
-                if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING]
+    required = [
+        n for n, f in fields.items() if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING
+    ]
     _object(c, path, required=("kind", *required), optional=fields)
     for name, v in c.items():
         if name == "kind":
@@ -91,13 +103,22 @@ def _controller(c, path: str) -> None:
         kind, where = str(fields[name].type), f"{path}.{name}"
         if name == "couplings":
             for k, row in enumerate(_list(v, where)):
-                _need(isinstance(row, list) and len(row) == 5
-                      and all(_fits(x) if t == "int" else is_finite_real(x) for x, t in zip(row, _COUPLING)),
-                      f"{where}[{k}]", "[from_osc, source, to_osc, target, weight] (four integers, a number)", row)
+                _need(
+                    isinstance(row, list)
+                    and len(row) == 5
+                    and all(_fits(x) if t == "int" else is_finite_real(x) for x, t in zip(row, _COUPLING)),
+                    f"{where}[{k}]",
+                    "[from_osc, source, to_osc, target, weight] (four integers, a number)",
+                    row,
+                )
         elif kind == "tuple":
             ints = name in _INT_TUPLES
-            _need(all(_fits(x) if ints else is_finite_real(x) for x in _list(v, where)), where,
-                  "a list of integers" if ints else "a list of finite numbers", v)
+            _need(
+                all(_fits(x) if ints else is_finite_real(x) for x in _list(v, where)),
+                where,
+                "a list of integers" if ints else "a list of finite numbers",
+                v,
+            )
         elif kind == "int":
             lo, hi = _INT_RANGES.get(name, _INT32)
             _need(_fits(v, name), where, f"an integer in [{lo}, {hi})", v)
@@ -112,9 +133,8 @@ def check_robot_dict(d, name: str) -> None:
     try:
         _need(isinstance(d, dict), "the top level", "an object", type(d).__name__)
         if d.get("format") != "neubot-robot":
-            raise _Bad("not a neubot robot (no \"format\": \"neubot-robot\")")
-        _object(d, "the robot", required=("format", "modules", "joints"),
-                optional=("version", "controller", "links"))
+            raise _Bad('not a neubot robot (no "format": "neubot-robot")')
+        _object(d, "the robot", required=("format", "modules", "joints"), optional=("version", "controller", "links"))
         for k, m in enumerate(_list(d["modules"], "modules")):
             _module(m, f"modules[{k}]")
         for k, j in enumerate(_list(d["joints"], "joints")):
@@ -122,7 +142,11 @@ def check_robot_dict(d, name: str) -> None:
         if d.get("controller") is not None:
             _controller(d["controller"], "controller")
         for k, link in enumerate(_list(d.get("links", []), "links")):
-            _need(isinstance(link, list) and len(link) == 2 and all(_fits(x) for x in link), f"links[{k}]",
-                  "a pair of oscillator indices", link)
+            _need(
+                isinstance(link, list) and len(link) == 2 and all(_fits(x) for x in link),
+                f"links[{k}]",
+                "a pair of oscillator indices",
+                link,
+            )
     except _Bad as e:
         raise ValueError(f"{name}: {e}") from None

@@ -14,6 +14,7 @@ actuated when the motor of either of its faces is (the thesis drives a joint wit
 faces are not in the file: they are found from the geometry (the faces of the two modules that look at
 each other), as is the angular offset of the joint.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -83,8 +84,7 @@ def parse_structure(text: str, name: str = "<structure>") -> Robot:
         if any(b not in (0, 1) for b in bits):
             raise ValueError(f"{name}:{ln_bits}: module {i} enabled motors: each is 0 or 1")
         try:
-            robot.add_module(position=pos, orientation=quat, velocity=vel, angular_velocity=ang, mass=mass,
-                             side=side)
+            robot.add_module(position=pos, orientation=quat, velocity=vel, angular_velocity=ang, mass=mass, side=side)
         except ValueError as e:
             raise ValueError(f"{name}:{ln}: {e}") from None
         enabled.append(bits)
@@ -109,8 +109,9 @@ def parse_structure(text: str, name: str = "<structure>") -> Robot:
                 raise ValueError(f"{name}:{ln}: link {k + 1}: oscillator {o} does not exist (0 to {n_osc - 1})")
         robot.links.append((i, j))
     if lines.pos < len(lines.items):
-        raise ValueError(f"{name}:{lines.items[lines.pos][0]}: unexpected line after the last "
-                         f"{'link' if n_links else 'joint'}")
+        raise ValueError(
+            f"{name}:{lines.items[lines.pos][0]}: unexpected line after the last {'link' if n_links else 'joint'}"
+        )
     return robot
 
 
@@ -146,8 +147,12 @@ def dumps_structure(robot: Robot, rho: float = 1000.0) -> str:
     if robot.controller is not None:
         raise ValueError("the thesis format has no controller: save as .json instead")
     n_links = len(robot.links)
-    out = [f"#{len(robot.modules)} // nbModules", f"#{side!r} // size", f"#{masses.pop()!r} // mass",
-           f"#{len(robot.joints)} // nbJoints"]
+    out = [
+        f"#{len(robot.modules)} // nbModules",
+        f"#{side!r} // size",
+        f"#{masses.pop()!r} // mass",
+        f"#{len(robot.joints)} // nbJoints",
+    ]
     if n_links:
         out.append(f"#{n_links} // nbLinks")
     enabled = [[0] * 6 for _ in robot.modules]

@@ -1,10 +1,12 @@
 """The interface every genome offers the GA (thesis ch. 9.2.2)."""
+
 from __future__ import annotations
 
 import json
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
@@ -24,9 +26,9 @@ class Outcome:
     """What one evaluation gave: the fitness, and for robots what the episode did (for the run store)."""
 
     fitness: float
-    status: str = "ok"             # the episode's status ("ok", "stacked", "nan", "unstable", "broken")
-    speed: float = math.nan        # net speed of the centre of mass over the evaluation [m/min]
-    modules: int = 0               # modules of the robot (0: not a robot)
+    status: str = "ok"  # the episode's status ("ok", "stacked", "nan", "unstable", "broken")
+    speed: float = math.nan  # net speed of the centre of mass over the evaluation [m/min]
+    modules: int = 0  # modules of the robot (0: not a robot)
 
 
 class Genome:

@@ -1,8 +1,10 @@
 """Fixed-length real-valued genomes with per-gene bounds (thesis ch. 9.2.2, Table 9.1)."""
+
 from __future__ import annotations
 
 import json
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -22,8 +24,18 @@ class RealGenome(Genome):
     or a picklable callable object) for process or cluster executors.
     """
 
-    def __init__(self, lower, upper, *, decoder: Callable[[np.ndarray], Any] | None = None, prunable=None,
-                 p_crossover: float = 0.5, p_mutation: float = 0.4, p_prune: float = 0.05, sigma: float = 0.1):
+    def __init__(
+        self,
+        lower,
+        upper,
+        *,
+        decoder: Callable[[np.ndarray], Any] | None = None,
+        prunable=None,
+        p_crossover: float = 0.5,
+        p_mutation: float = 0.4,
+        p_prune: float = 0.05,
+        sigma: float = 0.1,
+    ):
         self.lower = np.asarray(lower, dtype=float).copy()
         self.upper = np.asarray(upper, dtype=float).copy()
         if self.lower.ndim != 1 or self.lower.shape != self.upper.shape or self.lower.size == 0:
@@ -32,8 +44,7 @@ class RealGenome(Genome):
             raise ValueError("bounds must be finite")
         if np.any(self.lower > self.upper):
             raise ValueError("every lower bound must be <= its upper bound")
-        self.prunable = (np.zeros(self.size, bool) if prunable is None
-                         else np.asarray(prunable, dtype=bool).copy())
+        self.prunable = np.zeros(self.size, bool) if prunable is None else np.asarray(prunable, dtype=bool).copy()
         if self.prunable.shape != self.lower.shape:
             raise ValueError("prunable must have one flag per gene")
         if np.any(self.prunable & ((self.lower > 0) | (self.upper < 0))):

@@ -6,6 +6,7 @@ SimulatedRobot does that part for every robot genome; subclasses only say how ge
   SineRobotGenome  thesis ch. 8: the sine baseline (amplitude, frequency, phase lag).
   TreeGenome       thesis ch. 11 (neubot.genome.tree): body and brain together.
 """
+
 from __future__ import annotations
 
 import math
@@ -34,8 +35,16 @@ class SimulatedRobot:
 
     FAILED = -math.inf
 
-    def __init__(self, *, settings: Settings | None = None, duration: float = 30.0, settle: float = 0.0,
-                 sample_every: float = 1.0, keep_intact: bool = True, **rest):
+    def __init__(
+        self,
+        *,
+        settings: Settings | None = None,
+        duration: float = 30.0,
+        settle: float = 0.0,
+        sample_every: float = 1.0,
+        keep_intact: bool = True,
+        **rest,
+    ):
         super().__init__(**rest)
         self.settings = settings if settings is not None else Settings()
         self.duration, self.settle, self.sample_every = float(duration), float(settle), float(sample_every)
@@ -46,8 +55,12 @@ class SimulatedRobot:
         (default: the genome's, what the fitness sees)."""
         from ..simulation import simulate
 
-        return simulate(self.decode(genes), settings=self.settings, duration=self.settle + self.duration,
-                        sample_every=self.sample_every if sample_every is None else sample_every)
+        return simulate(
+            self.decode(genes),
+            settings=self.settings,
+            duration=self.settle + self.duration,
+            sample_every=self.sample_every if sample_every is None else sample_every,
+        )
 
     def assess(self, genes, fitness) -> Outcome:
         traj = self.simulate(genes)
@@ -67,11 +80,29 @@ class RobotGenome(SimulatedRobot, RealGenome):
     """A fixed-length real genome decoding to a Robot (subclasses implement robot(genes)), evaluated by
     simulation (SimulatedRobot: settle, duration, sample_every, keep_intact)."""
 
-    def __init__(self, lower, upper, *, settings: Settings | None = None, duration: float = 30.0,
-                 settle: float = 0.0, sample_every: float = 1.0, keep_intact: bool = True, **operators):
+    def __init__(
+        self,
+        lower,
+        upper,
+        *,
+        settings: Settings | None = None,
+        duration: float = 30.0,
+        settle: float = 0.0,
+        sample_every: float = 1.0,
+        keep_intact: bool = True,
+        **operators,
+    ):
         operators.setdefault("p_prune", 0.0)  # ch. 10.2: "the pruning operator is not useful and removed"
-        super().__init__(lower=lower, upper=upper, settings=settings, duration=duration, settle=settle,
-                         sample_every=sample_every, keep_intact=keep_intact, **operators)
+        super().__init__(
+            lower=lower,
+            upper=upper,
+            settings=settings,
+            duration=duration,
+            settle=settle,
+            sample_every=sample_every,
+            keep_intact=keep_intact,
+            **operators,
+        )
 
     def decode(self, genes):
         return self.robot(self.check(genes))
@@ -91,8 +122,9 @@ class CpgRobotGenome(RobotGenome):
     left-right symmetry (4 for the 8-neuron oscillator; None to give every synapse its own range).
     """
 
-    def __init__(self, robot, max_range: int = 4, oscillator=None, mirror_half: int | None = 4, seed: int = 0,
-                 **options):
+    def __init__(
+        self, robot, max_range: int = 4, oscillator=None, mirror_half: int | None = 4, seed: int = 0, **options
+    ):
         if oscillator is None:
             from ..oscillators import thesis_best
 
@@ -105,13 +137,11 @@ class CpgRobotGenome(RobotGenome):
             raise ValueError(f"max_range must be an integer >= 0, got {max_range!r}")
         self.max_range = int(max_range)
         self.template = CpgController.from_network(oscillator, self.n_osc, seed=seed)
-        self.classes = connection_classes(np.reshape(self.template.weights, (len(self.template.tau),) * 2),
-                                          mirror_half)
+        self.classes = connection_classes(np.reshape(self.template.weights, (len(self.template.tau),) * 2), mirror_half)
         self.distances = link_distances(self.n_osc, robot.links)
         per_osc = 1 + len(self.classes)
         lower = np.concatenate([[0.2, 0.2], np.tile([-np.pi] + [0.0] * len(self.classes), self.n_osc)])
-        upper = np.concatenate([[1.12, 1.12], np.tile([np.pi] + [float(max_range)] * len(self.classes),
-                                                      self.n_osc)])
+        upper = np.concatenate([[1.12, 1.12], np.tile([np.pi] + [float(max_range)] * len(self.classes), self.n_osc)])
         self.per_osc = per_osc
         super().__init__(lower, upper, **options)
 
@@ -126,8 +156,12 @@ class CpgRobotGenome(RobotGenome):
 
     def robot(self, genes):
         drive, offsets, ranges = self.split(genes)
-        controller = replace(self.template, drive=tuple(map(float, drive)), offsets=tuple(map(float, offsets)),
-                             couplings=tuple(spread(self.classes, self.distances, ranges)))
+        controller = replace(
+            self.template,
+            drive=tuple(map(float, drive)),
+            offsets=tuple(map(float, offsets)),
+            couplings=tuple(spread(self.classes, self.distances, ranges)),
+        )
         return self.base.with_controller(controller)
 
 

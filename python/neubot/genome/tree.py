@@ -37,6 +37,7 @@ Choices where the thesis is silent, each a parameter:
   second child is made: long limbs, the thesis's choice) or in width (level by level: bushy robots, the
   comparison ch. 11.5 asks for) until the module count is reached.
 """
+
 from __future__ import annotations
 
 import copy
@@ -55,7 +56,7 @@ from ..spreading import connection_classes, link_distances, spread
 from .base import Genome
 from .robots import SimulatedRobot
 
-SLOTS = 5            # a child docks on one of the faces 1-5 of its father (face 0 holds the father)
+SLOTS = 5  # a child docks on one of the faces 1-5 of its father (face 0 holds the father)
 DRIVE_RANGE = (0.2, 1.12)  # BS, as in ch. 10.3
 CONTROLLERS = ("cpg", "rotation", "mixed")
 
@@ -80,18 +81,43 @@ class TreeGenome(SimulatedRobot, Genome):
     keep_intact (see neubot.genome.robots). oscillator: the unit network (Table 9.3 by default).
     """
 
-    def __init__(self, init_modules: int = 5, max_modules: int = 15, max_depth: int = 15, max_range: int = 4,
-                 controller: str = "cpg", zero_new_ranges: bool = False, solid_gene: bool = False,
-                 build: str = "depth", encode_pmut: bool = False, p_struct: float = 0.025, p_mut: float = 0.6,
-                 p_cross: float = 0.5, struct_scope: str = "node", sigma_offset: float = 0.3,
-                 sigma_range: float = 0.5, sigma_drive: float = 0.05, sigma_p: float = 0.02,
-                 crossover_children: int = 2, crossover_tries: int = 10, rot_speed: float = 2.0 * math.pi,
-                 side: float = DEFAULT_SIDE,
-                 oscillator=None, settings=None, duration: float = 30.0, settle: float = 5.0,
-                 sample_every: float = 1.0, keep_intact: bool = True):
-        for name, v, lo in (("max_modules", max_modules, 1), ("init_modules", init_modules, 1),
-                            ("max_depth", max_depth, 0), ("max_range", max_range, 0),
-                            ("crossover_tries", crossover_tries, 1)):
+    def __init__(
+        self,
+        init_modules: int = 5,
+        max_modules: int = 15,
+        max_depth: int = 15,
+        max_range: int = 4,
+        controller: str = "cpg",
+        zero_new_ranges: bool = False,
+        solid_gene: bool = False,
+        build: str = "depth",
+        encode_pmut: bool = False,
+        p_struct: float = 0.025,
+        p_mut: float = 0.6,
+        p_cross: float = 0.5,
+        struct_scope: str = "node",
+        sigma_offset: float = 0.3,
+        sigma_range: float = 0.5,
+        sigma_drive: float = 0.05,
+        sigma_p: float = 0.02,
+        crossover_children: int = 2,
+        crossover_tries: int = 10,
+        rot_speed: float = 2.0 * math.pi,
+        side: float = DEFAULT_SIDE,
+        oscillator=None,
+        settings=None,
+        duration: float = 30.0,
+        settle: float = 5.0,
+        sample_every: float = 1.0,
+        keep_intact: bool = True,
+    ):
+        for name, v, lo in (
+            ("max_modules", max_modules, 1),
+            ("init_modules", init_modules, 1),
+            ("max_depth", max_depth, 0),
+            ("max_range", max_range, 0),
+            ("crossover_tries", crossover_tries, 1),
+        ):
             if not (is_int(v) and v >= lo):
                 raise ValueError(f"TreeGenome: {name} must be an integer >= {lo}, got {v!r}")
         if init_modules > max_modules:
@@ -107,12 +133,17 @@ class TreeGenome(SimulatedRobot, Genome):
         for name, p in (("p_struct", p_struct), ("p_mut", p_mut), ("p_cross", p_cross)):
             if not (is_real(p) and 0.0 <= p <= 1.0):
                 raise ValueError(f"TreeGenome: {name} must be in [0, 1], got {p!r}")
-        for name, s in (("sigma_offset", sigma_offset), ("sigma_range", sigma_range),
-                        ("sigma_drive", sigma_drive), ("sigma_p", sigma_p)):
+        for name, s in (
+            ("sigma_offset", sigma_offset),
+            ("sigma_range", sigma_range),
+            ("sigma_drive", sigma_drive),
+            ("sigma_p", sigma_p),
+        ):
             if not (is_finite_real(s) and s >= 0):
                 raise ValueError(f"TreeGenome: {name} must be a finite number >= 0, got {s!r}")
-        super().__init__(settings=settings, duration=duration, settle=settle, sample_every=sample_every,
-                         keep_intact=keep_intact)
+        super().__init__(
+            settings=settings, duration=duration, settle=settle, sample_every=sample_every, keep_intact=keep_intact
+        )
         self.init_modules, self.max_modules, self.max_depth = int(init_modules), int(max_modules), int(max_depth)
         self.max_range, self.controller = int(max_range), controller
         self.zero_new_ranges, self.solid_gene, self.build = bool(zero_new_ranges), bool(solid_gene), build
@@ -132,7 +163,7 @@ class TreeGenome(SimulatedRobot, Genome):
         self.classes = connection_classes(np.reshape(self.template.weights, (n, n)), 4 if n == 8 else None)
 
     @classmethod
-    def factory(cls, **options) -> "TreeGenome":
+    def factory(cls, **options) -> TreeGenome:
         """The genome with these options (DESIGN.md's spelling: nb.TreeGenome.factory(max_modules=15, ...))."""
         return cls(**options)
 
@@ -142,11 +173,13 @@ class TreeGenome(SimulatedRobot, Genome):
 
     # --- genes ---------------------------------------------------------------------------------------
     def _node(self, rng, new: bool = False) -> dict:
-        node = {"pos": [int(f) for f in rng.permutation(SLOTS) + 1],
-                "offset": float(rng.uniform(-np.pi, np.pi))}
+        node = {"pos": [int(f) for f in rng.permutation(SLOTS) + 1], "offset": float(rng.uniform(-np.pi, np.pi))}
         if self.oscillates:
-            node["ranges"] = ([0.0] * len(self.classes) if new and self.zero_new_ranges
-                              else [float(r) for r in rng.uniform(0.0, self.max_range, len(self.classes))])
+            node["ranges"] = (
+                [0.0] * len(self.classes)
+                if new and self.zero_new_ranges
+                else [float(r) for r in rng.uniform(0.0, self.max_range, len(self.classes))]
+            )
         if self.controller != "cpg":
             node["turn"] = int(rng.integers(-1, 2))
         if self.solid_gene:
@@ -235,8 +268,12 @@ class TreeGenome(SimulatedRobot, Genome):
     def mutate(self, genes, rng: np.random.Generator, ops: list | None = None) -> dict:
         g = copy.deepcopy(genes)
         p_struct, p_mut, _ = self._probabilities(g)
-        for name, operator in (("destructive", self._destructive), ("productive", self._productive),
-                               ("swap_node", self._swap_node), ("swap_subtree", self._swap_subtree)):
+        for name, operator in (
+            ("destructive", self._destructive),
+            ("productive", self._productive),
+            ("swap_node", self._swap_node),
+            ("swap_subtree", self._swap_subtree),
+        ):
             if operator(g["tree"], rng, p_struct) and ops is not None:
                 ops.append(name)
         changed = self._mutate_nodes(g["tree"], rng, p_struct, p_mut)
@@ -314,8 +351,10 @@ class TreeGenome(SimulatedRobot, Genome):
                 hit = rng.random(len(node["ranges"])) < p_mut
                 steps = rng.normal(0.0, self.sigma_range, len(node["ranges"]))
                 if hit.any():
-                    node["ranges"] = [float(np.clip(r + s, 0.0, self.max_range)) if h else r
-                                      for r, s, h in zip(node["ranges"], steps, hit)]
+                    node["ranges"] = [
+                        float(np.clip(r + s, 0.0, self.max_range)) if h else r
+                        for r, s, h in zip(node["ranges"], steps, hit)
+                    ]
                     changed = True
             if rng.random() < p_mut:
                 i, j = rng.choice(SLOTS, 2, replace=False)
@@ -382,9 +421,9 @@ class TreeGenome(SimulatedRobot, Genome):
         self.check(genes)
         robot = Robot()
         robot.add_module(side=self.side)
-        nodes = [genes["tree"]]          # nodes[m] is module m's node, numbered depth-first (preorder)
+        nodes = [genes["tree"]]  # nodes[m] is module m's node, numbered depth-first (preorder)
         father = [-1]
-        motors = [None]                  # the head has no joint
+        motors = [None]  # the head has no joint
 
         def grow(m: int) -> None:
             node = nodes[m]
@@ -392,8 +431,9 @@ class TreeGenome(SimulatedRobot, Genome):
                 if child is None:
                     continue
                 motor = self._motor(child)
-                c = robot.grow(m, node["pos"][slot], offset=float(child["offset"]), actuated=motor != "rigid",
-                               side=self.side)
+                c = robot.grow(
+                    m, node["pos"][slot], offset=float(child["offset"]), actuated=motor != "rigid", side=self.side
+                )
                 nodes.append(child)
                 father.append(m)
                 motors.append(motor)
@@ -418,8 +458,12 @@ class TreeGenome(SimulatedRobot, Genome):
             osc_links = [(osc[by_channel[a]], osc[by_channel[b]]) for a, b in links]
             ranges = np.rint([nodes[m]["ranges"] for m in oscillating]).astype(int)
             couplings = spread(self.classes, link_distances(len(oscillating), osc_links), ranges)
-            cpg = replace(self.template, drive=tuple(float(x) for x in genes["drive"]),
-                          offsets=(0.0,) * len(oscillating), couplings=tuple(couplings))
+            cpg = replace(
+                self.template,
+                drive=tuple(float(x) for x in genes["drive"]),
+                offsets=(0.0,) * len(oscillating),
+                couplings=tuple(couplings),
+            )
         if self.controller == "cpg" or not actuated:
             return cpg
         directions = [0 if motors[m] == "osc" else (1 if motors[m] == "rot+" else -1) for m in actuated]
@@ -451,7 +495,7 @@ def _links(father: list[int], oscillates: list[bool], channel: dict[int, int]) -
             around_head.append(m)
         else:
             todo[:0] = children[m]
-    links += [(channel[a], channel[b]) for i, a in enumerate(around_head) for b in around_head[i + 1:]]
+    links += [(channel[a], channel[b]) for i, a in enumerate(around_head) for b in around_head[i + 1 :]]
     return links
 
 
@@ -500,6 +544,7 @@ def shape(genes) -> str:
     """The body in one line: "H" the head, each child as the face of its father it docks on, "*" when its
     joint is solid, "+"/"-" when it rotates, its own children in brackets: H(1,3(2*)) is a head with
     modules on faces 1 and 3, the second carrying a rigid module on its face 2."""
+
     def text(node) -> str:
         kids = [f"{node['pos'][s]}{_mark(c)}{text(c)}" for s, c in enumerate(node["children"]) if c is not None]
         return f"({','.join(kids)})" if kids else ""

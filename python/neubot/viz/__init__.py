@@ -8,11 +8,12 @@ Needs the extra: pip install 'neubot[viz]'. Submodules load their libraries only
 - neubot.viz.plots: one function per figure, each returning a matplotlib Figure
 - neubot.viz.browser.screenshot(html, png): a page seen by headless Chromium (for tests and docs)
 """
+
 from __future__ import annotations
 
 import importlib
 
-__all__ = ["show", "View", "save_video", "plots", "browser", "scene"]
+__all__ = ["View", "browser", "plots", "save_video", "scene", "show"]
 
 _LAZY = {"show": ("viewer", "show"), "View": ("viewer", "View"), "save_video": ("video", "save_video")}
 

@@ -1,4 +1,5 @@
 """Optional dependencies of neubot.viz, imported only when a view is made (import neubot stays fast)."""
+
 from __future__ import annotations
 
 import importlib
@@ -9,5 +10,4 @@ def require(module: str, package: str | None = None):
     try:
         return importlib.import_module(module)
     except ImportError as e:
-        raise ImportError(f"this view needs {package or module.split('.')[0]}: "
-                          f"pip install 'neubot[viz]'") from e
+        raise ImportError(f"this view needs {package or module.split('.')[0]}: pip install 'neubot[viz]'") from e

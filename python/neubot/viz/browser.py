@@ -3,6 +3,7 @@
 Debian's `chromium` package (scripts/bootstrap.sh installs it). WebGL runs on SwiftShader, the CPU
 renderer, so this works on a machine without a GPU or a display.
 """
+
 from __future__ import annotations
 
 import os
@@ -38,10 +39,22 @@ def screenshot(html, png, size=(1000, 750), wait_ms: int = 3000, timeout: float 
     fd, tmp = tempfile.mkstemp(prefix=f".{png.name}.", suffix=".png", dir=png.parent)
     os.close(fd)
     with tempfile.TemporaryDirectory(prefix="neubot-chromium-") as profile:
-        cmd = [browser, "--headless", "--no-sandbox", "--disable-dev-shm-usage", "--hide-scrollbars",
-               "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--mute-audio",
-               "--no-first-run", f"--user-data-dir={profile}", f"--window-size={size[0]},{size[1]}",
-               f"--virtual-time-budget={int(wait_ms)}", f"--screenshot={tmp}", html.as_uri()]
+        cmd = [
+            browser,
+            "--headless",
+            "--no-sandbox",
+            "--disable-dev-shm-usage",
+            "--hide-scrollbars",
+            "--use-angle=swiftshader",
+            "--enable-unsafe-swiftshader",
+            "--mute-audio",
+            "--no-first-run",
+            f"--user-data-dir={profile}",
+            f"--window-size={size[0]},{size[1]}",
+            f"--virtual-time-budget={int(wait_ms)}",
+            f"--screenshot={tmp}",
+            html.as_uri(),
+        ]
         try:
             done = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
             if done.returncode != 0 or os.path.getsize(tmp) == 0:

@@ -4,6 +4,7 @@ matplotlib Figure and never calls plt.show(): the caller shows, saves (fig.savef
 Figures are made without pyplot (matplotlib.figure.Figure), so no global state is kept and nothing opens a
 window; in Jupyter, run `%matplotlib inline` once so that a returned Figure is drawn.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -78,8 +79,9 @@ def neural_outputs(outputs, t=None, dt=None, labels=None, title: str | None = No
     outputs: (samples, oscillators), or a Trajectory (its `neural` array and times)."""
     if hasattr(outputs, "neural") and hasattr(outputs, "t"):
         if np.size(outputs.neural) == 0:
-            raise ValueError("the trajectory has no neural outputs: its controller has no oscillators "
-                             "(a CpgController has)")
+            raise ValueError(
+                "the trajectory has no neural outputs: its controller has no oscillators (a CpgController has)"
+            )
         t, outputs = outputs.t, outputs.neural
     y = np.asarray(outputs, float)
     if y.ndim == 1:
@@ -110,15 +112,18 @@ def limit_cycle(runs, x: str = "M_l", y: str = "A_l", transient: float = 0.0, dt
     runs = [_activity(r) for r in (runs if isinstance(runs, (list, tuple)) else [runs])]
     if not runs:
         raise ValueError("no run to draw")
-    skip = int(round(transient / dt)) if dt else int(transient)
+    skip = round(transient / dt) if dt else int(transient)
     fig = _figure(figsize=(5.5, 5))
     ax = fig.subplots()
     for k, a in enumerate(runs):
         a = a[skip:]
         ax.plot(_signal(a, x), _signal(a, y), lw=1.0, color=f"C{k % 10}", label=f"run {k}", alpha=0.85)
         ax.plot(_signal(a, x)[:1], _signal(a, y)[:1], "o", color=f"C{k % 10}", ms=4)
-    ax.set(xlabel=f"x({x})" if x != OUTPUT else "x(M_l) - x(M_r)",
-           ylabel=f"x({y})" if y != OUTPUT else "x(M_l) - x(M_r)", title=title or "limit cycle")
+    ax.set(
+        xlabel=f"x({x})" if x != OUTPUT else "x(M_l) - x(M_r)",
+        ylabel=f"x({y})" if y != OUTPUT else "x(M_l) - x(M_r)",
+        title=title or "limit cycle",
+    )
     if len(runs) > 1:
         ax.legend(fontsize=8)
     return fig
@@ -230,8 +235,11 @@ def runs_fitness(histories, labels=None, title: str | None = None):
         gen = np.arange(len(best))
         ax.plot(gen, best, "-", color=f"C{k % 10}", lw=1.5, label=label)
         ax.plot(gen, mean, "--", color=f"C{k % 10}", lw=0.9, alpha=0.7)
-    ax.set(xlabel="generation", ylabel="fitness (solid: best, dashed: mean)",
-           title=title or "best and mean fitness per generation")
+    ax.set(
+        xlabel="generation",
+        ylabel="fitness (solid: best, dashed: mean)",
+        title=title or "best and mean fitness per generation",
+    )
     _integer_ticks(ax)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, ncol=2)
@@ -280,7 +288,7 @@ def gallery(robots, titles=None, columns: int = 4, faces: bool = False):
     for ax, robot, label in zip(axes, robots, titles):
         morphology(robot, faces=faces, ax=ax)
         ax.set_title(label, fontsize=9)
-    for ax in axes[len(robots):]:
+    for ax in axes[len(robots) :]:
         ax.set_axis_off()
     return fig
 
@@ -345,13 +353,30 @@ def morphology(robot, plane: str | None = None, faces: bool = True, title: str |
         covered = np.any((np.linalg.norm(flat - flat[m], axis=1) < 0.5 * side) & (near > near[m] + 1e-9))
         hull = _hull(corners[m][:, [a, b]])
         root = m == 0
-        ax.add_patch(Polygon(hull, closed=True, facecolor=style.ROOT if root else "white", edgecolor="k",
-                             lw=1.2, alpha=0.95, zorder=2))
+        ax.add_patch(
+            Polygon(
+                hull,
+                closed=True,
+                facecolor=style.ROOT if root else "white",
+                edgecolor="k",
+                lw=1.2,
+                alpha=0.95,
+                zorder=2,
+            )
+        )
         if covered:
             continue
         centre = flat[m]
-        ax.text(*centre, "F" if root else str(m), ha="center", va="center", zorder=3,
-                fontsize=12 if root else 9, color="white" if root else "0.4", weight="bold" if root else None)
+        ax.text(
+            *centre,
+            "F" if root else str(m),
+            ha="center",
+            va="center",
+            zorder=3,
+            fontsize=12 if root else 9,
+            color="white" if root else "0.4",
+            weight="bold" if root else None,
+        )
         if faces:
             _face_numbers(ax, scene, m, a, b, depth, root)
     joints = scene.joint_points(0)
@@ -365,18 +390,37 @@ def morphology(robot, plane: str | None = None, faces: bool = True, title: str |
         ax.plot(*np.array([p - d, p + d]).T, color=style.RIGID, lw=4, zorder=4, solid_capstyle="round")
     for o, k in enumerate(osc):
         ax.add_patch(Circle(joints[k, [a, b]], 0.16 * side, color=style.ACTUATED, zorder=5))
-        ax.text(*joints[k, [a, b]], str(o), ha="center", va="center", color="white", fontsize=8, zorder=6,
-                weight="bold")
+        ax.text(
+            *joints[k, [a, b]], str(o), ha="center", va="center", color="white", fontsize=8, zorder=6, weight="bold"
+        )
     for i, j in robot.links:
         if max(i, j) >= len(osc):
             continue
-        ax.add_patch(FancyArrowPatch(joints[osc[i], [a, b]], joints[osc[j], [a, b]], arrowstyle="-",
-                                     connectionstyle="arc3,rad=0.35", color=style.LINK, lw=1.5, zorder=4))
+        ax.add_patch(
+            FancyArrowPatch(
+                joints[osc[i], [a, b]],
+                joints[osc[j], [a, b]],
+                arrowstyle="-",
+                connectionstyle="arc3,rad=0.35",
+                color=style.LINK,
+                lw=1.5,
+                zorder=4,
+            )
+        )
     lo, hi = corners[..., [a, b]].reshape(-1, 2).min(0), corners[..., [a, b]].reshape(-1, 2).max(0)
-    ax.set(xlim=(lo[0] - side / 2, hi[0] + side / 2), ylim=(lo[1] - side / 2, hi[1] + side / 2),
-           aspect="equal", xlabel="xyz"[a] + " [m]", ylabel="xyz"[b] + " [m]")
-    ax.set_title(title or f"{len(robot.modules)} modules, {len(osc)} oscillators, {len(robot.links)} links "
-                 f"(seen along {'xyz'[depth]})", fontsize=10)
+    ax.set(
+        xlim=(lo[0] - side / 2, hi[0] + side / 2),
+        ylim=(lo[1] - side / 2, hi[1] + side / 2),
+        aspect="equal",
+        xlabel="xyz"[a] + " [m]",
+        ylabel="xyz"[b] + " [m]",
+    )
+    ax.set_title(
+        title
+        or f"{len(robot.modules)} modules, {len(osc)} oscillators, {len(robot.links)} links "
+        f"(seen along {'xyz'[depth]})",
+        fontsize=10,
+    )
     return ax.figure
 
 
@@ -396,8 +440,9 @@ def _face_numbers(ax, scene, m, a, b, depth, root):
         ax.text(*p, str(f), ha="center", va="center", fontsize=7, color=color, zorder=3)
     if across:
         p = centre[[a, b]] + np.array([-0.45, 0.45]) * side
-        ax.text(*p, " ".join(sorted(across, key=lambda s: s[1])), ha="left", va="top", fontsize=6,
-                color=color, zorder=3)
+        ax.text(
+            *p, " ".join(sorted(across, key=lambda s: s[1])), ha="left", va="top", fontsize=6, color=color, zorder=3
+        )
 
 
 def face_numbering():
@@ -415,16 +460,16 @@ def face_numbering():
     for f, n in enumerate(FACE_NORMALS):
         ax.quiver(*(0.5 * n), *(0.4 * n), color="0.3", lw=1, arrow_length_ratio=0.25)
         # At the arrow's tip, outside the cube: 3D text is not hidden by the faces in front of it.
-        ax.text(*(1.05 * n), f"{f} ({FACE_NAMES[f]})", fontsize=12, weight="bold", ha="center", va="center",
-                zorder=10)
+        ax.text(*(1.05 * n), f"{f} ({FACE_NAMES[f]})", fontsize=12, weight="bold", ha="center", va="center", zorder=10)
     ax.set(xlim=(-1, 1), ylim=(-1, 1), zlim=(-1, 1))
     ax.set_box_aspect((1, 1, 1))
     ax.set_axis_off()
     return fig
 
 
-def robot_3d(obj, t=None, path: bool = True, title: str | None = None, elev: float = 25, azim: float = -60,
-             settings=None):
+def robot_3d(
+    obj, t=None, path: bool = True, title: str | None = None, elev: float = 25, azim: float = -60, settings=None
+):
     """A still 3D picture of a Robot (as placed) or of a Trajectory at time t (default: the last sample),
     with the centre of mass's path (as thesis Fig. 10.3)."""
     from .render3d import Drawing

@@ -1,4 +1,5 @@
 """A Scene frame drawn with matplotlib's 3D axes: for videos and still pictures (no browser needed)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -30,15 +31,17 @@ class Drawing:
         colors = np.full((m, 6), style.MODULE, dtype=object)
         colors[0] = style.ROOT
         colors[:, 0] = style.FACE0
-        self.polys = Poly3DCollection(self._faces(0), facecolors=colors.ravel(), edgecolors=style.EDGE,
-                                      linewidths=0.6)
+        self.polys = Poly3DCollection(self._faces(0), facecolors=colors.ravel(), edgecolors=style.EDGE, linewidths=0.6)
         ax.add_collection3d(self.polys)
         box = view_box(scene)
         if scene.seabed_z is not None and box[0, 2] <= scene.seabed_z:
             (x0, y0, _), (x1, y1, _) = box
             z = scene.seabed_z
-            ax.add_collection3d(Poly3DCollection([[(x0, y0, z), (x1, y0, z), (x1, y1, z), (x0, y1, z)]],
-                                                 facecolors=style.SEABED, alpha=0.5))
+            ax.add_collection3d(
+                Poly3DCollection(
+                    [[(x0, y0, z), (x1, y0, z), (x1, y1, z), (x0, y1, z)]], facecolors=style.SEABED, alpha=0.5
+                )
+            )
         if path and scene.n_frames > 1:
             ax.plot(*scene.com.T, color=style.PATH, lw=1.5, label="centre of mass")
         (self.dot,) = ax.plot(*scene.com[0], "o", color=style.PATH, ms=3)
@@ -52,6 +55,6 @@ class Drawing:
 
     def update(self, i: int) -> None:
         self.polys.set_verts(self._faces(i))
-        self.dot.set_data_3d(*self.scene.com[i:i + 1].T)
+        self.dot.set_data_3d(*self.scene.com[i : i + 1].T)
         if self.title:
             self.ax.set_title(f"t = {self.scene.t[i]:.2f} s", loc="left", fontsize=10)

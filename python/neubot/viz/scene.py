@@ -3,6 +3,7 @@
 The viewer (plotly), the video (matplotlib) and the 3D snapshot all read a Scene, so that they agree on
 geometry. Face numbering follows thesis Fig. 11.2: 0 = +x, 1 = -x, 2 = +y, 3 = -y, 4 = +z, 5 = -z.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -23,11 +24,14 @@ def rotations(q) -> np.ndarray:
     q = np.asarray(q, dtype=float)
     q = q / np.linalg.norm(q, axis=-1, keepdims=True)
     w, x, y, z = np.moveaxis(q, -1, 0)
-    return np.stack([
-        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
-        np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
-        np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
-    ], -2)
+    return np.stack(
+        [
+            np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
+            np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
+            np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
+        ],
+        -2,
+    )
 
 
 @dataclass(frozen=True)
@@ -50,7 +54,7 @@ class Scene:
         return np.ones(n, bool) if self.broken is None else ~self.broken[i]
 
     @classmethod
-    def from_robot(cls, robot, settings=None) -> "Scene":
+    def from_robot(cls, robot, settings=None) -> Scene:
         """The robot as placed, at t = 0."""
         if not robot.modules:
             raise ValueError("the robot has no module to show")
@@ -63,7 +67,7 @@ class Scene:
         return cls(np.zeros(1), pos, rot, sides, com, robot, _seabed(settings))
 
     @classmethod
-    def from_trajectory(cls, traj, max_frames: int | None = None) -> "Scene":
+    def from_trajectory(cls, traj, max_frames: int | None = None) -> Scene:
         """The recorded samples (those before any non-finite one), at most max_frames of them, evenly spread."""
         n = len(traj.t)
         if n == 0:
@@ -78,10 +82,17 @@ class Scene:
         if max_frames is not None and n > max_frames:
             keep = np.unique(np.linspace(0, n - 1, max_frames).round().astype(int))
         sides = np.array([m.side for m in traj.robot.modules], dtype=float)
-        return cls(np.asarray(traj.t, float)[keep], np.asarray(traj.positions, float)[keep],
-                   rotations(np.asarray(traj.quaternions, float)[keep]), sides,
-                   np.asarray(traj.com, float)[keep], traj.robot, _seabed(traj.settings), traj.status,
-                   np.isnan(np.asarray(traj.joint_angles, float))[keep])
+        return cls(
+            np.asarray(traj.t, float)[keep],
+            np.asarray(traj.positions, float)[keep],
+            rotations(np.asarray(traj.quaternions, float)[keep]),
+            sides,
+            np.asarray(traj.com, float)[keep],
+            traj.robot,
+            _seabed(traj.settings),
+            traj.status,
+            np.isnan(np.asarray(traj.joint_angles, float))[keep],
+        )
 
     @property
     def n_frames(self) -> int:
@@ -111,10 +122,10 @@ class Scene:
         angle = np.linspace(0, 2 * np.pi, points, endpoint=False)
         for k, j in enumerate(joints):
             rot, side = self.rotations[i, j.parent], self.sides[j.parent]
-            axis = j.parent_face // 2                        # the hinge turns about this local axis
+            axis = j.parent_face // 2  # the hinge turns about this local axis
             u, v = (rot[:, a] for a in range(3) if a != axis)
             n = rot[:, axis]
-            up = u if abs(u[2]) >= abs(v[2]) else v            # the in-plane axis nearest the vertical
+            up = u if abs(u[2]) >= abs(v[2]) else v  # the in-plane axis nearest the vertical
             up = up if up[2] >= 0 else -up
             w = np.cross(n, up)
             rings[k] = centre[k] + radius * side * (np.cos(angle)[:, None] * up + np.sin(angle)[:, None] * w)
@@ -125,8 +136,9 @@ class Scene:
         """(K, 2) (module, face) pairs of the faces that no joint covers."""
         docked = {(j.parent, j.parent_face) for j in self.robot.joints}
         docked |= {(j.child, j.child_face) for j in self.robot.joints}
-        return np.array([(m, f) for m in range(len(self.sides)) for f in range(6) if (m, f) not in docked],
-                        dtype=int).reshape(-1, 2)
+        return np.array(
+            [(m, f) for m in range(len(self.sides)) for f in range(6) if (m, f) not in docked], dtype=int
+        ).reshape(-1, 2)
 
     @property
     def oscillators(self) -> list[int]:

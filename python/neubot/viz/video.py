@@ -1,4 +1,5 @@
 """A trajectory as a video file: GIF (Pillow) or MP4 (ffmpeg: imageio-ffmpeg's binary, or the system's)."""
+
 from __future__ import annotations
 
 import os
@@ -22,7 +23,9 @@ def _ffmpeg() -> str:
     except (ImportError, RuntimeError):
         path = shutil.which("ffmpeg")
         if path is None:
-            raise RuntimeError("MP4 needs ffmpeg: pip install 'neubot[viz]' (imageio-ffmpeg) or install ffmpeg")
+            raise RuntimeError(
+                "MP4 needs ffmpeg: pip install 'neubot[viz]' (imageio-ffmpeg) or install ffmpeg"
+            ) from None
         return path
 
 
@@ -34,8 +37,9 @@ def _writer(suffix: str, fps: int):
 
     matplotlib.rcParams["animation.ffmpeg_path"] = _ffmpeg()
     # yuv420p and even frame sizes: what browsers and phone players accept.
-    return animation.FFMpegWriter(fps=fps, codec="libx264",
-                                  extra_args=["-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2"])
+    return animation.FFMpegWriter(
+        fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2"]
+    )
 
 
 def frame_indices(t: np.ndarray, fps: int, speed: float) -> np.ndarray:

@@ -9,6 +9,7 @@ Framing: the 3D box is a cube a little larger than the robot, centred on its cen
 it from frame to frame (follow=False: one box for the whole path instead), so the robot fills the view
 however far it swims. The play buttons, the time slider and the legend sit below the 3D area.
 """
+
 from __future__ import annotations
 
 import os
@@ -25,7 +26,7 @@ MAX_FRAMES = 200  # more frames make the page heavy without looking smoother
 
 def _faces_triangles(n_modules: int):
     """Triangle indices (i, j, k) of n cubes of 8 vertices each, two per face, and each triangle's face."""
-    quads = FACE_CORNERS[None] + 8 * np.arange(n_modules)[:, None, None]          # (M, 6, 4)
+    quads = FACE_CORNERS[None] + 8 * np.arange(n_modules)[:, None, None]  # (M, 6, 4)
     tri = np.concatenate([quads[..., [0, 1, 2]], quads[..., [0, 2, 3]]], axis=-1)  # (M, 6, 6)
     tri = tri.reshape(n_modules, 6, 2, 3).reshape(-1, 3)
     face = np.tile(np.repeat(np.arange(6), 2), n_modules)
@@ -70,22 +71,56 @@ class _Builder:
         c = s.corners(i)
         m = len(c)
         v = c.reshape(-1, 3)
-        traces = [_trace(
-            "mesh3d",
-            x=v[:, 0], y=v[:, 1], z=v[:, 2], i=self.tri[:, 0], j=self.tri[:, 1], k=self.tri[:, 2],
-            facecolor=self.facecolor, flatshading=True, name="modules", showlegend=True,
-            hovertext=np.repeat([f"module {k}" for k in range(m)], 8), hoverinfo="text",
-            lighting=dict(ambient=0.55, diffuse=0.7, specular=0.1), opacity=1.0)]
+        traces = [
+            _trace(
+                "mesh3d",
+                x=v[:, 0],
+                y=v[:, 1],
+                z=v[:, 2],
+                i=self.tri[:, 0],
+                j=self.tri[:, 1],
+                k=self.tri[:, 2],
+                facecolor=self.facecolor,
+                flatshading=True,
+                name="modules",
+                showlegend=True,
+                hovertext=np.repeat([f"module {k}" for k in range(m)], 8),
+                hoverinfo="text",
+                lighting=dict(ambient=0.55, diffuse=0.7, specular=0.1),
+                opacity=1.0,
+            )
+        ]
         x, y, z = _lines(c[:, CUBE_EDGES].reshape(-1, 2, 3))
-        traces.append(_trace("scatter3d", x=x, y=y, z=z, mode="lines", line=dict(color=style.EDGE, width=2),
-                             name="edges", hoverinfo="skip", showlegend=False))
+        traces.append(
+            _trace(
+                "scatter3d",
+                x=x,
+                y=y,
+                z=z,
+                mode="lines",
+                line=dict(color=style.EDGE, width=2),
+                name="edges",
+                hoverinfo="skip",
+                showlegend=False,
+            )
+        )
         free = self.free_faces
         f = s.face_points(i, push=1.4)[free[:, 0], free[:, 1]].reshape(-1, 3)
-        traces.append(_trace(
-            "scatter3d",
-            x=f[:, 0], y=f[:, 1], z=f[:, 2], mode="text", text=[str(face) for _, face in free],
-            textfont=dict(size=11, color="#111"), name="face numbers", visible=True if self.labels else "legendonly",
-            hovertext=[f"module {m}, face {face}" for m, face in free], hoverinfo="text"))
+        traces.append(
+            _trace(
+                "scatter3d",
+                x=f[:, 0],
+                y=f[:, 1],
+                z=f[:, 2],
+                mode="text",
+                text=[str(face) for _, face in free],
+                textfont=dict(size=11, color="#111"),
+                name="face numbers",
+                visible=True if self.labels else "legendonly",
+                hovertext=[f"module {m}, face {face}" for m, face in free],
+                hoverinfo="text",
+            )
+        )
         rings, tags = s.joint_rings(i)
         intact = s.intact(i)
         # A broken joint loses its ring (its label says so): the two parts now drift apart.
@@ -94,40 +129,101 @@ class _Builder:
         traces += self._rings(rings[osc_on], style.ACTUATED, "oscillators (actuated joints)", 5)
         traces += self._rings(rings[rigid_on], style.RIGID, "rigid joints", 3)
         osc = tags[self.osc_joints].reshape(-1, 3)
-        traces.append(_trace(
-            "scatter3d",
-            x=osc[:, 0], y=osc[:, 1], z=osc[:, 2], mode="text", name="oscillator numbers", showlegend=False,
-            text=[f"o{o}" if intact[k] else f"o{o} (broken)" for o, k in enumerate(self.osc_joints)],
-            textfont=dict(color=style.ACTUATED, size=13),
-            hovertext=[f"oscillator {k}: joint {j}" for k, j in enumerate(self.osc_joints)], hoverinfo="text"))
+        traces.append(
+            _trace(
+                "scatter3d",
+                x=osc[:, 0],
+                y=osc[:, 1],
+                z=osc[:, 2],
+                mode="text",
+                name="oscillator numbers",
+                showlegend=False,
+                text=[f"o{o}" if intact[k] else f"o{o} (broken)" for o, k in enumerate(self.osc_joints)],
+                textfont=dict(color=style.ACTUATED, size=13),
+                hovertext=[f"oscillator {k}: joint {j}" for k, j in enumerate(self.osc_joints)],
+                hoverinfo="text",
+            )
+        )
         links = [(osc[a], osc[b]) for a, b in s.robot.links if max(a, b) < len(osc)]
         x, y, z = _lines(np.array(links).reshape(-1, 2, 3))
-        traces.append(_trace("scatter3d", x=x, y=y, z=z, mode="lines", name="oscillator links",
-                             line=dict(color=style.LINK, width=4, dash="dash"), hoverinfo="skip"))
-        traces.append(_trace(
-            "scatter3d",
-            x=s.com[i:i + 1, 0], y=s.com[i:i + 1, 1], z=s.com[i:i + 1, 2], mode="markers",
-            name="centre of mass", marker=dict(size=4, color=style.PATH),
-            hovertext=[f"t = {s.t[i]:.2f} s"], hoverinfo="text"))
+        traces.append(
+            _trace(
+                "scatter3d",
+                x=x,
+                y=y,
+                z=z,
+                mode="lines",
+                name="oscillator links",
+                line=dict(color=style.LINK, width=4, dash="dash"),
+                hoverinfo="skip",
+            )
+        )
+        traces.append(
+            _trace(
+                "scatter3d",
+                x=s.com[i : i + 1, 0],
+                y=s.com[i : i + 1, 1],
+                z=s.com[i : i + 1, 2],
+                mode="markers",
+                name="centre of mass",
+                marker=dict(size=4, color=style.PATH),
+                hovertext=[f"t = {s.t[i]:.2f} s"],
+                hoverinfo="text",
+            )
+        )
         return traces
 
     def _rings(self, rings: np.ndarray, color: str, name: str, width: int) -> list:
         """One Scatter3d of closed rings (N, P, 3); kept when empty, so that every frame has the same traces."""
         segments = np.stack([rings, np.roll(rings, -1, axis=1)], axis=2).reshape(-1, 2, 3)
         x, y, z = _lines(segments)
-        return [_trace("scatter3d", x=x, y=y, z=z, mode="lines", name=name, line=dict(color=color, width=width),
-                       hoverinfo="skip")]
+        return [
+            _trace(
+                "scatter3d",
+                x=x,
+                y=y,
+                z=z,
+                mode="lines",
+                name=name,
+                line=dict(color=color, width=width),
+                hoverinfo="skip",
+            )
+        ]
 
     def static(self, box: np.ndarray) -> list:
         s = self.s
-        traces = [_trace("scatter3d", x=s.com[:, 0], y=s.com[:, 1], z=s.com[:, 2], mode="lines",
-                         line=dict(color=style.PATH, width=4), name="trajectory (centre of mass)",
-                         hoverinfo="skip", showlegend=s.n_frames > 1)]
+        traces = [
+            _trace(
+                "scatter3d",
+                x=s.com[:, 0],
+                y=s.com[:, 1],
+                z=s.com[:, 2],
+                mode="lines",
+                line=dict(color=style.PATH, width=4),
+                name="trajectory (centre of mass)",
+                hoverinfo="skip",
+                showlegend=s.n_frames > 1,
+            )
+        ]
         if s.seabed_z is not None:
             (x0, y0, _), (x1, y1, _) = box
-            traces.append(_trace("mesh3d", x=[x0, x1, x1, x0], y=[y0, y0, y1, y1], z=[s.seabed_z] * 4,
-                                 i=[0, 0], j=[1, 2], k=[2, 3], color=style.SEABED, opacity=0.7,
-                                 name="seabed", showlegend=True, hoverinfo="name", flatshading=True))
+            traces.append(
+                _trace(
+                    "mesh3d",
+                    x=[x0, x1, x1, x0],
+                    y=[y0, y0, y1, y1],
+                    z=[s.seabed_z] * 4,
+                    i=[0, 0],
+                    j=[1, 2],
+                    k=[2, 3],
+                    color=style.SEABED,
+                    opacity=0.7,
+                    name="seabed",
+                    showlegend=True,
+                    hoverinfo="name",
+                    flatshading=True,
+                )
+            )
         return traces
 
 
@@ -149,8 +245,9 @@ def _follow_box(scene: Scene, i: int, half: float) -> np.ndarray:
 
 
 def _ranges(box: np.ndarray) -> dict:
-    return {f"{a}axis": dict(range=[round(float(box[0, k]), 4), round(float(box[1, k]), 4)])
-            for k, a in enumerate("xyz")}
+    return {
+        f"{a}axis": dict(range=[round(float(box[0, k]), 4), round(float(box[1, k]), 4)]) for k, a in enumerate("xyz")
+    }
 
 
 def _camera(scene: Scene, box: np.ndarray) -> dict:
@@ -158,7 +255,7 @@ def _camera(scene: Scene, box: np.ndarray) -> dict:
     holds the seabed, which can be far below: zoom out to see it)."""
     mid, scale = box.mean(0), (box[1] - box[0]).max()
     lo, hi = scene.bounds(seabed=False)
-    centre = ((lo + hi) / 2 - mid) / scale      # plotly's camera works in the box's normalised coordinates
+    centre = ((lo + hi) / 2 - mid) / scale  # plotly's camera works in the box's normalised coordinates
     robot = float(np.ptp(scene.corners(0).reshape(-1, 3), axis=0).max())
     reach = max(float((hi - lo).max()), 1.8 * robot) / scale
     eye = centre + 3.0 * reach * np.array([0.55, -0.7, 0.45])
@@ -166,11 +263,10 @@ def _camera(scene: Scene, box: np.ndarray) -> dict:
 
 
 CONTROLS = 0.18  # below the 3D box: the slider and the buttons
-LEGEND = 0.8     # right of the 3D box: the legend
+LEGEND = 0.8  # right of the 3D box: the legend
 
 
-def figure(scene: Scene, start: int = 0, labels: bool | None = None, speed: float = 1.0,
-           follow: bool = True) -> dict:
+def figure(scene: Scene, start: int = 0, labels: bool | None = None, speed: float = 1.0, follow: bool = True) -> dict:
     """The plotly figure of a Scene as a dict (plotly.graph_objects.Figure(it) to edit it), showing frame
     `start` first; its frames play at `speed` x real time. labels: face numbers shown at first (None: for
     robots of up to 3 modules; they crowd larger ones); follow: the box follows the robot."""
@@ -187,38 +283,93 @@ def figure(scene: Scene, start: int = 0, labels: bool | None = None, speed: floa
     box = _follow_box(scene, start, half) if follow else whole
     span = box[1] - box[0]
     robot = scene.robot
-    title = (f"{len(robot.modules)} modules, {len(b.osc_joints)} oscillators"
-             + (f" (status {scene.status})" if scene.status != "ok" else ""))
+    title = f"{len(robot.modules)} modules, {len(b.osc_joints)} oscillators" + (
+        f" (status {scene.status})" if scene.status != "ok" else ""
+    )
     axes = _ranges(box)
     for a in "xyz":
         axes[f"{a}axis"]["title"] = f"{a} [m]"
-    camera = (dict(center=dict(x=0, y=0, z=0), eye=dict(x=1.1, y=-1.4, z=0.9)) if follow else _camera(scene, box))
+    camera = dict(center=dict(x=0, y=0, z=0), eye=dict(x=1.1, y=-1.4, z=0.9)) if follow else _camera(scene, box)
     fig["layout"].update(
-        title=dict(text=title, x=0.02), margin=dict(l=0, r=0, t=40, b=0), paper_bgcolor="white",
+        title=dict(text=title, x=0.02),
+        margin=dict(l=0, r=0, t=40, b=0),
+        paper_bgcolor="white",
         legend=dict(x=LEGEND + 0.01, y=0.95, xanchor="left", yanchor="top", font=dict(size=11)),
-        scene=dict(aspectmode="manual", aspectratio=dict(zip("xyz", span / span.max())),
-                   domain=dict(x=[0, LEGEND], y=[CONTROLS, 1]), camera=camera, **axes))
+        scene=dict(
+            aspectmode="manual",
+            aspectratio=dict(zip("xyz", span / span.max())),
+            domain=dict(x=[0, LEGEND], y=[CONTROLS, 1]),
+            camera=camera,
+            **axes,
+        ),
+    )
     if scene.n_frames > 1:
         ms = _frame_ms(scene, speed)
         names = [f"{t:.2f}" for t in scene.t]
-        fig["frames"] = [dict(data=b.dynamic(i), traces=moving, name=names[i],
-                              **({"layout": dict(scene=_ranges(_follow_box(scene, i, half)))} if follow else {}))
-                         for i in range(scene.n_frames)]
-        play = dict(frame=dict(duration=ms, redraw=True), transition=dict(duration=0), fromcurrent=True,
-                    mode="immediate")
+        fig["frames"] = [
+            dict(
+                data=b.dynamic(i),
+                traces=moving,
+                name=names[i],
+                **({"layout": dict(scene=_ranges(_follow_box(scene, i, half)))} if follow else {}),
+            )
+            for i in range(scene.n_frames)
+        ]
+        play = dict(
+            frame=dict(duration=ms, redraw=True), transition=dict(duration=0), fromcurrent=True, mode="immediate"
+        )
         fig["layout"].update(
-            updatemenus=[dict(type="buttons", direction="left", x=0.02, y=0.02, xanchor="left", yanchor="bottom",
-                              pad=dict(r=10, t=10), showactive=False, buttons=[
-                                  dict(label="▶ play", method="animate", args=[None, play]),
-                                  dict(label="❚❚ pause", method="animate",
-                                       args=[[None], dict(frame=dict(duration=0, redraw=False),
-                                                          mode="immediate", transition=dict(duration=0))])])],
-            sliders=[dict(active=start, x=0.2, y=0.02, len=0.75, yanchor="bottom",
-                          currentvalue=dict(prefix="t = ", suffix=" s", font=dict(color="#333")), pad=dict(t=10),
-                          font=dict(color="rgba(0,0,0,0)"),  # one tick label per frame is unreadable
-                          steps=[dict(method="animate", label=n,
-                                      args=[[n], dict(mode="immediate", frame=dict(duration=0, redraw=True),
-                                                      transition=dict(duration=0))]) for n in names])])
+            updatemenus=[
+                dict(
+                    type="buttons",
+                    direction="left",
+                    x=0.02,
+                    y=0.02,
+                    xanchor="left",
+                    yanchor="bottom",
+                    pad=dict(r=10, t=10),
+                    showactive=False,
+                    buttons=[
+                        dict(label="▶ play", method="animate", args=[None, play]),
+                        dict(
+                            label="❚❚ pause",
+                            method="animate",
+                            args=[
+                                [None],
+                                dict(
+                                    frame=dict(duration=0, redraw=False), mode="immediate", transition=dict(duration=0)
+                                ),
+                            ],
+                        ),
+                    ],
+                )
+            ],
+            sliders=[
+                dict(
+                    active=start,
+                    x=0.2,
+                    y=0.02,
+                    len=0.75,
+                    yanchor="bottom",
+                    currentvalue=dict(prefix="t = ", suffix=" s", font=dict(color="#333")),
+                    pad=dict(t=10),
+                    font=dict(color="rgba(0,0,0,0)"),  # one tick label per frame is unreadable
+                    steps=[
+                        dict(
+                            method="animate",
+                            label=n,
+                            args=[
+                                [n],
+                                dict(
+                                    mode="immediate", frame=dict(duration=0, redraw=True), transition=dict(duration=0)
+                                ),
+                            ],
+                        )
+                        for n in names
+                    ],
+                )
+            ],
+        )
     return fig
 
 
@@ -232,8 +383,15 @@ def _frame_ms(scene: Scene, speed: float) -> int:
 class View:
     """A 3D view: shows itself inline in Jupyter, or saves as one HTML file that works offline."""
 
-    def __init__(self, scene: Scene, start: int = 0, labels: bool | None = None, speed: float = 1.0,
-                 autoplay: bool = True, follow: bool = True):
+    def __init__(
+        self,
+        scene: Scene,
+        start: int = 0,
+        labels: bool | None = None,
+        speed: float = 1.0,
+        autoplay: bool = True,
+        follow: bool = True,
+    ):
         self.scene = scene
         self.frame_ms = _frame_ms(scene, speed)
         self.figure = figure(scene, start, labels, speed, follow)
@@ -241,11 +399,19 @@ class View:
 
     def to_html(self, full_html: bool = True) -> str:
         pio = require("plotly.io", "plotly")
-        return pio.to_html(self.figure, validate=False, include_plotlyjs=True, full_html=full_html, auto_play=self.autoplay,
-                           animation_opts=dict(frame=dict(duration=self.frame_ms, redraw=True), transition=dict(duration=0),
-                                               fromcurrent=True),
-                           default_height="100vh" if full_html else "600px", default_width="100%",
-                           config=dict(displaylogo=False))
+        return pio.to_html(
+            self.figure,
+            validate=False,
+            include_plotlyjs=True,
+            full_html=full_html,
+            auto_play=self.autoplay,
+            animation_opts=dict(
+                frame=dict(duration=self.frame_ms, redraw=True), transition=dict(duration=0), fromcurrent=True
+            ),
+            default_height="100vh" if full_html else "600px",
+            default_width="100%",
+            config=dict(displaylogo=False),
+        )
 
     def save_html(self, path):
         """Write the page to `path` (atomically); returns the path."""
@@ -266,8 +432,16 @@ def _frame_at(scene: Scene, t) -> int:
     return int(np.argmin(np.abs(scene.t - float(t))))
 
 
-def show(obj, t=None, labels: bool | None = None, speed: float = 1.0, autoplay: bool = True,
-         max_frames: int = MAX_FRAMES, settings=None, follow: bool = True) -> View:
+def show(
+    obj,
+    t=None,
+    labels: bool | None = None,
+    speed: float = 1.0,
+    autoplay: bool = True,
+    max_frames: int = MAX_FRAMES,
+    settings=None,
+    follow: bool = True,
+) -> View:
     """A View of a Robot (as placed) or a Trajectory (animated). t: the time shown first (default the start);
     labels: face numbers visible at first (a click on the legend toggles them; None: for robots of up to 3
     modules); speed: x real time; follow: the box follows the robot (False: it holds the whole path)."""
