@@ -79,7 +79,11 @@ void bind_physics(py::module_& m) {
         .def_readwrite("offsets", &CpgSpec::offsets)
         .def_readwrite("gain", &CpgSpec::gain)
         .def_readwrite("dt", &CpgSpec::dt)
-        .def_readwrite("seed", &CpgSpec::seed);
+        .def_readwrite("seed", &CpgSpec::seed)
+        .def_readwrite("feedback", &CpgSpec::feedback)
+        .def_readwrite("feedback_normalise", &CpgSpec::feedback_normalise)
+        .def_readwrite("drive_min", &CpgSpec::drive_min)
+        .def_readwrite("drive_max", &CpgSpec::drive_max);
 
     py::class_<RotationSpec>(m, "RotationSpec")
         .def(py::init<>())
@@ -98,17 +102,41 @@ void bind_physics(py::module_& m) {
         .def_readwrite("vertices", &MeshSpec::vertices)
         .def_readwrite("triangles", &MeshSpec::triangles);
 
+    py::class_<SensorSpec>(m, "SensorSpec")
+        .def(py::init<>())
+        .def_readwrite("module", &SensorSpec::module)
+        .def_readwrite("face", &SensorSpec::face)
+        .def_readwrite("kind", &SensorSpec::kind)
+        .def_readwrite("range", &SensorSpec::range)
+        .def_readwrite("occlusion", &SensorSpec::occlusion);
+
+    py::class_<LightSpec>(m, "LightSpec")
+        .def(py::init<>())
+        .def_readwrite("position", &LightSpec::position)
+        .def_readwrite("intensity", &LightSpec::intensity)
+        .def_readwrite("times", &LightSpec::times)
+        .def_readwrite("points", &LightSpec::points);
+
+    py::class_<ObstacleSpec>(m, "ObstacleSpec")
+        .def(py::init<>())
+        .def_readwrite("position", &ObstacleSpec::position)
+        .def_readwrite("size", &ObstacleSpec::size)
+        .def_readwrite("orientation", &ObstacleSpec::orientation);
+
     py::class_<RobotSpec>(m, "RobotSpec")
         .def(py::init<>())
         .def_readwrite("modules", &RobotSpec::modules)
         .def_readwrite("joints", &RobotSpec::joints)
         .def_readwrite("controller", &RobotSpec::controller)
-        .def_readwrite("mesh", &RobotSpec::mesh);
+        .def_readwrite("mesh", &RobotSpec::mesh)
+        .def_readwrite("sensors", &RobotSpec::sensors);
 
     py::class_<EpisodeSpec>(m, "EpisodeSpec")
         .def(py::init<>())
         .def_readwrite("robot", &EpisodeSpec::robot)
         .def_readwrite("settings", &EpisodeSpec::settings)
+        .def_readwrite("lights", &EpisodeSpec::lights)
+        .def_readwrite("obstacles", &EpisodeSpec::obstacles)
         .def_readwrite("duration", &EpisodeSpec::duration)
         .def_readwrite("sample_every", &EpisodeSpec::sample_every);
 
@@ -167,7 +195,8 @@ void bind_physics(py::module_& m) {
                  py::arg("max_side") = bounds::kMaxSide, py::arg("min_mass") = bounds::kMinMass,
                  py::arg("max_mass") = bounds::kMaxMass, py::arg("max_speed") = bounds::kMaxSpeed,
                  py::arg("max_load") = bounds::kMaxLoad, py::arg("max_setpoint") = bounds::kMaxSetpoint,
-                 py::arg("max_mesh_extent") = bounds::kMaxMeshExtent);
+                 py::arg("max_mesh_extent") = bounds::kMaxMeshExtent, py::arg("max_intensity") = bounds::kMaxIntensity,
+                 py::arg("max_feedback_gain") = bounds::kMaxFeedbackGain);
     m.def("check_physics", &check_physics, py::arg("settings"),
           "Raise ValueError naming the field if the settings are outside the bounds ODE can take.");
     m.def("find_overlaps", &find_overlaps, py::arg("spec"),

@@ -11,8 +11,11 @@ add_library(neubot_core STATIC
   motor.cpp
   controllers/sine_controller.cpp
   controllers/cpg_controller.cpp
+  controllers/sensory_drive.cpp
   controllers/rotation_controller.cpp
   controllers/make_controller.cpp
+  ray_cast.cpp
+  sensors.cpp
   world.cpp
   episode.cpp
 )

@@ -47,6 +47,17 @@ Eigen::Vector3d triangle_normal(const MeshSpec& mesh, int t) {
     return (corner(mesh, t, 1) - a).cross(corner(mesh, t, 2) - a);
 }
 
+void check_point(const std::string& where, const Vec3& p) {
+    for (double x : p)
+        if (!(std::abs(x) <= kMaxLength)) fail(where + " must be finite and within " + num(kMaxLength) + " m");
+}
+
+void check_unit(const std::string& where, const Quat& q) {
+    double q2 = 0;
+    for (double x : q) q2 += x * x;
+    if (!(std::abs(std::sqrt(q2) - 1.0) <= 1e-6)) fail(where + " must be a unit quaternion");
+}
+
 void check_module(int i, const ModuleSpec& m) {
     const std::string where = "module " + std::to_string(i) + ": ";
     if (!(m.side >= kMinSide && m.side <= kMaxSide))
@@ -55,13 +66,51 @@ void check_module(int i, const ModuleSpec& m) {
         fail(where + "mass must be in [" + num(kMinMass) + ", " + num(kMaxMass) + "] kg, got " + num(m.mass));
     for (double x : m.position)
         if (!(std::abs(x) <= kMaxLength)) fail(where + "position must be within " + num(kMaxLength) + " m");
-    double q2 = 0;
-    for (double x : m.orientation) q2 += x * x;
-    if (!(std::abs(std::sqrt(q2) - 1.0) <= 1e-6)) fail(where + "orientation must be a unit quaternion");
+    check_unit(where + "orientation", m.orientation);
     vector_bound(where + "velocity", m.velocity, kMaxSpeed, "m/s");
     vector_bound(where + "angular_velocity", m.angular_velocity, kMaxSpeed, "rad/s");
     vector_bound(where + "external_force", m.external_force, kMaxLoad, "N");
     vector_bound(where + "external_torque", m.external_torque, kMaxLoad, "N m");
+}
+
+void check_sensor(std::size_t k, const SensorSpec& s, const RobotSpec& robot) {
+    const std::string where = "sensor " + std::to_string(k) + " (module " + std::to_string(s.module) + ", face " +
+                              std::to_string(s.face) + "): ";
+    if (s.module < 0 || s.module >= static_cast<int>(robot.modules.size())) fail(where + "no such module");
+    if (s.face < 0 || s.face > 5) fail(where + "faces are numbered 0 to 5");
+    if (s.kind != "light" && s.kind != "proximity")
+        fail(where + "kind must be \"light\" or \"proximity\", got \"" + s.kind + "\"");
+    if (!(s.range > 0 && s.range <= kMaxLength)) fail(where + "range must be in (0, " + num(kMaxLength) + "] m");
+}
+
+void check_light(std::size_t k, const LightSpec& l) {
+    const std::string where = "light " + std::to_string(k) + ": ";
+    check_point(where + "position", l.position);
+    if (!(l.intensity >= 0 && l.intensity <= kMaxIntensity))
+        fail(where + "intensity must be in [0, " + num(kMaxIntensity) + "], got " + num(l.intensity));
+    if (l.times.size() != l.points.size())
+        fail(where + "the path needs one time per point (" + std::to_string(l.times.size()) + " times, " +
+             std::to_string(l.points.size()) + " points)");
+    for (std::size_t i = 0; i < l.times.size(); ++i) {
+        if (!std::isfinite(l.times[i]) || (i > 0 && !(l.times[i] > l.times[i - 1])))
+            fail(where + "the path's times must be finite and increasing");
+        check_point(where + "path point " + std::to_string(i), l.points[i]);
+    }
+}
+
+void check_feedback(const CpgSpec& c, std::size_t n_sensors) {
+    if (c.feedback.empty()) return;
+    if (c.feedback.size() != c.drive.size() * n_sensors)
+        fail("controller feedback: " + std::to_string(c.feedback.size()) + " gains for " +
+             std::to_string(c.drive.size()) + " drive levels x " + std::to_string(n_sensors) + " sensors");
+    for (double g : c.feedback)
+        if (!(std::abs(g) <= kMaxFeedbackGain))
+            fail("controller feedback: gains must be finite and at most " + num(kMaxFeedbackGain) + " in size");
+    for (double d : c.drive)
+        if (!(std::abs(d) <= kMaxFeedbackGain)) fail("controller drive levels must be finite");
+    if (!(std::isfinite(c.drive_min) && std::isfinite(c.drive_max) && c.drive_min <= c.drive_max))
+        fail("controller feedback: drive_min <= drive_max must be finite, got [" + num(c.drive_min) + ", " +
+             num(c.drive_max) + "]");
 }
 
 }  // namespace
@@ -165,6 +214,17 @@ void check_spec(const EpisodeSpec& spec) {
             fail(where + "bad module indices");
         if (js.parent_face < 0 || js.parent_face > 5 || js.child_face < 0 || js.child_face > 5)
             fail(where + "faces are numbered 0 to 5");
+    }
+    for (std::size_t k = 0; k < robot.sensors.size(); ++k) check_sensor(k, robot.sensors[k], robot);
+    check_feedback(robot.controller.cpg, robot.sensors.size());
+    for (std::size_t k = 0; k < spec.lights.size(); ++k) check_light(k, spec.lights[k]);
+    for (std::size_t k = 0; k < spec.obstacles.size(); ++k) {
+        const ObstacleSpec& o = spec.obstacles[k];
+        const std::string where = "obstacle " + std::to_string(k) + ": ";
+        check_point(where + "position", o.position);
+        for (double x : o.size)
+            if (!(x > 0 && x <= kMaxLength)) fail(where + "size must be in (0, " + num(kMaxLength) + "] m per axis");
+        check_unit(where + "orientation", o.orientation);
     }
     if (!robot.mesh.empty() || !robot.mesh.vertices.empty()) {
         int t;

@@ -31,6 +31,8 @@ constexpr double kMaxSpeed = 1e3;                  // initial |v| [m/s] and |w| 
 constexpr double kMaxLoad = 1e9;                   // |external_force| [N], |external_torque| [N m]
 constexpr double kMaxSetpoint = 1e6;               // |setpoint| [rad] beyond which a step ends as "unstable"
 constexpr double kMaxMeshExtent = 1.0;             // |vertex coordinate| in units of the side (a unit cube is 0.5)
+constexpr double kMaxIntensity = 1e9;              // a light's I (a face facing it at 1 m reads I)
+constexpr double kMaxFeedbackGain = 1e6;           // |CPG feedback gain| (sensory_drive.hpp)
 constexpr int kMinMeshTriangles = 4;               // a tetrahedron
 constexpr double kMinMeshVolume = 1e-3;            // enclosed volume in units of side^3 (a unit cube is 1)
 }  // namespace bounds

@@ -39,6 +39,7 @@ void record(const World& w, double surface_z, EpisodeResult& r) {
     }
     r.neural.resize(r.neural.size() + r.n_signals);
     w.signals(r.neural.data() + r.neural.size() - r.n_signals);
+    r.sensor_values.insert(r.sensor_values.end(), w.sensor_values().begin(), w.sensor_values().end());
 }
 
 // Runs one episode; asks keep_going (if any) every kPollPeriod of wall time and throws Interrupted when
@@ -49,6 +50,7 @@ EpisodeResult run_in_this_thread(const EpisodeSpec& spec, const KeepGoing& keep_
     r.n_modules = world.n_modules();
     r.n_joints = world.n_joints();
     r.n_signals = world.n_signals();
+    r.n_sensors = world.n_sensors();
     const double surface = spec.settings.surface_z;
 
     if (!world.overlapping_modules().empty()) {

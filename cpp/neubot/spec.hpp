@@ -64,6 +64,14 @@ struct CpgSpec {
     double gain = 5.0;                     // Table A.4 'force': the output's amplification (appendix A.3)
     double dt = LeakyNetwork::kDefaultDt;  // the network's own integration step [s]
     std::uint64_t seed = 0;                // the small asymmetry every episode starts from
+    // Sensory feedback (ch. 12's future work): each step, drive level d of every oscillator becomes
+    //   clip(drive[d] + sum_s feedback[d * n_sensors + s] * x_s, drive_min, drive_max)
+    // where x_s is sensor s's reading (RobotSpec::sensors order); with feedback_normalise, a light sensor's
+    // x_s is its share of the sum of the light readings (so that only the direction of the light counts,
+    // not its distance). Empty feedback: the constant drive above, as in the thesis.
+    std::vector<double> feedback;  // n_drive x n_sensors, row-major
+    bool feedback_normalise = false;
+    double drive_min = 0.8, drive_max = 1.3;  // where the Table 9.3 oscillator oscillates (oscillators.md)
 };
 
 // Continuous rotation (thesis ch. 11.6, type_osc 3): the setpoint of actuated joint k turns at
@@ -90,16 +98,44 @@ struct MeshSpec {
     bool empty() const { return triangles.empty(); }
 };
 
+// A sensor on one face of a module, read every step (sensors.hpp).
+struct SensorSpec {
+    int module = 0;
+    int face = 0;
+    std::string kind = "light";  // "light" or "proximity"
+    double range = 1.0;          // proximity: how far along the face normal it looks [m]
+    bool occlusion = false;      // light: a ray test; anything between the face and a light hides it
+};
+
 struct RobotSpec {
     std::vector<ModuleSpec> modules;
     std::vector<JointSpec> joints;
     ControllerSpec controller;
     MeshSpec mesh;
+    std::vector<SensorSpec> sensors;
+};
+
+// A point light. With a path (times increasing, one point each) it moves along the points, linearly
+// interpolated, staying at the first before times[0] and at the last after times.back().
+struct LightSpec {
+    Vec3 position{0, 0, 0};  // used when the path is empty
+    double intensity = 1.0;  // I: a sensor facing it at distance d reads I / d^2
+    std::vector<double> times;
+    std::vector<Vec3> points;
+};
+
+// A fixed box in the water: modules collide with it and sensors see it.
+struct ObstacleSpec {
+    Vec3 position{0, 0, 0};
+    Vec3 size{1, 1, 1};  // edge lengths along the box's own axes [m]
+    Quat orientation{1, 0, 0, 0};
 };
 
 struct EpisodeSpec {
     RobotSpec robot;
     PhysicsSettings settings;
+    std::vector<LightSpec> lights;
+    std::vector<ObstacleSpec> obstacles;
     double duration = 30.0;     // [s]
     double sample_every = 1.0;  // [s]
 };
@@ -118,6 +154,7 @@ struct EpisodeResult {
     int n_joints = 0;
     long steps = 0;  // physics steps taken
     int n_signals = 0;
+    int n_sensors = 0;
 #define NEUBOT_ARRAY(name, shape, doc) std::vector<double> name;
     NEUBOT_RECORDED_ARRAYS(NEUBOT_ARRAY)
 #undef NEUBOT_ARRAY

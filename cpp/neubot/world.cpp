@@ -2,8 +2,10 @@
 
 #include "neubot/check_spec.hpp"
 #include "neubot/cube_module.hpp"
+#include "neubot/geom_tag.hpp"
 #include "neubot/mesh_overlap.hpp"
 #include "neubot/ode_runtime.hpp"
+#include "neubot/ray_cast.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -34,9 +36,6 @@ void abandon(void* p) {
     std::lock_guard<std::mutex> lock(mutex);
     kept->push_back(p);
 }
-
-// Geom data holds module index + 1; 0 marks the seabed.
-int module_of(dGeomID g) { return static_cast<int>(reinterpret_cast<std::intptr_t>(dGeomGetData(g))) - 1; }
 
 }  // namespace
 
@@ -89,9 +88,17 @@ void World::build() {
             meshes_.push_back(data);
         }
         modules_.push_back(std::make_unique<CubeModule>(world_, space_, ms, s.box_ratio, data));
-        void* tag = reinterpret_cast<void*>(static_cast<std::intptr_t>(i + 1));
+        void* tag = module_tag(i);
         dGeomSetData(reinterpret_cast<dGeomID>(modules_.back()->space()), tag);
         for (dGeomID g : modules_.back()->geoms()) dGeomSetData(g, tag);
+    }
+
+    for (const ObstacleSpec& o : spec_.obstacles) {  // no body: fixed in the world; data 0: the environment
+        obstacles_.push_back(dCreateBox(space_, o.size[0], o.size[1], o.size[2]));
+        dGeomSetPosition(obstacles_.back(), o.position[0], o.position[1], o.position[2]);
+        const dQuaternion q{o.orientation[0], o.orientation[1], o.orientation[2], o.orientation[3]};
+        dGeomSetQuaternion(obstacles_.back(), q);
+        dGeomSetData(obstacles_.back(), nullptr);
     }
 
     docked_.assign(static_cast<std::size_t>(m) * m, 0);
@@ -99,10 +106,16 @@ void World::build() {
     for (std::size_t j = 0; j < spec_.robot.joints.size(); ++j) build_joint(static_cast<int>(j), spec_.robot.joints[j]);
     for (std::size_t k = 0; k < motors_.size(); ++k) joints_[motor_joint_[k]].motor = static_cast<int>(k);
 
-    controller_ = make_controller(spec_.robot.controller, static_cast<int>(motors_.size()));
+    controller_ = make_controller(spec_.robot.controller, static_cast<int>(motors_.size()), spec_.robot.sensors);
     angles_.assign(motors_.size(), 0.0);
     setpoints_.assign(motors_.size(), 0.0);
     guard_every_steps_ = std::max(1L, std::lround(s.guard_interval / s.dt));
+    sensors_ = Sensors(spec_.robot.sensors, spec_.lights);
+    if (!sensors_.empty()) {
+        ray_ = dCreateRay(nullptr, 1.0);
+        dGeomRaySetClosestHit(ray_, 1);  // a mesh may be hit several times: keep the nearest
+        sensors_.read(t_, *this);
+    }
 }
 
 World::~World() { release(); }
@@ -115,8 +128,9 @@ void World::release() {
         for (auto& m : modules_) abandon(m.release());
         for (dTriMeshDataID d : meshes_) abandon(d);
         for (void* p : {static_cast<void*>(world_), static_cast<void*>(space_), static_cast<void*>(contacts_),
-                        static_cast<void*>(seabed_), static_cast<void*>(threading_)})
+                        static_cast<void*>(seabed_), static_cast<void*>(threading_), static_cast<void*>(ray_)})
             abandon(p);
+        for (dGeomID g : obstacles_) abandon(g);
         return;
     }
     const auto lock = trimesh_lock();
@@ -124,6 +138,10 @@ void World::release() {
     for (dTriMeshDataID d : meshes_) dGeomTriMeshDataDestroy(d);
     meshes_.clear();
     if (seabed_) dGeomDestroy(seabed_);
+    for (dGeomID g : obstacles_) dGeomDestroy(g);
+    obstacles_.clear();
+    if (ray_) dGeomDestroy(ray_);
+    ray_ = nullptr;
     if (contacts_) dJointGroupDestroy(contacts_);
     if (space_) dSpaceDestroy(space_);
     if (world_) dWorldDestroy(world_);  // also destroys the joints
@@ -276,7 +294,7 @@ void World::step() {
 
     for (std::size_t k = 0; k < motors_.size(); ++k)
         angles_[k] = joints_[motor_joint_[k]].broken ? 0.0 : motors_[k].angle();
-    controller_->setpoints(ControllerInput{t_, dt, &angles_}, setpoints_);
+    controller_->setpoints(ControllerInput{t_, dt, &angles_, &sensors_.values()}, setpoints_);
     for (std::size_t k = 0; k < motors_.size(); ++k) {
         if (joints_[motor_joint_[k]].broken) continue;
         if (!std::isfinite(setpoints_[k])) return end("nan", "controller gave a non-finite setpoint");
@@ -306,6 +324,13 @@ void World::step() {
 
     break_overloaded_joints();
     apply_guards();
+    // Read for the next step's controller and for recording; only a finite state may reach a ray test.
+    if (status_ == "ok" && !sensors_.empty()) sensors_.read(t_, *this);
+}
+
+double World::ray_distance(const Eigen::Vector3d& from, const Eigen::Vector3d& dir, double length, int skip) {
+    const auto lock = trimesh_lock();
+    return ray_cast(space_, ray_, from, dir, length, skip);
 }
 
 void World::break_overloaded_joints() {

@@ -2,7 +2,7 @@
 // Built from an EpisodeSpec, stepped, read, and thrown away (the model/state split of DESIGN.md).
 //
 // Each step (thesis ch. 5 and 6): controller -> PID motors -> water and external forces -> contacts ->
-// dWorldStep -> joint-break check -> guards. dWorldStep (not QuickStep) is used because QuickStep
+// dWorldStep -> joint-break check -> guards -> sensors. dWorldStep (not QuickStep) is used because QuickStep
 // reorders constraints with ODE's global random generator, which would make results depend on what ran
 // before and on thread timing; for robots of a few dozen constraints it is also fast enough.
 #pragma once
@@ -11,6 +11,7 @@
 #include "neubot/mesh_overlap.hpp"
 #include "neubot/module.hpp"
 #include "neubot/motor.hpp"
+#include "neubot/sensors.hpp"
 #include "neubot/spec.hpp"
 
 #include <ode/ode.h>
@@ -53,6 +54,11 @@ public:
     // The controller's recordable signals (e.g. each oscillator's output).
     int n_signals() const { return controller_->signal_count(); }
     void signals(double* out) const { controller_->signals(out); }
+    // The face sensors' readings in the current pose (RobotSpec::sensors order; sensors.hpp).
+    const std::vector<double>& sensor_values() const { return sensors_.values(); }
+    int n_sensors() const { return sensors_.size(); }
+    // Distance along unit dir from `from` to the nearest geom within length (else length), module skip unseen.
+    double ray_distance(const Eigen::Vector3d& from, const Eigen::Vector3d& dir, double length, int skip);
 
 private:
     struct Joint {
@@ -87,6 +93,8 @@ private:
     dSpaceID space_ = nullptr;
     dJointGroupID contacts_ = nullptr;
     dGeomID seabed_ = nullptr;
+    std::vector<dGeomID> obstacles_;
+    dGeomID ray_ = nullptr;  // the sensors' ray, in no space
     std::vector<dTriMeshDataID> meshes_;
     std::vector<std::vector<double>> mesh_vertices_;  // ODE keeps pointers into these
     std::vector<std::unique_ptr<Module>> modules_;
@@ -96,6 +104,7 @@ private:
     std::vector<char> docked_;      // M x M
     std::unique_ptr<Controller> controller_;
     std::vector<double> angles_, setpoints_;  // per motor
+    Sensors sensors_{{}, {}};
 
     // Probe mode: collide() records overlapping pairs instead of making contacts.
     bool probing_ = false;

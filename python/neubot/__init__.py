@@ -6,7 +6,8 @@ The pipeline: a Robot (plain data) -> simulate() (one C++ call) -> Trajectory (N
 
 from . import fitness, structures
 from .controllers import CpgController, RotationController, SineController
-from .robot import Joint, Module, Robot
+from .environment import Light, Obstacle
+from .robot import Joint, Module, Robot, Sensor
 from .settings import Settings
 from .simulation import simulate, simulate_many
 from .trajectory import Event, Trajectory
@@ -17,9 +18,12 @@ __all__ = [
     "CpgController",
     "Event",
     "Joint",
+    "Light",
     "Module",
+    "Obstacle",
     "Robot",
     "RotationController",
+    "Sensor",
     "Settings",
     "SineController",
     "Trajectory",

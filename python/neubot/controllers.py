@@ -59,6 +59,12 @@ class CpgController:
     n x n_drive) so that the controller pickles and goes to JSON. couplings: (from_osc, source, to_osc,
     target, weight) tuples, neurons numbered inside the unit. drive: the tonic levels (BS_l, BS_r) given to
     every oscillator. gain None: Settings.force (Table A.4, "usually 5"). Build one with from_network().
+
+    Sensory feedback (ch. 12's future work; cpp/neubot/controllers/sensory_drive.hpp): with `feedback`,
+    n_drive x n_sensors gains row-major (the robot's sensors in Robot.sensors order), every step drive
+    level d becomes clip(drive[d] + sum_s feedback[d, s] * x_s, *drive_range), x_s the reading of sensor
+    s, or with feedback_normalise a light sensor's share of the sum of the light readings (direction, not
+    distance). drive_range defaults to where the Table 9.3 oscillator oscillates (docs/oscillators.md).
     """
 
     tau: tuple
@@ -72,7 +78,23 @@ class CpgController:
     gain: float | None = None
     dt: float = _CPG.dt
     seed: int = 0
+    feedback: tuple = ()
+    feedback_normalise: bool = False
+    drive_range: tuple = (_CPG.drive_min, _CPG.drive_max)
     kind = "cpg"
+
+    def __post_init__(self):
+        gains = np.asarray(self.feedback, dtype=float).reshape(-1)
+        bound = _core.BOUNDS["max_feedback_gain"]
+        if not np.all(np.abs(gains) <= bound):
+            raise ValueError(f"feedback gains must be finite and at most {bound:g} in size")
+        if len(self.drive) and len(gains) % len(self.drive):
+            raise ValueError(f"{len(gains)} feedback gains do not fill rows of {len(self.drive)} drive levels")
+        lo, hi = (float(x) for x in self.drive_range)
+        if not (np.isfinite(lo) and np.isfinite(hi) and lo <= hi):
+            raise ValueError(f"drive_range must be finite (low, high) with low <= high, got {self.drive_range!r}")
+        object.__setattr__(self, "feedback", tuple(float(g) for g in gains))
+        object.__setattr__(self, "drive_range", (lo, hi))
 
     @classmethod
     def from_network(
@@ -102,13 +124,26 @@ class CpgController:
     def to_dict(self) -> dict:
         d = asdict(self)
         d["couplings"] = [list(c) for c in self.couplings]
+        if not self.feedback:  # a controller without feedback keeps its JSON (and the hashes of stores)
+            for k in ("feedback", "feedback_normalise", "drive_range"):
+                d.pop(k)
         return {"kind": self.kind, **{k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}}
 
     @classmethod
     def from_dict(cls, d: dict) -> CpgController:
         d = dict(d)
         d["couplings"] = tuple(tuple(c) for c in d.get("couplings", ()))
-        for k in ("tau", "bias", "weights", "drive_weights", "motoneurons", "drive", "offsets"):
+        for k in (
+            "tau",
+            "bias",
+            "weights",
+            "drive_weights",
+            "motoneurons",
+            "drive",
+            "offsets",
+            "feedback",
+            "drive_range",
+        ):
             if k in d:
                 d[k] = tuple(d[k])
         return cls(**d)
@@ -124,6 +159,8 @@ class CpgController:
         cpg.drive, cpg.offsets = list(self.drive), list(self.offsets)
         cpg.gain = settings.force if self.gain is None else self.gain
         cpg.dt, cpg.seed = self.dt, self.seed
+        cpg.feedback, cpg.feedback_normalise = list(self.feedback), self.feedback_normalise
+        cpg.drive_min, cpg.drive_max = self.drive_range
         return cpg
 
     def to_spec(self, n_actuated: int, settings):

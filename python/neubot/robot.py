@@ -65,12 +65,38 @@ class Joint:
     actuated: bool = True
 
 
+SENSOR_KINDS = ("light", "proximity")
+
+
+@dataclass
+class Sensor:
+    """A sensor on face `face` of module `module`, read every step in C++ (cpp/neubot/sensors.hpp).
+
+    "light": sum over the lights of I cos(angle) / d^2 from the face centre, 0 from behind; with
+    `occlusion`, 0 for a light that a ray from the face centre finds hidden (by another module, an obstacle
+    or the seabed). "proximity": distance along the face's outward normal to the nearest module, obstacle
+    or seabed, or `range` [m] when nothing is nearer.
+    """
+
+    module: int
+    face: int
+    kind: str = "light"
+    range: float = 1.0
+    occlusion: bool = False
+
+    @property
+    def name(self) -> str:
+        """The key of its readings in Trajectory.sensors, e.g. "light_m0_f2"."""
+        return f"{self.kind}_m{self.module}_f{self.face}"
+
+
 @dataclass
 class Robot:
     modules: list = field(default_factory=list)
     joints: list = field(default_factory=list)
     controller: object = None
     links: list = field(default_factory=list)  # oscillator couplings (pairs of actuated-joint indices)
+    sensors: list = field(default_factory=list)  # Sensor, in the order of the controller's feedback gains
 
     # --- building ------------------------------------------------------------------------------------
     def add_module(
@@ -150,6 +176,35 @@ class Robot:
             raise
         return child
 
+    def add_sensor(self, module: int, face: int, kind: str = "light", range: float = 1.0, occlusion: bool = False):
+        """Put a "light" or "proximity" sensor on a free face (see Sensor); returns its index. A face that
+        holds a neighbour is refused: the neighbour would cover it."""
+        self._check_module(module, "sensor's")
+        self._check_face(module, face)
+        s = Sensor(int(module), int(face), kind, range, occlusion)
+        self._check_sensor(len(self.sensors), s)
+        for k, other in enumerate(self.sensors):
+            if other.name == s.name:
+                raise ValueError(f"module {module}, face {face}: already has a {kind} sensor (sensor {k})")
+        self.sensors.append(s)
+        return len(self.sensors) - 1
+
+    @property
+    def sensor_names(self) -> list[str]:
+        return [s.name for s in self.sensors]
+
+    def _check_sensor(self, k, s):
+        where = f"sensor {k} (module {s.module}, face {s.face})"
+        if s.kind not in SENSOR_KINDS:
+            raise ValueError(f"{where}: kind must be one of {SENSOR_KINDS}, got {s.kind!r}")
+        if not (is_real(s.range) and 0 < s.range <= _core.BOUNDS["max_length"]):
+            raise ValueError(f"{where}: range must be in (0, {_core.BOUNDS['max_length']:g}] m, got {s.range!r}")
+        if not isinstance(s.occlusion, bool):
+            raise ValueError(f"{where}: occlusion must be True or False, got {s.occlusion!r}")
+        other = self.neighbour(s.module, s.face)
+        if other is not None:
+            raise ValueError(f"{where}: the face holds module {other}, which would cover the sensor")
+
     def with_controller(self, controller) -> Robot:
         """A copy of this robot driven by `controller`."""
         r = self.copy()
@@ -222,6 +277,14 @@ class Robot:
         for k, j in enumerate(self.joints):
             self._check_faces_meet(k, j)
         check_links(len(self.actuated_joints), self.links)
+        names = set()
+        for k, s in enumerate(self.sensors):
+            self._check_module(s.module, f"sensor {k}:")
+            self._check_face(s.module, s.face)
+            self._check_sensor(k, s)
+            if s.name in names:
+                raise ValueError(f"module {s.module}, face {s.face}: two {s.kind} sensors")
+            names.add(s.name)
         if not allow_overlap:
             pairs = self.overlaps(settings)
             if pairs:
@@ -252,7 +315,7 @@ class Robot:
 
     # --- files ---------------------------------------------------------------------------------------
     def to_dict(self) -> dict:
-        return {
+        d = {
             "format": "neubot-robot",
             "version": 1,
             "modules": [_plain(asdict(m)) for m in self.modules],
@@ -260,6 +323,9 @@ class Robot:
             "controller": None if self.controller is None else self.controller.to_dict(),
             "links": [list(l) for l in self.links],
         }
+        if self.sensors:  # absent when empty: robots without sensors keep their JSON (and hashes)
+            d["sensors"] = [asdict(s) for s in self.sensors]
+        return d
 
     @classmethod
     def from_dict(cls, d: dict, name: str = "<dict>") -> Robot:
@@ -271,6 +337,7 @@ class Robot:
             r.joints = [Joint(**j) for j in d["joints"]]
             r.controller = controller_from_dict(d.get("controller"))
             r.links = [tuple(l) for l in d.get("links", [])]
+            r.sensors = [Sensor(**s) for s in d.get("sensors", [])]
         except (TypeError, KeyError, ValueError) as e:
             raise ValueError(f"{name}: {e}") from None
         return r

@@ -11,8 +11,9 @@ import os
 from functools import lru_cache
 
 from . import _core
+from .environment import Light, Obstacle, check_all
 from .settings import Settings
-from .trajectory import ARRAYS, SENSORS, Event, Trajectory
+from .trajectory import ARRAYS, Event, Trajectory
 
 
 @lru_cache(maxsize=16)
@@ -28,8 +29,9 @@ def _controller_spec(controller, n_actuated: int, settings):
     return controller.to_spec(n_actuated, settings)
 
 
-def episode_spec(robot, settings=None, duration=30.0, sample_every=1.0):
-    """The C++ EpisodeSpec for this robot and settings (checks what the C++ side would reject)."""
+def episode_spec(robot, settings=None, duration=30.0, sample_every=1.0, lights=(), obstacles=()):
+    """The C++ EpisodeSpec for this robot, settings, lights and obstacles (checks what the C++ side would
+    reject)."""
     settings = settings if settings is not None else Settings()
     settings.validate()
     if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration >= 0):
@@ -57,6 +59,12 @@ def episode_spec(robot, settings=None, duration=30.0, sample_every=1.0):
         joints.append(js)
     rs.joints = joints
     rs.controller = _controller_spec(robot.controller, len(robot.actuated_joints), settings)
+    sensors = []
+    for s in robot.sensors:
+        ss = _core.SensorSpec()
+        ss.module, ss.face, ss.kind, ss.range, ss.occlusion = s.module, s.face, s.kind, float(s.range), s.occlusion
+        sensors.append(ss)
+    rs.sensors = sensors
     if settings.shape:
         path = os.path.abspath(settings.shape)
         try:
@@ -64,6 +72,8 @@ def episode_spec(robot, settings=None, duration=30.0, sample_every=1.0):
         except OSError as e:
             raise OSError(f"{settings.shape}: cannot read the .obj shape ({e.strerror})") from e
     spec.robot = rs
+    spec.lights = [x.to_spec() for x in check_all(lights, Light, "lights")]
+    spec.obstacles = [x.to_spec() for x in check_all(obstacles, Obstacle, "obstacles")]
     spec.duration = float(duration)
     spec.sample_every = float(sample_every)
     return spec
@@ -81,33 +91,47 @@ def _check_robot(robot, settings):
                 )
 
 
-def _trajectory(result, robot, settings) -> Trajectory:
+def _trajectory(result, robot, settings, lights, obstacles) -> Trajectory:
+    values = result.sensor_values
     return Trajectory(
         **{name: getattr(result, name) for name in ARRAYS},
-        sensors={name: getattr(result, name) for name in SENSORS},
+        sensors={"depth": result.depth, **{name: values[:, k] for k, name in enumerate(robot.sensor_names)}},
         events=tuple(Event(e.t, e.kind, e.joint, e.detail) for e in result.events),
         status=result.status,
         steps=result.steps,
         robot=robot,
         settings=settings,
+        lights=tuple(lights or ()),
+        obstacles=tuple(obstacles or ()),
     )
 
 
-def simulate(robot, settings=None, duration: float = 30.0, sample_every: float = 1.0) -> Trajectory:
-    """Simulate `robot` for `duration` seconds, sampling every `sample_every` seconds (one C++ call).
+def simulate(
+    robot, settings=None, duration: float = 30.0, sample_every: float = 1.0, lights=(), obstacles=()
+) -> Trajectory:
+    """Simulate `robot` for `duration` seconds, sampling every `sample_every` seconds (one C++ call),
+    among `lights` (neubot.Light) and `obstacles` (neubot.Obstacle, fixed boxes).
 
     Values outside the bounds of docs/physics.md raise ValueError naming the field; Ctrl-C stops the
     episode and raises KeyboardInterrupt."""
     settings = settings if settings is not None else Settings()
     _check_robot(robot, settings)
-    return _trajectory(_core.run_episode(episode_spec(robot, settings, duration, sample_every)), robot, settings)
+    spec = episode_spec(robot, settings, duration, sample_every, lights, obstacles)
+    return _trajectory(_core.run_episode(spec), robot, settings, lights, obstacles)
 
 
 def simulate_many(
-    robots, settings=None, duration: float = 30.0, sample_every: float = 1.0, threads: int | None = None
+    robots,
+    settings=None,
+    duration: float = 30.0,
+    sample_every: float = 1.0,
+    threads: int | None = None,
+    lights=(),
+    obstacles=(),
 ) -> list[Trajectory]:
     """Simulate independent robots on `threads` C++ threads (default: all cores). Results in input order,
-    bit-identical to simulate() on each."""
+    bit-identical to simulate() on each. `lights` and `obstacles`: the same for every robot, or a list
+    with one sequence per robot."""
     settings = settings if settings is not None else Settings()
     robots = list(robots)
     for k, r in enumerate(robots):
@@ -118,6 +142,18 @@ def simulate_many(
     threads = (os.cpu_count() or 1) if threads is None else int(threads)
     if threads < 1:
         raise ValueError(f"threads must be >= 1, got {threads}")
-    specs = [episode_spec(r, settings, duration, sample_every) for r in robots]
+    lights, obstacles = _per_robot(lights, Light, len(robots)), _per_robot(obstacles, Obstacle, len(robots))
+    specs = [episode_spec(r, settings, duration, sample_every, l, o) for r, l, o in zip(robots, lights, obstacles)]
     results = _core.run_episodes(specs, threads)
-    return [_trajectory(res, r, settings) for res, r in zip(results, robots)]
+    return [_trajectory(res, r, settings, l, o) for res, r, l, o in zip(results, robots, lights, obstacles)]
+
+
+def _per_robot(items, cls, n: int) -> list:
+    """One sequence of `cls` for each of n robots: `items` itself if it is a sequence of cls, else a list
+    of such sequences (one per robot)."""
+    items = list(items or ())
+    if all(isinstance(x, cls) for x in items):
+        return [items] * n
+    if len(items) != n:
+        raise ValueError(f"give one list of {cls.__name__}s for all robots or one per robot ({n}), got {len(items)}")
+    return [list(x) for x in items]

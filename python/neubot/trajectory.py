@@ -13,9 +13,9 @@ import numpy as np
 from . import _core
 
 STATUSES = ("ok", "nan", "unstable", "stacked", "ode_error")
-# The recorded arrays come from C++ (cpp/neubot/fields.hpp); these go into the `sensors` dict, the rest
-# are fields of Trajectory.
-SENSORS = ("depth",)
+# The recorded arrays come from C++ (cpp/neubot/fields.hpp); these go into the `sensors` dict (the face
+# sensors' columns one key each, named by Sensor.name), the rest are fields of Trajectory.
+SENSORS = ("depth", "sensor_values")
 ARRAYS = tuple(name for name in _core.EpisodeResult.arrays if name not in SENSORS)
 
 
@@ -32,7 +32,8 @@ class Trajectory:
 
     t (S,), com (S, 3) mass-weighted centre, positions (S, M, 3), quaternions (S, M, 4) as (w, x, y, z),
     joint_angles (S, J) hinge angle since placement [rad] (0 for rigid joints, NaN once broken),
-    setpoints (S, J) the controller's target per joint, sensors {"depth": (S, M)} pressure sensors [m],
+    setpoints (S, J) the controller's target per joint, sensors {"depth": (S, M)} pressure sensors [m] and
+    one (S,) array per face sensor of the robot, named by Sensor.name ("light_m0_f2": module 0, face 2),
     neural (S, K) the controller's signals: for a CPG, each oscillator's output x(M_l) - x(M_r).
     status: "ok", or why the episode ended early: "nan", "unstable" (thesis 11.3), "stacked" (modules
     overlapping at placement, nothing simulated), "ode_error" (ODE itself reported an error: a last
@@ -52,6 +53,8 @@ class Trajectory:
     steps: int = 0
     robot: object = field(default=None, repr=False)
     settings: object = field(default=None, repr=False)
+    lights: tuple = ()  # the neubot.Light and neubot.Obstacle of the episode
+    obstacles: tuple = ()
 
     def after(self, start: float) -> Trajectory:
         """The samples from time `start` on (e.g. to leave out the thesis's 5 s of stabilisation, ch. 11.3)."""
@@ -94,6 +97,8 @@ class Trajectory:
                     "steps": self.steps,
                     "robot": None if self.robot is None else self.robot.to_dict(),
                     "settings": None if self.settings is None else self.settings.dumps(),
+                    "lights": [x.to_dict() for x in self.lights],
+                    "obstacles": [x.to_dict() for x in self.obstacles],
                 }
             )
         )
@@ -105,6 +110,7 @@ class Trajectory:
 
     @classmethod
     def load(cls, path) -> Trajectory:
+        from .environment import Light, Obstacle
         from .robot import Robot
         from .settings import Settings
 
@@ -118,6 +124,8 @@ class Trajectory:
                 steps=meta["steps"],
                 robot=None if meta["robot"] is None else Robot.from_dict(meta["robot"], str(path)),
                 settings=None if meta["settings"] is None else Settings.parse(meta["settings"], str(path)),
+                lights=tuple(Light(**x) for x in meta.get("lights", [])),
+                obstacles=tuple(Obstacle(**x) for x in meta.get("obstacles", [])),
             )
 
     def __repr__(self) -> str:

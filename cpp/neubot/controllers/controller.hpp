@@ -11,9 +11,10 @@
 namespace neubot {
 
 struct ControllerInput {
-    double t = 0.0;                     // time at the start of the step [s]
-    double dt = 0.0;                    // step [s]
-    const std::vector<double>* angles;  // current angle of each actuated joint [rad]
+    double t = 0.0;                                // time at the start of the step [s]
+    double dt = 0.0;                               // step [s]
+    const std::vector<double>* angles;             // current angle of each actuated joint [rad]
+    const std::vector<double>* sensors = nullptr;  // the face sensors' readings (RobotSpec::sensors order)
 };
 
 class Controller {
@@ -34,6 +35,8 @@ public:
     }
 };
 
-std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, int n_actuated);
+// sensors: the robot's face sensors (what a controller with feedback reads, in this order).
+std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, int n_actuated,
+                                            const std::vector<SensorSpec>& sensors);
 
 }  // namespace neubot

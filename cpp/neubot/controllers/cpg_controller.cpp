@@ -20,11 +20,13 @@ Cpg build(const CpgSpec& s, int n_actuated) {
 
 }  // namespace
 
-CpgController::CpgController(const CpgSpec& spec, int n_actuated) : spec_(spec), cpg_(build(spec, n_actuated)) {}
+CpgController::CpgController(const CpgSpec& spec, int n_actuated, const std::vector<SensorSpec>& sensors)
+    : spec_(spec), cpg_(build(spec, n_actuated)), feedback_(spec, sensors) {}
 
 void CpgController::setpoints(const ControllerInput& in, std::vector<double>& out) {
     for (std::size_t k = 0; k < out.size(); ++k)
         out[k] = spec_.gain * cpg_.output(static_cast<int>(k)) + spec_.offsets[k];
+    if (feedback_.active() && in.sensors) cpg_.set_drive_all(feedback_.levels(*in.sensors));
     cpg_.step(in.dt);
 }
 

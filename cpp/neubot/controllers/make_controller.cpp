@@ -7,11 +7,12 @@
 
 namespace neubot {
 
-std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, int n_actuated) {
+std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, int n_actuated,
+                                            const std::vector<SensorSpec>& sensors) {
     if (spec.kind == "none") return std::make_unique<HoldController>();
     if (spec.kind == "sine") return std::make_unique<SineController>(spec.sine);
-    if (spec.kind == "cpg") return std::make_unique<CpgController>(spec.cpg, n_actuated);
-    if (spec.kind == "rotation") return std::make_unique<RotationController>(spec, n_actuated);
+    if (spec.kind == "cpg") return std::make_unique<CpgController>(spec.cpg, n_actuated, sensors);
+    if (spec.kind == "rotation") return std::make_unique<RotationController>(spec, n_actuated, sensors);
     throw std::invalid_argument("unknown controller kind '" + spec.kind + "'");
 }
 

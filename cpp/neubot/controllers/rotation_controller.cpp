@@ -6,7 +6,9 @@
 
 namespace neubot {
 
-RotationController::RotationController(const ControllerSpec& spec, int n_actuated) : spec_(spec.rotation) {
+RotationController::RotationController(const ControllerSpec& spec, int n_actuated,
+                                       const std::vector<SensorSpec>& sensors)
+    : spec_(spec.rotation) {
     if (static_cast<int>(spec_.directions.size()) != n_actuated)
         throw std::invalid_argument("rotation: " + std::to_string(spec_.directions.size()) + " directions for " +
                                     std::to_string(n_actuated) + " actuated joints");
@@ -18,7 +20,7 @@ RotationController::RotationController(const ControllerSpec& spec, int n_actuate
         if (d == 0) oscillating_.push_back(k);
     }
     if (!oscillating_.empty()) {
-        cpg_ = std::make_unique<CpgController>(spec.cpg, static_cast<int>(oscillating_.size()));
+        cpg_ = std::make_unique<CpgController>(spec.cpg, static_cast<int>(oscillating_.size()), sensors);
         cpg_setpoints_.assign(oscillating_.size(), 0.0);
     }
 }

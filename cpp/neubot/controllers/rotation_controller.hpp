@@ -16,8 +16,9 @@ namespace neubot {
 
 class RotationController final : public Controller {
 public:
-    // Throws std::invalid_argument when the directions do not fit n_actuated joints.
-    RotationController(const ControllerSpec& spec, int n_actuated);
+    // Throws std::invalid_argument when the directions do not fit n_actuated joints. The CPG (if any)
+    // may take feedback from the sensors.
+    RotationController(const ControllerSpec& spec, int n_actuated, const std::vector<SensorSpec>& sensors = {});
     void setpoints(const ControllerInput& in, std::vector<double>& out) override;
     int signal_count() const override { return cpg_ ? cpg_->signal_count() : 0; }
     void signals(double* out) const override {

@@ -126,6 +126,20 @@ def _controller(c, path: str) -> None:
             _need(v is None or is_finite_real(v), where, "null or a finite number", v)
         elif kind == "float":
             _need(is_finite_real(v), where, "a finite number", v)
+        elif kind == "bool":
+            _need(isinstance(v, bool), where, "true or false", v)
+
+
+def _sensor(s, path: str) -> None:
+    _object(s, path, required=("module", "face"), optional=("kind", "range", "occlusion"))
+    _need(_fits(s["module"]), f"{path}.module", "an integer", s["module"])
+    _need(_fits(s["face"]), f"{path}.face", "an integer", s["face"])
+    if "kind" in s:
+        _need(isinstance(s["kind"], str), f"{path}.kind", '"light" or "proximity"', s["kind"])
+    if "range" in s:
+        _need(is_finite_real(s["range"]), f"{path}.range", "a finite number", s["range"])
+    if "occlusion" in s:
+        _need(isinstance(s["occlusion"], bool), f"{path}.occlusion", "true or false", s["occlusion"])
 
 
 def check_robot_dict(d, name: str) -> None:
@@ -134,13 +148,20 @@ def check_robot_dict(d, name: str) -> None:
         _need(isinstance(d, dict), "the top level", "an object", type(d).__name__)
         if d.get("format") != "neubot-robot":
             raise _Bad('not a neubot robot (no "format": "neubot-robot")')
-        _object(d, "the robot", required=("format", "modules", "joints"), optional=("version", "controller", "links"))
+        _object(
+            d,
+            "the robot",
+            required=("format", "modules", "joints"),
+            optional=("version", "controller", "links", "sensors"),
+        )
         for k, m in enumerate(_list(d["modules"], "modules")):
             _module(m, f"modules[{k}]")
         for k, j in enumerate(_list(d["joints"], "joints")):
             _joint(j, f"joints[{k}]")
         if d.get("controller") is not None:
             _controller(d["controller"], "controller")
+        for k, s in enumerate(_list(d.get("sensors", []), "sensors")):
+            _sensor(s, f"sensors[{k}]")
         for k, link in enumerate(_list(d.get("links", []), "links")):
             _need(
                 isinstance(link, list) and len(link) == 2 and all(_fits(x) for x in link),

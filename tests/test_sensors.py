@@ -1,0 +1,174 @@
+"""Face sensors (light, proximity), lights and obstacles: readings against the formulas at known poses."""
+
+import math
+
+import numpy as np
+import pytest
+
+import neubot as nb
+
+S = nb.Settings()
+
+
+def one_module(orientation=(1, 0, 0, 0), position=(0, 0, 0)):
+    r = nb.Robot()
+    r.add_module(position=position, orientation=orientation)
+    return r
+
+
+def first(traj, name):
+    return float(traj.sensors[name][0])
+
+
+def test_a_face_facing_a_light_reads_intensity_over_distance_squared():
+    r = one_module()
+    r.add_sensor(0, 0, "light")
+    for d, i in ((0.5, 1.0), (2.0, 3.0), (4.0, 0.25)):
+        traj = nb.simulate(r, S, duration=0.0, lights=[nb.Light((0.05 + d, 0, 0), intensity=i)])
+        assert first(traj, "light_m0_f0") == pytest.approx(i / d**2, rel=1e-12)
+
+
+def test_cosine_of_the_angle_zero_from_behind_and_lights_add():
+    r = one_module()
+    for face in range(6):
+        r.add_sensor(0, face, "light")
+    d, angle = 1.5, 0.6  # the light off face 2's normal (+y) by `angle`, towards +x
+    centre = np.array([0, 0.05, 0])
+    light = centre + d * np.array([math.sin(angle), math.cos(angle), 0])
+    traj = nb.simulate(r, S, duration=0.0, lights=[nb.Light(light)])
+    assert first(traj, "light_m0_f2") == pytest.approx(math.cos(angle) / d**2, rel=1e-12)
+    assert first(traj, "light_m0_f3") == 0.0  # behind
+    assert first(traj, "light_m0_f4") == 0.0 and first(traj, "light_m0_f5") == 0.0  # in the face's plane or behind
+    two = nb.simulate(r, S, duration=0.0, lights=[nb.Light(light), nb.Light(light, intensity=2.0)])
+    assert first(two, "light_m0_f2") == pytest.approx(3 * first(traj, "light_m0_f2"), rel=1e-12)
+
+
+def test_the_reading_follows_the_module_pose():
+    # Turned by 90 degrees about z, face 0 (+x in the module frame) looks along +y in the world.
+    q = (math.cos(math.pi / 4), 0, 0, math.sin(math.pi / 4))
+    r = one_module(orientation=q, position=(1, 2, 0))
+    r.add_sensor(0, 0, "light")
+    traj = nb.simulate(r, S, duration=0.0, lights=[nb.Light((1, 2.05 + 2.0, 0))])
+    assert first(traj, "light_m0_f0") == pytest.approx(0.25, rel=1e-9)
+
+
+def test_occlusion_by_another_module_and_by_an_obstacle():
+    r = nb.Robot()
+    r.add_module(position=(0, 0, 0))
+    r.add_module(position=(0.5, 0, 0))  # free, between the sensor and the light
+    r.add_sensor(0, 0, "light", occlusion=True)
+    r.add_sensor(0, 2, "light", occlusion=True)
+    lights = [nb.Light((2.05, 0, 0)), nb.Light((0, 2.05, 0))]
+    traj = nb.simulate(r, S, duration=0.0, lights=lights)
+    assert first(traj, "light_m0_f0") == 0.0  # the module hides the first light; the second is in its plane
+    assert first(traj, "light_m0_f2") == pytest.approx(0.25, rel=1e-12)  # the second light is in full view
+    blocked = nb.simulate(r, S, duration=0.0, lights=lights, obstacles=[nb.Obstacle((0, 1, 0), (0.3, 0.1, 0.3))])
+    assert first(blocked, "light_m0_f2") == 0.0
+    r.sensors[0].occlusion = False  # without the ray test the module does not hide it
+    assert first(nb.simulate(r, S, duration=0.0, lights=lights), "light_m0_f0") == pytest.approx(0.25, rel=1e-12)
+
+
+def test_proximity_sees_modules_obstacles_and_the_seabed_within_its_range():
+    r = nb.Robot()
+    r.add_module(position=(0, 0, 0))
+    r.add_module(position=(0, 0.6, 0))
+    r.add_sensor(0, 0, "proximity", range=2.0)  # +x: the obstacle
+    r.add_sensor(0, 2, "proximity", range=2.0)  # +y: module 1's face at 0.55
+    r.add_sensor(0, 5, "proximity", range=2.0)  # -z: the seabed
+    r.add_sensor(0, 1, "proximity", range=0.5)  # -x: nothing within range
+    traj = nb.simulate(r, S, duration=0.0, obstacles=[nb.Obstacle((1.0, 0, 0), (0.2, 1, 1))])
+    assert first(traj, "proximity_m0_f0") == pytest.approx(0.85, abs=1e-9)
+    assert first(traj, "proximity_m0_f2") == pytest.approx(0.5, abs=1e-9)
+    assert first(traj, "proximity_m0_f5") == pytest.approx(-0.05 - S.seabed_z, abs=1e-9)
+    assert first(traj, "proximity_m0_f1") == 0.5
+
+
+def test_a_moving_light_is_interpolated_along_its_path():
+    light = nb.Light(path=[(0, 1.05, 0, 0), (2, 3.05, 0, 0)])
+    assert np.allclose(light.at([0, 1, 5]), [(1.05, 0, 0), (2.05, 0, 0), (3.05, 0, 0)])
+    r = one_module()
+    r.add_sensor(0, 0, "light")
+    traj = nb.simulate(r, S, duration=3.0, sample_every=0.75, lights=[light])
+    d = 1.0 + np.clip(traj.t, 0, 2)
+    assert np.allclose(traj.sensors["light_m0_f0"], 1 / d**2, rtol=1e-4)
+
+
+def test_obstacles_stop_modules():
+    r = one_module()
+    r.modules[0].velocity = (1.0, 0, 0)  # water drag stops it near x = 0.35 after a second
+    wall = nb.Obstacle((0.35, 0, 0), (0.2, 1, 1))  # its face at x = 0.25: the module's centre stops at 0.2
+    x_free = nb.simulate(r, S, duration=1.0).positions[-1, 0, 0]
+    x_wall = nb.simulate(r, S, duration=1.0, obstacles=[wall]).positions[-1, 0, 0]
+    assert x_free > 0.3 and x_wall < 0.21
+
+
+def test_sensors_change_no_motion_and_go_to_json():
+    snake = nb.structures.snake(4).with_controller(nb.SineController())
+    seeing = snake.copy()
+    seeing.add_sensor(0, 1, "light")
+    seeing.add_sensor(3, 2, "proximity", range=0.3)
+    a = nb.simulate(snake, S, duration=2.0)
+    b = nb.simulate(seeing, S, duration=2.0, lights=[nb.Light((-1, 0, 0))])
+    assert np.array_equal(a.positions, b.positions)
+    assert nb.Robot.from_json(seeing.to_json()) == seeing
+    assert "sensors" not in snake.to_dict()
+
+
+def test_trajectories_keep_sensors_lights_and_obstacles(tmp_path):
+    r = one_module()
+    r.add_sensor(0, 0, "light")
+    lights, obstacles = [nb.Light.circle((0, 0, 0), 1.0, 10.0, 5.0)], [nb.Obstacle((0, -2, 0), (1, 1, 1))]
+    traj = nb.simulate(r, S, duration=1.0, lights=lights, obstacles=obstacles)
+    back = nb.Trajectory.load(traj.save(tmp_path / "t.npz"))
+    assert back.lights == traj.lights and back.obstacles == traj.obstacles
+    assert np.array_equal(back.sensors["light_m0_f0"], traj.sensors["light_m0_f0"])
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda r: r.add_sensor(0, 7, "light"), "module 0: face 7 does not exist"),
+        (lambda r: r.add_sensor(3, 0, "light"), "module 3 does not exist"),
+        (lambda r: r.add_sensor(0, 0, "sonar"), r"module 0, face 0\): kind must be"),
+        (lambda r: r.add_sensor(0, 0, "proximity", range=-1), r"module 0, face 0\): range must be"),
+        (lambda r: r.add_sensor(0, 2, "light"), "module 0, face 2.*holds module 1"),
+    ],
+)
+def test_bad_sensors_name_module_and_face(call, message):
+    r = nb.Robot()
+    r.add_module()
+    r.grow(0, 2)
+    with pytest.raises(ValueError, match=message):
+        call(r)
+
+
+def test_bad_lights_and_obstacles_are_refused():
+    with pytest.raises(ValueError, match="either a position or a path"):
+        nb.Light()
+    with pytest.raises(ValueError, match="increasing"):
+        nb.Light(path=[(1, 0, 0, 0), (1, 1, 0, 0)])
+    with pytest.raises(ValueError, match="intensity"):
+        nb.Light((0, 0, 0), intensity=-1)
+    with pytest.raises(ValueError, match="size"):
+        nb.Obstacle((0, 0, 0), (0, 1, 1))
+    with pytest.raises(TypeError, match=r"lights\[0\]"):
+        nb.simulate(one_module(), S, duration=0.0, lights=[(0, 0, 0)])
+
+
+def test_the_cpp_bounds_refuse_what_python_was_not_asked(tmp_path):
+    from neubot import _core
+    from neubot.simulation import episode_spec
+
+    r = one_module()
+    r.add_sensor(0, 0, "light")
+    spec = episode_spec(r, S, 0.0)
+    bad = _core.LightSpec()
+    bad.times, bad.points = [0.0, 1.0], [(0, 0, 0)]
+    spec.lights = [bad]
+    with pytest.raises(ValueError, match="light 0: the path needs one time per point"):
+        _core.run_episode(spec)
+    sensor = _core.SensorSpec()
+    sensor.module, sensor.face = 4, 1
+    spec.lights, spec.robot.sensors = [], [sensor]
+    with pytest.raises(ValueError, match=r"sensor 0 \(module 4, face 1\): no such module"):
+        _core.run_episode(spec)
