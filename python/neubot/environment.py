@@ -69,7 +69,7 @@ class Light:
         seconds from angle `phase`, for `duration` seconds (a point every 1/64 of a turn)."""
         if not (radius > 0 and period > 0 and duration > 0):
             raise ValueError("radius, period and duration must be > 0")
-        t = np.linspace(0.0, duration, max(2, int(math.ceil(64 * duration / period)) + 1))
+        t = np.linspace(0.0, duration, max(2, math.ceil(64 * duration / period) + 1))
         a = phase + 2 * np.pi * t / period
         c = np.asarray(_point(centre, "circle centre"))
         rows = np.column_stack([t, c[0] + radius * np.cos(a), c[1] + radius * np.sin(a), np.full_like(t, c[2])])

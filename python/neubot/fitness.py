@@ -7,6 +7,12 @@ axes, integrated_traj = sum_i ||p_{i+1} - p_i|| the length of the sampled path; 
 "ok": NaN, unstable, stacked) scores 0, as in the thesis (ch. 11.3); in a GA the robot genomes rank such
 episodes below all others whatever the function (neubot.genome.robots). Any callable f(trajectory) -> float
 can stand in for these.
+
+Steering (the thesis's future work, ch. 12), read from the lights, obstacles and positions the trajectory
+keeps: reach_light (final distance), follow_light (mean distance to a moving light), obstacle_course
+(reach the light without touching an obstacle). They score in (0, 1], 1 at the light, 0 for an episode
+that ended early. They are written with the helpers light_distance and clearance, as a user's own
+function would be (traj.sensors holds the readings of the robot's sensors by name).
 """
 
 from __future__ import annotations
@@ -75,3 +81,46 @@ def favour_xy_plane(traj) -> float:
 
 
 TABLE_10_1 = {1: generic, 2: favour_x, 3: favour_y, 4: favour_z, 5: favour_xy_plane}
+
+
+# --- steering -------------------------------------------------------------------------------------------
+def light_distance(traj, light: int = 0) -> np.ndarray:
+    """Distance [m] from the centre of mass to light number `light` at each sample (the light where it
+    was at that time)."""
+    if not traj.lights:
+        raise ValueError("the trajectory has no light (give lights=[...] to simulate)")
+    return np.linalg.norm(np.asarray(traj.com, float) - traj.lights[light].at(traj.t), axis=-1)
+
+
+def clearance(traj) -> np.ndarray:
+    """Distance [m] from each sample's nearest module centre to the nearest obstacle, minus half a side (so
+    about the gap between the module and the box; inf without obstacles)."""
+    positions = np.asarray(traj.positions, float)
+    half = 0.5 * np.array([m.side for m in traj.robot.modules]) if traj.robot is not None else 0.05
+    gaps = [np.min(o.distance(positions) - half, axis=-1) for o in traj.obstacles]
+    return np.min(gaps, axis=0) if gaps else np.full(len(traj.t), np.inf)
+
+
+def reach_light(traj, light: int = 0) -> float:
+    """1 / (1 + d_N): d_N the distance from the centre of mass to the light at the last sample."""
+    if traj.status != "ok" or len(traj.t) == 0:
+        return 0.0
+    return float(1.0 / (1.0 + light_distance(traj, light)[-1]))
+
+
+def follow_light(traj, light: int = 0) -> float:
+    """1 / (1 + mean distance to the light over the samples): for a light moving along its path."""
+    if traj.status != "ok" or len(traj.t) == 0:
+        return 0.0
+    return float(1.0 / (1.0 + np.mean(light_distance(traj, light))))
+
+
+def obstacle_course(traj, light: int = 0, margin: float = 0.02) -> float:
+    """reach_light times the fraction of samples in which no module came within `margin` [m] of an
+    obstacle: get to the light, around the boxes rather than along them."""
+    if traj.status != "ok" or len(traj.t) == 0:
+        return 0.0
+    return reach_light(traj, light) * float(np.mean(clearance(traj) > margin))
+
+
+STEERING = {"reach_light": reach_light, "follow_light": follow_light, "obstacle_course": obstacle_course}

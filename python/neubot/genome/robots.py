@@ -14,11 +14,14 @@ from dataclasses import replace
 
 import numpy as np
 
+from .. import _core
 from ..controllers import CpgController, SineController
 from ..settings import Settings
 from ..spreading import connection_classes, link_distances, spread
 from .base import Outcome, fitness_value
 from .real import RealGenome
+
+_MAX_FEEDBACK_GAIN = _core.BOUNDS["max_feedback_gain"]
 
 
 class SimulatedRobot:
@@ -31,6 +34,11 @@ class SimulatedRobot:
     failing under Table 10.1's nos. 2-4, which are negative for most robots. With keep_intact (the
     default) a robot that loses a joint (its force passed jointForceLimit) counts as failed too, with
     status "broken": the thesis is silent on it, but otherwise the GA learns to shed modules.
+
+    Episodes run among `lights` and `obstacles` (neubot.Light, neubot.Obstacle). With `light_trials`, a
+    list of light lists, each evaluation is one episode per entry (the same obstacles), and the fitness is
+    the mean over them (a robot that fails in one fails): e.g. a light on either side, so that steering
+    towards it, not a lucky turn, is what scores.
     """
 
     FAILED = -math.inf
@@ -43,16 +51,23 @@ class SimulatedRobot:
         settle: float = 0.0,
         sample_every: float = 1.0,
         keep_intact: bool = True,
+        lights=(),
+        obstacles=(),
+        light_trials=None,
         **rest,
     ):
         super().__init__(**rest)
         self.settings = settings if settings is not None else Settings()
         self.duration, self.settle, self.sample_every = float(duration), float(settle), float(sample_every)
         self.keep_intact = bool(keep_intact)
+        self.obstacles = tuple(obstacles)
+        self.light_trials = [tuple(lights)] if light_trials is None else [tuple(t) for t in light_trials]
+        if not self.light_trials:
+            raise ValueError("light_trials must hold at least one list of lights")
 
-    def simulate(self, genes, sample_every: float | None = None):
-        """The full trajectory of these genes (settling time included), sampled every `sample_every` s
-        (default: the genome's, what the fitness sees)."""
+    def simulate(self, genes, sample_every: float | None = None, trial: int = 0):
+        """The full trajectory of these genes (settling time included) among the lights of `trial`, sampled
+        every `sample_every` s (default: the genome's, what the fitness sees)."""
         from ..simulation import simulate
 
         return simulate(
@@ -60,17 +75,23 @@ class SimulatedRobot:
             settings=self.settings,
             duration=self.settle + self.duration,
             sample_every=self.sample_every if sample_every is None else sample_every,
+            lights=self.light_trials[trial],
+            obstacles=self.obstacles,
         )
 
     def assess(self, genes, fitness) -> Outcome:
-        traj = self.simulate(genes)
-        n = traj.robot.n_modules
-        if not traj.ok:
-            return Outcome(self.FAILED, traj.status, math.nan, n)
-        scored = traj.after(self.settle)
-        if self.keep_intact and any(e.kind == "joint_broken" for e in traj.events):
-            return Outcome(self.FAILED, "broken", scored.speed_m_per_min, n)
-        return Outcome(fitness_value(fitness(scored)), traj.status, scored.speed_m_per_min, n)
+        scores, speeds = [], []
+        for trial in range(len(self.light_trials)):
+            traj = self.simulate(genes, trial=trial)
+            n = traj.robot.n_modules
+            if not traj.ok:
+                return Outcome(self.FAILED, traj.status, math.nan, n)
+            scored = traj.after(self.settle)
+            if self.keep_intact and any(e.kind == "joint_broken" for e in traj.events):
+                return Outcome(self.FAILED, "broken", scored.speed_m_per_min, n)
+            scores.append(fitness_value(fitness(scored)))
+            speeds.append(scored.speed_m_per_min)
+        return Outcome(float(np.mean(scores)), traj.status, float(np.mean(speeds)), n)
 
     def evaluate(self, genes, fitness) -> float:
         return self.assess(genes, fitness).fitness
@@ -90,6 +111,9 @@ class RobotGenome(SimulatedRobot, RealGenome):
         settle: float = 0.0,
         sample_every: float = 1.0,
         keep_intact: bool = True,
+        lights=(),
+        obstacles=(),
+        light_trials=None,
         **operators,
     ):
         operators.setdefault("p_prune", 0.0)  # ch. 10.2: "the pruning operator is not useful and removed"
@@ -101,6 +125,9 @@ class RobotGenome(SimulatedRobot, RealGenome):
             settle=settle,
             sample_every=sample_every,
             keep_intact=keep_intact,
+            lights=lights,
+            obstacles=obstacles,
+            light_trials=light_trials,
             **operators,
         )
 
@@ -120,10 +147,26 @@ class CpgRobotGenome(RobotGenome):
 
     oscillator: the unit network (default: Table 9.3, neubot.oscillators.thesis_best()); mirror_half: its
     left-right symmetry (4 for the 8-neuron oscillator; None to give every synapse its own range).
+
+    feedback=True (ch. 12's sensory feedback; the robot must have sensors, Robot.add_sensor): the genes
+    end with n_drive x n_sensors gains in [-max_gain, max_gain], row-major, and the tonic drive follows the
+    sensors, BS_d = clip(BS_d gene + sum_s gain[d, s] x_s, *drive_range) (CpgController), with light
+    readings as shares of their sum unless feedback_normalise=False. Without it (the default) genome,
+    decoding and runs are those of the thesis, bit for bit.
     """
 
     def __init__(
-        self, robot, max_range: int = 4, oscillator=None, mirror_half: int | None = 4, seed: int = 0, **options
+        self,
+        robot,
+        max_range: int = 4,
+        oscillator=None,
+        mirror_half: int | None = 4,
+        seed: int = 0,
+        feedback: bool = False,
+        max_gain: float = 1.0,
+        feedback_normalise: bool = True,
+        drive_range=None,
+        **options,
     ):
         if oscillator is None:
             from ..oscillators import thesis_best
@@ -143,6 +186,20 @@ class CpgRobotGenome(RobotGenome):
         lower = np.concatenate([[0.2, 0.2], np.tile([-np.pi] + [0.0] * len(self.classes), self.n_osc)])
         upper = np.concatenate([[1.12, 1.12], np.tile([np.pi] + [float(max_range)] * len(self.classes), self.n_osc)])
         self.per_osc = per_osc
+        self.n_gains = 0
+        if feedback:
+            if not robot.sensors:
+                raise ValueError("feedback=True needs a robot with sensors (Robot.add_sensor)")
+            if not (isinstance(max_gain, (int, float)) and 0 < max_gain <= _MAX_FEEDBACK_GAIN):
+                raise ValueError(f"max_gain must be in (0, {_MAX_FEEDBACK_GAIN:g}], got {max_gain!r}")
+            self.n_gains = len(self.template.drive) * len(robot.sensors)
+            lower = np.concatenate([lower, np.full(self.n_gains, -float(max_gain))])
+            upper = np.concatenate([upper, np.full(self.n_gains, float(max_gain))])
+            self.template = replace(
+                self.template,
+                feedback_normalise=bool(feedback_normalise),
+                **({} if drive_range is None else {"drive_range": tuple(drive_range)}),
+            )
         super().__init__(lower, upper, **options)
 
     def __len__(self) -> int:
@@ -151,8 +208,13 @@ class CpgRobotGenome(RobotGenome):
     def split(self, genes):
         """(drive (2,), offsets (n_osc,), ranges (n_osc, n_conn) as integers)."""
         g = self.check(genes)
-        block = g[2:].reshape(self.n_osc, self.per_osc)
+        block = g[2 : len(g) - self.n_gains].reshape(self.n_osc, self.per_osc)
         return g[:2], block[:, 0], np.rint(block[:, 1:]).astype(int)
+
+    def gains(self, genes) -> np.ndarray:
+        """The feedback gains, (n_drive, n_sensors); empty without feedback."""
+        g = self.check(genes)
+        return g[len(g) - self.n_gains :].reshape(len(self.template.drive), -1) if self.n_gains else np.zeros((0, 0))
 
     def robot(self, genes):
         drive, offsets, ranges = self.split(genes)
@@ -161,6 +223,7 @@ class CpgRobotGenome(RobotGenome):
             drive=tuple(map(float, drive)),
             offsets=tuple(map(float, offsets)),
             couplings=tuple(spread(self.classes, self.distances, ranges)),
+            feedback=tuple(float(x) for x in self.gains(genes).reshape(-1)),
         )
         return self.base.with_controller(controller)
 

@@ -1,0 +1,103 @@
+"""Sensory feedback into the CPG, its genes, and the steering fitness functions."""
+
+import numpy as np
+import pytest
+
+import neubot as nb
+from neubot import fitness
+
+S = nb.Settings()
+
+
+def still_module():
+    r = nb.Robot()
+    r.add_module()
+    return r
+
+
+def test_reach_and_follow_light_read_the_distance_to_the_light():
+    light = nb.Light((3.0, 4.0, 0.0))
+    traj = nb.simulate(still_module(), S, duration=2.0, lights=[light])
+    assert np.allclose(fitness.light_distance(traj), 5.0)
+    assert fitness.reach_light(traj) == pytest.approx(1 / 6)
+    moving = nb.Light(path=[(0, 1, 0, 0), (2, 3, 0, 0)])  # 1 + t m away
+    traj = nb.simulate(still_module(), S, duration=2.0, lights=[moving])
+    d = 1 + np.clip(traj.t, 0, 2)  # samples at the steps nearest 0, 1, 2 s
+    assert fitness.follow_light(traj) == pytest.approx(1 / (1 + np.mean(d)), rel=1e-12)
+    assert fitness.reach_light(traj) == pytest.approx(1 / 4, rel=1e-12)
+
+
+def test_obstacle_course_counts_the_samples_near_a_box():
+    r = still_module()
+    r.modules[0].velocity = (1.0, 0, 0)  # drifts 0.35 m along x, under a box from x = 0.2
+    light = nb.Light((1.0, 0, 0))
+    far = nb.simulate(
+        r, S, duration=1.0, sample_every=0.1, lights=[light], obstacles=[nb.Obstacle((0, 2, 0), (1, 1, 1))]
+    )
+    assert fitness.obstacle_course(far) == pytest.approx(fitness.reach_light(far))
+    near = nb.simulate(
+        r, S, duration=1.0, sample_every=0.1, lights=[light], obstacles=[nb.Obstacle((0.3, 0.06 + 0.5, 0), (0.2, 1, 1))]
+    )
+    clear = fitness.clearance(near)
+    assert clear[0] > 0.02 > clear[-1]
+    assert 0 < fitness.obstacle_course(near) < fitness.reach_light(near)
+
+
+def test_steering_functions_need_a_light_and_score_failures_0():
+    traj = nb.simulate(still_module(), S, duration=1.0)
+    with pytest.raises(ValueError, match="no light"):
+        fitness.reach_light(traj)
+    from dataclasses import replace
+
+    assert fitness.follow_light(replace(traj, status="nan", lights=(nb.Light((1, 0, 0)),))) == 0.0
+
+
+def seeing_snake():
+    r = nb.structures.snake(4)
+    r.add_sensor(0, 0, "light")
+    r.add_sensor(0, 1, "light")
+    return r
+
+
+def test_the_genome_without_feedback_is_the_thesis_one():
+    plain = nb.structures.genome(nb.structures.snake(4))
+    seeing = nb.structures.genome(seeing_snake())
+    genes = plain.random(np.random.default_rng(3))
+    assert len(plain) == len(seeing) == 2 + 9 * 3
+    assert plain.decode(genes).controller == seeing.decode(genes).controller
+    assert "feedback" not in plain.decode(genes).controller.to_dict()
+
+
+def test_feedback_genes_decode_to_gains_and_steer_the_drive():
+    g = nb.structures.genome(seeing_snake(), feedback=True, max_gain=0.5, duration=3.0)
+    assert len(g) == 2 + 9 * 3 + 2 * 2
+    genes = g.random(np.random.default_rng(1))
+    genes[-4:] = [0.5, -0.5, -0.5, 0.5]  # BS_l follows the +x light, BS_r the -x one
+    c = g.decode(genes).controller
+    assert c.feedback == (0.5, -0.5, -0.5, 0.5) and c.feedback_normalise
+    assert nb.Robot.from_json(g.decode(genes).to_json()).controller == c
+    left = nb.simulate(g.decode(genes), S, duration=3.0, lights=[nb.Light((2, 0, 0))])
+    right = nb.simulate(g.decode(genes), S, duration=3.0, lights=[nb.Light((-2, 0, 0))])
+    # The light on one side or the other gives the oscillators different drives: different rhythms.
+    assert not np.allclose(left.neural, right.neural)
+    off = g.decode(np.concatenate([genes[:-4], np.zeros(4)]))
+    a = nb.simulate(off, S, duration=3.0, lights=[nb.Light((2, 0, 0))])
+    b = nb.simulate(off, S, duration=3.0, lights=[nb.Light((-2, 0, 0))])
+    assert np.array_equal(a.neural, b.neural)  # zero gains: blind
+
+
+def test_light_trials_average_the_fitness_over_episodes():
+    lights = [[nb.Light((2, 0, 0))], [nb.Light((-2, 0, 0))]]
+    g = nb.structures.genome(seeing_snake(), feedback=True, duration=2.0, light_trials=lights)
+    genes = g.random(np.random.default_rng(2))
+    each = [fitness.reach_light(g.simulate(genes, trial=k)) for k in range(2)]
+    assert g.evaluate(genes, fitness.reach_light) == pytest.approx(np.mean(each))
+
+
+def test_feedback_that_does_not_fit_the_sensors_is_refused():
+    c = nb.structures.genome(seeing_snake(), feedback=True).decode(np.zeros(2 + 27 + 4)).controller
+    blind = nb.structures.snake(4).with_controller(c)
+    with pytest.raises(ValueError, match="feedback: 4 gains for 2 drive levels x 0 sensors"):
+        nb.simulate(blind, S, duration=1.0)
+    with pytest.raises(ValueError, match="needs a robot with sensors"):
+        nb.structures.genome(nb.structures.snake(4), feedback=True)
