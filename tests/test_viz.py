@@ -235,3 +235,22 @@ def test_the_view_follows_the_robot(traj):
     assert max(sides) - min(sides) < 1e-3 and max(sides) < 3 * reach  # one cube, about the robot's size
     whole = traj.show(follow=False).figure
     assert "layout" not in whole["frames"][0]
+
+
+def test_lights_glow_along_their_path_and_obstacles_are_boxes():
+    light = nb.Light.circle((0, 0, 0), 1.0, period=4.0, duration=2.0)
+    box = nb.Obstacle((0.5, -0.5, 0), (0.2, 0.3, 0.4))
+    robot = nb.structures.snake(3).with_controller(nb.SineController())
+    traj = nb.simulate(robot, duration=2.0, sample_every=0.5, lights=[light], obstacles=[box])
+    view = traj.show()
+    assert "layout" not in view.figure["frames"][0]  # the whole scene, not a box on the robot
+    static = {t["name"]: t for t in view.figure["data"]}
+    assert np.allclose(static["light path"]["x"][-1], light.at(2.0)[0], atol=1e-3)
+    corners = np.column_stack([static["obstacles"]["x"], static["obstacles"]["y"], static["obstacles"]["z"]])
+    assert np.allclose(corners.min(0), [0.4, -0.65, -0.2]) and np.allclose(corners.max(0), [0.6, -0.35, 0.2])
+    for i, frame in enumerate(view.figure["frames"]):  # the light moves from frame to frame
+        lit = [t for t in frame["data"] if t["name"] == "lights"][0]
+        assert np.allclose([lit["x"][0], lit["y"][0]], light.at(traj.t[i])[:2], atol=1e-3)
+    lo, hi = Scene.from_trajectory(traj).bounds(seabed=False)
+    assert lo[0] < -0.99 and hi[1] > 0.99  # the view holds the half circle the light went round
+    assert len(plots.trajectory_views(traj).axes) == 2

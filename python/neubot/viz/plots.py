@@ -158,7 +158,9 @@ def frequency_vs_drive(*sweeps, titles=None):
 
 def trajectory_views(traj, modules: bool = False, title: str | None = None):
     """Fig. 10.3: the centre of mass's path seen from above (x-y) and from the side (x-z), with the robot's
-    outline at the start (grey) and the end (blue); modules=True also draws each module's path."""
+    outline at the start (grey) and the end (blue); modules=True also draws each module's path. The
+    episode's lights are drawn where they were (a star at the end, their path dotted), its obstacles as
+    grey outlines."""
     from .scene import Scene
 
     scene = Scene.from_trajectory(traj)  # the samples before any non-finite one
@@ -175,6 +177,12 @@ def trajectory_views(traj, modules: bool = False, title: str | None = None):
         if modules:
             for m in range(scene.positions.shape[1]):
                 ax.plot(scene.positions[:, m, a], scene.positions[:, m, b], lw=0.6, color="0.5", alpha=0.6)
+        for c in scene.obstacle_corners()[:, :, [a, b]]:
+            hull = _hull(c)
+            ax.fill(hull[:, 0], hull[:, 1], facecolor=style.OBSTACLE, alpha=0.35, edgecolor=style.OBSTACLE, lw=0.8)
+        for k, path in enumerate(scene.light_paths()):
+            ax.plot(path[:, a], path[:, b], ":", color=style.LIGHT, lw=1.6, label="light" if k == 0 else None)
+            ax.plot(path[-1, a], path[-1, b], "*", color=style.LIGHT, ms=12, mec="0.3", mew=0.5)
         ax.plot(com[:, a], com[:, b], color=style.PATH, lw=1.6, label="centre of mass")
         ax.plot(com[0, a], com[0, b], "o", color=style.PATH, ms=5, mfc="white", label="start")
         ax.plot(com[-1, a], com[-1, b], "o", color=style.PATH, ms=5, label="end")

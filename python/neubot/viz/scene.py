@@ -1,4 +1,5 @@
-"""What every view draws, as plain arrays: module poses over time, cube corners, face centres, joints.
+"""What every view draws, as plain arrays: module poses over time, cube corners, face centres, joints,
+and the episode's lights and obstacles.
 
 The viewer (plotly), the video (matplotlib) and the 3D snapshot all read a Scene, so that they agree on
 geometry. Face numbering follows thesis Fig. 11.2: 0 = +x, 1 = -x, 2 = +y, 3 = -y, 4 = +z, 5 = -z.
@@ -47,6 +48,8 @@ class Scene:
     seabed_z: float | None = None
     status: str = "ok"
     broken: np.ndarray | None = None  # (S, J) True once a joint has broken (its angle is NaN)
+    lights: tuple = ()  # neubot.Light
+    obstacles: tuple = ()  # neubot.Obstacle
 
     def intact(self, i: int) -> np.ndarray:
         """(J,) True for the joints still holding at frame i."""
@@ -92,6 +95,8 @@ class Scene:
             _seabed(traj.settings),
             traj.status,
             np.isnan(np.asarray(traj.joint_angles, float))[keep],
+            tuple(traj.lights),
+            tuple(traj.obstacles),
         )
 
     @property
@@ -145,12 +150,32 @@ class Scene:
         """The joint carrying each oscillator: oscillator k drives the k-th actuated joint."""
         return [k for k, j in enumerate(self.robot.joints) if j.actuated]
 
+    def light_points(self, i: int) -> np.ndarray:
+        """(L, 3) where each light is at frame i."""
+        return np.array([light.at(self.t[i]) for light in self.lights]).reshape(-1, 3)
+
+    def light_paths(self, points: int = 200) -> list[np.ndarray]:
+        """(points, 3) positions of each light from the first frame's time to the last's."""
+        t = np.linspace(self.t[0], self.t[-1], points)
+        return [light.at(t) for light in self.lights]
+
+    def obstacle_corners(self) -> np.ndarray:
+        """(K, 8, 3) world corners of each obstacle box (corners ordered as a cube's, CORNER_SIGNS)."""
+        out = np.zeros((len(self.obstacles), 8, 3))
+        for k, o in enumerate(self.obstacles):
+            local = CORNER_SIGNS * (np.asarray(o.size) / 2)
+            out[k] = np.asarray(o.position) + local @ rotations(np.asarray(o.orientation)).T
+        return out
+
     def bounds(self, seabed: bool = True) -> np.ndarray:
-        """(2, 3) lower and upper corner of a box holding every cube at every frame (and the seabed)."""
+        """(2, 3) lower and upper corner of a box holding every cube at every frame, the lights and the
+        obstacles (and the seabed)."""
         lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
-        for i in range(self.n_frames):
-            c = self.corners(i).reshape(-1, 3)
-            lo, hi = np.minimum(lo, c.min(0)), np.maximum(hi, c.max(0))
+        points = [self.corners(i).reshape(-1, 3) for i in range(self.n_frames)]
+        points += self.light_paths() + [self.obstacle_corners().reshape(-1, 3)]
+        for c in points:
+            if len(c):
+                lo, hi = np.minimum(lo, c.min(0)), np.maximum(hi, c.max(0))
         if seabed and self.seabed_z is not None:
             lo[2] = min(lo[2], self.seabed_z)
         return np.array([lo, hi])

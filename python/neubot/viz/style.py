@@ -9,3 +9,5 @@ RIGID = "#7f7f7f"
 LINK = "#9467bd"  # a coupling between two oscillators
 PATH = "#1f77b4"  # the centre of mass's trajectory (blue, as in thesis Fig. 10.3)
 SEABED = "#d9c89e"
+LIGHT = "#f5b700"  # a light and its path (ch. 12 phototaxis)
+OBSTACLE = "#8a8f98"

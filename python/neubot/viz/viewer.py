@@ -3,7 +3,8 @@
 A View is one self-contained HTML page: plotly.js is embedded from the plotly package (no network at
 run time), and the animation plays on its own when the page opens. Cubes are one Mesh3d, face 0 coloured;
 the other traces hold face numbers, joints (actuated ones are the oscillators, numbered), oscillator links,
-the centre of mass's path and the seabed.
+the centre of mass's path, the seabed, and the episode's lights (glowing points, with their paths) and
+obstacles (grey boxes).
 
 Framing: the 3D box is a cube a little larger than the robot, centred on its centre of mass, and follows
 it from frame to frame (follow=False: one box for the whole path instead), so the robot fills the view
@@ -171,6 +172,23 @@ class _Builder:
                 hoverinfo="text",
             )
         )
+        if s.lights:  # a glow: a wide faint halo around a small bright core
+            p = s.light_points(i)
+            for size, opacity, name in ((22, 0.25, "light (glow)"), (7, 1.0, "lights")):
+                traces.append(
+                    _trace(
+                        "scatter3d",
+                        x=p[:, 0],
+                        y=p[:, 1],
+                        z=p[:, 2],
+                        mode="markers",
+                        name=name,
+                        showlegend=opacity == 1.0,
+                        marker=dict(size=size, color=style.LIGHT, opacity=opacity, line=dict(width=0)),
+                        hovertext=[f"light {k}, intensity {x.intensity:g}" for k, x in enumerate(s.lights)],
+                        hoverinfo="text",
+                    )
+                )
         return traces
 
     def _rings(self, rings: np.ndarray, color: str, name: str, width: int) -> list:
@@ -205,6 +223,42 @@ class _Builder:
                 showlegend=s.n_frames > 1,
             )
         ]
+        for k, path in enumerate(s.light_paths()):
+            if s.lights[k].path is not None:
+                traces.append(
+                    _trace(
+                        "scatter3d",
+                        x=path[:, 0],
+                        y=path[:, 1],
+                        z=path[:, 2],
+                        mode="lines",
+                        line=dict(color=style.LIGHT, width=3, dash="dot"),
+                        name="light path",
+                        showlegend=k == 0,
+                        hoverinfo="skip",
+                    )
+                )
+        if s.obstacles:
+            corners = s.obstacle_corners()
+            v = corners.reshape(-1, 3)
+            tri, _, _ = _faces_triangles(len(corners))
+            traces.append(
+                _trace(
+                    "mesh3d",
+                    x=v[:, 0],
+                    y=v[:, 1],
+                    z=v[:, 2],
+                    i=tri[:, 0],
+                    j=tri[:, 1],
+                    k=tri[:, 2],
+                    color=style.OBSTACLE,
+                    opacity=0.45,
+                    flatshading=True,
+                    name="obstacles",
+                    showlegend=True,
+                    hoverinfo="name",
+                )
+            )
         if s.seabed_z is not None:
             (x0, y0, _), (x1, y1, _) = box
             traces.append(
@@ -440,11 +494,12 @@ def show(
     autoplay: bool = True,
     max_frames: int = MAX_FRAMES,
     settings=None,
-    follow: bool = True,
+    follow: bool | None = None,
 ) -> View:
     """A View of a Robot (as placed) or a Trajectory (animated). t: the time shown first (default the start);
     labels: face numbers visible at first (a click on the legend toggles them; None: for robots of up to 3
-    modules); speed: x real time; follow: the box follows the robot (False: it holds the whole path)."""
+    modules); speed: x real time; follow: the box follows the robot (False: it holds the whole path; None,
+    the default: False when the episode had lights or obstacles, which a box on the robot would leave out)."""
     from ..robot import Robot
     from ..trajectory import Trajectory
 
@@ -454,4 +509,6 @@ def show(
         scene = Scene.from_trajectory(obj, max_frames=max_frames)
     else:
         raise TypeError(f"can show a neubot Robot or Trajectory, not {type(obj).__name__}")
+    if follow is None:
+        follow = not (scene.lights or scene.obstacles)
     return View(scene, start=_frame_at(scene, t), labels=labels, speed=speed, autoplay=autoplay, follow=follow)
