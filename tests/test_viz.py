@@ -249,7 +249,7 @@ def test_lights_glow_along_their_path_and_obstacles_are_boxes():
     corners = np.column_stack([static["obstacles"]["x"], static["obstacles"]["y"], static["obstacles"]["z"]])
     assert np.allclose(corners.min(0), [0.4, -0.65, -0.2]) and np.allclose(corners.max(0), [0.6, -0.35, 0.2])
     for i, frame in enumerate(view.figure["frames"]):  # the light moves from frame to frame
-        lit = [t for t in frame["data"] if t["name"] == "lights"][0]
+        lit = next(t for t in frame["data"] if t["name"] == "lights")
         assert np.allclose([lit["x"][0], lit["y"][0]], light.at(traj.t[i])[:2], atol=1e-3)
     lo, hi = Scene.from_trajectory(traj).bounds(seabed=False)
     assert lo[0] < -0.99 and hi[1] > 0.99  # the view holds the half circle the light went round
