@@ -1,5 +1,5 @@
-"""The code in the README and in docs/coevolution.md runs as written (each file's Python blocks in order,
-in one fresh interpreter, in an empty folder)."""
+"""The code in the README, docs/coevolution.md and docs/steering.md runs as written (each file's Python
+blocks in order, in one fresh interpreter, in an empty folder)."""
 
 import re
 import subprocess
@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-DOCUMENTS = ["README.md", "docs/coevolution.md"]
+DOCUMENTS = ["README.md", "docs/coevolution.md", "docs/steering.md"]
 
 
 def python_blocks(path: Path) -> list[str]:

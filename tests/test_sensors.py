@@ -114,6 +114,14 @@ def test_sensors_change_no_motion_and_go_to_json():
     assert "sensors" not in snake.to_dict()
 
 
+def test_the_thesis_structure_format_refuses_sensors(tmp_path):
+    r = one_module()
+    r.add_sensor(0, 0, "light")
+    with pytest.raises(ValueError, match="no sensors; save the robot as .json"):
+        r.save(tmp_path / "robot.txt")
+    assert nb.Robot.load(r.save(tmp_path / "robot.json")) == r
+
+
 def test_trajectories_keep_sensors_lights_and_obstacles(tmp_path):
     r = one_module()
     r.add_sensor(0, 0, "light")

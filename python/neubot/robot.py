@@ -361,6 +361,8 @@ class Robot:
         path = Path(path)
         if path.suffix.lower() == ".json":
             return write_text_atomic(path, self.to_json())
+        if self.sensors:
+            raise ValueError(f"{path}: the thesis's structure format has no sensors; save the robot as .json")
         from .formats.structure_file import dumps_structure
 
         return write_text_atomic(path, dumps_structure(self))

@@ -1,0 +1,180 @@
+"""Phototaxis, the thesis's future work (ch. 12): an evolved robot that turns towards a light placed at
+90 degrees to its heading and reaches it, with the light sensors feeding the CPG's drive, against the
+same robot with its feedback cut.
+
+    .venv/bin/python examples/phototaxis.py snake      # or arrow
+    .venv/bin/python examples/phototaxis.py snake --generations 4 --population 8   # a quick look
+
+The GA of ch. 9.2.2 evolves the ch. 10 genome with feedback genes (CpgRobotGenome(feedback=True): gait
+and 2 x n_sensors gains together), each robot evaluated four times, with a light `--distance` m ahead,
+behind, left and right of its start (+x, -x, +y, -y), fitness reach_light (1 / (1 + final distance))
+averaged: a robot that cannot steer can do well for one light at most. Then the evolved robot's heading is
+measured in the dark (the direction of its centre of mass over the first `--heading-time` seconds), and it
+meets 20 light positions not used in evolution, at 90 degrees +- 25 to that heading, left and right,
+0.75-1.5 m away (seeded): success = its centre of mass comes within `--reach` m of the light. The same robot
+with its gains set to zero (the same gait, blind) meets the same lights. Results and two trajectories go to
+runs/phototaxis-<structure>/.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+import neubot as nb
+from neubot import fitness
+
+
+def seeing(robot: nb.Robot) -> nb.Robot:
+    """The robot with an occludable light sensor on every free face of its first and last modules whose
+    normal is horizontal at placement (the head and the tail look left, right, forwards and back)."""
+    from neubot.geometry import face_normal_world
+
+    robot = robot.copy()
+    for m in (0, robot.n_modules - 1):
+        for face in range(6):
+            n = face_normal_world(robot.modules[m].orientation, face)
+            if robot.neighbour(m, face) is None and abs(n[2]) < 0.5:
+                robot.add_sensor(m, face, "light", occlusion=True)
+    return robot
+
+
+def heading(traj, seconds: float) -> np.ndarray:
+    """Unit horizontal direction of the centre of mass's motion over the first `seconds`."""
+    k = int(np.searchsorted(traj.t, seconds))
+    d = traj.com[min(k, len(traj.t) - 1), :2] - traj.com[0, :2]
+    return d / np.linalg.norm(d)
+
+
+def light_at(start, direction, angle: float, distance: float) -> nb.Light:
+    """A light `distance` m from `start`, turned `angle` rad (counter-clockwise) from the horizontal
+    `direction`."""
+    c, s = np.cos(angle), np.sin(angle)
+    d = np.array([c * direction[0] - s * direction[1], s * direction[0] + c * direction[1]])
+    return nb.Light((start[0] + distance * d[0], start[1] + distance * d[1], start[2]))
+
+
+def evolve(genome, fitness_function, args, seed: int):
+    with ThreadPoolExecutor(args.threads) as pool:
+        ga = nb.GA(
+            genome,
+            fitness_function,
+            population=args.population,
+            children=args.children,
+            seed=seed,
+            executor=pool,
+            progress=False,
+        )
+        ga.run(args.generations)
+    return ga
+
+
+def reached(traj, radius: float) -> bool:
+    return traj.ok and float(np.min(fitness.light_distance(traj))) < radius
+
+
+def start_of(robot) -> np.ndarray:
+    """The centre of the placed robot's modules (equal masses: its centre of mass)."""
+    return np.mean([m.position for m in robot.modules], axis=0)
+
+
+def evolve_steering(structure: str, args):
+    """The genome (gait and gains) evolved among four lights, and the best genes."""
+    robot = seeing(nb.structures.STRUCTURES[structure]())
+    start = start_of(robot)
+    around = [[light_at(start, (1.0, 0.0), a, args.distance)] for a in np.arange(4) * np.pi / 2]
+    genome = nb.structures.genome(
+        robot,
+        max_range=nb.structures.MAX_RANGE[structure],
+        feedback=True,
+        max_gain=args.max_gain,
+        duration=args.duration,
+        light_trials=around,
+    )
+    ga = evolve(genome, fitness.reach_light, args, args.seed)
+    return genome, ga.best.genes, ga.best.fitness
+
+
+def test_lights(start, direction, n: int, seed: int):
+    """n light positions, half on each side: 90 degrees +- 25, 0.75-1.5 m away."""
+    rng = np.random.default_rng(seed)
+    sides = np.repeat([1, -1], n // 2)
+    angles = sides * (np.pi / 2 + rng.uniform(-1, 1, n) * np.radians(25))
+    distances = rng.uniform(0.75, 1.5, n)
+    return [light_at(start, direction, a, d) for a, d in zip(angles, distances)]
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("structure", nargs="?", default="snake", choices=["snake", "arrow", "tetrapod", "spiral"])
+    p.add_argument("--generations", type=int, default=30)
+    p.add_argument("--population", type=int, default=30)
+    p.add_argument("--children", type=int, default=15)
+    p.add_argument("--duration", type=float, default=60.0, help="episode length [s]")
+    p.add_argument("--distance", type=float, default=1.0, help="of the training lights [m]")
+    p.add_argument("--max-gain", type=float, default=1.0)
+    p.add_argument("--heading-time", type=float, default=10.0)
+    p.add_argument("--reach", type=float, default=0.3, help="success radius [m]")
+    p.add_argument("--tests", type=int, default=20)
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--threads", type=int, default=2)
+    args = p.parse_args()
+    out = Path(f"runs/phototaxis-{args.structure}")
+    out.mkdir(parents=True, exist_ok=True)
+
+    t0 = time.time()
+    genome, best, score = evolve_steering(args.structure, args)
+    gains = genome.gains(best)
+    seeing_robot = genome.decode(best)
+    blind_robot = seeing_robot.with_controller(replace(seeing_robot.controller, feedback=(0.0,) * genome.n_gains))
+    dark = nb.simulate(seeing_robot, duration=args.duration)
+    direction, start = heading(dark, args.heading_time), dark.com[0]
+    print(
+        f"{args.structure}: {len(seeing_robot.sensors)} light sensors {seeing_robot.sensor_names}; evolved "
+        f"fitness {score:.3f} (mean reach_light over the 4 training lights), gains {np.round(gains, 2).tolist()}; "
+        f"in the dark {dark.speed_m_per_min:.2f} m/min, heading ({direction[0]:+.2f}, {direction[1]:+.2f}) "
+        f"[{time.time() - t0:.0f} s]",
+        flush=True,
+    )
+    lights = test_lights(start, direction, args.tests, args.seed + 100)
+    rows = []
+    for robot_, name in ((seeing_robot, "feedback"), (blind_robot, "no feedback")):
+        trajs = nb.simulate_many(
+            [robot_] * len(lights), duration=args.duration, threads=args.threads, lights=[[x] for x in lights]
+        )
+        hits = [reached(t, args.reach) for t in trajs]
+        final = [float(fitness.light_distance(t)[-1]) for t in trajs]
+        rows.append({"robot": name, "success": int(sum(hits)), "final_distance": final})
+        first = [float(fitness.light_distance(t)[0]) for t in trajs]
+        print(
+            f"  {name:>11}: reached {sum(hits)}/{len(lights)} lights (within {args.reach} m); distance to the "
+            f"light: median {np.median(first):.2f} m at the start, {np.median(final):.2f} m at the end",
+            flush=True,
+        )
+        trajs[0].save(out / f"test0-{name.replace(' ', '_')}.npz")
+    (out / "result.json").write_text(
+        json.dumps(
+            {
+                "args": vars(args),
+                "heading": direction.tolist(),
+                "fitness": score,
+                "best_genes": best.tolist(),
+                "gains": gains.tolist(),
+                "tests": rows,
+                "seconds": time.time() - t0,
+            },
+            indent=1,
+        )
+    )
+    seeing_robot.save(out / "robot.json")
+    print(f"written to {out} [{time.time() - t0:.0f} s]")
+
+
+if __name__ == "__main__":
+    main()
