@@ -23,8 +23,10 @@ Eigen::Vector3d light_position(const LightSpec& light, double t) {
 double light_reading(const Eigen::Vector3d& centre, const Eigen::Vector3d& normal, const Eigen::Vector3d& light,
                      double intensity) {
     const Eigen::Vector3d to_light = light - centre;
-    const double d = std::max(to_light.norm(), kMinLightDistance);
-    const double cosine = normal.dot(to_light) / d;
+    const double r = to_light.norm();
+    const double d = std::max(r, kMinLightDistance);
+    if (r == 0.0) return intensity / (d * d);  // on the face centre: no direction, full light
+    const double cosine = normal.dot(to_light) / r;
     return cosine > 0.0 ? intensity * cosine / (d * d) : 0.0;
 }
 

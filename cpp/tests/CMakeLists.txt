@@ -7,6 +7,7 @@ add_executable(test_physics
   test_obj_mesh.cpp
   test_check_spec.cpp
   test_sensory_drive.cpp
+  test_sensors.cpp
 )
 target_link_libraries(test_physics PRIVATE neubot_core GTest::gtest_main)
 if(NEUBOT_SANITIZE)
