@@ -5,14 +5,15 @@ same robot with its feedback cut.
     .venv/bin/python examples/phototaxis.py snake      # or arrow
     .venv/bin/python examples/phototaxis.py snake --generations 4 --population 8   # a quick look
 
-The GA of ch. 9.2.2 evolves the ch. 10 genome with feedback genes (CpgRobotGenome(feedback=True): gait
-and 2 x n_sensors gains together), each robot evaluated four times, with a light `--distance` m ahead,
-behind, left and right of its start (+x, -x, +y, -y), fitness reach_light (1 / (1 + final distance))
-averaged: a robot that cannot steer can do well for one light at most. Then the evolved robot's heading is
-measured in the dark (the direction of its centre of mass over the first `--heading-time` seconds), and it
-meets 20 light positions not used in evolution, at 90 degrees +- 25 to that heading, left and right,
-0.75-1.5 m away (seeded): success = its centre of mass comes within `--reach` m of the light. The same robot
-with its gains set to zero (the same gait, blind) meets the same lights. Results and two trajectories go to
+The robot's heading is the direction its body points at placement: from the centre of its last module to
+that of its first (module 0, the head), in the horizontal plane. The GA of ch. 9.2.2 evolves the ch. 10
+genome with feedback genes (CpgRobotGenome(feedback=True): gait and 2 x n_sensors gains together), each
+robot evaluated four times, with a light `--distance` m ahead, behind, left and right of its start,
+fitness reach_light (1 / (1 + final distance)) averaged: a robot that cannot steer can do well for one
+light at most. Then the evolved robot meets 20 light positions not used in evolution, at 90 degrees +- 25
+to its heading, left and right, 0.75-1.5 m away (seeded): success = its centre of mass comes within
+`--reach` m of the light. The same robot with its gains set to zero (the same gait, blind) meets the same
+lights. Results and two trajectories go to
 runs/phototaxis-<structure>/.
 """
 
@@ -45,10 +46,9 @@ def seeing(robot: nb.Robot) -> nb.Robot:
     return robot
 
 
-def heading(traj, seconds: float) -> np.ndarray:
-    """Unit horizontal direction of the centre of mass's motion over the first `seconds`."""
-    k = int(np.searchsorted(traj.t, seconds))
-    d = traj.com[min(k, len(traj.t) - 1), :2] - traj.com[0, :2]
+def heading(robot) -> np.ndarray:
+    """Unit horizontal direction from the last module's centre to the head's (module 0), as placed."""
+    d = np.subtract(robot.modules[0].position, robot.modules[-1].position)[:2]
     return d / np.linalg.norm(d)
 
 
@@ -87,8 +87,8 @@ def start_of(robot) -> np.ndarray:
 def evolve_steering(structure: str, args):
     """The genome (gait and gains) evolved among four lights, and the best genes."""
     robot = seeing(nb.structures.STRUCTURES[structure]())
-    start = start_of(robot)
-    around = [[light_at(start, (1.0, 0.0), a, args.distance)] for a in np.arange(4) * np.pi / 2]
+    start, direction = start_of(robot), heading(robot)
+    around = [[light_at(start, direction, a, args.distance)] for a in np.arange(4) * np.pi / 2]
     genome = nb.structures.genome(
         robot,
         max_range=nb.structures.MAX_RANGE[structure],
@@ -119,7 +119,6 @@ def main() -> None:
     p.add_argument("--duration", type=float, default=60.0, help="episode length [s]")
     p.add_argument("--distance", type=float, default=1.0, help="of the training lights [m]")
     p.add_argument("--max-gain", type=float, default=1.0)
-    p.add_argument("--heading-time", type=float, default=10.0)
     p.add_argument("--reach", type=float, default=0.3, help="success radius [m]")
     p.add_argument("--tests", type=int, default=20)
     p.add_argument("--seed", type=int, default=1)
@@ -134,11 +133,11 @@ def main() -> None:
     seeing_robot = genome.decode(best)
     blind_robot = seeing_robot.with_controller(replace(seeing_robot.controller, feedback=(0.0,) * genome.n_gains))
     dark = nb.simulate(seeing_robot, duration=args.duration)
-    direction, start = heading(dark, args.heading_time), dark.com[0]
+    direction, start = heading(seeing_robot), start_of(seeing_robot)
     print(
-        f"{args.structure}: {len(seeing_robot.sensors)} light sensors {seeing_robot.sensor_names}; evolved "
-        f"fitness {score:.3f} (mean reach_light over the 4 training lights), gains {np.round(gains, 2).tolist()}; "
-        f"in the dark {dark.speed_m_per_min:.2f} m/min, heading ({direction[0]:+.2f}, {direction[1]:+.2f}) "
+        f"{args.structure}: {len(seeing_robot.sensors)} light sensors {seeing_robot.sensor_names}, heading "
+        f"({direction[0]:+.2f}, {direction[1]:+.2f}); evolved fitness {score:.3f} (mean reach_light over the 4 "
+        f"training lights), gains {np.round(gains, 2).tolist()}; in the dark {dark.speed_m_per_min:.2f} m/min "
         f"[{time.time() - t0:.0f} s]",
         flush=True,
     )
@@ -150,11 +149,13 @@ def main() -> None:
         )
         hits = [reached(t, args.reach) for t in trajs]
         final = [float(fitness.light_distance(t)[-1]) for t in trajs]
-        rows.append({"robot": name, "success": int(sum(hits)), "final_distance": final})
         first = [float(fitness.light_distance(t)[0]) for t in trajs]
+        rows.append({"robot": name, "success": int(sum(hits)), "final_distance": final, "start_distance": first})
+        halved = sum(f < d / 2 for f, d in zip(final, first))
         print(
-            f"  {name:>11}: reached {sum(hits)}/{len(lights)} lights (within {args.reach} m); distance to the "
-            f"light: median {np.median(first):.2f} m at the start, {np.median(final):.2f} m at the end",
+            f"  {name:>11}: reached {sum(hits)}/{len(lights)} lights (within {args.reach} m), ended nearer than "
+            f"half the start distance for {halved}/{len(lights)}; distance to the light: median "
+            f"{np.median(first):.2f} m at the start, {np.median(final):.2f} m at the end",
             flush=True,
         )
         trajs[0].save(out / f"test0-{name.replace(' ', '_')}.npz")

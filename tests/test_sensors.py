@@ -180,3 +180,19 @@ def test_the_cpp_bounds_refuse_what_python_was_not_asked(tmp_path):
     spec.lights, spec.robot.sensors = [], [sensor]
     with pytest.raises(ValueError, match=r"sensor 0 \(module 4, face 1\): no such module"):
         _core.run_episode(spec)
+
+
+def test_simulate_many_takes_lights_per_robot_and_matches_simulate():
+    g = nb.structures.genome(nb.structures.snake(3).copy(), duration=2.0)
+    robot = g.decode(g.random(np.random.default_rng(0)))
+    robot.add_sensor(0, 0, "light", occlusion=True)
+    robot.add_sensor(2, 2, "proximity")
+    lights = [[nb.Light((1, 0, 0))], [nb.Light((-1, 0, 0)), nb.Light((0, 1, 0))]]
+    wall = [nb.Obstacle((0, -0.5, 0), (1, 0.1, 1))]
+    many = nb.simulate_many([robot, robot], S, duration=2.0, threads=2, lights=lights, obstacles=wall)
+    for traj, light in zip(many, lights):
+        alone = nb.simulate(robot, S, duration=2.0, lights=light, obstacles=wall)
+        assert all(np.array_equal(alone.sensors[k], traj.sensors[k]) for k in alone.sensors)
+        assert traj.lights == tuple(light)
+    with pytest.raises(ValueError, match="one per robot"):
+        nb.simulate_many([robot, robot], S, duration=1.0, lights=[[nb.Light((1, 0, 0))]])

@@ -101,3 +101,16 @@ def test_feedback_that_does_not_fit_the_sensors_is_refused():
         nb.simulate(blind, S, duration=1.0)
     with pytest.raises(ValueError, match="needs a robot with sensors"):
         nb.structures.genome(nb.structures.snake(4), feedback=True)
+
+
+def test_a_genome_pickled_before_lights_existed_still_evaluates():
+    import pickle
+
+    g = nb.structures.genome(nb.structures.snake(3), duration=1.0)
+    genes = g.random(np.random.default_rng(0))
+    before = g.evaluate(genes, fitness.generic)
+    old = pickle.loads(pickle.dumps(g))
+    for name in ("obstacles", "light_trials"):  # what a store written before issue 12 lacks
+        del old.__dict__[name]
+    assert "n_gains" not in old.__dict__
+    assert old.evaluate(genes, fitness.generic) == before

@@ -42,6 +42,9 @@ class SimulatedRobot:
     """
 
     FAILED = -math.inf
+    # Genomes pickled in stores before lights existed have none: they run in the dark.
+    obstacles = ()
+    light_trials = ((),)
 
     def __init__(
         self,
@@ -155,6 +158,8 @@ class CpgRobotGenome(RobotGenome):
     decoding and runs are those of the thesis, bit for bit.
     """
 
+    n_gains = 0  # no feedback genes (also for genomes pickled before they existed)
+
     def __init__(
         self,
         robot,
@@ -186,7 +191,6 @@ class CpgRobotGenome(RobotGenome):
         lower = np.concatenate([[0.2, 0.2], np.tile([-np.pi] + [0.0] * len(self.classes), self.n_osc)])
         upper = np.concatenate([[1.12, 1.12], np.tile([np.pi] + [float(max_range)] * len(self.classes), self.n_osc)])
         self.per_osc = per_osc
-        self.n_gains = 0
         if feedback:
             if not robot.sensors:
                 raise ValueError("feedback=True needs a robot with sensors (Robot.add_sensor)")
