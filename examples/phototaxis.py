@@ -12,9 +12,10 @@ robot evaluated four times, with a light `--distance` m ahead, behind, left and 
 fitness reach_light (1 / (1 + final distance)) averaged: a robot that cannot steer can do well for one
 light at most. Then the evolved robot meets 20 light positions not used in evolution, at 90 degrees +- 25
 to its heading, left and right, 0.75-1.5 m away (seeded): success = its centre of mass comes within
-`--reach` m of the light. The same robot with its gains set to zero (the same gait, blind) meets the same
-lights. Results and two trajectories go to
-runs/phototaxis-<structure>/.
+`--reach` m of the light. Against it: the same robot with its gains set to zero (the same gait, blind), and
+the same robot evolved by the same GA under the same fitness without feedback genes (the thesis's genome:
+the best a fixed gait can do among the four lights), on the same lights. Robots, results, the first test's
+trajectories and paths.png (the tests from above) go to runs/phototaxis-<structure>/.
 """
 
 from __future__ import annotations
@@ -84,21 +85,21 @@ def start_of(robot) -> np.ndarray:
     return np.mean([m.position for m in robot.modules], axis=0)
 
 
-def evolve_steering(structure: str, args):
-    """The genome (gait and gains) evolved among four lights, and the best genes."""
+def evolve_among_lights(structure: str, args, feedback: bool):
+    """The ch. 10 genome (with feedback genes or without) evolved among four lights: the best robot and its
+    fitness."""
     robot = seeing(nb.structures.STRUCTURES[structure]())
     start, direction = start_of(robot), heading(robot)
     around = [[light_at(start, direction, a, args.distance)] for a in np.arange(4) * np.pi / 2]
     genome = nb.structures.genome(
         robot,
         max_range=nb.structures.MAX_RANGE[structure],
-        feedback=True,
-        max_gain=args.max_gain,
         duration=args.duration,
         light_trials=around,
+        **(dict(feedback=True, max_gain=args.max_gain) if feedback else {}),
     )
     ga = evolve(genome, fitness.reach_light, args, args.seed)
-    return genome, ga.best.genes, ga.best.fitness
+    return genome.decode(ga.best.genes), ga.best.fitness
 
 
 def test_lights(start, direction, n: int, seed: int):
@@ -123,27 +124,47 @@ def main() -> None:
     p.add_argument("--tests", type=int, default=20)
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--threads", type=int, default=2)
+    p.add_argument(
+        "--load",
+        action="store_true",
+        help="test the robots of a previous run (robot-*.json); evolve only those missing",
+    )
     args = p.parse_args()
     out = Path(f"runs/phototaxis-{args.structure}")
     out.mkdir(parents=True, exist_ok=True)
 
     t0 = time.time()
-    genome, best, score = evolve_steering(args.structure, args)
-    gains = genome.gains(best)
-    seeing_robot = genome.decode(best)
-    blind_robot = seeing_robot.with_controller(replace(seeing_robot.controller, feedback=(0.0,) * genome.n_gains))
-    dark = nb.simulate(seeing_robot, duration=args.duration)
+    evolved, scores = {}, {}
+    for name, feedback in (("feedback", True), ("evolved without feedback", False)):
+        path = out / f"robot-{name.replace(' ', '_')}.json"
+        if args.load and path.exists():  # the robot a previous run evolved: its tests and picture again
+            evolved[name], scores[name] = nb.Robot.load(path), float("nan")
+        else:
+            evolved[name], scores[name] = evolve_among_lights(args.structure, args, feedback)
+            evolved[name].save(path)
+        dark = nb.simulate(evolved[name], duration=args.duration)
+        print(
+            f"{args.structure}, {name}: evolved fitness {scores[name]:.3f} (mean reach_light over the 4 training "
+            f"lights); in the dark {dark.speed_m_per_min:.2f} m/min [{time.time() - t0:.0f} s]",
+            flush=True,
+        )
+    seeing_robot = evolved["feedback"]
+    gains = np.reshape(seeing_robot.controller.feedback, (2, -1))
+    blind_robot = seeing_robot.with_controller(replace(seeing_robot.controller, feedback=(0.0,) * gains.size))
     direction, start = heading(seeing_robot), start_of(seeing_robot)
     print(
-        f"{args.structure}: {len(seeing_robot.sensors)} light sensors {seeing_robot.sensor_names}, heading "
-        f"({direction[0]:+.2f}, {direction[1]:+.2f}); evolved fitness {score:.3f} (mean reach_light over the 4 "
-        f"training lights), gains {np.round(gains, 2).tolist()}; in the dark {dark.speed_m_per_min:.2f} m/min "
-        f"[{time.time() - t0:.0f} s]",
+        f"{len(seeing_robot.sensors)} light sensors {seeing_robot.sensor_names}, heading "
+        f"({direction[0]:+.2f}, {direction[1]:+.2f}); gains {np.round(gains, 2).tolist()}",
         flush=True,
     )
     lights = test_lights(start, direction, args.tests, args.seed + 100)
-    rows = []
-    for robot_, name in ((seeing_robot, "feedback"), (blind_robot, "no feedback")):
+    rows, paths = [], {}
+    tested = (
+        (seeing_robot, "feedback"),
+        (blind_robot, "feedback cut"),
+        (evolved["evolved without feedback"], "evolved without feedback"),
+    )
+    for robot_, name in tested:
         trajs = nb.simulate_many(
             [robot_] * len(lights), duration=args.duration, threads=args.threads, lights=[[x] for x in lights]
         )
@@ -153,28 +174,52 @@ def main() -> None:
         rows.append({"robot": name, "success": int(sum(hits)), "final_distance": final, "start_distance": first})
         halved = sum(f < d / 2 for f, d in zip(final, first))
         print(
-            f"  {name:>11}: reached {sum(hits)}/{len(lights)} lights (within {args.reach} m), ended nearer than "
+            f"  {name:>24}: reached {sum(hits)}/{len(lights)} lights (within {args.reach} m), ended nearer than "
             f"half the start distance for {halved}/{len(lights)}; distance to the light: median "
             f"{np.median(first):.2f} m at the start, {np.median(final):.2f} m at the end",
             flush=True,
         )
         trajs[0].save(out / f"test0-{name.replace(' ', '_')}.npz")
-    (out / "result.json").write_text(
-        json.dumps(
-            {
-                "args": vars(args),
-                "heading": direction.tolist(),
-                "fitness": score,
-                "best_genes": best.tolist(),
-                "gains": gains.tolist(),
-                "tests": rows,
-                "seconds": time.time() - t0,
-            },
-            indent=1,
+        paths[name] = (trajs, hits)
+    picture(paths, start, direction, args).savefig(out / "paths.png", dpi=90)
+    if not args.load:  # the evolution's record stays that of the run that evolved the robot
+        (out / "result.json").write_text(
+            json.dumps(
+                {
+                    "args": vars(args),
+                    "heading": direction.tolist(),
+                    "fitness": scores,
+                    "gains": gains.tolist(),
+                    "tests": rows,
+                    "seconds": time.time() - t0,
+                },
+                indent=1,
+            )
         )
+    print(f"written to {out} (paths.png: the 20 tests from above) [{time.time() - t0:.0f} s]")
+
+
+def picture(paths, start, direction, args):
+    """The test episodes from above, one panel per robot: each light (a star, filled when reached) and the
+    centre of mass's path to it, in the same colour."""
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(5.5 * len(paths), 5.2))
+    axes = fig.subplots(1, len(paths), sharex=True, sharey=True)
+    for ax, (name, (trajs, hits)) in zip(axes, paths.items()):
+        for k, (traj, hit) in enumerate(zip(trajs, hits)):
+            color = f"C{k % 10}"
+            light = traj.lights[0].position
+            ax.plot(traj.com[:, 0], traj.com[:, 1], color=color, lw=1)
+            ax.plot(light[0], light[1], "*", ms=11, color=color, mfc=color if hit else "white")
+        ax.arrow(*start[:2], *(0.3 * direction), width=0.01, color="k")
+        ax.set(title=f"{args.structure}, {name}: reached {sum(hits)}/{len(hits)}", xlabel="x [m]", aspect="equal")
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("y [m]")
+    fig.suptitle(
+        f"{args.duration:g} s episodes; the arrow: the heading at the start; filled star: within {args.reach} m"
     )
-    seeing_robot.save(out / "robot.json")
-    print(f"written to {out} [{time.time() - t0:.0f} s]")
+    return fig
 
 
 if __name__ == "__main__":
