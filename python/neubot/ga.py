@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import math
 import time
-import warnings
 from collections.abc import Callable
 from concurrent.futures import Future
 from dataclasses import dataclass, field
@@ -20,6 +19,7 @@ from typing import Any
 
 import numpy as np
 
+from ._warnings import warn
 from .genome.base import Genome, Outcome
 
 SELECTIONS = ("tournament", "roulette", "rank")
@@ -247,11 +247,10 @@ class GA:
 
     def _nonfinite(self, fitness: float, ident: int) -> None:
         if not self.nonfinite:
-            warnings.warn(
+            warn(
                 f"the fitness function returned {fitness} for individual {ident} (generation "
                 f"{self.generation}); such individuals rank last (counted in GA.nonfinite; warned once)",
                 RuntimeWarning,
-                stacklevel=4,
             )
         self.nonfinite += 1
 

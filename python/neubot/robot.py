@@ -142,6 +142,7 @@ class Robot:
         self, parent: int, parent_face: int, offset: float = 0.0, actuated: bool = True, child_face: int = 0, **module
     ) -> int:
         """Add a new module docked by its face `child_face` (0, as in the thesis) to `parent`; returns it."""
+        self._check_module(parent, "parent")  # before the new module is counted in the message
         child = self.add_module(**module)
         try:
             self.attach(parent, parent_face, child, child_face, offset, actuated)
@@ -249,6 +250,14 @@ class Robot:
         from .simulation import episode_spec
 
         return [tuple(p) for p in _core.find_overlaps(episode_spec(self, settings, 0.0, 1.0))]
+
+    def __repr__(self) -> str:  # a summary: to_dict() holds the data
+        rigid = sum(not j.actuated for j in self.joints)
+        controller = type(self.controller).__name__ if self.controller is not None else None
+        return (
+            f"<Robot: {len(self.modules)} modules, {len(self.joints)} joints ({rigid} rigid), "
+            f"{len(self.links)} links, controller {controller}>"
+        )
 
     # --- files ---------------------------------------------------------------------------------------
     def to_dict(self) -> dict:

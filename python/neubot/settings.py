@@ -14,13 +14,13 @@ from __future__ import annotations
 import dataclasses
 import math
 import re
-import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import _core
 from ._io import read_text, write_text_atomic
 from ._types import is_int, is_real
+from ._warnings import warn
 
 _TYPE_CHECKS = {  # field annotation -> (test, what the value must be)
     "float": (is_real, "a real number"),
@@ -157,7 +157,7 @@ class Settings:
             where = f"{name}:{lineno}"
             fname = by_thesis.get(key, key if key in fields else None)
             if fname is None:
-                warnings.warn(f"{where}: unknown setting '{key}' ignored", stacklevel=2)
+                warn(f"{where}: unknown setting '{key}' ignored")
                 continue
             lines[fname] = lineno
             is_str = fields[fname].type in ("str", str)

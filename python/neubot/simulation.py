@@ -96,8 +96,10 @@ def _trajectory(result, robot, settings) -> Trajectory:
 def simulate(robot, settings=None, duration: float = 30.0, sample_every: float = 1.0) -> Trajectory:
     """Simulate `robot` for `duration` seconds, sampling every `sample_every` seconds (one C++ call).
 
-    Values outside the bounds of docs/physics.md raise ValueError naming the field; Ctrl-C stops the
-    episode and raises KeyboardInterrupt."""
+    The episode runs round(duration / dt) steps, so it ends at the whole step nearest `duration` (5 s at
+    the default dt 0.0075 s is 667 steps: traj.t[-1] is 5.0025). Values outside the bounds of
+    docs/physics.md raise ValueError naming the field; Ctrl-C stops the episode and raises
+    KeyboardInterrupt."""
     settings = settings if settings is not None else Settings()
     _check_robot(robot, settings)
     return _trajectory(_core.run_episode(episode_spec(robot, settings, duration, sample_every)), robot, settings)

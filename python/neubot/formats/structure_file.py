@@ -139,7 +139,9 @@ def dumps_structure(robot: Robot, rho: float = 1000.0) -> str:
     if len(sides) > 1:
         raise ValueError("the thesis format has one size for all modules: save as .json instead")
     side = sides.pop()
-    masses = {m.mass if m.mass is not None else rho * side**3 for m in robot.modules}
+    # Neutral buoyancy is written to 15 digits: 1000 * 0.1**3 is 1.0000000000000002 in binary.
+    neutral = float(f"{rho * side**3:.15g}")
+    masses = {m.mass if m.mass is not None else neutral for m in robot.modules}
     if len(masses) > 1:
         raise ValueError("the thesis format has one mass for all modules: save as .json instead")
     if any(any(m.external_force) or any(m.external_torque) for m in robot.modules):
