@@ -23,7 +23,7 @@ def _sinking_module():
 
 
 def _cpg_snake():
-    genome = nb.structures.genome(nb.structures.snake(5), max_range=2)
+    genome = nb.CpgRobotGenome(nb.structures.snake(5), max_range=2)
     genes = np.concatenate([[1.1, 1.1], np.tile([0.3] + [1] * 8, 4)])  # oscillating (BS in 0.79-1.30)
     return genome.decode(genes)
 

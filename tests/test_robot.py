@@ -47,6 +47,8 @@ def test_structural_errors_name_module_and_face():
         r.grow(0, 6)
     with pytest.raises(ValueError, match="module 7 does not exist"):
         r.attach(7, 1, 0)
+    with pytest.raises(ValueError, match=r"parent module 99 does not exist \(the robot has 2 modules\)"):
+        r.grow(99, 0)
     with pytest.raises(ValueError, match="cycle"):
         r.attach(1, 3, 0, 1)
     assert r.n_modules == 2  # failed grows leave no stray module
@@ -102,3 +104,8 @@ def test_with_controller_leaves_original_alone():
     r = nb.structures.snake(3)
     r2 = r.with_controller(nb.SineController())
     assert r.controller is None and r2.controller == nb.SineController()
+
+
+def test_repr_is_a_one_line_summary():
+    robot = nb.structures.snake(6).with_controller(nb.SineController())
+    assert repr(robot) == "<Robot: 6 modules, 5 joints (0 rigid), 4 links, controller SineController>"

@@ -50,8 +50,9 @@ def test_thesis_grammar_and_names(tmp_path):
 def test_unknown_name_warns_with_file_and_line(tmp_path):
     f = tmp_path / "s.txt"
     f.write_text("#dt=0.0075\n#not_a_setting=3\n")
-    with pytest.warns(UserWarning, match=r"s\.txt:2: unknown setting 'not_a_setting'"):
+    with pytest.warns(UserWarning, match=r"s\.txt:2: unknown setting 'not_a_setting'") as caught:
         nb.Settings.load(f)
+    assert caught[0].filename == __file__  # the caller's line, not one inside neubot
 
 
 def test_bad_number_names_file_and_line(tmp_path):

@@ -50,7 +50,7 @@ def test_thesis_oscillator_has_eight_mirrored_connections():
 
 def test_spreading_reaches_exactly_the_oscillators_in_range():
     robot = nb.structures.snake(4)  # three oscillators in a chain 0 - 1 - 2
-    genome = nb.structures.genome(robot, max_range=2)
+    genome = nb.CpgRobotGenome(robot, max_range=2)
     genes = np.concatenate([[1.0, 1.0], np.zeros(27)])  # a drive at which the oscillator runs; no spreading
     alone = nb.simulate(genome.decode(genes), duration=5.0, sample_every=0.05)
     assert np.ptp(alone.neural[60:, 0]) > 0.05  # it oscillates (growing from the small start asymmetry)

@@ -17,7 +17,8 @@ def test_a2_round_trip(tmp_path):
     ]
     for m, n in zip(back.modules, r.modules):
         assert np.allclose(m.position, n.position) and np.allclose(m.orientation, n.orientation)
-    assert back.modules[0].mass == pytest.approx(1.0)
+    assert back.modules[0].mass == 1.0
+    assert "#1.0 // mass" in path.read_text()  # neutral buoyancy, not 1.0000000000000002
 
 
 def test_a3_links_and_offsets_round_trip(tmp_path):

@@ -43,7 +43,7 @@ def test_structure_facts_from_the_text():
 @pytest.mark.parametrize("name", sorted(nb.structures.STRUCTURES))
 def test_genome_length_and_decoding(name):
     robot = nb.structures.STRUCTURES[name]()
-    g = nb.structures.genome(robot, max_range=nb.structures.MAX_RANGE[name])
+    g = nb.CpgRobotGenome(robot, max_range=nb.structures.MAX_RANGE[name])
     n = len(robot.actuated_joints)
     assert len(g) == 2 + 9 * n
     genes = g.random(np.random.default_rng(0))
@@ -79,7 +79,7 @@ def small_ga(genome, seed, executor=None):
 
 
 def test_evolution_is_seeded_and_thread_independent():
-    genome = nb.structures.genome(nb.structures.snake(4), max_range=3, duration=5.0)
+    genome = nb.CpgRobotGenome(nb.structures.snake(4), max_range=3, duration=5.0)
     serial = small_ga(genome, seed=5)
     with ThreadPoolExecutor(2) as pool:
         threaded = small_ga(genome, seed=5, executor=pool)
@@ -98,14 +98,14 @@ def test_sine_genome_evolves_the_baseline():
 
 
 def test_failed_episode_ranks_last_whatever_the_fitness():
-    genome = nb.structures.genome(nb.structures.snake(3), duration=2.0)
+    genome = nb.CpgRobotGenome(nb.structures.snake(3), duration=2.0)
     genes = genome.random(np.random.default_rng(0))
     genome.settings = nb.Settings(max_angular_speed=1e-6)  # every module "spins": unstable at t = 1 s
     assert genome.evaluate(genes, lambda traj: 42.0) == -np.inf
 
 
 def test_a_robot_that_breaks_apart_ranks_last_unless_allowed():
-    genome = nb.structures.genome(nb.structures.snake(3), duration=3.0)
+    genome = nb.CpgRobotGenome(nb.structures.snake(3), duration=3.0)
     genes = genome.random(np.random.default_rng(0))
     weak = nb.Settings(joint_force_limit=1e-3)  # every joint breaks at once
     genome.settings = weak

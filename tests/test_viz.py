@@ -123,7 +123,7 @@ def test_robot_and_trajectory_plots(traj):
     with pytest.raises(ValueError, match="no neural outputs"):
         plots.neural_outputs(traj)  # a sine controller has no oscillators
     snake = nb.structures.snake(4)
-    genome = nb.structures.genome(snake, duration=1.0, sample_every=0.1)
+    genome = nb.CpgRobotGenome(snake, duration=1.0, sample_every=0.1)
     cpg = genome.simulate(genome.random(np.random.default_rng(0)))
     assert len(plots.neural_outputs(cpg).axes) == len(snake.actuated_joints)  # Fig. 10.6
     assert len(plots.morphology(nb.structures.snake(4)).axes) == 1

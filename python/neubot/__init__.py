@@ -4,14 +4,17 @@ The pipeline: a Robot (plain data) -> simulate() (one C++ call) -> Trajectory (N
 -> a fitness function (any Python callable).
 """
 
+from importlib.metadata import version
+
 from . import fitness, structures
 from .controllers import CpgController, RotationController, SineController
-from .robot import Joint, Module, Robot
+from .parts import Joint, Module
+from .robot import Robot
 from .settings import Settings
 from .simulation import simulate, simulate_many
 from .trajectory import Event, Trajectory
 
-__version__ = "0.1.0"
+__version__ = version("neubot")  # one source: pyproject.toml
 
 __all__ = [
     "CpgController",
@@ -33,12 +36,13 @@ __all__ = [
 from . import genome, nonlinear, oscillators
 from ._core import Cpg, CpgCoupling, LeakyNetwork, NonlinearOscillators
 from .ga import GA
-from .genome import Genome, RealGenome, TreeGenome
+from .genome import CpgRobotGenome, Genome, RealGenome, TreeGenome
 
 __all__ += [
     "GA",
     "Cpg",
     "CpgCoupling",
+    "CpgRobotGenome",
     "Genome",
     "LeakyNetwork",
     "NonlinearOscillators",

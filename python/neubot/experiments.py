@@ -13,7 +13,7 @@ from . import fitness as fitness_functions
 from . import structures
 from ._io import write_text_atomic
 from .ga import GA
-from .genome.robots import SineRobotGenome
+from .genome.robots import CpgRobotGenome, SineRobotGenome
 from .settings import Settings
 
 
@@ -56,7 +56,7 @@ def make_genome(
     robot = structures.STRUCTURES[structure]()
     if controller == "cpg":
         mr = structures.MAX_RANGE[structure] if max_range is None else max_range
-        return structures.genome(robot, max_range=mr, settings=settings, duration=duration)
+        return CpgRobotGenome(robot, max_range=mr, settings=settings, duration=duration)
     if controller == "sine":
         return SineRobotGenome(robot, settings=settings, duration=duration)
     raise ValueError(f"controller must be 'cpg' or 'sine', got {controller!r}")

@@ -73,3 +73,12 @@ def face_towards(orientation, direction) -> int:
     """The face of a module with this orientation whose outward normal is closest to `direction`."""
     world_normals = FACE_NORMALS @ quat_to_matrix(orientation).T
     return int(np.argmax(world_normals @ np.asarray(direction, float)))
+
+
+def turn_face_onto(u, v) -> np.ndarray:
+    """Shortest rotation taking axis-aligned unit u onto v; a half turn about a fixed frame axis if opposite
+    (how Robot.attach turns a child's face onto its parent's)."""
+    if np.dot(u, v) < -0.5:
+        axis = np.roll(np.abs(u), 1)  # x -> about y, y -> about z, z -> about x: fixed by the frame
+        return quat_from_axis_angle(axis, np.pi)
+    return quat_between(u, v)

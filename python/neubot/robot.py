@@ -16,53 +16,10 @@ import numpy as np
 from . import _core
 from . import geometry as geo
 from ._io import read_text, write_text_atomic
-from ._types import is_real
 from .controllers import controller_from_dict
 from .formats.robot_json import check_robot_dict
+from .parts import DEFAULT_SIDE, Joint, check_module, make_module
 from .spreading import check_links
-
-DEFAULT_SIDE = 0.1  # thesis: a cube module smaller than 1 dm^3
-_MODULE_VECTORS = ("position", "orientation", "velocity", "angular_velocity", "external_force", "external_torque")
-
-
-def _vec(v, n, what):
-    try:
-        a = np.asarray(v, dtype=float).reshape(-1)
-    except (TypeError, ValueError):
-        a = None
-    if a is None or a.shape != (n,) or not np.all(np.isfinite(a)):
-        raise ValueError(f"{what} must be {n} finite numbers, got {v!r}")
-    return tuple(float(x) for x in a)
-
-
-@dataclass
-class Module:
-    """One cube module. mass None: neutral buoyancy in the simulated water (Settings.module_mass)."""
-
-    position: tuple = (0.0, 0.0, 0.0)
-    orientation: tuple = (1.0, 0.0, 0.0, 0.0)  # unit quaternion (w, x, y, z)
-    velocity: tuple = (0.0, 0.0, 0.0)
-    angular_velocity: tuple = (0.0, 0.0, 0.0)
-    mass: float | None = None
-    side: float = DEFAULT_SIDE
-    external_force: tuple = (0.0, 0.0, 0.0)  # constant, world frame [N], for experiments
-    external_torque: tuple = (0.0, 0.0, 0.0)  # constant, world frame [N m]
-
-
-@dataclass
-class Joint:
-    """Face `parent_face` of `parent` docked to face `child_face` of `child`.
-
-    An actuated joint is a hinge about the parent face's normal driven by the PID (ch. 6.6); a joint that
-    is not actuated is rigid. `offset` is the angle [rad] the child was turned about the normal at placement.
-    """
-
-    parent: int
-    parent_face: int
-    child: int
-    child_face: int = 0
-    offset: float = 0.0
-    actuated: bool = True
 
 
 @dataclass
@@ -86,23 +43,9 @@ class Robot:
     ) -> int:
         """Add a free module; returns its index."""
         i = len(self.modules)
-        b = _core.BOUNDS
-        if mass is not None and not (is_real(mass) and b["min_mass"] <= mass <= b["max_mass"]):
-            raise ValueError(
-                f"module {i}: mass must be None or in [{b['min_mass']:g}, {b['max_mass']:g}] kg, got {mass!r}"
-            )
-        if not (is_real(side) and b["min_side"] <= side <= b["max_side"]):
-            raise ValueError(f"module {i}: side must be in [{b['min_side']:g}, {b['max_side']:g}] m, got {side!r}")
         self.modules.append(
-            Module(
-                position=_vec(position, 3, f"module {i}: position"),
-                orientation=_unit_quaternion(orientation, f"module {i}: orientation"),
-                velocity=_vec(velocity, 3, f"module {i}: velocity"),
-                angular_velocity=_vec(angular_velocity, 3, f"module {i}: angular_velocity"),
-                mass=None if mass is None else float(mass),
-                side=float(side),
-                external_force=_vec(external_force, 3, f"module {i}: external_force"),
-                external_torque=_vec(external_torque, 3, f"module {i}: external_torque"),
+            make_module(
+                i, position, orientation, velocity, angular_velocity, mass, side, external_force, external_torque
             )
         )
         return i
@@ -129,7 +72,7 @@ class Robot:
             raise ValueError(f"modules {parent} and {child} are already connected: a joint would close a cycle")
         p, c = self.modules[parent], self.modules[child]
         n_local = geo.FACE_NORMALS[parent_face]
-        turn = _turn_face_onto(geo.FACE_NORMALS[child_face], -n_local)
+        turn = geo.turn_face_onto(geo.FACE_NORMALS[child_face], -n_local)
         spin = geo.quat_from_axis_angle(n_local, offset)
         q = geo.quat_multiply(p.orientation, geo.quat_multiply(spin, turn))
         n_world = geo.face_normal_world(p.orientation, parent_face)
@@ -202,10 +145,7 @@ class Robot:
         if not self.modules:
             raise ValueError("the robot has no module")
         for i, m in enumerate(self.modules):  # fields may have been set after add_module checked them
-            for name in _MODULE_VECTORS:
-                _vec(getattr(m, name), 4 if name == "orientation" else 3, f"module {i}: {name}")
-            if not ((m.mass is None or is_real(m.mass)) and is_real(m.side)):
-                raise ValueError(f"module {i}: mass and side must be numbers, got {m.mass!r} and {m.side!r}")
+            check_module(i, m)
         used = {}
         parent_of = {}
         for k, j in enumerate(self.joints):
@@ -246,7 +186,6 @@ class Robot:
 
     def overlaps(self, settings=None) -> list[tuple[int, int]]:
         """Pairs of modules whose collision shapes interpenetrate (docked pairs excepted)."""
-        from . import _core
         from .simulation import episode_spec
 
         return [tuple(p) for p in _core.find_overlaps(episode_spec(self, settings, 0.0, 1.0))]
@@ -317,7 +256,8 @@ class Robot:
         else:
             from .formats.structure_file import parse_structure
 
-            robot = parse_structure(text, str(path))
+            modules, joints, links = parse_structure(text, str(path))
+            robot = cls(modules=modules, joints=joints, links=links)
         try:
             robot.validate(settings)
         except ValueError as e:
@@ -350,23 +290,6 @@ def _has_cycle(n_modules: int, joints) -> bool:
     return False
 
 
-def _unit_quaternion(q, what) -> tuple:
-    """q as a unit quaternion; one that is already unit within 1e-12 is kept bit for bit (JSON round trips)."""
-    v = np.asarray(_vec(q, 4, what))
-    n = float(np.linalg.norm(v))
-    if abs(n - 1.0) > 1e-12:
-        v = geo.quat_normalize(v)
-    return tuple(float(x) for x in v)
-
-
 def _plain(d: dict) -> dict:
     """Vectors as lists of floats, so that equal robots give equal JSON (and hashes)."""
     return {k: [float(x) for x in v] if isinstance(v, (tuple, list)) else v for k, v in d.items()}
-
-
-def _turn_face_onto(u, v) -> np.ndarray:
-    """Shortest rotation taking axis-aligned unit u onto v; a half turn about a fixed frame axis if opposite."""
-    if np.dot(u, v) < -0.5:
-        axis = np.roll(np.abs(u), 1)  # x -> about y, y -> about z, z -> about x: fixed by the frame
-        return geo.quat_from_axis_angle(axis, np.pi)
-    return geo.quat_between(u, v)

@@ -17,8 +17,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .genome.robots import CpgRobotGenome
-from .robot import DEFAULT_SIDE, Robot
+from .parts import DEFAULT_SIDE
+from .robot import Robot
 
 # Alternating the docking direction between +y and +x makes a staircase in the horizontal plane: the
 # joints turn in turn about the y and the x axis, so each one swings the rest of the body out of line. A
@@ -105,9 +105,3 @@ STRUCTURES = {"snake": snake, "tetrapod": tetrapod, "arrow": arrow, "spiral": sp
 # Upper limit of the projection range per structure (ch. 10.3: 3 for the tetrapod, 4 for the arrow,
 # 5 or 6 for the snake; the spiral is a snake).
 MAX_RANGE = {"snake": 5, "tetrapod": 3, "arrow": 4, "spiral": 5}
-
-
-def genome(robot: Robot, max_range: int = 4, **options) -> CpgRobotGenome:
-    """The ch. 10.3 genome of `robot`: left and right BS, then per oscillator an offset and one range per
-    internal connection (length 2 + 9 n_osc for the thesis's oscillator). See CpgRobotGenome."""
-    return CpgRobotGenome(robot, max_range=max_range, **options)

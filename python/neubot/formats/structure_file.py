@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import geometry as geo
-from ..robot import Joint, Robot
+from ..parts import Joint, Module, make_module
 
 
 class _Lines:
@@ -57,7 +57,8 @@ class _Lines:
         return (values[0] if n == 1 else values), lineno
 
 
-def parse_structure(text: str, name: str = "<structure>") -> Robot:
+def parse_structure(text: str, name: str = "<structure>") -> tuple[list[Module], list[Joint], list[tuple]]:
+    """(modules, joints, links) of a Table A.2 or A.3 file; errors name the file and line."""
     lines = _Lines(text, name)
     n_modules, ln = lines.take(1, "nbModules", integer=True)
     if n_modules < 1:
@@ -73,7 +74,7 @@ def parse_structure(text: str, name: str = "<structure>") -> Robot:
     if lines.peek_len() == 1:  # Table A.3 has a fifth line of generalities
         n_links, _ = lines.take(1, "nbLinks", integer=True)
 
-    robot = Robot()
+    modules, joints, links = [], [], []
     enabled = []
     for i in range(1, n_modules + 1):
         pos, _ = lines.take(3, f"module {i} position")
@@ -84,7 +85,7 @@ def parse_structure(text: str, name: str = "<structure>") -> Robot:
         if any(b not in (0, 1) for b in bits):
             raise ValueError(f"{name}:{ln_bits}: module {i} enabled motors: each is 0 or 1")
         try:
-            robot.add_module(position=pos, orientation=quat, velocity=vel, angular_velocity=ang, mass=mass, side=side)
+            modules.append(make_module(i - 1, pos, quat, vel, ang, mass, side))
         except ValueError as e:
             raise ValueError(f"{name}:{ln}: {e}") from None
         enabled.append(bits)
@@ -94,33 +95,31 @@ def parse_structure(text: str, name: str = "<structure>") -> Robot:
         for m in (a, b):
             if not 1 <= m <= n_modules:
                 raise ValueError(f"{name}:{ln}: joint {k + 1}: module {m} does not exist (1 to {n_modules})")
-        pa, pb = robot.modules[a - 1], robot.modules[b - 1]
+        pa, pb = modules[a - 1], modules[b - 1]
         d = np.asarray(pb.position) - np.asarray(pa.position)
         fa, fb = geo.face_towards(pa.orientation, d), geo.face_towards(pb.orientation, -d)
         actuated = bool(enabled[a - 1][fa] or enabled[b - 1][fb])
         offset = _offset(pa.orientation, fa, pb.orientation, fb)
-        robot.joints.append(Joint(a - 1, fa, b - 1, fb, offset, actuated))
+        joints.append(Joint(a - 1, fa, b - 1, fb, offset, actuated))
 
-    n_osc = sum(j.actuated for j in robot.joints)
+    n_osc = sum(j.actuated for j in joints)
     for k in range(n_links):
         (i, j), ln = lines.take(2, f"link {k + 1}", integer=True)
         for o in (i, j):
             if not 0 <= o < n_osc:
                 raise ValueError(f"{name}:{ln}: link {k + 1}: oscillator {o} does not exist (0 to {n_osc - 1})")
-        robot.links.append((i, j))
+        links.append((i, j))
     if lines.pos < len(lines.items):
         raise ValueError(
             f"{name}:{lines.items[lines.pos][0]}: unexpected line after the last {'link' if n_links else 'joint'}"
         )
-    return robot
+    return modules, joints, links
 
 
 def _offset(q_parent, parent_face, q_child, child_face) -> float:
     """The placement angle about the parent face normal, as Robot.attach defines it."""
-    from ..robot import _turn_face_onto
-
     n = geo.FACE_NORMALS[parent_face]
-    turn = _turn_face_onto(geo.FACE_NORMALS[child_face], -n)
+    turn = geo.turn_face_onto(geo.FACE_NORMALS[child_face], -n)
     q_p_inv = np.array(q_parent) * [1, -1, -1, -1]
     turn_inv = turn * [1, -1, -1, -1]
     spin = geo.quat_multiply(geo.quat_multiply(q_p_inv, q_child), turn_inv)
@@ -128,7 +127,7 @@ def _offset(q_parent, parent_face, q_child, child_face) -> float:
     return float((angle + np.pi) % (2 * np.pi) - np.pi)
 
 
-def dumps_structure(robot: Robot, rho: float = 1000.0) -> str:
+def dumps_structure(robot, rho: float = 1000.0) -> str:
     """The robot in Table A.2 form (Table A.3 when it has oscillator links).
 
     Raises ValueError when the robot holds what the format cannot say (use JSON for those).

@@ -51,7 +51,8 @@ import numpy as np
 
 from .._types import is_finite_real, is_int, is_real
 from ..controllers import CpgController, RotationController
-from ..robot import DEFAULT_SIDE, Robot
+from ..parts import DEFAULT_SIDE
+from ..robot import Robot
 from ..spreading import connection_classes, link_distances, spread
 from .base import Genome
 from .robots import SimulatedRobot
