@@ -16,7 +16,6 @@
 namespace py = pybind11;
 using neubot::Cpg;
 using neubot::CpgCoupling;
-using neubot::LeakyBatch;
 using neubot::LeakyNetwork;
 using neubot::NonlinearOscillators;
 namespace osc8 = neubot::oscillator8;
@@ -71,22 +70,14 @@ py::object motoneurons_of(const LeakyNetwork& net) {
     return py::make_tuple(net.motor_left(), net.motor_right());
 }
 
-// The run's starting state: the given potentials, or the seeded small asymmetry.
-LeakyNetwork prepared(const LeakyNetwork& self, const Array& drive, const py::object& initial, std::uint64_t seed) {
-    LeakyNetwork run = self;
-    if (initial.is_none())
-        run.perturb(seed);
-    else
-        run.set_potential(flat(initial.cast<Array>(), 1, "initial"));
-    run.set_drive(levels(drive));
-    return run;
-}
-
-// A prepared copy of `self` run by `record` (one of LeakyNetwork's recorders) with the GIL released.
+// A copy of `self` started with `drive` and `initial` (None: the seeded asymmetry), run by `record` (one
+// of LeakyNetwork's recorders) with the GIL released.
 template <class Record>
 std::vector<double> recorded(const LeakyNetwork& self, const Array& drive, const py::object& initial,
                              std::uint64_t seed, Record record) {
-    LeakyNetwork run = prepared(self, drive, initial, seed);
+    const std::vector<double> start =
+        initial.is_none() ? std::vector<double>{} : flat(initial.cast<Array>(), 1, "initial");
+    LeakyNetwork run = self.started(levels(drive), start, seed);
     py::gil_scoped_release release;
     return record(run);
 }
@@ -145,15 +136,11 @@ small asymmetry drawn from `seed` (a symmetric network started exactly symmetric
                     throw py::value_error("drives must be 1-d (one level per run) or 2-d (runs x drive inputs)");
                 const py::ssize_t lanes = drives.shape(0), width = drives.ndim() == 2 ? drives.shape(1) : 1;
                 if (lanes < 1) throw py::value_error("drives must hold at least one run");
-                LeakyBatch batch(self, int(lanes));
-                batch.perturb(seed);
-                for (py::ssize_t l = 0; l < lanes; ++l)
-                    batch.set_drive(int(l),
-                                    std::vector<double>(drives.data() + l * width, drives.data() + (l + 1) * width));
+                const std::vector<double> rows_of_levels(drives.data(), drives.data() + drives.size());
                 std::vector<double> out;
                 {
                     py::gil_scoped_release release;
-                    out = batch.record_output(duration, dt, every);
+                    out = neubot::batch_outputs(self, rows_of_levels, int(width), duration, dt, every, seed);
                 }
                 const auto rows = py::ssize_t(out.size() / lanes);  // before out is moved from
                 return matrix(std::move(out), rows, lanes);

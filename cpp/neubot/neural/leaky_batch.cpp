@@ -67,13 +67,6 @@ void LeakyBatch::derivative(const double* m, double* dm) const {
                              net_.inv_tau_.data(), dm, n_, lanes_);
 }
 
-void LeakyBatch::step(double h) {
-    require(std::isfinite(h) && h > 0.0, "the time step must be finite and > 0");
-    detail::FlushSubnormals flush;
-    detail::rk4_step(m_.data(), n_ * lanes_, h, k1_.data(), k2_.data(), k3_.data(), k4_.data(), tmp_.data(),
-                     [this](const double* m, double* dm) { derivative(m, dm); });
-}
-
 std::vector<double> LeakyBatch::record_output(double duration, double dt, int every) {
     const int left = net_.motor_left(), right = net_.motor_right();
     if (left < 0) throw std::logic_error("LeakyBatch: no motoneurons set, the network has no output");
@@ -95,6 +88,19 @@ std::vector<double> LeakyBatch::record_output(double duration, double dt, int ev
         if (s % every == 0) sample();
     }
     return out;
+}
+
+std::vector<double> batch_outputs(const LeakyNetwork& network, const std::vector<double>& drives, int width,
+                                  double duration, double dt, int every, std::uint64_t seed) {
+    require(width >= 1 && !drives.empty() && drives.size() % std::size_t(width) == 0,
+            "drives must hold whole rows of `width` >= 1 levels, at least one row");
+    const int lanes = int(drives.size() / std::size_t(width));
+    LeakyBatch batch(network, lanes);
+    batch.perturb(seed);
+    for (int l = 0; l < lanes; ++l)
+        batch.set_drive(l, std::vector<double>(drives.begin() + std::ptrdiff_t(l) * width,
+                                               drives.begin() + std::ptrdiff_t(l + 1) * width));
+    return batch.record_output(duration, dt, every);
 }
 
 }  // namespace neubot

@@ -23,7 +23,6 @@ public:
     void perturb(std::uint64_t seed);
     double rate(int neuron, int lane) const;
 
-    void step(double h);
     // Run round(duration / dt) steps and record x(left) - x(right) of every lane every `every` steps, the
     // initial state included: samples x lanes row-major. Throws std::logic_error without motoneurons.
     std::vector<double> record_output(double duration, double dt, int every);
@@ -37,5 +36,10 @@ private:
     mutable std::vector<double> x_;
     std::vector<double> k1_, k2_, k3_, k4_, tmp_;
 };
+
+// The motoneuron outputs of one run per row of `drives` (rows of `width` levels; width 1: one level for
+// all inputs), each started as LeakyNetwork::started(row, {}, seed) would be: samples x runs row-major.
+std::vector<double> batch_outputs(const LeakyNetwork& network, const std::vector<double>& drives, int width,
+                                  double duration, double dt, int every, std::uint64_t seed);
 
 }  // namespace neubot

@@ -128,6 +128,17 @@ std::vector<double> LeakyNetwork::perturbation(int n, std::uint64_t seed, double
 
 void LeakyNetwork::perturb(std::uint64_t seed, double scale) { m_ = perturbation(n_, seed, scale); }
 
+LeakyNetwork LeakyNetwork::started(const std::vector<double>& drive, const std::vector<double>& initial,
+                                   std::uint64_t seed) const {
+    LeakyNetwork run = *this;
+    if (initial.empty())
+        run.perturb(seed);
+    else
+        run.set_potential(initial);
+    run.set_drive(drive);
+    return run;
+}
+
 void LeakyNetwork::set_drive(const std::vector<double>& drive) {
     require(int(drive.size()) == n_drive_ || drive.size() == 1,
             "drive must have " + std::to_string(n_drive_) + " levels (or one for all)");

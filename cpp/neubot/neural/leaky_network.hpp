@@ -53,8 +53,11 @@ public:
     void perturb(std::uint64_t seed, double scale = 0.01);
     static std::vector<double> perturbation(int n, std::uint64_t seed, double scale = 0.01);
     void set_drive(const std::vector<double>& drive);  // length n_drive, or 1 (the same level everywhere)
-    double rate(int i) const;                          // x_i at the current state
-    void rates(double* x) const;                       // all x_i
+    // A copy ready for a run: potentials `initial` (empty: perturb(seed)) and tonic input `drive`.
+    LeakyNetwork started(const std::vector<double>& drive, const std::vector<double>& initial,
+                         std::uint64_t seed) const;
+    double rate(int i) const;     // x_i at the current state
+    void rates(double* x) const;  // all x_i
 
     // One RK4 step of length h.
     void step(double h);

@@ -35,3 +35,16 @@ TEST(LeakyBatch, RejectsBadInput) {
     EXPECT_THROW(batch.record_output(1.0, -0.1, 1), std::invalid_argument);
     EXPECT_THROW(batch.rate(8, 0), std::out_of_range);
 }
+
+TEST(LeakyBatch, BatchOutputsStartEveryRowAsAStartedSingleRun) {
+    auto net = osc::decode(osc::thesis_best_genes());
+    const std::vector<double> rows = {0.5, 1.0, 1.1, 0.9};  // two runs of two drive levels (BS_l, BS_r)
+    const auto out = neubot::batch_outputs(net, rows, 2, 4.0, 0.0025, 3, 7);
+    for (int r = 0; r < 2; ++r) {
+        const auto single = net.started({rows[2 * r], rows[2 * r + 1]}, {}, 7).record_output(4.0, 0.0025, 3);
+        ASSERT_EQ(out.size(), single.size() * 2);
+        for (std::size_t k = 0; k < single.size(); ++k) EXPECT_NEAR(out[k * 2 + r], single[k], 1e-12);
+    }
+    EXPECT_THROW(neubot::batch_outputs(net, {1.0, 2.0, 3.0}, 2, 1.0, 0.0025, 1, 1), std::invalid_argument);
+    EXPECT_THROW(neubot::batch_outputs(net, {}, 1, 1.0, 0.0025, 1, 1), std::invalid_argument);
+}

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "neubot/neural/leaky_network.hpp"
+#include "neubot/neural/oscillator8.hpp"
 
 using neubot::LeakyNetwork;
 
@@ -62,4 +63,19 @@ TEST(LeakyNetwork, PerturbationIsSmallAndSeeded) {
     for (double m : a.potential()) EXPECT_LT(std::abs(m), 0.01);
     b.perturb(43);
     EXPECT_NE(a.potential(), b.potential());
+}
+
+TEST(LeakyNetwork, StartedSetsThePotentialsOrTheSeededAsymmetryAndTheDrive) {
+    auto net = neubot::oscillator8::decode(neubot::oscillator8::thesis_best_genes());
+    auto perturbed = net;
+    perturbed.perturb(5);
+    EXPECT_EQ(net.started({1.0}, {}, 5).potential(), perturbed.potential());
+    const std::vector<double> m(net.size(), 0.25);
+    auto given = net.started({0.5, 1.5}, m, 5);
+    EXPECT_EQ(given.potential(), m);
+    auto by_hand = net;
+    by_hand.set_potential(m);
+    by_hand.set_drive({0.5, 1.5});
+    EXPECT_EQ(given.record_output(1.0, 0.0025, 1), by_hand.record_output(1.0, 0.0025, 1));
+    EXPECT_THROW(net.started({1.0}, {0.0}, 5), std::invalid_argument);
 }
