@@ -1,0 +1,59 @@
+"""Every example runs, at a tiny budget (as Revolve2's tests/examples do): an example that no longer runs
+against the package is a defect the suite must see. The real budgets are the examples' defaults."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+TINY_GA = ["--generations", "1", "--population", "4", "--children", "2"]
+
+# script -> (arguments, a line its output must hold); {tmp} is the test's folder
+RUNS = {
+    "evolve_arrow.py": (TINY_GA + ["--threads", "1"], "arrow"),
+    "evolve_snake.py": (TINY_GA + ["--threads", "1"], "snake"),
+    "evolve_spiral.py": (TINY_GA + ["--threads", "1"], "spiral"),
+    "evolve_tetrapod.py": (TINY_GA + ["--threads", "1"], "tetrapod"),
+    "evolve_predefined.py": (["snake", "--controller", "sine", *TINY_GA, "--threads", "1"], "snake"),
+    "evolve_oscillator.py": (TINY_GA + ["--out", "{tmp}/osc.json"], "generations"),
+    "nonlinear_oscillator_ga.py": (["--generations", "1"], "1 generations"),
+    "sine_vs_cpg.py": (TINY_GA, "sine"),
+    "sine_snake.py": ([], "27 episodes"),
+    "thesis_oscillator.py": ([], "Table 9.3"),
+    "make_pictures.py": (["{tmp}/pictures"], "done in"),
+}
+
+
+def test_every_example_is_listed_here():
+    scripts = {p.name for p in EXAMPLES.glob("*.py")}
+    assert scripts == set(RUNS) | {"coevolution_pictures.py"}  # that one runs on a stored run, below
+
+
+def run(script, args, cwd):
+    args = [a.replace("{tmp}", str(cwd)) for a in args]
+    done = subprocess.run(
+        [sys.executable, str(EXAMPLES / script), *args], cwd=cwd, capture_output=True, text=True, timeout=300
+    )
+    assert done.returncode == 0, f"{script} failed:\n{done.stdout[-2000:]}\n{done.stderr[-3000:]}"
+    return done.stdout
+
+
+@pytest.mark.parametrize("script", sorted(RUNS))
+def test_example_runs_at_a_tiny_budget(script, tmp_path):
+    args, expected = RUNS[script]
+    assert expected in run(script, args, tmp_path)
+
+
+def test_coevolution_pictures_of_a_tiny_run(tmp_path):
+    from neubot import cli
+
+    config = tmp_path / "tiny.toml"
+    config.write_text(
+        'name = "tiny"\nseeds = [1]\ngenerations = 1\npopulation = 4\nchildren = 2\nworkers = 1\n'
+        "[genome]\ninit_modules = 3\nduration = 2.0\nsettle = 0.5\n"
+    )
+    assert cli.main(["evolve", str(config), "--out", str(tmp_path / "runs"), "--no-views"]) == 0
+    out = run("coevolution_pictures.py", [str(tmp_path / "runs"), "--out", str(tmp_path / "png")], tmp_path)
+    assert sorted(p.name for p in (tmp_path / "png").glob("*.png")), out
