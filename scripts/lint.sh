@@ -11,3 +11,5 @@ ruff check --quiet .
 ruff format --check --quiet .
 echo "[lint] clang-format"
 git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run -Werror
+echo "[lint] the stub of the C++ extension is current"
+python scripts/make_stub.py --check

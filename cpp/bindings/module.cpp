@@ -8,6 +8,8 @@ void bind_neural(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
     m.doc() = "neubot C++ core: physics episodes and neural oscillators";
-    bind_physics(m);
+    // Neural first: the physics specs hold neural types (CpgSpec's couplings), and a signature names
+    // only the types registered before it (else the stub and help() show raw C++ names).
     bind_neural(m);
+    bind_physics(m);
 }
