@@ -42,6 +42,7 @@ from .ga import GA, SELECTIONS
 from .genome.tree import TreeGenome, shape
 from .settings import Settings
 from .store import RunStore, StoreError
+from .trajectory import Trajectory
 
 EXECUTORS = ("threads", "processes", "dask")
 FILM_SAMPLE = 0.25  # [s] between the frames of the best robot's view and film (4x real time at 10 fps)
@@ -140,9 +141,9 @@ def load_runs(path) -> list[Run]:
         ("settings", settings, {f.name for f in fields(Settings)}, "a Settings field"),
     )
     for key, table, known, what in tables:
-        unknown = sorted(set(table) - known)
-        if unknown:
-            raise ValueError(f"{path}: [{key}] {unknown[0]!r} is not {what}; known: {', '.join(sorted(known))}")
+        strangers = sorted(set(table) - known)
+        if strangers:
+            raise ValueError(f"{path}: [{key}] {strangers[0]!r} is not {what}; known: {', '.join(sorted(known))}")
     for k, v in genome.items():
         if isinstance(v, list) and len(v) != len(seeds):
             raise ValueError(f"{path}: genome.{k} has {len(v)} values for {len(seeds)} seeds")
@@ -235,7 +236,7 @@ def executor_for(run: Run):
 class RunResult:
     run: Run
     ga: GA
-    trajectory: object  # the best robot's whole episode (settling included)
+    trajectory: Trajectory  # the best robot's whole episode (settling included)
     generations_run: int  # by this call
     seconds: float  # wall time of this call
     out: Path
@@ -246,6 +247,7 @@ class RunResult:
 
     def summary(self) -> str:
         best = self.ga.best
+        assert isinstance(self.ga.genome, TreeGenome)  # the run's
         per = f" ({self.seconds / self.generations_run:.2f} s/generation)" if self.generations_run else ""
         return (
             f"{self.run.name} seed {self.run.seed}: generation {self.ga.generation}, best fitness "
@@ -287,9 +289,11 @@ def evolve(
         ga = resume_or_start(store, {"run": run.label}, start, pool, progress)
         if ga.generation > total:
             raise ValueError(f"{store} is at generation {ga.generation}, past the {total} asked for")
+        assert ga.store is not None  # every run has one
         ga.store.save_setup({"run_config": asdict(run)})
         start_generation = ga.generation
         ga.run(total - ga.generation)
+    assert isinstance(ga.genome, TreeGenome)  # the run's
     result = RunResult(
         run, ga, ga.genome.simulate(ga.best.genes), ga.generation - start_generation, time.perf_counter() - t0, out
     )
@@ -320,6 +324,7 @@ def write_best(ga: GA, trajectory, out, views: bool = True) -> list[Path]:
     written.append(trajectory.save(out / "best_trajectory.npz"))
     written.append(write_history(ga.history, out / "history.csv"))
     if views:
+        assert isinstance(ga.genome, TreeGenome)
         film = ga.genome.simulate(best.genes, sample_every=FILM_SAMPLE)
         written.append(film.save_html(out / "best.html"))
         written.append(film.save_video(out / "best.gif", fps=10, speed=FILM_SAMPLE * 10))
@@ -353,7 +358,7 @@ def load_result(folder):
 
 def runs_table(folder) -> list[dict]:
     """One row per run store under `folder`: run, seed, generations, best fitness, best speed, modules, shape."""
-    rows = []
+    rows: list[dict[str, object]] = []
     for store in sorted(Path(folder).rglob("ga.sqlite")):
         try:
             stored = RunStore(store, writer=False)  # refuses foreign files; rolls back a killed writer's journal
@@ -362,7 +367,7 @@ def runs_table(folder) -> list[dict]:
         except (StoreError, sqlite3.Error) as e:
             rows.append({"run": str(store.parent), "error": str(e)})
             continue
-        row = {
+        row: dict[str, object] = {
             "run": str(store.parent.relative_to(folder)) if store.parent != Path(folder) else ".",
             "generations": generations,
         }

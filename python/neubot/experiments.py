@@ -13,8 +13,9 @@ from . import fitness as fitness_functions
 from . import structures
 from ._io import write_text_atomic
 from .ga import GA
-from .genome.robots import CpgRobotGenome, SineRobotGenome
+from .genome.robots import CpgRobotGenome, SimulatedRobot, SineRobotGenome
 from .settings import Settings
+from .trajectory import Trajectory
 
 
 @dataclass
@@ -22,7 +23,7 @@ class EvolutionResult:
     structure: str
     controller: str
     ga: GA
-    trajectory: object  # the best individual's full episode
+    trajectory: Trajectory  # the best individual's full episode
     seconds: float  # wall time of this call
     out: Path | None
     generations_run: int = 0  # by this call (a continued run did the others before)
@@ -119,6 +120,7 @@ def evolve(
         start_generation = ga.generation
         ga.run(generations - ga.generation)
     seconds = time.perf_counter() - t0
+    assert isinstance(ga.genome, SimulatedRobot)  # make_genome's
     traj = ga.genome.simulate(ga.best.genes)
     result = EvolutionResult(
         structure,
@@ -136,6 +138,8 @@ def evolve(
 
 def save(result: EvolutionResult, fitness) -> None:
     out = result.out
+    if out is None:
+        raise ValueError("the result has no output folder")
     out.mkdir(parents=True, exist_ok=True)
     best = result.ga.best
     meta = {
@@ -169,6 +173,7 @@ def resume_or_start(store, label: dict, start, executor, progress: bool) -> GA:
     describes), or a new one from start() when there is no store yet; a new store records `label`."""
     if store is not None and Path(store).exists():
         ga = GA.resume(store, executor=executor, progress=progress)
+        assert ga.store is not None  # resumed from it
         setup = ga.store.load_setup()
         if any(setup.get(k) != v for k, v in label.items()):
             raise ValueError(f"{store} holds another experiment; choose another output folder")

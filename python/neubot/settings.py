@@ -16,6 +16,7 @@ import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from . import _core
 from ._io import read_text, write_text_atomic
@@ -96,7 +97,7 @@ class Settings:
         docs/physics.md), the rest here.
         """
         for f in dataclasses.fields(self):
-            test, what = _TYPE_CHECKS[f.type]
+            test, what = _TYPE_CHECKS[str(f.type)]  # annotations are strings (from __future__)
             if not test(getattr(self, f.name)):
                 raise ValueError(f"Settings.{f.name} must be {what}, got {getattr(self, f.name)!r}")
         b = _core.BOUNDS
@@ -148,7 +149,8 @@ class Settings:
     def parse(cls, text: str, name: str = "<settings>") -> Settings:
         fields = {f.name: f for f in dataclasses.fields(cls)}
         by_thesis = {f.metadata["thesis"]: f.name for f in fields.values() if f.metadata["thesis"]}
-        values, lines = {}, {}
+        values: dict[str, Any] = {}
+        lines: dict[str, int] = {}
         for lineno, line in enumerate(text.splitlines(), start=1):
             m = re.match(r"\s*([#$])\s*([A-Za-z_]\w*)\s*=\s*(\S*)", line)
             if not m:
@@ -176,8 +178,8 @@ class Settings:
             return cls(**values)
         except ValueError as e:  # name the line of the field the message is about
             field_name = re.match(r"Settings\.(\w+)", str(e))
-            line = lines.get(field_name.group(1)) if field_name else None
-            raise ValueError(f"{name}:{line}: {e}" if line else f"{name}: {e}") from None
+            at = lines.get(field_name.group(1)) if field_name else None
+            raise ValueError(f"{name}:{at}: {e}" if at else f"{name}: {e}") from None
 
     def dumps(self) -> str:
         lines = ["Neubot settings (thesis Table A.1 grammar: #name=real, $name=string; the rest is ignored)"]

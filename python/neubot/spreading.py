@@ -59,7 +59,7 @@ def check_links(n_oscillators: int, links) -> None:
 def link_distances(n_oscillators: int, links) -> np.ndarray:
     """Hops between oscillators in the undirected link graph (a large number where unconnected)."""
     check_links(n_oscillators, links)
-    adj = [[] for _ in range(n_oscillators)]
+    adj: list[list[int]] = [[] for _ in range(n_oscillators)]
     for a, b in links:
         adj[a].append(b)
         adj[b].append(a)
@@ -84,7 +84,7 @@ def spread(classes, distances, ranges) -> list[tuple[int, int, int, int, float]]
     n_osc = distances.shape[0]
     if ranges.shape != (n_osc, len(classes)):
         raise ValueError(f"need ranges of shape ({n_osc}, {len(classes)}), got {ranges.shape}")
-    couplings = []
+    couplings: list[tuple[int, int, int, int, float]] = []  # (source osc, neuron, target osc, neuron, w)
     for o in range(n_osc):
         for c, synapses in enumerate(classes):
             r = int(ranges[o, c])

@@ -38,6 +38,7 @@ import os
 import pickle
 import sqlite3
 import weakref
+from collections.abc import Mapping
 from pathlib import Path
 
 _WRITERS: dict[str, weakref.ref] = {}  # realpath -> the RunStore of this process that holds its lock
@@ -128,8 +129,8 @@ class RunStore:
     def __init__(self, path, writer: bool = True):
         self.path = Path(path)
         self.writer = bool(writer)
-        self._lock = None
-        self._db = None
+        self._lock: int | None = None
+        self._db: sqlite3.Connection | None = None
         if writer:
             self.path.parent.mkdir(parents=True, exist_ok=True)
             key = os.path.realpath(self.path)
@@ -147,20 +148,20 @@ class RunStore:
             # Readers connect read-write too, though they never write: after a writer was killed mid-way,
             # SQLite must roll its hot journal back before anyone can read, which a read-only connection
             # cannot do. SQLite's own locks keep a live writer's transaction safe from them.
-            self._db = sqlite3.connect(self.path)
-            app = self._db.execute("PRAGMA application_id").fetchone()[0]
-            tables = {r[0] for r in self._db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
+            db = self._db = sqlite3.connect(self.path)
+            app = db.execute("PRAGMA application_id").fetchone()[0]
+            tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
             # A store of neubot 0.1 had no application id, no individuals and no checksums: it is upgraded.
-            earlier = app == 0 and "setup" in tables and tables <= {"setup", "generations", "individuals"}
-            if app != APPLICATION_ID and (app != 0 or tables) and not earlier:
+            upgrade = app == 0 and "setup" in tables and tables <= {"setup", "generations", "individuals"}
+            if app != APPLICATION_ID and (app != 0 or tables) and not upgrade:
                 raise StoreError(f"{self.path}: not a neubot run store (a foreign SQLite database)")
             if writer:
-                with self._db:
-                    self._db.execute(f"PRAGMA application_id = {APPLICATION_ID}")
-                    self._db.executescript(_SCHEMA)
-                    columns = {r[1] for r in self._db.execute("PRAGMA table_info(generations)")}
+                with db:
+                    db.execute(f"PRAGMA application_id = {APPLICATION_ID}")
+                    db.executescript(_SCHEMA)
+                    columns = {r[1] for r in db.execute("PRAGMA table_info(generations)")}
                     if "checksum" not in columns:
-                        self._db.execute("ALTER TABLE generations ADD COLUMN checksum TEXT")
+                        db.execute("ALTER TABLE generations ADD COLUMN checksum TEXT")
             elif not tables:
                 raise StoreError(f"{self.path}: holds no run (an empty file)")
         except sqlite3.DatabaseError as e:
@@ -171,35 +172,44 @@ class RunStore:
             raise
 
     def close(self) -> None:
-        if getattr(self, "_db", None) is not None:
-            self._db.close()
-            self._db = None
-        if getattr(self, "_lock", None) is not None:
-            os.close(self._lock)  # releases the flock
-            self._lock = None
+        db, lock = getattr(self, "_db", None), getattr(self, "_lock", None)
+        self._db = self._lock = None
+        if db is not None:
+            db.close()
+        if lock is not None:
+            os.close(lock)  # releases the flock
 
     __del__ = close
 
-    def _writable(self):
-        if not self.writer:
-            raise StoreError(f"{self.path}: opened to read only")
+    def _open(self) -> sqlite3.Connection:
         if self._db is None:
             raise StoreError(f"{self.path}: this store was closed (another GA of this process took it over)")
         return self._db
 
+    def _writable(self) -> sqlite3.Connection:
+        if not self.writer:
+            raise StoreError(f"{self.path}: opened to read only")
+        return self._open()
+
     def verify(self) -> None:
         """Raise StoreError naming the generation when a stored generation is not what was written."""
         try:
-            problems = self._db.execute("PRAGMA quick_check").fetchall()
+            problems = self._open().execute("PRAGMA quick_check").fetchall()
             if problems != [("ok",)]:
                 raise StoreError(f"{self.path}: damaged SQLite file ({problems[0][0]})")
-            rows = self._db.execute(
-                "SELECT generation, best, mean, rng, population, checksum FROM generations ORDER BY generation"
-            ).fetchall()
+            rows = (
+                self._open()
+                .execute(
+                    "SELECT generation, best, mean, rng, population, checksum FROM generations ORDER BY generation"
+                )
+                .fetchall()
+            )
             for generation, best, mean, rng, population, checksum in rows:
-                individuals = self._db.execute(
-                    f"SELECT {_COLUMNS} FROM individuals WHERE generation = ? ORDER BY id", (generation,)
-                ).fetchall()
+                individuals = (
+                    self._open()
+                    .execute(f"SELECT {_COLUMNS} FROM individuals WHERE generation = ? ORDER BY id", (generation,))
+                    .fetchall()
+                )
                 if checksum is not None and checksum != _checksum(generation, best, mean, rng, population, individuals):
                     raise StoreError(
                         f"{self.path}: generation {generation} does not match its checksum "
@@ -210,7 +220,7 @@ class RunStore:
 
     def generations(self) -> int:
         """How many generations are stored (0: none, not even the initial population)."""
-        return self._db.execute("SELECT COUNT(*) FROM generations").fetchone()[0]
+        return self._open().execute("SELECT COUNT(*) FROM generations").fetchone()[0]
 
     def holds(self, generation: int) -> bool:
         """Whether `generation` was committed here (False once the store is closed: nothing more commits)."""
@@ -221,7 +231,7 @@ class RunStore:
 
     def evaluations(self) -> int:
         """How many individuals were evaluated (the next id)."""
-        last = self._db.execute("SELECT MAX(id) FROM individuals").fetchone()[0]
+        last = self._open().execute("SELECT MAX(id) FROM individuals").fetchone()[0]
         return 0 if last is None else last + 1
 
     def save_setup(self, setup: dict) -> None:
@@ -240,7 +250,7 @@ class RunStore:
 
     def load_setup(self) -> dict:
         setup = {}
-        for k, v in self._db.execute("SELECT key, value FROM setup"):
+        for k, v in self._open().execute("SELECT key, value FROM setup"):
             try:
                 setup[k] = pickle.loads(v)
             except Exception as e:
@@ -254,7 +264,7 @@ class RunStore:
         return setup
 
     def save_generation(
-        self, generation: int, best: float, mean: float, rng_state: dict, population, individuals=()
+        self, generation: int, best: float, mean: float, rng_state: Mapping, population, individuals=()
     ) -> None:
         """One transaction: the generation, its population as (id, fitness) pairs (best first), and the
         individuals (Individual, genes as JSON) it evaluated."""
@@ -286,22 +296,24 @@ class RunStore:
             db.executemany("INSERT OR REPLACE INTO individuals VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)", rows)
 
     def history(self) -> tuple[list[float], list[float]]:
-        rows = self._db.execute("SELECT best, mean FROM generations ORDER BY generation").fetchall()
+        rows = self._open().execute("SELECT best, mean FROM generations ORDER BY generation").fetchall()
         return [r[0] for r in rows], [r[1] for r in rows]
 
     def last_generation(self, genes_from_json=json.loads) -> tuple[int, dict, list[dict]]:
         """(generation, random state, population as dicts of Individual fields), the genes read back
         with genes_from_json (the genome's from_json)."""
-        row = self._db.execute(
-            "SELECT generation, rng, population FROM generations ORDER BY generation DESC LIMIT 1"
-        ).fetchone()
+        row = (
+            self._open()
+            .execute("SELECT generation, rng, population FROM generations ORDER BY generation DESC LIMIT 1")
+            .fetchone()
+        )
         if row is None:
             raise ValueError(f"{self.path}: the store holds no generation yet")
         saved = pickle.loads(row[2])
         if isinstance(saved, dict):  # ids and exact fitnesses; each individual's row holds the rest
             rows = {
                 r[0]: r
-                for r in self._db.execute(
+                for r in self._open().execute(
                     f"SELECT {_COLUMNS} FROM individuals WHERE id IN ({','.join('?' * len(saved['ids']))})",
                     saved["ids"],
                 )
@@ -330,7 +342,7 @@ class RunStore:
     def _rows(self, where: str, args=()) -> list[dict]:
         keys = tuple(k.strip() for k in _COLUMNS.split(","))
         out = []
-        for row in self._db.execute(f"SELECT {_COLUMNS} FROM individuals {where}", args):
+        for row in self._open().execute(f"SELECT {_COLUMNS} FROM individuals {where}", args):
             d = dict(zip(keys, row))
             for k in ("genes", "parents", "ops"):
                 d[k] = json.loads(d[k])

@@ -15,6 +15,8 @@ Where the pictures hold details the text does not, the choice is written at the 
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
 from .parts import DEFAULT_SIDE
@@ -100,7 +102,7 @@ def arrow(limb: int = 6, side: float = DEFAULT_SIDE) -> Robot:
     return robot
 
 
-STRUCTURES = {"snake": snake, "tetrapod": tetrapod, "arrow": arrow, "spiral": spiral}
+STRUCTURES: dict[str, Callable[..., Robot]] = {"snake": snake, "tetrapod": tetrapod, "arrow": arrow, "spiral": spiral}
 
 # Upper limit of the projection range per structure (ch. 10.3: 3 for the tetrapod, 4 for the arrow,
 # 5 or 6 for the snake; the spiral is a snake).

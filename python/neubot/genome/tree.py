@@ -192,7 +192,7 @@ class TreeGenome(SimulatedRobot, Genome):
         target = int(rng.integers(min(2, self.init_modules), self.init_modules + 1))
         root = self._node(rng)
         # [node, depth, children still to give it]; the head is given at least one child
-        todo = deque([[root, 0, int(rng.integers(1, SLOTS + 1))]])
+        todo: deque[list] = deque([[root, 0, int(rng.integers(1, SLOTS + 1))]])
         count = 1
         while todo and count < target:
             entry = todo[-1] if self.build == "depth" else todo[0]
@@ -424,7 +424,7 @@ class TreeGenome(SimulatedRobot, Genome):
         robot.add_module(side=self.side)
         nodes = [genes["tree"]]  # nodes[m] is module m's node, numbered depth-first (preorder)
         father = [-1]
-        motors = [None]  # the head has no joint
+        motors: list[str | None] = [None]  # the head has no joint
 
         def grow(m: int) -> None:
             node = nodes[m]
@@ -477,7 +477,7 @@ def _links(father: list[int], oscillates: list[bool], channel: dict[int, int]) -
     2. the head has none: the oscillators nearest it (its children's, or for a child without one the
        nearest in that child's subtree, recursively) are all linked together."""
     n = len(father)
-    children = [[] for _ in range(n)]
+    children: list[list[int]] = [[] for _ in range(n)]
     for m in range(1, n):
         children[father[m]].append(m)
     links = []

@@ -389,7 +389,7 @@ def morphology(robot, plane: str | None = None, faces: bool = True, title: str |
         d = np.array([-n[1], n[0]]) * 0.3 * side
         ax.plot(*np.array([p - d, p + d]).T, color=style.RIGID, lw=4, zorder=4, solid_capstyle="round")
     for o, k in enumerate(osc):
-        ax.add_patch(Circle(joints[k, [a, b]], 0.16 * side, color=style.ACTUATED, zorder=5))
+        ax.add_patch(Circle(tuple(joints[k, [a, b]]), 0.16 * side, color=style.ACTUATED, zorder=5))
         ax.text(
             *joints[k, [a, b]], str(o), ha="center", va="center", color="white", fontsize=8, zorder=6, weight="bold"
         )
@@ -398,8 +398,8 @@ def morphology(robot, plane: str | None = None, faces: bool = True, title: str |
             continue
         ax.add_patch(
             FancyArrowPatch(
-                joints[osc[i], [a, b]],
-                joints[osc[j], [a, b]],
+                tuple(joints[osc[i], [a, b]]),
+                tuple(joints[osc[j], [a, b]]),
                 arrowstyle="-",
                 connectionstyle="arc3,rad=0.35",
                 color=style.LINK,
