@@ -182,6 +182,53 @@ def test_mesh_episodes_from_python_threads_match_serial_ones(tmp_path):
     assert all(np.array_equal(a.positions, b.positions) for a, b in zip(serial, many))
 
 
+def test_neubot_evolve_with_a_mesh_on_two_threads(tmp_path):
+    """`neubot evolve --settings mesh.txt` crashed 4 times in 4 (issue 9): its thread pool calls simulate."""
+    cube_obj(tmp_path / "cube.obj")
+    (tmp_path / "mesh.txt").write_text("$shape=cube.obj\n")  # found beside the settings file
+    args = ["--structure", "snake", "--generations", "2", "--population", "6", "--children", "4", "--threads", "2"]
+    for k in (1, 2):  # the same seed twice: the same result, whatever the threads did
+        done = subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "neubot.cli",
+                "evolve",
+                *args,
+                "--settings",
+                str(tmp_path / "mesh.txt"),
+                "--out",
+                str(tmp_path / f"run{k}"),
+            ],
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
+        assert done.returncode == 0, done.stderr[-3000:]
+    first, second = (json.loads((tmp_path / f"run{k}" / "best_genes.json").read_text()) for k in (1, 2))
+    assert first["fitness"] == second["fitness"] and first["genes"] == second["genes"]
+
+
+@pytest.mark.parametrize(
+    "make, field",
+    [
+        (lambda net: nb.CpgController.from_network(net, 3, seed=2**70), "seed"),
+        (lambda net: nb.CpgController.from_network(net, 3, seed=-1), "seed"),
+        (lambda net: nb.CpgController.from_network(net, 3, couplings=[(0, 2**40, 1, 0, 1.0)]), "couplings"),
+        (
+            lambda net: nb.CpgController(**{**vars(nb.CpgController.from_network(net, 3)), "motoneurons": (0, 9)}),
+            "motoneurons",
+        ),
+        (lambda net: nb.CpgController(**{**vars(nb.CpgController.from_network(net, 3)), "dt": "x"}), "dt"),
+        (lambda net: nb.SineController(amplitude="big"), "amplitude"),
+    ],
+)
+def test_controllers_built_in_python_name_the_bad_field(make, field):
+    """Out-of-range integers once reached pybind11, whose TypeError lists C++ signatures."""
+    with pytest.raises(ValueError, match=rf"Controller\.{field} must"):
+        make(nb.oscillators.thesis_best())
+
+
 NOT_UTF8 = b"\xff\xfe bad"
 
 

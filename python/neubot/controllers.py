@@ -11,6 +11,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from . import _core
+from ._types import is_int, is_real
 
 # The C++ CpgSpec's defaults (spec.hpp), written there once.
 _CPG = _core.CpgSpec()
@@ -31,6 +32,11 @@ class SineController:
     phase_lag: float = 2.5
     offset: float = 0.0
     kind = "sine"
+
+    def __post_init__(self):
+        for name in ("amplitude", "frequency", "phase_lag", "offset"):
+            if not is_real(getattr(self, name)):
+                raise ValueError(f"SineController.{name} must be a real number, got {getattr(self, name)!r}")
 
     def to_dict(self) -> dict:
         return {"kind": self.kind, **asdict(self)}
@@ -73,6 +79,29 @@ class CpgController:
     dt: float = _CPG.dt
     seed: int = 0
     kind = "cpg"
+
+    def __post_init__(self):
+        # What the C++ spec cannot hold would surface as pybind11's TypeError listing signatures: name the
+        # field instead. (Sizes and ranges that depend on the network are checked by the C++ core.)
+        for name in ("tau", "bias", "weights", "drive_weights", "drive", "offsets"):
+            if not all(is_real(v) for v in getattr(self, name)):
+                raise ValueError(f"CpgController.{name} must hold real numbers, got {getattr(self, name)!r}")
+        n = len(self.tau)
+        left_right = self.motoneurons
+        if not (len(left_right) == 2 and all(is_int(m) and 0 <= m < n for m in left_right)):
+            raise ValueError(f"CpgController.motoneurons must be two neuron indices in [0, {n}), got {left_right!r}")
+        for c in self.couplings:
+            if not (len(c) == 5 and all(is_int(i) and 0 <= i < 2**31 for i in c[:4]) and is_real(c[4])):
+                raise ValueError(
+                    "CpgController.couplings must be (from_osc, source, to_osc, target, weight) tuples of "
+                    f"indices >= 0 and a real weight, got {c!r}"
+                )
+        if not (self.gain is None or is_real(self.gain)):
+            raise ValueError(f"CpgController.gain must be None or a real number, got {self.gain!r}")
+        if not (is_real(self.dt) and self.dt > 0):
+            raise ValueError(f"CpgController.dt must be a real number > 0 [s], got {self.dt!r}")
+        if not (is_int(self.seed) and 0 <= self.seed < 2**64):
+            raise ValueError(f"CpgController.seed must be an integer in [0, 2**64), got {self.seed!r}")
 
     @classmethod
     def from_network(
