@@ -159,15 +159,15 @@ void bind_physics(py::module_& m) {
         [](const std::vector<EpisodeSpec>& specs, int threads) { return run_episodes(specs, threads, python_signals); },
         py::arg("specs"), py::arg("threads"), py::call_guard<py::gil_scoped_release>(),
         "Run independent episodes on C++ threads.");
-    m.attr("BOUNDS") =
-        py::dict(py::arg("min_dt") = bounds::kMinDt, py::arg("max_dt") = bounds::kMaxDt,
-                 py::arg("max_steps") = bounds::kMaxSteps, py::arg("max_samples") = bounds::kMaxSamples,
-                 py::arg("max_gain") = bounds::kMaxGain, py::arg("max_coefficient") = bounds::kMaxCoefficient,
-                 py::arg("max_length") = bounds::kMaxLength, py::arg("min_side") = bounds::kMinSide,
-                 py::arg("max_side") = bounds::kMaxSide, py::arg("min_mass") = bounds::kMinMass,
-                 py::arg("max_mass") = bounds::kMaxMass, py::arg("max_speed") = bounds::kMaxSpeed,
-                 py::arg("max_load") = bounds::kMaxLoad, py::arg("max_setpoint") = bounds::kMaxSetpoint,
-                 py::arg("max_mesh_extent") = bounds::kMaxMeshExtent);
+    py::dict bounds_dict, statuses;
+#define NEUBOT_BIND(type, name, key, value, doc) bounds_dict[#key] = bounds::name;
+    NEUBOT_BOUNDS(NEUBOT_BIND)
+#undef NEUBOT_BIND
+    m.attr("BOUNDS") = bounds_dict;
+#define NEUBOT_BIND(name, doc) statuses[#name] = doc;
+    NEUBOT_STATUSES(NEUBOT_BIND)
+#undef NEUBOT_BIND
+    m.attr("STATUSES") = statuses;
     m.def("check_physics", &check_physics, py::arg("settings"),
           "Raise ValueError naming the field if the settings are outside the bounds ODE can take.");
     m.def("find_overlaps", &find_overlaps, py::arg("spec"),

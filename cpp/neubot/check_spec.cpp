@@ -174,6 +174,14 @@ void check_spec(const EpisodeSpec& spec) {
     }
 }
 
+bool is_status(const std::string& status) {
+#define NEUBOT_IS(name, doc) \
+    if (status == #name) return true;
+    NEUBOT_STATUSES(NEUBOT_IS)
+#undef NEUBOT_IS
+    return false;
+}
+
 long episode_steps(const EpisodeSpec& spec) { return std::lround(spec.duration / spec.settings.dt); }
 
 }  // namespace neubot

@@ -18,22 +18,13 @@
 namespace neubot {
 
 namespace bounds {
-constexpr double kMinDt = 1e-6;                    // [s]
-constexpr double kMaxDt = 0.1;                     // [s]
-constexpr double kMaxSteps = 1e8;                  // per episode: about 20 minutes of a 6-module snake
-constexpr double kMaxSamples = 1e6;                // recorded samples per episode
-constexpr double kMaxGain = 1e6;                   // force * kp, force * kd, force * ki
-constexpr double kMaxCoefficient = 1e6;            // g, rho, c_d, c_t, cfm, max_angular_speed
-constexpr double kMaxLength = 1e6;                 // |positions|, |seabed_z|, |surface_z| [m]
-constexpr double kMinSide = 1e-3, kMaxSide = 1e3;  // module side [m]
-constexpr double kMinMass = 1e-6, kMaxMass = 1e9;  // module mass [kg]
-constexpr double kMaxSpeed = 1e3;                  // initial |v| [m/s] and |w| [rad/s]: the World's runaway bound
-constexpr double kMaxLoad = 1e9;                   // |external_force| [N], |external_torque| [N m]
-constexpr double kMaxSetpoint = 1e6;               // |setpoint| [rad] beyond which a step ends as "unstable"
-constexpr double kMaxMeshExtent = 1.0;             // |vertex coordinate| in units of the side (a unit cube is 0.5)
-constexpr int kMinMeshTriangles = 4;               // a tetrahedron
-constexpr double kMinMeshVolume = 1e-3;            // enclosed volume in units of side^3 (a unit cube is 1)
+#define NEUBOT_BOUND(type, name, key, value, doc) constexpr type name = value;
+NEUBOT_BOUNDS(NEUBOT_BOUND)
+#undef NEUBOT_BOUND
 }  // namespace bounds
+
+// Whether `status` is one of NEUBOT_STATUSES.
+bool is_status(const std::string& status);
 
 // Each throws std::invalid_argument naming the field ("Settings.kp: ...", "module 3: mass ...").
 void check_physics(const PhysicsSettings& s);

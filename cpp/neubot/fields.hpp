@@ -40,3 +40,32 @@
     X(setpoints, (r.n_joints), "[S x J] controller setpoint per joint (0 for rigid ones)")      \
     X(depth, (r.n_modules), "[S x M] pressure sensor: depth below the surface [m]")             \
     X(neural, (r.n_signals), "[S x n_signals] the controller's signals (CPG: each oscillator's output)")
+
+// The bounds every spec keeps (check_spec.hpp says why): X(type, constant, Python name, value, doc).
+// check_spec.hpp defines the constants from it, and Python reads them as neubot._core.BOUNDS.
+#define NEUBOT_BOUNDS(X)                                                                                    \
+    X(double, kMinDt, min_dt, 1e-6, "[s]")                                                                  \
+    X(double, kMaxDt, max_dt, 0.1, "[s]")                                                                   \
+    X(double, kMaxSteps, max_steps, 1e8, "per episode: about 20 minutes of a 6-module snake")               \
+    X(double, kMaxSamples, max_samples, 1e6, "recorded samples per episode")                                \
+    X(double, kMaxGain, max_gain, 1e6, "force * kp, force * kd, force * ki")                                \
+    X(double, kMaxCoefficient, max_coefficient, 1e6, "g, rho, c_d, c_t, cfm, max_angular_speed")            \
+    X(double, kMaxLength, max_length, 1e6, "|positions|, |seabed_z|, |surface_z| [m]")                      \
+    X(double, kMinSide, min_side, 1e-3, "module side [m]")                                                  \
+    X(double, kMaxSide, max_side, 1e3, "module side [m]")                                                   \
+    X(double, kMinMass, min_mass, 1e-6, "module mass [kg]")                                                 \
+    X(double, kMaxMass, max_mass, 1e9, "module mass [kg]")                                                  \
+    X(double, kMaxSpeed, max_speed, 1e3, "initial |v| [m/s] and |w| [rad/s]: the World's runaway bound")    \
+    X(double, kMaxLoad, max_load, 1e9, "|external_force| [N], |external_torque| [N m]")                     \
+    X(double, kMaxSetpoint, max_setpoint, 1e6, "|setpoint| [rad] beyond which a step ends as \"unstable\"") \
+    X(double, kMaxMeshExtent, max_mesh_extent, 1.0, "|vertex coordinate| in units of the side (cube: 0.5)") \
+    X(int, kMinMeshTriangles, min_mesh_triangles, 4, "a tetrahedron")                                       \
+    X(double, kMinMeshVolume, min_mesh_volume, 1e-3, "enclosed volume in units of side^3 (a unit cube is 1)")
+
+// How an episode ends, EpisodeResult::status: X(name, doc). Python reads them as neubot._core.STATUSES.
+#define NEUBOT_STATUSES(X)                                                                                \
+    X(ok, "the episode ran to its end")                                                                   \
+    X(nan, "a non-finite value appeared: a setpoint, a water force or a module's state")                  \
+    X(unstable, "a module spun past max_angular_speed (thesis 11.3) or ran away, or a setpoint ran away") \
+    X(stacked, "modules interpenetrate at placement (thesis 11.3): nothing was simulated")                \
+    X(ode_error, "ODE itself reported an error (a last resort: the bounds keep it out of reach)")

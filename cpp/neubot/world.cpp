@@ -266,6 +266,7 @@ bool World::ode_call(F&& f) {
 }
 
 void World::end(const std::string& status, const std::string& detail) {
+    if (!is_status(status)) throw std::logic_error("unlisted episode status '" + status + "' (fields.hpp)");
     status_ = status;
     events_.push_back(Event{t_, status, -1, detail});
 }

@@ -125,3 +125,9 @@ TEST(Interrupt, KeepGoingFalseStopsOneEpisodeAndABatch) {
     const EpisodeResult plain = run_episode(spec);
     EXPECT_EQ(run_episode(spec, [] { return true; }).positions, plain.positions);
 }
+
+TEST(CheckSpec, StatusesAreTheListedOnes) {
+    for (const char* s : {"ok", "nan", "unstable", "stacked", "ode_error"}) EXPECT_TRUE(neubot::is_status(s)) << s;
+    EXPECT_FALSE(neubot::is_status("broken"));  // a genome's verdict on an episode, not an episode's status
+    EXPECT_FALSE(neubot::is_status(""));
+}

@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BOUNDS', 'ControllerSpec', 'Cpg', 'CpgCoupling', 'CpgSpec', 'EpisodeResult', 'EpisodeSpec', 'Event', 'JointSpec', 'LeakyNetwork', 'MeshSpec', 'ModuleSpec', 'NonlinearOscillators', 'PhysicsSettings', 'RobotSpec', 'RotationSpec', 'SineSpec', 'check_physics', 'find_overlaps', 'oscillator8', 'read_obj', 'run_episode', 'run_episodes']
+__all__: list[str] = ['BOUNDS', 'ControllerSpec', 'Cpg', 'CpgCoupling', 'CpgSpec', 'EpisodeResult', 'EpisodeSpec', 'Event', 'JointSpec', 'LeakyNetwork', 'MeshSpec', 'ModuleSpec', 'NonlinearOscillators', 'PhysicsSettings', 'RobotSpec', 'RotationSpec', 'STATUSES', 'SineSpec', 'check_physics', 'find_overlaps', 'oscillator8', 'read_obj', 'run_episode', 'run_episodes']
 class LeakyNetwork:
     """
     Leaky-integrator neural network (thesis ch. 9.2.1), integrated in C++ with fixed-step RK4:
@@ -664,7 +664,8 @@ def run_episodes(specs: collections.abc.Sequence[EpisodeSpec], threads: typing.S
     """
     Run independent episodes on C++ threads.
     """
-BOUNDS: dict = {'min_dt': 1e-06, 'max_dt': 0.1, 'max_steps': 100000000.0, 'max_samples': 1000000.0, 'max_gain': 1000000.0, 'max_coefficient': 1000000.0, 'max_length': 1000000.0, 'min_side': 0.001, 'max_side': 1000.0, 'min_mass': 1e-06, 'max_mass': 1000000000.0, 'max_speed': 1000.0, 'max_load': 1000000000.0, 'max_setpoint': 1000000.0, 'max_mesh_extent': 1.0}
+BOUNDS: dict = {'min_dt': 1e-06, 'max_dt': 0.1, 'max_steps': 100000000.0, 'max_samples': 1000000.0, 'max_gain': 1000000.0, 'max_coefficient': 1000000.0, 'max_length': 1000000.0, 'min_side': 0.001, 'max_side': 1000.0, 'min_mass': 1e-06, 'max_mass': 1000000000.0, 'max_speed': 1000.0, 'max_load': 1000000000.0, 'max_setpoint': 1000000.0, 'max_mesh_extent': 1.0, 'min_mesh_triangles': 4, 'min_mesh_volume': 0.001}
+STATUSES: dict = {'ok': 'the episode ran to its end', 'nan': "a non-finite value appeared: a setpoint, a water force or a module's state", 'unstable': 'a module spun past max_angular_speed (thesis 11.3) or ran away, or a setpoint ran away', 'stacked': 'modules interpenetrate at placement (thesis 11.3): nothing was simulated', 'ode_error': 'ODE itself reported an error (a last resort: the bounds keep it out of reach)'}
 
 
 class _Oscillator8:

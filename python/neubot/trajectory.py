@@ -12,7 +12,7 @@ import numpy as np
 
 from . import _core
 
-STATUSES = ("ok", "nan", "unstable", "stacked", "ode_error")
+STATUSES = tuple(_core.STATUSES)  # name -> meaning in _core.STATUSES (cpp/neubot/fields.hpp)
 # The recorded arrays come from C++ (cpp/neubot/fields.hpp); these go into the `sensors` dict, the rest
 # are fields of Trajectory.
 SENSORS = ("depth",)
