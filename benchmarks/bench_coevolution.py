@@ -22,6 +22,7 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
+import record
 
 import neubot as nb
 from neubot.ga import _assess
@@ -58,11 +59,13 @@ def main() -> None:
         "35 s episodes"
     )
     outcomes = None
+    figures = []
     for threads in (1, 2):
         t0 = time.perf_counter()
         outcomes = evaluate(genome, trees, threads)
         wall = time.perf_counter() - t0
         print(f"  {threads} thread(s): {len(trees) / wall:6.1f} evaluations/s  ({wall:.1f} s)")
+        figures.append((f"random trees, {threads} thread(s)", len(trees) / wall, "evaluations/s"))
     counts = collections.Counter(o.status for o in outcomes)
     print("  statuses: " + ", ".join(f"{k} {v} ({100 * v / len(outcomes):.0f}%)" for k, v in counts.most_common()))
 
@@ -86,6 +89,7 @@ def main() -> None:
             f"GA (N 100, C 50, store on), 2 threads: {args.generations * 50 / wall:6.1f} evaluations/s over "
             f"{args.generations} generations ({wall / args.generations:.2f} s/generation)"
         )
+        figures.append(("GA (N 100, C 50, store on), 2 threads", args.generations * 50 / wall, "evaluations/s"))
     if args.store:
         stored = nb.GA.resume(args.store, read_only=True)
         evolved = [ind.genes for ind in stored.population]
@@ -100,6 +104,7 @@ def main() -> None:
                 f"{sum(o.status == 'stacked' for o in outcomes)} stacked), {threads} thread(s): "
                 f"{len(evolved) / wall:6.1f} evaluations/s"
             )
+            figures.append((f"evolved population, {threads} thread(s)", len(evolved) / wall, "evaluations/s"))
     print("target: >= 30 evaluations/s on 2 threads (50,100 evaluations in < 28 min)")
 
     if args.memory:
@@ -118,6 +123,8 @@ def main() -> None:
                     flush=True,
                 )
         print("target: growth under 10 MB")
+        figures.append((f"resident memory growth over {args.memory} evaluations", now - first, "MB"))
+    record.write("bench_coevolution", figures)
 
 
 if __name__ == "__main__":

@@ -5,6 +5,7 @@ in its calling thread), so other load on the machine disturbs them less. Run: py
 import time
 
 import numpy as np
+import record
 
 import neubot as nb
 from neubot import oscillators as osc
@@ -45,14 +46,18 @@ def main():
         ("thesis_best, 16 runs in lockstep", lockstep(osc.thesis_best())),
         ("random genome, 16 runs in lockstep", lockstep(dense)),
     ]
+    figures = []
     for name, rate in rows:
         print(f"  {name:52s} {rate / 1e6:7.1f}")
+        figures.append((f"neuron updates/s: {name}", rate, "1/s"))
     for name, net in (("thesis_best", osc.thesis_best()), ("random genome", dense)):
         seconds = best_of(lambda net=net: osc.fitness(net))
         print(
             f"Table 9.2 fitness evaluation, {name:14s} {seconds * 1e3:6.1f} ms "
             f"(sweep levels: {len(osc.drive_sweep(net).drive)})"
         )
+        figures.append((f"Table 9.2 fitness evaluation: {name}", seconds * 1e3, "ms"))
+    record.write("bench_neural", figures)
 
 
 if __name__ == "__main__":
