@@ -23,7 +23,7 @@ OBSTACLES = [nb.Obstacle((x, y, 0.0), (0.3, 0.3, 0.6)) for x, y in ((1, 1), (-1,
 
 
 def snake(kind=None, occlusion=False, feedback=False):
-    genome = nb.structures.genome(nb.structures.snake(6))
+    genome = nb.CpgRobotGenome(nb.structures.snake(6))
     robot = genome.decode(genome.random(np.random.default_rng(1)))
     for m, f in HEAD_TAIL if kind else ():
         robot.add_sensor(m, f, kind, occlusion=occlusion)

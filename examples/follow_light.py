@@ -44,7 +44,7 @@ def main() -> None:
     t0 = time.time()
     robot = seeing(nb.structures.STRUCTURES[args.structure]())
     light = nb.Light.circle(start_of(robot), args.radius, args.period, args.duration)
-    genome = nb.structures.genome(
+    genome = nb.CpgRobotGenome(
         robot,
         max_range=nb.structures.MAX_RANGE[args.structure],
         feedback=True,

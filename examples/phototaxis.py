@@ -91,7 +91,7 @@ def evolve_among_lights(structure: str, args, feedback: bool):
     robot = seeing(nb.structures.STRUCTURES[structure]())
     start, direction = start_of(robot), heading(robot)
     around = [[light_at(start, direction, a, args.distance)] for a in np.arange(4) * np.pi / 2]
-    genome = nb.structures.genome(
+    genome = nb.CpgRobotGenome(
         robot,
         max_range=nb.structures.MAX_RANGE[structure],
         duration=args.duration,

@@ -60,8 +60,8 @@ def seeing_snake():
 
 
 def test_the_genome_without_feedback_is_the_thesis_one():
-    plain = nb.structures.genome(nb.structures.snake(4))
-    seeing = nb.structures.genome(seeing_snake())
+    plain = nb.CpgRobotGenome(nb.structures.snake(4))
+    seeing = nb.CpgRobotGenome(seeing_snake())
     genes = plain.random(np.random.default_rng(3))
     assert len(plain) == len(seeing) == 2 + 9 * 3
     assert plain.decode(genes).controller == seeing.decode(genes).controller
@@ -69,7 +69,7 @@ def test_the_genome_without_feedback_is_the_thesis_one():
 
 
 def test_feedback_genes_decode_to_gains_and_steer_the_drive():
-    g = nb.structures.genome(seeing_snake(), feedback=True, max_gain=0.5, duration=3.0)
+    g = nb.CpgRobotGenome(seeing_snake(), feedback=True, max_gain=0.5, duration=3.0)
     assert len(g) == 2 + 9 * 3 + 2 * 2
     genes = g.random(np.random.default_rng(1))
     genes[-4:] = [0.5, -0.5, -0.5, 0.5]  # BS_l follows the +x light, BS_r the -x one
@@ -88,25 +88,25 @@ def test_feedback_genes_decode_to_gains_and_steer_the_drive():
 
 def test_light_trials_average_the_fitness_over_episodes():
     lights = [[nb.Light((2, 0, 0))], [nb.Light((-2, 0, 0))]]
-    g = nb.structures.genome(seeing_snake(), feedback=True, duration=2.0, light_trials=lights)
+    g = nb.CpgRobotGenome(seeing_snake(), feedback=True, duration=2.0, light_trials=lights)
     genes = g.random(np.random.default_rng(2))
     each = [fitness.reach_light(g.simulate(genes, trial=k)) for k in range(2)]
     assert g.evaluate(genes, fitness.reach_light) == pytest.approx(np.mean(each))
 
 
 def test_feedback_that_does_not_fit_the_sensors_is_refused():
-    c = nb.structures.genome(seeing_snake(), feedback=True).decode(np.zeros(2 + 27 + 4)).controller
+    c = nb.CpgRobotGenome(seeing_snake(), feedback=True).decode(np.zeros(2 + 27 + 4)).controller
     blind = nb.structures.snake(4).with_controller(c)
     with pytest.raises(ValueError, match="feedback: 4 gains for 2 drive levels x 0 sensors"):
         nb.simulate(blind, S, duration=1.0)
     with pytest.raises(ValueError, match="needs a robot with sensors"):
-        nb.structures.genome(nb.structures.snake(4), feedback=True)
+        nb.CpgRobotGenome(nb.structures.snake(4), feedback=True)
 
 
 def test_a_genome_pickled_before_lights_existed_still_evaluates():
     import pickle
 
-    g = nb.structures.genome(nb.structures.snake(3), duration=1.0)
+    g = nb.CpgRobotGenome(nb.structures.snake(3), duration=1.0)
     genes = g.random(np.random.default_rng(0))
     before = g.evaluate(genes, fitness.generic)
     old = pickle.loads(pickle.dumps(g))

@@ -73,7 +73,7 @@ class Light:
         a = phase + 2 * np.pi * t / period
         c = np.asarray(_point(centre, "circle centre"))
         rows = np.column_stack([t, c[0] + radius * np.cos(a), c[1] + radius * np.sin(a), np.full_like(t, c[2])])
-        return cls(intensity=intensity, path=rows)
+        return cls(intensity=intensity, path=tuple(map(tuple, rows)))
 
     def at(self, t) -> np.ndarray:
         """Where the light is at time(s) t: (3,) for a scalar t, (len(t), 3) for an array."""

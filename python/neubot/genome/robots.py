@@ -43,8 +43,8 @@ class SimulatedRobot:
 
     FAILED = -math.inf
     # Genomes pickled in stores before lights existed have none: they run in the dark.
-    obstacles = ()
-    light_trials = ((),)
+    obstacles: tuple = ()
+    light_trials: tuple = ((),)
 
     def __init__(
         self,
@@ -64,7 +64,7 @@ class SimulatedRobot:
         self.duration, self.settle, self.sample_every = float(duration), float(settle), float(sample_every)
         self.keep_intact = bool(keep_intact)
         self.obstacles = tuple(obstacles)
-        self.light_trials = [tuple(lights)] if light_trials is None else [tuple(t) for t in light_trials]
+        self.light_trials = (tuple(lights),) if light_trials is None else tuple(tuple(t) for t in light_trials)
         if not self.light_trials:
             raise ValueError("light_trials must hold at least one list of lights")
 
@@ -199,11 +199,9 @@ class CpgRobotGenome(RobotGenome):
             self.n_gains = len(self.template.drive) * len(robot.sensors)
             lower = np.concatenate([lower, np.full(self.n_gains, -float(max_gain))])
             upper = np.concatenate([upper, np.full(self.n_gains, float(max_gain))])
-            self.template = replace(
-                self.template,
-                feedback_normalise=bool(feedback_normalise),
-                **({} if drive_range is None else {"drive_range": tuple(drive_range)}),
-            )
+            self.template = replace(self.template, feedback_normalise=bool(feedback_normalise))
+            if drive_range is not None:
+                self.template = replace(self.template, drive_range=tuple(drive_range))
         super().__init__(lower, upper, **options)
 
     def __len__(self) -> int:
