@@ -96,7 +96,7 @@ def evolve_among_lights(structure: str, args, feedback: bool):
         max_range=nb.structures.MAX_RANGE[structure],
         duration=args.duration,
         light_trials=around,
-        **(dict(feedback=True, max_gain=args.max_gain) if feedback else {}),
+        **(dict(feedback=True, max_gain=args.max_gain, drive_range=args.drive_range) if feedback else {}),
     )
     ga = evolve(genome, fitness.reach_light, args, args.seed)
     return genome.decode(ga.best.genes), ga.best.fitness
@@ -120,10 +120,14 @@ def main() -> None:
     p.add_argument("--duration", type=float, default=60.0, help="episode length [s]")
     p.add_argument("--distance", type=float, default=1.0, help="of the training lights [m]")
     p.add_argument("--max-gain", type=float, default=1.0)
+    p.add_argument(
+        "--drive-range", type=float, nargs=2, default=None, help="clip of the fed-back drive (default 0.8 1.3)"
+    )
     p.add_argument("--reach", type=float, default=0.3, help="success radius [m]")
     p.add_argument("--tests", type=int, default=20)
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--no-baseline", dest="baseline", action="store_false", help="skip the robot without feedback")
     p.add_argument(
         "--load",
         action="store_true",
@@ -135,7 +139,8 @@ def main() -> None:
 
     t0 = time.time()
     evolved, scores = {}, {}
-    for name, feedback in (("feedback", True), ("evolved without feedback", False)):
+    kinds = (("feedback", True),) + ((("evolved without feedback", False),) if args.baseline else ())
+    for name, feedback in kinds:
         path = out / f"robot-{name.replace(' ', '_')}.json"
         if args.load and path.exists():  # the robot a previous run evolved: its tests and picture again
             evolved[name], scores[name] = nb.Robot.load(path), float("nan")
@@ -162,7 +167,7 @@ def main() -> None:
     tested = (
         (seeing_robot, "feedback"),
         (blind_robot, "feedback cut"),
-        (evolved["evolved without feedback"], "evolved without feedback"),
+        *(((evolved["evolved without feedback"], "evolved without feedback"),) if args.baseline else ()),
     )
     for robot_, name in tested:
         trajs = nb.simulate_many(
