@@ -71,7 +71,13 @@ void Cpg::set_drive(int osc, const std::vector<double>& levels) {
 }
 
 void Cpg::set_drive_all(const std::vector<double>& levels) {
-    for (int k = 0; k < count_; ++k) set_drive(k, levels);
+    // Called every step when the drive follows sensors: fill every oscillator's levels, then one update of
+    // the network's inputs (set_drive per oscillator would redo them count() times).
+    if (int(levels.size()) != unit_drives_ && levels.size() != 1)
+        require(false, "an oscillator takes " + std::to_string(unit_drives_) + " drive levels (or one for all)");
+    for (int k = 0; k < count_; ++k)
+        for (int d = 0; d < unit_drives_; ++d) drive_[k * unit_drives_ + d] = levels[levels.size() == 1 ? 0 : d];
+    net_.set_drive(drive_);
 }
 
 void Cpg::reset(std::uint64_t seed) { net_.perturb(seed); }

@@ -140,8 +140,8 @@ LeakyNetwork LeakyNetwork::started(const std::vector<double>& drive, const std::
 }
 
 void LeakyNetwork::set_drive(const std::vector<double>& drive) {
-    require(int(drive.size()) == n_drive_ || drive.size() == 1,
-            "drive must have " + std::to_string(n_drive_) + " levels (or one for all)");
+    if (int(drive.size()) != n_drive_ && drive.size() != 1)  // the message is built only when it is needed
+        require(false, "drive must have " + std::to_string(n_drive_) + " levels (or one for all)");
     require(all_finite(drive), "drive levels must be finite");
     for (int i = 0; i < n_; ++i) {
         double sum = 0.0;
