@@ -4,6 +4,7 @@
 #include "neubot/check_spec.hpp"
 #include "neubot/episode.hpp"
 #include "neubot/obj_mesh.hpp"
+#include "neubot/propulsion.hpp"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -47,7 +48,8 @@ void bind_physics(py::module_& m) {
         .def_readwrite("mass", &ModuleSpec::mass)
         .def_readwrite("side", &ModuleSpec::side)
         .def_readwrite("external_force", &ModuleSpec::external_force)
-        .def_readwrite("external_torque", &ModuleSpec::external_torque);
+        .def_readwrite("external_torque", &ModuleSpec::external_torque)
+        .def_readwrite("polarity", &ModuleSpec::polarity);
 
     py::class_<JointSpec>(m, "JointSpec")
         .def(py::init<>())
@@ -86,12 +88,26 @@ void bind_physics(py::module_& m) {
         .def_readwrite("speed", &RotationSpec::speed)
         .def_readwrite("directions", &RotationSpec::directions);
 
+    py::class_<Command>(m, "Command")
+        .def(py::init<>())
+        .def_readwrite("t", &Command::t)
+        .def_readwrite("kind", &Command::kind)
+        .def_readwrite("module", &Command::module)
+        .def_readwrite("face", &Command::face)
+        .def_readwrite("jet", &Command::jet)
+        .def_readwrite("value", &Command::value)
+        .def_readwrite("inner", &Command::inner)
+        .def_readwrite("outer", &Command::outer);
+
     py::class_<ControllerSpec>(m, "ControllerSpec")
         .def(py::init<>())
         .def_readwrite("kind", &ControllerSpec::kind)
         .def_readwrite("sine", &ControllerSpec::sine)
         .def_readwrite("cpg", &ControllerSpec::cpg)
-        .def_readwrite("rotation", &ControllerSpec::rotation);
+        .def_readwrite("rotation", &ControllerSpec::rotation)
+        .def_readwrite("jet_thrust", &ControllerSpec::jet_thrust)
+        .def_readwrite("commands", &ControllerSpec::commands)
+        .def_readwrite("base", &ControllerSpec::base);
 
     py::class_<MeshSpec>(m, "MeshSpec")
         .def(py::init<>())
@@ -116,7 +132,10 @@ void bind_physics(py::module_& m) {
         .def_readonly("t", &Event::t)
         .def_readonly("kind", &Event::kind)
         .def_readonly("joint", &Event::joint)
-        .def_readonly("detail", &Event::detail);
+        .def_readonly("detail", &Event::detail)
+        .def_readonly("modules", &Event::modules)
+        .def_readonly("faces", &Event::faces)
+        .def_readonly("offset", &Event::offset);
 
     // The arrays are generated from NEUBOT_RECORDED_ARRAYS, each as (samples, *shape of one sample).
     py::class_<EpisodeResult> result(m, "EpisodeResult");
@@ -168,6 +187,13 @@ void bind_physics(py::module_& m) {
                  py::arg("max_mass") = bounds::kMaxMass, py::arg("max_speed") = bounds::kMaxSpeed,
                  py::arg("max_load") = bounds::kMaxLoad, py::arg("max_setpoint") = bounds::kMaxSetpoint,
                  py::arg("max_mesh_extent") = bounds::kMaxMeshExtent);
+    // The jets of propulsion.hpp: (position in units of the side, thrust direction) per jet, module frame.
+    py::list jets;
+    for (int j = 0; j < kJets; ++j) {
+        const Eigen::Vector3d p = jet_position(j), d = jet_direction(j);
+        jets.append(py::make_tuple(py::make_tuple(p.x(), p.y(), p.z()), py::make_tuple(d.x(), d.y(), d.z())));
+    }
+    m.attr("JETS") = py::tuple(jets);
     m.def("check_physics", &check_physics, py::arg("settings"),
           "Raise ValueError naming the field if the settings are outside the bounds ODE can take.");
     m.def("find_overlaps", &find_overlaps, py::arg("spec"),

@@ -9,9 +9,13 @@ add_library(neubot_core STATIC
   obj_mesh.cpp
   mesh_overlap.cpp
   motor.cpp
+  magnets.cpp
+  propulsion.cpp
   controllers/sine_controller.cpp
   controllers/cpg_controller.cpp
   controllers/rotation_controller.cpp
+  controllers/jet_controller.cpp
+  controllers/schedule_controller.cpp
   controllers/make_controller.cpp
   world.cpp
   episode.cpp

@@ -27,6 +27,8 @@ void in_range(const char* field, double x, double lo, double hi) {
         fail(std::string("Settings.") + field + " must be in [" + num(lo) + ", " + num(hi) + "], got " + num(x));
 }
 
+bool polarity_ok(int p) { return p == kAttract || p == kNeutral || p == kRepel; }
+
 void vector_bound(const std::string& where, const Vec3& v, double bound, const char* unit) {
     double norm2 = 0;
     for (double x : v) {
@@ -62,6 +64,33 @@ void check_module(int i, const ModuleSpec& m) {
     vector_bound(where + "angular_velocity", m.angular_velocity, kMaxSpeed, "rad/s");
     vector_bound(where + "external_force", m.external_force, kMaxLoad, "N");
     vector_bound(where + "external_torque", m.external_torque, kMaxLoad, "N m");
+    for (int k = 0; k < 6 * kRings; ++k)
+        if (!polarity_ok(m.polarity[k]))
+            fail(where + "face " + std::to_string(k / kRings) + ": the " + (k % kRings ? "outer" : "inner") +
+                 " ring's polarity must be 1 (attract), 0 (neutral) or -1 (repel), got " +
+                 std::to_string(m.polarity[k]));
+}
+
+// The schedule controller's commands: indices within the robot, values within the bounds.
+void check_command(std::size_t k, const Command& c, int n_modules) {
+    const std::string where = "schedule command " + std::to_string(k) + " (t = " + num(c.t) + " s): ";
+    if (!std::isfinite(c.t)) fail(where + "the time must be finite");
+    if (c.kind != "thrust" && c.kind != "polarity" && c.kind != "release")
+        fail(where + "unknown kind '" + c.kind + "' (thrust, polarity or release)");
+    if (c.module < 0 || c.module >= n_modules)
+        fail(where + "module " + std::to_string(c.module) + " does not exist (" + std::to_string(n_modules) +
+             " modules)");
+    const std::string at = "module " + std::to_string(c.module);
+    if (c.kind == "thrust") {
+        if (c.jet < -1 || c.jet >= kJets)
+            fail(where + at + ": jet " + std::to_string(c.jet) + " does not exist (0 to 7)");
+        if (!(c.value >= 0 && c.value <= kMaxLoad))
+            fail(where + at + ": thrust must be in [0, " + num(kMaxLoad) + "] N");
+        return;
+    }
+    if (c.face < 0 || c.face > 5) fail(where + at + ": face " + std::to_string(c.face) + " does not exist (0 to 5)");
+    if (c.kind == "polarity" && !(polarity_ok(c.inner) && polarity_ok(c.outer)))
+        fail(where + at + ", face " + std::to_string(c.face) + ": polarities must be 1, 0 or -1");
 }
 
 }  // namespace
@@ -93,6 +122,13 @@ void check_physics(const PhysicsSettings& s) {
     in_range("max_angular_speed", s.max_angular_speed, 1e-9, kMaxCoefficient);
     in_range("guard_interval", s.guard_interval, 1e-9, kMaxLength);
     if (!(s.box_ratio > 0 && s.box_ratio <= 1)) fail("Settings.box_ratio must be in (0, 1], got " + num(s.box_ratio));
+    in_range("p_magnet", s.p_magnet, 0, kMaxLoad);
+    in_range("magnet_depth", s.magnet_depth, kMinSide * 1e-3, kMaxSide);  // d_0 = 2 depth > 0
+    in_range("magnet_range", s.magnet_range, 0, kMaxSide);
+    in_range("dock_distance", s.dock_distance, 0, kMaxSide);
+    in_range("dock_angle", s.dock_angle, 0, M_PI);
+    in_range("jet_max_thrust", s.jet_max_thrust, 0, kMaxLoad);
+    in_range("ballast", s.ballast, 0, kMaxSide);
 }
 
 std::string mesh_problem(const MeshSpec& mesh, int* triangle) {
@@ -166,6 +202,9 @@ void check_spec(const EpisodeSpec& spec) {
         if (js.parent_face < 0 || js.parent_face > 5 || js.child_face < 0 || js.child_face > 5)
             fail(where + "faces are numbered 0 to 5");
     }
+    if (robot.controller.kind == "schedule")
+        for (std::size_t k = 0; k < robot.controller.commands.size(); ++k)
+            check_command(k, robot.controller.commands[k], m);
     if (!robot.mesh.empty() || !robot.mesh.vertices.empty()) {
         int t;
         const std::string problem = mesh_problem(robot.mesh, &t);

@@ -4,6 +4,7 @@
 #include "neubot/ode_runtime.hpp"
 #include "neubot/world.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -19,7 +20,7 @@ using Clock = std::chrono::steady_clock;
 constexpr auto kPollPeriod = std::chrono::milliseconds(50);
 constexpr long kStepsPerClockRead = 32;  // reading the clock costs ~20 ns; a step costs ~1-50 us
 
-void record(const World& w, double surface_z, EpisodeResult& r) {
+void record(const World& w, double surface_z, double max_thrust, EpisodeResult& r) {
     r.t.push_back(w.time());
     double total = 0.0, com[3] = {0, 0, 0};
     for (int i = 0; i < w.n_modules(); ++i) {
@@ -33,12 +34,17 @@ void record(const World& w, double surface_z, EpisodeResult& r) {
         total += m.mass();
     }
     for (double c : com) r.com.push_back(c / total);
-    for (int j = 0; j < w.n_joints(); ++j) {
+    for (int j = 0; j < r.n_joints; ++j) {  // the spec's joints (docks add more: see the events)
         r.joint_angles.push_back(w.joint_angle(j));
         r.setpoints.push_back(w.joint_setpoint(j));
     }
     r.neural.resize(r.neural.size() + r.n_signals);
     w.signals(r.neural.data() + r.neural.size() - r.n_signals);
+    const Actuators& a = w.actuators();
+    for (int i = 0; i < w.n_modules(); ++i) {
+        for (double x : a.thrust[i]) r.thrust.push_back(std::clamp(x, 0.0, max_thrust));
+        r.polarity.insert(r.polarity.end(), a.polarity[i].begin(), a.polarity[i].end());
+    }
 }
 
 // Runs one episode; asks keep_going (if any) every kPollPeriod of wall time and throws Interrupted when
@@ -53,7 +59,7 @@ EpisodeResult run_in_this_thread(const EpisodeSpec& spec, const KeepGoing& keep_
 
     if (!world.overlapping_modules().empty()) {
         r.status = "stacked";
-        record(world, surface, r);
+        record(world, surface, spec.settings.jet_max_thrust, r);
     } else {
         const double dt = spec.settings.dt;
         const long n_steps = episode_steps(spec);
@@ -66,7 +72,7 @@ EpisodeResult run_in_this_thread(const EpisodeSpec& spec, const KeepGoing& keep_
         auto last_poll = Clock::now();
         while (true) {
             if (world.steps() == next_sample) {
-                record(world, surface, r);
+                record(world, surface, spec.settings.jet_max_thrust, r);
                 next_sample = sample_step(++k);
             }
             if (world.steps() >= n_steps || world.status() != "ok") break;

@@ -17,6 +17,14 @@ namespace neubot {
 using Vec3 = std::array<double, 3>;
 using Quat = std::array<double, 4>;  // (w, x, y, z), as ODE stores it
 
+constexpr int kJets = 8;   // water jets per module (ch. 3.1, Fig. 3.1)
+constexpr int kRings = 2;  // magnet rings per face: 0 inner, 1 outer (ch. 6.4, Fig. 6.2 right)
+// The polarity of one magnet ring (ch. 3.1.2: "neutral, attractive or repulsive").
+constexpr int kRepel = -1, kNeutral = 0, kAttract = 1;
+// Ring polarities of the six faces, [face * kRings + ring]; magnets attract by default.
+using FacePolarity = std::array<int, 6 * kRings>;
+constexpr FacePolarity kAllAttract{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+
 struct PhysicsSettings {
 #define NEUBOT_MEMBER(type, name, value, doc) type name = value;
     NEUBOT_PHYSICS_FIELDS(NEUBOT_MEMBER)
@@ -30,8 +38,9 @@ struct ModuleSpec {
     Vec3 angular_velocity{0, 0, 0};
     double mass = 1.0;  // resolved by Python (neutral buoyancy unless set)
     double side = 0.1;
-    Vec3 external_force{0, 0, 0};   // constant, world frame, at the centre [N]
-    Vec3 external_torque{0, 0, 0};  // constant, world frame [N m]
+    Vec3 external_force{0, 0, 0};         // constant, world frame, at the centre [N]
+    Vec3 external_torque{0, 0, 0};        // constant, world frame [N m]
+    FacePolarity polarity = kAllAttract;  // at the start; controllers may change it (magnets.hpp)
 };
 
 // Two docked faces. The joint is a hinge about the parent face's outward normal.
@@ -75,11 +84,31 @@ struct RotationSpec {
     std::vector<int> directions;  // one per actuated joint: +1, -1, or 0 (oscillating)
 };
 
+// A time-stamped command of the schedule controller, applied at the first step starting at or after t.
+//   "thrust":   jet `jet` (-1: all eight) of `module` fires at `value` [N] from then on;
+//   "polarity": the rings of face `face` of `module` become `inner`, `outer` (kAttract, kNeutral, kRepel);
+//   "release":  both rings of that face repel, which undocks it (ch. 6.4: "the decoupling is done by
+//               changing the polarity of the rings of one module so that the magnet forces become repulsive").
+struct Command {
+    double t = 0.0;
+    std::string kind = "thrust";
+    int module = 0;
+    int face = 0;
+    int jet = -1;
+    double value = 0.0;
+    int inner = kAttract, outer = kAttract;
+};
+
 struct ControllerSpec {
-    std::string kind = "none";  // "none" (hold 0), "sine", "cpg" or "rotation"
+    // "none" (hold 0), "sine", "cpg", "rotation"; "jet" (constant jet thrusts, joints held); "schedule"
+    // (the commands, with the joints driven by the controller of kind `base`, built from the other fields).
+    std::string kind = "none";
     SineSpec sine;
     CpgSpec cpg;
     RotationSpec rotation;
+    std::vector<double> jet_thrust;  // "jet": one thrust per jet [N], for every module
+    std::vector<Command> commands;   // "schedule", sorted by time
+    std::string base = "none";       // "schedule": the kind that drives the joints
 };
 
 // A triangle mesh replacing the three boxes as collision shape (ch. 6.2), in module units
@@ -106,9 +135,12 @@ struct EpisodeSpec {
 
 struct Event {
     double t = 0.0;
-    std::string kind;  // "joint_broken", "unstable", "nan", "ode_error"
+    std::string kind;  // "dock", "undock", "joint_broken", "unstable", "nan", "ode_error"
     int joint = -1;    // the joint concerned, or -1
     std::string detail;
+    std::array<int, 2> modules{-1, -1};  // dock, undock, joint_broken: the two modules (parent, child)
+    std::array<int, 2> faces{-1, -1};    // and their faces
+    double offset = 0.0;                 // dock: the child's turn about the parent face's normal [rad]
 };
 
 // Everything recorded in one episode. Arrays are row-major, one row per sample.

@@ -4,6 +4,7 @@
 #include "neubot/cube_module.hpp"
 #include "neubot/mesh_overlap.hpp"
 #include "neubot/ode_runtime.hpp"
+#include "neubot/propulsion.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -66,7 +67,9 @@ void World::build() {
     dWorldSetGravity(world_, 0, 0, -s.g);
     dWorldSetCFM(world_, s.world_cfm);
     dWorldSetERP(world_, s.world_erp);
-    space_ = dSimpleSpaceCreate(nullptr);
+    // With magnets on, scenes of many lone modules are expected: a hash space keeps collision ~linear in
+    // the number of modules. Without, the simple space of Part II (its pair order fixes the reference runs).
+    space_ = s.magnets ? dHashSpaceCreate(nullptr) : dSimpleSpaceCreate(nullptr);
     contacts_ = dJointGroupCreate(0);
     if (s.seabed) {
         seabed_ = dCreatePlane(space_, 0, 0, 1, s.seabed_z);
@@ -97,11 +100,15 @@ void World::build() {
     docked_.assign(static_cast<std::size_t>(m) * m, 0);
     joints_.resize(spec_.robot.joints.size());
     for (std::size_t j = 0; j < spec_.robot.joints.size(); ++j) build_joint(static_cast<int>(j), spec_.robot.joints[j]);
-    for (std::size_t k = 0; k < motors_.size(); ++k) joints_[motor_joint_[k]].motor = static_cast<int>(k);
+    n_controlled_ = motors_.size();
 
-    controller_ = make_controller(spec_.robot.controller, static_cast<int>(motors_.size()));
-    angles_.assign(motors_.size(), 0.0);
-    setpoints_.assign(motors_.size(), 0.0);
+    controller_ = make_controller(spec_.robot.controller, static_cast<int>(n_controlled_));
+    angles_.assign(n_controlled_, 0.0);
+    setpoints_.assign(n_controlled_, 0.0);
+    magnets_ = MagnetParams(s);
+    actuators_.thrust.assign(m, JetThrust{});
+    actuators_.polarity.clear();
+    for (const ModuleSpec& ms : spec_.robot.modules) actuators_.polarity.push_back(ms.polarity);
     guard_every_steps_ = std::max(1L, std::lround(s.guard_interval / s.dt));
 }
 
@@ -154,6 +161,7 @@ void World::build_joint(int index, const JointSpec& js) {
         const Eigen::Vector3d axis = parent.face_normal_world(js.parent_face);
         dJointSetHingeAnchor(joint.id, anchor.x(), anchor.y(), anchor.z());
         dJointSetHingeAxis(joint.id, axis.x(), axis.y(), axis.z());
+        joint.motor = static_cast<int>(motors_.size());
         motors_.emplace_back(joint.id, spec_.settings);
         motor_joint_.push_back(index);
     } else {
@@ -274,23 +282,47 @@ void World::step() {
     if (status_ != "ok") return;
     const double dt = spec_.settings.dt;
 
-    for (std::size_t k = 0; k < motors_.size(); ++k)
+    const PhysicsSettings& s = spec_.settings;
+    for (std::size_t k = 0; k < n_controlled_; ++k)
         angles_[k] = joints_[motor_joint_[k]].broken ? 0.0 : motors_[k].angle();
-    controller_->setpoints(ControllerInput{t_, dt, &angles_}, setpoints_);
+    const ControllerInput in{t_, dt, &angles_};
+    controller_->setpoints(in, setpoints_);
+    controller_->actuate(in, actuators_);
+    undock_repelling_joints();
     for (std::size_t k = 0; k < motors_.size(); ++k) {
         if (joints_[motor_joint_[k]].broken) continue;
+        if (k >= n_controlled_) {  // made by a dock: holds the docking angle
+            motors_[k].drive(0.0, motors_[k].angle());
+            continue;
+        }
         if (!std::isfinite(setpoints_[k])) return end("nan", "controller gave a non-finite setpoint");
         // A setpoint this far out would make the motor's target rate overflow inside ODE.
         if (std::abs(setpoints_[k]) > bounds::kMaxSetpoint) return end("unstable", "controller setpoint runs away");
         motors_[k].drive(setpoints_[k], angles_[k]);
     }
 
-    for (const auto& m : modules_) {
-        const Wrench w = m->environment_wrench(water_);
+    for (int i = 0; i < n_modules(); ++i) {
+        const Module& m = *modules_[i];
+        Wrench w = m.environment_wrench(water_);
+        const JetThrust& thrust = actuators_.thrust[i];
+        const bool jets = std::any_of(thrust.begin(), thrust.end(), [](double t) { return t != 0.0; });
+        if (jets || s.ballast > 0) {  // nothing is added otherwise: Part II runs stay bit for bit
+            const BodyState state = m.state();
+            if (s.ballast > 0) w.torque += ballast_torque(state, m.mass(), s.g, s.ballast);
+            if (jets) {
+                const Wrench j = jet_wrench(state, m.side(), thrust, s.jet_max_thrust);
+                w.force += j.force;
+                w.torque += j.torque;
+            }
+        }
         // Debian's ODE aborts on NaN input: check before anything reaches it.
-        if (!finite(w.force) || !finite(w.torque)) return end("nan", "non-finite water force");
-        dBodyAddForce(m->body(), w.force.x(), w.force.y(), w.force.z());
-        dBodyAddTorque(m->body(), w.torque.x(), w.torque.y(), w.torque.z());
+        if (!finite(w.force) || !finite(w.torque)) return end("nan", "non-finite water or jet force");
+        dBodyAddForce(m.body(), w.force.x(), w.force.y(), w.force.z());
+        dBodyAddTorque(m.body(), w.torque.x(), w.torque.y(), w.torque.z());
+    }
+    if (s.magnets) {
+        dock_and_apply_magnets();
+        if (status_ != "ok") return;
     }
 
     const bool stepped = ode_call([&] {
@@ -313,18 +345,66 @@ void World::break_overloaded_joints() {
     for (std::size_t j = 0; j < joints_.size(); ++j) {
         Joint& joint = joints_[j];
         if (joint.broken) continue;
+        // The step of a dock latches the pair: it stops their approach (and any misalignment within the
+        // docking tolerance) at once, an impulse that is not a load on the joint.
+        if (joint.docked_at >= 0 && steps_ == joint.docked_at + 1) continue;
         const dReal* f = joint.feedback.f1;
         const double force = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
         if (!(force > limit)) continue;  // NaN is left to the guards
         // Thesis 6.4: "in case of a too strong force which separates the modules, we break the joint".
-        dJointDestroy(joint.id);
-        joint.id = nullptr;
-        joint.broken = true;
-        modules_[joint.spec.parent]->set_covered(joint.spec.parent_face, false);
-        modules_[joint.spec.child]->set_covered(joint.spec.child_face, false);
-        set_docked(joint.spec.parent, joint.spec.child, false);
-        events_.push_back(Event{t_, "joint_broken", static_cast<int>(j), "force " + std::to_string(force) + " N"});
+        detach(static_cast<int>(j), "joint_broken", "force " + std::to_string(force) + " N");
     }
+}
+
+void World::detach(int j, const char* kind, const std::string& detail) {
+    Joint& joint = joints_[j];
+    dJointDestroy(joint.id);
+    joint.id = nullptr;
+    joint.broken = true;
+    const JointSpec& js = joint.spec;
+    modules_[js.parent]->set_covered(js.parent_face, false);
+    modules_[js.child]->set_covered(js.child_face, false);
+    set_docked(js.parent, js.child, false);
+    Event e{t_, kind, j, detail};
+    e.modules = {js.parent, js.child};
+    e.faces = {js.parent_face, js.child_face};
+    events_.push_back(e);
+}
+
+void World::undock_repelling_joints() {
+    // Ch. 6.4: "the decoupling is done by changing the polarity of the rings of one module so that the
+    // magnet forces become repulsive, and we destroy the ODE joint". Whether magnets push the modules
+    // apart afterwards depends on Settings.magnets; the joint goes either way.
+    for (std::size_t j = 0; j < joints_.size(); ++j) {
+        const Joint& joint = joints_[j];
+        if (joint.broken) continue;
+        const JointSpec& js = joint.spec;
+        if (face_pair_sign(actuators_.polarity[js.parent], js.parent_face, actuators_.polarity[js.child],
+                           js.child_face) < 0)
+            detach(static_cast<int>(j), "undock", "repelling polarity");
+    }
+}
+
+void World::dock_and_apply_magnets() {
+    const PhysicsSettings& s = spec_.settings;
+    const std::vector<std::pair<int, int>> pairs =
+        near_pairs(modules_, std::max(2.0 * s.magnet_range, s.dock_distance));
+    // Ch. 6.4: "when two modules are close enough to each other, and the alignment is correct, we create
+    // an ODE joint between them and we remove the magnetic spheres of the concerning faces".
+    for (const DockCandidate& c : find_docks(modules_, actuators_.polarity, pairs, s.dock_distance, s.dock_angle)) {
+        if (docked(c.a, c.b)) continue;  // one joint per pair of modules
+        const int index = n_joints();
+        joints_.emplace_back();
+        const JointSpec js{c.a, c.face_a, c.b, c.face_b, true};
+        Event e{t_, "dock", index, ""};
+        e.offset = dock_offset(*modules_[c.a], c.face_a, *modules_[c.b], c.face_b);
+        build_joint(index, js);
+        joints_[index].docked_at = steps_;
+        e.modules = {c.a, c.b};
+        e.faces = {c.face_a, c.face_b};
+        events_.push_back(e);
+    }
+    if (!apply_magnets(modules_, actuators_.polarity, pairs, magnets_)) end("nan", "non-finite magnet force");
 }
 
 void World::apply_guards() {

@@ -1,13 +1,15 @@
 // The mutable physics of one episode: ODE world, collision space, modules, joints, motors and guards.
 // Built from an EpisodeSpec, stepped, read, and thrown away (the model/state split of DESIGN.md).
 //
-// Each step (thesis ch. 5 and 6): controller -> PID motors -> water and external forces -> contacts ->
-// dWorldStep -> joint-break check -> guards. dWorldStep (not QuickStep) is used because QuickStep
-// reorders constraints with ODE's global random generator, which would make results depend on what ran
-// before and on thread timing; for robots of a few dozen constraints it is also fast enough.
+// Each step (thesis ch. 5 and 6): controller (setpoints, jets, polarities) -> undocking of repelling
+// joints -> PID motors -> water, ballast, jets and external forces -> docking and magnets (when
+// Settings.magnets) -> contacts -> dWorldStep -> joint-break check -> guards. dWorldStep (not QuickStep) is used
+// because QuickStep reorders constraints with ODE's global random generator, which would make results depend on what
+// ran before and on thread timing; for robots of a few dozen constraints it is also fast enough.
 #pragma once
 
 #include "neubot/controllers/controller.hpp"
+#include "neubot/magnets.hpp"
 #include "neubot/mesh_overlap.hpp"
 #include "neubot/module.hpp"
 #include "neubot/motor.hpp"
@@ -15,6 +17,7 @@
 
 #include <ode/ode.h>
 
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -44,9 +47,12 @@ public:
     const std::vector<Event>& events() const { return events_; }
 
     int n_modules() const { return static_cast<int>(modules_.size()); }
+    // Joints so far: those of the spec first, then one per dock, in order (the events say which).
     int n_joints() const { return static_cast<int>(joints_.size()); }
     const Module& module(int i) const { return *modules_[i]; }
-    // Hinge angle of joint j since placement; 0 for a rigid joint, NaN once broken.
+    // Jet thrusts and ring polarities as the controller last set them (thrusts before clamping).
+    const Actuators& actuators() const { return actuators_; }
+    // Hinge angle of joint j since placement (or docking); 0 for a rigid joint, NaN once broken or undocked.
     double joint_angle(int j) const;
     // Setpoint given to joint j in the last step (0 for rigid joints).
     double joint_setpoint(int j) const;
@@ -59,8 +65,9 @@ private:
         JointSpec spec;
         dJointID id = nullptr;
         dJointFeedback feedback{};
-        int motor = -1;  // index into motors_, or -1 for a rigid joint
-        bool broken = false;
+        int motor = -1;       // index into motors_, or -1 for a rigid joint
+        bool broken = false;  // broken or undocked: the ODE joint is gone
+        long docked_at = -1;  // the step a dock made it in (-1: from the spec)
     };
 
     void build();
@@ -71,6 +78,10 @@ private:
     void set_docked(int a, int b, bool on);
     void build_joint(int index, const JointSpec& js);
     void break_overloaded_joints();
+    // Destroys joint j and puts its faces back in the water and the magnet field; records `kind`.
+    void detach(int j, const char* kind, const std::string& detail);
+    void undock_repelling_joints();
+    void dock_and_apply_magnets();
     void apply_guards();
     void end(const std::string& status, const std::string& detail);
     // Held around trimesh creation, collision and destruction (a no-op lock without a mesh).
@@ -90,12 +101,15 @@ private:
     std::vector<dTriMeshDataID> meshes_;
     std::vector<std::vector<double>> mesh_vertices_;  // ODE keeps pointers into these
     std::vector<std::unique_ptr<Module>> modules_;
-    std::vector<Joint> joints_;
+    std::deque<Joint> joints_;  // a deque: ODE keeps pointers to each joint's feedback as joints are added
     std::vector<PidMotor> motors_;
     std::vector<int> motor_joint_;  // joint index of each motor
     std::vector<char> docked_;      // M x M
     std::unique_ptr<Controller> controller_;
-    std::vector<double> angles_, setpoints_;  // per motor
+    std::size_t n_controlled_ = 0;            // motors the controller drives: those of the spec's joints
+    std::vector<double> angles_, setpoints_;  // per controlled motor; motors made by docking hold angle 0
+    Actuators actuators_;
+    MagnetParams magnets_;
 
     // Probe mode: collide() records overlapping pairs instead of making contacts.
     bool probing_ = false;

@@ -6,6 +6,7 @@ add_executable(test_physics
   test_world.cpp
   test_obj_mesh.cpp
   test_check_spec.cpp
+  test_magnets.cpp
 )
 target_link_libraries(test_physics PRIVATE neubot_core GTest::gtest_main)
 if(NEUBOT_SANITIZE)

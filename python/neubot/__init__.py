@@ -5,7 +5,7 @@ The pipeline: a Robot (plain data) -> simulate() (one C++ call) -> Trajectory (N
 """
 
 from . import fitness, structures
-from .controllers import CpgController, RotationController, SineController
+from .controllers import Command, CpgController, JetController, RotationController, ScheduleController, SineController
 from .robot import Joint, Module, Robot
 from .settings import Settings
 from .simulation import simulate, simulate_many
@@ -14,12 +14,15 @@ from .trajectory import Event, Trajectory
 __version__ = "0.1.0"
 
 __all__ = [
+    "Command",
     "CpgController",
     "Event",
+    "JetController",
     "Joint",
     "Module",
     "Robot",
     "RotationController",
+    "ScheduleController",
     "Settings",
     "SineController",
     "Trajectory",

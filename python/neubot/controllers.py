@@ -6,11 +6,13 @@ builds its own C++ spec (`to_spec`), so the simulation needs no list of kinds.
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass
 
 import numpy as np
 
 from . import _core
+from .polarity import POLARITIES, polarity_code
 
 # The C++ CpgSpec's defaults (spec.hpp), written there once.
 _CPG = _core.CpgSpec()
@@ -205,7 +207,151 @@ class RotationController:
         return spec
 
 
-_KINDS = {"sine": SineController, "cpg": CpgController, "rotation": RotationController}
+N_JETS = len(_core.JETS)  # eight per module (ch. 3.1.2); the layout is docs/physics.md's table
+
+
+def _thrusts(thrust) -> tuple:
+    """Eight thrusts [N] from a sequence of eight or a {jet: thrust} mapping (the others 0)."""
+    if isinstance(thrust, dict):
+        values = [0.0] * N_JETS
+        for jet, v in thrust.items():
+            if not (isinstance(jet, (int, np.integer)) and 0 <= jet < N_JETS):
+                raise ValueError(f"jet {jet!r} does not exist (jets are 0 to {N_JETS - 1})")
+            values[jet] = v
+        thrust = values
+    values = tuple(thrust) if isinstance(thrust, (list, tuple, np.ndarray)) else None
+    if values is None or len(values) != N_JETS:
+        raise ValueError(f"thrust must be {N_JETS} values (one per jet) or a {{jet: thrust}} mapping, got {thrust!r}")
+    for jet, v in enumerate(values):
+        if not (isinstance(v, (int, float, np.floating, np.integer)) and math.isfinite(v) and v >= 0):
+            raise ValueError(f"jet {jet}: thrust must be a finite number >= 0 [N], got {v!r}")
+    return tuple(float(v) for v in values)
+
+
+@dataclass(frozen=True)
+class JetController:
+    """Constant thrust on the eight water jets of every module (ch. 3.1.2), e.g. ``JetController({0: 0.02,
+    1: 0.02})`` swims forward along the module's +x; joints hold. Thrusts [N] are clamped to
+    Settings.jet_max_thrust; the jets are numbered as in docs/physics.md."""
+
+    thrust: tuple = (0.0,) * 8
+    kind = "jet"
+
+    def __post_init__(self):
+        object.__setattr__(self, "thrust", _thrusts(self.thrust))
+
+    def to_dict(self) -> dict:
+        return {"kind": self.kind, "thrust": list(self.thrust)}
+
+    def to_spec(self, n_actuated: int, settings):
+        spec = _core.ControllerSpec()
+        spec.kind = "jet"
+        spec.jet_thrust = list(self.thrust)
+        return spec
+
+
+_COMMAND_KINDS = ("thrust", "polarity", "release")
+
+
+@dataclass(frozen=True)
+class Command:
+    """One time-stamped command of a ScheduleController, applied at the step nearest `t` [s] and held:
+
+    ``Command.thrust(t, module, value, jet=None)`` (jet None: all eight), ``Command.polarity(t, module,
+    face, inner, outer)``, ``Command.release(t, module, face)`` (both rings repel: the face undocks and,
+    with magnets on, pushes its neighbour away; ch. 6.4)."""
+
+    t: float
+    kind: str
+    module: int
+    face: int = 0
+    jet: int | None = None
+    value: float = 0.0
+    inner: str = "attract"
+    outer: str = "attract"
+
+    def __post_init__(self):
+        where = f"command at t = {self.t!r}"
+        if not (isinstance(self.t, (int, float)) and math.isfinite(self.t)):
+            raise ValueError(f"{where}: t must be a finite number [s]")
+        if self.kind not in _COMMAND_KINDS:
+            raise ValueError(f"{where}: kind must be one of {', '.join(_COMMAND_KINDS)}, got {self.kind!r}")
+        for name in ("module", "face"):
+            if not isinstance(getattr(self, name), (int, np.integer)):
+                raise ValueError(f"{where}: {name} must be an integer, got {getattr(self, name)!r}")
+        if self.jet is not None and not (isinstance(self.jet, (int, np.integer)) and 0 <= self.jet < N_JETS):
+            raise ValueError(f"{where}: jet must be None (all) or 0 to {N_JETS - 1}, got {self.jet!r}")
+        if not (isinstance(self.value, (int, float)) and math.isfinite(self.value) and self.value >= 0):
+            raise ValueError(f"{where}: thrust must be a finite number >= 0 [N], got {self.value!r}")
+        polarity_code(self.inner, f"{where}: inner ring")
+        polarity_code(self.outer, f"{where}: outer ring")
+
+    @classmethod
+    def thrust(cls, t, module, value, jet=None) -> Command:
+        return cls(float(t), "thrust", module, jet=jet, value=float(value))
+
+    @classmethod
+    def polarity(cls, t, module, face, inner="attract", outer="attract") -> Command:
+        return cls(float(t), "polarity", module, face, inner=inner, outer=outer)
+
+    @classmethod
+    def release(cls, t, module, face) -> Command:
+        return cls(float(t), "release", module, face)
+
+    def to_core(self):
+        c = _core.Command()
+        c.t, c.kind, c.module, c.face = float(self.t), self.kind, int(self.module), int(self.face)
+        c.jet = -1 if self.jet is None else int(self.jet)
+        c.value = float(self.value)
+        c.inner, c.outer = POLARITIES[self.inner], POLARITIES[self.outer]
+        return c
+
+
+@dataclass(frozen=True)
+class ScheduleController:
+    """Time-stamped commands run in C++ (Command: jet thrusts, polarities, releases), while `base` (a
+    Sine-, Cpg- or RotationController, or None: hold) drives the joints. Commands are kept in time order
+    (those at the same time in the order given). Module and face indices are checked against the robot
+    when it is simulated."""
+
+    commands: tuple
+    base: object = None
+    kind = "schedule"
+
+    def __post_init__(self):
+        commands = tuple(self.commands)
+        for c in commands:
+            if not isinstance(c, Command):
+                raise TypeError(f"commands must be neubot.Command objects, got {type(c).__name__}")
+        if self.base is not None and getattr(self.base, "kind", None) not in ("sine", "cpg", "rotation"):
+            raise ValueError(f"base must be a Sine-, Cpg- or RotationController or None, got {self.base!r}")
+        object.__setattr__(self, "commands", tuple(sorted(commands, key=lambda c: c.t)))
+
+    def to_dict(self) -> dict:
+        return {
+            "kind": self.kind,
+            "commands": [asdict(c) for c in self.commands],
+            "base": None if self.base is None else self.base.to_dict(),
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict) -> ScheduleController:
+        return cls(tuple(Command(**c) for c in d["commands"]), controller_from_dict(d.get("base")))
+
+    def to_spec(self, n_actuated: int, settings):
+        spec = self.base.to_spec(n_actuated, settings) if self.base is not None else _core.ControllerSpec()
+        spec.base, spec.kind = spec.kind, "schedule"
+        spec.commands = [c.to_core() for c in self.commands]
+        return spec
+
+
+_KINDS = {
+    "sine": SineController,
+    "cpg": CpgController,
+    "rotation": RotationController,
+    "jet": JetController,
+    "schedule": ScheduleController,
+}
 
 
 def controller_from_dict(d: dict | None):

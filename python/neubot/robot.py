@@ -19,6 +19,7 @@ from ._io import read_text, write_text_atomic
 from ._types import is_real
 from .controllers import controller_from_dict
 from .formats.robot_json import check_robot_dict
+from .polarity import NAMES, polarity_code
 from .spreading import check_links
 
 DEFAULT_SIDE = 0.1  # thesis: a cube module smaller than 1 dm^3
@@ -71,6 +72,9 @@ class Robot:
     joints: list = field(default_factory=list)
     controller: object = None
     links: list = field(default_factory=list)  # oscillator couplings (pairs of actuated-joint indices)
+    # Magnet ring polarities at the start, {(module, face): (inner, outer)} as codes (neubot.polarity);
+    # faces not listed attract (they matter only with Settings.magnets, and for undocking).
+    polarity: dict = field(default_factory=dict)
 
     # --- building ------------------------------------------------------------------------------------
     def add_module(
@@ -150,6 +154,26 @@ class Robot:
             raise
         return child
 
+    def set_polarity(self, module: int, face: int, inner: str = "attract", outer: str = "attract") -> None:
+        """Set the polarity of the inner and outer magnet rings of a face at the start of a run
+        ("attract", "neutral" or "repel"; ch. 3.1.2). Controllers may change it during the run."""
+        self._check_module(module, "module")
+        self._check_face(module, face)
+        where = f"module {module}, face {face}"
+        codes = (polarity_code(inner, f"{where}: inner ring"), polarity_code(outer, f"{where}: outer ring"))
+        key = (int(module), int(face))
+        if codes == (1, 1):
+            self.polarity.pop(key, None)
+        else:
+            self.polarity[key] = codes
+
+    def polarity_of(self, module: int) -> list[int]:
+        """The 12 ring codes of a module, [face * 2 + ring] (ring 0 inner, 1 outer), as the core takes them."""
+        codes = [1] * 12
+        for f in range(6):
+            codes[2 * f : 2 * f + 2] = self.polarity.get((module, f), (1, 1))
+        return codes
+
     def with_controller(self, controller) -> Robot:
         """A copy of this robot driven by `controller`."""
         r = self.copy()
@@ -222,6 +246,11 @@ class Robot:
         for k, j in enumerate(self.joints):
             self._check_faces_meet(k, j)
         check_links(len(self.actuated_joints), self.links)
+        for (m, f), codes in self.polarity.items():
+            self._check_module(m, "polarity: module")
+            self._check_face(m, f)
+            if len(codes) != 2 or any(c not in NAMES for c in codes):
+                raise ValueError(f"module {m}, face {f}: polarity codes must be 1, 0 or -1, got {codes!r}")
         if not allow_overlap:
             pairs = self.overlaps(settings)
             if pairs:
@@ -252,7 +281,7 @@ class Robot:
 
     # --- files ---------------------------------------------------------------------------------------
     def to_dict(self) -> dict:
-        return {
+        d = {
             "format": "neubot-robot",
             "version": 1,
             "modules": [_plain(asdict(m)) for m in self.modules],
@@ -260,6 +289,9 @@ class Robot:
             "controller": None if self.controller is None else self.controller.to_dict(),
             "links": [list(l) for l in self.links],
         }
+        if self.polarity:  # only when set: robots without magnets keep their JSON (and hash)
+            d["polarity"] = [[m, f, NAMES[i], NAMES[o]] for (m, f), (i, o) in sorted(self.polarity.items())]
+        return d
 
     @classmethod
     def from_dict(cls, d: dict, name: str = "<dict>") -> Robot:
@@ -271,6 +303,8 @@ class Robot:
             r.joints = [Joint(**j) for j in d["joints"]]
             r.controller = controller_from_dict(d.get("controller"))
             r.links = [tuple(l) for l in d.get("links", [])]
+            for m, f, inner, outer in d.get("polarity", []):
+                r.set_polarity(m, f, inner, outer)
         except (TypeError, KeyError, ValueError) as e:
             raise ValueError(f"{name}: {e}") from None
         return r

@@ -49,7 +49,7 @@ class Settings:
     c_d: float = _physics("c_d", "c_D", "dimensionless translational drag coefficient")
     c_t: float = _physics("c_t", "c_T", "dimensionless rotational drag coefficient")
     # Contact between modules
-    p_magnet: float = _f(9.0, "p_magnet", "maximum force of a magnet [N]")
+    p_magnet: float = _physics("p_magnet", "p_magnet", "force of a magnet ring pair at touching distance [N]")
     module_mu: float = _physics("module_mu", "Neubot_MU", "friction coefficient of the module")
     module_bounce: float = _physics("module_bounce", "Neubot_EPSN", "bounce constant")
     module_cfm: float = _physics("module_cfm", "Neubot_CFM", "CFM of module contacts")
@@ -85,6 +85,14 @@ class Settings:
         "box_ratio", None, "cross-section of each of the three collision boxes / side (ch. 6.2)"
     )
     shape: str = _f("", "shape", "Wavefront .obj file for the collision shape; empty: three boxes")
+    # Reconfiguration (ch. 3.1, 6.4): magnets, docking, jets, ballast (docs/physics.md, "Magnets")
+    magnets: bool = _physics("magnets", None, "magnetic faces and docking during the run; off in Part II")
+    magnet_depth: float = _physics("magnet_depth", None, "ring centres behind their face [m]; d_0 = 2 depth")
+    magnet_range: float = _physics("magnet_range", None, "radius of a ring's sphere of action [m]")
+    dock_distance: float = _physics("dock_distance", None, "face centres closer than this dock [m]")
+    dock_angle: float = _physics("dock_angle", None, "face normals opposite within this angle dock [rad]")
+    jet_max_thrust: float = _physics("jet_max_thrust", None, "maximum thrust of one of the eight jets [N]")
+    ballast: float = _physics("ballast", None, "centre of mass below the centre [m]: keeps a module upright")
 
     def __post_init__(self):
         self.validate()
@@ -116,7 +124,7 @@ class Settings:
             raise ValueError(
                 f"Settings.type_osc must be 2 (oscillators) or 3 (continuous rotation), got {self.type_osc!r}"
             )
-        for name in ("p_magnet", "rot_vel"):
+        for name in ("rot_vel",):
             if not (math.isfinite(getattr(self, name)) and getattr(self, name) >= 0):
                 raise ValueError(f"Settings.{name} must be a finite number >= 0, got {getattr(self, name)!r}")
         _core.check_physics(self.physics_spec())

@@ -47,6 +47,7 @@ def episode_spec(robot, settings=None, duration=30.0, sample_every=1.0):
         ms.side = m.side
         ms.mass = m.mass if m.mass is not None else settings.mass_for(m.side)
         ms.external_force, ms.external_torque = m.external_force, m.external_torque
+        ms.polarity = robot.polarity_of(len(modules))
         modules.append(ms)
     rs.modules = modules
     joints = []
@@ -85,7 +86,9 @@ def _trajectory(result, robot, settings) -> Trajectory:
     return Trajectory(
         **{name: getattr(result, name) for name in ARRAYS},
         sensors={name: getattr(result, name) for name in SENSORS},
-        events=tuple(Event(e.t, e.kind, e.joint, e.detail) for e in result.events),
+        events=tuple(
+            Event(e.t, e.kind, e.joint, e.detail, tuple(e.modules), tuple(e.faces), e.offset) for e in result.events
+        ),
         status=result.status,
         steps=result.steps,
         robot=robot,

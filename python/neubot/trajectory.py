@@ -20,10 +20,18 @@ ARRAYS = tuple(name for name in _core.EpisodeResult.arrays if name not in SENSOR
 
 
 class Event(NamedTuple):
+    """Something that happened during an episode. For "dock", "undock" and "joint_broken": `joint` is the
+    joint's index (docks number theirs after the robot's joints, in order), `modules` and `faces` the two
+    modules (parent, child) and their faces; a dock's `offset` is the child's turn about the parent
+    face's normal [rad], as Robot.attach(offset=) takes it."""
+
     t: float  # simulated time [s]
-    kind: str  # "joint_broken", "nan", "unstable", "ode_error"
+    kind: str  # "dock", "undock", "joint_broken", "nan", "unstable", "ode_error"
     joint: int  # joint index, or -1
     detail: str
+    modules: tuple = (-1, -1)
+    faces: tuple = (-1, -1)
+    offset: float = 0.0
 
 
 @dataclass(eq=False)
@@ -33,7 +41,10 @@ class Trajectory:
     t (S,), com (S, 3) mass-weighted centre, positions (S, M, 3), quaternions (S, M, 4) as (w, x, y, z),
     joint_angles (S, J) hinge angle since placement [rad] (0 for rigid joints, NaN once broken),
     setpoints (S, J) the controller's target per joint, sensors {"depth": (S, M)} pressure sensors [m],
-    neural (S, K) the controller's signals: for a CPG, each oscillator's output x(M_l) - x(M_r).
+    neural (S, K) the controller's signals: for a CPG, each oscillator's output x(M_l) - x(M_r);
+    thrust (S, M, 8) each jet's thrust [N], polarity (S, M, 12) each face's ring polarities
+    [face * 2 + ring] (1 attract, 0 neutral, -1 repel). J counts the robot's joints; joints made by
+    docking are in `events` (see Event).
     status: "ok", or why the episode ended early: "nan", "unstable" (thesis 11.3), "stacked" (modules
     overlapping at placement, nothing simulated), "ode_error" (ODE itself reported an error: a last
     resort, see docs/physics.md). Fitness functions give such episodes 0, and robot genomes rank them last.
@@ -47,6 +58,8 @@ class Trajectory:
     setpoints: np.ndarray
     sensors: dict
     neural: np.ndarray
+    thrust: np.ndarray
+    polarity: np.ndarray
     events: tuple
     status: str
     steps: int = 0
@@ -111,9 +124,9 @@ class Trajectory:
         with np.load(path, allow_pickle=False) as z:
             meta = json.loads(str(z["meta"]))
             return cls(
-                **{k: z[k] for k in ARRAYS},
+                **{k: z[k] if k in z.files else _missing(k, z) for k in ARRAYS},
                 sensors={k[len("sensor_") :]: z[k] for k in z.files if k.startswith("sensor_")},
-                events=tuple(Event(**json.loads(e)) for e in z["events"]),
+                events=tuple(_event(json.loads(e)) for e in z["events"]),
                 status=meta["status"],
                 steps=meta["steps"],
                 robot=None if meta["robot"] is None else Robot.from_dict(meta["robot"], str(path)),
@@ -142,3 +155,17 @@ class Trajectory:
         from .viz import save_video
 
         return save_video(self, path, fps=fps, **options)
+
+
+def _event(d: dict) -> Event:
+    for k in ("modules", "faces"):
+        if k in d:
+            d[k] = tuple(d[k])
+    return Event(**d)
+
+
+def _missing(name: str, z) -> np.ndarray:
+    """An array that files written before it existed lack (jets and polarity): none fired, all attract."""
+    samples, modules = z["positions"].shape[:2]
+    width = {"thrust": 8, "polarity": 12}[name]
+    return np.full((samples, modules, width), 0.0 if name == "thrust" else 1.0)

@@ -5,6 +5,7 @@
 
 #include "neubot/spec.hpp"
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -16,11 +17,20 @@ struct ControllerInput {
     const std::vector<double>* angles;  // current angle of each actuated joint [rad]
 };
 
+// What a controller commands besides joint setpoints (ch. 3.1: jets and magnet polarity), per module.
+// The World keeps it from step to step: a command holds until changed.
+struct Actuators {
+    std::vector<std::array<double, kJets>> thrust;  // [N]; the World clamps each to [0, jet_max_thrust]
+    std::vector<FacePolarity> polarity;             // kAttract, kNeutral, kRepel per ring (magnets.hpp)
+};
+
 class Controller {
 public:
     virtual ~Controller() = default;
     // Writes the setpoint of each actuated joint [rad] into out (already sized).
     virtual void setpoints(const ControllerInput& in, std::vector<double>& out) = 0;
+    // Sets jets and polarities for the coming step (after setpoints()); most controllers leave them.
+    virtual void actuate(const ControllerInput& /*in*/, Actuators& /*out*/) {}
     // Internal signals worth recording (e.g. neural activity): how many, and their current values.
     virtual int signal_count() const { return 0; }
     virtual void signals(double* /*out*/) const {}

@@ -101,7 +101,13 @@ def _controller(c, path: str) -> None:
         if name == "kind":
             continue
         kind, where = str(fields[name].type), f"{path}.{name}"
-        if name == "couplings":
+        if name == "base":  # a schedule's joint controller
+            if v is not None:
+                _controller(v, where)
+        elif name == "commands":
+            for k, row in enumerate(_list(v, where)):
+                _command(row, f"{where}[{k}]")
+        elif name == "couplings":
             for k, row in enumerate(_list(v, where)):
                 _need(
                     isinstance(row, list)
@@ -128,13 +134,33 @@ def _controller(c, path: str) -> None:
             _need(is_finite_real(v), where, "a finite number", v)
 
 
+def _command(c, path: str) -> None:
+    from ..controllers import Command
+
+    fields = {f.name: str(f.type) for f in dataclasses.fields(Command)}
+    _object(c, path, required=("t", "kind", "module"), optional=fields)
+    for name, v in c.items():
+        kind = fields[name]
+        if kind == "str":
+            _need(isinstance(v, str), f"{path}.{name}", "a string", v)
+        elif kind.startswith("int"):
+            _need(_fits(v) or (v is None and "None" in kind), f"{path}.{name}", "an integer", v)
+        else:
+            _need(is_finite_real(v), f"{path}.{name}", "a finite number", v)
+
+
 def check_robot_dict(d, name: str) -> None:
     """Raise ValueError("NAME: field ...") for a field of the wrong type."""
     try:
         _need(isinstance(d, dict), "the top level", "an object", type(d).__name__)
         if d.get("format") != "neubot-robot":
             raise _Bad('not a neubot robot (no "format": "neubot-robot")')
-        _object(d, "the robot", required=("format", "modules", "joints"), optional=("version", "controller", "links"))
+        _object(
+            d,
+            "the robot",
+            required=("format", "modules", "joints"),
+            optional=("version", "controller", "links", "polarity"),
+        )
         for k, m in enumerate(_list(d["modules"], "modules")):
             _module(m, f"modules[{k}]")
         for k, j in enumerate(_list(d["joints"], "joints")):
@@ -147,6 +173,17 @@ def check_robot_dict(d, name: str) -> None:
                 f"links[{k}]",
                 "a pair of oscillator indices",
                 link,
+            )
+        for k, row in enumerate(_list(d.get("polarity", []), "polarity")):
+            _need(
+                isinstance(row, list)
+                and len(row) == 4
+                and _fits(row[0])
+                and _fits(row[1])
+                and all(isinstance(x, str) for x in row[2:]),
+                f"polarity[{k}]",
+                '[module, face, inner, outer] (two integers, two of "attract", "neutral", "repel")',
+                row,
             )
     except _Bad as e:
         raise ValueError(f"{name}: {e}") from None

@@ -1,0 +1,20 @@
+// Constant thrust on the eight jets of every module (nb.JetController): the simplest way to make lone
+// modules swim (ch. 3.1.2). Joints, if any, hold their placement angle.
+#pragma once
+
+#include "neubot/controllers/controller.hpp"
+
+namespace neubot {
+
+class JetController final : public Controller {
+public:
+    // Throws std::invalid_argument unless `thrust` holds kJets finite values >= 0 [N].
+    explicit JetController(const std::vector<double>& thrust);
+    void setpoints(const ControllerInput&, std::vector<double>& out) override;
+    void actuate(const ControllerInput&, Actuators& out) override;
+
+private:
+    std::array<double, kJets> thrust_{};
+};
+
+}  // namespace neubot

@@ -1,0 +1,26 @@
+// Time-stamped commands run in C++ (nb.ScheduleController): jet thrusts, face polarities and releases
+// (spec.hpp's Command), each applied at the step nearest its time and held until changed; the joints are
+// driven meanwhile by the controller of kind `base` (a CPG that swims while the tail lets go).
+#pragma once
+
+#include "neubot/controllers/controller.hpp"
+
+namespace neubot {
+
+class ScheduleController final : public Controller {
+public:
+    // Throws std::invalid_argument for a base that is not a joint controller or unsorted commands.
+    // Module, face and jet indices are checked against the robot by check_spec.
+    ScheduleController(const ControllerSpec& spec, int n_actuated);
+    void setpoints(const ControllerInput& in, std::vector<double>& out) override { base_->setpoints(in, out); }
+    void actuate(const ControllerInput& in, Actuators& out) override;
+    int signal_count() const override { return base_->signal_count(); }
+    void signals(double* out) const override { base_->signals(out); }
+
+private:
+    std::vector<Command> commands_;
+    std::size_t next_ = 0;
+    std::unique_ptr<Controller> base_;
+};
+
+}  // namespace neubot
