@@ -99,6 +99,19 @@ void bind_physics(py::module_& m) {
         .def_readwrite("inner", &Command::inner)
         .def_readwrite("outer", &Command::outer);
 
+    py::class_<HomingSpec>(m, "HomingSpec")
+        .def(py::init<>())
+        .def_readwrite("target", &HomingSpec::target)
+        .def_readwrite("position", &HomingSpec::position)
+        .def_readwrite("yaw", &HomingSpec::yaw)
+        .def_readwrite("target_faces", &HomingSpec::target_faces)
+        .def_readwrite("range", &HomingSpec::range)
+        .def_readwrite("start", &HomingSpec::start)
+        .def_readwrite("kp", &HomingSpec::kp)
+        .def_readwrite("kd", &HomingSpec::kd)
+        .def_readwrite("kp_yaw", &HomingSpec::kp_yaw)
+        .def_readwrite("kd_yaw", &HomingSpec::kd_yaw);
+
     py::class_<ControllerSpec>(m, "ControllerSpec")
         .def(py::init<>())
         .def_readwrite("kind", &ControllerSpec::kind)
@@ -107,7 +120,11 @@ void bind_physics(py::module_& m) {
         .def_readwrite("rotation", &ControllerSpec::rotation)
         .def_readwrite("jet_thrust", &ControllerSpec::jet_thrust)
         .def_readwrite("commands", &ControllerSpec::commands)
-        .def_readwrite("base", &ControllerSpec::base);
+        .def_readwrite("base", &ControllerSpec::base)
+        .def_readwrite("homing", &ControllerSpec::homing)
+        .def_readwrite("parts", &ControllerSpec::parts)
+        .def_readwrite("part_modules", &ControllerSpec::part_modules)
+        .def_readwrite("part_actuated", &ControllerSpec::part_actuated);
 
     py::class_<MeshSpec>(m, "MeshSpec")
         .def(py::init<>())

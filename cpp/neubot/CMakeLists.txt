@@ -16,6 +16,8 @@ add_library(neubot_core STATIC
   controllers/rotation_controller.cpp
   controllers/jet_controller.cpp
   controllers/schedule_controller.cpp
+  controllers/homing_controller.cpp
+  controllers/scene_controller.cpp
   controllers/make_controller.cpp
   world.cpp
   episode.cpp

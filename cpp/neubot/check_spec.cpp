@@ -72,8 +72,8 @@ void check_module(int i, const ModuleSpec& m) {
 }
 
 // The schedule controller's commands: indices within the robot, values within the bounds.
-void check_command(std::size_t k, const Command& c, int n_modules) {
-    const std::string where = "schedule command " + std::to_string(k) + " (t = " + num(c.t) + " s): ";
+void check_command(std::size_t k, const Command& c, int n_modules, const std::string& part) {
+    const std::string where = part + "schedule command " + std::to_string(k) + " (t = " + num(c.t) + " s): ";
     if (!std::isfinite(c.t)) fail(where + "the time must be finite");
     if (c.kind != "thrust" && c.kind != "polarity" && c.kind != "release")
         fail(where + "unknown kind '" + c.kind + "' (thrust, polarity or release)");
@@ -91,6 +91,19 @@ void check_command(std::size_t k, const Command& c, int n_modules) {
     if (c.face < 0 || c.face > 5) fail(where + at + ": face " + std::to_string(c.face) + " does not exist (0 to 5)");
     if (c.kind == "polarity" && !(polarity_ok(c.inner) && polarity_ok(c.outer)))
         fail(where + at + ", face " + std::to_string(c.face) + ": polarities must be 1, 0 or -1");
+}
+
+// What only the robot can tell: the modules a schedule names, and how a scene's parts share the modules.
+void check_controller(const ControllerSpec& c, int n_modules, const std::string& part) {
+    if (c.kind == "schedule")
+        for (std::size_t k = 0; k < c.commands.size(); ++k) check_command(k, c.commands[k], n_modules, part);
+    if (c.kind != "scene") return;
+    long total = 0;
+    for (int n : c.part_modules) total += n;
+    if (total != n_modules || c.part_modules.size() != c.parts.size())
+        fail("scene: the parts hold " + std::to_string(total) + " modules, the world " + std::to_string(n_modules));
+    for (std::size_t p = 0; p < c.parts.size(); ++p)
+        check_controller(c.parts[p], c.part_modules[p], "scene part " + std::to_string(p) + ": ");
 }
 
 }  // namespace
@@ -202,9 +215,7 @@ void check_spec(const EpisodeSpec& spec) {
         if (js.parent_face < 0 || js.parent_face > 5 || js.child_face < 0 || js.child_face > 5)
             fail(where + "faces are numbered 0 to 5");
     }
-    if (robot.controller.kind == "schedule")
-        for (std::size_t k = 0; k < robot.controller.commands.size(); ++k)
-            check_command(k, robot.controller.commands[k], m);
+    check_controller(robot.controller, m, "");
     if (!robot.mesh.empty() || !robot.mesh.vertices.empty()) {
         int t;
         const std::string problem = mesh_problem(robot.mesh, &t);

@@ -99,9 +99,22 @@ struct Command {
     int inner = kAttract, outer = kAttract;
 };
 
+// A lone module steering itself on its jets (controllers/homing_controller.hpp).
+struct HomingSpec {
+    std::string target = "pose";           // "pose": to position/yaw; "face": dock its face 0 onto a free face
+    Vec3 position{0, 0, 0};                // "pose" [m]
+    double yaw = 0.0;                      // "pose": heading of its +x axis about z [rad]
+    std::vector<int> target_faces;         // "face": the faces of other modules it may dock onto (empty: any)
+    double range = 2.0;                    // "face": how far its sensor sees [m]
+    double start = 0.0;                    // [s]: idle, its magnets neutral, until then
+    double kp = 0.5, kd = 2.0;             // position gains [N/m], [N s/m]
+    double kp_yaw = 0.01, kd_yaw = 0.005;  // heading gains [N m/rad], [N m s/rad]
+};
+
 struct ControllerSpec {
     // "none" (hold 0), "sine", "cpg", "rotation"; "jet" (constant jet thrusts, joints held); "schedule"
-    // (the commands, with the joints driven by the controller of kind `base`, built from the other fields).
+    // (the commands, with the joints driven by the controller of kind `base`, built from the other fields);
+    // "homing"; "scene" (one controller per part of a scene, each on its own modules and joints).
     std::string kind = "none";
     SineSpec sine;
     CpgSpec cpg;
@@ -109,6 +122,10 @@ struct ControllerSpec {
     std::vector<double> jet_thrust;  // "jet": one thrust per jet [N], for every module
     std::vector<Command> commands;   // "schedule", sorted by time
     std::string base = "none";       // "schedule": the kind that drives the joints
+    HomingSpec homing;
+    std::vector<ControllerSpec> parts;  // "scene": in order, each on consecutive modules and joints
+    std::vector<int> part_modules;      // "scene": how many modules each part has
+    std::vector<int> part_actuated;     // "scene": and how many actuated joints
 };
 
 // A triangle mesh replacing the three boxes as collision shape (ch. 6.2), in module units

@@ -285,7 +285,7 @@ void World::step() {
     const PhysicsSettings& s = spec_.settings;
     for (std::size_t k = 0; k < n_controlled_; ++k)
         angles_[k] = joints_[motor_joint_[k]].broken ? 0.0 : motors_[k].angle();
-    const ControllerInput in{t_, dt, &angles_};
+    const ControllerInput in{t_, dt, &angles_, &modules_, &actuators_.polarity, 0};
     controller_->setpoints(in, setpoints_);
     controller_->actuate(in, actuators_);
     undock_repelling_joints();

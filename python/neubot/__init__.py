@@ -5,8 +5,17 @@ The pipeline: a Robot (plain data) -> simulate() (one C++ call) -> Trajectory (N
 """
 
 from . import fitness, structures
-from .controllers import Command, CpgController, JetController, RotationController, ScheduleController, SineController
+from .controllers import (
+    Command,
+    CpgController,
+    HomingController,
+    JetController,
+    RotationController,
+    ScheduleController,
+    SineController,
+)
 from .robot import Joint, Module, Robot
+from .scene import Scene
 from .settings import Settings
 from .simulation import simulate, simulate_many
 from .trajectory import Event, Trajectory
@@ -17,11 +26,13 @@ __all__ = [
     "Command",
     "CpgController",
     "Event",
+    "HomingController",
     "JetController",
     "Joint",
     "Module",
     "Robot",
     "RotationController",
+    "Scene",
     "ScheduleController",
     "Settings",
     "SineController",

@@ -345,12 +345,106 @@ class ScheduleController:
         return spec
 
 
+def _real(name, v, lo=-math.inf):
+    if not (isinstance(v, (int, float, np.floating, np.integer)) and math.isfinite(v) and v >= lo):
+        raise ValueError(f"{name} must be a finite number{f' >= {lo:g}' if lo > -math.inf else ''}, got {v!r}")
+    return float(v)
+
+
+@dataclass(frozen=True)
+class HomingController:
+    """A lone module steering itself on its jets, in C++ (cpp/neubot/controllers/homing_controller.hpp).
+
+    target "pose": to `position` [m] with its +x axis at `yaw` [rad]. target "face": docks its face 0
+    onto the nearest free face of another module within `range` [m] whose magnets attract (and which is
+    horizontal and, if `faces` is given, one of those faces). Until `start` [s] it idles with its magnets
+    neutral; then its faces 0 and 1 attract and the others are neutral (end-to-end docking); once docked it
+    stops its jets. Gains: kp [N/m], kd [N s/m] on the position, kp_yaw [N m/rad], kd_yaw [N m s/rad] on
+    the heading. Every module of the robot it drives is steered alike (give each lone module its own).
+    """
+
+    target: str = "face"
+    position: tuple = (0.0, 0.0, 0.0)
+    yaw: float = 0.0
+    faces: tuple = ()
+    range: float = 2.0
+    start: float = 0.0
+    kp: float = _core.HomingSpec().kp
+    kd: float = _core.HomingSpec().kd
+    kp_yaw: float = _core.HomingSpec().kp_yaw
+    kd_yaw: float = _core.HomingSpec().kd_yaw
+    kind = "homing"
+
+    def __post_init__(self):
+        if self.target not in ("pose", "face"):
+            raise ValueError(f"target must be 'pose' or 'face', got {self.target!r}")
+        pos = tuple(self.position)
+        if len(pos) != 3:
+            raise ValueError(f"position must be 3 numbers [m], got {self.position!r}")
+        object.__setattr__(self, "position", tuple(_real("position", v) for v in pos))
+        faces = tuple(self.faces)
+        if any(not isinstance(f, (int, np.integer)) or not 0 <= f <= 5 for f in faces):
+            raise ValueError(f"faces must be face numbers 0 to 5 (Fig. 11.2), got {self.faces!r}")
+        object.__setattr__(self, "faces", tuple(int(f) for f in faces))
+        object.__setattr__(self, "yaw", _real("yaw", self.yaw))
+        for name in ("range", "start", "kp", "kd", "kp_yaw", "kd_yaw"):
+            object.__setattr__(self, name, _real(name, getattr(self, name), 0.0))
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        return {"kind": self.kind, **{k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}}
+
+    def to_spec(self, n_actuated: int, settings):
+        spec = _core.ControllerSpec()
+        spec.kind = "homing"
+        h = _core.HomingSpec()
+        h.target, h.position, h.yaw, h.target_faces = self.target, list(self.position), self.yaw, list(self.faces)
+        h.range, h.start = self.range, self.start
+        h.kp, h.kd, h.kp_yaw, h.kd_yaw = self.kp, self.kd, self.kp_yaw, self.kd_yaw
+        spec.homing = h
+        return spec
+
+
+@dataclass(frozen=True)
+class SceneControllers:
+    """The controllers of a Scene's parts (None: hold), each on its own consecutive modules and actuated
+    joints, as nb.Scene builds it; run in C++ as one controller."""
+
+    parts: tuple
+    modules: tuple  # modules per part
+    actuated: tuple  # actuated joints per part
+    kind = "scene"
+
+    def to_dict(self) -> dict:
+        return {
+            "kind": self.kind,
+            "parts": [None if c is None else c.to_dict() for c in self.parts],
+            "modules": list(self.modules),
+            "actuated": list(self.actuated),
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict) -> SceneControllers:
+        return cls(tuple(controller_from_dict(c) for c in d["parts"]), tuple(d["modules"]), tuple(d["actuated"]))
+
+    def to_spec(self, n_actuated: int, settings):
+        spec = _core.ControllerSpec()
+        spec.kind = "scene"
+        spec.parts = [
+            _core.ControllerSpec() if c is None else c.to_spec(n, settings) for c, n in zip(self.parts, self.actuated)
+        ]
+        spec.part_modules, spec.part_actuated = list(self.modules), list(self.actuated)
+        return spec
+
+
 _KINDS = {
     "sine": SineController,
     "cpg": CpgController,
     "rotation": RotationController,
     "jet": JetController,
     "schedule": ScheduleController,
+    "homing": HomingController,
+    "scene": SceneControllers,
 }
 
 

@@ -70,6 +70,11 @@ def episode_spec(robot, settings=None, duration=30.0, sample_every=1.0):
     return spec
 
 
+def _as_robot(robot):
+    """A Scene (or anything with to_robot) runs as the one robot it stands for."""
+    return robot.to_robot() if hasattr(robot, "to_robot") else robot
+
+
 def _check_robot(robot, settings):
     robot.validate(settings, allow_overlap=True)  # overlap is data ("stacked"), not an error
     if settings.seabed:
@@ -97,11 +102,12 @@ def _trajectory(result, robot, settings) -> Trajectory:
 
 
 def simulate(robot, settings=None, duration: float = 30.0, sample_every: float = 1.0) -> Trajectory:
-    """Simulate `robot` for `duration` seconds, sampling every `sample_every` seconds (one C++ call).
+    """Simulate `robot` (or a Scene) for `duration` seconds, sampling every `sample_every` seconds (one C++ call).
 
     Values outside the bounds of docs/physics.md raise ValueError naming the field; Ctrl-C stops the
     episode and raises KeyboardInterrupt."""
     settings = settings if settings is not None else Settings()
+    robot = _as_robot(robot)
     _check_robot(robot, settings)
     return _trajectory(_core.run_episode(episode_spec(robot, settings, duration, sample_every)), robot, settings)
 
@@ -112,7 +118,7 @@ def simulate_many(
     """Simulate independent robots on `threads` C++ threads (default: all cores). Results in input order,
     bit-identical to simulate() on each."""
     settings = settings if settings is not None else Settings()
-    robots = list(robots)
+    robots = [_as_robot(r) for r in robots]
     for k, r in enumerate(robots):
         try:
             _check_robot(r, settings)

@@ -20,7 +20,7 @@ _MODULE_VECTORS = {
 }
 _JOINT_INTS = ("parent", "parent_face", "child", "child_face")
 # Controller fields that hold integers or integer tuples (the rest of a tuple field holds reals).
-_INT_TUPLES = {"motoneurons", "directions"}
+_INT_TUPLES = {"motoneurons", "directions", "faces"}
 _COUPLING = ("int", "int", "int", "int", "real")  # (from_osc, source, to_osc, target, weight)
 _INT_RANGES = {"seed": (0, 2**64)}  # [lo, hi); every other integer is a C++ int (indices, counts, flags)
 _INT32 = (-(2**31), 2**31)
@@ -104,6 +104,14 @@ def _controller(c, path: str) -> None:
         if name == "base":  # a schedule's joint controller
             if v is not None:
                 _controller(v, where)
+        elif name == "parts":  # a scene's controllers
+            for k, c in enumerate(_list(v, where)):
+                if c is not None:
+                    _controller(c, f"{where}[{k}]")
+        elif name in ("modules", "actuated"):
+            _need(all(_fits(x) for x in _list(v, where)), where, "a list of integers", v)
+        elif name in ("target",):
+            _need(isinstance(v, str), where, "a string", v)
         elif name == "commands":
             for k, row in enumerate(_list(v, where)):
                 _command(row, f"{where}[{k}]")

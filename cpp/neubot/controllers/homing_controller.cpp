@@ -1,0 +1,102 @@
+#include "neubot/controllers/homing_controller.hpp"
+
+#include "neubot/magnets.hpp"
+#include "neubot/module.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace neubot {
+namespace {
+
+double wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
+
+// Thrusts for a wanted force (module frame) and yaw moment, from the layout of propulsion.hpp.
+std::array<double, kJets> allocate(const Eigen::Vector3d& f, double moment, double side) {
+    std::array<double, kJets> t{};
+    const double m = moment / (0.5 * side);  // the moment in units of thrust at the jets' lever
+    const double p = 0.5 * (f.x() + m), q = 0.5 * (f.x() - m);
+    (p > 0 ? t[1] : t[3]) = std::abs(p);  // jets 1 (+x, +yaw) and 3 (-x, -yaw)
+    (q > 0 ? t[0] : t[2]) = std::abs(q);  // jets 0 (+x, -yaw) and 2 (-x, +yaw)
+    (f.y() > 0 ? t[4] : t[5]) = std::abs(f.y());
+    (f.z() > 0 ? t[6] : t[7]) = std::abs(f.z());
+    return t;
+}
+
+}  // namespace
+
+HomingController::HomingController(const HomingSpec& spec) : spec_(spec) {
+    if (spec_.target != "pose" && spec_.target != "face")
+        throw std::invalid_argument("homing: target must be 'pose' or 'face', not '" + spec_.target + "'");
+    for (int f : spec_.target_faces) {
+        if (f < 0 || f > 5) throw std::invalid_argument("homing: target face " + std::to_string(f) + " does not exist");
+        allowed_[f] = true;
+    }
+    if (spec_.target_faces.empty()) allowed_.fill(true);
+    for (double x : {spec_.kp, spec_.kd, spec_.kp_yaw, spec_.kd_yaw, spec_.range, spec_.start, spec_.yaw})
+        if (!std::isfinite(x)) throw std::invalid_argument("homing: gains, range, start and yaw must be finite");
+    for (double x : spec_.position)
+        if (!std::isfinite(x)) throw std::invalid_argument("homing: the target position must be finite");
+}
+
+void HomingController::setpoints(const ControllerInput&, std::vector<double>& out) {
+    for (double& x : out) x = 0.0;
+}
+
+void HomingController::actuate(const ControllerInput& in, Actuators& out) {
+    const auto& modules = *in.modules;
+    for (std::size_t k = 0; k < out.thrust.size(); ++k) {
+        const int self = in.first_module + static_cast<int>(k);
+        const Module& me = *modules[self];
+        out.thrust[k].fill(0.0);
+        out.polarity[k].fill(in.t < spec_.start ? kNeutral : kAttract);
+        if (in.t < spec_.start) continue;
+        for (int f = 2; f < 6; ++f) out.polarity[k][f * kRings] = out.polarity[k][f * kRings + 1] = kNeutral;
+        if (me.covered()[0]) continue;  // docked: part of the structure now
+
+        const BodyState s = me.state();
+        Eigen::Vector3d goal = Eigen::Vector3d(spec_.position[0], spec_.position[1], spec_.position[2]);
+        double heading = spec_.yaw;
+        if (spec_.target == "face") {
+            // The sensor: the nearest suitable free face of another module within range.
+            double best = spec_.range;
+            int found = -1;
+            Eigen::Vector3d centre, normal;
+            for (int j = 0; j < static_cast<int>(modules.size()); ++j) {
+                if (j == self) continue;
+                const Module& other = *modules[j];
+                for (int f = 0; f < 6; ++f) {
+                    if (!allowed_[f] || other.covered()[f]) continue;
+                    if (face_pair_sign(out.polarity[k], 0, (*in.polarity)[j], f) <= 0) continue;
+                    const Eigen::Vector3d n = other.face_normal_world(f);
+                    if (std::abs(n.z()) > 0.5) continue;  // an upright module cannot present face 0 to it
+                    const Eigen::Vector3d c = other.face_centre_world(f);
+                    const double d = (c - s.x).norm();
+                    if (d < best) {
+                        best = d;
+                        found = j;
+                        centre = c;
+                        normal = Eigen::Vector3d(n.x(), n.y(), 0).normalized();
+                    }
+                }
+            }
+            if (found < 0) continue;                                           // nothing in sight: wait
+            const Eigen::Vector3d docked = centre + 0.5 * me.side() * normal;  // its centre once docked
+            heading = std::atan2(-normal.y(), -normal.x());
+            const Eigen::Vector3d off = s.x - docked;
+            const Eigen::Vector3d lateral = off - off.dot(normal) * normal;
+            const double yaw_error = std::abs(wrap(heading - std::atan2(s.R(1, 0), s.R(0, 0))));
+            const double standoff = 3.0 * lateral.norm() + 2.0 * me.side() * yaw_error;
+            goal = docked + standoff * normal;
+        }
+        const Eigen::Vector3d force_world = spec_.kp * (goal - s.x) - spec_.kd * s.v;
+        const double yaw = std::atan2(s.R(1, 0), s.R(0, 0));
+        const double moment = spec_.kp_yaw * wrap(heading - yaw) - spec_.kd_yaw * s.w.z();
+        const double c = std::cos(yaw), sn = std::sin(yaw);
+        const Eigen::Vector3d force_body(c * force_world.x() + sn * force_world.y(),
+                                         -sn * force_world.x() + c * force_world.y(), force_world.z());
+        out.thrust[k] = allocate(force_body, moment, me.side());
+    }
+}
+
+}  // namespace neubot

@@ -1,0 +1,73 @@
+#include "neubot/controllers/scene_controller.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace neubot {
+
+SceneController::SceneController(const ControllerSpec& spec, int n_actuated) {
+    if (spec.part_modules.size() != spec.parts.size() || spec.part_actuated.size() != spec.parts.size())
+        throw std::invalid_argument("scene: one module count and one joint count per part");
+    int module = 0, joint = 0;
+    for (std::size_t p = 0; p < spec.parts.size(); ++p) {
+        if (spec.parts[p].kind == "scene") throw std::invalid_argument("scene: a part cannot be a scene");
+        if (spec.part_modules[p] < 1 || spec.part_actuated[p] < 0)
+            throw std::invalid_argument("scene: part " + std::to_string(p) + " has no module");
+        Part part;
+        part.controller = make_controller(spec.parts[p], spec.part_actuated[p]);
+        part.first_module = module;
+        part.n_modules = spec.part_modules[p];
+        part.first_joint = joint;
+        part.n_joints = spec.part_actuated[p];
+        part.angles.assign(part.n_joints, 0.0);
+        part.setpoints.assign(part.n_joints, 0.0);
+        part.actuators.thrust.assign(part.n_modules, {});
+        part.actuators.polarity.assign(part.n_modules, kAllAttract);
+        module += part.n_modules;
+        joint += part.n_joints;
+        parts_.push_back(std::move(part));
+    }
+    if (joint != n_actuated)
+        throw std::invalid_argument("scene: the parts have " + std::to_string(joint) + " actuated joints, the world " +
+                                    std::to_string(n_actuated));
+}
+
+void SceneController::setpoints(const ControllerInput& in, std::vector<double>& out) {
+    for (Part& p : parts_) {
+        std::copy_n(in.angles->begin() + p.first_joint, p.n_joints, p.angles.begin());
+        ControllerInput local = in;
+        local.angles = &p.angles;
+        local.first_module = in.first_module + p.first_module;
+        p.controller->setpoints(local, p.setpoints);
+        std::copy(p.setpoints.begin(), p.setpoints.end(), out.begin() + p.first_joint);
+    }
+}
+
+void SceneController::actuate(const ControllerInput& in, Actuators& out) {
+    for (Part& p : parts_) {
+        std::copy_n(out.thrust.begin() + p.first_module, p.n_modules, p.actuators.thrust.begin());
+        std::copy_n(out.polarity.begin() + p.first_module, p.n_modules, p.actuators.polarity.begin());
+        ControllerInput local = in;
+        local.angles = &p.angles;
+        local.first_module = in.first_module + p.first_module;
+        p.controller->actuate(local, p.actuators);
+        std::copy(p.actuators.thrust.begin(), p.actuators.thrust.end(), out.thrust.begin() + p.first_module);
+        std::copy(p.actuators.polarity.begin(), p.actuators.polarity.end(), out.polarity.begin() + p.first_module);
+    }
+}
+
+int SceneController::signal_count() const {
+    int n = 0;
+    for (const Part& p : parts_) n += p.controller->signal_count();
+    return n;
+}
+
+void SceneController::signals(double* out) const {
+    for (const Part& p : parts_) {
+        p.controller->signals(out);
+        out += p.controller->signal_count();
+    }
+}
+
+}  // namespace neubot

@@ -1,0 +1,29 @@
+// The controllers of a scene (nb.Scene): one per part (a robot or a lone module), each seeing only its
+// own modules' jets and polarities and its own actuated joints, in the order the parts were given.
+#pragma once
+
+#include "neubot/controllers/controller.hpp"
+
+namespace neubot {
+
+class SceneController final : public Controller {
+public:
+    // Throws std::invalid_argument when the parts' joint counts do not add up to n_actuated; their
+    // module counts are checked against the robot by check_spec.
+    SceneController(const ControllerSpec& spec, int n_actuated);
+    void setpoints(const ControllerInput& in, std::vector<double>& out) override;
+    void actuate(const ControllerInput& in, Actuators& out) override;
+    int signal_count() const override;
+    void signals(double* out) const override;
+
+private:
+    struct Part {
+        std::unique_ptr<Controller> controller;
+        int first_module, n_modules, first_joint, n_joints;
+        std::vector<double> angles, setpoints;
+        Actuators actuators;
+    };
+    std::vector<Part> parts_;
+};
+
+}  // namespace neubot
