@@ -107,6 +107,7 @@ void bind_physics(py::module_& m) {
         .def_readwrite("target_faces", &HomingSpec::target_faces)
         .def_readwrite("range", &HomingSpec::range)
         .def_readwrite("start", &HomingSpec::start)
+        .def_readwrite("offer", &HomingSpec::offer)
         .def_readwrite("kp", &HomingSpec::kp)
         .def_readwrite("kd", &HomingSpec::kd)
         .def_readwrite("kp_yaw", &HomingSpec::kp_yaw)

@@ -107,6 +107,7 @@ struct HomingSpec {
     std::vector<int> target_faces;         // "face": the faces of other modules it may dock onto (empty: any)
     double range = 2.0;                    // "face": how far its sensor sees [m]
     double start = 0.0;                    // [s]: idle, its magnets neutral, until then
+    int offer = 1;                         // the face it makes attract once docked (-1: none)
     double kp = 0.5, kd = 2.0;             // position gains [N/m], [N s/m]
     double kp_yaw = 0.01, kd_yaw = 0.005;  // heading gains [N m/rad], [N m s/rad]
 };

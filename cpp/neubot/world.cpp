@@ -346,8 +346,8 @@ void World::break_overloaded_joints() {
         Joint& joint = joints_[j];
         if (joint.broken) continue;
         // The step of a dock latches the pair: it stops their approach (and any misalignment within the
-        // docking tolerance) at once, an impulse that is not a load on the joint.
-        if (joint.docked_at >= 0 && steps_ == joint.docked_at + 1) continue;
+        // docking tolerance) at once, an impulse through every joint of the structure that is not a load.
+        if (steps_ == last_dock_step_ + 1) continue;
         const dReal* f = joint.feedback.f1;
         const double force = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
         if (!(force > limit)) continue;  // NaN is left to the guards
@@ -399,7 +399,7 @@ void World::dock_and_apply_magnets() {
         Event e{t_, "dock", index, ""};
         e.offset = dock_offset(*modules_[c.a], c.face_a, *modules_[c.b], c.face_b);
         build_joint(index, js);
-        joints_[index].docked_at = steps_;
+        last_dock_step_ = steps_;
         e.modules = {c.a, c.b};
         e.faces = {c.face_a, c.face_b};
         events_.push_back(e);

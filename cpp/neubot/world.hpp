@@ -67,7 +67,6 @@ private:
         dJointFeedback feedback{};
         int motor = -1;       // index into motors_, or -1 for a rigid joint
         bool broken = false;  // broken or undocked: the ODE joint is gone
-        long docked_at = -1;  // the step a dock made it in (-1: from the spec)
     };
 
     void build();
@@ -118,6 +117,7 @@ private:
     double t_ = 0.0;
     long steps_ = 0;
     long guard_every_steps_ = 1;
+    long last_dock_step_ = -2;  // the step of the last dock (see break_overloaded_joints)
     std::string status_ = "ok";
     bool ode_failed_ = false;  // an ODE call threw: see release()
     std::vector<Event> events_;

@@ -357,9 +357,11 @@ class HomingController:
 
     target "pose": to `position` [m] with its +x axis at `yaw` [rad]. target "face": docks its face 0
     onto the nearest free face of another module within `range` [m] whose magnets attract (and which is
-    horizontal and, if `faces` is given, one of those faces). Until `start` [s] it idles with its magnets
-    neutral; then its faces 0 and 1 attract and the others are neutral (end-to-end docking); once docked it
-    stops its jets. Gains: kp [N/m], kd [N s/m] on the position, kp_yaw [N m/rad], kd_yaw [N m s/rad] on
+    horizontal and, if `faces` is given, one of those faces), going round that face's module if it is not
+    in front of it. Until `start` [s] it idles with its magnets neutral; then its face 0's inner ring
+    attracts and outer ring repels (two homing modules do not dock to each other) and the other faces are
+    neutral; once docked it stops its jets and its face `offer` (None: none) attracts by its inner ring:
+    the target of the next module (selective self-assembly). "pose" leaves its polarities as they are. Gains: kp [N/m], kd [N s/m] on the position, kp_yaw [N m/rad], kd_yaw [N m s/rad] on
     the heading. Every module of the robot it drives is steered alike (give each lone module its own).
     """
 
@@ -369,6 +371,7 @@ class HomingController:
     faces: tuple = ()
     range: float = 2.0
     start: float = 0.0
+    offer: int | None = 1
     kp: float = _core.HomingSpec().kp
     kd: float = _core.HomingSpec().kd
     kp_yaw: float = _core.HomingSpec().kp_yaw
@@ -387,6 +390,8 @@ class HomingController:
             raise ValueError(f"faces must be face numbers 0 to 5 (Fig. 11.2), got {self.faces!r}")
         object.__setattr__(self, "faces", tuple(int(f) for f in faces))
         object.__setattr__(self, "yaw", _real("yaw", self.yaw))
+        if self.offer is not None and self.offer not in (1, 2, 3, 4, 5):
+            raise ValueError(f"offer must be a face 1 to 5 (face 0 docks) or None, got {self.offer!r}")
         for name in ("range", "start", "kp", "kd", "kp_yaw", "kd_yaw"):
             object.__setattr__(self, name, _real(name, getattr(self, name), 0.0))
 
@@ -400,6 +405,7 @@ class HomingController:
         h = _core.HomingSpec()
         h.target, h.position, h.yaw, h.target_faces = self.target, list(self.position), self.yaw, list(self.faces)
         h.range, h.start = self.range, self.start
+        h.offer = -1 if self.offer is None else int(self.offer)
         h.kp, h.kd, h.kp_yaw, h.kd_yaw = self.kp, self.kd, self.kp_yaw, self.kd_yaw
         spec.homing = h
         return spec

@@ -3,6 +3,9 @@
 #include "neubot/magnets.hpp"
 #include "neubot/module.hpp"
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -10,6 +13,9 @@ namespace neubot {
 namespace {
 
 double wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
+
+constexpr double kFrontSector = 0.5;  // [rad] about a target face's normal: approach straight from there
+constexpr double kRoundStep = 0.8;    // [rad] how far ahead on the circle round the target it aims
 
 // Thrusts for a wanted force (module frame) and yaw moment, from the layout of propulsion.hpp.
 std::array<double, kJets> allocate(const Eigen::Vector3d& f, double moment, double side) {
@@ -33,6 +39,8 @@ HomingController::HomingController(const HomingSpec& spec) : spec_(spec) {
         allowed_[f] = true;
     }
     if (spec_.target_faces.empty()) allowed_.fill(true);
+    if (spec_.offer < -1 || spec_.offer > 5 || spec_.offer == 0)
+        throw std::invalid_argument("homing: the offered face must be 1 to 5 (face 0 docks), or -1 for none");
     for (double x : {spec_.kp, spec_.kd, spec_.kp_yaw, spec_.kd_yaw, spec_.range, spec_.start, spec_.yaw})
         if (!std::isfinite(x)) throw std::invalid_argument("homing: gains, range, start and yaw must be finite");
     for (double x : spec_.position)
@@ -49,10 +57,21 @@ void HomingController::actuate(const ControllerInput& in, Actuators& out) {
         const int self = in.first_module + static_cast<int>(k);
         const Module& me = *modules[self];
         out.thrust[k].fill(0.0);
-        out.polarity[k].fill(in.t < spec_.start ? kNeutral : kAttract);
+        const bool docking = spec_.target == "face";  // a module holding a pose keeps its polarities
+        if (docking) out.polarity[k].fill(kNeutral);
         if (in.t < spec_.start) continue;
-        for (int f = 2; f < 6; ++f) out.polarity[k][f * kRings] = out.polarity[k][f * kRings + 1] = kNeutral;
-        if (me.covered()[0]) continue;  // docked: part of the structure now
+        FacePolarity& polarity = out.polarity[k];
+        // Homing, face 0: inner attracts, outer repels; offered, a face: inner attracts, outer neutral.
+        // Against an offered face the inner rings pull (+1) and the outer pair is silent: it docks; against
+        // another homing face the pull and the push cancel: two newcomers never dock to each other.
+        if (docking) {
+            polarity[0] = kAttract;
+            polarity[1] = kRepel;
+        }
+        if (docking && me.covered()[0]) {  // docked: part of the structure now, offering a face to the next
+            if (spec_.offer >= 0) polarity[spec_.offer * kRings] = kAttract;
+            continue;
+        }
 
         const BodyState s = me.state();
         Eigen::Vector3d goal = Eigen::Vector3d(spec_.position[0], spec_.position[1], spec_.position[2]);
@@ -61,7 +80,7 @@ void HomingController::actuate(const ControllerInput& in, Actuators& out) {
             // The sensor: the nearest suitable free face of another module within range.
             double best = spec_.range;
             int found = -1;
-            Eigen::Vector3d centre, normal;
+            Eigen::Vector3d centre, normal, body;
             for (int j = 0; j < static_cast<int>(modules.size()); ++j) {
                 if (j == self) continue;
                 const Module& other = *modules[j];
@@ -76,6 +95,7 @@ void HomingController::actuate(const ControllerInput& in, Actuators& out) {
                         best = d;
                         found = j;
                         centre = c;
+                        body = other.state().x;
                         normal = Eigen::Vector3d(n.x(), n.y(), 0).normalized();
                     }
                 }
@@ -83,11 +103,23 @@ void HomingController::actuate(const ControllerInput& in, Actuators& out) {
             if (found < 0) continue;                                           // nothing in sight: wait
             const Eigen::Vector3d docked = centre + 0.5 * me.side() * normal;  // its centre once docked
             heading = std::atan2(-normal.y(), -normal.x());
-            const Eigen::Vector3d off = s.x - docked;
-            const Eigen::Vector3d lateral = off - off.dot(normal) * normal;
-            const double yaw_error = std::abs(wrap(heading - std::atan2(s.R(1, 0), s.R(0, 0))));
-            const double standoff = 3.0 * lateral.norm() + 2.0 * me.side() * yaw_error;
-            goal = docked + standoff * normal;
+            // Where it is, seen from the target's module: the angle from the face's normal.
+            const Eigen::Vector3d u(s.x.x() - body.x(), s.x.y() - body.y(), 0);
+            const double bearing = std::atan2(normal.cross(u).z(), normal.dot(u));
+            if (std::abs(bearing) > kFrontSector) {
+                // Not in front of the face: go round its module on a circle of three sides, towards the front.
+                const double step = bearing - std::copysign(std::min(std::abs(bearing), kRoundStep), bearing);
+                const Eigen::Vector3d dir = Eigen::AngleAxisd(step, Eigen::Vector3d::UnitZ()) * normal;
+                goal = body + 3.0 * me.side() * dir;
+                goal.z() = docked.z();
+            } else {
+                // In front: a stand-off that shrinks with the lateral and heading errors, so it arrives straight.
+                const Eigen::Vector3d off = s.x - docked;
+                const Eigen::Vector3d lateral = off - off.dot(normal) * normal;
+                const double yaw_error = std::abs(wrap(heading - std::atan2(s.R(1, 0), s.R(0, 0))));
+                const double standoff = std::min(3.0 * lateral.norm() + 2.0 * me.side() * yaw_error, 3.0 * me.side());
+                goal = docked + standoff * normal;
+            }
         }
         const Eigen::Vector3d force_world = spec_.kp * (goal - s.x) - spec_.kd * s.v;
         const double yaw = std::atan2(s.R(1, 0), s.R(0, 0));

@@ -3,17 +3,21 @@
 // "pose": to a position and heading. "face": its sensor (the electro-sensor of ch. 3.1.2 reduced to
 // geometry) gives the pose of the nearest free face of another module within `range` that is
 // horizontal, in `target_faces`, and whose magnets would attract its own face 0; the module aims its
-// face 0 (its front: jets 0 and 1 push it forward) at that face. It first holds a stand-off in front of
-// the face that shrinks as its lateral and heading errors do, so that it arrives straight; the magnets
-// pull it in over the last centimetres and the World docks the faces. Once its face 0 is docked it stops
-// its jets: it is part of the structure.
+// face 0 (its front: jets 0 and 1 push it forward) at that face. Outside a sector of 0.5 rad in front of
+// the face it goes round the face's module on a circle of three sides; in front it holds a stand-off
+// that shrinks as its lateral and heading errors do, so that it arrives straight; the magnets pull it in
+// over the last centimetres and the World docks the faces. Once its face 0 is docked it stops its jets:
+// it is part of the structure. (No other obstacle is avoided.)
 //
 // Control: a PD law on the position, F = kp (p* - x) - kd v, and on the heading, M = kp_yaw e - kd_yaw w_z,
 // turned into the module frame (it is ballasted upright: only yaw matters) and given to the jets of
 // propulsion.hpp: surge and yaw to the pairs 0-3 (each jet contributes +-1 to both, so the two
 // diagonal pairs split (F_x, 2 M / s) exactly), sway to 4/5, heave to 6/7; the World clamps each thrust.
-// While active its faces 0 and 1 attract and the others are neutral (end-to-end docking: the face it
-// leaves free behind becomes the next module's target); before `start`, all its faces are neutral.
+// Polarity is how a structure chooses its recruits ("selective self-assembly", ch. 3.1.1), with the two
+// rings: while homing, its face 0's inner ring attracts and its outer ring repels (against another
+// homing module the two cancel); once docked, its face `offer` gets an attracting inner ring and a
+// neutral outer one, and becomes a target for the next module; every other face, and every face before
+// `start`, is neutral, so idle modules are no one's target. ("pose" leaves polarities as they are.)
 // Every module of its part is steered alike and on its own.
 #pragma once
 

@@ -136,6 +136,8 @@ def _controller(c, path: str) -> None:
         elif kind == "int":
             lo, hi = _INT_RANGES.get(name, _INT32)
             _need(_fits(v, name), where, f"an integer in [{lo}, {hi})", v)
+        elif kind == "int | None":
+            _need(v is None or _fits(v), where, "null or an integer", v)
         elif kind == "float | None":
             _need(v is None or is_finite_real(v), where, "null or a finite number", v)
         elif kind == "float":
