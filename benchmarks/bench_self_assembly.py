@@ -1,15 +1,20 @@
 """Self-assembly (issue 11): six lone modules, scattered, assemble into the 6-module snake of
 structures.snake(6) with their homing controllers, then swim with its CPG. Over 20 seeds: the success
 rate (the structure holding the seed at the end is that snake: six modules docked face to face as
-structures.snake docks them), the time of the last dock, and the speed of the assembled snakes with the
-CPG of the reference runs (tests/test_reference.py), beside that of structures.snake(6) itself.
+structures.snake docks them), the time of the last dock, and the speed of the assembled snakes with an
+evolved CPG, beside that of structures.snake(6) itself with the same CPG.
+
+The CPG's genes are those of `examples/evolve_predefined.py snake` (seed 1, N = 40, C = 20, 40
+generations, fitness no. 1), saved in benchmarks/results/snake_cpg_genes_2026-12-14.json.
 Run: .venv/bin/python benchmarks/bench_self_assembly.py [seeds]
 """
 
 from __future__ import annotations
 
+import json
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -19,8 +24,7 @@ from neubot.assembly import assembled_robot, self_assembly_scene
 SETTINGS = nb.Settings(magnets=True, ballast=0.01, seabed=False)
 DURATION = 200.0  # module k starts at 25 (k - 1) s: the last at 100 s
 SWIM = 30.0
-# The CPG of tests/test_reference.py's snake (drive 1.1, the same genes for every oscillator), for 5 joints.
-GENES = np.concatenate([[1.1, 1.1], np.tile([0.3] + [1] * 8, 5)])
+GENES = json.loads((Path(__file__).parent / "results" / "snake_cpg_genes_2026-12-14.json").read_text())["genes"]
 
 
 def faces(robot: nb.Robot) -> list[tuple[int, int]]:
@@ -30,7 +34,7 @@ def faces(robot: nb.Robot) -> list[tuple[int, int]]:
 def swim_speed(robot: nb.Robot) -> float:
     cpg = nb.structures.genome(robot, max_range=2).decode(GENES)
     traj = nb.simulate(cpg, nb.Settings(), SWIM, 1.0)
-    return traj.after(5.0).speed_m_per_min if traj.ok else float("nan")
+    return traj.speed_m_per_min if traj.ok else float("nan")
 
 
 def main(seeds: int = 20) -> None:
@@ -58,9 +62,10 @@ def main(seeds: int = 20) -> None:
             f"time to assemble (last dock): mean {np.mean(times):.1f} s, min {min(times):.1f} s, max {max(times):.1f} s"
         )
         print(
-            f"assembled snakes swim with the CPG at {np.mean(speeds):.2f} m/min (min {min(speeds):.2f}, max {max(speeds):.2f}); "
-            f"structures.snake(6) with the same CPG: {swim_speed(snake):.2f} m/min"
+            f"assembled snakes swim with the CPG at {np.mean(speeds):.2f} m/min"
+            f" ({min(speeds):.2f} to {max(speeds):.2f})"
         )
+        print(f"structures.snake(6) with the same CPG: {swim_speed(snake):.2f} m/min")
     print(f"wall time {wall:.1f} s for {seeds} assemblies of {DURATION:g} s simulated")
 
 

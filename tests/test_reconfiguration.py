@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import neubot as nb
-from neubot.assembly import assembled_robot, attach_offset, is_chain, self_assembly_scene
+from neubot.assembly import assembled_robot, attach_offset, is_chain, replacement_scene, self_assembly_scene
 
 C = nb.Command
 SETTINGS = nb.Settings(magnets=True, ballast=0.01, seabed=False)
@@ -73,23 +73,9 @@ def test_scenes_are_deterministic_across_threads():
         assert np.array_equal(t.positions, one.positions) and t.events == one.events
 
 
-def release_and_redock():
-    """A 6-module snake lets its tail go, the tail swims off, a newcomer docks onto the freed face."""
-    snake = nb.structures.snake(6)
-    tail = snake.joints[-1]
-    for m in range(6):
-        for f in range(6):
-            snake.set_polarity(m, f, "neutral", "neutral")  # joints hold: only repulsion undocks
-    snake.set_polarity(tail.parent, tail.parent_face, "attract", "neutral")  # the face that will call
-    snake.set_polarity(tail.child, tail.child_face, "attract", "attract")
-    away = [C.thrust(5.0, tail.child, 0.05, jet=j) for j in (2, 3)] + [C.thrust(25.0, tail.child, 0.0)]
-    snake = snake.with_controller(nb.ScheduleController([C.release(5.0, tail.child, tail.child_face), *away]))
-    newcomer = lone((0.8, -0.6, 0.0), controller=nb.HomingController(target="face", start=10.0, offer=None, range=5.0))
-    return nb.simulate(nb.Scene([snake, newcomer]), SETTINGS, 70.0, 1.0), tail
-
-
 def test_a_snake_releases_its_tail_and_a_lone_module_takes_its_place():
-    traj, tail = release_and_redock()
+    scene, tail = replacement_scene()
+    traj = nb.simulate(scene, SETTINGS, 70.0, 1.0)
     assert traj.ok
     kinds = [(e.kind, e.modules, e.faces) for e in traj.events]
     assert kinds == [("undock", (4, 5), (3, 0)), ("dock", (4, 6), (tail.parent_face, 0))]

@@ -355,14 +355,15 @@ def _real(name, v, lo=-math.inf):
 class HomingController:
     """A lone module steering itself on its jets, in C++ (cpp/neubot/controllers/homing_controller.hpp).
 
-    target "pose": to `position` [m] with its +x axis at `yaw` [rad]. target "face": docks its face 0
-    onto the nearest free face of another module within `range` [m] whose magnets attract (and which is
-    horizontal and, if `faces` is given, one of those faces), going round that face's module if it is not
-    in front of it. Until `start` [s] it idles with its magnets neutral; then its face 0's inner ring
-    attracts and outer ring repels (two homing modules do not dock to each other) and the other faces are
-    neutral; once docked it stops its jets and its face `offer` (None: none) attracts by its inner ring:
-    the target of the next module (selective self-assembly). "pose" leaves its polarities as they are. Gains: kp [N/m], kd [N s/m] on the position, kp_yaw [N m/rad], kd_yaw [N m s/rad] on
-    the heading. Every module of the robot it drives is steered alike (give each lone module its own).
+    target "pose": to `position` [m] with its +x axis at `yaw` [rad]; its polarities are left as they
+    are. target "face": docks its face 0 onto the nearest free face of another module within `range` [m]
+    whose magnets attract (and which is horizontal and, if `faces` is given, one of those faces), going
+    round that face's module if it is not in front of it. Until `start` [s] it idles with its magnets
+    neutral; then its face 0's inner ring attracts and outer ring repels (two homing modules do not dock
+    to each other) and the other faces are neutral; once docked it stops its jets and its face `offer`
+    (None: none) attracts by its inner ring: the target of the next module (selective self-assembly).
+    Gains: kp [N/m], kd [N s/m] on the position, kp_yaw [N m/rad], kd_yaw [N m s/rad] on the heading.
+    Every module of the robot it drives is steered alike (give each lone module its own).
     """
 
     target: str = "face"
