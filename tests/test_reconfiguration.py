@@ -119,3 +119,22 @@ def test_homing_and_scene_inputs_are_checked():
 def test_a_scene_round_trips_through_json():
     robot = self_assembly_scene(3, seed=0).to_robot()
     assert nb.Robot.from_json(robot.to_json()) == robot
+
+
+def test_the_views_show_jets_magnets_and_docks():
+    from neubot.viz.scene import Scene as View
+
+    pair = nb.Robot()
+    pair.add_module(position=(0, 0, 0))
+    pair.add_module(position=(0.4, 0, 0), orientation=(0, 0, 0, 1))
+    commands = [C.thrust(0, m, 0.01, jet=j) for m in (0, 1) for j in (0, 1)] + [C.thrust(6, 0, 0), C.thrust(6, 1, 0)]
+    traj = nb.simulate(
+        pair.with_controller(nb.ScheduleController([*commands, C.release(8, 0, 0)])), SETTINGS, 10.0, 1.0
+    )
+    view = View.from_trajectory(traj)
+    assert view.docked == [0] and [view.intact(i)[0] for i in (3, 5, 9)] == [False, True, False]
+    assert len(view.jet_streams(2)) == 4 and len(view.jet_streams(7)) == 0  # two jets on each, then off
+    points, net, _ = view.magnet_faces(5)
+    assert len(points) == 10 and (net > 0).all()  # docked faces leave the field
+    assert (view.magnet_faces(9)[1] < 0).sum() == 1  # the releasing face repels
+    assert View.from_trajectory(nb.simulate(pair, nb.Settings(seabed=False), 1.0)).magnet_faces(0)[1].size == 0

@@ -10,7 +10,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import _core
 from ..geometry import FACE_NORMALS
+from ..robot import Joint
 
 # Corner k of a unit cube sits at the signs of bits (x, y, z) = (k & 1, k & 2, k & 4).
 CORNER_SIGNS = np.array([[1 if k & b else -1 for b in (1, 2, 4)] for k in range(8)], dtype=float)
@@ -46,12 +48,26 @@ class Scene:
     robot: object
     seabed_z: float | None = None
     status: str = "ok"
-    broken: np.ndarray | None = None  # (S, J) True once a joint has broken (its angle is NaN)
+    # (S, J) True where a joint does not hold: broken or undocked (its angle is NaN), or a dock not yet made
+    broken: np.ndarray | None = None
+    joints: tuple = ()  # the robot's joints, then those docks made during the run (magnets, ch. 6.4)
+    thrust: np.ndarray | None = None  # (S, M, 8) each jet's thrust as a fraction of the maximum
+    polarity: np.ndarray | None = None  # (S, M, 12) ring polarities, [face * 2 + ring]: 1, 0, -1
+    jets: tuple = ()  # ((position in sides, thrust direction), ...) in the module frame, per jet
+
+    def __post_init__(self):
+        if not self.joints:
+            object.__setattr__(self, "joints", tuple(self.robot.joints))
 
     def intact(self, i: int) -> np.ndarray:
-        """(J,) True for the joints still holding at frame i."""
-        n = len(self.robot.joints)
+        """(J,) True for the joints holding at frame i."""
+        n = len(self.joints)
         return np.ones(n, bool) if self.broken is None else ~self.broken[i]
+
+    @property
+    def docked(self) -> list[int]:
+        """The joints made by docks during the run."""
+        return list(range(len(self.robot.joints), len(self.joints)))
 
     @classmethod
     def from_robot(cls, robot, settings=None) -> Scene:
@@ -82,6 +98,9 @@ class Scene:
         if max_frames is not None and n > max_frames:
             keep = np.unique(np.linspace(0, n - 1, max_frames).round().astype(int))
         sides = np.array([m.side for m in traj.robot.modules], dtype=float)
+        joints, broken = _joints_over_time(traj)
+        max_thrust = traj.settings.jet_max_thrust if traj.settings is not None else 1.0
+        magnets = traj.settings is not None and traj.settings.magnets  # else every face would show "attract"
         return cls(
             np.asarray(traj.t, float)[keep],
             np.asarray(traj.positions, float)[keep],
@@ -91,7 +110,11 @@ class Scene:
             traj.robot,
             _seabed(traj.settings),
             traj.status,
-            np.isnan(np.asarray(traj.joint_angles, float))[keep],
+            broken[keep],
+            joints,
+            np.asarray(traj.thrust, float)[keep] / max(max_thrust, 1e-12),
+            np.asarray(traj.polarity, float)[keep] if magnets else None,
+            _core.JETS,
         )
 
     @property
@@ -111,12 +134,12 @@ class Scene:
     def joint_points(self, i: int) -> np.ndarray:
         """(J, 3) where each joint sits at frame i: the centre of the parent's docked face."""
         faces = self.face_points(i)
-        return np.array([faces[j.parent, j.parent_face] for j in self.robot.joints]).reshape(-1, 3)
+        return np.array([faces[j.parent, j.parent_face] for j in self.joints]).reshape(-1, 3)
 
     def joint_rings(self, i: int, radius: float = 0.75, points: int = 24):
         """Each joint drawn as a ring around the seam of its two faces (outside the cubes, so it shows), and a
         point just above the ring for its label: (J, points, 3) rings and (J, 3) label points, at frame i."""
-        joints = self.robot.joints
+        joints = self.joints
         centre = self.joint_points(i)
         rings, tags = np.zeros((len(joints), points, 3)), np.zeros((len(joints), 3))
         angle = np.linspace(0, 2 * np.pi, points, endpoint=False)
@@ -131,6 +154,40 @@ class Scene:
             rings[k] = centre[k] + radius * side * (np.cos(angle)[:, None] * up + np.sin(angle)[:, None] * w)
             tags[k] = centre[k] + (radius + 0.25) * side * up
         return rings, tags
+
+    def jet_streams(self, i: int, length: float = 2.0) -> np.ndarray:
+        """(K, 2, 3) the water of each firing jet at frame i: from the jet backwards, up to `length` sides
+        long at full thrust."""
+        if self.thrust is None or not len(self.jets):
+            return np.zeros((0, 2, 3))
+        pos = np.array([p for p, _ in self.jets], float)
+        direction = np.array([d for _, d in self.jets], float)
+        out = []
+        for m, k in zip(*np.nonzero(self.thrust[i] > 0)):
+            rot, side = self.rotations[i, m], self.sides[m]
+            start = self.positions[i, m] + rot @ (side * pos[k])
+            out.append((start, start - rot @ direction[k] * length * side * self.thrust[i, m, k]))
+        return np.array(out, float).reshape(-1, 2, 3)
+
+    def magnet_faces(self, i: int):
+        """The free faces whose magnets act at frame i: (K, 3) points just off the face, (K,) net
+        polarity (inner + outer: positive attracts its like), and a label for each."""
+        if self.polarity is None:
+            return np.zeros((0, 3)), np.zeros(0), []
+        covered = {(j.parent, j.parent_face) for j, on in zip(self.joints, self.intact(i)) if on}
+        covered |= {(j.child, j.child_face) for j, on in zip(self.joints, self.intact(i)) if on}
+        names = {1: "attract", 0: "neutral", -1: "repel"}
+        pts, net, text = [], [], []
+        faces = self.face_points(i, push=1.08)
+        for m in range(len(self.sides)):
+            for f in range(6):
+                inner, outer = self.polarity[i, m, 2 * f], self.polarity[i, m, 2 * f + 1]
+                if (m, f) in covered or (inner == 0 and outer == 0):
+                    continue
+                pts.append(faces[m, f])
+                net.append(inner + outer)
+                text.append(f"module {m}, face {f}: inner {names[int(inner)]}, outer {names[int(outer)]}")
+        return np.array(pts, float).reshape(-1, 3), np.array(net, float), text
 
     def free_faces(self) -> np.ndarray:
         """(K, 2) (module, face) pairs of the faces that no joint covers."""
@@ -154,6 +211,22 @@ class Scene:
         if seabed and self.seabed_z is not None:
             lo[2] = min(lo[2], self.seabed_z)
         return np.array([lo, hi])
+
+
+def _joints_over_time(traj):
+    """The robot's joints and then one per dock of the run, and (S, J) where each does not hold."""
+    robot = traj.robot
+    joints = list(robot.joints)
+    t = np.asarray(traj.t, float)
+    n = len(joints)
+    docks = [e for e in traj.events if e.kind == "dock"]
+    ends = {e.joint: e.t for e in traj.events if e.kind in ("undock", "joint_broken")}
+    broken = np.zeros((len(t), n + len(docks)), bool)
+    broken[:, :n] = np.isnan(np.asarray(traj.joint_angles, float))
+    for k, e in enumerate(docks):
+        joints.append(Joint(e.modules[0], e.faces[0], e.modules[1], e.faces[1], e.offset))
+        broken[:, n + k] = (t < e.t) | (t > ends.get(e.joint, np.inf))
+    return tuple(joints), broken
 
 
 def _settings(settings):

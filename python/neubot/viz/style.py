@@ -9,3 +9,7 @@ RIGID = "#7f7f7f"
 LINK = "#9467bd"  # a coupling between two oscillators
 PATH = "#1f77b4"  # the centre of mass's trajectory (blue, as in thesis Fig. 10.3)
 SEABED = "#d9c89e"
+DOCKED = "#2ca02c"  # a joint made by docking during the run
+JET = "#17becf"  # water leaving a firing jet
+ATTRACT = "#e31a1c"  # a face whose magnets attract
+REPEL = "#1f78b4"  # a face whose magnets repel
