@@ -3,7 +3,8 @@
 A View is one self-contained HTML page: plotly.js is embedded from the plotly package (no network at
 run time), and the animation plays on its own when the page opens. Cubes are one Mesh3d, face 0 coloured;
 the other traces hold face numbers, joints (actuated ones are the oscillators, numbered), oscillator links,
-the centre of mass's path and the seabed.
+the centre of mass's path and the seabed; and, for runs with magnets, joints docked during the run, the
+water of jets that fire and the polarity of free faces (red attract, blue repel).
 
 Framing: the 3D box is a cube a little larger than the robot, centred on its centre of mass, and follows
 it from frame to frame (follow=False: one box for the whole path instead), so the robot fills the view
@@ -126,37 +127,8 @@ class _Builder:
         # A broken joint loses its ring (its label says so): the two parts now drift apart.
         osc_on = np.array([k for k in self.osc_joints if intact[k]], dtype=int)
         rigid_on = np.array([k for k in self.rigid if intact[k]], dtype=int)
-        docked_on = np.array([k for k in s.docked if intact[k]], dtype=int)
         traces += self._rings(rings[osc_on], style.ACTUATED, "oscillators (actuated joints)", 5)
         traces += self._rings(rings[rigid_on], style.RIGID, "rigid joints", 3)
-        traces += self._rings(rings[docked_on], style.DOCKED, "docked during the run", 5)
-        x, y, z = _lines(s.jet_streams(i))
-        traces.append(
-            _trace(
-                "scatter3d",
-                x=x,
-                y=y,
-                z=z,
-                mode="lines",
-                name="jets firing",
-                line=dict(color=style.JET, width=6),
-                hoverinfo="skip",
-            )
-        )
-        pts, net, text = s.magnet_faces(i)
-        traces.append(
-            _trace(
-                "scatter3d",
-                x=pts[:, 0],
-                y=pts[:, 1],
-                z=pts[:, 2],
-                mode="markers",
-                name="magnets (red attract, blue repel)",
-                marker=dict(size=4, color=[style.ATTRACT if v > 0 else style.REPEL if v < 0 else "#999" for v in net]),
-                hovertext=text,
-                hoverinfo="text",
-            )
-        )
         osc = tags[self.osc_joints].reshape(-1, 3)
         traces.append(
             _trace(
@@ -197,6 +169,36 @@ class _Builder:
                 name="centre of mass",
                 marker=dict(size=4, color=style.PATH),
                 hovertext=[f"t = {s.t[i]:.2f} s"],
+                hoverinfo="text",
+            )
+        )
+        # Reconfiguration (issue 11), after the traces above so that their order stays put.
+        docked_on = np.array([k for k in s.docked if intact[k]], dtype=int)
+        traces += self._rings(rings[docked_on], style.DOCKED, "docked during the run", 5)
+        x, y, z = _lines(s.jet_streams(i))
+        traces.append(
+            _trace(
+                "scatter3d",
+                x=x,
+                y=y,
+                z=z,
+                mode="lines",
+                name="jets firing",
+                line=dict(color=style.JET, width=6),
+                hoverinfo="skip",
+            )
+        )
+        pts, net, text = s.magnet_faces(i)
+        traces.append(
+            _trace(
+                "scatter3d",
+                x=pts[:, 0],
+                y=pts[:, 1],
+                z=pts[:, 2],
+                mode="markers",
+                name="magnets (red attract, blue repel)",
+                marker=dict(size=4, color=[style.ATTRACT if v > 0 else style.REPEL if v < 0 else "#999" for v in net]),
+                hovertext=text,
                 hoverinfo="text",
             )
         )
