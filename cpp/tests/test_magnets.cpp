@@ -1,10 +1,14 @@
 // Magnets (magnets.hpp): the law, the polarity rules, the broad phase; docking in whole episodes.
+#include "neubot/cube_module.hpp"
 #include "neubot/episode.hpp"
 #include "neubot/magnets.hpp"
+#include "neubot/ode_runtime.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <stdexcept>
 
 using namespace neubot;
 
@@ -66,4 +70,45 @@ TEST(Magnets, FaceForceInAWholeStepMatchesTheLaw) {
         const double expected = 2 * 9.0 * std::pow(0.01 / d, 2);  // two ring pairs
         EXPECT_NEAR(-v1 / spec.settings.dt, expected, 0.01 * expected) << "gap " << gap;
     }
+}
+
+TEST(Magnets, BroadPhaseFindsExactlyThePairsWithinReach) {
+    OdeThreadScope ode;
+    dWorldID world = dWorldCreate();
+    dSpaceID space = dSimpleSpaceCreate(nullptr);
+    {
+        std::vector<std::unique_ptr<Module>> modules;
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<double> coordinate(0.0, 1.5);
+        for (int i = 0; i < 80; ++i) {
+            ModuleSpec m;
+            m.position = {coordinate(rng), coordinate(rng), 0.2 * coordinate(rng)};
+            modules.push_back(std::make_unique<CubeModule>(world, space, m, 0.7, nullptr));
+        }
+        const double reach = 0.1;
+        std::vector<std::pair<int, int>> brute;
+        for (int i = 0; i < 80; ++i)
+            for (int j = i + 1; j < 80; ++j)
+                if ((modules[i]->state().x - modules[j]->state().x).norm() < 0.1 + reach) brute.emplace_back(i, j);
+        EXPECT_FALSE(brute.empty());
+        EXPECT_EQ(near_pairs(modules, reach), brute);
+    }
+    dSpaceDestroy(space);
+    dWorldDestroy(world);
+}
+
+TEST(Magnets, ScheduleCommandsAreCheckedAgainstTheRobot) {
+    EpisodeSpec spec = facing(0.1);
+    spec.robot.controller.kind = "schedule";
+    Command c;
+    c.kind = "release";
+    c.module = 2;  // there are two modules: 0 and 1
+    spec.robot.controller.commands = {c};
+    EXPECT_THROW(run_episode(spec), std::invalid_argument);
+    spec.robot.controller.commands[0].module = 1;
+    spec.robot.controller.commands[0].face = 6;
+    EXPECT_THROW(run_episode(spec), std::invalid_argument);
+    spec.robot.controller.commands.clear();
+    spec.robot.modules[0].polarity[3] = 2;  // not attract, neutral or repel
+    EXPECT_THROW(run_episode(spec), std::invalid_argument);
 }
