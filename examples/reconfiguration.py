@@ -42,15 +42,18 @@ def dock_and_part():
 
 
 def replace_tail():
-    scene, tail = replacement_scene()
-    traj = nb.simulate(scene, SETTINGS, 70.0, 0.5)
+    scene, tail = replacement_scene(swim_at=60.0)
+    traj = nb.simulate(scene, SETTINGS, 100.0, 0.5)
     print(f"A 6-module snake releases its tail (module {tail.child}); a lone module (6) takes its place:")
     events(traj)
-    rebuilt = assembled_robot(traj, 0)
-    speed = nb.simulate(rebuilt.with_controller(nb.SineController()), nb.Settings(), 30.0).speed_m_per_min
-    before = nb.simulate(nb.structures.snake(6).with_controller(nb.SineController()), nb.Settings(), 30.0)
+    body = traj.positions[:, [0, 1, 2, 3, 4, 6]].mean(axis=1)
+    k0, k1 = int(np.searchsorted(traj.t, 65.0)), len(traj.t) - 1
+    speed = np.linalg.norm(body[k1] - body[k0]) / (traj.t[k1] - traj.t[k0]) * 60
+    alone = nb.simulate(nb.structures.snake(6).with_controller(nb.SineController()), SETTINGS, 40.0, 0.5)
+    reference = np.linalg.norm(alone.com[80] - alone.com[10]) / 35 * 60
     print(f"  the tail ends {np.linalg.norm(traj.positions[-1, 5] - traj.positions[-1, 4]):.2f} m from the snake;")
-    print(f"  the repaired snake swims with the sine at {speed:.2f} m/min (the original: {before.speed_m_per_min:.2f})")
+    print(f"  from 60 s the repaired snake swims, its sine driving the newcomer in the tail's place: {speed:.2f} m/min")
+    print(f"  from 65 to 100 s (structures.snake(6) in the same water, ballasted alike: {reference:.2f} m/min)")
     return traj
 
 

@@ -75,8 +75,12 @@ void check_module(int i, const ModuleSpec& m) {
 void check_command(std::size_t k, const Command& c, int n_modules, const std::string& part) {
     const std::string where = part + "schedule command " + std::to_string(k) + " (t = " + num(c.t) + " s): ";
     if (!std::isfinite(c.t)) fail(where + "the time must be finite");
-    if (c.kind != "thrust" && c.kind != "polarity" && c.kind != "release")
-        fail(where + "unknown kind '" + c.kind + "' (thrust, polarity or release)");
+    if (c.kind != "thrust" && c.kind != "polarity" && c.kind != "release" && c.kind != "drive")
+        fail(where + "unknown kind '" + c.kind + "' (thrust, polarity, release or drive)");
+    if (c.kind == "drive") {
+        if (!(std::abs(c.value) <= kMaxGain)) fail(where + "drive must be within +-" + num(kMaxGain));
+        return;
+    }
     if (c.module < 0 || c.module >= n_modules)
         fail(where + "module " + std::to_string(c.module) + " does not exist (" + std::to_string(n_modules) +
              " modules)");

@@ -10,10 +10,13 @@
 
 namespace neubot {
 
+constexpr double kFadeStart = 0.8;  // see ring_force in magnets.hpp
+
 double ring_force(double d, const MagnetParams& p) {
     if (!(d < 2.0 * p.range)) return 0.0;  // the spheres do not intersect
     const double d0 = 2.0 * p.depth;
-    const double r = d0 / std::max(d, d0);
+    if (d < d0) return p.p_magnet * std::max(0.0, (d - kFadeStart * d0) / ((1.0 - kFadeStart) * d0));
+    const double r = d0 / d;
     return p.p_magnet * r * r;
 }
 

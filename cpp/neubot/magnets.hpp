@@ -14,13 +14,18 @@
 // shape, the inverse square, and its 9 N per magnet, with a reference distance: d_0 = 2 magnet_depth is
 // the distance between the centres of two rings whose faces touch, and a ring pair there feels p_magnet:
 //
-//     F(d) = p_magnet (d_0 / max(d, d_0))^2   for d < 2 magnet_range,   0 beyond.
+//     F(d) = p_magnet (d_0 / d)^2                         for d_0 <= d < 2 magnet_range (0 beyond),
+//     F(d) = p_magnet max(0, (d - 0.8 d_0) / (0.2 d_0))   for d < d_0.
 //
-// The bound max(d, d_0): closer than touching is interpenetration, which contacts resolve; the force
-// stays at p_magnet, Table A.4's "maximum force of the magnet". Stability at dt = 0.0075 s: the stiffest
-// point is d just above d_0, dF/dd = 2 p_magnet / d_0 = 1800 N/m per ring pair at the defaults; two ring
-// pairs on two 1 kg modules (reduced mass 0.5 kg) oscillate at sqrt(3600 / 0.5) = 85 rad/s, and
-// 85 dt = 0.64 is well under 2, the limit of ODE's semi-implicit Euler for an explicit spring.
+// The bound: p_magnet, Table A.4's "maximum force of the magnet", is the most a pair feels. Closer than
+// touching is interpenetration: the pull is then taken by the contact, and the force fades to zero
+// over the first 2 mm (at the defaults), because the thesis's soft contacts (CFM 0.15, ERP 0.2: a spring
+// of ERP / (CFM dt) = 180 N/m) would otherwise let two pulling ring pairs (18 N) press one module a
+// centimetre into the other, and docking would freeze that overlap. Stability at dt = 0.0075 s: the
+// stiffest part is the fade, dF/dd = p_magnet / (0.2 d_0) = 4500 N/m per ring pair (above d_0 it is at
+// most 2 p_magnet / d_0 = 1800 N/m); two pairs on two 1 kg modules (reduced mass 0.5 kg) oscillate at
+// sqrt(9000 / 0.5) = 134 rad/s, and 134 dt = 1.0 is under 2, the limit of ODE's semi-implicit Euler for
+// an explicit spring.
 // At the cut-off (d = 0.1 m at the defaults) a pair feels 1% of p_magnet: the thesis's neglected tail.
 //
 // Polarity (ch. 3.1.2): each ring attracts, is neutral or repels. A pair of rings attracts when both

@@ -88,7 +88,8 @@ struct RotationSpec {
 //   "thrust":   jet `jet` (-1: all eight) of `module` fires at `value` [N] from then on;
 //   "polarity": the rings of face `face` of `module` become `inner`, `outer` (kAttract, kNeutral, kRepel);
 //   "release":  both rings of that face repel, which undocks it (ch. 6.4: "the decoupling is done by
-//               changing the polarity of the rings of one module so that the magnet forces become repulsive").
+//               changing the polarity of the rings of one module so that the magnet forces become repulsive");
+//   "drive":    the base controller's setpoints are multiplied by `value` from then on (0: hold still).
 struct Command {
     double t = 0.0;
     std::string kind = "thrust";

@@ -100,11 +100,14 @@ void World::build() {
     docked_.assign(static_cast<std::size_t>(m) * m, 0);
     joints_.resize(spec_.robot.joints.size());
     for (std::size_t j = 0; j < spec_.robot.joints.size(); ++j) build_joint(static_cast<int>(j), spec_.robot.joints[j]);
-    n_controlled_ = motors_.size();
+    for (std::size_t k = 0; k < motors_.size(); ++k) {
+        slot_motor_.push_back(static_cast<int>(k));
+        slot_.push_back(static_cast<int>(k));
+    }
 
-    controller_ = make_controller(spec_.robot.controller, static_cast<int>(n_controlled_));
-    angles_.assign(n_controlled_, 0.0);
-    setpoints_.assign(n_controlled_, 0.0);
+    controller_ = make_controller(spec_.robot.controller, static_cast<int>(motors_.size()));
+    angles_.assign(motors_.size(), 0.0);
+    setpoints_.assign(motors_.size(), 0.0);
     magnets_ = MagnetParams(s);
     actuators_.thrust.assign(m, JetThrust{});
     actuators_.polarity.clear();
@@ -183,7 +186,8 @@ double World::joint_angle(int j) const {
 
 double World::joint_setpoint(int j) const {
     const Joint& joint = joints_[j];
-    return joint.motor >= 0 ? setpoints_[joint.motor] : 0.0;
+    const int slot = joint.motor >= 0 ? slot_[joint.motor] : -1;
+    return slot >= 0 ? setpoints_[slot] : 0.0;
 }
 
 void World::near_callback(void* data, dGeomID a, dGeomID b) { static_cast<World*>(data)->collide(a, b); }
@@ -283,22 +287,26 @@ void World::step() {
     const double dt = spec_.settings.dt;
 
     const PhysicsSettings& s = spec_.settings;
-    for (std::size_t k = 0; k < n_controlled_; ++k)
-        angles_[k] = joints_[motor_joint_[k]].broken ? 0.0 : motors_[k].angle();
+    for (std::size_t k = 0; k < slot_motor_.size(); ++k) {
+        const int motor = slot_motor_[k];
+        angles_[k] = joints_[motor_joint_[motor]].broken ? 0.0 : motors_[motor].angle();
+    }
     const ControllerInput in{t_, dt, &angles_, &modules_, &actuators_.polarity, 0};
     controller_->setpoints(in, setpoints_);
     controller_->actuate(in, actuators_);
     undock_repelling_joints();
     for (std::size_t k = 0; k < motors_.size(); ++k) {
         if (joints_[motor_joint_[k]].broken) continue;
-        if (k >= n_controlled_) {  // made by a dock: holds the docking angle
+        const int slot = slot_[k];
+        if (slot < 0) {  // made by a dock the controller did not adopt: holds the docking angle
             motors_[k].drive(0.0, motors_[k].angle());
             continue;
         }
-        if (!std::isfinite(setpoints_[k])) return end("nan", "controller gave a non-finite setpoint");
+        const double setpoint = setpoints_[slot];
+        if (!std::isfinite(setpoint)) return end("nan", "controller gave a non-finite setpoint");
         // A setpoint this far out would make the motor's target rate overflow inside ODE.
-        if (std::abs(setpoints_[k]) > bounds::kMaxSetpoint) return end("unstable", "controller setpoint runs away");
-        motors_[k].drive(setpoints_[k], angles_[k]);
+        if (std::abs(setpoint) > bounds::kMaxSetpoint) return end("unstable", "controller setpoint runs away");
+        motors_[k].drive(setpoint, angles_[slot]);
     }
 
     for (int i = 0; i < n_modules(); ++i) {
@@ -385,6 +393,33 @@ void World::undock_repelling_joints() {
     }
 }
 
+void World::link_docked_motor(int index) {
+    // After a dock the two are one robot (ch. 3.1). A newcomer on a face that a gone joint held takes
+    // that joint's place in the controller (its oscillator: the repair of ch. 3.2); otherwise a
+    // controller that can drives the new joint as its last one; otherwise it holds its docking angle.
+    const JointSpec& js = joints_[index].spec;
+    const int motor = joints_[index].motor;
+    const auto held = [&](const JointSpec& o, int m, int f) {
+        return (o.parent == m && o.parent_face == f) || (o.child == m && o.child_face == f);
+    };
+    for (int j = 0; j < index; ++j) {
+        const Joint& gone = joints_[j];
+        if (!gone.broken || gone.motor < 0 || slot_[gone.motor] < 0) continue;
+        if (!held(gone.spec, js.parent, js.parent_face) && !held(gone.spec, js.child, js.child_face)) continue;
+        slot_.push_back(slot_[gone.motor]);
+        slot_motor_[slot_[gone.motor]] = motor;
+        slot_[gone.motor] = -1;
+        return;
+    }
+    const bool adopted = controller_->adopt_joint(js.parent, js.child);
+    slot_.push_back(adopted ? static_cast<int>(slot_motor_.size()) : -1);
+    if (adopted) {
+        slot_motor_.push_back(motor);
+        angles_.push_back(0.0);
+        setpoints_.push_back(0.0);
+    }
+}
+
 void World::dock_and_apply_magnets() {
     const PhysicsSettings& s = spec_.settings;
     const std::vector<std::pair<int, int>> pairs =
@@ -400,6 +435,7 @@ void World::dock_and_apply_magnets() {
         e.offset = dock_offset(*modules_[c.a], c.face_a, *modules_[c.b], c.face_b);
         build_joint(index, js);
         last_dock_step_ = steps_;
+        link_docked_motor(index);
         e.modules = {c.a, c.b};
         e.faces = {c.face_a, c.face_b};
         events_.push_back(e);

@@ -80,6 +80,8 @@ private:
     // Destroys joint j and puts its faces back in the water and the magnet field; records `kind`.
     void detach(int j, const char* kind, const std::string& detail);
     void undock_repelling_joints();
+    // Gives the motor of joint `index`, just docked, its place in the controller's setpoints (or none).
+    void link_docked_motor(int index);
     void dock_and_apply_magnets();
     void apply_guards();
     void end(const std::string& status, const std::string& detail);
@@ -105,8 +107,10 @@ private:
     std::vector<int> motor_joint_;  // joint index of each motor
     std::vector<char> docked_;      // M x M
     std::unique_ptr<Controller> controller_;
-    std::size_t n_controlled_ = 0;            // motors the controller drives: those of the spec's joints
-    std::vector<double> angles_, setpoints_;  // per controlled motor; motors made by docking hold angle 0
+    // The motors the controller drives, in its order: the spec's, then those of docks it adopts (the
+    // others hold their docking angle). slot_[motor] is the motor's place in angles_/setpoints_, or -1.
+    std::vector<int> slot_motor_, slot_;
+    std::vector<double> angles_, setpoints_;  // per controlled motor
     Actuators actuators_;
     MagnetParams magnets_;
 

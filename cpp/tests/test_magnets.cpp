@@ -15,7 +15,8 @@ using namespace neubot;
 TEST(Magnets, RingForceIsTheInverseSquareLawWithItsReference) {
     MagnetParams p;                                    // p_magnet 9 N, depth 5 mm (d_0 = 1 cm), range 5 cm
     EXPECT_DOUBLE_EQ(ring_force(0.01, p), 9.0);        // touching faces: p_magnet
-    EXPECT_DOUBLE_EQ(ring_force(0.005, p), 9.0);       // closer: bounded at p_magnet
+    EXPECT_NEAR(ring_force(0.009, p), 4.5, 1e-12);     // pressed in 1 mm: half (the fade over 2 mm)
+    EXPECT_EQ(ring_force(0.005, p), 0.0);              // pressed in further: the contact holds them
     EXPECT_NEAR(ring_force(0.02, p), 9.0 / 4, 1e-12);  // twice as far: a quarter
     EXPECT_NEAR(ring_force(0.07, p), 9.0 * (0.01 / 0.07) * (0.01 / 0.07), 1e-12);
     EXPECT_EQ(ring_force(0.1, p), 0.0);  // the spheres (radius 5 cm) no longer intersect

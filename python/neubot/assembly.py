@@ -112,14 +112,18 @@ def is_chain(robot: Robot) -> bool:
     return robot.n_modules >= 2 and degree.max() <= 2 and len(robot.joints) == robot.n_modules - 1
 
 
-def replacement_scene(n: int = 6, newcomer=(0.8, -0.6, 0.0), release_at: float = 5.0, start: float = 10.0):
+def replacement_scene(
+    n: int = 6, newcomer=(0.8, -0.6, 0.0), release_at: float = 5.0, start: float = 10.0, swim_at: float = 60.0
+):
     """The repair of ch. 3.2, "rejecting a broken module and its replacement by another": structures.snake(n)
     holds still, lets its tail go at `release_at` (a schedule's release: the tail's face repels) and
     drives the tail away on its jets for 20 s; a lone module at `newcomer` starts homing at `start` and
     docks onto the freed face, the only one that attracts (inner ring attract, outer neutral; the others
-    are neutral, which holds joints as well: only repulsion undocks). Returns (Scene, the tail's Joint)."""
+    are neutral, which holds joints as well: only repulsion undocks). From `swim_at` the snake swims with
+    its sine wave (nb.SineController()), which drives the newcomer's joint as its last one.
+    Returns (Scene, the tail's Joint)."""
     from . import structures
-    from .controllers import Command, HomingController, ScheduleController
+    from .controllers import Command, HomingController, ScheduleController, SineController
     from .scene import Scene
 
     snake = structures.snake(n)
@@ -130,9 +134,9 @@ def replacement_scene(n: int = 6, newcomer=(0.8, -0.6, 0.0), release_at: float =
     snake.set_polarity(tail.parent, tail.parent_face, "attract", "neutral")
     snake.set_polarity(tail.child, tail.child_face, "attract", "attract")
     away = [Command.thrust(release_at, tail.child, 0.05, jet=j) for j in (2, 3)]  # backwards, off the snake
-    commands = [Command.release(release_at, tail.child, tail.child_face), *away]
-    commands.append(Command.thrust(release_at + 20.0, tail.child, 0.0))
+    commands = [Command.drive(0.0, 0.0), Command.release(release_at, tail.child, tail.child_face), *away]
+    commands += [Command.thrust(release_at + 20.0, tail.child, 0.0), Command.drive(swim_at, 1.0)]
     lone = Robot()
     lone.add_module(position=newcomer)
     lone = lone.with_controller(HomingController(target="face", start=start, offer=None, range=5.0))
-    return Scene([snake.with_controller(ScheduleController(commands)), lone]), tail
+    return Scene([snake.with_controller(ScheduleController(commands, base=SineController())), lone]), tail

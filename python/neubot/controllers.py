@@ -250,7 +250,7 @@ class JetController:
         return spec
 
 
-_COMMAND_KINDS = ("thrust", "polarity", "release")
+_COMMAND_KINDS = ("thrust", "polarity", "release", "drive")
 
 
 @dataclass(frozen=True)
@@ -259,7 +259,8 @@ class Command:
 
     ``Command.thrust(t, module, value, jet=None)`` (jet None: all eight), ``Command.polarity(t, module,
     face, inner, outer)``, ``Command.release(t, module, face)`` (both rings repel: the face undocks and,
-    with magnets on, pushes its neighbour away; ch. 6.4)."""
+    with magnets on, pushes its neighbour away; ch. 6.4), ``Command.drive(t, gain)`` (the joints follow
+    gain x the base controller's setpoints: 0 holds them still, 1 as given)."""
 
     t: float
     kind: str
@@ -281,8 +282,12 @@ class Command:
                 raise ValueError(f"{where}: {name} must be an integer, got {getattr(self, name)!r}")
         if self.jet is not None and not (isinstance(self.jet, (int, np.integer)) and 0 <= self.jet < N_JETS):
             raise ValueError(f"{where}: jet must be None (all) or 0 to {N_JETS - 1}, got {self.jet!r}")
-        if not (isinstance(self.value, (int, float)) and math.isfinite(self.value) and self.value >= 0):
-            raise ValueError(f"{where}: thrust must be a finite number >= 0 [N], got {self.value!r}")
+        lo = -math.inf if self.kind == "drive" else 0.0
+        if not (isinstance(self.value, (int, float)) and math.isfinite(self.value) and self.value >= lo):
+            what = (
+                "drive must be a finite number" if self.kind == "drive" else "thrust must be a finite number >= 0 [N]"
+            )
+            raise ValueError(f"{where}: {what}, got {self.value!r}")
         polarity_code(self.inner, f"{where}: inner ring")
         polarity_code(self.outer, f"{where}: outer ring")
 
@@ -298,6 +303,10 @@ class Command:
     def release(cls, t, module, face) -> Command:
         return cls(float(t), "release", module, face)
 
+    @classmethod
+    def drive(cls, t, gain) -> Command:
+        return cls(float(t), "drive", 0, value=float(gain))
+
     def to_core(self):
         c = _core.Command()
         c.t, c.kind, c.module, c.face = float(self.t), self.kind, int(self.module), int(self.face)
@@ -309,8 +318,9 @@ class Command:
 
 @dataclass(frozen=True)
 class ScheduleController:
-    """Time-stamped commands run in C++ (Command: jet thrusts, polarities, releases), while `base` (a
-    Sine-, Cpg- or RotationController, or None: hold) drives the joints. Commands are kept in time order
+    """Time-stamped commands run in C++ (Command: jet thrusts, polarities, releases, drive), while `base`
+    (a Sine-, Cpg- or RotationController, or None: hold) drives the joints; a sine base also drives the
+    joints its robot docks during the run (the wave goes on along them). Commands are kept in time order
     (those at the same time in the order given). Module and face indices are checked against the robot
     when it is simulated."""
 

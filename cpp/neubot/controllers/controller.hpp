@@ -38,6 +38,10 @@ public:
     virtual void setpoints(const ControllerInput& in, std::vector<double>& out) = 0;
     // Sets jets and polarities for the coming step (after setpoints()); most controllers leave them.
     virtual void actuate(const ControllerInput& /*in*/, Actuators& /*out*/) {}
+    // A dock joined modules `parent` and `child` (World indices) by a new actuated joint: true if this
+    // controller drives it from now on, as its last joint (setpoints() then gets one more); false, and
+    // the joint holds its docking angle.
+    virtual bool adopt_joint(int /*parent*/, int /*child*/) { return false; }
     // Internal signals worth recording (e.g. neural activity): how many, and their current values.
     virtual int signal_count() const { return 0; }
     virtual void signals(double* /*out*/) const {}

@@ -18,29 +18,42 @@ SceneController::SceneController(const ControllerSpec& spec, int n_actuated) {
         part.controller = make_controller(spec.parts[p], spec.part_actuated[p]);
         part.first_module = module;
         part.n_modules = spec.part_modules[p];
-        part.first_joint = joint;
-        part.n_joints = spec.part_actuated[p];
-        part.angles.assign(part.n_joints, 0.0);
-        part.setpoints.assign(part.n_joints, 0.0);
+        for (int k = 0; k < spec.part_actuated[p]; ++k) part.joints.push_back(joint + k);
+        part.angles.assign(part.joints.size(), 0.0);
+        part.setpoints.assign(part.joints.size(), 0.0);
         part.actuators.thrust.assign(part.n_modules, {});
         part.actuators.polarity.assign(part.n_modules, kAllAttract);
         module += part.n_modules;
-        joint += part.n_joints;
+        joint += spec.part_actuated[p];
         parts_.push_back(std::move(part));
     }
     if (joint != n_actuated)
         throw std::invalid_argument("scene: the parts have " + std::to_string(joint) + " actuated joints, the world " +
                                     std::to_string(n_actuated));
+    n_joints_ = joint;
+}
+
+bool SceneController::adopt_joint(int parent, int child) {
+    for (int module : {parent, child})
+        for (Part& p : parts_)
+            if (module >= p.first_module && module < p.first_module + p.n_modules &&
+                p.controller->adopt_joint(parent, child)) {
+                p.joints.push_back(n_joints_++);
+                p.angles.push_back(0.0);
+                p.setpoints.push_back(0.0);
+                return true;
+            }
+    return false;
 }
 
 void SceneController::setpoints(const ControllerInput& in, std::vector<double>& out) {
     for (Part& p : parts_) {
-        std::copy_n(in.angles->begin() + p.first_joint, p.n_joints, p.angles.begin());
+        for (std::size_t k = 0; k < p.joints.size(); ++k) p.angles[k] = (*in.angles)[p.joints[k]];
         ControllerInput local = in;
         local.angles = &p.angles;
         local.first_module = in.first_module + p.first_module;
         p.controller->setpoints(local, p.setpoints);
-        std::copy(p.setpoints.begin(), p.setpoints.end(), out.begin() + p.first_joint);
+        for (std::size_t k = 0; k < p.joints.size(); ++k) out[p.joints[k]] = p.setpoints[k];
     }
 }
 

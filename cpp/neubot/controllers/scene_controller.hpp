@@ -1,5 +1,7 @@
 // The controllers of a scene (nb.Scene): one per part (a robot or a lone module), each seeing only its
-// own modules' jets and polarities and its own actuated joints, in the order the parts were given.
+// own modules' jets and polarities and its own actuated joints, in the order the parts were given. A
+// joint docked during the run goes to the part of its parent module (else of its child) if that part's
+// controller adopts it.
 #pragma once
 
 #include "neubot/controllers/controller.hpp"
@@ -13,17 +15,20 @@ public:
     SceneController(const ControllerSpec& spec, int n_actuated);
     void setpoints(const ControllerInput& in, std::vector<double>& out) override;
     void actuate(const ControllerInput& in, Actuators& out) override;
+    bool adopt_joint(int parent, int child) override;
     int signal_count() const override;
     void signals(double* out) const override;
 
 private:
     struct Part {
         std::unique_ptr<Controller> controller;
-        int first_module, n_modules, first_joint, n_joints;
+        int first_module, n_modules;
+        std::vector<int> joints;  // its joints' places in the scene's setpoints
         std::vector<double> angles, setpoints;
         Actuators actuators;
     };
     std::vector<Part> parts_;
+    int n_joints_ = 0;  // the scene's controlled joints so far
 };
 
 }  // namespace neubot

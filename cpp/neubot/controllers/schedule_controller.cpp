@@ -24,6 +24,12 @@ ScheduleController::ScheduleController(const ControllerSpec& spec, int n_actuate
         throw std::invalid_argument("schedule: the commands must be sorted by time");
 }
 
+void ScheduleController::setpoints(const ControllerInput& in, std::vector<double>& out) {
+    base_->setpoints(in, out);
+    if (drive_ != 1.0)
+        for (double& x : out) x *= drive_;
+}
+
 void ScheduleController::actuate(const ControllerInput& in, Actuators& out) {
     // The step nearest each command's time: the first whose start is past t - dt/2.
     for (; next_ < commands_.size() && commands_[next_].t < in.t + 0.5 * in.dt; ++next_) {
@@ -34,6 +40,8 @@ void ScheduleController::actuate(const ControllerInput& in, Actuators& out) {
         } else if (c.kind == "polarity") {
             out.polarity[c.module][c.face * kRings] = c.inner;
             out.polarity[c.module][c.face * kRings + 1] = c.outer;
+        } else if (c.kind == "drive") {
+            drive_ = c.value;
         } else {  // "release" (check_spec admits no other kind)
             out.polarity[c.module][c.face * kRings] = kRepel;
             out.polarity[c.module][c.face * kRings + 1] = kRepel;

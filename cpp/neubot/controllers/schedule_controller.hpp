@@ -1,6 +1,7 @@
-// Time-stamped commands run in C++ (nb.ScheduleController): jet thrusts, face polarities and releases
-// (spec.hpp's Command), each applied at the step nearest its time and held until changed; the joints are
-// driven meanwhile by the controller of kind `base` (a CPG that swims while the tail lets go).
+// Time-stamped commands run in C++ (nb.ScheduleController): jet thrusts, face polarities, releases and
+// the joints' drive (spec.hpp's Command), each applied at the step nearest its time and held until
+// changed; the joints are driven meanwhile by the controller of kind `base` (a CPG that swims while the
+// tail lets go), its setpoints scaled by the drive (0: the joints hold still).
 #pragma once
 
 #include "neubot/controllers/controller.hpp"
@@ -12,14 +13,16 @@ public:
     // Throws std::invalid_argument for a base that is not a joint controller or unsorted commands.
     // Module, face and jet indices are checked against the robot by check_spec.
     ScheduleController(const ControllerSpec& spec, int n_actuated);
-    void setpoints(const ControllerInput& in, std::vector<double>& out) override { base_->setpoints(in, out); }
+    void setpoints(const ControllerInput& in, std::vector<double>& out) override;
     void actuate(const ControllerInput& in, Actuators& out) override;
+    bool adopt_joint(int parent, int child) override { return base_->adopt_joint(parent, child); }
     int signal_count() const override { return base_->signal_count(); }
     void signals(double* out) const override { base_->signals(out); }
 
 private:
     std::vector<Command> commands_;
     std::size_t next_ = 0;
+    double drive_ = 1.0;
     std::unique_ptr<Controller> base_;
 };
 

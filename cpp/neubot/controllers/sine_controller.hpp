@@ -10,6 +10,8 @@ class SineController final : public Controller {
 public:
     explicit SineController(const SineSpec& spec) : spec_(spec) {}
     void setpoints(const ControllerInput& in, std::vector<double>& out) override;
+    // The wave goes on along any joint docked during the run: the next joint takes the next phase.
+    bool adopt_joint(int, int) override { return true; }
 
 private:
     SineSpec spec_;
