@@ -81,6 +81,13 @@ SETTINGS_FIELDS = [
     "max_modules",
     "type_osc",
     "seabed",
+    "p_magnet",
+    "magnet_depth",
+    "magnet_range",
+    "dock_distance",
+    "dock_angle",
+    "jet_max_thrust",
+    "ballast",
 ]
 MODULE_VECTORS = ["position", "velocity", "angular_velocity", "external_force", "external_torque"]
 
@@ -118,11 +125,28 @@ def call(seed: int):
         m = rng.choice(robot.modules)
         field = rng.choice(MODULE_VECTORS + ["mass", "side"])
         m.__dict__[field] = tuple(value(rng) for _ in range(3)) if field in MODULE_VECTORS else value(rng)
-    if rng.random() < 0.8:
+    if rng.random() < 0.6:
         names = rng.sample(["amplitude", "frequency", "phase_lag", "offset"], rng.randint(0, 2))
         params = {k: value(rng) for k in names}
         robot = robot.with_controller(nb.SineController(**params))
+    elif rng.random() < 0.5:  # lone-module controllers (issue 11): jets, schedules of extreme commands
+        thrusts = {rng.randrange(8): value(rng) for _ in range(rng.randint(1, 3))}
+        m = rng.randrange(robot.n_modules)
+        commands = [
+            nb.Command.thrust(rng.choice([0.0, 0.1, 1.0]), m, value(rng) if rng.random() < 0.5 else 0.05),
+            nb.Command.release(0.2, m, rng.randrange(6)),
+            nb.Command.drive(0.3, value(rng) if rng.random() < 0.5 else 0.0),
+        ]
+        robot = robot.with_controller(
+            nb.JetController(thrusts) if rng.random() < 0.5 else nb.ScheduleController(rng.sample(commands, 2))
+        )
+    if rng.random() < 0.3:
+        robot.set_polarity(
+            rng.randrange(robot.n_modules), rng.randrange(6), "repel", rng.choice(["attract", "neutral"])
+        )
     changes = {k: value(rng) for k in rng.sample(SETTINGS_FIELDS, rng.randint(0, 3))}
+    if rng.random() < 0.4:
+        changes["magnets"] = True
     if rng.random() < 0.3:
         changes["dt"] = rng.choice(DT)
     settings = nb.Settings(**changes)

@@ -125,6 +125,8 @@ def test_polarity_and_commands_are_validated_naming_module_and_face():
         nb.simulate(bad, SETTINGS, 1.0)
     with pytest.raises(ValueError, match="Settings.dock_angle"):
         nb.Settings(dock_angle=4.0)
+    with pytest.raises(ValueError, match=r"module 0: ballast \* mass \* g = 1e\+12 N m must be at most 1e\+09"):
+        nb.simulate(robot, SETTINGS.replace(ballast=1e3, module_mass=1e3, g=1e6), 1.0)
 
 
 def test_polarity_and_schedules_round_trip_through_json_and_files(tmp_path):

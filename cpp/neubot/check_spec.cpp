@@ -139,12 +139,13 @@ void check_physics(const PhysicsSettings& s) {
     in_range("max_angular_speed", s.max_angular_speed, 1e-9, kMaxCoefficient);
     in_range("guard_interval", s.guard_interval, 1e-9, kMaxLength);
     if (!(s.box_ratio > 0 && s.box_ratio <= 1)) fail("Settings.box_ratio must be in (0, 1], got " + num(s.box_ratio));
-    in_range("p_magnet", s.p_magnet, 0, kMaxLoad);
+    // Magnets and jets add to a module's load: bounded so that the sum stays near kMaxLoad.
+    in_range("p_magnet", s.p_magnet, 0, kMaxCoefficient);
     in_range("magnet_depth", s.magnet_depth, kMinSide * 1e-3, kMaxSide);  // d_0 = 2 depth > 0
     in_range("magnet_range", s.magnet_range, 0, kMaxSide);
     in_range("dock_distance", s.dock_distance, 0, kMaxSide);
     in_range("dock_angle", s.dock_angle, 0, M_PI);
-    in_range("jet_max_thrust", s.jet_max_thrust, 0, kMaxLoad);
+    in_range("jet_max_thrust", s.jet_max_thrust, 0, kMaxLoad / kJets);
     in_range("ballast", s.ballast, 0, kMaxSide);
 }
 
@@ -210,7 +211,14 @@ void check_spec(const EpisodeSpec& spec) {
     const auto& robot = spec.robot;
     const int m = static_cast<int>(robot.modules.size());
     if (m == 0) fail("the robot has no module");
-    for (int i = 0; i < m; ++i) check_module(i, robot.modules[i]);
+    for (int i = 0; i < m; ++i) {
+        check_module(i, robot.modules[i]);
+        // The ballast's couple, at most h m g, is a torque like the external one.
+        const double couple = spec.settings.ballast * robot.modules[i].mass * spec.settings.g;
+        if (!(couple <= kMaxLoad))
+            fail("module " + std::to_string(i) + ": ballast * mass * g = " + num(couple) + " N m must be at most " +
+                 num(kMaxLoad));
+    }
     for (std::size_t j = 0; j < robot.joints.size(); ++j) {
         const auto& js = robot.joints[j];
         const std::string where = "joint " + std::to_string(j) + ": ";
