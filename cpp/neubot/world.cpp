@@ -291,7 +291,12 @@ void World::step() {
         const int motor = slot_motor_[k];
         angles_[k] = joints_[motor_joint_[motor]].broken ? 0.0 : motors_[motor].angle();
     }
-    const ControllerInput in{t_, dt, &angles_, &modules_, &actuators_.polarity, 0};
+    ControllerInput in;  // by name: other inputs (sensors) may join the struct
+    in.t = t_;
+    in.dt = dt;
+    in.angles = &angles_;
+    in.modules = &modules_;
+    in.polarity = &actuators_.polarity;
     controller_->setpoints(in, setpoints_);
     controller_->actuate(in, actuators_);
     undock_repelling_joints();

@@ -18,7 +18,9 @@ def _report(traj, wall: float) -> None:
     print(f"start -> end (m)  {np.round(traj.com[0], 3)} -> {np.round(traj.com[-1], 3)}")
     print(f"net speed         {traj.speed_m_per_min:.2f} m/min")
     for e in traj.events:
-        print(f"event             t={e.t:.2f} s {e.kind} {'joint ' + str(e.joint) if e.joint >= 0 else ''} {e.detail}")
+        joint = f"joint {e.joint} " if e.joint >= 0 else ""
+        where = f"modules {e.modules} faces {e.faces} " if e.modules[0] >= 0 else ""
+        print(f"event             t={e.t:.2f} s {e.kind} {joint}{where}{e.detail}")
 
 
 def _demo(args) -> int:

@@ -14,9 +14,9 @@ namespace neubot {
 class Module;
 
 struct ControllerInput {
-    double t = 0.0;                     // time at the start of the step [s]
-    double dt = 0.0;                    // step [s]
-    const std::vector<double>* angles;  // current angle of each actuated joint [rad]
+    double t = 0.0;                               // time at the start of the step [s]
+    double dt = 0.0;                              // step [s]
+    const std::vector<double>* angles = nullptr;  // current angle of each actuated joint [rad]
     // For controllers that sense other modules (homing): every module of the world and its ring
     // polarities; this controller's own modules are first_module onwards (its Actuators hold only those).
     const std::vector<std::unique_ptr<Module>>* modules = nullptr;
