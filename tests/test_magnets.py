@@ -140,3 +140,15 @@ def test_polarity_and_schedules_round_trip_through_json_and_files(tmp_path):
     back = nb.Trajectory.load(traj.save(tmp_path / "t.npz"))
     assert back.events == traj.events and (back.polarity == traj.polarity).all()
     assert back.polarity[0, 0, 4:6].tolist() == [-1, 0]
+
+
+def test_trajectories_saved_before_jets_and_magnets_still_load(tmp_path):
+    traj = nb.simulate(nb.structures.snake(2), nb.Settings(), 1.0, 0.5)
+    path = traj.save(tmp_path / "new.npz")
+    with np.load(path) as z:  # a file of the earlier format: no thrust, no polarity, events without faces
+        old = {k: z[k] for k in z.files if k not in ("thrust", "polarity")}
+    np.savez(tmp_path / "old.npz", **old)
+    back = nb.Trajectory.load(tmp_path / "old.npz")
+    assert back.thrust.shape == (3, 2, 8) and not back.thrust.any()
+    assert back.polarity.shape == (3, 2, 12) and (back.polarity == 1).all()
+    assert np.array_equal(back.positions, traj.positions)
