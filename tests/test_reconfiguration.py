@@ -141,4 +141,5 @@ def test_the_views_show_jets_magnets_and_docks():
     points, net, _ = view.magnet_faces(5)
     assert len(points) == 10 and (net > 0).all()  # docked faces leave the field
     assert (view.magnet_faces(9)[1] < 0).sum() == 1  # the releasing face repels
+    assert view.last_event(2) == "" and view.last_event(9).startswith("undock of modules 0 and 1")
     assert View.from_trajectory(nb.simulate(pair, nb.Settings(seabed=False), 1.0)).magnet_faces(0)[1].size == 0

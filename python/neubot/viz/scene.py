@@ -54,6 +54,7 @@ class Scene:
     thrust: np.ndarray | None = None  # (S, M, 8) each jet's thrust as a fraction of the maximum
     polarity: np.ndarray | None = None  # (S, M, 12) ring polarities, [face * 2 + ring]: 1, 0, -1
     jets: tuple = ()  # ((position in sides, thrust direction), ...) in the module frame, per jet
+    events: tuple = ()  # the run's dock, undock and joint_broken events
 
     def __post_init__(self):
         if not self.joints:
@@ -115,6 +116,7 @@ class Scene:
             np.asarray(traj.thrust, float)[keep] / max(max_thrust, 1e-12),
             np.asarray(traj.polarity, float)[keep] if magnets else None,
             _core.JETS,
+            tuple(e for e in traj.events if e.kind in _RECONFIGURATION),
         )
 
     @property
@@ -154,6 +156,16 @@ class Scene:
             rings[k] = centre[k] + radius * side * (np.cos(angle)[:, None] * up + np.sin(angle)[:, None] * w)
             tags[k] = centre[k] + (radius + 0.25) * side * up
         return rings, tags
+
+    def last_event(self, i: int) -> str:
+        """The latest dock, undock or break up to frame i, as a caption ("" if none)."""
+        past = [e for e in self.events if e.t <= self.t[i] + 1e-9]
+        if not past:
+            return ""
+        e = past[-1]
+        return (
+            f"{e.kind} of modules {e.modules[0]} and {e.modules[1]} (faces {e.faces[0]}, {e.faces[1]}) at {e.t:.1f} s"
+        )
 
     def jet_streams(self, i: int, length: float = 2.0) -> np.ndarray:
         """(K, 2, 3) the water of each firing jet at frame i: from the jet backwards, up to `length` sides
@@ -211,6 +223,9 @@ class Scene:
         if seabed and self.seabed_z is not None:
             lo[2] = min(lo[2], self.seabed_z)
         return np.array([lo, hi])
+
+
+_RECONFIGURATION = ("dock", "undock", "joint_broken")
 
 
 def _joints_over_time(traj):

@@ -293,6 +293,22 @@ def _camera(scene: Scene, box: np.ndarray) -> dict:
     return dict(center=dict(zip("xyz", centre)), eye=dict(zip("xyz", eye)))
 
 
+def _caption(scene: Scene, i: int, title: str) -> str:
+    """The title, with the latest dock, undock or break under it in runs that had one."""
+    event = scene.last_event(i) if scene.events else ""
+    return f"{title}<br><sub>{event}</sub>" if event else title
+
+
+def _frame_layout(scene: Scene, i: int, follow: bool, half, title: str) -> dict:
+    """What a frame changes in the layout: the box that follows the robot, the caption of the last event."""
+    layout = {}
+    if follow:
+        layout["scene"] = _ranges(_follow_box(scene, i, half))
+    if scene.events:
+        layout["title"] = dict(text=_caption(scene, i, title), x=0.02)
+    return {"layout": layout} if layout else {}
+
+
 CONTROLS = 0.18  # below the 3D box: the slider and the buttons
 LEGEND = 0.8  # right of the 3D box: the legend
 
@@ -322,7 +338,7 @@ def figure(scene: Scene, start: int = 0, labels: bool | None = None, speed: floa
         axes[f"{a}axis"]["title"] = f"{a} [m]"
     camera = dict(center=dict(x=0, y=0, z=0), eye=dict(x=1.1, y=-1.4, z=0.9)) if follow else _camera(scene, box)
     fig["layout"].update(
-        title=dict(text=title, x=0.02),
+        title=dict(text=_caption(scene, start, title), x=0.02),
         margin=dict(l=0, r=0, t=40, b=0),
         paper_bgcolor="white",
         legend=dict(x=LEGEND + 0.01, y=0.95, xanchor="left", yanchor="top", font=dict(size=11)),
@@ -338,12 +354,7 @@ def figure(scene: Scene, start: int = 0, labels: bool | None = None, speed: floa
         ms = _frame_ms(scene, speed)
         names = [f"{t:.2f}" for t in scene.t]
         fig["frames"] = [
-            dict(
-                data=b.dynamic(i),
-                traces=moving,
-                name=names[i],
-                **({"layout": dict(scene=_ranges(_follow_box(scene, i, half)))} if follow else {}),
-            )
+            dict(data=b.dynamic(i), traces=moving, name=names[i], **_frame_layout(scene, i, follow, half, title))
             for i in range(scene.n_frames)
         ]
         play = dict(
