@@ -17,6 +17,7 @@ from __future__ import annotations
 import time
 
 import numpy as np
+import record
 
 import neubot as nb
 
@@ -53,6 +54,7 @@ def measure(n: int, meeting: bool) -> tuple[float, int]:
 def main() -> None:
     sizes = (10, 50, 100)
     print(f"{'scene':>8} {'modules':>8} {'steps/s':>10} {'us/step':>9} {'us/step/module':>15} {'docks in 10 s':>14}")
+    figures = []
     for meeting in (False, True):
         name = "meeting" if meeting else "apart"
         per_step = []
@@ -60,8 +62,11 @@ def main() -> None:
             sps, docks = measure(n, meeting)
             per_step.append(1.0 / sps)
             print(f"{name:>8} {n:>8} {sps:>10,.0f} {1e6 / sps:>9.1f} {1e6 / sps / n:>15.2f} {docks:>14}")
+            figures += [(f"{name}, {n} modules", sps, "steps/s"), (f"{name}, {n} modules, docks", docks, "in 10 s")]
         exponent = np.polyfit(np.log(sizes), np.log(per_step), 1)[0]
         print(f"{name:>8}: time per step ~ N^{exponent:.2f} (fitted over N = {', '.join(map(str, sizes))})")
+        figures.append((f"{name}, exponent of time per step in N", exponent, ""))
+    record.write("bench_scenes", figures)
 
 
 if __name__ == "__main__":

@@ -17,6 +17,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+import record
 
 import neubot as nb
 from neubot.assembly import assembled_robot, self_assembly_scene
@@ -32,7 +33,7 @@ def faces(robot: nb.Robot) -> list[tuple[int, int]]:
 
 
 def swim_speed(robot: nb.Robot) -> float:
-    cpg = nb.structures.genome(robot, max_range=2).decode(GENES)
+    cpg = nb.CpgRobotGenome(robot, max_range=2).decode(GENES)
     traj = nb.simulate(cpg, nb.Settings(), SWIM, 1.0)
     return traj.speed_m_per_min if traj.ok else float("nan")
 
@@ -67,6 +68,14 @@ def main(seeds: int = 20) -> None:
         )
         print(f"structures.snake(6) with the same CPG: {swim_speed(snake):.2f} m/min")
     print(f"wall time {wall:.1f} s for {seeds} assemblies of {DURATION:g} s simulated")
+    figures = [("seeds", seeds, ""), ("success rate", ok / seeds, "")]
+    if times:
+        figures += [("time to assemble, mean", np.mean(times), "s"), ("time to assemble, min", min(times), "s")]
+        figures += [
+            ("time to assemble, max", max(times), "s"),
+            ("swim speed with the CPG, mean", np.mean(speeds), "m/min"),
+        ]
+    record.write("bench_self_assembly", figures)
 
 
 if __name__ == "__main__":

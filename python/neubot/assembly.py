@@ -13,7 +13,7 @@ from collections import deque
 import numpy as np
 
 from . import geometry as geo
-from .robot import Robot, _turn_face_onto
+from .robot import Robot
 
 
 def attach_offset(q_parent, parent_face: int, q_child, child_face: int) -> float:
@@ -21,7 +21,7 @@ def attach_offset(q_parent, parent_face: int, q_child, child_face: int) -> float
     at q_parent: the turn about the parent face's normal, in (-pi, pi] (cpp/neubot/magnets.cpp's
     dock_offset, for the events of docks)."""
     relative = geo.quat_to_matrix(q_parent).T @ geo.quat_to_matrix(q_child)
-    turn = geo.quat_to_matrix(_turn_face_onto(geo.FACE_NORMALS[child_face], -geo.FACE_NORMALS[parent_face]))
+    turn = geo.quat_to_matrix(geo.turn_face_onto(geo.FACE_NORMALS[child_face], -geo.FACE_NORMALS[parent_face]))
     spin = relative @ turn.T
     n = geo.FACE_NORMALS[parent_face]
     t = geo.FACE_NORMALS[(parent_face // 2 + 1) % 3 * 2]

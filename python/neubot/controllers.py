@@ -8,10 +8,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from typing import Any
 
 import numpy as np
 
 from . import _core
+from ._types import is_int, is_real
 from .polarity import POLARITIES, polarity_code
 
 # The C++ CpgSpec's defaults (spec.hpp), written there once.
@@ -33,6 +35,11 @@ class SineController:
     phase_lag: float = 2.5
     offset: float = 0.0
     kind = "sine"
+
+    def __post_init__(self):
+        for name in ("amplitude", "frequency", "phase_lag", "offset"):
+            if not is_real(getattr(self, name)):
+                raise ValueError(f"SineController.{name} must be a real number, got {getattr(self, name)!r}")
 
     def to_dict(self) -> dict:
         return {"kind": self.kind, **asdict(self)}
@@ -75,6 +82,29 @@ class CpgController:
     dt: float = _CPG.dt
     seed: int = 0
     kind = "cpg"
+
+    def __post_init__(self):
+        # What the C++ spec cannot hold would surface as pybind11's TypeError listing signatures: name the
+        # field instead. (Sizes and ranges that depend on the network are checked by the C++ core.)
+        for name in ("tau", "bias", "weights", "drive_weights", "drive", "offsets"):
+            if not all(is_real(v) for v in getattr(self, name)):
+                raise ValueError(f"CpgController.{name} must hold real numbers, got {getattr(self, name)!r}")
+        n = len(self.tau)
+        left_right = self.motoneurons
+        if not (len(left_right) == 2 and all(is_int(m) and 0 <= m < n for m in left_right)):
+            raise ValueError(f"CpgController.motoneurons must be two neuron indices in [0, {n}), got {left_right!r}")
+        for c in self.couplings:
+            if not (len(c) == 5 and all(is_int(i) and 0 <= i < 2**31 for i in c[:4]) and is_real(c[4])):
+                raise ValueError(
+                    "CpgController.couplings must be (from_osc, source, to_osc, target, weight) tuples of "
+                    f"indices >= 0 and a real weight, got {c!r}"
+                )
+        if not (self.gain is None or is_real(self.gain)):
+            raise ValueError(f"CpgController.gain must be None or a real number, got {self.gain!r}")
+        if not (is_real(self.dt) and self.dt > 0):
+            raise ValueError(f"CpgController.dt must be a real number > 0 [s], got {self.dt!r}")
+        if not (is_int(self.seed) and 0 <= self.seed < 2**64):
+            raise ValueError(f"CpgController.seed must be an integer in [0, 2**64), got {self.seed!r}")
 
     @classmethod
     def from_network(
@@ -213,12 +243,12 @@ N_JETS = len(_core.JETS)  # eight per module (ch. 3.1.2); the layout is docs/phy
 def _thrusts(thrust) -> tuple:
     """Eight thrusts [N] from a sequence of eight or a {jet: thrust} mapping (the others 0)."""
     if isinstance(thrust, dict):
-        values = [0.0] * N_JETS
+        by_jet = [0.0] * N_JETS
         for jet, v in thrust.items():
             if not (isinstance(jet, (int, np.integer)) and 0 <= jet < N_JETS):
                 raise ValueError(f"jet {jet!r} does not exist (jets are 0 to {N_JETS - 1})")
-            values[jet] = v
-        thrust = values
+            by_jet[jet] = v
+        thrust = by_jet
     values = tuple(thrust) if isinstance(thrust, (list, tuple, np.ndarray)) else None
     if values is None or len(values) != N_JETS:
         raise ValueError(f"thrust must be {N_JETS} values (one per jet) or a {{jet: thrust}} mapping, got {thrust!r}")
@@ -324,8 +354,8 @@ class ScheduleController:
     (those at the same time in the order given). Module and face indices are checked against the robot
     when it is simulated."""
 
-    commands: tuple
-    base: object = None
+    commands: tuple | list
+    base: Any = None  # a joint controller (its to_spec and to_dict), or None
     kind = "schedule"
 
     def __post_init__(self):
@@ -427,7 +457,7 @@ class SceneControllers:
     """The controllers of a Scene's parts (None: hold), each on its own consecutive modules and actuated
     joints, as nb.Scene builds it; run in C++ as one controller."""
 
-    parts: tuple
+    parts: tuple[Any, ...]  # controllers (each with to_spec and to_dict), or None
     modules: tuple  # modules per part
     actuated: tuple  # actuated joints per part
     kind = "scene"

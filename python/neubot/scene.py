@@ -12,7 +12,8 @@ from __future__ import annotations
 from dataclasses import replace
 
 from .controllers import SceneControllers
-from .robot import Joint, Module, Robot
+from .parts import Joint, Module
+from .robot import Robot
 
 
 class Scene:

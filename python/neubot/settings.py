@@ -14,13 +14,14 @@ from __future__ import annotations
 import dataclasses
 import math
 import re
-import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from . import _core
 from ._io import read_text, write_text_atomic
 from ._types import is_int, is_real
+from ._warnings import warn
 
 _TYPE_CHECKS = {  # field annotation -> (test, what the value must be)
     "float": (is_real, "a real number"),
@@ -104,7 +105,7 @@ class Settings:
         docs/physics.md), the rest here.
         """
         for f in dataclasses.fields(self):
-            test, what = _TYPE_CHECKS[f.type]
+            test, what = _TYPE_CHECKS[str(f.type)]  # annotations are strings (from __future__)
             if not test(getattr(self, f.name)):
                 raise ValueError(f"Settings.{f.name} must be {what}, got {getattr(self, f.name)!r}")
         b = _core.BOUNDS
@@ -156,7 +157,8 @@ class Settings:
     def parse(cls, text: str, name: str = "<settings>") -> Settings:
         fields = {f.name: f for f in dataclasses.fields(cls)}
         by_thesis = {f.metadata["thesis"]: f.name for f in fields.values() if f.metadata["thesis"]}
-        values, lines = {}, {}
+        values: dict[str, Any] = {}
+        lines: dict[str, int] = {}
         for lineno, line in enumerate(text.splitlines(), start=1):
             m = re.match(r"\s*([#$])\s*([A-Za-z_]\w*)\s*=\s*(\S*)", line)
             if not m:
@@ -165,7 +167,7 @@ class Settings:
             where = f"{name}:{lineno}"
             fname = by_thesis.get(key, key if key in fields else None)
             if fname is None:
-                warnings.warn(f"{where}: unknown setting '{key}' ignored", stacklevel=2)
+                warn(f"{where}: unknown setting '{key}' ignored")
                 continue
             lines[fname] = lineno
             is_str = fields[fname].type in ("str", str)
@@ -184,8 +186,8 @@ class Settings:
             return cls(**values)
         except ValueError as e:  # name the line of the field the message is about
             field_name = re.match(r"Settings\.(\w+)", str(e))
-            line = lines.get(field_name.group(1)) if field_name else None
-            raise ValueError(f"{name}:{line}: {e}" if line else f"{name}: {e}") from None
+            at = lines.get(field_name.group(1)) if field_name else None
+            raise ValueError(f"{name}:{at}: {e}" if at else f"{name}: {e}") from None
 
     def dumps(self) -> str:
         lines = ["Neubot settings (thesis Table A.1 grammar: #name=real, $name=string; the rest is ignored)"]

@@ -12,7 +12,7 @@ import numpy as np
 
 from .. import _core
 from ..geometry import FACE_NORMALS
-from ..robot import Joint
+from ..parts import Joint
 
 # Corner k of a unit cube sits at the signs of bits (x, y, z) = (k & 1, k & 2, k & 4).
 CORNER_SIGNS = np.array([[1 if k & b else -1 for b in (1, 2, 4)] for k in range(8)], dtype=float)
