@@ -23,6 +23,7 @@ RUNS = {
     "sine_snake.py": ([], "27 episodes"),
     "thesis_oscillator.py": ([], "Table 9.3"),
     "make_pictures.py": (["{tmp}/pictures"], "done in"),
+    "reconfiguration.py": ([], "into a 6-module snake"),
 }
 
 

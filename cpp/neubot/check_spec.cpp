@@ -27,6 +27,8 @@ void in_range(const char* field, double x, double lo, double hi) {
         fail(std::string("Settings.") + field + " must be in [" + num(lo) + ", " + num(hi) + "], got " + num(x));
 }
 
+bool polarity_ok(int p) { return p == kAttract || p == kNeutral || p == kRepel; }
+
 void vector_bound(const std::string& where, const Vec3& v, double bound, const char* unit) {
     double norm2 = 0;
     for (double x : v) {
@@ -62,6 +64,50 @@ void check_module(int i, const ModuleSpec& m) {
     vector_bound(where + "angular_velocity", m.angular_velocity, kMaxSpeed, "rad/s");
     vector_bound(where + "external_force", m.external_force, kMaxLoad, "N");
     vector_bound(where + "external_torque", m.external_torque, kMaxLoad, "N m");
+    for (int k = 0; k < 6 * kRings; ++k)
+        if (!polarity_ok(m.polarity[k]))
+            fail(where + "face " + std::to_string(k / kRings) + ": the " + (k % kRings ? "outer" : "inner") +
+                 " ring's polarity must be 1 (attract), 0 (neutral) or -1 (repel), got " +
+                 std::to_string(m.polarity[k]));
+}
+
+// The schedule controller's commands: indices within the robot, values within the bounds.
+void check_command(std::size_t k, const Command& c, int n_modules, const std::string& part) {
+    const std::string where = part + "schedule command " + std::to_string(k) + " (t = " + num(c.t) + " s): ";
+    if (!std::isfinite(c.t)) fail(where + "the time must be finite");
+    if (c.kind != "thrust" && c.kind != "polarity" && c.kind != "release" && c.kind != "drive")
+        fail(where + "unknown kind '" + c.kind + "' (thrust, polarity, release or drive)");
+    if (c.kind == "drive") {
+        if (!(std::abs(c.value) <= kMaxGain)) fail(where + "drive must be within +-" + num(kMaxGain));
+        return;
+    }
+    if (c.module < 0 || c.module >= n_modules)
+        fail(where + "module " + std::to_string(c.module) + " does not exist (" + std::to_string(n_modules) +
+             " modules)");
+    const std::string at = "module " + std::to_string(c.module);
+    if (c.kind == "thrust") {
+        if (c.jet < -1 || c.jet >= kJets)
+            fail(where + at + ": jet " + std::to_string(c.jet) + " does not exist (0 to 7)");
+        if (!(c.value >= 0 && c.value <= kMaxLoad))
+            fail(where + at + ": thrust must be in [0, " + num(kMaxLoad) + "] N");
+        return;
+    }
+    if (c.face < 0 || c.face > 5) fail(where + at + ": face " + std::to_string(c.face) + " does not exist (0 to 5)");
+    if (c.kind == "polarity" && !(polarity_ok(c.inner) && polarity_ok(c.outer)))
+        fail(where + at + ", face " + std::to_string(c.face) + ": polarities must be 1, 0 or -1");
+}
+
+// What only the robot can tell: the modules a schedule names, and how a scene's parts share the modules.
+void check_controller(const ControllerSpec& c, int n_modules, const std::string& part) {
+    if (c.kind == "schedule")
+        for (std::size_t k = 0; k < c.commands.size(); ++k) check_command(k, c.commands[k], n_modules, part);
+    if (c.kind != "scene") return;
+    long total = 0;
+    for (int n : c.part_modules) total += n;
+    if (total != n_modules || c.part_modules.size() != c.parts.size())
+        fail("scene: the parts hold " + std::to_string(total) + " modules, the world " + std::to_string(n_modules));
+    for (std::size_t p = 0; p < c.parts.size(); ++p)
+        check_controller(c.parts[p], c.part_modules[p], "scene part " + std::to_string(p) + ": ");
 }
 
 }  // namespace
@@ -93,6 +139,14 @@ void check_physics(const PhysicsSettings& s) {
     in_range("max_angular_speed", s.max_angular_speed, 1e-9, kMaxCoefficient);
     in_range("guard_interval", s.guard_interval, 1e-9, kMaxLength);
     if (!(s.box_ratio > 0 && s.box_ratio <= 1)) fail("Settings.box_ratio must be in (0, 1], got " + num(s.box_ratio));
+    // Magnets and jets add to a module's load: bounded so that the sum stays near kMaxLoad.
+    in_range("p_magnet", s.p_magnet, 0, kMaxCoefficient);
+    in_range("magnet_depth", s.magnet_depth, kMinSide * 1e-3, kMaxSide);  // d_0 = 2 depth > 0
+    in_range("magnet_range", s.magnet_range, 0, kMaxSide);
+    in_range("dock_distance", s.dock_distance, 0, kMaxSide);
+    in_range("dock_angle", s.dock_angle, 0, M_PI);
+    in_range("jet_max_thrust", s.jet_max_thrust, 0, kMaxLoad / kJets);
+    in_range("ballast", s.ballast, 0, kMaxSide);
 }
 
 std::string mesh_problem(const MeshSpec& mesh, int* triangle) {
@@ -157,7 +211,14 @@ void check_spec(const EpisodeSpec& spec) {
     const auto& robot = spec.robot;
     const int m = static_cast<int>(robot.modules.size());
     if (m == 0) fail("the robot has no module");
-    for (int i = 0; i < m; ++i) check_module(i, robot.modules[i]);
+    for (int i = 0; i < m; ++i) {
+        check_module(i, robot.modules[i]);
+        // The ballast's couple, at most h m g, is a torque like the external one.
+        const double couple = spec.settings.ballast * robot.modules[i].mass * spec.settings.g;
+        if (!(couple <= kMaxLoad))
+            fail("module " + std::to_string(i) + ": ballast * mass * g = " + num(couple) + " N m must be at most " +
+                 num(kMaxLoad));
+    }
     for (std::size_t j = 0; j < robot.joints.size(); ++j) {
         const auto& js = robot.joints[j];
         const std::string where = "joint " + std::to_string(j) + ": ";
@@ -166,6 +227,7 @@ void check_spec(const EpisodeSpec& spec) {
         if (js.parent_face < 0 || js.parent_face > 5 || js.child_face < 0 || js.child_face > 5)
             fail(where + "faces are numbered 0 to 5");
     }
+    check_controller(robot.controller, m, "");
     if (!robot.mesh.empty() || !robot.mesh.vertices.empty()) {
         int t;
         const std::string problem = mesh_problem(robot.mesh, &t);

@@ -7,9 +7,18 @@ The pipeline: a Robot (plain data) -> simulate() (one C++ call) -> Trajectory (N
 from importlib.metadata import version
 
 from . import fitness, structures
-from .controllers import CpgController, RotationController, SineController
+from .controllers import (
+    Command,
+    CpgController,
+    HomingController,
+    JetController,
+    RotationController,
+    ScheduleController,
+    SineController,
+)
 from .parts import Joint, Module
 from .robot import Robot
+from .scene import Scene
 from .settings import Settings
 from .simulation import simulate, simulate_many
 from .trajectory import Event, Trajectory
@@ -17,12 +26,17 @@ from .trajectory import Event, Trajectory
 __version__ = version("neubot")  # one source: pyproject.toml
 
 __all__ = [
+    "Command",
     "CpgController",
     "Event",
+    "HomingController",
+    "JetController",
     "Joint",
     "Module",
     "Robot",
     "RotationController",
+    "Scene",
+    "ScheduleController",
     "Settings",
     "SineController",
     "Trajectory",

@@ -3,7 +3,8 @@
 A View is one self-contained HTML page: plotly.js is embedded from the plotly package (no network at
 run time), and the animation plays on its own when the page opens. Cubes are one Mesh3d, face 0 coloured;
 the other traces hold face numbers, joints (actuated ones are the oscillators, numbered), oscillator links,
-the centre of mass's path and the seabed.
+the centre of mass's path and the seabed; and, for runs with magnets, joints docked during the run, the
+water of jets that fire and the polarity of free faces (red attract, blue repel).
 
 Framing: the 3D box is a cube a little larger than the robot, centred on its centre of mass, and follows
 it from frame to frame (follow=False: one box for the whole path instead), so the robot fills the view
@@ -171,6 +172,36 @@ class _Builder:
                 hoverinfo="text",
             )
         )
+        # Reconfiguration (issue 11), after the traces above so that their order stays put.
+        docked_on = np.array([k for k in s.docked if intact[k]], dtype=int)
+        traces += self._rings(rings[docked_on], style.DOCKED, "docked during the run", 5)
+        x, y, z = _lines(s.jet_streams(i))
+        traces.append(
+            _trace(
+                "scatter3d",
+                x=x,
+                y=y,
+                z=z,
+                mode="lines",
+                name="jets firing",
+                line=dict(color=style.JET, width=6),
+                hoverinfo="skip",
+            )
+        )
+        pts, net, text = s.magnet_faces(i)
+        traces.append(
+            _trace(
+                "scatter3d",
+                x=pts[:, 0],
+                y=pts[:, 1],
+                z=pts[:, 2],
+                mode="markers",
+                name="magnets (red attract, blue repel)",
+                marker=dict(size=4, color=[style.ATTRACT if v > 0 else style.REPEL if v < 0 else "#999" for v in net]),
+                hovertext=text,
+                hoverinfo="text",
+            )
+        )
         return traces
 
     def _rings(self, rings: np.ndarray, color: str, name: str, width: int) -> list:
@@ -262,6 +293,22 @@ def _camera(scene: Scene, box: np.ndarray) -> dict:
     return dict(center=dict(zip("xyz", centre)), eye=dict(zip("xyz", eye)))
 
 
+def _caption(scene: Scene, i: int, title: str) -> str:
+    """The title, with the latest dock, undock or break under it in runs that had one."""
+    event = scene.last_event(i) if scene.events else ""
+    return f"{title}<br><sub>{event}</sub>" if event else title
+
+
+def _frame_layout(scene: Scene, i: int, follow: bool, half, title: str) -> dict:
+    """What a frame changes in the layout: the box that follows the robot, the caption of the last event."""
+    layout = {}
+    if follow:
+        layout["scene"] = _ranges(_follow_box(scene, i, half))
+    if scene.events:
+        layout["title"] = dict(text=_caption(scene, i, title), x=0.02)
+    return {"layout": layout} if layout else {}
+
+
 CONTROLS = 0.18  # below the 3D box: the slider and the buttons
 LEGEND = 0.8  # right of the 3D box: the legend
 
@@ -291,7 +338,7 @@ def figure(scene: Scene, start: int = 0, labels: bool | None = None, speed: floa
         axes[f"{a}axis"]["title"] = f"{a} [m]"
     camera = dict(center=dict(x=0, y=0, z=0), eye=dict(x=1.1, y=-1.4, z=0.9)) if follow else _camera(scene, box)
     fig["layout"].update(
-        title=dict(text=title, x=0.02),
+        title=dict(text=_caption(scene, start, title), x=0.02),
         margin=dict(l=0, r=0, t=40, b=0),
         paper_bgcolor="white",
         legend=dict(x=LEGEND + 0.01, y=0.95, xanchor="left", yanchor="top", font=dict(size=11)),
@@ -307,12 +354,7 @@ def figure(scene: Scene, start: int = 0, labels: bool | None = None, speed: floa
         ms = _frame_ms(scene, speed)
         names = [f"{t:.2f}" for t in scene.t]
         fig["frames"] = [
-            dict(
-                data=b.dynamic(i),
-                traces=moving,
-                name=names[i],
-                **({"layout": dict(scene=_ranges(_follow_box(scene, i, half)))} if follow else {}),
-            )
+            dict(data=b.dynamic(i), traces=moving, name=names[i], **_frame_layout(scene, i, follow, half, title))
             for i in range(scene.n_frames)
         ]
         play = dict(
