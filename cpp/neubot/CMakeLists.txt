@@ -6,6 +6,7 @@ add_library(neubot_core STATIC
   check_spec.cpp
   water.cpp
   cube_module.cpp
+  rigid_group.cpp
   obj_mesh.cpp
   mesh_overlap.cpp
   motor.cpp

@@ -26,37 +26,96 @@ Module::Module(dWorldID world, const ModuleSpec& spec)
 Module::~Module() {
     for (dGeomID g : geoms_) dGeomDestroy(g);
     if (space_) dSpaceDestroy(space_);
-    if (body_) dBodyDestroy(body_);
+    if (body_ && !shares_body_) dBodyDestroy(body_);  // a shared body goes with the world
+}
+
+namespace {
+
+Eigen::Matrix3d rotation(const dReal* r) {  // ODE's 3x4 row-major
+    Eigen::Matrix3d R;
+    R << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
+    return R;
+}
+
+Eigen::Vector3d vec(const dReal* v) { return {v[0], v[1], v[2]}; }
+
+}  // namespace
+
+void Module::join(dBodyID group) {
+    const BodyState s = state();
+    const Eigen::Matrix3d Rg = rotation(dBodyGetRotation(group));
+    offset_x_ = Rg.transpose() * (s.x - vec(dBodyGetPosition(group)));
+    offset_R_ = Rg.transpose() * s.R;
+    dQMultiply1(offset_q_, dBodyGetQuaternion(group), dBodyGetQuaternion(body_));
+    for (dGeomID g : geoms_) {
+        const Eigen::Vector3d at = vec(dGeomGetPosition(g));
+        dMatrix3 R;
+        dGeomCopyRotation(g, R);
+        dGeomSetBody(g, group);
+        dGeomSetOffsetWorldPosition(g, at.x(), at.y(), at.z());
+        dGeomSetOffsetWorldRotation(g, R);
+    }
+    dBodyDestroy(body_);
+    body_ = group;
+    shares_body_ = true;
 }
 
 BodyState Module::state() const {
-    const dReal* p = dBodyGetPosition(body_);
-    const dReal* r = dBodyGetRotation(body_);  // 3x4, row-major
-    const dReal* v = dBodyGetLinearVel(body_);
-    const dReal* w = dBodyGetAngularVel(body_);
     BodyState s;
-    s.x << p[0], p[1], p[2];
-    s.R << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
-    s.v << v[0], v[1], v[2];
-    s.w << w[0], w[1], w[2];
+    s.x = vec(dBodyGetPosition(body_));
+    s.R = rotation(dBodyGetRotation(body_));
+    s.v = vec(dBodyGetLinearVel(body_));
+    s.w = vec(dBodyGetAngularVel(body_));
+    if (shares_body_) {  // the body's state moved to the module's centre and frame
+        const Eigen::Vector3d arm = s.R * offset_x_;
+        s.x += arm;
+        s.v += s.w.cross(arm);
+        s.R = s.R * offset_R_;
+    }
     return s;
 }
 
+Eigen::Vector3d Module::centre() const {
+    const Eigen::Vector3d x = vec(dBodyGetPosition(body_));
+    return shares_body_ ? Eigen::Vector3d(x + rotation(dBodyGetRotation(body_)) * offset_x_) : x;
+}
+
+void Module::pose(double position[3], double quaternion[4]) const {
+    const Eigen::Vector3d x = centre();
+    for (int k = 0; k < 3; ++k) position[k] = x[k];
+    const dReal* q = dBodyGetQuaternion(body_);
+    if (shares_body_)
+        dQMultiply0(quaternion, q, offset_q_);
+    else
+        for (int k = 0; k < 4; ++k) quaternion[k] = q[k];
+}
+
+void Module::add_wrench(const Wrench& w) const {
+    if (shares_body_) {  // at the module's centre, off the body's
+        const Eigen::Vector3d x = centre();
+        dBodyAddForceAtPos(body_, w.force.x(), w.force.y(), w.force.z(), x.x(), x.y(), x.z());
+    } else {
+        dBodyAddForce(body_, w.force.x(), w.force.y(), w.force.z());
+    }
+    dBodyAddTorque(body_, w.torque.x(), w.torque.y(), w.torque.z());
+}
+
 Eigen::Vector3d Module::face_normal_world(int face) const {
-    const Eigen::Vector3d n = face_normal(face);
+    const Eigen::Vector3d n = shares_body_ ? Eigen::Vector3d(offset_R_ * face_normal(face)) : face_normal(face);
     dVector3 out;
     dBodyVectorToWorld(body_, n.x(), n.y(), n.z(), out);
     return {out[0], out[1], out[2]};
 }
 
 Eigen::Vector3d Module::face_centre_world(int face) const {
-    const Eigen::Vector3d c = 0.5 * side_ * face_normal(face);
+    const Eigen::Vector3d local = 0.5 * side_ * face_normal(face);
+    const Eigen::Vector3d c = shares_body_ ? Eigen::Vector3d(offset_x_ + offset_R_ * local) : local;
     dVector3 out;
     dBodyGetRelPointPos(body_, c.x(), c.y(), c.z(), out);
     return {out[0], out[1], out[2]};
 }
 
-double Module::depth(double surface_z) const { return surface_z - dBodyGetPosition(body_)[2]; }
+double Module::depth(double surface_z) const { return surface_z - centre().z(); }
 
 CubeModule::CubeModule(dWorldID world, dSpaceID space, const ModuleSpec& spec, double box_ratio, dTriMeshDataID mesh)
     : Module(world, spec) {

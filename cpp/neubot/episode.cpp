@@ -24,8 +24,8 @@ void record(const World& w, double surface_z, EpisodeResult& r) {
     double total = 0.0, com[3] = {0, 0, 0};
     for (int i = 0; i < w.n_modules(); ++i) {
         const Module& m = w.module(i);
-        const dReal* p = dBodyGetPosition(m.body());
-        const dReal* q = dBodyGetQuaternion(m.body());
+        double p[3], q[4];
+        m.pose(p, q);
         r.positions.insert(r.positions.end(), p, p + 3);
         r.quaternions.insert(r.quaternions.end(), q, q + 4);
         r.depth.push_back(m.depth(surface_z));

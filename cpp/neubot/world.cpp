@@ -4,6 +4,7 @@
 #include "neubot/cube_module.hpp"
 #include "neubot/mesh_overlap.hpp"
 #include "neubot/ode_runtime.hpp"
+#include "neubot/rigid_group.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -75,7 +76,7 @@ void World::build() {
 
     const int m = static_cast<int>(spec_.robot.modules.size());
     const MeshSpec& mesh = spec_.robot.mesh;
-    const auto lock = trimesh_lock();
+    auto lock = trimesh_lock();
     for (int i = 0; i < m; ++i) {
         const ModuleSpec& ms = spec_.robot.modules[i];
         dTriMeshDataID data = nullptr;
@@ -95,6 +96,13 @@ void World::build() {
     }
 
     docked_.assign(static_cast<std::size_t>(m) * m, 0);
+    for (const JointSpec& js : spec_.robot.joints) set_docked(js.parent, js.child, true);
+    if (lock) lock.unlock();                 // the probe takes it again
+    overlaps_ = find_overlapping_modules();  // before merging: ODE never pairs the geoms of one body
+    if (s.merge_rigid) {
+        if (lock.mutex()) lock.lock();  // the geoms move onto the group's body
+        merge_rigid_groups(world_, rigid_groups(m, spec_.robot.joints), modules_);
+    }
     joints_.resize(spec_.robot.joints.size());
     for (std::size_t j = 0; j < spec_.robot.joints.size(); ++j) build_joint(static_cast<int>(j), spec_.robot.joints[j]);
     for (std::size_t k = 0; k < motors_.size(); ++k) joints_[motor_joint_[k]].motor = static_cast<int>(k);
@@ -146,6 +154,9 @@ void World::build_joint(int index, const JointSpec& js) {
         throw std::invalid_argument("joint " + std::to_string(index) + ": a face already holds another module");
     Joint& joint = joints_[index];
     joint.spec = js;
+    if (js.actuated && parent.body() == child.body())
+        throw std::invalid_argument("joint " + std::to_string(index) +
+                                    ": a hinge between two modules that rigid joints already hold together");
     if (js.actuated) {
         // A hinge about the parent face's outward normal, through the centre of the docked faces (ch. 3.1.2).
         joint.id = dJointCreateHinge(world_, nullptr);
@@ -156,12 +167,12 @@ void World::build_joint(int index, const JointSpec& js) {
         dJointSetHingeAxis(joint.id, axis.x(), axis.y(), axis.z());
         motors_.emplace_back(joint.id, spec_.settings);
         motor_joint_.push_back(index);
-    } else {
+    } else if (!spec_.settings.merge_rigid) {
         joint.id = dJointCreateFixed(world_, nullptr);
         dJointAttach(joint.id, parent.body(), child.body());
         dJointSetFixed(joint.id);
     }
-    dJointSetFeedback(joint.id, &joint.feedback);
+    if (joint.id) dJointSetFeedback(joint.id, &joint.feedback);
     parent.set_covered(js.parent_face, true);
     child.set_covered(js.child_face, true);
     set_docked(js.parent, js.child, true);
@@ -184,13 +195,13 @@ void World::collide(dGeomID a, dGeomID b) {
     const int ia = module_of(a), ib = module_of(b);
     if (ia == ib) return;                              // parts of one module (or two planes)
     if (ia >= 0 && ib >= 0 && docked(ia, ib)) return;  // docked faces touch by construction
-    if (dGeomIsSpace(a) || dGeomIsSpace(b)) {          // a module's space: look at its geoms
-        if (ia >= 0 && ib >= 0) {                      // unless their bounding spheres are apart
-            const dReal* pa = dBodyGetPosition(modules_[ia]->body());
-            const dReal* pb = dBodyGetPosition(modules_[ib]->body());
+    // Modules of one rigid group cannot push each other (ODE's own test would skip their geoms later).
+    if (ia >= 0 && ib >= 0 && modules_[ia]->body() == modules_[ib]->body()) return;
+    if (dGeomIsSpace(a) || dGeomIsSpace(b)) {  // a module's space: look at its geoms
+        if (ia >= 0 && ib >= 0) {              // unless their bounding spheres are apart
+            const Eigen::Vector3d d = modules_[ia]->centre() - modules_[ib]->centre();
             const double r = modules_[ia]->bounding_radius() + modules_[ib]->bounding_radius();
-            const double dx = pa[0] - pb[0], dy = pa[1] - pb[1], dz = pa[2] - pb[2];
-            if (dx * dx + dy * dy + dz * dz > r * r) return;
+            if (d.squaredNorm() > r * r) return;
             if (probing_ && !spec_.robot.mesh.empty()) {  // OPCODE cannot tell (mesh_overlap.hpp)
                 if (meshes_overlap(spec_.robot.mesh, placement(ia), placement(ib)))
                     probe_pairs_.emplace_back(std::min(ia, ib), std::max(ia, ib));
@@ -231,7 +242,7 @@ void World::collide(dGeomID a, dGeomID b) {
     }
 }
 
-std::vector<std::pair<int, int>> World::overlapping_modules() {
+std::vector<std::pair<int, int>> World::find_overlapping_modules() {
     probing_ = true;
     probe_pairs_.clear();
     ode_call([&] {
@@ -289,8 +300,7 @@ void World::step() {
         const Wrench w = m->environment_wrench(water_);
         // Debian's ODE aborts on NaN input: check before anything reaches it.
         if (!finite(w.force) || !finite(w.torque)) return end("nan", "non-finite water force");
-        dBodyAddForce(m->body(), w.force.x(), w.force.y(), w.force.z());
-        dBodyAddTorque(m->body(), w.torque.x(), w.torque.y(), w.torque.z());
+        m->add_wrench(w);
     }
 
     const bool stepped = ode_call([&] {
@@ -312,7 +322,7 @@ void World::break_overloaded_joints() {
     const double limit = spec_.settings.joint_force_limit;
     for (std::size_t j = 0; j < joints_.size(); ++j) {
         Joint& joint = joints_[j];
-        if (joint.broken) continue;
+        if (joint.broken || !joint.id) continue;  // no ODE joint: a rigid group's, which cannot break
         const dReal* f = joint.feedback.f1;
         const double force = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
         if (!(force > limit)) continue;  // NaN is left to the guards

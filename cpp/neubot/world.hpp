@@ -31,9 +31,9 @@ public:
     World(const World&) = delete;
     World& operator=(const World&) = delete;
 
-    // Pairs (i < j) of modules whose collision shapes interpenetrate, docked pairs excepted
+    // Pairs (i < j) of modules whose collision shapes interpenetrate at placement, docked pairs excepted
     // (thesis 11.3: modules stacked at placement).
-    std::vector<std::pair<int, int>> overlapping_modules();
+    const std::vector<std::pair<int, int>>& overlapping_modules() const { return overlaps_; }
 
     // Advances one time step. Afterwards status() tells whether the episode can go on.
     void step();
@@ -57,13 +57,14 @@ public:
 private:
     struct Joint {
         JointSpec spec;
-        dJointID id = nullptr;
+        dJointID id = nullptr;  // none for a rigid joint inside a merged group (rigid_group.hpp)
         dJointFeedback feedback{};
         int motor = -1;  // index into motors_, or -1 for a rigid joint
         bool broken = false;
     };
 
     void build();
+    std::vector<std::pair<int, int>> find_overlapping_modules();
     void release();
     static void near_callback(void* data, dGeomID a, dGeomID b);
     void collide(dGeomID a, dGeomID b);
@@ -100,6 +101,7 @@ private:
     // Probe mode: collide() records overlapping pairs instead of making contacts.
     bool probing_ = false;
     std::vector<std::pair<int, int>> probe_pairs_;
+    std::vector<std::pair<int, int>> overlaps_;  // found at build time
 
     double t_ = 0.0;
     long steps_ = 0;

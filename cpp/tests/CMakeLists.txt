@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(test_physics
   test_water.cpp
   test_world.cpp
+  test_rigid_group.cpp
   test_obj_mesh.cpp
   test_check_spec.cpp
 )

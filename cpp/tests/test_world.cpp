@@ -114,6 +114,7 @@ TEST(Episode, HugeForceEndsAsUnstableWithoutCrashing) {
 
 TEST(Episode, OverloadedJointBreaks) {
     EpisodeSpec spec = bar(false);
+    spec.settings.merge_rigid = false;  // a fixed joint; a merged rigid group has no joint to break
     spec.robot.modules[0].external_force = {-30, 0, 0};
     spec.robot.modules[1].external_force = {30, 0, 0};
     spec.duration = 1.0;

@@ -84,6 +84,12 @@ class Settings:
     box_ratio: float = _physics(
         "box_ratio", None, "cross-section of each of the three collision boxes / side (ch. 6.2)"
     )
+    merge_rigid: bool = _physics(
+        "merge_rigid",
+        None,
+        "modules joined by rigid joints move as one body (fast; those joints never break); "
+        "False: ODE fixed joints, which break above joint_force_limit like hinges (ch. 6.4)",
+    )
     shape: str = _f("", "shape", "Wavefront .obj file for the collision shape; empty: three boxes")
 
     def __post_init__(self):
