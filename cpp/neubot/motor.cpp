@@ -19,16 +19,15 @@ long wraps(double before, double now) { return now - before > M_PI ? -1 : (now -
 
 }  // namespace
 
-double PidMotor::angle() const {
-    const double raw = dJointGetHingeAngle(hinge_);
-    return raw + 2.0 * M_PI * static_cast<double>(turns_ + wraps(raw_, raw));
-}
-
-void PidMotor::drive(double setpoint, double angle) {
+void PidMotor::sense() {
     const double raw = dJointGetHingeAngle(hinge_);
     turns_ += wraps(raw_, raw);
     raw_ = raw;
-    const double error = angle - setpoint;
+    angle_ = raw + 2.0 * M_PI * static_cast<double>(turns_);
+}
+
+void PidMotor::drive(double setpoint) {
+    const double error = angle_ - setpoint;
     integral_ += error * h_;
     const double stiffness = h_ * kp_ + kd_;
     if (stiffness <= 0) {  // no gains: a free hinge

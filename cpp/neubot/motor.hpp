@@ -23,18 +23,21 @@ namespace neubot {
 class PidMotor {
 public:
     PidMotor(dJointID hinge, const PhysicsSettings& s);
-    // Sets the motor for the coming step towards `setpoint` [rad], the joint being at `angle` (= angle()).
-    void drive(double setpoint, double angle);
+    // Reads the hinge once after each step (and once before the first): angle() until the next step.
+    void sense();
+    // Sets the motor for the coming step towards `setpoint` [rad] from angle().
+    void drive(double setpoint);
     // The hinge angle since placement, counted across turns: ODE's hinge angle wraps at +-pi, which a
     // continuously rotating joint (ch. 11.6) or a setpoint beyond pi would see as a jump of 2 pi.
-    double angle() const;
+    double angle() const { return angle_; }
 
 private:
     dJointID hinge_;
     double kp_, ki_, kd_, h_;
     double integral_ = 0.0;
-    double raw_ = 0.0;  // ODE's wrapped angle at the last drive()
+    double raw_ = 0.0;  // ODE's wrapped angle at the last sense()
     long turns_ = 0;    // whole turns made up to then
+    double angle_ = 0.0;
 };
 
 }  // namespace neubot

@@ -16,7 +16,8 @@ Wrench water_wrench(const BodyState& s, double side, const std::array<bool, 6>& 
     const double drag_k = 0.5 * p.rho * area * p.c_d;
     for (int f = 0; f < kFaces; ++f) {
         if (covered[f]) continue;
-        const Eigen::Vector3d n = s.R * face_normal(f);
+        // R * face_normal(f), read off R's column: this runs for every face of every module each step.
+        const Eigen::Vector3d n = f % 2 == 0 ? Eigen::Vector3d(s.R.col(f / 2)) : Eigen::Vector3d(-s.R.col(f / 2));
         const Eigen::Vector3d r = half * n;  // centre -> face centre
         const double u = (s.v + s.w.cross(r)).dot(n);
         if (u <= 0.0) continue;  // the face moves away from the water in front of it

@@ -106,6 +106,7 @@ void World::build() {
     joints_.resize(spec_.robot.joints.size());
     for (std::size_t j = 0; j < spec_.robot.joints.size(); ++j) build_joint(static_cast<int>(j), spec_.robot.joints[j]);
     for (std::size_t k = 0; k < motors_.size(); ++k) joints_[motor_joint_[k]].motor = static_cast<int>(k);
+    sense_joints();
 
     controller_ = make_controller(spec_.robot.controller, static_cast<int>(motors_.size()));
     angles_.assign(motors_.size(), 0.0);
@@ -293,7 +294,7 @@ void World::step() {
         if (!std::isfinite(setpoints_[k])) return end("nan", "controller gave a non-finite setpoint");
         // A setpoint this far out would make the motor's target rate overflow inside ODE.
         if (std::abs(setpoints_[k]) > bounds::kMaxSetpoint) return end("unstable", "controller setpoint runs away");
-        motors_[k].drive(setpoints_[k], angles_[k]);
+        motors_[k].drive(setpoints_[k]);
     }
 
     for (const auto& m : modules_) {
@@ -315,7 +316,13 @@ void World::step() {
     t_ = static_cast<double>(++steps_) * dt;
 
     break_overloaded_joints();
+    sense_joints();
     apply_guards();
+}
+
+void World::sense_joints() {
+    for (std::size_t k = 0; k < motors_.size(); ++k)
+        if (!joints_[motor_joint_[k]].broken) motors_[k].sense();
 }
 
 void World::break_overloaded_joints() {

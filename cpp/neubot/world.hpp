@@ -72,6 +72,7 @@ private:
     void set_docked(int a, int b, bool on);
     void build_joint(int index, const JointSpec& js);
     void break_overloaded_joints();
+    void sense_joints();  // each unbroken hinge read once per step, for the controller and the record
     void apply_guards();
     void end(const std::string& status, const std::string& detail);
     // Held around trimesh creation, collision and destruction (a no-op lock without a mesh).
