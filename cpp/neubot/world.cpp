@@ -105,6 +105,8 @@ void World::build() {
     }
     joints_.resize(spec_.robot.joints.size());
     for (std::size_t j = 0; j < spec_.robot.joints.size(); ++j) build_joint(static_cast<int>(j), spec_.robot.joints[j]);
+    out_of_reach_.assign(static_cast<std::size_t>(m) * m, 0);
+    for (std::size_t j = 0; j < joints_.size(); ++j) mark_out_of_reach(static_cast<int>(j));
     for (std::size_t k = 0; k < motors_.size(); ++k) joints_[motor_joint_[k]].motor = static_cast<int>(k);
     sense_joints();
 
@@ -179,6 +181,45 @@ void World::build_joint(int index, const JointSpec& js) {
     set_docked(js.parent, js.child, true);
 }
 
+// Across one hinge, each module of the child's rigid group turns about the hinge's axis relative to each
+// module of the parent's group, nothing else: its centre keeps its height h along the axis and its
+// distance r from it. The centres therefore never come closer than hypot(h_a - h_b, r_a - r_b), and a
+// pair whose bounding spheres stay further apart than that cannot touch while the hinge holds. (Modules
+// further apart in the tree move with several joints and are always tested: a robot folds onto itself.)
+void World::mark_out_of_reach(int j) {
+    const Joint& joint = joints_[j];
+    if (!joint.spec.actuated) return;
+    const Module& parent = *modules_[joint.spec.parent];
+    const Module& child = *modules_[joint.spec.child];
+    const Eigen::Vector3d anchor = parent.face_centre_world(joint.spec.parent_face);
+    const Eigen::Vector3d axis = parent.face_normal_world(joint.spec.parent_face);
+    auto cylindrical = [&](const Module& m) {
+        const Eigen::Vector3d d = m.centre() - anchor;
+        const double h = d.dot(axis);
+        return Eigen::Vector2d(h, (d - h * axis).norm());
+    };
+    const int m = n_modules();
+    for (int a = 0; a < m; ++a) {
+        if (modules_[a]->body() != parent.body()) continue;
+        for (int b = 0; b < m; ++b) {
+            if (modules_[b]->body() != child.body() || docked(a, b)) continue;
+            const double reach = modules_[a]->bounding_radius() + modules_[b]->bounding_radius();
+            if ((cylindrical(*modules_[a]) - cylindrical(*modules_[b])).norm() > reach)
+                out_of_reach_[a * m + b] = out_of_reach_[b * m + a] = j + 1;
+        }
+    }
+}
+
+void World::unmark_out_of_reach(int j) {
+    for (int& held : out_of_reach_)
+        if (held == j + 1) held = 0;
+}
+
+bool World::may_touch(int a, int b) const {
+    return a != b && !docked(a, b) && out_of_reach_[a * n_modules() + b] == 0 &&
+           modules_[a]->body() != modules_[b]->body();
+}
+
 double World::joint_angle(int j) const {
     const Joint& joint = joints_[j];
     if (joint.broken) return std::nan("");
@@ -196,8 +237,10 @@ void World::collide(dGeomID a, dGeomID b) {
     const int ia = module_of(a), ib = module_of(b);
     if (ia == ib) return;                              // parts of one module (or two planes)
     if (ia >= 0 && ib >= 0 && docked(ia, ib)) return;  // docked faces touch by construction
-    // Modules of one rigid group cannot push each other (ODE's own test would skip their geoms later).
-    if (ia >= 0 && ib >= 0 && modules_[ia]->body() == modules_[ib]->body()) return;
+    // Modules of one rigid group cannot push each other (ODE's own test would skip their geoms later);
+    // nor can pairs that one hinge keeps apart. Both are known only once the joints are built: the
+    // probe for modules stacked at placement runs before, with docked pairs alone left out.
+    if (ia >= 0 && ib >= 0 && !probing_ && !may_touch(ia, ib)) return;
     if (dGeomIsSpace(a) || dGeomIsSpace(b)) {  // a module's space: look at its geoms
         if (ia >= 0 && ib >= 0) {              // unless their bounding spheres are apart
             const Eigen::Vector3d d = modules_[ia]->centre() - modules_[ib]->centre();
@@ -340,6 +383,7 @@ void World::break_overloaded_joints() {
         modules_[joint.spec.parent]->set_covered(joint.spec.parent_face, false);
         modules_[joint.spec.child]->set_covered(joint.spec.child_face, false);
         set_docked(joint.spec.parent, joint.spec.child, false);
+        unmark_out_of_reach(static_cast<int>(j));
         events_.push_back(Event{t_, "joint_broken", static_cast<int>(j), "force " + std::to_string(force) + " N"});
     }
 }

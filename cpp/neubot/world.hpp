@@ -44,6 +44,9 @@ public:
     const std::vector<Event>& events() const { return events_; }
 
     int n_modules() const { return static_cast<int>(modules_.size()); }
+    // Whether contacts between modules a and b are looked for: not when docked, parts of one rigid group,
+    // or kept out of each other's reach by the one hinge between their groups (mark_out_of_reach).
+    bool may_touch(int a, int b) const;
     int n_joints() const { return static_cast<int>(joints_.size()); }
     const Module& module(int i) const { return *modules_[i]; }
     // Hinge angle of joint j since placement; 0 for a rigid joint, NaN once broken.
@@ -70,6 +73,8 @@ private:
     void collide(dGeomID a, dGeomID b);
     bool docked(int a, int b) const { return docked_[a * n_modules() + b] != 0; }
     void set_docked(int a, int b, bool on);
+    void mark_out_of_reach(int joint);
+    void unmark_out_of_reach(int joint);
     void build_joint(int index, const JointSpec& js);
     void break_overloaded_joints();
     void sense_joints();  // each unbroken hinge read once per step, for the controller and the record
@@ -94,8 +99,9 @@ private:
     std::vector<std::unique_ptr<Module>> modules_;
     std::vector<Joint> joints_;
     std::vector<PidMotor> motors_;
-    std::vector<int> motor_joint_;  // joint index of each motor
-    std::vector<char> docked_;      // M x M
+    std::vector<int> motor_joint_;   // joint index of each motor
+    std::vector<char> docked_;       // M x M
+    std::vector<int> out_of_reach_;  // M x M: 1 + the joint whose hinge keeps the pair apart, or 0
     std::unique_ptr<Controller> controller_;
     std::vector<double> angles_, setpoints_;  // per motor
 

@@ -100,3 +100,37 @@ TEST(RigidGroup, HingeInsideAGroupIsRefused) {
     spec.robot.joints.push_back(JointSpec{0, 2, 2, 1, true});  // closes a loop through the rigid joints
     EXPECT_THROW(run_episode(spec), std::invalid_argument);
 }
+
+namespace {
+
+// A hook: rigid 0-1-2 along x; on 2's top face a hinge about z to 3; rigid 3-4 along x and 4-5 down, so
+// that 5 starts beside 2 and swings through where 1 is when the hinge turns half a circle.
+EpisodeSpec hook() {
+    EpisodeSpec spec;
+    spec.settings.seabed = false;
+    const std::vector<Vec3> at = {{0, 0, 0}, {0.1, 0, 0}, {0.2, 0, 0}, {0.2, 0, 0.1}, {0.3, 0, 0.1}, {0.3, 0, 0}};
+    for (const Vec3& p : at) {
+        ModuleSpec m;
+        m.position = p;
+        spec.robot.modules.push_back(m);
+    }
+    spec.robot.joints = {
+        {0, 0, 1, 1, false}, {1, 0, 2, 1, false}, {2, 4, 3, 5, true}, {3, 0, 4, 1, false}, {4, 5, 5, 4, false}};
+    return spec;
+}
+
+}  // namespace
+
+TEST(CollisionPairs, OneHingeKeepsSomePairsApartOthersAreTested) {
+    OdeThreadScope ode;
+    World world(hook());
+    EXPECT_FALSE(world.may_touch(0, 2));  // one body
+    EXPECT_FALSE(world.may_touch(2, 3));  // docked
+    EXPECT_FALSE(world.may_touch(0, 3));  // 3 turns in place above 2, far from 0
+    EXPECT_FALSE(world.may_touch(1, 3));
+    EXPECT_FALSE(world.may_touch(2, 4));  // 4 circles above the line, level with 3
+    EXPECT_TRUE(world.may_touch(1, 5));   // 5 swings through 1's place
+    EXPECT_TRUE(world.may_touch(0, 5));
+    EXPECT_TRUE(world.may_touch(2, 5));
+    EXPECT_TRUE(world.may_touch(1, 4));
+}

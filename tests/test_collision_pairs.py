@@ -1,0 +1,30 @@
+"""Pairs of modules that one hinge keeps apart are not tested for contact (World::mark_out_of_reach); a
+robot that folds onto itself must still collide with itself."""
+
+import numpy as np
+
+import neubot as nb
+
+
+def hook() -> nb.Robot:
+    """Rigid 0-1-2 along x; a hinge about z on 2's top face; rigid 3-4 along x and 4-5 down: 5 starts
+    beside 2 and, as the hinge turns towards half a circle, swings through the place of 1."""
+    r = nb.Robot()
+    m = [r.add_module()]
+    for step, actuated in (((1, 0, 0), False), ((1, 0, 0), False), ((0, 0, 1), True), ((1, 0, 0), False)):
+        m.append(r.grow(m[-1], r.face_towards(m[-1], step), actuated=actuated))
+    m.append(r.grow(m[-1], r.face_towards(m[-1], (0, 0, -1)), actuated=False))
+    return r.with_controller(nb.SineController(amplitude=0.0, offset=3.0))  # hold the hinge at 3 rad
+
+
+def test_folding_robot_collides_with_itself():
+    robot = hook()
+    assert np.allclose(robot.modules[5].position, (0.3, 0, 0)) and np.allclose(robot.modules[1].position, (0.1, 0, 0))
+    traj = nb.simulate(robot, settings=nb.Settings(seabed=False), duration=6.0, sample_every=0.05)
+    assert traj.ok, traj.status
+    hinge = traj.joint_angles[:, 2]
+    gap = np.linalg.norm(traj.positions[:, 5] - traj.positions[:, 1], axis=1)
+    print(f"hinge reaches {np.max(np.abs(hinge)):.2f} rad; modules 1 and 5 come within {gap.min():.3f} m")
+    assert np.max(np.abs(hinge)) > np.pi / 2  # 5 has swung past 2's side towards 1
+    assert gap.min() > 0.08  # stopped against 2 and 1: without those contacts it would end at 1's place
+    assert abs(hinge[-1]) < 2.8  # short of the setpoint
