@@ -7,16 +7,16 @@ the same chains (benchmarks/mujoco_model.py: bodies, boxes, hinges, PD actuators
 buoyancy, seabed) through its C++ rollout (mujoco.rollout) with the sine setpoints precomputed. neubot is
 timed through nb.simulate, Python overhead included. On a shared 2-core machine timings are noisy: the
 two simulators alternate and each figure is the best of REPEATS. Fitted exponents: the slope of
-log(time per step) against log(modules). Prints a table; writes the same rows as CSV with --csv.
+log(time per step) against log(modules). Prints a table and writes its figures to
+benchmarks/results/bench_physics.csv (benchmarks/record.py).
 
-Run: .venv/bin/python benchmarks/bench_physics.py [--repeats 5] [--csv benchmarks/results/x.csv]
+Run: .venv/bin/python benchmarks/bench_physics.py [--repeats 5]
 Needs the bench extra (pip install '.[bench]') for MuJoCo; without it only neubot is timed.
 """
 
 from __future__ import annotations
 
 import argparse
-import csv
 import sys
 import time
 from pathlib import Path
@@ -26,6 +26,7 @@ import numpy as np
 import neubot as nb
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+import record
 from mujoco_model import mjcf, sine_controls
 
 try:
@@ -119,7 +120,6 @@ def exponent(ns, us) -> float:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=5)
-    ap.add_argument("--csv", type=Path, help="also write the rows here")
     args = ap.parse_args()
     s = nb.Settings()
     rows = []
@@ -192,11 +192,18 @@ def main() -> None:
                 "note": "fitted exponent",
             }
         )
-    if args.csv:
-        with args.csv.open("w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(rows[0]))
-            w.writeheader()
-            w.writerows(rows)
+    figures = []
+    for x in rows:
+        if x["note"] == "fitted exponent":
+            figures += [(f"{x['case']}: {who}", x[f"{who}_us_per_step"], "1") for who in ("neubot", "mujoco")]
+        else:
+            what = f"{x['case']} {x['modules']}"
+            figures += [
+                (f"neubot time per step: {what}", x["neubot_us_per_step"], "us"),
+                (f"mujoco time per step: {what}", x["mujoco_us_per_step"], "us"),
+                (f"mujoco time / neubot time: {what}", x["ratio_mujoco_over_neubot"], "1"),
+            ]
+    record.write("bench_physics", figures)
 
 
 if __name__ == "__main__":

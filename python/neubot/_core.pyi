@@ -142,8 +142,8 @@ class NonlinearOscillators:
     def tau(self) -> float:
         ...
 class PhysicsSettings:
-    defaults: typing.ClassVar[dict] = {'dt': 0.0075, 'g': 9.81, 'rho': 1000.0, 'c_d': 1.0, 'c_t': 1.0, 'module_mu': 0.4, 'module_bounce': 0.0, 'module_cfm': 0.15, 'module_erp': 0.2, 'joint_force_limit': 11.0, 'world_cfm': 0.001, 'world_erp': 0.2, 'kp': 0.1, 'ki': 0.0001, 'kd': 0.07, 'force': 5.0, 'seabed': True, 'seabed_z': -1.0, 'surface_z': 10.0, 'max_angular_speed': 30.0, 'guard_interval': 1.0, 'box_ratio': 0.7}
-    fields: typing.ClassVar[tuple] = ('dt', 'g', 'rho', 'c_d', 'c_t', 'module_mu', 'module_bounce', 'module_cfm', 'module_erp', 'joint_force_limit', 'world_cfm', 'world_erp', 'kp', 'ki', 'kd', 'force', 'seabed', 'seabed_z', 'surface_z', 'max_angular_speed', 'guard_interval', 'box_ratio')
+    defaults: typing.ClassVar[dict] = {'dt': 0.0075, 'g': 9.81, 'rho': 1000.0, 'c_d': 1.0, 'c_t': 1.0, 'module_mu': 0.4, 'module_bounce': 0.0, 'module_cfm': 0.15, 'module_erp': 0.2, 'joint_force_limit': 11.0, 'world_cfm': 0.001, 'world_erp': 0.2, 'kp': 0.1, 'ki': 0.0001, 'kd': 0.07, 'force': 5.0, 'seabed': True, 'seabed_z': -1.0, 'surface_z': 10.0, 'max_angular_speed': 30.0, 'guard_interval': 1.0, 'box_ratio': 0.7, 'merge_rigid': True}
+    fields: typing.ClassVar[tuple] = ('dt', 'g', 'rho', 'c_d', 'c_t', 'module_mu', 'module_bounce', 'module_cfm', 'module_erp', 'joint_force_limit', 'world_cfm', 'world_erp', 'kp', 'ki', 'kd', 'force', 'seabed', 'seabed_z', 'surface_z', 'max_angular_speed', 'guard_interval', 'box_ratio', 'merge_rigid')
     def __init__(self) -> None:
         ...
     @property
@@ -241,6 +241,14 @@ class PhysicsSettings:
         """
     @max_angular_speed.setter
     def max_angular_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def merge_rigid(self) -> bool:
+        """
+        modules joined by rigid joints are one body (unbreakable; rigid_group.hpp)
+        """
+    @merge_rigid.setter
+    def merge_rigid(self, arg0: bool) -> None:
         ...
     @property
     def module_bounce(self) -> float:
