@@ -42,7 +42,6 @@ public:
     // onto it at their present world pose and the module's own body is destroyed (the group's body
     // belongs to the World). Done once, at build time.
     void join(dBodyID group);
-    bool shares_body() const { return shares_body_; }
 
     BodyState state() const;
     Eigen::Vector3d centre() const;

@@ -1,6 +1,6 @@
 // Rigid groups: modules joined by rigid (not actuated) joints move as one ODE body.
 //
-// The thesis's solid joints (ch. 11.6, the fourth set of runs) hold modules fixed to each other. An ODE
+// The thesis's solid modules (ch. 11.4, the fourth set of runs) hold modules fixed to each other. An ODE
 // fixed joint does that with six constraint rows each, and dWorldStep's dense solve costs about the cube
 // of the rows: a 15-module robot with half its joints rigid paid for 84 rows instead of 42. One body with
 // the combined mass and inertia and all the modules' collision geoms costs no rows at all. Water still acts
