@@ -35,7 +35,8 @@
     X(double, dock_distance, 0.005, "face centres closer than this dock [m]")                        \
     X(double, dock_angle, 0.1, "face normals opposite within this angle dock [rad]")                 \
     X(double, jet_max_thrust, 0.05, "maximum thrust of one of the eight water jets [N] (ch. 3.1)")   \
-    X(double, ballast, 0.0, "centre of mass below the centre [m]: a righting couple (ch. 3.1)")
+    X(double, ballast, 0.0, "centre of mass below the centre [m]: a righting couple (ch. 3.1)")      \
+    X(bool, merge_rigid, true, "modules joined by rigid joints are one body (unbreakable; rigid_group.hpp)")
 
 // EpisodeResult's recorded arrays, row-major, one row per sample: X(name, (shape of one sample), doc).
 // The shape is written in terms of `r`, the EpisodeResult; () is a scalar per sample.

@@ -5,6 +5,7 @@
 #include "neubot/mesh_overlap.hpp"
 #include "neubot/ode_runtime.hpp"
 #include "neubot/propulsion.hpp"
+#include "neubot/rigid_group.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -78,7 +79,7 @@ void World::build() {
 
     const int m = static_cast<int>(spec_.robot.modules.size());
     const MeshSpec& mesh = spec_.robot.mesh;
-    const auto lock = trimesh_lock();
+    auto lock = trimesh_lock();
     for (int i = 0; i < m; ++i) {
         const ModuleSpec& ms = spec_.robot.modules[i];
         dTriMeshDataID data = nullptr;
@@ -98,12 +99,22 @@ void World::build() {
     }
 
     docked_.assign(static_cast<std::size_t>(m) * m, 0);
+    for (const JointSpec& js : spec_.robot.joints) set_docked(js.parent, js.child, true);
+    if (lock) lock.unlock();                 // the probe takes it again
+    overlaps_ = find_overlapping_modules();  // before merging: ODE never pairs the geoms of one body
+    if (s.merge_rigid) {
+        if (lock.mutex()) lock.lock();  // the geoms move onto the group's body
+        merge_rigid_groups(world_, rigid_groups(m, spec_.robot.joints), modules_);
+    }
     joints_.resize(spec_.robot.joints.size());
     for (std::size_t j = 0; j < spec_.robot.joints.size(); ++j) build_joint(static_cast<int>(j), spec_.robot.joints[j]);
+    out_of_reach_.assign(static_cast<std::size_t>(m) * m, 0);
+    for (std::size_t j = 0; j < joints_.size(); ++j) mark_out_of_reach(static_cast<int>(j));
     for (std::size_t k = 0; k < motors_.size(); ++k) {
         slot_motor_.push_back(static_cast<int>(k));
         slot_.push_back(static_cast<int>(k));
     }
+    sense_joints();
 
     controller_ = make_controller(spec_.robot.controller, static_cast<int>(motors_.size()));
     angles_.assign(motors_.size(), 0.0);
@@ -156,6 +167,9 @@ void World::build_joint(int index, const JointSpec& js) {
         throw std::invalid_argument("joint " + std::to_string(index) + ": a face already holds another module");
     Joint& joint = joints_[index];
     joint.spec = js;
+    if (js.actuated && parent.body() == child.body())
+        throw std::invalid_argument("joint " + std::to_string(index) +
+                                    ": a hinge between two modules that rigid joints already hold together");
     if (js.actuated) {
         // A hinge about the parent face's outward normal, through the centre of the docked faces (ch. 3.1.2).
         joint.id = dJointCreateHinge(world_, nullptr);
@@ -167,15 +181,54 @@ void World::build_joint(int index, const JointSpec& js) {
         joint.motor = static_cast<int>(motors_.size());
         motors_.emplace_back(joint.id, spec_.settings);
         motor_joint_.push_back(index);
-    } else {
+    } else if (!spec_.settings.merge_rigid) {
         joint.id = dJointCreateFixed(world_, nullptr);
         dJointAttach(joint.id, parent.body(), child.body());
         dJointSetFixed(joint.id);
     }
-    dJointSetFeedback(joint.id, &joint.feedback);
+    if (joint.id) dJointSetFeedback(joint.id, &joint.feedback);
     parent.set_covered(js.parent_face, true);
     child.set_covered(js.child_face, true);
     set_docked(js.parent, js.child, true);
+}
+
+// Across one hinge, each module of the child's rigid group turns about the hinge's axis relative to each
+// module of the parent's group, nothing else: its centre keeps its height h along the axis and its
+// distance r from it. The centres therefore never come closer than hypot(h_a - h_b, r_a - r_b), and a
+// pair whose bounding spheres stay further apart than that cannot touch while the hinge holds. (Modules
+// further apart in the tree move with several joints and are always tested: a robot folds onto itself.)
+void World::mark_out_of_reach(int j) {
+    const Joint& joint = joints_[j];
+    if (!joint.spec.actuated) return;
+    const Module& parent = *modules_[joint.spec.parent];
+    const Module& child = *modules_[joint.spec.child];
+    const Eigen::Vector3d anchor = parent.face_centre_world(joint.spec.parent_face);
+    const Eigen::Vector3d axis = parent.face_normal_world(joint.spec.parent_face);
+    auto cylindrical = [&](const Module& m) {
+        const Eigen::Vector3d d = m.centre() - anchor;
+        const double h = d.dot(axis);
+        return Eigen::Vector2d(h, (d - h * axis).norm());
+    };
+    const int m = n_modules();
+    for (int a = 0; a < m; ++a) {
+        if (modules_[a]->body() != parent.body()) continue;
+        for (int b = 0; b < m; ++b) {
+            if (modules_[b]->body() != child.body() || docked(a, b)) continue;
+            const double reach = modules_[a]->bounding_radius() + modules_[b]->bounding_radius();
+            if ((cylindrical(*modules_[a]) - cylindrical(*modules_[b])).norm() > reach)
+                out_of_reach_[a * m + b] = out_of_reach_[b * m + a] = j + 1;
+        }
+    }
+}
+
+void World::unmark_out_of_reach(int j) {
+    for (int& held : out_of_reach_)
+        if (held == j + 1) held = 0;
+}
+
+bool World::may_touch(int a, int b) const {
+    return a != b && !docked(a, b) && out_of_reach_[a * n_modules() + b] == 0 &&
+           modules_[a]->body() != modules_[b]->body();
 }
 
 double World::joint_angle(int j) const {
@@ -196,13 +249,15 @@ void World::collide(dGeomID a, dGeomID b) {
     const int ia = module_of(a), ib = module_of(b);
     if (ia == ib) return;                              // parts of one module (or two planes)
     if (ia >= 0 && ib >= 0 && docked(ia, ib)) return;  // docked faces touch by construction
-    if (dGeomIsSpace(a) || dGeomIsSpace(b)) {          // a module's space: look at its geoms
-        if (ia >= 0 && ib >= 0) {                      // unless their bounding spheres are apart
-            const dReal* pa = dBodyGetPosition(modules_[ia]->body());
-            const dReal* pb = dBodyGetPosition(modules_[ib]->body());
+    // Modules of one rigid group cannot push each other (ODE's own test would skip their geoms later);
+    // nor can pairs that one hinge keeps apart. Both are known only once the joints are built: the
+    // probe for modules stacked at placement runs before, with docked pairs alone left out.
+    if (ia >= 0 && ib >= 0 && !probing_ && !may_touch(ia, ib)) return;
+    if (dGeomIsSpace(a) || dGeomIsSpace(b)) {  // a module's space: look at its geoms
+        if (ia >= 0 && ib >= 0) {              // unless their bounding spheres are apart
+            const Eigen::Vector3d d = modules_[ia]->centre() - modules_[ib]->centre();
             const double r = modules_[ia]->bounding_radius() + modules_[ib]->bounding_radius();
-            const double dx = pa[0] - pb[0], dy = pa[1] - pb[1], dz = pa[2] - pb[2];
-            if (dx * dx + dy * dy + dz * dz > r * r) return;
+            if (d.squaredNorm() > r * r) return;
             if (probing_ && !spec_.robot.mesh.empty()) {  // OPCODE cannot tell (mesh_overlap.hpp)
                 if (meshes_overlap(spec_.robot.mesh, placement(ia), placement(ib)))
                     probe_pairs_.emplace_back(std::min(ia, ib), std::max(ia, ib));
@@ -243,7 +298,7 @@ void World::collide(dGeomID a, dGeomID b) {
     }
 }
 
-std::vector<std::pair<int, int>> World::overlapping_modules() {
+std::vector<std::pair<int, int>> World::find_overlapping_modules() {
     probing_ = true;
     probe_pairs_.clear();
     ode_call([&] {
@@ -305,14 +360,14 @@ void World::step() {
         if (joints_[motor_joint_[k]].broken) continue;
         const int slot = slot_[k];
         if (slot < 0) {  // made by a dock the controller did not adopt: holds the docking angle
-            motors_[k].drive(0.0, motors_[k].angle());
+            motors_[k].drive(0.0);
             continue;
         }
         const double setpoint = setpoints_[slot];
         if (!std::isfinite(setpoint)) return end("nan", "controller gave a non-finite setpoint");
         // A setpoint this far out would make the motor's target rate overflow inside ODE.
         if (std::abs(setpoint) > bounds::kMaxSetpoint) return end("unstable", "controller setpoint runs away");
-        motors_[k].drive(setpoint, angles_[slot]);
+        motors_[k].drive(setpoint);
     }
 
     for (int i = 0; i < n_modules(); ++i) {
@@ -331,8 +386,7 @@ void World::step() {
         }
         // Debian's ODE aborts on NaN input: check before anything reaches it.
         if (!finite(w.force) || !finite(w.torque)) return end("nan", "non-finite water or jet force");
-        dBodyAddForce(m.body(), w.force.x(), w.force.y(), w.force.z());
-        dBodyAddTorque(m.body(), w.torque.x(), w.torque.y(), w.torque.z());
+        m.add_wrench(w);  // at the module's centre, which is not its body's in a rigid group
     }
     if (s.magnets) {
         dock_and_apply_magnets();
@@ -351,14 +405,20 @@ void World::step() {
     t_ = static_cast<double>(++steps_) * dt;
 
     break_overloaded_joints();
+    sense_joints();
     apply_guards();
+}
+
+void World::sense_joints() {
+    for (std::size_t k = 0; k < motors_.size(); ++k)
+        if (!joints_[motor_joint_[k]].broken) motors_[k].sense();
 }
 
 void World::break_overloaded_joints() {
     const double limit = spec_.settings.joint_force_limit;
     for (std::size_t j = 0; j < joints_.size(); ++j) {
         Joint& joint = joints_[j];
-        if (joint.broken) continue;
+        if (joint.broken || !joint.id) continue;  // no ODE joint: a rigid group's, which cannot break
         // The step of a dock latches the pair: it stops their approach (and any misalignment within the
         // docking tolerance) at once, an impulse through every joint of the structure that is not a load.
         if (steps_ == last_dock_step_ + 1) continue;
@@ -379,6 +439,7 @@ void World::detach(int j, const char* kind, const std::string& detail) {
     modules_[js.parent]->set_covered(js.parent_face, false);
     modules_[js.child]->set_covered(js.child_face, false);
     set_docked(js.parent, js.child, false);
+    unmark_out_of_reach(j);
     Event e{t_, kind, j, detail};
     e.modules = {js.parent, js.child};
     e.faces = {js.parent_face, js.child_face};
@@ -391,7 +452,7 @@ void World::undock_repelling_joints() {
     // apart afterwards depends on Settings.magnets; the joint goes either way.
     for (std::size_t j = 0; j < joints_.size(); ++j) {
         const Joint& joint = joints_[j];
-        if (joint.broken) continue;
+        if (joint.broken || !joint.id) continue;  // a rigid group's joint has no ODE joint to release
         const JointSpec& js = joint.spec;
         if (face_pair_sign(actuators_.polarity[js.parent], js.parent_face, actuators_.polarity[js.child],
                            js.child_face) < 0)
