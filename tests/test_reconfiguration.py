@@ -143,3 +143,16 @@ def test_the_views_show_jets_magnets_and_docks():
     assert (view.magnet_faces(9)[1] < 0).sum() == 1  # the releasing face repels
     assert view.last_event(2) == "" and view.last_event(9).startswith("undock of modules 0 and 1")
     assert View.from_trajectory(nb.simulate(pair, nb.Settings(seabed=False), 1.0)).magnet_faces(0)[1].size == 0
+
+
+@pytest.mark.parametrize("merge_rigid", [True, False])
+def test_releasing_a_rigid_joint_needs_separate_bodies(merge_rigid):
+    """A rigid joint inside a merged group has no ODE joint to release: the command leaves it (and the
+    process) whole; with merge_rigid=False the fixed joint undocks as a hinge does."""
+    bar = nb.Robot()
+    bar.add_module()
+    bar.grow(0, 0, actuated=False)
+    robot = bar.with_controller(nb.ScheduleController([C.release(0.5, 0, 0)]))
+    traj = nb.simulate(robot, SETTINGS.replace(merge_rigid=merge_rigid), 2.0, 0.5)
+    assert traj.status == "ok"
+    assert [e.kind for e in traj.events] == ([] if merge_rigid else ["undock"])
