@@ -6,13 +6,20 @@ add_library(neubot_core STATIC
   check_spec.cpp
   water.cpp
   cube_module.cpp
+  rigid_group.cpp
   obj_mesh.cpp
   mesh_overlap.cpp
   motor.cpp
+  magnets.cpp
+  propulsion.cpp
   controllers/sine_controller.cpp
   controllers/cpg_controller.cpp
   controllers/sensory_drive.cpp
   controllers/rotation_controller.cpp
+  controllers/jet_controller.cpp
+  controllers/schedule_controller.cpp
+  controllers/homing_controller.cpp
+  controllers/scene_controller.cpp
   controllers/make_controller.cpp
   ray_cast.cpp
   sensors.cpp

@@ -5,7 +5,9 @@
 #include "neubot/geom_tag.hpp"
 #include "neubot/mesh_overlap.hpp"
 #include "neubot/ode_runtime.hpp"
+#include "neubot/propulsion.hpp"
 #include "neubot/ray_cast.hpp"
+#include "neubot/rigid_group.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -65,7 +67,9 @@ void World::build() {
     dWorldSetGravity(world_, 0, 0, -s.g);
     dWorldSetCFM(world_, s.world_cfm);
     dWorldSetERP(world_, s.world_erp);
-    space_ = dSimpleSpaceCreate(nullptr);
+    // With magnets on, scenes of many lone modules are expected: a hash space keeps collision ~linear in
+    // the number of modules. Without, the simple space of Part II (its pair order fixes the reference runs).
+    space_ = s.magnets ? dHashSpaceCreate(nullptr) : dSimpleSpaceCreate(nullptr);
     contacts_ = dJointGroupCreate(0);
     if (s.seabed) {
         seabed_ = dCreatePlane(space_, 0, 0, 1, s.seabed_z);
@@ -74,7 +78,7 @@ void World::build() {
 
     const int m = static_cast<int>(spec_.robot.modules.size());
     const MeshSpec& mesh = spec_.robot.mesh;
-    const auto lock = trimesh_lock();
+    auto lock = trimesh_lock();
     for (int i = 0; i < m; ++i) {
         const ModuleSpec& ms = spec_.robot.modules[i];
         dTriMeshDataID data = nullptr;
@@ -102,13 +106,30 @@ void World::build() {
     }
 
     docked_.assign(static_cast<std::size_t>(m) * m, 0);
+    for (const JointSpec& js : spec_.robot.joints) set_docked(js.parent, js.child, true);
+    if (lock) lock.unlock();                 // the probe takes it again
+    overlaps_ = find_overlapping_modules();  // before merging: ODE never pairs the geoms of one body
+    if (s.merge_rigid) {
+        if (lock.mutex()) lock.lock();  // the geoms move onto the group's body
+        merge_rigid_groups(world_, rigid_groups(m, spec_.robot.joints), modules_);
+    }
     joints_.resize(spec_.robot.joints.size());
     for (std::size_t j = 0; j < spec_.robot.joints.size(); ++j) build_joint(static_cast<int>(j), spec_.robot.joints[j]);
-    for (std::size_t k = 0; k < motors_.size(); ++k) joints_[motor_joint_[k]].motor = static_cast<int>(k);
+    out_of_reach_.assign(static_cast<std::size_t>(m) * m, 0);
+    for (std::size_t j = 0; j < joints_.size(); ++j) mark_out_of_reach(static_cast<int>(j));
+    for (std::size_t k = 0; k < motors_.size(); ++k) {
+        slot_motor_.push_back(static_cast<int>(k));
+        slot_.push_back(static_cast<int>(k));
+    }
+    sense_joints();
 
     controller_ = make_controller(spec_.robot.controller, static_cast<int>(motors_.size()), spec_.robot.sensors);
     angles_.assign(motors_.size(), 0.0);
     setpoints_.assign(motors_.size(), 0.0);
+    magnets_ = MagnetParams(s);
+    actuators_.thrust.assign(m, JetThrust{});
+    actuators_.polarity.clear();
+    for (const ModuleSpec& ms : spec_.robot.modules) actuators_.polarity.push_back(ms.polarity);
     guard_every_steps_ = std::max(1L, std::lround(s.guard_interval / s.dt));
     sensors_ = Sensors(spec_.robot.sensors, spec_.lights);
     if (!sensors_.empty()) {
@@ -164,6 +185,9 @@ void World::build_joint(int index, const JointSpec& js) {
         throw std::invalid_argument("joint " + std::to_string(index) + ": a face already holds another module");
     Joint& joint = joints_[index];
     joint.spec = js;
+    if (js.actuated && parent.body() == child.body())
+        throw std::invalid_argument("joint " + std::to_string(index) +
+                                    ": a hinge between two modules that rigid joints already hold together");
     if (js.actuated) {
         // A hinge about the parent face's outward normal, through the centre of the docked faces (ch. 3.1.2).
         joint.id = dJointCreateHinge(world_, nullptr);
@@ -172,17 +196,57 @@ void World::build_joint(int index, const JointSpec& js) {
         const Eigen::Vector3d axis = parent.face_normal_world(js.parent_face);
         dJointSetHingeAnchor(joint.id, anchor.x(), anchor.y(), anchor.z());
         dJointSetHingeAxis(joint.id, axis.x(), axis.y(), axis.z());
+        joint.motor = static_cast<int>(motors_.size());
         motors_.emplace_back(joint.id, spec_.settings);
         motor_joint_.push_back(index);
-    } else {
+    } else if (!spec_.settings.merge_rigid) {
         joint.id = dJointCreateFixed(world_, nullptr);
         dJointAttach(joint.id, parent.body(), child.body());
         dJointSetFixed(joint.id);
     }
-    dJointSetFeedback(joint.id, &joint.feedback);
+    if (joint.id) dJointSetFeedback(joint.id, &joint.feedback);
     parent.set_covered(js.parent_face, true);
     child.set_covered(js.child_face, true);
     set_docked(js.parent, js.child, true);
+}
+
+// Across one hinge, each module of the child's rigid group turns about the hinge's axis relative to each
+// module of the parent's group, nothing else: its centre keeps its height h along the axis and its
+// distance r from it. The centres therefore never come closer than hypot(h_a - h_b, r_a - r_b), and a
+// pair whose bounding spheres stay further apart than that cannot touch while the hinge holds. (Modules
+// further apart in the tree move with several joints and are always tested: a robot folds onto itself.)
+void World::mark_out_of_reach(int j) {
+    const Joint& joint = joints_[j];
+    if (!joint.spec.actuated) return;
+    const Module& parent = *modules_[joint.spec.parent];
+    const Module& child = *modules_[joint.spec.child];
+    const Eigen::Vector3d anchor = parent.face_centre_world(joint.spec.parent_face);
+    const Eigen::Vector3d axis = parent.face_normal_world(joint.spec.parent_face);
+    auto cylindrical = [&](const Module& m) {
+        const Eigen::Vector3d d = m.centre() - anchor;
+        const double h = d.dot(axis);
+        return Eigen::Vector2d(h, (d - h * axis).norm());
+    };
+    const int m = n_modules();
+    for (int a = 0; a < m; ++a) {
+        if (modules_[a]->body() != parent.body()) continue;
+        for (int b = 0; b < m; ++b) {
+            if (modules_[b]->body() != child.body() || docked(a, b)) continue;
+            const double reach = modules_[a]->bounding_radius() + modules_[b]->bounding_radius();
+            if ((cylindrical(*modules_[a]) - cylindrical(*modules_[b])).norm() > reach)
+                out_of_reach_[a * m + b] = out_of_reach_[b * m + a] = j + 1;
+        }
+    }
+}
+
+void World::unmark_out_of_reach(int j) {
+    for (int& held : out_of_reach_)
+        if (held == j + 1) held = 0;
+}
+
+bool World::may_touch(int a, int b) const {
+    return a != b && !docked(a, b) && out_of_reach_[a * n_modules() + b] == 0 &&
+           modules_[a]->body() != modules_[b]->body();
 }
 
 double World::joint_angle(int j) const {
@@ -193,7 +257,8 @@ double World::joint_angle(int j) const {
 
 double World::joint_setpoint(int j) const {
     const Joint& joint = joints_[j];
-    return joint.motor >= 0 ? setpoints_[joint.motor] : 0.0;
+    const int slot = joint.motor >= 0 ? slot_[joint.motor] : -1;
+    return slot >= 0 ? setpoints_[slot] : 0.0;
 }
 
 void World::near_callback(void* data, dGeomID a, dGeomID b) { static_cast<World*>(data)->collide(a, b); }
@@ -202,13 +267,15 @@ void World::collide(dGeomID a, dGeomID b) {
     const int ia = module_of(a), ib = module_of(b);
     if (ia == ib) return;                              // parts of one module (or two planes)
     if (ia >= 0 && ib >= 0 && docked(ia, ib)) return;  // docked faces touch by construction
-    if (dGeomIsSpace(a) || dGeomIsSpace(b)) {          // a module's space: look at its geoms
-        if (ia >= 0 && ib >= 0) {                      // unless their bounding spheres are apart
-            const dReal* pa = dBodyGetPosition(modules_[ia]->body());
-            const dReal* pb = dBodyGetPosition(modules_[ib]->body());
+    // Modules of one rigid group cannot push each other (ODE's own test would skip their geoms later);
+    // nor can pairs that one hinge keeps apart. Both are known only once the joints are built: the
+    // probe for modules stacked at placement runs before, with docked pairs alone left out.
+    if (ia >= 0 && ib >= 0 && !probing_ && !may_touch(ia, ib)) return;
+    if (dGeomIsSpace(a) || dGeomIsSpace(b)) {  // a module's space: look at its geoms
+        if (ia >= 0 && ib >= 0) {              // unless their bounding spheres are apart
+            const Eigen::Vector3d d = modules_[ia]->centre() - modules_[ib]->centre();
             const double r = modules_[ia]->bounding_radius() + modules_[ib]->bounding_radius();
-            const double dx = pa[0] - pb[0], dy = pa[1] - pb[1], dz = pa[2] - pb[2];
-            if (dx * dx + dy * dy + dz * dz > r * r) return;
+            if (d.squaredNorm() > r * r) return;
             if (probing_ && !spec_.robot.mesh.empty()) {  // OPCODE cannot tell (mesh_overlap.hpp)
                 if (meshes_overlap(spec_.robot.mesh, placement(ia), placement(ib)))
                     probe_pairs_.emplace_back(std::min(ia, ib), std::max(ia, ib));
@@ -249,7 +316,7 @@ void World::collide(dGeomID a, dGeomID b) {
     }
 }
 
-std::vector<std::pair<int, int>> World::overlapping_modules() {
+std::vector<std::pair<int, int>> World::find_overlapping_modules() {
     probing_ = true;
     probe_pairs_.clear();
     ode_call([&] {
@@ -293,23 +360,56 @@ void World::step() {
     if (status_ != "ok") return;
     const double dt = spec_.settings.dt;
 
-    for (std::size_t k = 0; k < motors_.size(); ++k)
-        angles_[k] = joints_[motor_joint_[k]].broken ? 0.0 : motors_[k].angle();
-    controller_->setpoints(ControllerInput{t_, dt, &angles_, &sensors_.values()}, setpoints_);
+    const PhysicsSettings& s = spec_.settings;
+    for (std::size_t k = 0; k < slot_motor_.size(); ++k) {
+        const int motor = slot_motor_[k];
+        angles_[k] = joints_[motor_joint_[motor]].broken ? 0.0 : motors_[motor].angle();
+    }
+    ControllerInput in;  // by name: other inputs (sensors) may join the struct
+    in.t = t_;
+    in.dt = dt;
+    in.angles = &angles_;
+    in.modules = &modules_;
+    in.polarity = &actuators_.polarity;
+    in.sensors = &sensors_.values();
+    controller_->setpoints(in, setpoints_);
+    controller_->actuate(in, actuators_);
+    undock_repelling_joints();
     for (std::size_t k = 0; k < motors_.size(); ++k) {
         if (joints_[motor_joint_[k]].broken) continue;
-        if (!std::isfinite(setpoints_[k])) return end("nan", "controller gave a non-finite setpoint");
+        const int slot = slot_[k];
+        if (slot < 0) {  // made by a dock the controller did not adopt: holds the docking angle
+            motors_[k].drive(0.0);
+            continue;
+        }
+        const double setpoint = setpoints_[slot];
+        if (!std::isfinite(setpoint)) return end("nan", "controller gave a non-finite setpoint");
         // A setpoint this far out would make the motor's target rate overflow inside ODE.
-        if (std::abs(setpoints_[k]) > bounds::kMaxSetpoint) return end("unstable", "controller setpoint runs away");
-        motors_[k].drive(setpoints_[k], angles_[k]);
+        if (std::abs(setpoint) > bounds::kMaxSetpoint) return end("unstable", "controller setpoint runs away");
+        motors_[k].drive(setpoint);
     }
 
-    for (const auto& m : modules_) {
-        const Wrench w = m->environment_wrench(water_);
+    for (int i = 0; i < n_modules(); ++i) {
+        const Module& m = *modules_[i];
+        Wrench w = m.environment_wrench(water_);
+        const JetThrust& thrust = actuators_.thrust[i];
+        const bool jets = std::any_of(thrust.begin(), thrust.end(), [](double t) { return t != 0.0; });
+        if (jets || s.ballast > 0) {  // nothing is added otherwise: Part II runs stay bit for bit
+            const BodyState state = m.state();
+            if (s.ballast > 0) w.torque += ballast_torque(state, m.mass(), s.g, s.ballast);
+            if (jets) {
+                const Wrench j = jet_wrench(state, m.side(), thrust, s.jet_max_thrust);
+                w.force += j.force;
+                w.torque += j.torque;
+            }
+        }
         // Debian's ODE aborts on NaN input: check before anything reaches it.
-        if (!finite(w.force) || !finite(w.torque)) return end("nan", "non-finite water force");
-        dBodyAddForce(m->body(), w.force.x(), w.force.y(), w.force.z());
-        dBodyAddTorque(m->body(), w.torque.x(), w.torque.y(), w.torque.z());
+        if (!finite(w.force) || !finite(w.torque)) return end("nan", "non-finite water or jet force");
+        m.add_wrench(w);  // at the module's centre, which is not its body's in a rigid group
+    }
+    if (s.magnets) {
+        dock_and_apply_magnets();
+        if (status_ != "ok") return;
     }
 
     const bool stepped = ode_call([&] {
@@ -324,6 +424,7 @@ void World::step() {
     t_ = static_cast<double>(++steps_) * dt;
 
     break_overloaded_joints();
+    sense_joints();
     apply_guards();
     // Read for the next step's controller and for recording; only a finite state may reach a ray test.
     if (status_ == "ok" && !sensors_.empty()) sensors_.read(t_, *this);
@@ -334,23 +435,105 @@ double World::ray_distance(const Eigen::Vector3d& from, const Eigen::Vector3d& d
     return ray_cast(space_, ray_, from, dir, length, skip);
 }
 
+void World::sense_joints() {
+    for (std::size_t k = 0; k < motors_.size(); ++k)
+        if (!joints_[motor_joint_[k]].broken) motors_[k].sense();
+}
+
 void World::break_overloaded_joints() {
     const double limit = spec_.settings.joint_force_limit;
     for (std::size_t j = 0; j < joints_.size(); ++j) {
         Joint& joint = joints_[j];
-        if (joint.broken) continue;
+        if (joint.broken || !joint.id) continue;  // no ODE joint: a rigid group's, which cannot break
+        // The step of a dock latches the pair: it stops their approach (and any misalignment within the
+        // docking tolerance) at once, an impulse through every joint of the structure that is not a load.
+        if (steps_ == last_dock_step_ + 1) continue;
         const dReal* f = joint.feedback.f1;
         const double force = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
         if (!(force > limit)) continue;  // NaN is left to the guards
         // Thesis 6.4: "in case of a too strong force which separates the modules, we break the joint".
-        dJointDestroy(joint.id);
-        joint.id = nullptr;
-        joint.broken = true;
-        modules_[joint.spec.parent]->set_covered(joint.spec.parent_face, false);
-        modules_[joint.spec.child]->set_covered(joint.spec.child_face, false);
-        set_docked(joint.spec.parent, joint.spec.child, false);
-        events_.push_back(Event{t_, "joint_broken", static_cast<int>(j), "force " + std::to_string(force) + " N"});
+        detach(static_cast<int>(j), "joint_broken", "force " + std::to_string(force) + " N");
     }
+}
+
+void World::detach(int j, const char* kind, const std::string& detail) {
+    Joint& joint = joints_[j];
+    dJointDestroy(joint.id);
+    joint.id = nullptr;
+    joint.broken = true;
+    const JointSpec& js = joint.spec;
+    modules_[js.parent]->set_covered(js.parent_face, false);
+    modules_[js.child]->set_covered(js.child_face, false);
+    set_docked(js.parent, js.child, false);
+    unmark_out_of_reach(j);
+    Event e{t_, kind, j, detail};
+    e.modules = {js.parent, js.child};
+    e.faces = {js.parent_face, js.child_face};
+    events_.push_back(e);
+}
+
+void World::undock_repelling_joints() {
+    // Ch. 6.4: "the decoupling is done by changing the polarity of the rings of one module so that the
+    // magnet forces become repulsive, and we destroy the ODE joint". Whether magnets push the modules
+    // apart afterwards depends on Settings.magnets; the joint goes either way.
+    for (std::size_t j = 0; j < joints_.size(); ++j) {
+        const Joint& joint = joints_[j];
+        if (joint.broken || !joint.id) continue;  // a rigid group's joint has no ODE joint to release
+        const JointSpec& js = joint.spec;
+        if (face_pair_sign(actuators_.polarity[js.parent], js.parent_face, actuators_.polarity[js.child],
+                           js.child_face) < 0)
+            detach(static_cast<int>(j), "undock", "repelling polarity");
+    }
+}
+
+void World::link_docked_motor(int index) {
+    // After a dock the two are one robot (ch. 3.1). A newcomer on a face that a gone joint held takes
+    // that joint's place in the controller (its oscillator: the repair of ch. 3.2); otherwise a
+    // controller that can drives the new joint as its last one; otherwise it holds its docking angle.
+    const JointSpec& js = joints_[index].spec;
+    const int motor = joints_[index].motor;
+    const auto held = [&](const JointSpec& o, int m, int f) {
+        return (o.parent == m && o.parent_face == f) || (o.child == m && o.child_face == f);
+    };
+    for (int j = 0; j < index; ++j) {
+        const Joint& gone = joints_[j];
+        if (!gone.broken || gone.motor < 0 || slot_[gone.motor] < 0) continue;
+        if (!held(gone.spec, js.parent, js.parent_face) && !held(gone.spec, js.child, js.child_face)) continue;
+        slot_.push_back(slot_[gone.motor]);
+        slot_motor_[slot_[gone.motor]] = motor;
+        slot_[gone.motor] = -1;
+        return;
+    }
+    const bool adopted = controller_->adopt_joint(js.parent, js.child);
+    slot_.push_back(adopted ? static_cast<int>(slot_motor_.size()) : -1);
+    if (adopted) {
+        slot_motor_.push_back(motor);
+        angles_.push_back(0.0);
+        setpoints_.push_back(0.0);
+    }
+}
+
+void World::dock_and_apply_magnets() {
+    const PhysicsSettings& s = spec_.settings;
+    const std::vector<std::pair<int, int>> pairs =
+        near_pairs(modules_, std::max(2.0 * s.magnet_range, s.dock_distance));
+    // Ch. 6.4: "when two modules are close enough to each other, and the alignment is correct, we create
+    // an ODE joint between them and we remove the magnetic spheres of the concerning faces".
+    for (const DockCandidate& c : find_docks(modules_, actuators_.polarity, pairs, s.dock_distance, s.dock_angle)) {
+        if (docked(c.a, c.b)) continue;  // one joint per pair of modules
+        const int index = n_joints();
+        joints_.emplace_back();
+        const JointSpec js{c.a, c.face_a, c.b, c.face_b, true};
+        Event e{t_, "dock", index, ""};
+        e.offset = dock_offset(*modules_[c.a], c.face_a, *modules_[c.b], c.face_b);
+        build_joint(index, js);
+        last_dock_step_ = steps_;
+        link_docked_motor(index);
+        e.modules = {c.a, c.b};
+        e.faces = {c.face_a, c.face_b};
+        events_.push_back(e);
+    }
+    if (!apply_magnets(modules_, actuators_.polarity, pairs, magnets_)) end("nan", "non-finite magnet force");
 }
 
 void World::apply_guards() {

@@ -1,13 +1,15 @@
 // The mutable physics of one episode: ODE world, collision space, modules, joints, motors and guards.
 // Built from an EpisodeSpec, stepped, read, and thrown away (the model/state split of DESIGN.md).
 //
-// Each step (thesis ch. 5 and 6): controller -> PID motors -> water and external forces -> contacts ->
-// dWorldStep -> joint-break check -> guards -> sensors. dWorldStep (not QuickStep) is used because QuickStep
-// reorders constraints with ODE's global random generator, which would make results depend on what ran
-// before and on thread timing; for robots of a few dozen constraints it is also fast enough.
+// Each step (thesis ch. 5 and 6): controller (setpoints, jets, polarities) -> undocking of repelling
+// joints -> PID motors -> water, ballast, jets and external forces -> docking and magnets (when
+// Settings.magnets) -> contacts -> dWorldStep -> joint-break check -> guards -> sensors. dWorldStep (not QuickStep) is
+// used because QuickStep reorders constraints with ODE's global random generator, which would make results depend on
+// what ran before and on thread timing; for robots of a few dozen constraints it is also fast enough.
 #pragma once
 
 #include "neubot/controllers/controller.hpp"
+#include "neubot/magnets.hpp"
 #include "neubot/mesh_overlap.hpp"
 #include "neubot/module.hpp"
 #include "neubot/motor.hpp"
@@ -16,6 +18,7 @@
 
 #include <ode/ode.h>
 
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -32,9 +35,9 @@ public:
     World(const World&) = delete;
     World& operator=(const World&) = delete;
 
-    // Pairs (i < j) of modules whose collision shapes interpenetrate, docked pairs excepted
+    // Pairs (i < j) of modules whose collision shapes interpenetrate at placement, docked pairs excepted
     // (thesis 11.3: modules stacked at placement).
-    std::vector<std::pair<int, int>> overlapping_modules();
+    const std::vector<std::pair<int, int>>& overlapping_modules() const { return overlaps_; }
 
     // Advances one time step. Afterwards status() tells whether the episode can go on.
     void step();
@@ -45,9 +48,15 @@ public:
     const std::vector<Event>& events() const { return events_; }
 
     int n_modules() const { return static_cast<int>(modules_.size()); }
+    // Joints so far: those of the spec first, then one per dock, in order (the events say which).
+    // Whether contacts between modules a and b are looked for: not when docked, parts of one rigid group,
+    // or kept out of each other's reach by the one hinge between their groups (mark_out_of_reach).
+    bool may_touch(int a, int b) const;
     int n_joints() const { return static_cast<int>(joints_.size()); }
     const Module& module(int i) const { return *modules_[i]; }
-    // Hinge angle of joint j since placement; 0 for a rigid joint, NaN once broken.
+    // Jet thrusts and ring polarities as the controller last set them (thrusts before clamping).
+    const Actuators& actuators() const { return actuators_; }
+    // Hinge angle of joint j since placement (or docking); 0 for a rigid joint, NaN once broken or undocked.
     double joint_angle(int j) const;
     // Setpoint given to joint j in the last step (0 for rigid joints).
     double joint_setpoint(int j) const;
@@ -63,20 +72,30 @@ public:
 private:
     struct Joint {
         JointSpec spec;
-        dJointID id = nullptr;
+        dJointID id = nullptr;  // none for a rigid joint inside a merged group (rigid_group.hpp)
         dJointFeedback feedback{};
-        int motor = -1;  // index into motors_, or -1 for a rigid joint
-        bool broken = false;
+        int motor = -1;       // index into motors_, or -1 for a rigid joint
+        bool broken = false;  // broken or undocked: the ODE joint is gone
     };
 
     void build();
+    std::vector<std::pair<int, int>> find_overlapping_modules();
     void release();
     static void near_callback(void* data, dGeomID a, dGeomID b);
     void collide(dGeomID a, dGeomID b);
     bool docked(int a, int b) const { return docked_[a * n_modules() + b] != 0; }
     void set_docked(int a, int b, bool on);
+    void mark_out_of_reach(int joint);
+    void unmark_out_of_reach(int joint);
     void build_joint(int index, const JointSpec& js);
     void break_overloaded_joints();
+    // Destroys joint j and puts its faces back in the water and the magnet field; records `kind`.
+    void detach(int j, const char* kind, const std::string& detail);
+    void undock_repelling_joints();
+    // Gives the motor of joint `index`, just docked, its place in the controller's setpoints (or none).
+    void link_docked_motor(int index);
+    void dock_and_apply_magnets();
+    void sense_joints();  // each unbroken hinge read once per step, for the controller and the record
     void apply_guards();
     void end(const std::string& status, const std::string& detail);
     // Held around trimesh creation, collision and destruction (a no-op lock without a mesh).
@@ -98,21 +117,29 @@ private:
     std::vector<dTriMeshDataID> meshes_;
     std::vector<std::vector<double>> mesh_vertices_;  // ODE keeps pointers into these
     std::vector<std::unique_ptr<Module>> modules_;
-    std::vector<Joint> joints_;
+    std::deque<Joint> joints_;  // a deque: ODE keeps pointers to each joint's feedback as joints are added
     std::vector<PidMotor> motors_;
-    std::vector<int> motor_joint_;  // joint index of each motor
-    std::vector<char> docked_;      // M x M
+    std::vector<int> motor_joint_;   // joint index of each motor
+    std::vector<char> docked_;       // M x M
+    std::vector<int> out_of_reach_;  // M x M: 1 + the joint whose hinge keeps the pair apart, or 0
     std::unique_ptr<Controller> controller_;
-    std::vector<double> angles_, setpoints_;  // per motor
+    // The motors the controller drives, in its order: the spec's, then those of docks it adopts (the
+    // others hold their docking angle). slot_[motor] is the motor's place in angles_/setpoints_, or -1.
+    std::vector<int> slot_motor_, slot_;
+    std::vector<double> angles_, setpoints_;  // per controlled motor
+    Actuators actuators_;
+    MagnetParams magnets_;
     Sensors sensors_{{}, {}};
 
     // Probe mode: collide() records overlapping pairs instead of making contacts.
     bool probing_ = false;
     std::vector<std::pair<int, int>> probe_pairs_;
+    std::vector<std::pair<int, int>> overlaps_;  // found at build time
 
     double t_ = 0.0;
     long steps_ = 0;
     long guard_every_steps_ = 1;
+    long last_dock_step_ = -2;  // the step of the last dock (see break_overloaded_joints)
     std::string status_ = "ok";
     bool ode_failed_ = false;  // an ODE call threw: see release()
     std::vector<Event> events_;

@@ -4,8 +4,10 @@ include(GoogleTest)
 add_executable(test_physics
   test_water.cpp
   test_world.cpp
+  test_rigid_group.cpp
   test_obj_mesh.cpp
   test_check_spec.cpp
+  test_magnets.cpp
   test_sensory_drive.cpp
   test_sensors.cpp
 )

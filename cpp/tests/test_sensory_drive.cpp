@@ -41,7 +41,12 @@ std::vector<double> run(const CpgSpec& spec, double seconds, const std::function
     std::vector<double> outputs;
     for (long k = 0; k * kDt < seconds; ++k) {
         sensors[0] = reading(k * kDt);
-        c.setpoints(ControllerInput{k * kDt, kDt, &angles, &sensors}, out);
+        ControllerInput in;
+        in.t = k * kDt;
+        in.dt = kDt;
+        in.angles = &angles;
+        in.sensors = &sensors;
+        c.setpoints(in, out);
         outputs.push_back(out[0]);
     }
     return outputs;

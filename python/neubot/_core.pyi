@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BOUNDS', 'ControllerSpec', 'Cpg', 'CpgCoupling', 'CpgSpec', 'EpisodeResult', 'EpisodeSpec', 'Event', 'JointSpec', 'LeakyNetwork', 'LightSpec', 'MeshSpec', 'ModuleSpec', 'NonlinearOscillators', 'ObstacleSpec', 'PhysicsSettings', 'RobotSpec', 'RotationSpec', 'STATUSES', 'SensorSpec', 'SineSpec', 'check_physics', 'find_overlaps', 'oscillator8', 'read_obj', 'run_episode', 'run_episodes']
+__all__: list[str] = ['BOUNDS', 'Command', 'ControllerSpec', 'Cpg', 'CpgCoupling', 'CpgSpec', 'EpisodeResult', 'EpisodeSpec', 'Event', 'HomingSpec', 'JETS', 'JointSpec', 'LeakyNetwork', 'LightSpec', 'MeshSpec', 'ModuleSpec', 'NonlinearOscillators', 'ObstacleSpec', 'PhysicsSettings', 'RobotSpec', 'RotationSpec', 'STATUSES', 'SensorSpec', 'SineSpec', 'check_physics', 'find_overlaps', 'oscillator8', 'read_obj', 'run_episode', 'run_episodes']
 class LeakyNetwork:
     """
     Leaky-integrator neural network (thesis ch. 9.2.1), integrated in C++ with fixed-step RK4:
@@ -142,9 +142,17 @@ class NonlinearOscillators:
     def tau(self) -> float:
         ...
 class PhysicsSettings:
-    defaults: typing.ClassVar[dict] = {'dt': 0.0075, 'g': 9.81, 'rho': 1000.0, 'c_d': 1.0, 'c_t': 1.0, 'module_mu': 0.4, 'module_bounce': 0.0, 'module_cfm': 0.15, 'module_erp': 0.2, 'joint_force_limit': 11.0, 'world_cfm': 0.001, 'world_erp': 0.2, 'kp': 0.1, 'ki': 0.0001, 'kd': 0.07, 'force': 5.0, 'seabed': True, 'seabed_z': -1.0, 'surface_z': 10.0, 'max_angular_speed': 30.0, 'guard_interval': 1.0, 'box_ratio': 0.7}
-    fields: typing.ClassVar[tuple] = ('dt', 'g', 'rho', 'c_d', 'c_t', 'module_mu', 'module_bounce', 'module_cfm', 'module_erp', 'joint_force_limit', 'world_cfm', 'world_erp', 'kp', 'ki', 'kd', 'force', 'seabed', 'seabed_z', 'surface_z', 'max_angular_speed', 'guard_interval', 'box_ratio')
+    defaults: typing.ClassVar[dict] = {'dt': 0.0075, 'g': 9.81, 'rho': 1000.0, 'c_d': 1.0, 'c_t': 1.0, 'module_mu': 0.4, 'module_bounce': 0.0, 'module_cfm': 0.15, 'module_erp': 0.2, 'joint_force_limit': 11.0, 'world_cfm': 0.001, 'world_erp': 0.2, 'kp': 0.1, 'ki': 0.0001, 'kd': 0.07, 'force': 5.0, 'seabed': True, 'seabed_z': -1.0, 'surface_z': 10.0, 'max_angular_speed': 30.0, 'guard_interval': 1.0, 'box_ratio': 0.7, 'magnets': False, 'p_magnet': 9.0, 'magnet_depth': 0.005, 'magnet_range': 0.05, 'dock_distance': 0.005, 'dock_angle': 0.1, 'jet_max_thrust': 0.05, 'ballast': 0.0, 'merge_rigid': True}
+    fields: typing.ClassVar[tuple] = ('dt', 'g', 'rho', 'c_d', 'c_t', 'module_mu', 'module_bounce', 'module_cfm', 'module_erp', 'joint_force_limit', 'world_cfm', 'world_erp', 'kp', 'ki', 'kd', 'force', 'seabed', 'seabed_z', 'surface_z', 'max_angular_speed', 'guard_interval', 'box_ratio', 'magnets', 'p_magnet', 'magnet_depth', 'magnet_range', 'dock_distance', 'dock_angle', 'jet_max_thrust', 'ballast', 'merge_rigid')
     def __init__(self) -> None:
+        ...
+    @property
+    def ballast(self) -> float:
+        """
+        centre of mass below the centre [m]: a righting couple (ch. 3.1)
+        """
+    @ballast.setter
+    def ballast(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def box_ratio(self) -> float:
@@ -169,6 +177,22 @@ class PhysicsSettings:
         """
     @c_t.setter
     def c_t(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def dock_angle(self) -> float:
+        """
+        face normals opposite within this angle dock [rad]
+        """
+    @dock_angle.setter
+    def dock_angle(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def dock_distance(self) -> float:
+        """
+        face centres closer than this dock [m]
+        """
+    @dock_distance.setter
+    def dock_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def dt(self) -> float:
@@ -203,6 +227,14 @@ class PhysicsSettings:
     def guard_interval(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def jet_max_thrust(self) -> float:
+        """
+        maximum thrust of one of the eight water jets [N] (ch. 3.1)
+        """
+    @jet_max_thrust.setter
+    def jet_max_thrust(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def joint_force_limit(self) -> float:
         """
         a joint whose constraint force exceeds this breaks [N]
@@ -235,12 +267,44 @@ class PhysicsSettings:
     def kp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def magnet_depth(self) -> float:
+        """
+        depth of the ring centres behind their face [m]
+        """
+    @magnet_depth.setter
+    def magnet_depth(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def magnet_range(self) -> float:
+        """
+        radius of a ring's sphere of action (ch. 6.4) [m]
+        """
+    @magnet_range.setter
+    def magnet_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def magnets(self) -> bool:
+        """
+        magnetic faces and docking (ch. 6.4); off in Part II
+        """
+    @magnets.setter
+    def magnets(self, arg0: bool) -> None:
+        ...
+    @property
     def max_angular_speed(self) -> float:
         """
         thesis 11.3 guard [rad/s], checked every guard_interval
         """
     @max_angular_speed.setter
     def max_angular_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def merge_rigid(self) -> bool:
+        """
+        modules joined by rigid joints are one body (unbreakable; rigid_group.hpp)
+        """
+    @merge_rigid.setter
+    def merge_rigid(self, arg0: bool) -> None:
         ...
     @property
     def module_bounce(self) -> float:
@@ -273,6 +337,14 @@ class PhysicsSettings:
         """
     @module_mu.setter
     def module_mu(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def p_magnet(self) -> float:
+        """
+        force of one magnet ring pair at touching distance [N] (Table A.4)
+        """
+    @p_magnet.setter
+    def p_magnet(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def rho(self) -> float:
@@ -354,6 +426,12 @@ class ModuleSpec:
         ...
     @orientation.setter
     def orientation(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(4)"]) -> None:
+        ...
+    @property
+    def polarity(self) -> typing.Annotated[list[int], "FixedSize(12)"]:
+        ...
+    @polarity.setter
+    def polarity(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], "FixedSize(12)"]) -> None:
         ...
     @property
     def position(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
@@ -543,12 +621,154 @@ class RotationSpec:
     @speed.setter
     def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class Command:
+    kind: str
+    def __init__(self) -> None:
+        ...
+    @property
+    def face(self) -> int:
+        ...
+    @face.setter
+    def face(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def inner(self) -> int:
+        ...
+    @inner.setter
+    def inner(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def jet(self) -> int:
+        ...
+    @jet.setter
+    def jet(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def module(self) -> int:
+        ...
+    @module.setter
+    def module(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def outer(self) -> int:
+        ...
+    @outer.setter
+    def outer(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def t(self) -> float:
+        ...
+    @t.setter
+    def t(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def value(self) -> float:
+        ...
+    @value.setter
+    def value(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class HomingSpec:
+    target: str
+    def __init__(self) -> None:
+        ...
+    @property
+    def kd(self) -> float:
+        ...
+    @kd.setter
+    def kd(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kd_yaw(self) -> float:
+        ...
+    @kd_yaw.setter
+    def kd_yaw(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kp(self) -> float:
+        ...
+    @kp.setter
+    def kp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kp_yaw(self) -> float:
+        ...
+    @kp_yaw.setter
+    def kp_yaw(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def offer(self) -> int:
+        ...
+    @offer.setter
+    def offer(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def position(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
+        ...
+    @position.setter
+    def position(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+    @property
+    def range(self) -> float:
+        ...
+    @range.setter
+    def range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def start(self) -> float:
+        ...
+    @start.setter
+    def start(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def target_faces(self) -> list[int]:
+        ...
+    @target_faces.setter
+    def target_faces(self, arg0: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def yaw(self) -> float:
+        ...
+    @yaw.setter
+    def yaw(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class ControllerSpec:
+    base: str
     cpg: CpgSpec
+    homing: HomingSpec
     kind: str
     rotation: RotationSpec
     sine: SineSpec
     def __init__(self) -> None:
+        ...
+    @property
+    def commands(self) -> list[Command]:
+        ...
+    @commands.setter
+    def commands(self, arg0: collections.abc.Sequence[Command]) -> None:
+        ...
+    @property
+    def jet_thrust(self) -> list[float]:
+        ...
+    @jet_thrust.setter
+    def jet_thrust(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def part_actuated(self) -> list[int]:
+        ...
+    @part_actuated.setter
+    def part_actuated(self, arg0: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def part_modules(self) -> list[int]:
+        ...
+    @part_modules.setter
+    def part_modules(self, arg0: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def parts(self) -> list[ControllerSpec]:
+        ...
+    @parts.setter
+    def parts(self, arg0: collections.abc.Sequence[ControllerSpec]) -> None:
         ...
 class MeshSpec:
     def __init__(self) -> None:
@@ -693,16 +913,25 @@ class Event:
     def detail(self) -> str:
         ...
     @property
+    def faces(self) -> typing.Annotated[list[int], "FixedSize(2)"]:
+        ...
+    @property
     def joint(self) -> int:
         ...
     @property
     def kind(self) -> str:
         ...
     @property
+    def modules(self) -> typing.Annotated[list[int], "FixedSize(2)"]:
+        ...
+    @property
+    def offset(self) -> float:
+        ...
+    @property
     def t(self) -> float:
         ...
 class EpisodeResult:
-    arrays: typing.ClassVar[tuple] = ('t', 'com', 'positions', 'quaternions', 'joint_angles', 'setpoints', 'depth', 'neural', 'sensor_values')
+    arrays: typing.ClassVar[tuple] = ('t', 'com', 'positions', 'quaternions', 'joint_angles', 'setpoints', 'depth', 'neural', 'thrust', 'polarity', 'sensor_values')
     @property
     def com(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -719,12 +948,17 @@ class EpisodeResult:
     @property
     def joint_angles(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        [S x J] hinge angle since placement; NaN for broken joints
+        [S x J] the spec's joints: hinge angle since placement; NaN once broken or undocked
         """
     @property
     def neural(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [S x n_signals] the controller's signals (CPG: each oscillator's output)
+        """
+    @property
+    def polarity(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [S x M x 12] ring polarities, [face * 2 + ring]: 1, 0, -1
         """
     @property
     def positions(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -757,6 +991,11 @@ class EpisodeResult:
         """
         [S] time of each sample [s]
         """
+    @property
+    def thrust(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [S x M x 8] thrust of each jet [N] (propulsion.hpp)
+        """
 def check_physics(settings: PhysicsSettings) -> None:
     """
     Raise ValueError naming the field if the settings are outside the bounds ODE can take.
@@ -778,6 +1017,7 @@ def run_episodes(specs: collections.abc.Sequence[EpisodeSpec], threads: typing.S
     Run independent episodes on C++ threads.
     """
 BOUNDS: dict = {'min_dt': 1e-06, 'max_dt': 0.1, 'max_steps': 100000000.0, 'max_samples': 1000000.0, 'max_gain': 1000000.0, 'max_coefficient': 1000000.0, 'max_length': 1000000.0, 'min_side': 0.001, 'max_side': 1000.0, 'min_mass': 1e-06, 'max_mass': 1000000000.0, 'max_speed': 1000.0, 'max_load': 1000000000.0, 'max_setpoint': 1000000.0, 'max_mesh_extent': 1.0, 'max_intensity': 1000000000.0, 'max_feedback_gain': 1000000.0, 'min_mesh_triangles': 4, 'min_mesh_volume': 0.001}
+JETS: tuple = (((-0.5, 0.5, 0.0), (1.0, 0.0, 0.0)), ((-0.5, -0.5, 0.0), (1.0, 0.0, 0.0)), ((0.5, 0.5, 0.0), (-1.0, 0.0, 0.0)), ((0.5, -0.5, 0.0), (-1.0, 0.0, 0.0)), ((0.0, -0.5, 0.0), (0.0, 1.0, 0.0)), ((0.0, 0.5, 0.0), (0.0, -1.0, 0.0)), ((0.0, 0.0, -0.5), (0.0, 0.0, 1.0)), ((0.0, 0.0, 0.5), (0.0, 0.0, -1.0)))
 STATUSES: dict = {'ok': 'the episode ran to its end', 'nan': "a non-finite value appeared: a setpoint, a water force or a module's state", 'unstable': 'a module spun past max_angular_speed (thesis 11.3) or ran away, or a setpoint ran away', 'stacked': 'modules interpenetrate at placement (thesis 11.3): nothing was simulated', 'ode_error': 'ODE itself reported an error (a last resort: the bounds keep it out of reach)'}
 
 

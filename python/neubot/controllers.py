@@ -6,12 +6,15 @@ builds its own C++ spec (`to_spec`), so the simulation needs no list of kinds.
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass
+from typing import Any
 
 import numpy as np
 
 from . import _core
 from ._types import is_int, is_real
+from .polarity import POLARITIES, polarity_code
 
 # The C++ CpgSpec's defaults (spec.hpp), written there once.
 _CPG = _core.CpgSpec()
@@ -274,7 +277,262 @@ class RotationController:
         return spec
 
 
-_KINDS = {"sine": SineController, "cpg": CpgController, "rotation": RotationController}
+N_JETS = len(_core.JETS)  # eight per module (ch. 3.1.2); the layout is docs/physics.md's table
+
+
+def _thrusts(thrust) -> tuple:
+    """Eight thrusts [N] from a sequence of eight or a {jet: thrust} mapping (the others 0)."""
+    if isinstance(thrust, dict):
+        by_jet = [0.0] * N_JETS
+        for jet, v in thrust.items():
+            if not (isinstance(jet, (int, np.integer)) and 0 <= jet < N_JETS):
+                raise ValueError(f"jet {jet!r} does not exist (jets are 0 to {N_JETS - 1})")
+            by_jet[jet] = v
+        thrust = by_jet
+    values = tuple(thrust) if isinstance(thrust, (list, tuple, np.ndarray)) else None
+    if values is None or len(values) != N_JETS:
+        raise ValueError(f"thrust must be {N_JETS} values (one per jet) or a {{jet: thrust}} mapping, got {thrust!r}")
+    for jet, v in enumerate(values):
+        if not (isinstance(v, (int, float, np.floating, np.integer)) and math.isfinite(v) and v >= 0):
+            raise ValueError(f"jet {jet}: thrust must be a finite number >= 0 [N], got {v!r}")
+    return tuple(float(v) for v in values)
+
+
+@dataclass(frozen=True)
+class JetController:
+    """Constant thrust on the eight water jets of every module (ch. 3.1.2), e.g. ``JetController({0: 0.02,
+    1: 0.02})`` swims forward along the module's +x; joints hold. Thrusts [N] are clamped to
+    Settings.jet_max_thrust; the jets are numbered as in docs/physics.md."""
+
+    thrust: tuple = (0.0,) * 8
+    kind = "jet"
+
+    def __post_init__(self):
+        object.__setattr__(self, "thrust", _thrusts(self.thrust))
+
+    def to_dict(self) -> dict:
+        return {"kind": self.kind, "thrust": list(self.thrust)}
+
+    def to_spec(self, n_actuated: int, settings):
+        spec = _core.ControllerSpec()
+        spec.kind = "jet"
+        spec.jet_thrust = list(self.thrust)
+        return spec
+
+
+_COMMAND_KINDS = ("thrust", "polarity", "release", "drive")
+
+
+@dataclass(frozen=True)
+class Command:
+    """One time-stamped command of a ScheduleController, applied at the step nearest `t` [s] and held:
+
+    ``Command.thrust(t, module, value, jet=None)`` (jet None: all eight), ``Command.polarity(t, module,
+    face, inner, outer)``, ``Command.release(t, module, face)`` (both rings repel: the face undocks and,
+    with magnets on, pushes its neighbour away; ch. 6.4), ``Command.drive(t, gain)`` (the joints follow
+    gain x the base controller's setpoints: 0 holds them still, 1 as given)."""
+
+    t: float
+    kind: str
+    module: int
+    face: int = 0
+    jet: int | None = None
+    value: float = 0.0
+    inner: str = "attract"
+    outer: str = "attract"
+
+    def __post_init__(self):
+        where = f"command at t = {self.t!r}"
+        if not (isinstance(self.t, (int, float)) and math.isfinite(self.t)):
+            raise ValueError(f"{where}: t must be a finite number [s]")
+        if self.kind not in _COMMAND_KINDS:
+            raise ValueError(f"{where}: kind must be one of {', '.join(_COMMAND_KINDS)}, got {self.kind!r}")
+        for name in ("module", "face"):
+            if not isinstance(getattr(self, name), (int, np.integer)):
+                raise ValueError(f"{where}: {name} must be an integer, got {getattr(self, name)!r}")
+        if self.jet is not None and not (isinstance(self.jet, (int, np.integer)) and 0 <= self.jet < N_JETS):
+            raise ValueError(f"{where}: jet must be None (all) or 0 to {N_JETS - 1}, got {self.jet!r}")
+        lo = -math.inf if self.kind == "drive" else 0.0
+        if not (isinstance(self.value, (int, float)) and math.isfinite(self.value) and self.value >= lo):
+            what = (
+                "drive must be a finite number" if self.kind == "drive" else "thrust must be a finite number >= 0 [N]"
+            )
+            raise ValueError(f"{where}: {what}, got {self.value!r}")
+        polarity_code(self.inner, f"{where}: inner ring")
+        polarity_code(self.outer, f"{where}: outer ring")
+
+    @classmethod
+    def thrust(cls, t, module, value, jet=None) -> Command:
+        return cls(float(t), "thrust", module, jet=jet, value=float(value))
+
+    @classmethod
+    def polarity(cls, t, module, face, inner="attract", outer="attract") -> Command:
+        return cls(float(t), "polarity", module, face, inner=inner, outer=outer)
+
+    @classmethod
+    def release(cls, t, module, face) -> Command:
+        return cls(float(t), "release", module, face)
+
+    @classmethod
+    def drive(cls, t, gain) -> Command:
+        return cls(float(t), "drive", 0, value=float(gain))
+
+    def to_core(self):
+        c = _core.Command()
+        c.t, c.kind, c.module, c.face = float(self.t), self.kind, int(self.module), int(self.face)
+        c.jet = -1 if self.jet is None else int(self.jet)
+        c.value = float(self.value)
+        c.inner, c.outer = POLARITIES[self.inner], POLARITIES[self.outer]
+        return c
+
+
+@dataclass(frozen=True)
+class ScheduleController:
+    """Time-stamped commands run in C++ (Command: jet thrusts, polarities, releases, drive), while `base`
+    (a Sine-, Cpg- or RotationController, or None: hold) drives the joints; a sine base also drives the
+    joints its robot docks during the run (the wave goes on along them). Commands are kept in time order
+    (those at the same time in the order given). Module and face indices are checked against the robot
+    when it is simulated."""
+
+    commands: tuple | list
+    base: Any = None  # a joint controller (its to_spec and to_dict), or None
+    kind = "schedule"
+
+    def __post_init__(self):
+        commands = tuple(self.commands)
+        for c in commands:
+            if not isinstance(c, Command):
+                raise TypeError(f"commands must be neubot.Command objects, got {type(c).__name__}")
+        if self.base is not None and getattr(self.base, "kind", None) not in ("sine", "cpg", "rotation"):
+            raise ValueError(f"base must be a Sine-, Cpg- or RotationController or None, got {self.base!r}")
+        object.__setattr__(self, "commands", tuple(sorted(commands, key=lambda c: c.t)))
+
+    def to_dict(self) -> dict:
+        return {
+            "kind": self.kind,
+            "commands": [asdict(c) for c in self.commands],
+            "base": None if self.base is None else self.base.to_dict(),
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict) -> ScheduleController:
+        return cls(tuple(Command(**c) for c in d["commands"]), controller_from_dict(d.get("base")))
+
+    def to_spec(self, n_actuated: int, settings):
+        spec = self.base.to_spec(n_actuated, settings) if self.base is not None else _core.ControllerSpec()
+        spec.base, spec.kind = spec.kind, "schedule"
+        spec.commands = [c.to_core() for c in self.commands]
+        return spec
+
+
+def _real(name, v, lo=-math.inf):
+    if not (isinstance(v, (int, float, np.floating, np.integer)) and math.isfinite(v) and v >= lo):
+        raise ValueError(f"{name} must be a finite number{f' >= {lo:g}' if lo > -math.inf else ''}, got {v!r}")
+    return float(v)
+
+
+@dataclass(frozen=True)
+class HomingController:
+    """A lone module steering itself on its jets, in C++ (cpp/neubot/controllers/homing_controller.hpp).
+
+    target "pose": to `position` [m] with its +x axis at `yaw` [rad]; its polarities are left as they
+    are. target "face": docks its face 0 onto the nearest free face of another module within `range` [m]
+    whose magnets attract (and which is horizontal and, if `faces` is given, one of those faces), going
+    round that face's module if it is not in front of it. Until `start` [s] it idles with its magnets
+    neutral; then its face 0's inner ring attracts and outer ring repels (two homing modules do not dock
+    to each other) and the other faces are neutral; once docked it stops its jets and its face `offer`
+    (None: none) attracts by its inner ring: the target of the next module (selective self-assembly).
+    Gains: kp [N/m], kd [N s/m] on the position, kp_yaw [N m/rad], kd_yaw [N m s/rad] on the heading.
+    Every module of the robot it drives is steered alike (give each lone module its own).
+    """
+
+    target: str = "face"
+    position: tuple = (0.0, 0.0, 0.0)
+    yaw: float = 0.0
+    faces: tuple = ()
+    range: float = 2.0
+    start: float = 0.0
+    offer: int | None = 1
+    kp: float = _core.HomingSpec().kp
+    kd: float = _core.HomingSpec().kd
+    kp_yaw: float = _core.HomingSpec().kp_yaw
+    kd_yaw: float = _core.HomingSpec().kd_yaw
+    kind = "homing"
+
+    def __post_init__(self):
+        if self.target not in ("pose", "face"):
+            raise ValueError(f"target must be 'pose' or 'face', got {self.target!r}")
+        pos = tuple(self.position)
+        if len(pos) != 3:
+            raise ValueError(f"position must be 3 numbers [m], got {self.position!r}")
+        object.__setattr__(self, "position", tuple(_real("position", v) for v in pos))
+        faces = tuple(self.faces)
+        if any(not isinstance(f, (int, np.integer)) or not 0 <= f <= 5 for f in faces):
+            raise ValueError(f"faces must be face numbers 0 to 5 (Fig. 11.2), got {self.faces!r}")
+        object.__setattr__(self, "faces", tuple(int(f) for f in faces))
+        object.__setattr__(self, "yaw", _real("yaw", self.yaw))
+        if self.offer is not None and self.offer not in (1, 2, 3, 4, 5):
+            raise ValueError(f"offer must be a face 1 to 5 (face 0 docks) or None, got {self.offer!r}")
+        for name in ("range", "start", "kp", "kd", "kp_yaw", "kd_yaw"):
+            object.__setattr__(self, name, _real(name, getattr(self, name), 0.0))
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        return {"kind": self.kind, **{k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}}
+
+    def to_spec(self, n_actuated: int, settings):
+        spec = _core.ControllerSpec()
+        spec.kind = "homing"
+        h = _core.HomingSpec()
+        h.target, h.position, h.yaw, h.target_faces = self.target, list(self.position), self.yaw, list(self.faces)
+        h.range, h.start = self.range, self.start
+        h.offer = -1 if self.offer is None else int(self.offer)
+        h.kp, h.kd, h.kp_yaw, h.kd_yaw = self.kp, self.kd, self.kp_yaw, self.kd_yaw
+        spec.homing = h
+        return spec
+
+
+@dataclass(frozen=True)
+class SceneControllers:
+    """The controllers of a Scene's parts (None: hold), each on its own consecutive modules and actuated
+    joints, as nb.Scene builds it; run in C++ as one controller."""
+
+    parts: tuple[Any, ...]  # controllers (each with to_spec and to_dict), or None
+    modules: tuple  # modules per part
+    actuated: tuple  # actuated joints per part
+    kind = "scene"
+
+    def to_dict(self) -> dict:
+        return {
+            "kind": self.kind,
+            "parts": [None if c is None else c.to_dict() for c in self.parts],
+            "modules": list(self.modules),
+            "actuated": list(self.actuated),
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict) -> SceneControllers:
+        return cls(tuple(controller_from_dict(c) for c in d["parts"]), tuple(d["modules"]), tuple(d["actuated"]))
+
+    def to_spec(self, n_actuated: int, settings):
+        spec = _core.ControllerSpec()
+        spec.kind = "scene"
+        spec.parts = [
+            _core.ControllerSpec() if c is None else c.to_spec(n, settings) for c, n in zip(self.parts, self.actuated)
+        ]
+        spec.part_modules, spec.part_actuated = list(self.modules), list(self.actuated)
+        return spec
+
+
+_KINDS = {
+    "sine": SineController,
+    "cpg": CpgController,
+    "rotation": RotationController,
+    "jet": JetController,
+    "schedule": ScheduleController,
+    "homing": HomingController,
+    "scene": SceneControllers,
+}
 
 
 def controller_from_dict(d: dict | None):

@@ -19,6 +19,7 @@ from ._io import read_text, write_text_atomic
 from .controllers import controller_from_dict
 from .formats.robot_json import check_robot_dict
 from .parts import DEFAULT_SIDE, Joint, Sensor, check_module, check_sensor, make_module
+from .polarity import NAMES, polarity_code
 from .spreading import check_links
 
 
@@ -28,6 +29,9 @@ class Robot:
     joints: list = field(default_factory=list)
     controller: object = None
     links: list = field(default_factory=list)  # oscillator couplings (pairs of actuated-joint indices)
+    # Magnet ring polarities at the start, {(module, face): (inner, outer)} as codes (neubot.polarity);
+    # faces not listed attract (they matter only with Settings.magnets, and for undocking).
+    polarity: dict = field(default_factory=dict)
     sensors: list = field(default_factory=list)  # Sensor, in the order of the controller's feedback gains
 
     # --- building ------------------------------------------------------------------------------------
@@ -120,6 +124,26 @@ class Robot:
                 f"sensor {k} (module {s.module}, face {s.face}): the face holds module {other}, which would cover it"
             )
 
+    def set_polarity(self, module: int, face: int, inner: str = "attract", outer: str = "attract") -> None:
+        """Set the polarity of the inner and outer magnet rings of a face at the start of a run
+        ("attract", "neutral" or "repel"; ch. 3.1.2). Controllers may change it during the run."""
+        self._check_module(module, "module")
+        self._check_face(module, face)
+        where = f"module {module}, face {face}"
+        codes = (polarity_code(inner, f"{where}: inner ring"), polarity_code(outer, f"{where}: outer ring"))
+        key = (int(module), int(face))
+        if codes == (1, 1):
+            self.polarity.pop(key, None)
+        else:
+            self.polarity[key] = codes
+
+    def polarity_of(self, module: int) -> list[int]:
+        """The 12 ring codes of a module, [face * 2 + ring] (ring 0 inner, 1 outer), as the core takes them."""
+        codes = [1] * 12
+        for f in range(6):
+            codes[2 * f : 2 * f + 2] = self.polarity.get((module, f), (1, 1))
+        return codes
+
     def with_controller(self, controller) -> Robot:
         """A copy of this robot driven by `controller`."""
         r = self.copy()
@@ -197,6 +221,11 @@ class Robot:
             if s.name in names:
                 raise ValueError(f"module {s.module}, face {s.face}: two {s.kind} sensors")
             names.add(s.name)
+        for (m, f), codes in self.polarity.items():
+            self._check_module(m, "polarity: module")
+            self._check_face(m, f)
+            if len(codes) != 2 or any(c not in NAMES for c in codes):
+                raise ValueError(f"module {m}, face {f}: polarity codes must be 1, 0 or -1, got {codes!r}")
         if not allow_overlap:
             pairs = self.overlaps(settings)
             if pairs:
@@ -242,6 +271,8 @@ class Robot:
             "controller": None if self.controller is None else self.controller.to_dict(),
             "links": [list(l) for l in self.links],
         }
+        if self.polarity:  # only when set: robots without magnets keep their JSON (and hash)
+            d["polarity"] = [[m, f, NAMES[i], NAMES[o]] for (m, f), (i, o) in sorted(self.polarity.items())]
         if self.sensors:  # absent when empty: robots without sensors keep their JSON (and hashes)
             d["sensors"] = [asdict(s) for s in self.sensors]
         return d
@@ -256,6 +287,8 @@ class Robot:
             r.joints = [Joint(**j) for j in d["joints"]]
             r.controller = controller_from_dict(d.get("controller"))
             r.links = [tuple(l) for l in d.get("links", [])]
+            for m, f, inner, outer in d.get("polarity", []):
+                r.set_polarity(m, f, inner, outer)
             r.sensors = [Sensor(**s) for s in d.get("sensors", [])]
         except (TypeError, KeyError, ValueError) as e:
             raise ValueError(f"{name}: {e}") from None

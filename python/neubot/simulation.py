@@ -49,6 +49,7 @@ def episode_spec(robot, settings=None, duration=30.0, sample_every=1.0, lights=(
         ms.side = m.side
         ms.mass = m.mass if m.mass is not None else settings.mass_for(m.side)
         ms.external_force, ms.external_torque = m.external_force, m.external_torque
+        ms.polarity = robot.polarity_of(len(modules))
         modules.append(ms)
     rs.modules = modules
     joints = []
@@ -79,6 +80,11 @@ def episode_spec(robot, settings=None, duration=30.0, sample_every=1.0, lights=(
     return spec
 
 
+def _as_robot(robot):
+    """A Scene (or anything with to_robot) runs as the one robot it stands for."""
+    return robot.to_robot() if hasattr(robot, "to_robot") else robot
+
+
 def _check_robot(robot, settings):
     robot.validate(settings, allow_overlap=True)  # overlap is data ("stacked"), not an error
     if settings.seabed:
@@ -96,7 +102,9 @@ def _trajectory(result, robot, settings, lights, obstacles) -> Trajectory:
     return Trajectory(
         **{name: getattr(result, name) for name in ARRAYS},
         sensors={"depth": result.depth, **{name: values[:, k] for k, name in enumerate(robot.sensor_names)}},
-        events=tuple(Event(e.t, e.kind, e.joint, e.detail) for e in result.events),
+        events=tuple(
+            Event(e.t, e.kind, e.joint, e.detail, tuple(e.modules), tuple(e.faces), e.offset) for e in result.events
+        ),
         status=result.status,
         steps=result.steps,
         robot=robot,
@@ -109,14 +117,15 @@ def _trajectory(result, robot, settings, lights, obstacles) -> Trajectory:
 def simulate(
     robot, settings=None, duration: float = 30.0, sample_every: float = 1.0, lights=(), obstacles=()
 ) -> Trajectory:
-    """Simulate `robot` for `duration` seconds, sampling every `sample_every` seconds (one C++ call),
-    among `lights` (neubot.Light) and `obstacles` (neubot.Obstacle, fixed boxes).
+    """Simulate `robot` (or a Scene) for `duration` seconds, sampling every `sample_every` seconds (one C++
+    call), among `lights` (neubot.Light) and `obstacles` (neubot.Obstacle, fixed boxes).
 
     The episode runs round(duration / dt) steps, so it ends at the whole step nearest `duration` (5 s at
     the default dt 0.0075 s is 667 steps: traj.t[-1] is 5.0025). Values outside the bounds of
     docs/physics.md raise ValueError naming the field; Ctrl-C stops the episode and raises
     KeyboardInterrupt."""
     settings = settings if settings is not None else Settings()
+    robot = _as_robot(robot)
     _check_robot(robot, settings)
     spec = episode_spec(robot, settings, duration, sample_every, lights, obstacles)
     return _trajectory(_core.run_episode(spec), robot, settings, lights, obstacles)
@@ -135,7 +144,7 @@ def simulate_many(
     bit-identical to simulate() on each. `lights` and `obstacles`: the same for every robot, or a list
     with one sequence per robot."""
     settings = settings if settings is not None else Settings()
-    robots = list(robots)
+    robots = [_as_robot(r) for r in robots]
     for k, r in enumerate(robots):
         try:
             _check_robot(r, settings)

@@ -5,16 +5,31 @@
 
 #include "neubot/spec.hpp"
 
+#include <array>
 #include <memory>
 #include <vector>
 
 namespace neubot {
 
+class Module;
+
 struct ControllerInput {
-    double t = 0.0;                                // time at the start of the step [s]
-    double dt = 0.0;                               // step [s]
-    const std::vector<double>* angles;             // current angle of each actuated joint [rad]
+    double t = 0.0;                               // time at the start of the step [s]
+    double dt = 0.0;                              // step [s]
+    const std::vector<double>* angles = nullptr;  // current angle of each actuated joint [rad]
+    // For controllers that sense other modules (homing): every module of the world and its ring
+    // polarities; this controller's own modules are first_module onwards (its Actuators hold only those).
+    const std::vector<std::unique_ptr<Module>>* modules = nullptr;
+    const std::vector<FacePolarity>* polarity = nullptr;
+    int first_module = 0;
     const std::vector<double>* sensors = nullptr;  // the face sensors' readings (RobotSpec::sensors order)
+};
+
+// What a controller commands besides joint setpoints (ch. 3.1: jets and magnet polarity), per module.
+// The World keeps it from step to step: a command holds until changed.
+struct Actuators {
+    std::vector<std::array<double, kJets>> thrust;  // [N]; the World clamps each to [0, jet_max_thrust]
+    std::vector<FacePolarity> polarity;             // kAttract, kNeutral, kRepel per ring (magnets.hpp)
 };
 
 class Controller {
@@ -22,6 +37,12 @@ public:
     virtual ~Controller() = default;
     // Writes the setpoint of each actuated joint [rad] into out (already sized).
     virtual void setpoints(const ControllerInput& in, std::vector<double>& out) = 0;
+    // Sets jets and polarities for the coming step (after setpoints()); most controllers leave them.
+    virtual void actuate(const ControllerInput& /*in*/, Actuators& /*out*/) {}
+    // A dock joined modules `parent` and `child` (World indices) by a new actuated joint: true if this
+    // controller drives it from now on, as its last joint (setpoints() then gets one more); false, and
+    // the joint holds its docking angle.
+    virtual bool adopt_joint(int /*parent*/, int /*child*/) { return false; }
     // Internal signals worth recording (e.g. neural activity): how many, and their current values.
     virtual int signal_count() const { return 0; }
     virtual void signals(double* /*out*/) const {}
@@ -35,8 +56,9 @@ public:
     }
 };
 
-// sensors: the robot's face sensors (what a controller with feedback reads, in this order).
+// sensors: the robot's face sensors, what a CPG with feedback reads, in this order (none for the parts of a
+// scene and the base of a schedule, so far: feedback is for a lone robot's own controller).
 std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, int n_actuated,
-                                            const std::vector<SensorSpec>& sensors);
+                                            const std::vector<SensorSpec>& sensors = {});
 
 }  // namespace neubot

@@ -20,7 +20,7 @@ _MODULE_VECTORS = {
 }
 _JOINT_INTS = ("parent", "parent_face", "child", "child_face")
 # Controller fields that hold integers or integer tuples (the rest of a tuple field holds reals).
-_INT_TUPLES = {"motoneurons", "directions"}
+_INT_TUPLES = {"motoneurons", "directions", "faces"}
 _COUPLING = ("int", "int", "int", "int", "real")  # (from_osc, source, to_osc, target, weight)
 _INT_RANGES = {"seed": (0, 2**64)}  # [lo, hi); every other integer is a C++ int (indices, counts, flags)
 _INT32 = (-(2**31), 2**31)
@@ -101,7 +101,21 @@ def _controller(c, path: str) -> None:
         if name == "kind":
             continue
         kind, where = str(fields[name].type), f"{path}.{name}"
-        if name == "couplings":
+        if name == "base":  # a schedule's joint controller
+            if v is not None:
+                _controller(v, where)
+        elif name == "parts":  # a scene's controllers
+            for k, c in enumerate(_list(v, where)):
+                if c is not None:
+                    _controller(c, f"{where}[{k}]")
+        elif name in ("modules", "actuated"):
+            _need(all(_fits(x) for x in _list(v, where)), where, "a list of integers", v)
+        elif name in ("target",):
+            _need(isinstance(v, str), where, "a string", v)
+        elif name == "commands":
+            for k, row in enumerate(_list(v, where)):
+                _command(row, f"{where}[{k}]")
+        elif name == "couplings":
             for k, row in enumerate(_list(v, where)):
                 _need(
                     isinstance(row, list)
@@ -122,6 +136,8 @@ def _controller(c, path: str) -> None:
         elif kind == "int":
             lo, hi = _INT_RANGES.get(name, _INT32)
             _need(_fits(v, name), where, f"an integer in [{lo}, {hi})", v)
+        elif kind == "int | None":
+            _need(v is None or _fits(v), where, "null or an integer", v)
         elif kind == "float | None":
             _need(v is None or is_finite_real(v), where, "null or a finite number", v)
         elif kind == "float":
@@ -142,6 +158,21 @@ def _sensor(s, path: str) -> None:
         _need(isinstance(s["occlusion"], bool), f"{path}.occlusion", "true or false", s["occlusion"])
 
 
+def _command(c, path: str) -> None:
+    from ..controllers import Command
+
+    fields = {f.name: str(f.type) for f in dataclasses.fields(Command)}
+    _object(c, path, required=("t", "kind", "module"), optional=fields)
+    for name, v in c.items():
+        kind = fields[name]
+        if kind == "str":
+            _need(isinstance(v, str), f"{path}.{name}", "a string", v)
+        elif kind.startswith("int"):
+            _need(_fits(v) or (v is None and "None" in kind), f"{path}.{name}", "an integer", v)
+        else:
+            _need(is_finite_real(v), f"{path}.{name}", "a finite number", v)
+
+
 def check_robot_dict(d, name: str) -> None:
     """Raise ValueError("NAME: field ...") for a field of the wrong type."""
     try:
@@ -152,7 +183,7 @@ def check_robot_dict(d, name: str) -> None:
             d,
             "the robot",
             required=("format", "modules", "joints"),
-            optional=("version", "controller", "links", "sensors"),
+            optional=("version", "controller", "links", "polarity", "sensors"),
         )
         for k, m in enumerate(_list(d["modules"], "modules")):
             _module(m, f"modules[{k}]")
@@ -168,6 +199,17 @@ def check_robot_dict(d, name: str) -> None:
                 f"links[{k}]",
                 "a pair of oscillator indices",
                 link,
+            )
+        for k, row in enumerate(_list(d.get("polarity", []), "polarity")):
+            _need(
+                isinstance(row, list)
+                and len(row) == 4
+                and _fits(row[0])
+                and _fits(row[1])
+                and all(isinstance(x, str) for x in row[2:]),
+                f"polarity[{k}]",
+                '[module, face, inner, outer] (two integers, two of "attract", "neutral", "repel")',
+                row,
             )
     except _Bad as e:
         raise ValueError(f"{name}: {e}") from None
