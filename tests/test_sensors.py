@@ -196,3 +196,16 @@ def test_simulate_many_takes_lights_per_robot_and_matches_simulate():
         assert traj.lights == tuple(light)
     with pytest.raises(ValueError, match="one per robot"):
         nb.simulate_many([robot, robot], S, duration=1.0, lights=[[nb.Light((1, 0, 0))]])
+
+
+def test_a_scene_records_the_sensors_of_its_robots():
+    a, b = one_module(), one_module(position=(0, 2, 0))
+    b.add_sensor(0, 3, "light")  # -y: towards the light below it
+    scene = nb.Scene([a, b])
+    traj = nb.simulate(scene, S, duration=0.0, lights=[nb.Light((0, 2 - 0.05 - 1.0, 0))])
+    assert traj.sensors["light_m1_f3"][0] == pytest.approx(1.0, rel=1e-12)  # the scene's module 1
+    seeing = nb.structures.snake(3)
+    seeing.add_sensor(0, 0, "light")
+    g = nb.CpgRobotGenome(seeing, feedback=True)
+    with pytest.raises(ValueError, match="feedback gains for 2 drive levels x 0 sensors"):  # not in scenes yet
+        nb.simulate(nb.Scene([g.decode(g.random(np.random.default_rng(0)))]), S, duration=1.0)

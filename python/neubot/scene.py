@@ -55,6 +55,7 @@ class Scene:
             )
             robot.links.extend((a + joints_before, b + joints_before) for a, b in p.links)
             robot.polarity.update({(m + start, f): v for (m, f), v in p.polarity.items()})
+            robot.sensors.extend(replace(s, module=s.module + start) for s in p.sensors)  # read and recorded
             joints_before += len(p.actuated_joints)
         robot.controller = SceneControllers(
             tuple(p.controller for p in self.parts),
