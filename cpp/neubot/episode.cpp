@@ -45,6 +45,7 @@ void record(const World& w, double surface_z, double max_thrust, EpisodeResult& 
         for (double x : a.thrust[i]) r.thrust.push_back(std::clamp(x, 0.0, max_thrust));
         r.polarity.insert(r.polarity.end(), a.polarity[i].begin(), a.polarity[i].end());
     }
+    r.sensor_values.insert(r.sensor_values.end(), w.sensor_values().begin(), w.sensor_values().end());
 }
 
 // Runs one episode; asks keep_going (if any) every kPollPeriod of wall time and throws Interrupted when
@@ -55,6 +56,7 @@ EpisodeResult run_in_this_thread(const EpisodeSpec& spec, const KeepGoing& keep_
     r.n_modules = world.n_modules();
     r.n_joints = world.n_joints();
     r.n_signals = world.n_signals();
+    r.n_sensors = world.n_sensors();
     const double surface = spec.settings.surface_z;
 
     if (!world.overlapping_modules().empty()) {

@@ -51,7 +51,8 @@
     X(depth, (r.n_modules), "[S x M] pressure sensor: depth below the surface [m]")                      \
     X(neural, (r.n_signals), "[S x n_signals] the controller's signals (CPG: each oscillator's output)") \
     X(thrust, (r.n_modules, kJets), "[S x M x 8] thrust of each jet [N] (propulsion.hpp)")               \
-    X(polarity, (r.n_modules, 6 * kRings), "[S x M x 12] ring polarities, [face * 2 + ring]: 1, 0, -1")
+    X(polarity, (r.n_modules, 6 * kRings), "[S x M x 12] ring polarities, [face * 2 + ring]: 1, 0, -1")  \
+    X(sensor_values, (r.n_sensors), "[S x n_sensors] the robot's face sensors, in RobotSpec::sensors order")
 
 // The bounds every spec keeps (check_spec.hpp says why): X(type, constant, Python name, value, doc).
 // check_spec.hpp defines the constants from it, and Python reads them as neubot._core.BOUNDS.
@@ -71,6 +72,8 @@
     X(double, kMaxLoad, max_load, 1e9, "|external_force| [N], |external_torque| [N m]")                     \
     X(double, kMaxSetpoint, max_setpoint, 1e6, "|setpoint| [rad] beyond which a step ends as \"unstable\"") \
     X(double, kMaxMeshExtent, max_mesh_extent, 1.0, "|vertex coordinate| in units of the side (cube: 0.5)") \
+    X(double, kMaxIntensity, max_intensity, 1e9, "a light's I (a face facing it at 1 m reads I)")           \
+    X(double, kMaxFeedbackGain, max_feedback_gain, 1e6, "|CPG feedback gain| (sensory_drive.hpp)")          \
     X(int, kMinMeshTriangles, min_mesh_triangles, 4, "a tetrahedron")                                       \
     X(double, kMinMeshVolume, min_mesh_volume, 1e-3, "enclosed volume in units of side^3 (a unit cube is 1)")
 

@@ -16,7 +16,8 @@ from .controllers import (
     ScheduleController,
     SineController,
 )
-from .parts import Joint, Module
+from .environment import Light, Obstacle
+from .parts import Joint, Module, Sensor
 from .robot import Robot
 from .scene import Scene
 from .settings import Settings
@@ -32,11 +33,14 @@ __all__ = [
     "HomingController",
     "JetController",
     "Joint",
+    "Light",
     "Module",
+    "Obstacle",
     "Robot",
     "RotationController",
     "Scene",
     "ScheduleController",
+    "Sensor",
     "Settings",
     "SineController",
     "Trajectory",

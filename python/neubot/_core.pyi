@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BOUNDS', 'Command', 'ControllerSpec', 'Cpg', 'CpgCoupling', 'CpgSpec', 'EpisodeResult', 'EpisodeSpec', 'Event', 'HomingSpec', 'JETS', 'JointSpec', 'LeakyNetwork', 'MeshSpec', 'ModuleSpec', 'NonlinearOscillators', 'PhysicsSettings', 'RobotSpec', 'RotationSpec', 'STATUSES', 'SineSpec', 'check_physics', 'find_overlaps', 'oscillator8', 'read_obj', 'run_episode', 'run_episodes']
+__all__: list[str] = ['BOUNDS', 'Command', 'ControllerSpec', 'Cpg', 'CpgCoupling', 'CpgSpec', 'EpisodeResult', 'EpisodeSpec', 'Event', 'HomingSpec', 'JETS', 'JointSpec', 'LeakyNetwork', 'LightSpec', 'MeshSpec', 'ModuleSpec', 'NonlinearOscillators', 'ObstacleSpec', 'PhysicsSettings', 'RobotSpec', 'RotationSpec', 'STATUSES', 'SensorSpec', 'SineSpec', 'check_physics', 'find_overlaps', 'oscillator8', 'read_obj', 'run_episode', 'run_episodes']
 class LeakyNetwork:
     """
     Leaky-integrator neural network (thesis ch. 9.2.1), integrated in C++ with fixed-step RK4:
@@ -507,6 +507,7 @@ class SineSpec:
     def phase_lag(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class CpgSpec:
+    feedback_normalise: bool
     def __init__(self) -> None:
         ...
     @property
@@ -528,6 +529,18 @@ class CpgSpec:
     def drive(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
     @property
+    def drive_max(self) -> float:
+        ...
+    @drive_max.setter
+    def drive_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def drive_min(self) -> float:
+        ...
+    @drive_min.setter
+    def drive_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def drive_weights(self) -> list[float]:
         ...
     @drive_weights.setter
@@ -538,6 +551,12 @@ class CpgSpec:
         ...
     @dt.setter
     def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def feedback(self) -> list[float]:
+        ...
+    @feedback.setter
+    def feedback(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
     @property
     def gain(self) -> float:
@@ -766,6 +785,77 @@ class MeshSpec:
     @vertices.setter
     def vertices(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
+class SensorSpec:
+    kind: str
+    occlusion: bool
+    def __init__(self) -> None:
+        ...
+    @property
+    def face(self) -> int:
+        ...
+    @face.setter
+    def face(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def module(self) -> int:
+        ...
+    @module.setter
+    def module(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def range(self) -> float:
+        ...
+    @range.setter
+    def range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class LightSpec:
+    def __init__(self) -> None:
+        ...
+    @property
+    def intensity(self) -> float:
+        ...
+    @intensity.setter
+    def intensity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def points(self) -> list[typing.Annotated[list[float], "FixedSize(3)"]]:
+        ...
+    @points.setter
+    def points(self, arg0: collections.abc.Sequence[typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]]) -> None:
+        ...
+    @property
+    def position(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
+        ...
+    @position.setter
+    def position(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+    @property
+    def times(self) -> list[float]:
+        ...
+    @times.setter
+    def times(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+class ObstacleSpec:
+    def __init__(self) -> None:
+        ...
+    @property
+    def orientation(self) -> typing.Annotated[list[float], "FixedSize(4)"]:
+        ...
+    @orientation.setter
+    def orientation(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(4)"]) -> None:
+        ...
+    @property
+    def position(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
+        ...
+    @position.setter
+    def position(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+    @property
+    def size(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
+        ...
+    @size.setter
+    def size(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
 class RobotSpec:
     controller: ControllerSpec
     mesh: MeshSpec
@@ -783,6 +873,12 @@ class RobotSpec:
     @modules.setter
     def modules(self, arg0: collections.abc.Sequence[ModuleSpec]) -> None:
         ...
+    @property
+    def sensors(self) -> list[SensorSpec]:
+        ...
+    @sensors.setter
+    def sensors(self, arg0: collections.abc.Sequence[SensorSpec]) -> None:
+        ...
 class EpisodeSpec:
     robot: RobotSpec
     settings: PhysicsSettings
@@ -793,6 +889,18 @@ class EpisodeSpec:
         ...
     @duration.setter
     def duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lights(self) -> list[LightSpec]:
+        ...
+    @lights.setter
+    def lights(self, arg0: collections.abc.Sequence[LightSpec]) -> None:
+        ...
+    @property
+    def obstacles(self) -> list[ObstacleSpec]:
+        ...
+    @obstacles.setter
+    def obstacles(self, arg0: collections.abc.Sequence[ObstacleSpec]) -> None:
         ...
     @property
     def sample_every(self) -> float:
@@ -823,7 +931,7 @@ class Event:
     def t(self) -> float:
         ...
 class EpisodeResult:
-    arrays: typing.ClassVar[tuple] = ('t', 'com', 'positions', 'quaternions', 'joint_angles', 'setpoints', 'depth', 'neural', 'thrust', 'polarity')
+    arrays: typing.ClassVar[tuple] = ('t', 'com', 'positions', 'quaternions', 'joint_angles', 'setpoints', 'depth', 'neural', 'thrust', 'polarity', 'sensor_values')
     @property
     def com(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -861,6 +969,11 @@ class EpisodeResult:
     def quaternions(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [S x M x 4] (w, x, y, z)
+        """
+    @property
+    def sensor_values(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [S x n_sensors] the robot's face sensors, in RobotSpec::sensors order
         """
     @property
     def setpoints(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -903,7 +1016,7 @@ def run_episodes(specs: collections.abc.Sequence[EpisodeSpec], threads: typing.S
     """
     Run independent episodes on C++ threads.
     """
-BOUNDS: dict = {'min_dt': 1e-06, 'max_dt': 0.1, 'max_steps': 100000000.0, 'max_samples': 1000000.0, 'max_gain': 1000000.0, 'max_coefficient': 1000000.0, 'max_length': 1000000.0, 'min_side': 0.001, 'max_side': 1000.0, 'min_mass': 1e-06, 'max_mass': 1000000000.0, 'max_speed': 1000.0, 'max_load': 1000000000.0, 'max_setpoint': 1000000.0, 'max_mesh_extent': 1.0, 'min_mesh_triangles': 4, 'min_mesh_volume': 0.001}
+BOUNDS: dict = {'min_dt': 1e-06, 'max_dt': 0.1, 'max_steps': 100000000.0, 'max_samples': 1000000.0, 'max_gain': 1000000.0, 'max_coefficient': 1000000.0, 'max_length': 1000000.0, 'min_side': 0.001, 'max_side': 1000.0, 'min_mass': 1e-06, 'max_mass': 1000000000.0, 'max_speed': 1000.0, 'max_load': 1000000000.0, 'max_setpoint': 1000000.0, 'max_mesh_extent': 1.0, 'max_intensity': 1000000000.0, 'max_feedback_gain': 1000000.0, 'min_mesh_triangles': 4, 'min_mesh_volume': 0.001}
 JETS: tuple = (((-0.5, 0.5, 0.0), (1.0, 0.0, 0.0)), ((-0.5, -0.5, 0.0), (1.0, 0.0, 0.0)), ((0.5, 0.5, 0.0), (-1.0, 0.0, 0.0)), ((0.5, -0.5, 0.0), (-1.0, 0.0, 0.0)), ((0.0, -0.5, 0.0), (0.0, 1.0, 0.0)), ((0.0, 0.5, 0.0), (0.0, -1.0, 0.0)), ((0.0, 0.0, -0.5), (0.0, 0.0, 1.0)), ((0.0, 0.0, 0.5), (0.0, 0.0, -1.0)))
 STATUSES: dict = {'ok': 'the episode ran to its end', 'nan': "a non-finite value appeared: a setpoint, a water force or a module's state", 'unstable': 'a module spun past max_angular_speed (thesis 11.3) or ran away, or a setpoint ran away', 'stacked': 'modules interpenetrate at placement (thesis 11.3): nothing was simulated', 'ode_error': 'ODE itself reported an error (a last resort: the bounds keep it out of reach)'}
 

@@ -1,4 +1,5 @@
-"""The parts of a robot spec: a module and a joint, as plain data, and the checks of one module's values.
+"""The parts of a robot spec: a module, a joint and a face sensor, as plain data, and the checks of one
+module's and one sensor's values.
 
 Robot (robot.py) assembles them; the thesis's structure files (formats/structure_file.py) read them. Both
 import this module, so neither imports the other. Face numbering follows thesis Fig. 11.2.
@@ -46,6 +47,42 @@ class Joint:
     child_face: int = 0
     offset: float = 0.0
     actuated: bool = True
+
+
+SENSOR_KINDS = ("light", "proximity")
+
+
+@dataclass
+class Sensor:
+    """A sensor on face `face` of module `module`, read every step in C++ (cpp/neubot/sensors.hpp).
+
+    "light": sum over the lights of I cos(angle) / d^2 from the face centre, 0 from behind; with
+    `occlusion`, 0 for a light that a ray from the face centre finds hidden (by another module, an obstacle
+    or the seabed). "proximity": distance along the face's outward normal to the nearest module, obstacle
+    or seabed, or `range` [m] when nothing is nearer.
+    """
+
+    module: int
+    face: int
+    kind: str = "light"
+    range: float = 1.0
+    occlusion: bool = False
+
+    @property
+    def name(self) -> str:
+        """The key of its readings in Trajectory.sensors, e.g. "light_m0_f2"."""
+        return f"{self.kind}_m{self.module}_f{self.face}"
+
+
+def check_sensor(k: int, s: Sensor) -> None:
+    """ValueError naming the sensor, its module and face for a kind, range or occlusion it cannot have."""
+    where = f"sensor {k} (module {s.module}, face {s.face})"
+    if s.kind not in SENSOR_KINDS:
+        raise ValueError(f"{where}: kind must be one of {SENSOR_KINDS}, got {s.kind!r}")
+    if not (is_real(s.range) and 0 < s.range <= _core.BOUNDS["max_length"]):
+        raise ValueError(f"{where}: range must be in (0, {_core.BOUNDS['max_length']:g}] m, got {s.range!r}")
+    if not isinstance(s.occlusion, bool):
+        raise ValueError(f"{where}: occlusion must be True or False, got {s.occlusion!r}")
 
 
 def make_module(

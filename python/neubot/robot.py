@@ -18,7 +18,7 @@ from . import geometry as geo
 from ._io import read_text, write_text_atomic
 from .controllers import controller_from_dict
 from .formats.robot_json import check_robot_dict
-from .parts import DEFAULT_SIDE, Joint, check_module, make_module
+from .parts import DEFAULT_SIDE, Joint, Sensor, check_module, check_sensor, make_module
 from .polarity import NAMES, polarity_code
 from .spreading import check_links
 
@@ -32,6 +32,7 @@ class Robot:
     # Magnet ring polarities at the start, {(module, face): (inner, outer)} as codes (neubot.polarity);
     # faces not listed attract (they matter only with Settings.magnets, and for undocking).
     polarity: dict = field(default_factory=dict)
+    sensors: list = field(default_factory=list)  # Sensor, in the order of the controller's feedback gains
 
     # --- building ------------------------------------------------------------------------------------
     def add_module(
@@ -97,6 +98,31 @@ class Robot:
             self.modules.pop()
             raise
         return child
+
+    def add_sensor(self, module: int, face: int, kind: str = "light", range: float = 1.0, occlusion: bool = False):
+        """Put a "light" or "proximity" sensor on a free face (see Sensor); returns its index. A face that
+        holds a neighbour is refused: the neighbour would cover it."""
+        self._check_module(module, "sensor's")
+        self._check_face(module, face)
+        s = Sensor(int(module), int(face), kind, range, occlusion)
+        self._check_sensor(len(self.sensors), s)
+        for k, other in enumerate(self.sensors):
+            if other.name == s.name:
+                raise ValueError(f"module {module}, face {face}: already has a {kind} sensor (sensor {k})")
+        self.sensors.append(s)
+        return len(self.sensors) - 1
+
+    @property
+    def sensor_names(self) -> list[str]:
+        return [s.name for s in self.sensors]
+
+    def _check_sensor(self, k, s):
+        check_sensor(k, s)
+        other = self.neighbour(s.module, s.face)
+        if other is not None:
+            raise ValueError(
+                f"sensor {k} (module {s.module}, face {s.face}): the face holds module {other}, which would cover it"
+            )
 
     def set_polarity(self, module: int, face: int, inner: str = "attract", outer: str = "attract") -> None:
         """Set the polarity of the inner and outer magnet rings of a face at the start of a run
@@ -187,6 +213,14 @@ class Robot:
         for k, j in enumerate(self.joints):
             self._check_faces_meet(k, j)
         check_links(len(self.actuated_joints), self.links)
+        names = set()
+        for k, s in enumerate(self.sensors):
+            self._check_module(s.module, f"sensor {k}:")
+            self._check_face(s.module, s.face)
+            self._check_sensor(k, s)
+            if s.name in names:
+                raise ValueError(f"module {s.module}, face {s.face}: two {s.kind} sensors")
+            names.add(s.name)
         for (m, f), codes in self.polarity.items():
             self._check_module(m, "polarity: module")
             self._check_face(m, f)
@@ -239,6 +273,8 @@ class Robot:
         }
         if self.polarity:  # only when set: robots without magnets keep their JSON (and hash)
             d["polarity"] = [[m, f, NAMES[i], NAMES[o]] for (m, f), (i, o) in sorted(self.polarity.items())]
+        if self.sensors:  # absent when empty: robots without sensors keep their JSON (and hashes)
+            d["sensors"] = [asdict(s) for s in self.sensors]
         return d
 
     @classmethod
@@ -253,6 +289,7 @@ class Robot:
             r.links = [tuple(l) for l in d.get("links", [])]
             for m, f, inner, outer in d.get("polarity", []):
                 r.set_polarity(m, f, inner, outer)
+            r.sensors = [Sensor(**s) for s in d.get("sensors", [])]
         except (TypeError, KeyError, ValueError) as e:
             raise ValueError(f"{name}: {e}") from None
         return r
@@ -276,6 +313,8 @@ class Robot:
         path = Path(path)
         if path.suffix.lower() == ".json":
             return write_text_atomic(path, self.to_json())
+        if self.sensors:
+            raise ValueError(f"{path}: the thesis's structure format has no sensors; save the robot as .json")
         from .formats.structure_file import dumps_structure
 
         return write_text_atomic(path, dumps_structure(self))

@@ -13,9 +13,9 @@ import numpy as np
 from . import _core
 
 STATUSES = tuple(_core.STATUSES)  # name -> meaning in _core.STATUSES (cpp/neubot/fields.hpp)
-# The recorded arrays come from C++ (cpp/neubot/fields.hpp); these go into the `sensors` dict, the rest
-# are fields of Trajectory.
-SENSORS = ("depth",)
+# The recorded arrays come from C++ (cpp/neubot/fields.hpp); these go into the `sensors` dict (the face
+# sensors' columns one key each, named by Sensor.name), the rest are fields of Trajectory.
+SENSORS = ("depth", "sensor_values")
 ARRAYS = tuple(name for name in _core.EpisodeResult.arrays if name not in SENSORS)
 
 
@@ -40,7 +40,8 @@ class Trajectory:
 
     t (S,), com (S, 3) mass-weighted centre, positions (S, M, 3), quaternions (S, M, 4) as (w, x, y, z),
     joint_angles (S, J) hinge angle since placement [rad] (0 for rigid joints, NaN once broken),
-    setpoints (S, J) the controller's target per joint, sensors {"depth": (S, M)} pressure sensors [m],
+    setpoints (S, J) the controller's target per joint, sensors {"depth": (S, M)} pressure sensors [m] and
+    one (S,) array per face sensor of the robot, named by Sensor.name ("light_m0_f2": module 0, face 2),
     neural (S, K) the controller's signals: for a CPG, each oscillator's output x(M_l) - x(M_r);
     thrust (S, M, 8) each jet's thrust [N], polarity (S, M, 12) each face's ring polarities
     [face * 2 + ring] (1 attract, 0 neutral, -1 repel). J counts the robot's joints; joints made by
@@ -65,6 +66,8 @@ class Trajectory:
     steps: int = 0
     robot: object = field(default=None, repr=False)
     settings: object = field(default=None, repr=False)
+    lights: tuple = ()  # the neubot.Light and neubot.Obstacle of the episode
+    obstacles: tuple = ()
 
     def after(self, start: float) -> Trajectory:
         """The samples from time `start` on (e.g. to leave out the thesis's 5 s of stabilisation, ch. 11.3)."""
@@ -107,6 +110,8 @@ class Trajectory:
                     "steps": self.steps,
                     "robot": None if self.robot is None else self.robot.to_dict(),
                     "settings": None if self.settings is None else self.settings.dumps(),
+                    "lights": [x.to_dict() for x in self.lights],
+                    "obstacles": [x.to_dict() for x in self.obstacles],
                 }
             )
         )
@@ -118,6 +123,7 @@ class Trajectory:
 
     @classmethod
     def load(cls, path) -> Trajectory:
+        from .environment import Light, Obstacle
         from .robot import Robot
         from .settings import Settings
 
@@ -131,6 +137,8 @@ class Trajectory:
                 steps=meta["steps"],
                 robot=None if meta["robot"] is None else Robot.from_dict(meta["robot"], str(path)),
                 settings=None if meta["settings"] is None else Settings.parse(meta["settings"], str(path)),
+                lights=tuple(Light(**x) for x in meta.get("lights", [])),
+                obstacles=tuple(Obstacle(**x) for x in meta.get("obstacles", [])),
             )
 
     def __repr__(self) -> str:

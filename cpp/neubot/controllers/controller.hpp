@@ -22,6 +22,7 @@ struct ControllerInput {
     const std::vector<std::unique_ptr<Module>>* modules = nullptr;
     const std::vector<FacePolarity>* polarity = nullptr;
     int first_module = 0;
+    const std::vector<double>* sensors = nullptr;  // the face sensors' readings (RobotSpec::sensors order)
 };
 
 // What a controller commands besides joint setpoints (ch. 3.1: jets and magnet polarity), per module.
@@ -55,6 +56,9 @@ public:
     }
 };
 
-std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, int n_actuated);
+// sensors: the robot's face sensors, what a CPG with feedback reads, in this order (none for the parts of a
+// scene and the base of a schedule, so far: feedback is for a lone robot's own controller).
+std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, int n_actuated,
+                                            const std::vector<SensorSpec>& sensors = {});
 
 }  // namespace neubot

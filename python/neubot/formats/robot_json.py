@@ -142,6 +142,20 @@ def _controller(c, path: str) -> None:
             _need(v is None or is_finite_real(v), where, "null or a finite number", v)
         elif kind == "float":
             _need(is_finite_real(v), where, "a finite number", v)
+        elif kind == "bool":
+            _need(isinstance(v, bool), where, "true or false", v)
+
+
+def _sensor(s, path: str) -> None:
+    _object(s, path, required=("module", "face"), optional=("kind", "range", "occlusion"))
+    _need(_fits(s["module"]), f"{path}.module", "an integer", s["module"])
+    _need(_fits(s["face"]), f"{path}.face", "an integer", s["face"])
+    if "kind" in s:
+        _need(isinstance(s["kind"], str), f"{path}.kind", '"light" or "proximity"', s["kind"])
+    if "range" in s:
+        _need(is_finite_real(s["range"]), f"{path}.range", "a finite number", s["range"])
+    if "occlusion" in s:
+        _need(isinstance(s["occlusion"], bool), f"{path}.occlusion", "true or false", s["occlusion"])
 
 
 def _command(c, path: str) -> None:
@@ -169,7 +183,7 @@ def check_robot_dict(d, name: str) -> None:
             d,
             "the robot",
             required=("format", "modules", "joints"),
-            optional=("version", "controller", "links", "polarity"),
+            optional=("version", "controller", "links", "polarity", "sensors"),
         )
         for k, m in enumerate(_list(d["modules"], "modules")):
             _module(m, f"modules[{k}]")
@@ -177,6 +191,8 @@ def check_robot_dict(d, name: str) -> None:
             _joint(j, f"joints[{k}]")
         if d.get("controller") is not None:
             _controller(d["controller"], "controller")
+        for k, s in enumerate(_list(d.get("sensors", []), "sensors")):
+            _sensor(s, f"sensors[{k}]")
         for k, link in enumerate(_list(d.get("links", []), "links")):
             _need(
                 isinstance(link, list) and len(link) == 2 and all(_fits(x) for x in link),

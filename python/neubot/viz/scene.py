@@ -1,4 +1,5 @@
-"""What every view draws, as plain arrays: module poses over time, cube corners, face centres, joints.
+"""What every view draws, as plain arrays: module poses over time, cube corners, face centres, joints,
+and the episode's lights and obstacles.
 
 The viewer (plotly), the video (matplotlib) and the 3D snapshot all read a Scene, so that they agree on
 geometry. Face numbering follows thesis Fig. 11.2: 0 = +x, 1 = -x, 2 = +y, 3 = -y, 4 = +z, 5 = -z.
@@ -55,6 +56,8 @@ class Scene:
     polarity: np.ndarray | None = None  # (S, M, 12) ring polarities, [face * 2 + ring]: 1, 0, -1
     jets: tuple = ()  # ((position in sides, thrust direction), ...) in the module frame, per jet
     events: tuple = ()  # the run's dock, undock and joint_broken events
+    lights: tuple = ()  # neubot.Light
+    obstacles: tuple = ()  # neubot.Obstacle
 
     def __post_init__(self):
         if not self.joints:
@@ -117,6 +120,8 @@ class Scene:
             np.asarray(traj.polarity, float)[keep] if magnets else None,
             _core.JETS,
             tuple(e for e in traj.events if e.kind in _RECONFIGURATION),
+            tuple(traj.lights),
+            tuple(traj.obstacles),
         )
 
     @property
@@ -214,12 +219,32 @@ class Scene:
         """The joint carrying each oscillator: oscillator k drives the k-th actuated joint."""
         return [k for k, j in enumerate(self.robot.joints) if j.actuated]
 
+    def light_points(self, i: int) -> np.ndarray:
+        """(L, 3) where each light is at frame i."""
+        return np.array([light.at(self.t[i]) for light in self.lights]).reshape(-1, 3)
+
+    def light_paths(self, points: int = 200) -> list[np.ndarray]:
+        """(points, 3) positions of each light from the first frame's time to the last's."""
+        t = np.linspace(self.t[0], self.t[-1], points)
+        return [light.at(t) for light in self.lights]
+
+    def obstacle_corners(self) -> np.ndarray:
+        """(K, 8, 3) world corners of each obstacle box (corners ordered as a cube's, CORNER_SIGNS)."""
+        out = np.zeros((len(self.obstacles), 8, 3))
+        for k, o in enumerate(self.obstacles):
+            local = CORNER_SIGNS * (np.asarray(o.size) / 2)
+            out[k] = np.asarray(o.position) + local @ rotations(np.asarray(o.orientation)).T
+        return out
+
     def bounds(self, seabed: bool = True) -> np.ndarray:
-        """(2, 3) lower and upper corner of a box holding every cube at every frame (and the seabed)."""
+        """(2, 3) lower and upper corner of a box holding every cube at every frame, the lights and the
+        obstacles (and the seabed)."""
         lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
-        for i in range(self.n_frames):
-            c = self.corners(i).reshape(-1, 3)
-            lo, hi = np.minimum(lo, c.min(0)), np.maximum(hi, c.max(0))
+        points = [self.corners(i).reshape(-1, 3) for i in range(self.n_frames)]
+        points += self.light_paths() + [self.obstacle_corners().reshape(-1, 3)]
+        for c in points:
+            if len(c):
+                lo, hi = np.minimum(lo, c.min(0)), np.maximum(hi, c.max(0))
         if seabed and self.seabed_z is not None:
             lo[2] = min(lo[2], self.seabed_z)
         return np.array([lo, hi])

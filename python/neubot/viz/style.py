@@ -13,3 +13,5 @@ DOCKED = "#2ca02c"  # a joint made by docking during the run
 JET = "#17becf"  # water leaving a firing jet
 ATTRACT = "#e31a1c"  # a face whose magnets attract
 REPEL = "#1f78b4"  # a face whose magnets repel
+LIGHT = "#f5b700"  # a light and its path (ch. 12 phototaxis)
+OBSTACLE = "#8a8f98"

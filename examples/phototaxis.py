@@ -1,0 +1,231 @@
+"""Phototaxis, the thesis's future work (ch. 12): an evolved robot that turns towards a light placed at
+90 degrees to its heading and reaches it, with the light sensors feeding the CPG's drive, against the
+same robot with its feedback cut.
+
+    .venv/bin/python examples/phototaxis.py snake      # or arrow
+    .venv/bin/python examples/phototaxis.py snake --generations 4 --population 8   # a quick look
+
+The robot's heading is the direction its body points at placement: from the centre of its last module to
+that of its first (module 0, the head), in the horizontal plane. The GA of ch. 9.2.2 evolves the ch. 10
+genome with feedback genes (CpgRobotGenome(feedback=True): gait and 2 x n_sensors gains together), each
+robot evaluated four times, with a light `--distance` m ahead, behind, left and right of its start,
+fitness reach_light (1 / (1 + final distance)) averaged: a robot that cannot steer can do well for one
+light at most. Then the evolved robot meets 20 light positions not used in evolution, at 90 degrees +- 25
+to its heading, left and right, 0.75-1.5 m away (seeded): success = its centre of mass comes within
+`--reach` m of the light. Against it: the same robot with its gains set to zero (the same gait, blind), and
+the same robot evolved by the same GA under the same fitness without feedback genes (the thesis's genome:
+the best a fixed gait can do among the four lights), on the same lights. Robots, results, the first test's
+trajectories and paths.png (the tests from above) go to runs/phototaxis-<structure>/.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+import neubot as nb
+from neubot import fitness
+
+
+def seeing(robot: nb.Robot) -> nb.Robot:
+    """The robot with an occludable light sensor on every free face of its first and last modules whose
+    normal is horizontal at placement (the head and the tail look left, right, forwards and back)."""
+    from neubot.geometry import face_normal_world
+
+    robot = robot.copy()
+    for m in (0, robot.n_modules - 1):
+        for face in range(6):
+            n = face_normal_world(robot.modules[m].orientation, face)
+            if robot.neighbour(m, face) is None and abs(n[2]) < 0.5:
+                robot.add_sensor(m, face, "light", occlusion=True)
+    return robot
+
+
+def heading(robot) -> np.ndarray:
+    """Unit horizontal direction from the last module's centre to the head's (module 0), as placed."""
+    d = np.subtract(robot.modules[0].position, robot.modules[-1].position)[:2]
+    return d / np.linalg.norm(d)
+
+
+def light_at(start, direction, angle: float, distance: float) -> nb.Light:
+    """A light `distance` m from `start`, turned `angle` rad (counter-clockwise) from the horizontal
+    `direction`."""
+    c, s = np.cos(angle), np.sin(angle)
+    d = np.array([c * direction[0] - s * direction[1], s * direction[0] + c * direction[1]])
+    return nb.Light((start[0] + distance * d[0], start[1] + distance * d[1], start[2]))
+
+
+def evolve(genome, fitness_function, args, seed: int):
+    with ThreadPoolExecutor(args.threads) as pool:
+        ga = nb.GA(
+            genome,
+            fitness_function,
+            population=args.population,
+            children=args.children,
+            seed=seed,
+            executor=pool,
+            progress=False,
+        )
+        ga.run(args.generations)
+    return ga
+
+
+def reached(traj, radius: float) -> bool:
+    return traj.ok and float(np.min(fitness.light_distance(traj))) < radius
+
+
+def start_of(robot) -> np.ndarray:
+    """The centre of the placed robot's modules (equal masses: its centre of mass)."""
+    return np.mean([m.position for m in robot.modules], axis=0)
+
+
+def evolve_among_lights(structure: str, args, feedback: bool):
+    """The ch. 10 genome (with feedback genes or without) evolved among four lights: the best robot and its
+    fitness."""
+    robot = seeing(nb.structures.STRUCTURES[structure]())
+    start, direction = start_of(robot), heading(robot)
+    around = [[light_at(start, direction, a, args.distance)] for a in np.arange(4) * np.pi / 2]
+    genome = nb.CpgRobotGenome(
+        robot,
+        max_range=nb.structures.MAX_RANGE[structure],
+        duration=args.duration,
+        light_trials=around,
+        **(dict(feedback=True, max_gain=args.max_gain, drive_range=args.drive_range) if feedback else {}),
+    )
+    ga = evolve(genome, fitness.reach_light, args, args.seed)
+    return genome.decode(ga.best.genes), ga.best.fitness
+
+
+def test_lights(start, direction, n: int, seed: int):
+    """n light positions, half on each side: 90 degrees +- 25, 0.75-1.5 m away."""
+    rng = np.random.default_rng(seed)
+    sides = np.repeat([1, -1], n // 2)
+    angles = sides * (np.pi / 2 + rng.uniform(-1, 1, n) * np.radians(25))
+    distances = rng.uniform(0.75, 1.5, n)
+    return [light_at(start, direction, a, d) for a, d in zip(angles, distances)]
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("structure", nargs="?", default="snake", choices=["snake", "arrow", "tetrapod", "spiral"])
+    p.add_argument("--generations", type=int, default=30)
+    p.add_argument("--population", type=int, default=30)
+    p.add_argument("--children", type=int, default=15)
+    p.add_argument("--duration", type=float, default=60.0, help="episode length [s]")
+    p.add_argument("--distance", type=float, default=1.0, help="of the training lights [m]")
+    p.add_argument("--max-gain", type=float, default=1.0)
+    p.add_argument(
+        "--drive-range", type=float, nargs=2, default=None, help="clip of the fed-back drive (default 0.8 1.3)"
+    )
+    p.add_argument("--reach", type=float, default=0.3, help="success radius [m]")
+    p.add_argument("--tests", type=int, default=20)
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--no-baseline", dest="baseline", action="store_false", help="skip the robot without feedback")
+    p.add_argument(
+        "--load",
+        action="store_true",
+        help="test the robots of a previous run (robot-*.json); evolve only those missing",
+    )
+    args = p.parse_args()
+    out = Path(f"runs/phototaxis-{args.structure}")
+    out.mkdir(parents=True, exist_ok=True)
+
+    t0 = time.time()
+    evolved, scores = {}, {}
+    kinds = (("feedback", True),) + ((("evolved without feedback", False),) if args.baseline else ())
+    for name, feedback in kinds:
+        path = out / f"robot-{name.replace(' ', '_')}.json"
+        if args.load and path.exists():  # the robot a previous run evolved: its tests and picture again
+            evolved[name], scores[name] = nb.Robot.load(path), float("nan")
+        else:
+            evolved[name], scores[name] = evolve_among_lights(args.structure, args, feedback)
+            evolved[name].save(path)
+        dark = nb.simulate(evolved[name], duration=args.duration)
+        print(
+            f"{args.structure}, {name}: evolved fitness {scores[name]:.3f} (mean reach_light over the 4 training "
+            f"lights); in the dark {dark.speed_m_per_min:.2f} m/min [{time.time() - t0:.0f} s]",
+            flush=True,
+        )
+    seeing_robot = evolved["feedback"]
+    gains = np.reshape(seeing_robot.controller.feedback, (2, -1))
+    blind_robot = seeing_robot.with_controller(replace(seeing_robot.controller, feedback=(0.0,) * gains.size))
+    direction, start = heading(seeing_robot), start_of(seeing_robot)
+    print(
+        f"{len(seeing_robot.sensors)} light sensors {seeing_robot.sensor_names}, heading "
+        f"({direction[0]:+.2f}, {direction[1]:+.2f}); gains {np.round(gains, 2).tolist()}",
+        flush=True,
+    )
+    lights = test_lights(start, direction, args.tests, args.seed + 100)
+    rows, paths = [], {}
+    tested = (
+        (seeing_robot, "feedback"),
+        (blind_robot, "feedback cut"),
+        *(((evolved["evolved without feedback"], "evolved without feedback"),) if args.baseline else ()),
+    )
+    for robot_, name in tested:
+        trajs = nb.simulate_many(
+            [robot_] * len(lights), duration=args.duration, threads=args.threads, lights=[[x] for x in lights]
+        )
+        hits = [reached(t, args.reach) for t in trajs]
+        final = [float(fitness.light_distance(t)[-1]) for t in trajs]
+        first = [float(fitness.light_distance(t)[0]) for t in trajs]
+        rows.append({"robot": name, "success": int(sum(hits)), "final_distance": final, "start_distance": first})
+        halved = sum(f < d / 2 for f, d in zip(final, first))
+        print(
+            f"  {name:>24}: reached {sum(hits)}/{len(lights)} lights (within {args.reach} m), ended nearer than "
+            f"half the start distance for {halved}/{len(lights)}; distance to the light: median "
+            f"{np.median(first):.2f} m at the start, {np.median(final):.2f} m at the end",
+            flush=True,
+        )
+        trajs[0].save(out / f"test0-{name.replace(' ', '_')}.npz")
+        paths[name] = (trajs, hits)
+    picture(paths, start, direction, args).savefig(out / "paths.png", dpi=90)
+    if not args.load:  # the evolution's record stays that of the run that evolved the robot
+        (out / "result.json").write_text(
+            json.dumps(
+                {
+                    "args": vars(args),
+                    "heading": direction.tolist(),
+                    "fitness": scores,
+                    "gains": gains.tolist(),
+                    "tests": rows,
+                    "seconds": time.time() - t0,
+                },
+                indent=1,
+            )
+        )
+    print(f"written to {out} (paths.png: the 20 tests from above) [{time.time() - t0:.0f} s]")
+
+
+def picture(paths, start, direction, args):
+    """The test episodes from above, one panel per robot: each light (a star, filled when reached) and the
+    centre of mass's path to it, in the same colour."""
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(5.5 * len(paths), 5.2))
+    axes = fig.subplots(1, len(paths), sharex=True, sharey=True)
+    for ax, (name, (trajs, hits)) in zip(axes, paths.items()):
+        for k, (traj, hit) in enumerate(zip(trajs, hits)):
+            color = f"C{k % 10}"
+            light = traj.lights[0].position
+            ax.plot(traj.com[:, 0], traj.com[:, 1], color=color, lw=1)
+            ax.plot(light[0], light[1], "*", ms=11, color=color, mfc=color if hit else "white")
+        ax.arrow(*start[:2], *(0.3 * direction), width=0.01, color="k")
+        ax.set(title=f"{args.structure}, {name}: reached {sum(hits)}/{len(hits)}", xlabel="x [m]", aspect="equal")
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("y [m]")
+    fig.suptitle(
+        f"{args.duration:g} s episodes; the arrow: the heading at the start; filled star: within {args.reach} m"
+    )
+    return fig
+
+
+if __name__ == "__main__":
+    main()
