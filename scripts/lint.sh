@@ -13,3 +13,5 @@ echo "[lint] clang-format"
 git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run -Werror
 echo "[lint] the stub of the C++ extension is current"
 python scripts/make_stub.py --check
+echo "[lint] mypy (the package against the stub)"
+mypy

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -18,6 +18,16 @@ from .polarity import POLARITIES, polarity_code
 
 # The C++ CpgSpec's defaults (spec.hpp), written there once.
 _CPG = _core.CpgSpec()
+
+
+class Controller(Protocol):
+    """What a robot's controller is: plain data that goes to JSON and builds its own C++ spec."""
+
+    kind: str
+
+    def to_dict(self) -> dict: ...
+
+    def to_spec(self, n_actuated: int, settings) -> Any: ...
 
 
 @dataclass(frozen=True)

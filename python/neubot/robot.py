@@ -16,7 +16,7 @@ import numpy as np
 from . import _core
 from . import geometry as geo
 from ._io import read_text, write_text_atomic
-from .controllers import controller_from_dict
+from .controllers import Controller, controller_from_dict
 from .formats.robot_json import check_robot_dict
 from .parts import DEFAULT_SIDE, Joint, Sensor, check_module, check_sensor, make_module
 from .polarity import NAMES, polarity_code
@@ -27,7 +27,7 @@ from .spreading import check_links
 class Robot:
     modules: list = field(default_factory=list)
     joints: list = field(default_factory=list)
-    controller: object = None
+    controller: Controller | None = None
     links: list = field(default_factory=list)  # oscillator couplings (pairs of actuated-joint indices)
     # Magnet ring polarities at the start, {(module, face): (inner, outer)} as codes (neubot.polarity);
     # faces not listed attract (they matter only with Settings.magnets, and for undocking).
@@ -196,8 +196,8 @@ class Robot:
             raise ValueError("the robot has no module")
         for i, m in enumerate(self.modules):  # fields may have been set after add_module checked them
             check_module(i, m)
-        used = {}
-        parent_of = {}
+        used: dict[tuple[int, int], int] = {}
+        parent_of: dict[int, list[int]] = {}
         for k, j in enumerate(self.joints):
             for role, m, f in (("parent", j.parent, j.parent_face), ("child", j.child, j.child_face)):
                 self._check_module(m, f"joint {k}: {role}")
@@ -249,9 +249,9 @@ class Robot:
 
     def overlaps(self, settings=None) -> list[tuple[int, int]]:
         """Pairs of modules whose collision shapes interpenetrate (docked pairs excepted)."""
-        from .simulation import episode_spec
+        from .episode_spec import episode_spec
 
-        return [tuple(p) for p in _core.find_overlaps(episode_spec(self, settings, 0.0, 1.0))]
+        return [(int(a), int(b)) for a, b in _core.find_overlaps(episode_spec(self, settings, 0.0, 1.0))]
 
     def __repr__(self) -> str:  # a summary: to_dict() holds the data
         rigid = sum(not j.actuated for j in self.joints)

@@ -6,11 +6,15 @@ import json
 import os
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 
 from . import _core
+
+if TYPE_CHECKING:  # at run time these import this module
+    from .robot import Robot
+    from .settings import Settings
 
 STATUSES = tuple(_core.STATUSES)  # name -> meaning in _core.STATUSES (cpp/neubot/fields.hpp)
 # The recorded arrays come from C++ (cpp/neubot/fields.hpp); these go into the `sensors` dict (the face
@@ -64,8 +68,8 @@ class Trajectory:
     events: tuple
     status: str
     steps: int = 0
-    robot: object = field(default=None, repr=False)
-    settings: object = field(default=None, repr=False)
+    robot: Robot | None = field(default=None, repr=False)
+    settings: Settings | None = field(default=None, repr=False)
     lights: tuple = ()  # the neubot.Light and neubot.Obstacle of the episode
     obstacles: tuple = ()
 

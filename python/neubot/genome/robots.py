@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -20,6 +21,9 @@ from ..settings import Settings
 from ..spreading import connection_classes, link_distances, spread
 from .base import Outcome, fitness_value
 from .real import RealGenome
+
+if TYPE_CHECKING:
+    from ..robot import Robot
 
 _MAX_FEEDBACK_GAIN = _core.BOUNDS["max_feedback_gain"]
 
@@ -42,6 +46,11 @@ class SimulatedRobot:
     """
 
     FAILED = -math.inf
+
+    if TYPE_CHECKING:  # the genome class it is mixed into decodes
+
+        def decode(self, genes) -> Robot: ...
+
     # Genomes pickled in stores before lights existed have none: they run in the dark.
     obstacles: tuple = ()
     light_trials: tuple = ((),)

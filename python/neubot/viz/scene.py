@@ -8,12 +8,16 @@ geometry. Face numbering follows thesis Fig. 11.2: 0 = +x, 1 = -x, 2 = +y, 3 = -
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .. import _core
 from ..geometry import FACE_NORMALS
 from ..parts import Joint
+
+if TYPE_CHECKING:
+    from ..robot import Robot
 
 # Corner k of a unit cube sits at the signs of bits (x, y, z) = (k & 1, k & 2, k & 4).
 CORNER_SIGNS = np.array([[1 if k & b else -1 for b in (1, 2, 4)] for k in range(8)], dtype=float)
@@ -46,7 +50,7 @@ class Scene:
     rotations: np.ndarray
     sides: np.ndarray
     com: np.ndarray
-    robot: object
+    robot: Robot
     seabed_z: float | None = None
     status: str = "ok"
     # (S, J) True where a joint does not hold: broken or undocked (its angle is NaN), or a dock not yet made

@@ -15,6 +15,7 @@ however far it swims. The play buttons, the time slider and the legend sit below
 from __future__ import annotations
 
 import os
+from typing import Any
 
 import numpy as np
 
@@ -50,7 +51,7 @@ def _trace(kind: str, **spec) -> dict:
 
 def _lines(segments: np.ndarray):
     """x, y, z lists for a Scatter3d drawing (N, 2, 3) segments, separated by None."""
-    out = [[], [], []]
+    out: list[list] = [[], [], []]
     for a, b in segments:
         for d in range(3):
             out[d] += [a[d], b[d], None]
@@ -355,7 +356,7 @@ def _caption(scene: Scene, i: int, title: str) -> str:
 
 def _frame_layout(scene: Scene, i: int, follow: bool, half, title: str) -> dict:
     """What a frame changes in the layout: the box that follows the robot, the caption of the last event."""
-    layout = {}
+    layout: dict[str, Any] = {}
     if follow:
         layout["scene"] = _ranges(_follow_box(scene, i, half))
     if scene.events:
@@ -379,9 +380,9 @@ def figure(scene: Scene, start: int = 0, labels: bool | None = None, speed: floa
     whole = _scene_box(scene)
     static = b.static(whole)
     moving = list(range(len(static), len(static) + len(b.dynamic(0))))
-    fig = dict(data=static + b.dynamic(start), layout={}, frames=[])
+    fig: dict[str, Any] = dict(data=static + b.dynamic(start), layout={}, frames=[])
     half = _follow_half(scene) if follow else None
-    box = _follow_box(scene, start, half) if follow else whole
+    box = _follow_box(scene, start, half) if half is not None else whole
     span = box[1] - box[0]
     robot = scene.robot
     title = f"{len(robot.modules)} modules, {len(b.osc_joints)} oscillators" + (
