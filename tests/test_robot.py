@@ -109,3 +109,28 @@ def test_with_controller_leaves_original_alone():
 def test_repr_is_a_one_line_summary():
     robot = nb.structures.snake(6).with_controller(nb.SineController())
     assert repr(robot) == "<Robot: 6 modules, 5 joints (0 rigid), 4 links, controller SineController>"
+
+
+def test_a_registered_controller_round_trips_through_json_and_runs():
+    """register_controller: a user's controller (here a sine of fixed amplitude) loads back from JSON."""
+    from dataclasses import dataclass
+
+    from neubot.controllers import register_controller
+
+    @dataclass(frozen=True)
+    class HalfSine:
+        frequency: float = 1.0
+        kind = "half_sine"
+
+        def to_dict(self):
+            return {"kind": self.kind, "frequency": self.frequency}
+
+        def to_spec(self, n_actuated, settings):
+            return nb.SineController(amplitude=1.5, frequency=self.frequency).to_spec(n_actuated, settings)
+
+    register_controller("half_sine", HalfSine)
+    robot = nb.structures.snake(4).with_controller(HalfSine(2.0))
+    back = nb.Robot.from_json(robot.to_json())
+    assert back.controller == HalfSine(2.0)
+    sine = nb.structures.snake(4).with_controller(nb.SineController(amplitude=1.5, frequency=2.0))
+    assert (nb.simulate(back, duration=1.0).positions == nb.simulate(sine, duration=1.0).positions).all()

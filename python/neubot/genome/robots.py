@@ -113,35 +113,10 @@ class RobotGenome(SimulatedRobot, RealGenome):
     """A fixed-length real genome decoding to a Robot (subclasses implement robot(genes)), evaluated by
     simulation (SimulatedRobot: settle, duration, sample_every, keep_intact)."""
 
-    def __init__(
-        self,
-        lower,
-        upper,
-        *,
-        settings: Settings | None = None,
-        duration: float = 30.0,
-        settle: float = 0.0,
-        sample_every: float = 1.0,
-        keep_intact: bool = True,
-        lights=(),
-        obstacles=(),
-        light_trials=None,
-        **operators,
-    ):
-        operators.setdefault("p_prune", 0.0)  # ch. 10.2: "the pruning operator is not useful and removed"
-        super().__init__(
-            lower=lower,
-            upper=upper,
-            settings=settings,
-            duration=duration,
-            settle=settle,
-            sample_every=sample_every,
-            keep_intact=keep_intact,
-            lights=lights,
-            obstacles=obstacles,
-            light_trials=light_trials,
-            **operators,
-        )
+    def __init__(self, lower, upper, **options):
+        """options: SimulatedRobot's (settings, duration, settle, ...) and RealGenome's operators."""
+        options.setdefault("p_prune", 0.0)  # ch. 10.2: "the pruning operator is not useful and removed"
+        super().__init__(lower=lower, upper=upper, **options)
 
     def decode(self, genes):
         return self.robot(self.check(genes))
