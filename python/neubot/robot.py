@@ -18,7 +18,7 @@ from . import geometry as geo
 from ._io import read_text, write_text_atomic
 from .controllers import Controller, controller_from_dict
 from .formats.robot_json import check_robot_dict
-from .parts import DEFAULT_SIDE, Joint, Sensor, check_module, check_sensor, make_module
+from .parts import Joint, Sensor, check_module, check_sensor, make_module
 from .polarity import NAMES, polarity_code
 from .spreading import check_links
 
@@ -35,24 +35,12 @@ class Robot:
     sensors: list = field(default_factory=list)  # Sensor, in the order of the controller's feedback gains
 
     # --- building ------------------------------------------------------------------------------------
-    def add_module(
-        self,
-        position=(0, 0, 0),
-        orientation=(1, 0, 0, 0),
-        velocity=(0, 0, 0),
-        angular_velocity=(0, 0, 0),
-        mass=None,
-        side=DEFAULT_SIDE,
-        external_force=(0, 0, 0),
-        external_torque=(0, 0, 0),
-    ) -> int:
-        """Add a free module; returns its index."""
+    def add_module(self, **module) -> int:
+        """Add a free module; returns its index. Keywords: the fields of neubot.Module (position,
+        orientation, velocity, angular_velocity, mass (None: neutral buoyancy), side, external_force,
+        external_torque), checked by parts.make_module."""
         i = len(self.modules)
-        self.modules.append(
-            make_module(
-                i, position, orientation, velocity, angular_velocity, mass, side, external_force, external_torque
-            )
-        )
+        self.modules.append(make_module(i, **module))
         return i
 
     def attach(
