@@ -46,22 +46,6 @@ from .trajectory import Trajectory
 
 EXECUTORS = ("threads", "processes", "dask")
 FILM_SAMPLE = 0.25  # [s] between the frames of the best robot's view and film (4x real time at 10 fps)
-_RUN_KEYS = {
-    "name",
-    "generations",
-    "population",
-    "children",
-    "selection",
-    "tournament",
-    "fitness",
-    "seeds",
-    "executor",
-    "workers",
-    "scheduler",
-    "genome",
-    "settings",
-    "description",
-}
 
 
 @dataclass
@@ -115,6 +99,11 @@ def fitness_function(spec):
     raise ValueError(f"fitness must be a Table 10.1 number or 'package.module:function', got {spec!r}")
 
 
+# A run file's top-level keys: Run's fields copied as they are, then those read apart.
+_COPIED_KEYS = tuple(f.name for f in fields(Run) if f.name not in ("name", "seed", "genome", "settings"))
+_RUN_KEYS = {*_COPIED_KEYS, "name", "seeds", "genome", "settings", "description"}
+
+
 def load_runs(path) -> list[Run]:
     """The runs of a TOML run file, one per seed; errors name the file and the key."""
     path = Path(path)
@@ -155,21 +144,7 @@ def load_runs(path) -> list[Run]:
             seed=seed,
             genome=options,
             settings=dict(settings),
-            **{
-                k: cfg[k]
-                for k in (
-                    "generations",
-                    "population",
-                    "children",
-                    "selection",
-                    "tournament",
-                    "fitness",
-                    "executor",
-                    "workers",
-                    "scheduler",
-                )
-                if k in cfg
-            },
+            **{k: cfg[k] for k in _COPIED_KEYS if k in cfg},
         )
         try:
             check_run(run)
