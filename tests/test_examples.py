@@ -60,3 +60,17 @@ def test_coevolution_pictures_of_a_tiny_run(tmp_path):
     assert cli.main(["evolve", str(config), "--out", str(tmp_path / "runs"), "--no-views"]) == 0
     out = run("coevolution_pictures.py", [str(tmp_path / "runs"), "--out", str(tmp_path / "png")], tmp_path)
     assert sorted(p.name for p in (tmp_path / "png").glob("*.png")), out
+
+
+def test_every_run_file_loads_and_the_main_job_runs_one_generation(tmp_path):
+    """The run files are part of the repo (a stray .gitignore pattern once kept them out of it)."""
+    from neubot import cli, coevolution
+
+    files = sorted((EXAMPLES / "runs").glob("*.toml"))
+    assert {f.stem for f in files} >= {"main", "set1", "set2", "set3", "set4", "rotation", "mixed"}
+    for f in files:
+        assert coevolution.load_runs(f), f
+    main = EXAMPLES / "runs" / "main.toml"
+    out = tmp_path / "main-job"
+    assert cli.main(["evolve", str(main), "--generations", "1", "--out", str(out), "--no-views"]) == 0
+    assert (out / "seed1" / "best_robot.json").exists()
