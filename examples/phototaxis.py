@@ -96,6 +96,7 @@ def evolve_among_lights(structure: str, args, feedback: bool):
         max_range=nb.structures.MAX_RANGE[structure],
         duration=args.duration,
         light_trials=around,
+        keep_intact=args.keep_intact,
         **(dict(feedback=True, max_gain=args.max_gain, drive_range=args.drive_range) if feedback else {}),
     )
     ga = evolve(genome, fitness.reach_light, args, args.seed)
@@ -129,12 +130,18 @@ def main() -> None:
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--no-baseline", dest="baseline", action="store_false", help="skip the robot without feedback")
     p.add_argument(
+        "--allow-broken",
+        dest="keep_intact",
+        action="store_false",
+        help="a robot that loses a joint still scores (by default it ranks last, as in the ch. 10 runs)",
+    )
+    p.add_argument(
         "--load",
         action="store_true",
         help="test the robots of a previous run (robot-*.json); evolve only those missing",
     )
     args = p.parse_args()
-    out = Path(f"runs/phototaxis-{args.structure}")
+    out = Path(f"runs/phototaxis-{args.structure}{'' if args.keep_intact else '-allow-broken'}")
     out.mkdir(parents=True, exist_ok=True)
 
     t0 = time.time()

@@ -230,3 +230,33 @@ def test_the_gene_probabilities_evolve_with_encode_pmut():
     assert later["p"] != genes["p"] and all(0 <= p <= 1 for p in later["p"])
     frozen = dict(genes, p=[0.0, 0.0, 0.0])
     assert g.mutate(frozen, rng) == frozen  # an individual whose probabilities are 0 never changes
+
+
+def test_feedback_genes_put_light_sensors_on_the_head_and_gains_into_the_cpg():
+    genome = nb.TreeGenome(init_modules=6, feedback=True, max_gain=0.5, duration=2.0, settle=0.5)
+    rng = np.random.default_rng(4)
+    genes = genome.random(rng)
+    assert len(genes["gains"]) == 8 and max(abs(g) for g in genes["gains"]) <= 0.5
+    robot = genome.decode(genes)
+    faces = [s.face for s in robot.sensors]
+    assert faces[0] == 0 and all(s.module == 0 and s.kind == "light" and s.occlusion for s in robot.sensors)
+    assert all(robot.neighbour(0, f) is None for f in faces)  # only free faces see
+    expected = [genes["gains"][d * 4 + f] for d in (0, 1) for f in faces]
+    assert robot.controller.feedback == tuple(expected)
+    for _ in range(30):  # mutation keeps the gains within their bounds
+        genes = genome.mutate(genes, rng)
+        assert genome.check(genes) is genes and max(abs(g) for g in genes["gains"]) <= 0.5
+    assert "gains" not in nb.TreeGenome().random(np.random.default_rng(4))  # off: the thesis's genes
+    with pytest.raises(ValueError, match="feedback needs controller='cpg'"):
+        nb.TreeGenome(controller="rotation", feedback=True)
+    with pytest.raises(ValueError, match="'gains' must be 8 numbers"):
+        genome.check({**genes, "gains": [2.0] * 8})
+
+
+def test_a_tree_robot_with_feedback_reads_a_light_and_evolves_among_lights():
+    light, behind = [nb.Light((1.0, 0.0, 0.0))], [nb.Light((-1.0, 0.0, 0.0))]
+    genome = nb.TreeGenome(init_modules=4, feedback=True, duration=2.0, settle=0.5, light_trials=[light, behind])
+    ga = nb.GA(genome=genome, fitness=nb.fitness.reach_light, population=4, children=2, seed=1, progress=False)
+    ga.run(1)
+    traj = nb.simulate(ga.best.robot, lights=light, duration=1.0)
+    assert traj.sensors["light_m0_f0"][-1] > 0  # the head's front faces the light

@@ -49,6 +49,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from .. import _core
 from .._types import is_finite_real, is_int, is_real
 from ..controllers import CpgController, RotationController
 from ..parts import DEFAULT_SIDE
@@ -60,6 +61,9 @@ from .robots import SimulatedRobot
 SLOTS = 5  # a child docks on one of the faces 1-5 of its father (face 0 holds the father)
 DRIVE_RANGE = (0.2, 1.12)  # BS, as in ch. 10.3
 CONTROLLERS = ("cpg", "rotation", "mixed")
+# With feedback: an occludable light sensor on each free horizontal face of the head (faces 0-3; face 0,
+# the front, is always free), and a gain per drive level (BS_l, BS_r) and face among them (ch. 12).
+HEAD_SENSOR_FACES = (0, 1, 2, 3)
 
 
 class TreeGenome(SimulatedRobot, Genome):
@@ -78,8 +82,13 @@ class TreeGenome(SimulatedRobot, Genome):
                        "mixed" (each joint oscillates or rotates, its "turn" gene says which: ch. 12)
       encode_pmut      the GA's probabilities evolve with each robot (HLP "p"), as in Marbach's Adam
       p_struct, p_mut, p_cross   Table 11.2: 0.025, 0.6, 0.5 (the starting values with encode_pmut)
+      feedback         ch. 12's sensory feedback with controller="cpg": light sensors on the head's free
+                       horizontal faces feed the drive (CpgController.feedback), their gains in [-max_gain,
+                       max_gain] are high-level genes "gains" (2 x 4, one per drive level and face 0-3;
+                       those of faces holding a child are carried but unused), mutated with sigma_gain
     and, as for every robot genome: settings, duration (30 s of evaluation after `settle`, 5 s), sample_every,
-    keep_intact (see neubot.genome.robots). oscillator: the unit network (Table 9.3 by default).
+    keep_intact, lights, obstacles, light_trials (see neubot.genome.robots). oscillator: the unit network
+    (Table 9.3 by default).
     """
 
     def __init__(
@@ -111,6 +120,12 @@ class TreeGenome(SimulatedRobot, Genome):
         settle: float = 5.0,
         sample_every: float = 1.0,
         keep_intact: bool = True,
+        feedback: bool = False,
+        max_gain: float = 1.0,
+        sigma_gain: float = 0.1,
+        lights=(),
+        obstacles=(),
+        light_trials=None,
     ):
         for name, v, lo in (
             ("max_modules", max_modules, 1),
@@ -139,12 +154,25 @@ class TreeGenome(SimulatedRobot, Genome):
             ("sigma_range", sigma_range),
             ("sigma_drive", sigma_drive),
             ("sigma_p", sigma_p),
+            ("sigma_gain", sigma_gain),
         ):
             if not (is_finite_real(s) and s >= 0):
                 raise ValueError(f"TreeGenome: {name} must be a finite number >= 0, got {s!r}")
+        if feedback and controller != "cpg":
+            raise ValueError(f"TreeGenome: feedback needs controller='cpg', got {controller!r}")
+        if not (is_finite_real(max_gain) and 0 < max_gain <= _core.BOUNDS["max_feedback_gain"]):
+            raise ValueError(f"TreeGenome: max_gain must be in (0, {_core.BOUNDS['max_feedback_gain']:g}]")
         super().__init__(
-            settings=settings, duration=duration, settle=settle, sample_every=sample_every, keep_intact=keep_intact
+            settings=settings,
+            duration=duration,
+            settle=settle,
+            sample_every=sample_every,
+            keep_intact=keep_intact,
+            lights=lights,
+            obstacles=obstacles,
+            light_trials=light_trials,
         )
+        self.feedback, self.max_gain, self.sigma_gain = bool(feedback), float(max_gain), float(sigma_gain)
         self.init_modules, self.max_modules, self.max_depth = int(init_modules), int(max_modules), int(max_depth)
         self.max_range, self.controller = int(max_range), controller
         self.zero_new_ranges, self.solid_gene, self.build = bool(zero_new_ranges), bool(solid_gene), build
@@ -209,6 +237,8 @@ class TreeGenome(SimulatedRobot, Genome):
         genes = {"drive": [float(x) for x in rng.uniform(*DRIVE_RANGE, 2)], "tree": root}
         if self.encode_pmut:
             genes["p"] = list(self.p)
+        if self.feedback:
+            genes["gains"] = [float(x) for x in rng.uniform(-self.max_gain, self.max_gain, 2 * len(HEAD_SENSOR_FACES))]
         return genes
 
     def check(self, genes) -> dict:
@@ -222,6 +252,17 @@ class TreeGenome(SimulatedRobot, Genome):
         p = genes.get("p", [0.0] * 3)
         if not (len(p) == 3 and all(is_finite_real(x) and 0 <= x <= 1 for x in p)):
             raise ValueError(f"'p' must be three probabilities (P_struct, P_mut, P_cross), got {genes['p']!r}")
+        if self.feedback:
+            gains = genes.get("gains")
+            n = 2 * len(HEAD_SENSOR_FACES)
+            if not (
+                isinstance(gains, list)
+                and len(gains) == n
+                and all(is_finite_real(x) and abs(x) <= self.max_gain for x in gains)
+            ):
+                raise ValueError(
+                    f"'gains' must be {n} numbers in [-{self.max_gain:g}, {self.max_gain:g}], got {gains!r}"
+                )
         count = 0
         todo = [("0", genes["tree"], 0)]
         while todo:
@@ -380,6 +421,12 @@ class TreeGenome(SimulatedRobot, Genome):
                 if rng.random() < p_mut:
                     g["p"][k] = float(np.clip(g["p"][k] + rng.normal(0.0, self.sigma_p), 0.0, 1.0))
                     changed = True
+        if "gains" in g:
+            for k in range(len(g["gains"])):
+                if rng.random() < p_mut:
+                    step = g["gains"][k] + rng.normal(0.0, self.sigma_gain)
+                    g["gains"][k] = float(np.clip(step, -self.max_gain, self.max_gain))
+                    changed = True
         return changed
 
     def crossover(self, a, b, rng: np.random.Generator, ops: list | None = None) -> tuple:
@@ -448,6 +495,13 @@ class TreeGenome(SimulatedRobot, Genome):
         channel = {m: k for k, m in enumerate(actuated)}
         robot.links = _links(father, [motors[m] == "osc" for m in range(len(nodes))], channel)
         robot.controller = self._controller(genes, nodes, motors, actuated, robot.links)
+        if self.feedback and isinstance(robot.controller, CpgController):
+            faces = [f for f in HEAD_SENSOR_FACES if robot.neighbour(0, f) is None]
+            for f in faces:
+                robot.add_sensor(0, f, "light", occlusion=True)
+            n = len(HEAD_SENSOR_FACES)
+            gains = [genes["gains"][d * n + f] for d in range(2) for f in faces]  # (drive level, sensor)
+            robot.controller = replace(robot.controller, feedback=tuple(gains))
         return robot
 
     def _controller(self, genes, nodes, motors, actuated, links):
