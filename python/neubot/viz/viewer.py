@@ -49,6 +49,12 @@ def _trace(kind: str, **spec) -> dict:
     return dict(type=kind, **spec)
 
 
+def _scatter3d(points, **spec) -> dict:
+    """A scatter3d trace through (N, 3) points, or through the x, y, z lists of _lines."""
+    x, y, z = (points[:, 0], points[:, 1], points[:, 2]) if isinstance(points, np.ndarray) else points
+    return _trace("scatter3d", x=x, y=y, z=z, **spec)
+
+
 def _lines(segments: np.ndarray):
     """x, y, z lists for a Scatter3d drawing (N, 2, 3) segments, separated by None."""
     out: list[list] = [[], [], []]
@@ -93,13 +99,9 @@ class _Builder:
                 opacity=1.0,
             )
         ]
-        x, y, z = _lines(c[:, CUBE_EDGES].reshape(-1, 2, 3))
         traces.append(
-            _trace(
-                "scatter3d",
-                x=x,
-                y=y,
-                z=z,
+            _scatter3d(
+                _lines(c[:, CUBE_EDGES].reshape(-1, 2, 3)),
                 mode="lines",
                 line=dict(color=style.EDGE, width=2),
                 name="edges",
@@ -110,11 +112,8 @@ class _Builder:
         free = self.free_faces
         f = s.face_points(i, push=1.4)[free[:, 0], free[:, 1]].reshape(-1, 3)
         traces.append(
-            _trace(
-                "scatter3d",
-                x=f[:, 0],
-                y=f[:, 1],
-                z=f[:, 2],
+            _scatter3d(
+                f,
                 mode="text",
                 text=[str(face) for _, face in free],
                 textfont=dict(size=11, color="#111"),
@@ -133,11 +132,8 @@ class _Builder:
         traces += self._rings(rings[rigid_on], style.RIGID, "rigid joints", 3)
         osc = tags[self.osc_joints].reshape(-1, 3)
         traces.append(
-            _trace(
-                "scatter3d",
-                x=osc[:, 0],
-                y=osc[:, 1],
-                z=osc[:, 2],
+            _scatter3d(
+                osc,
                 mode="text",
                 name="oscillator numbers",
                 showlegend=False,
@@ -148,13 +144,9 @@ class _Builder:
             )
         )
         links = [(osc[a], osc[b]) for a, b in s.robot.links if max(a, b) < len(osc)]
-        x, y, z = _lines(np.array(links).reshape(-1, 2, 3))
         traces.append(
-            _trace(
-                "scatter3d",
-                x=x,
-                y=y,
-                z=z,
+            _scatter3d(
+                _lines(np.array(links).reshape(-1, 2, 3)),
                 mode="lines",
                 name="oscillator links",
                 line=dict(color=style.LINK, width=4, dash="dash"),
@@ -162,11 +154,8 @@ class _Builder:
             )
         )
         traces.append(
-            _trace(
-                "scatter3d",
-                x=s.com[i : i + 1, 0],
-                y=s.com[i : i + 1, 1],
-                z=s.com[i : i + 1, 2],
+            _scatter3d(
+                s.com[i : i + 1],
                 mode="markers",
                 name="centre of mass",
                 marker=dict(size=4, color=style.PATH),
@@ -177,13 +166,9 @@ class _Builder:
         # Reconfiguration (issue 11), after the traces above so that their order stays put.
         docked_on = np.array([k for k in s.docked if intact[k]], dtype=int)
         traces += self._rings(rings[docked_on], style.DOCKED, "docked during the run", 5)
-        x, y, z = _lines(s.jet_streams(i))
         traces.append(
-            _trace(
-                "scatter3d",
-                x=x,
-                y=y,
-                z=z,
+            _scatter3d(
+                _lines(s.jet_streams(i)),
                 mode="lines",
                 name="jets firing",
                 line=dict(color=style.JET, width=6),
@@ -192,11 +177,8 @@ class _Builder:
         )
         pts, net, text = s.magnet_faces(i)
         traces.append(
-            _trace(
-                "scatter3d",
-                x=pts[:, 0],
-                y=pts[:, 1],
-                z=pts[:, 2],
+            _scatter3d(
+                pts,
                 mode="markers",
                 name="magnets (red attract, blue repel)",
                 marker=dict(size=4, color=[style.ATTRACT if v > 0 else style.REPEL if v < 0 else "#999" for v in net]),
@@ -208,11 +190,8 @@ class _Builder:
             p = s.light_points(i)
             for size, opacity, name in ((22, 0.25, "light (glow)"), (7, 1.0, "lights")):
                 traces.append(
-                    _trace(
-                        "scatter3d",
-                        x=p[:, 0],
-                        y=p[:, 1],
-                        z=p[:, 2],
+                    _scatter3d(
+                        p,
                         mode="markers",
                         name=name,
                         showlegend=opacity == 1.0,
@@ -226,13 +205,9 @@ class _Builder:
     def _rings(self, rings: np.ndarray, color: str, name: str, width: int) -> list:
         """One Scatter3d of closed rings (N, P, 3); kept when empty, so that every frame has the same traces."""
         segments = np.stack([rings, np.roll(rings, -1, axis=1)], axis=2).reshape(-1, 2, 3)
-        x, y, z = _lines(segments)
         return [
-            _trace(
-                "scatter3d",
-                x=x,
-                y=y,
-                z=z,
+            _scatter3d(
+                _lines(segments),
                 mode="lines",
                 name=name,
                 line=dict(color=color, width=width),
@@ -243,11 +218,8 @@ class _Builder:
     def static(self, box: np.ndarray) -> list:
         s = self.s
         traces = [
-            _trace(
-                "scatter3d",
-                x=s.com[:, 0],
-                y=s.com[:, 1],
-                z=s.com[:, 2],
+            _scatter3d(
+                s.com,
                 mode="lines",
                 line=dict(color=style.PATH, width=4),
                 name="trajectory (centre of mass)",
@@ -258,11 +230,8 @@ class _Builder:
         for k, path in enumerate(s.light_paths()):
             if s.lights[k].path is not None:
                 traces.append(
-                    _trace(
-                        "scatter3d",
-                        x=path[:, 0],
-                        y=path[:, 1],
-                        z=path[:, 2],
+                    _scatter3d(
+                        path,
                         mode="lines",
                         line=dict(color=style.LIGHT, width=3, dash="dot"),
                         name="light path",
