@@ -247,6 +247,12 @@ def test_bytes_that_are_not_utf8_name_file_and_line(tmp_path, name, text, read):
     raises_value_error(lambda: read(path), f"{name}:2: not UTF-8 text")
 
 
+def one_cpg_module(**controller):
+    """A robot file of one module with a one-neuron CPG and `controller`'s extra fields."""
+    cpg = {"kind": "cpg", "tau": [1], "bias": [0], "weights": [0], "drive_weights": [0, 0], **controller}
+    return {"format": "neubot-robot", "modules": [{}], "joints": [], "controller": cpg}
+
+
 @pytest.mark.parametrize(
     "robot, message",
     [
@@ -264,19 +270,7 @@ def test_bytes_that_are_not_utf8_name_file_and_line(tmp_path, name, text, read):
         ({"format": "neubot-robot", "modules": [{"colour": 1}], "joints": []}, 'modules[0]: unknown field "colour"'),
         ({"format": "neubot-robot", "modules": [{}], "joints": [], "links": [[0.5, 1]]}, "links[0] must be a pair"),
         (
-            {
-                "format": "neubot-robot",
-                "modules": [{}],
-                "joints": [],
-                "controller": {
-                    "kind": "cpg",
-                    "tau": [1],
-                    "bias": [0],
-                    "weights": [0],
-                    "drive_weights": [0, 0],
-                    "couplings": [[0, 1.5, 1, 2, 0.3]],
-                },
-            },
+            one_cpg_module(couplings=[[0, 1.5, 1, 2, 0.3]]),
             "controller.couplings[0] must be [from_osc, source, to_osc, target, weight]",
         ),
         (
@@ -284,35 +278,12 @@ def test_bytes_that_are_not_utf8_name_file_and_line(tmp_path, name, text, read):
             "controller.amplitude must be a finite number",
         ),
         (
-            {
-                "format": "neubot-robot",
-                "modules": [{}],
-                "joints": [],  # found by the fuzzer: no C++ int holds it
-                "controller": {
-                    "kind": "cpg",
-                    "tau": [1],
-                    "bias": [0],
-                    "weights": [0],
-                    "drive_weights": [0, 0],
-                    "couplings": [[1, 3, 0, 99999999999999999999, -10.0]],
-                },
-            },
+            # found by the fuzzer: no C++ int holds it
+            one_cpg_module(couplings=[[1, 3, 0, 99999999999999999999, -10.0]]),
             "controller.couplings[0] must be [from_osc, source, to_osc, target, weight]",
         ),
         (
-            {
-                "format": "neubot-robot",
-                "modules": [{}],
-                "joints": [],
-                "controller": {
-                    "kind": "cpg",
-                    "tau": [1],
-                    "bias": [0],
-                    "weights": [0],
-                    "drive_weights": [0, 0],
-                    "seed": 2**70,
-                },
-            },
+            one_cpg_module(seed=2**70),
             "controller.seed must be an integer in [0, 18446744073709551616)",
         ),
     ],
