@@ -1,64 +1,80 @@
 #include "neubot/ray_cast.hpp"
 
-#include "neubot/geom_tag.hpp"
-
 #include <algorithm>
+#include <cmath>
 
 namespace neubot {
 namespace {
 
+// A sphere's radius is widened by this share before the cull, so that rounding cannot cull a true hit.
+constexpr double kCullMargin = 1e-9;
+
 struct Hit {
     dGeomID ray;
-    int skip;
-    double nearest;
     Eigen::Vector3d from, dir;
+    double nearest;
+    bool placed = false;  // the ray geom is placed only for a ray that may hit something
+
+    // Whether the segment from + s dir, 0 <= s <= nearest, passes through the sphere. The segment shrinks
+    // with every hit, and a thing it misses lies farther than the nearest hit, so the order the things
+    // come in cannot change the result.
+    bool may_hit(const Eigen::Vector3d& centre, double radius) const {
+        const Eigen::Vector3d rel = centre - from;
+        const double s = std::clamp(rel.dot(dir), 0.0, nearest);
+        const double r = radius * (1.0 + kCullMargin);
+        return (rel - s * dir).squaredNorm() <= r * r;
+    }
+
+    void place() {
+        if (placed) return;
+        dGeomRaySetLength(ray, nearest);
+        dGeomRaySet(ray, from.x(), from.y(), from.z(), dir.x(), dir.y(), dir.z());
+        placed = true;
+    }
+
+    void test(dGeomID geom) {
+        place();
+        dContactGeom contact;
+        // For a ray, ODE's contact depth is the distance from the ray's start to the hit point.
+        if (dCollide(ray, geom, 1, &contact, sizeof(dContactGeom)) > 0)
+            nearest = std::min(nearest, static_cast<double>(contact.depth));
+    }
 };
 
-// Whether the segment from + s dir, 0 <= s <= length, meets the box (slab test). ODE pairs the ray with a
-// module's space by their bounding boxes, and a long ray's box is large; this skips the spaces the ray
-// passes by before their three boxes are each tested (bench_sensors: six proximity sensors went from
-// +12.9% to +11.9% of a 6-module snake's step).
-bool segment_meets_box(const Eigen::Vector3d& from, const Eigen::Vector3d& dir, double length, const dReal* aabb) {
-    double lo = 0.0, hi = length;
-    for (int k = 0; k < 3; ++k) {
-        const double min = aabb[2 * k], max = aabb[2 * k + 1];
-        if (dir[k] == 0.0) {
-            if (from[k] < min || from[k] > max) return false;
-            continue;
-        }
-        double t0 = (min - from[k]) / dir[k], t1 = (max - from[k]) / dir[k];
-        if (t0 > t1) std::swap(t0, t1);
-        lo = std::max(lo, t0);
-        hi = std::min(hi, t1);
-        if (lo > hi) return false;
-    }
-    return true;
-}
-
-void near_ray(void* data, dGeomID a, dGeomID b) {
+void near_ray(void* data, dGeomID a, dGeomID b) {  // a module's geoms, paired with the ray by ODE
     Hit& hit = *static_cast<Hit*>(data);
-    const dGeomID other = a == hit.ray ? b : a;
-    if (module_of(other) == hit.skip && hit.skip >= 0) return;
-    if (dGeomIsSpace(other)) {  // a module's own space: look at its geoms
-        dReal aabb[6];
-        dGeomGetAABB(other, aabb);
-        if (segment_meets_box(hit.from, hit.dir, hit.nearest, aabb)) dSpaceCollide2(hit.ray, other, data, &near_ray);
-        return;
-    }
-    dContactGeom contact;
-    // For a ray, ODE's contact depth is the distance from the ray's start to the hit point.
-    if (dCollide(hit.ray, other, 1, &contact, sizeof(dContactGeom)) > 0)
-        hit.nearest = std::min(hit.nearest, static_cast<double>(contact.depth));
+    hit.test(a == hit.ray ? b : a);
 }
 
 }  // namespace
 
-double ray_cast(dSpaceID space, dGeomID ray, const Eigen::Vector3d& from, const Eigen::Vector3d& dir, double length,
-                int skip) {
-    dGeomRaySetLength(ray, length);
-    dGeomRaySet(ray, from.x(), from.y(), from.z(), dir.x(), dir.y(), dir.z());
-    Hit hit{ray, skip, length, from, dir};
-    dSpaceCollide2(ray, reinterpret_cast<dGeomID>(space), &hit, &near_ray);
+void RayScene::add_plane(dGeomID plane) {
+    dVector4 p;
+    dGeomPlaneGetParams(plane, p);
+    planes_.push_back({plane, Eigen::Vector3d(p[0], p[1], p[2]), p[3]});
+}
+
+void RayScene::add_obstacle(dGeomID box, const Eigen::Vector3d& centre, double radius) {
+    obstacles_.push_back({box, centre, radius});
+}
+
+void RayScene::add_module(dGeomID space, double radius) {
+    modules_.push_back({space, Eigen::Vector3d::Zero(), radius});
+}
+
+double RayScene::cast(const Eigen::Vector3d& from, const Eigen::Vector3d& dir, double length, int skip) {
+    Hit hit{ray_, from, dir, length};
+    for (const Plane& p : planes_) {  // met if either end of the segment is at or below the plane
+        const double start = p.normal.dot(from) - p.offset;
+        if (start <= 0.0 || start + length * p.normal.dot(dir) <= 0.0) hit.test(p.geom);
+    }
+    for (const Target& o : obstacles_)
+        if (hit.may_hit(o.centre, o.radius)) hit.test(o.geom);
+    for (int k = 0; k < static_cast<int>(modules_.size()); ++k)
+        if (k != skip && hit.may_hit(modules_[k].centre, modules_[k].radius)) {
+            hit.place();
+            dSpaceCollide2(ray_, modules_[k].geom, &hit, &near_ray);
+        }
     return hit.nearest;
 }
 

@@ -6,7 +6,6 @@
 #include "neubot/mesh_overlap.hpp"
 #include "neubot/ode_runtime.hpp"
 #include "neubot/propulsion.hpp"
-#include "neubot/ray_cast.hpp"
 #include "neubot/rigid_group.hpp"
 
 #include <algorithm>
@@ -135,6 +134,16 @@ void World::build() {
     if (!sensors_.empty()) {
         ray_ = dCreateRay(nullptr, 1.0);
         dGeomRaySetClosestHit(ray_, 1);  // a mesh may be hit several times: keep the nearest
+        rays_ = RayScene(ray_);
+        if (seabed_) rays_.add_plane(seabed_);
+        for (std::size_t k = 0; k < obstacles_.size(); ++k) {
+            const ObstacleSpec& o = spec_.obstacles[k];
+            const Eigen::Vector3d size(o.size[0], o.size[1], o.size[2]);
+            rays_.add_obstacle(obstacles_[k], Eigen::Vector3d(o.position[0], o.position[1], o.position[2]),
+                               0.5 * size.norm());
+        }
+        for (const auto& module : modules_)
+            rays_.add_module(reinterpret_cast<dGeomID>(module->space()), module->bounding_radius());
         sensors_.read(t_, *this);
     }
 }
@@ -431,8 +440,12 @@ void World::step() {
 }
 
 double World::ray_distance(const Eigen::Vector3d& from, const Eigen::Vector3d& dir, double length, int skip) {
+    if (rays_placed_at_ != steps_) {  // the modules' centres, once per step for all the rays
+        for (int k = 0; k < n_modules(); ++k) rays_.move_module(k, modules_[k]->centre());
+        rays_placed_at_ = steps_;
+    }
     const auto lock = trimesh_lock();
-    return ray_cast(space_, ray_, from, dir, length, skip);
+    return rays_.cast(from, dir, length, skip);
 }
 
 void World::sense_joints() {

@@ -13,6 +13,7 @@
 #include "neubot/mesh_overlap.hpp"
 #include "neubot/module.hpp"
 #include "neubot/motor.hpp"
+#include "neubot/ray_cast.hpp"
 #include "neubot/sensors.hpp"
 #include "neubot/spec.hpp"
 
@@ -113,7 +114,9 @@ private:
     dJointGroupID contacts_ = nullptr;
     dGeomID seabed_ = nullptr;
     std::vector<dGeomID> obstacles_;
-    dGeomID ray_ = nullptr;  // the sensors' ray, in no space
+    dGeomID ray_ = nullptr;     // the sensors' ray, in no space
+    RayScene rays_;             // what ray_ can hit
+    long rays_placed_at_ = -1;  // the step at which rays_ last had the modules' centres
     std::vector<dTriMeshDataID> meshes_;
     std::vector<std::vector<double>> mesh_vertices_;  // ODE keeps pointers into these
     std::vector<std::unique_ptr<Module>> modules_;

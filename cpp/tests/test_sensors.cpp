@@ -1,10 +1,15 @@
 // Face sensors (sensors.hpp): the light formula, a light's path, and readings in whole episodes.
+#include "neubot/cube_module.hpp"
 #include "neubot/episode.hpp"
+#include "neubot/ode_runtime.hpp"
+#include "neubot/ray_cast.hpp"
 #include "neubot/sensors.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <random>
 
 using namespace neubot;
 
@@ -67,4 +72,63 @@ TEST(Sensors, BadSensorsLightsAndObstaclesAreRefused) {
     o.size = {1, 0, 1};
     spec.obstacles = {o};
     EXPECT_THROW(run_episode(spec), std::invalid_argument);
+}
+
+// The ray scene culls by bounding spheres before ODE's exact test: it must give what testing the ray
+// against every geom gives, bit for bit, whatever it culls.
+TEST(Sensors, RaySceneFindsWhatTestingEveryGeomFinds) {
+    OdeThreadScope ode;
+    dWorldID world = dWorldCreate();
+    dSpaceID space = dSimpleSpaceCreate(nullptr);
+    dGeomID ray = dCreateRay(nullptr, 1.0);
+    dGeomRaySetClosestHit(ray, 1);
+    {
+        std::mt19937 rng(11);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        RayScene scene(ray);
+        std::vector<dGeomID> every;
+        every.push_back(dCreatePlane(space, 0, 0, 1, -0.6));
+        scene.add_plane(every.back());
+        for (int i = 0; i < 3; ++i) {
+            const Eigen::Vector3d size(0.1 + 0.3 * std::abs(u(rng)), 0.2, 0.4), at(u(rng), u(rng), 0.2 * u(rng));
+            every.push_back(dCreateBox(space, size.x(), size.y(), size.z()));
+            dGeomSetPosition(every.back(), at.x(), at.y(), at.z());
+            scene.add_obstacle(every.back(), at, 0.5 * size.norm());
+        }
+        std::vector<std::unique_ptr<Module>> modules;
+        for (int i = 0; i < 12; ++i) {
+            ModuleSpec m;
+            m.position = {0.6 * u(rng), 0.6 * u(rng), 0.3 * u(rng)};
+            const Eigen::Vector4d q = Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized();
+            m.orientation = {q[0], q[1], q[2], q[3]};
+            modules.push_back(std::make_unique<CubeModule>(world, space, m, 0.7, nullptr));
+            scene.add_module(reinterpret_cast<dGeomID>(modules.back()->space()), modules.back()->bounding_radius());
+            scene.move_module(i, modules.back()->centre());
+        }
+        int hits = 0;
+        for (int r = 0; r < 2000; ++r) {
+            const Eigen::Vector3d from(u(rng), u(rng), 0.4 * u(rng));
+            const Eigen::Vector3d dir = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+            const double length = 1.5 * std::abs(u(rng)) + 0.01;
+            const int skip = r % 13 - 1;  // -1: none skipped
+            double brute = length;
+            dGeomRaySetLength(ray, length);
+            dGeomRaySet(ray, from.x(), from.y(), from.z(), dir.x(), dir.y(), dir.z());
+            auto consider = [&](dGeomID g) {
+                dContactGeom c;
+                if (dCollide(ray, g, 1, &c, sizeof(dContactGeom)) > 0) brute = std::min(brute, double(c.depth));
+            };
+            for (dGeomID g : every) consider(g);
+            for (int i = 0; i < 12; ++i)
+                if (i != skip)
+                    for (dGeomID g : modules[i]->geoms()) consider(g);
+            hits += brute < length;
+            ASSERT_EQ(scene.cast(from, dir, length, skip), brute) << "ray " << r;
+        }
+        EXPECT_GT(hits, 300);   // many rays hit something: the comparison has teeth
+        EXPECT_LT(hits, 1700);  // and many pass by everything
+    }
+    dSpaceDestroy(space);
+    dGeomDestroy(ray);
+    dWorldDestroy(world);
 }

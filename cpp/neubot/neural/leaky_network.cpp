@@ -51,6 +51,14 @@ LeakyNetwork::LeakyNetwork(const std::vector<double>& tau, const std::vector<dou
     require(all_finite(drive_weights_), "drive weights must be finite");
     inv_tau_.resize(n_);
     for (int i = 0; i < n_; ++i) inv_tau_[i] = 1.0 / tau_[i];
+    drive_row_start_.assign(1, 0);
+    for (int i = 0; i < n_; ++i) {
+        for (int k = 0; k < n_drive_; ++k) {
+            const double w = drive_weights_[std::size_t(i) * n_drive_ + k];
+            if (w != 0.0) drive_col_.push_back(k), drive_val_.push_back(w);
+        }
+        drive_row_start_.push_back(int(drive_col_.size()));
+    }
     build(synapses);
     m_.assign(n_, 0.0);
     input_.assign(n_, 0.0);
@@ -143,10 +151,11 @@ void LeakyNetwork::set_drive(const std::vector<double>& drive) {
     if (int(drive.size()) != n_drive_ && drive.size() != 1)  // the message is built only when it is needed
         require(false, "drive must have " + std::to_string(n_drive_) + " levels (or one for all)");
     require(all_finite(drive), "drive levels must be finite");
+    const bool one = drive.size() == 1;
     for (int i = 0; i < n_; ++i) {
-        double sum = 0.0;
-        for (int k = 0; k < n_drive_; ++k)
-            sum += drive_weights_[std::size_t(i) * n_drive_ + k] * drive[drive.size() == 1 ? 0 : k];
+        double sum = 0.0;  // the zero weights left out add exact zeros: the sum is the dense one, bit for bit
+        for (int j = drive_row_start_[i]; j < drive_row_start_[i + 1]; ++j)
+            sum += drive_val_[j] * drive[one ? 0 : drive_col_[j]];
         input_[i] = sum;
     }
 }

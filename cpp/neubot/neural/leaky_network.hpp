@@ -82,6 +82,10 @@ private:
     int n_, n_drive_;
     int motor_left_ = -1, motor_right_ = -1;
     std::vector<double> tau_, inv_tau_, bias_, drive_weights_;
+    // The non-zero drive weights by row, as the synapses: a CPG's drive matrix is block diagonal (each
+    // oscillator hears only its own BS_l, BS_r), and set_drive runs every step when sensors feed the drive.
+    std::vector<int> drive_row_start_, drive_col_;
+    std::vector<double> drive_val_;
     std::vector<int> row_start_, col_;  // compressed rows: synapses into i are [row_start_[i], row_start_[i+1])
     std::vector<double> val_;
     static constexpr int kDenseLimit = 16;         // up to this size the weights are also kept dense
