@@ -1,6 +1,7 @@
 """Face sensors (light, proximity), lights and obstacles: readings against the formulas at known poses."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -204,8 +205,35 @@ def test_a_scene_records_the_sensors_of_its_robots():
     scene = nb.Scene([a, b])
     traj = nb.simulate(scene, S, duration=0.0, lights=[nb.Light((0, 2 - 0.05 - 1.0, 0))])
     assert traj.sensors["light_m1_f3"][0] == pytest.approx(1.0, rel=1e-12)  # the scene's module 1
+
+
+def feedback_snake():
     seeing = nb.structures.snake(3)
     seeing.add_sensor(0, 0, "light")
+    seeing.add_sensor(2, 1, "light")
     g = nb.CpgRobotGenome(seeing, feedback=True)
-    with pytest.raises(ValueError, match="feedback gains for 2 drive levels x 0 sensors"):  # not in scenes yet
-        nb.simulate(nb.Scene([g.decode(g.random(np.random.default_rng(0)))]), S, duration=1.0)
+    robot = g.decode(g.random(np.random.default_rng(0)))
+    return robot.with_controller(replace(robot.controller, drive=(1.0, 1.0)))  # inside the clip: gains count
+
+
+def test_a_robot_with_feedback_steers_in_a_scene_as_it_does_alone():
+    robot, lone = feedback_snake(), one_module(position=(0, 5, 0))  # the lone module far away, holding
+    light = [nb.Light((1.0, 0.3, 0))]
+    alone = nb.simulate(robot, S, duration=3.0, lights=light)
+    scene = nb.simulate(nb.Scene([lone, robot]), S, duration=3.0, lights=light)
+    assert sorted(scene.sensors) == ["depth", "light_m1_f0", "light_m3_f1"]  # the snake's, renumbered
+    assert np.array_equal(scene.positions[:, 1:], alone.positions)  # bit for bit: it reads its own sensors
+    blind = robot.with_controller(replace(robot.controller, feedback=(0.0,) * 4))
+    assert not np.array_equal(
+        nb.simulate(nb.Scene([lone, blind]), S, duration=3.0, lights=light).positions, scene.positions
+    )  # and the readings matter
+    # As the base of a schedule too (a command that changes nothing in the run).
+    scheduled = robot.with_controller(nb.ScheduleController((nb.Command.drive(9.0, 1.0),), robot.controller))
+    assert np.array_equal(nb.simulate(scheduled, S, duration=3.0, lights=light).positions, alone.positions)
+
+
+def test_a_scene_part_whose_gains_do_not_fit_its_own_sensors_is_refused():
+    robot = feedback_snake()
+    two_gains = robot.with_controller(replace(robot.controller, feedback=(0.5, 0.5)))
+    with pytest.raises(ValueError, match="scene part 1: controller feedback: 2 gains for 2 drive levels x 2 sensors"):
+        nb.simulate(nb.Scene([one_module(position=(0, 5, 0)), two_gains]), S, duration=1.0)

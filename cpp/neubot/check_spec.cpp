@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -106,17 +107,41 @@ void check_command(std::size_t k, const Command& c, int n_modules, const std::st
         fail(where + at + ", face " + std::to_string(c.face) + ": polarities must be 1, 0 or -1");
 }
 
-// What only the robot can tell: the modules a schedule names, and how a scene's parts share the modules.
-void check_controller(const ControllerSpec& c, int n_modules, const std::string& part) {
+void check_feedback(const CpgSpec& c, std::size_t n_sensors, const std::string& part) {
+    if (c.feedback.empty()) return;
+    if (c.feedback.size() != c.drive.size() * n_sensors)
+        fail(part + "controller feedback: " + std::to_string(c.feedback.size()) + " gains for " +
+             std::to_string(c.drive.size()) + " drive levels x " + std::to_string(n_sensors) + " sensors");
+    for (double g : c.feedback)
+        if (!(std::abs(g) <= kMaxFeedbackGain))
+            fail(part + "controller feedback: gains must be finite and at most " + num(kMaxFeedbackGain) + " in size");
+    for (double d : c.drive)
+        if (!(std::abs(d) <= kMaxFeedbackGain)) fail(part + "controller drive levels must be finite");
+    if (!(std::isfinite(c.drive_min) && std::isfinite(c.drive_max) && c.drive_min <= c.drive_max))
+        fail(part + "controller feedback: drive_min <= drive_max must be finite, got [" + num(c.drive_min) + ", " +
+             num(c.drive_max) + "]");
+}
+
+// What only the robot can tell: the modules a schedule names, how a scene's parts share the modules, and
+// the feedback gains against the sensors a controller sees (those on modules first .. first + n_modules).
+void check_controller(const ControllerSpec& c, int first, int n_modules, const std::vector<SensorSpec>& sensors,
+                      const std::string& part) {
     if (c.kind == "schedule")
         for (std::size_t k = 0; k < c.commands.size(); ++k) check_command(k, c.commands[k], n_modules, part);
-    if (c.kind != "scene") return;
+    if (c.kind != "scene") {
+        const auto seen = std::count_if(sensors.begin(), sensors.end(), [&](const SensorSpec& s) {
+            return s.module >= first && s.module < first + n_modules;
+        });
+        return check_feedback(c.cpg, static_cast<std::size_t>(seen), part);
+    }
     long total = 0;
     for (int n : c.part_modules) total += n;
     if (total != n_modules || c.part_modules.size() != c.parts.size())
         fail("scene: the parts hold " + std::to_string(total) + " modules, the world " + std::to_string(n_modules));
-    for (std::size_t p = 0; p < c.parts.size(); ++p)
-        check_controller(c.parts[p], c.part_modules[p], "scene part " + std::to_string(p) + ": ");
+    for (std::size_t p = 0; p < c.parts.size(); ++p) {
+        check_controller(c.parts[p], first, c.part_modules[p], sensors, "scene part " + std::to_string(p) + ": ");
+        first += c.part_modules[p];
+    }
 }
 
 void check_sensor(std::size_t k, const SensorSpec& s, const RobotSpec& robot) {
@@ -142,21 +167,6 @@ void check_light(std::size_t k, const LightSpec& l) {
             fail(where + "the path's times must be finite and increasing");
         check_point(where + "path point " + std::to_string(i), l.points[i]);
     }
-}
-
-void check_feedback(const CpgSpec& c, std::size_t n_sensors) {
-    if (c.feedback.empty()) return;
-    if (c.feedback.size() != c.drive.size() * n_sensors)
-        fail("controller feedback: " + std::to_string(c.feedback.size()) + " gains for " +
-             std::to_string(c.drive.size()) + " drive levels x " + std::to_string(n_sensors) + " sensors");
-    for (double g : c.feedback)
-        if (!(std::abs(g) <= kMaxFeedbackGain))
-            fail("controller feedback: gains must be finite and at most " + num(kMaxFeedbackGain) + " in size");
-    for (double d : c.drive)
-        if (!(std::abs(d) <= kMaxFeedbackGain)) fail("controller drive levels must be finite");
-    if (!(std::isfinite(c.drive_min) && std::isfinite(c.drive_max) && c.drive_min <= c.drive_max))
-        fail("controller feedback: drive_min <= drive_max must be finite, got [" + num(c.drive_min) + ", " +
-             num(c.drive_max) + "]");
 }
 
 }  // namespace
@@ -276,9 +286,8 @@ void check_spec(const EpisodeSpec& spec) {
         if (js.parent_face < 0 || js.parent_face > 5 || js.child_face < 0 || js.child_face > 5)
             fail(where + "faces are numbered 0 to 5");
     }
-    check_controller(robot.controller, m, "");
     for (std::size_t k = 0; k < robot.sensors.size(); ++k) check_sensor(k, robot.sensors[k], robot);
-    check_feedback(robot.controller.cpg, robot.sensors.size());
+    check_controller(robot.controller, 0, m, robot.sensors, "");
     for (std::size_t k = 0; k < spec.lights.size(); ++k) check_light(k, spec.lights[k]);
     for (std::size_t k = 0; k < spec.obstacles.size(); ++k) {
         const ObstacleSpec& o = spec.obstacles[k];

@@ -56,8 +56,8 @@ public:
     }
 };
 
-// sensors: the robot's face sensors, what a CPG with feedback reads, in this order (none for the parts of a
-// scene and the base of a schedule, so far: feedback is for a lone robot's own controller).
+// sensors: the robot's face sensors, what a CPG with feedback reads, in this order (a schedule passes them
+// to its base; a scene gives each part those on its own modules).
 std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, int n_actuated,
                                             const std::vector<SensorSpec>& sensors = {});
 

@@ -18,9 +18,9 @@ std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, int n_ac
     if (spec.kind == "cpg") return std::make_unique<CpgController>(spec.cpg, n_actuated, sensors);
     if (spec.kind == "rotation") return std::make_unique<RotationController>(spec, n_actuated, sensors);
     if (spec.kind == "jet") return std::make_unique<JetController>(spec.jet_thrust);
-    if (spec.kind == "schedule") return std::make_unique<ScheduleController>(spec, n_actuated);
+    if (spec.kind == "schedule") return std::make_unique<ScheduleController>(spec, n_actuated, sensors);
     if (spec.kind == "homing") return std::make_unique<HomingController>(spec.homing);
-    if (spec.kind == "scene") return std::make_unique<SceneController>(spec, n_actuated);
+    if (spec.kind == "scene") return std::make_unique<SceneController>(spec, n_actuated, sensors);
     throw std::invalid_argument("unknown controller kind '" + spec.kind + "'");
 }
 

@@ -6,7 +6,7 @@
 
 namespace neubot {
 
-SceneController::SceneController(const ControllerSpec& spec, int n_actuated) {
+SceneController::SceneController(const ControllerSpec& spec, int n_actuated, const std::vector<SensorSpec>& sensors) {
     if (spec.part_modules.size() != spec.parts.size() || spec.part_actuated.size() != spec.parts.size())
         throw std::invalid_argument("scene: one module count and one joint count per part");
     int module = 0, joint = 0;
@@ -15,9 +15,16 @@ SceneController::SceneController(const ControllerSpec& spec, int n_actuated) {
         if (spec.part_modules[p] < 1 || spec.part_actuated[p] < 0)
             throw std::invalid_argument("scene: part " + std::to_string(p) + " has no module");
         Part part;
-        part.controller = make_controller(spec.parts[p], spec.part_actuated[p]);
         part.first_module = module;
         part.n_modules = spec.part_modules[p];
+        std::vector<SensorSpec> own;
+        for (std::size_t k = 0; k < sensors.size(); ++k)
+            if (sensors[k].module >= module && sensors[k].module < module + part.n_modules) {
+                own.push_back(sensors[k]);
+                part.sensors.push_back(static_cast<int>(k));
+            }
+        part.readings.assign(own.size(), 0.0);
+        part.controller = make_controller(spec.parts[p], spec.part_actuated[p], own);
         for (int k = 0; k < spec.part_actuated[p]; ++k) part.joints.push_back(joint + k);
         part.angles.assign(part.joints.size(), 0.0);
         part.setpoints.assign(part.joints.size(), 0.0);
@@ -46,13 +53,21 @@ bool SceneController::adopt_joint(int parent, int child) {
     return false;
 }
 
+ControllerInput SceneController::Part::input(const ControllerInput& scene) {
+    ControllerInput local = scene;
+    local.angles = &angles;
+    local.first_module = scene.first_module + first_module;
+    if (scene.sensors) {
+        for (std::size_t k = 0; k < sensors.size(); ++k) readings[k] = (*scene.sensors)[sensors[k]];
+        local.sensors = &readings;
+    }
+    return local;
+}
+
 void SceneController::setpoints(const ControllerInput& in, std::vector<double>& out) {
     for (Part& p : parts_) {
         for (std::size_t k = 0; k < p.joints.size(); ++k) p.angles[k] = (*in.angles)[p.joints[k]];
-        ControllerInput local = in;
-        local.angles = &p.angles;
-        local.first_module = in.first_module + p.first_module;
-        p.controller->setpoints(local, p.setpoints);
+        p.controller->setpoints(p.input(in), p.setpoints);
         for (std::size_t k = 0; k < p.joints.size(); ++k) out[p.joints[k]] = p.setpoints[k];
     }
 }
@@ -61,10 +76,7 @@ void SceneController::actuate(const ControllerInput& in, Actuators& out) {
     for (Part& p : parts_) {
         std::copy_n(out.thrust.begin() + p.first_module, p.n_modules, p.actuators.thrust.begin());
         std::copy_n(out.polarity.begin() + p.first_module, p.n_modules, p.actuators.polarity.begin());
-        ControllerInput local = in;
-        local.angles = &p.angles;
-        local.first_module = in.first_module + p.first_module;
-        p.controller->actuate(local, p.actuators);
+        p.controller->actuate(p.input(in), p.actuators);
         std::copy(p.actuators.thrust.begin(), p.actuators.thrust.end(), out.thrust.begin() + p.first_module);
         std::copy(p.actuators.polarity.begin(), p.actuators.polarity.end(), out.polarity.begin() + p.first_module);
     }

@@ -1,7 +1,8 @@
 // The controllers of a scene (nb.Scene): one per part (a robot or a lone module), each seeing only its
 // own modules' jets and polarities and its own actuated joints, in the order the parts were given. A
 // joint docked during the run goes to the part of its parent module (else of its child) if that part's
-// controller adopts it.
+// controller adopts it. A part sees the face sensors on its own modules, in the scene's order (so a
+// robot with sensory feedback steers in a scene as it does alone).
 #pragma once
 
 #include "neubot/controllers/controller.hpp"
@@ -12,7 +13,7 @@ class SceneController final : public Controller {
 public:
     // Throws std::invalid_argument when the parts' joint counts do not add up to n_actuated; their
     // module counts are checked against the robot by check_spec.
-    SceneController(const ControllerSpec& spec, int n_actuated);
+    SceneController(const ControllerSpec& spec, int n_actuated, const std::vector<SensorSpec>& sensors = {});
     void setpoints(const ControllerInput& in, std::vector<double>& out) override;
     void actuate(const ControllerInput& in, Actuators& out) override;
     bool adopt_joint(int parent, int child) override;
@@ -26,6 +27,10 @@ private:
         std::vector<int> joints;  // its joints' places in the scene's setpoints
         std::vector<double> angles, setpoints;
         Actuators actuators;
+        std::vector<int> sensors;      // its sensors' places in the scene's readings
+        std::vector<double> readings;  // theirs, copied each step
+        // What the part's controller is given: its own joints' angles, modules and readings.
+        ControllerInput input(const ControllerInput& scene);
     };
     std::vector<Part> parts_;
     int n_joints_ = 0;  // the scene's controlled joints so far

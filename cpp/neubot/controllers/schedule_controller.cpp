@@ -6,19 +6,21 @@
 namespace neubot {
 namespace {
 
-std::unique_ptr<Controller> make_base(const ControllerSpec& spec, int n_actuated) {
+std::unique_ptr<Controller> make_base(const ControllerSpec& spec, int n_actuated,
+                                      const std::vector<SensorSpec>& sensors) {
     if (spec.base != "none" && spec.base != "sine" && spec.base != "cpg" && spec.base != "rotation")
         throw std::invalid_argument("schedule: the base controller must be none, sine, cpg or rotation, not '" +
                                     spec.base + "'");
     ControllerSpec base = spec;
     base.kind = spec.base;
-    return make_controller(base, n_actuated);
+    return make_controller(base, n_actuated, sensors);
 }
 
 }  // namespace
 
-ScheduleController::ScheduleController(const ControllerSpec& spec, int n_actuated)
-    : commands_(spec.commands), base_(make_base(spec, n_actuated)) {
+ScheduleController::ScheduleController(const ControllerSpec& spec, int n_actuated,
+                                       const std::vector<SensorSpec>& sensors)
+    : commands_(spec.commands), base_(make_base(spec, n_actuated, sensors)) {
     if (!std::is_sorted(commands_.begin(), commands_.end(),
                         [](const Command& a, const Command& b) { return a.t < b.t; }))
         throw std::invalid_argument("schedule: the commands must be sorted by time");

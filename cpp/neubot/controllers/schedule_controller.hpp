@@ -12,7 +12,8 @@ class ScheduleController final : public Controller {
 public:
     // Throws std::invalid_argument for a base that is not a joint controller or unsorted commands.
     // Module, face and jet indices are checked against the robot by check_spec.
-    ScheduleController(const ControllerSpec& spec, int n_actuated);
+    // sensors: what a base CPG with feedback reads (make_controller).
+    ScheduleController(const ControllerSpec& spec, int n_actuated, const std::vector<SensorSpec>& sensors = {});
     void setpoints(const ControllerInput& in, std::vector<double>& out) override;
     void actuate(const ControllerInput& in, Actuators& out) override;
     bool adopt_joint(int parent, int child) override { return base_->adopt_joint(parent, child); }
