@@ -94,6 +94,20 @@ def test_light_trials_average_the_fitness_over_episodes():
     assert g.evaluate(genes, fitness.reach_light) == pytest.approx(np.mean(each))
 
 
+def test_lights_and_obstacles_of_the_wrong_type_are_refused_when_the_genome_is_built():
+    snake, light = nb.structures.snake(3), nb.Light((1, 0, 0))
+    for kw, message in (
+        (dict(light_trials=[[light], ["x"]]), r"light_trials\[1\]\[0\] must be a neubot.Light, got str"),
+        (dict(light_trials=[5]), r"light_trials\[0\] must be a list of neubot.Light, got int"),
+        (dict(lights=light), "lights must be a list of neubot.Light, got Light"),
+        (dict(obstacles=[light]), r"obstacles\[0\] must be a neubot.Obstacle, got Light"),
+    ):
+        with pytest.raises(TypeError, match=message):
+            nb.CpgRobotGenome(snake, **kw)
+    with pytest.raises(TypeError, match=r"light_trials\[0\]\[0\] must be a neubot.Light"):
+        nb.TreeGenome(light_trials=[[(1, 0, 0)]])
+
+
 def test_feedback_that_does_not_fit_the_sensors_is_refused():
     c = nb.CpgRobotGenome(seeing_snake(), feedback=True).decode(np.zeros(2 + 27 + 4)).controller
     blind = nb.structures.snake(4).with_controller(c)

@@ -141,7 +141,10 @@ class Obstacle:
 
 def check_all(items, cls, what: str) -> tuple:
     """`items` as a tuple of `cls`, or TypeError naming the first that is not one."""
-    items = tuple(items or ())
+    try:
+        items = tuple(items or ())
+    except TypeError:
+        raise TypeError(f"{what} must be a list of neubot.{cls.__name__}, got {type(items).__name__}") from None
     for k, x in enumerate(items):
         if not isinstance(x, cls):
             raise TypeError(f"{what}[{k}] must be a neubot.{cls.__name__}, got {type(x).__name__}")

@@ -17,6 +17,7 @@ import numpy as np
 
 from .. import _core
 from ..controllers import CpgController, SineController
+from ..environment import Light, Obstacle, check_all
 from ..settings import Settings
 from ..spreading import connection_classes, link_distances, spread
 from .base import Outcome, fitness_value
@@ -72,10 +73,12 @@ class SimulatedRobot:
         self.settings = settings if settings is not None else Settings()
         self.duration, self.settle, self.sample_every = float(duration), float(settle), float(sample_every)
         self.keep_intact = bool(keep_intact)
-        self.obstacles = tuple(obstacles)
-        self.light_trials = (tuple(lights),) if light_trials is None else tuple(tuple(t) for t in light_trials)
-        if not self.light_trials:
+        self.obstacles = check_all(obstacles, Obstacle, "obstacles")
+        trials = (lights,) if light_trials is None else tuple(light_trials)
+        if not trials:
             raise ValueError("light_trials must hold at least one list of lights")
+        what = "lights" if light_trials is None else "light_trials[{}]"
+        self.light_trials = tuple(check_all(t, Light, what.format(k)) for k, t in enumerate(trials))
 
     def simulate(self, genes, sample_every: float | None = None, trial: int = 0):
         """The full trajectory of these genes (settling time included) among the lights of `trial`, sampled
