@@ -55,16 +55,6 @@ def chain(n: int) -> nb.Robot:
     return robot
 
 
-def half_rigid(n: int) -> nb.Robot:
-    """The snake with every other joint rigid (the same geometry: the staircase)."""
-    robot = nb.Robot()
-    prev = robot.add_module()
-    for k in range(n - 1):
-        step = (0.0, 1.0, 0.0) if k % 2 == 0 else (1.0, 0.0, 0.0)
-        prev = robot.grow(prev, robot.face_towards(prev, step), actuated=k % 2 == 0)
-    return robot
-
-
 def scene(n: int) -> nb.Robot:
     """n lone modules on a square grid 0.3 m apart (they do not touch)."""
     robot = nb.Robot()
@@ -149,7 +139,7 @@ def main() -> None:
             sims["mujoco"] = MuJoCo(r, s, duration(n))
         t = best_us_per_step(sims, args.repeats)
         row("chain", n, t["neubot"], t.get("mujoco", float("nan")))
-    r = half_rigid(15)
+    r = nb.structures.snake(15, half_rigid=True)
     t = best_us_per_step(
         {
             "one_body": Neubot(r, s, 35.0),

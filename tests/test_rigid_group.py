@@ -13,13 +13,16 @@ TOLERANCE = 5e-4  # [m], [rad]
 
 
 def half_rigid(n: int) -> nb.Robot:
-    """The staircase snake with every other joint rigid."""
-    robot = nb.Robot()
-    prev = robot.add_module()
-    for k in range(n - 1):
-        step = (0.0, 1.0, 0.0) if k % 2 == 0 else (1.0, 0.0, 0.0)
-        prev = robot.grow(prev, robot.face_towards(prev, step), actuated=k % 2 == 0)
-    return robot.with_controller(nb.SineController(amplitude=3.0, frequency=1.0, phase_lag=2.5))
+    """The staircase snake with every other joint rigid, on a sine gait."""
+    sine = nb.SineController(amplitude=3.0, frequency=1.0, phase_lag=2.5)
+    return nb.structures.snake(n, half_rigid=True).with_controller(sine)
+
+
+def test_the_half_rigid_snake_is_the_snake_with_every_other_joint_rigid():
+    robot, snake = nb.structures.snake(6, half_rigid=True), nb.structures.snake(6)
+    assert [j.actuated for j in robot.joints] == [True, False, True, False, True]
+    assert [m.position for m in robot.modules] == [m.position for m in snake.modules]
+    assert robot.links == [(0, 1), (1, 2)]  # a chain of its three oscillators
 
 
 def test_one_body_follows_the_fixed_joints_within_tolerance():

@@ -28,11 +28,12 @@ from .robot import Robot
 _STAIRCASE = ((0.0, 1.0, 0.0), (1.0, 0.0, 0.0))
 
 
-def _grow_staircase(robot, start, steps, n, side, offset=0.0):
+def _grow_staircase(robot, start, steps, n, side, offset=0.0, every_other_rigid=False):
     """Dock n modules one after the other from `start`, cycling through the world directions `steps`."""
     prev = start
     for k in range(n):
-        prev = robot.grow(prev, robot.face_towards(prev, steps[k % len(steps)]), offset=offset, side=side)
+        face = robot.face_towards(prev, steps[k % len(steps)])
+        prev = robot.grow(prev, face, offset=offset, side=side, actuated=not (every_other_rigid and k % 2))
     return prev
 
 
@@ -40,14 +41,15 @@ def _chain(first: int, count: int) -> list[tuple[int, int]]:
     return [(k, k + 1) for k in range(first, first + count - 1)]
 
 
-def snake(n: int = 6, side: float = DEFAULT_SIDE) -> Robot:
+def snake(n: int = 6, side: float = DEFAULT_SIDE, half_rigid: bool = False) -> Robot:
     """A chain of `n` modules, each docked by its face 0 to its predecessor, all joints actuated (ch. 10.1);
-    its oscillators form a chain."""
+    its oscillators form a chain. half_rigid: the same staircase with its 2nd, 4th, ... joints rigid, so
+    that pairs of modules move as one body (docs/physics.md, rigid groups)."""
     if not isinstance(n, (int, np.integer)) or n < 2:
         raise ValueError(f"a snake needs at least two modules, got n={n!r}")
     robot = Robot()
-    _grow_staircase(robot, robot.add_module(side=side), _STAIRCASE, n - 1, side)
-    robot.links = _chain(0, n - 1)
+    _grow_staircase(robot, robot.add_module(side=side), _STAIRCASE, n - 1, side, every_other_rigid=half_rigid)
+    robot.links = _chain(0, len(robot.actuated_joints))
     return robot
 
 
