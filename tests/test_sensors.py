@@ -232,6 +232,20 @@ def test_a_robot_with_feedback_steers_in_a_scene_as_it_does_alone():
     assert np.array_equal(nb.simulate(scheduled, S, duration=3.0, lights=light).positions, alone.positions)
 
 
+def test_a_scene_holds_its_own_lights_and_obstacles():
+    robot, light, wall = feedback_snake(), nb.Light((1.0, 0.3, 0)), nb.Obstacle((0, -0.6, 0), (1, 0.1, 1))
+    held = nb.Scene([robot], lights=[light], obstacles=[wall])
+    given = nb.simulate(nb.Scene([robot]), S, duration=2.0, lights=[light], obstacles=[wall])
+    traj = nb.simulate(held, S, duration=2.0)
+    assert np.array_equal(traj.positions, given.positions) and traj.lights == (light,)
+    assert traj.obstacles == (wall,) and "1 lights, 1 obstacles" in repr(held)
+    second = nb.Light((-1.0, 0, 0))
+    both = nb.simulate_many([held], S, duration=2.0, lights=[second])[0]  # added after the scene's own
+    assert both.lights == (light, second)
+    with pytest.raises(TypeError, match=r"lights\[0\] must be a neubot.Light"):
+        nb.Scene([robot], lights=[(1, 0, 0)])
+
+
 def test_a_scene_part_whose_gains_do_not_fit_its_own_sensors_is_refused():
     robot = feedback_snake()
     two_gains = robot.with_controller(replace(robot.controller, feedback=(0.5, 0.5)))

@@ -4,7 +4,8 @@ A Scene lays its parts end to end: the modules of part 0, then those of part 1, 
 joints likewise; each part keeps its own controller, which sees only its own modules and joints (a
 ScheduleController's module numbers, a CPG's oscillators). simulate(scene) gives one Trajectory whose
 per-module arrays follow that order (Scene.first_module says where each part begins) and whose events
-("dock", "undock", "joint_broken") name modules in it.
+("dock", "undock", "joint_broken") name modules in it. A scene may hold its own lights and obstacles
+(issue 12): simulate(scene, lights=..., obstacles=...) adds those given to them.
 """
 
 from __future__ import annotations
@@ -12,14 +13,18 @@ from __future__ import annotations
 from dataclasses import replace
 
 from .controllers import SceneControllers
+from .environment import Light, Obstacle, check_all
 from .parts import Joint, Module
 from .robot import Robot
 
 
 class Scene:
-    """Robots and lone modules (nb.Module, or a one-module Robot with its controller) in one world."""
+    """Robots and lone modules (nb.Module, or a one-module Robot with its controller) in one world, with
+    its lights (nb.Light) and obstacles (nb.Obstacle)."""
 
-    def __init__(self, parts):
+    def __init__(self, parts, lights=(), obstacles=()):
+        self.lights = check_all(lights, Light, "lights")
+        self.obstacles = check_all(obstacles, Obstacle, "obstacles")
         self.parts = []
         for k, p in enumerate(parts):
             if isinstance(p, Module):
@@ -65,4 +70,7 @@ class Scene:
         return robot
 
     def __repr__(self) -> str:
-        return f"Scene({len(self.parts)} parts, {sum(p.n_modules for p in self.parts)} modules)"
+        world = "".join(
+            f", {len(x)} {name}" for x, name in ((self.lights, "lights"), (self.obstacles, "obstacles")) if x
+        )
+        return f"Scene({len(self.parts)} parts, {sum(p.n_modules for p in self.parts)} modules{world})"

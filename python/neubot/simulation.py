@@ -10,7 +10,7 @@ import math
 import os
 
 from . import _core
-from .environment import Light, Obstacle
+from .environment import Light, Obstacle, check_all
 from .episode_spec import episode_spec
 from .settings import Settings
 from .trajectory import ARRAYS, Event, Trajectory
@@ -19,6 +19,14 @@ from .trajectory import ARRAYS, Event, Trajectory
 def _as_robot(robot):
     """A Scene (or anything with to_robot) runs as the one robot it stands for."""
     return robot.to_robot() if hasattr(robot, "to_robot") else robot
+
+
+def _environment(robot, lights, obstacles) -> tuple[tuple, tuple]:
+    """The lights and obstacles of an episode: a Scene's own first, then those given."""
+    return (
+        (*getattr(robot, "lights", ()), *check_all(lights, Light, "lights")),
+        (*getattr(robot, "obstacles", ()), *check_all(obstacles, Obstacle, "obstacles")),
+    )
 
 
 def _check_robot(robot, settings):
@@ -54,13 +62,14 @@ def simulate(
     robot, settings=None, duration: float = 30.0, sample_every: float = 1.0, lights=(), obstacles=()
 ) -> Trajectory:
     """Simulate `robot` (or a Scene) for `duration` seconds, sampling every `sample_every` seconds (one C++
-    call), among `lights` (neubot.Light) and `obstacles` (neubot.Obstacle, fixed boxes).
+    call), among `lights` (neubot.Light) and `obstacles` (neubot.Obstacle, fixed boxes), after a Scene's own.
 
     The episode runs round(duration / dt) steps, so it ends at the whole step nearest `duration` (5 s at
     the default dt 0.0075 s is 667 steps: traj.t[-1] is 5.0025). Values outside the bounds of
     docs/physics.md raise ValueError naming the field; Ctrl-C stops the episode and raises
     KeyboardInterrupt."""
     settings = settings if settings is not None else Settings()
+    lights, obstacles = _environment(robot, lights, obstacles)
     robot = _as_robot(robot)
     _check_robot(robot, settings)
     spec = episode_spec(robot, settings, duration, sample_every, lights, obstacles)
@@ -80,6 +89,10 @@ def simulate_many(
     bit-identical to simulate() on each. `lights` and `obstacles`: the same for every robot, or a list
     with one sequence per robot."""
     settings = settings if settings is not None else Settings()
+    robots = list(robots)
+    lights, obstacles = _per_robot(lights, Light, len(robots)), _per_robot(obstacles, Obstacle, len(robots))
+    worlds = [_environment(r, l, o) for r, l, o in zip(robots, lights, obstacles)]
+    lights, obstacles = [w[0] for w in worlds], [w[1] for w in worlds]
     robots = [_as_robot(r) for r in robots]
     for k, r in enumerate(robots):
         try:
@@ -89,7 +102,6 @@ def simulate_many(
     threads = (os.cpu_count() or 1) if threads is None else int(threads)
     if threads < 1:
         raise ValueError(f"threads must be >= 1, got {threads}")
-    lights, obstacles = _per_robot(lights, Light, len(robots)), _per_robot(obstacles, Obstacle, len(robots))
     specs = [episode_spec(r, settings, duration, sample_every, l, o) for r, l, o in zip(robots, lights, obstacles)]
     results = _core.run_episodes(specs, threads)
     return [_trajectory(res, r, settings, l, o) for res, r, l, o in zip(results, robots, lights, obstacles)]
