@@ -3,7 +3,7 @@
     python examples/make_pictures.py [out_dir]      # default: docs/images next to this repo's README
 
 Each picture re-creates a figure of the thesis. The 3D viewer's picture needs Chromium (skipped without).
-Takes about half a minute.
+Takes about half a minute (the drive transition of docs/steering.md included).
 """
 
 from __future__ import annotations
@@ -90,6 +90,53 @@ def swimming_pictures(out: Path) -> None:
     print("  viewer_snake.png")
 
 
+def drive_transition_picture(out: Path) -> None:
+    """Issue 12: a drive that follows a light sensor bends the rhythm without a jump. A 2-module robot holds
+    still (setpoint gain 0) while its CPG runs; BS = 0.85 + 0.3 x the reading of a light sensor on its head.
+    Left: a light coming nearer so that the reading ramps 0 -> 1 from 5 to 25 s (BS 0.85 -> 1.15). Right:
+    a light switched on at once at 10 s (BS 0.85 -> 1.15 in one step)."""
+    from dataclasses import replace
+
+    from matplotlib.figure import Figure
+
+    robot = nb.structures.snake(2)
+    robot.add_sensor(0, 0, "light")  # +x of module 0
+    genome = nb.CpgRobotGenome(robot, feedback=True)
+    cpg = genome.decode(genome.random(np.random.default_rng(0))).controller
+    cpg = replace(cpg, drive=(0.85, 0.85), feedback=(0.3, 0.3), feedback_normalise=False, gain=0.0, offsets=(0.0,))
+    robot = robot.with_controller(cpg)
+    face = np.add(robot.modules[0].position, (robot.modules[0].side / 2, 0, 0))
+    ramp = np.linspace(5.0, 25.0, 81)  # reading I / d^2 = (t - 5) / 20: the light at d = 1 / sqrt(reading)
+    reading = np.maximum((ramp - 5.0) / 20.0, 1e-4)
+    nearing = nb.Light(path=[(t, face[0] + 1 / np.sqrt(x), face[1], face[2]) for t, x in zip(ramp, reading)])
+    far, near = (face[0] + 100.0, face[1], face[2]), (face[0] + 1.0, face[1], face[2])
+    switched = nb.Light(path=[(10.0, *far), (10.0 + 1e-6, *near)])  # 100 m away, then 1 m: one step
+    fig = Figure(figsize=(12, 7.5), layout="constrained")
+    axes = fig.subplots(3, 2, sharex="col")
+    for col, (light, name, window) in enumerate(
+        ((nearing, "light coming nearer", None), (switched, "light switched on at 10 s", (9.0, 11.5)))
+    ):
+        traj = nb.simulate(robot, duration=35.0, sample_every=0.0075, lights=[light])
+        x = traj.sensors["light_m0_f0"]
+        drive = np.clip(0.85 + 0.3 * x, *cpg.drive_range)
+        output = traj.neural[:, 0]
+        ups = nb.oscillators.up_crossings(traj.t, output)
+        shown = slice(None) if window is None else (traj.t >= window[0]) & (traj.t <= window[1])
+        axes[0, col].plot(traj.t[shown], x[shown], label="light reading")
+        axes[0, col].plot(traj.t[shown], drive[shown], label="BS_l = BS_r")
+        axes[0, col].legend(loc="center right")
+        axes[0, col].set_title(name)
+        axes[1, col].plot(traj.t[shown], output[shown], lw=0.7)
+        axes[1, col].set_ylabel("x(M_l) - x(M_r)")
+        mid = 0.5 * (ups[1:] + ups[:-1])
+        keep = slice(None) if window is None else (mid >= window[0]) & (mid <= window[1])
+        axes[2, col].plot(mid[keep], 1 / np.diff(ups)[keep], "o-", ms=3)
+        axes[2, col].set(ylabel="frequency [Hz], cycle by cycle", xlabel="t [s]")
+        for ax in axes[:, col]:
+            ax.grid(alpha=0.3)
+    save(fig, out, "drive_transition.png")
+
+
 def main() -> None:
     out = Path(sys.argv[1]) if len(sys.argv) > 1 else Path(__file__).resolve().parents[1] / "docs" / "images"
     out.mkdir(parents=True, exist_ok=True)
@@ -98,6 +145,7 @@ def main() -> None:
     oscillator_pictures(out)
     structure_pictures(out)
     swimming_pictures(out)
+    drive_transition_picture(out)
     print(f"done in {time.time() - t0:.0f} s")
 
 

@@ -86,7 +86,7 @@ def _optima(y: np.ndarray) -> int:
     return count
 
 
-def _up_crossings(t: np.ndarray, y: np.ndarray) -> np.ndarray:
+def up_crossings(t: np.ndarray, y: np.ndarray) -> np.ndarray:
     """Times at which y rises through its mean, linearly interpolated."""
     y = y - y.mean()
     i = np.flatnonzero((y[:-1] < 0) & (y[1:] >= 0))
@@ -102,7 +102,7 @@ def _measure(y_all: np.ndarray, dt: float, transient: float):
     quiet = Oscillation(False, 0.0, 0.0, np.nan, np.nan, optima)
     if len(y) < 3 or y.max() - y.min() < 2 * MIN_AMPLITUDE:
         return quiet, keep, t
-    ups = _up_crossings(t, y)
+    ups = up_crossings(t, y)
     if len(ups) < 4:  # three full cycles at least
         return quiet, keep, t
     periods = np.diff(ups)
@@ -138,8 +138,8 @@ def analyse(activity: np.ndarray, dt: float, transient: float = TRANSIENT) -> Os
     if not o.oscillating:
         return o
     mean_period = 1.0 / o.frequency
-    left = _up_crossings(t, activity[keep, MOTOR_LEFT])
-    right = _up_crossings(t, activity[keep, MOTOR_RIGHT])
+    left = up_crossings(t, activity[keep, MOTOR_LEFT])
+    right = up_crossings(t, activity[keep, MOTOR_RIGHT])
     phase = np.nan
     if len(left) and len(right):
         j = np.searchsorted(right, left)
