@@ -1,6 +1,7 @@
 """The run store keeps SQLite's promises (one writer, its own files, an intact history), and fitness values
 that are not real numbers are named errors or a documented rule."""
 
+import math
 import sqlite3
 import subprocess
 import sys
@@ -279,3 +280,22 @@ def test_an_interrupt_either_side_of_the_commit_leaves_memory_and_store_agreeing
     ga.run(done + 2 - ga.generation)
     assert [i.fitness for i in ga.population] == [i.fitness for i in twin.population]
     assert [i.fitness for i in nb.GA.resume(path, read_only=True).population] == [i.fitness for i in twin.population]
+
+
+def always_failed(x):  # module level: the store pickles it
+    return -math.inf
+
+
+def minus_zero(x):
+    return -0.0
+
+
+@pytest.mark.parametrize("fitness", [always_failed, minus_zero])
+def test_a_generation_with_no_finite_fitness_or_minus_zero_resumes(tmp_path, fitness):
+    """SQLite keeps NaN (the history of a generation that all failed) as NULL and -0.0 as 0.0: the
+    checksum is of what it gives back, so that such a run still resumes."""
+    ga = toy(store=tmp_path / "run.sqlite", fitness=fitness)
+    ga.run(2)
+    resumed = nb.GA.resume(tmp_path / "run.sqlite", progress=False)
+    resumed.run(1)
+    assert resumed.generation == 3

@@ -72,7 +72,8 @@ _COLUMNS = "id, generation, genes, fitness, status, speed, modules, parents, ops
 
 
 def _real(x) -> float | None:
-    return float(x) if x is not None and math.isfinite(x) else None
+    # + 0.0 turns -0.0 into 0.0, as SQLite stores it: the checksum must see what verify() reads back
+    return float(x) + 0.0 if x is not None and math.isfinite(x) else None
 
 
 def _individual(row, fitness: float, genes_from_json) -> dict:
@@ -284,6 +285,7 @@ class RunStore:
                     json.dumps(list(ind.ops)),
                 )
             )
+        best, mean = (None if math.isnan(x) else x + 0.0 for x in (best, mean))  # as SQLite gives them back
         ids, fitness = zip(*population) if population else ((), ())
         rng, blob = json.dumps(rng_state), pickle.dumps({"ids": list(ids), "fitness": list(fitness)})
         checksum = _checksum(generation, best, mean, rng, blob, sorted(rows))
