@@ -8,6 +8,7 @@ import pytest
 import neubot as nb
 from neubot import oscillators as osc
 from neubot.genome import RealGenome
+from neubot.store import RunStore
 
 
 def sphere(x):  # module-level so that process pools can pickle it
@@ -122,3 +123,55 @@ def test_a_stored_run_resumes_bit_for_bit(tmp_path):
         nb.GA(genome=genome, fitness=lambda x: 0.0, population=8, children=4, store=tmp_path / "other.sqlite")
     with pytest.raises(FileNotFoundError, match="no such GA store"):
         nb.GA.resume(tmp_path / "missing.sqlite")
+
+
+def test_initial_gene_sets_start_the_run(tmp_path):
+    """GA(initial=...): incremental evolution starts from given gene sets; the rest is random as before."""
+    genome = toy_genome()
+    seeds = [np.full(5, 0.3), [0.1, 0.2, 0.3, 0.4, 0.5]]  # a list is taken as the genome reads it back
+
+    def run(initial, store=None, generations=3):
+        ga = nb.GA(genome, sphere, population=8, children=4, seed=5, progress=False, initial=initial, store=store)
+        ga.run(generations)
+        return ga
+
+    seeded = run(seeds, store=tmp_path / "seeded.sqlite")
+    again = run(seeds)
+    assert np.array_equal(seeded.history.best, again.history.best)
+    assert np.array_equal(seeded.history.mean, again.history.mean)
+    assert np.array_equal(seeded.best.genes, again.best.genes)
+    assert seeded.best.fitness == 0.0 and seeded.best.ops == ("initial",) and seeded.best.id == 0
+    stored = RunStore(tmp_path / "seeded.sqlite", writer=False).individuals(0)
+    assert [r["ops"] for r in stored] == [["initial"]] * 2 + [["random"]] * 6
+    assert stored[1]["genes"] == [0.1, 0.2, 0.3, 0.4, 0.5] and stored[0]["fitness"] == 0.0
+    # the random members are drawn as without initial gene sets; initial=() is the run as before
+    plain = run(())
+    assert [r["genes"] for r in stored[2:]] == [list(g) for g in _randoms(genome, 5, 6)]
+    unseeded = nb.GA(genome, sphere, population=8, children=4, seed=5, progress=False)
+    unseeded.run(3)
+    assert np.array_equal(plain.history.best, unseeded.history.best)
+    # a stored seeded run resumes as it would have gone on
+    resumed = nb.GA.resume(tmp_path / "seeded.sqlite", progress=False)
+    resumed.run(2)
+    longer = run(seeds, generations=5)
+    assert np.array_equal(resumed.history.mean, longer.history.mean)
+    assert np.array_equal(resumed.best.genes, longer.best.genes)
+
+
+def _randoms(genome, seed, n):
+    rng = np.random.default_rng(seed)
+    return [genome.random(rng) for _ in range(n)]
+
+
+def test_initial_gene_sets_the_genome_refuses():
+    genome = toy_genome()
+    for bad, match in (
+        ([np.zeros(4)], r"initial\[0\].*expected 5 genes"),
+        ([np.zeros(5), np.full(5, 2.0)], r"initial\[1\].*outside the genome's bounds"),
+        ([np.zeros(5)] * 9, "9 initial gene sets for a population of 8"),
+    ):
+        with pytest.raises(ValueError, match=match):
+            nb.GA(genome, sphere, population=8, children=4, initial=bad)
+    tree = nb.TreeGenome(init_modules=3)
+    with pytest.raises(ValueError, match=r"initial\[0\].*tree genes must be a dict"):
+        nb.GA(tree, sphere, population=4, children=2, initial=[[1.0, 2.0]])

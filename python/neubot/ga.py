@@ -95,7 +95,7 @@ def _rank_key(fitness: float) -> float:
 
 class GA:
     """GA(genome, fitness, population=100, children=50, seed=None, executor=None, selection="tournament",
-    tournament=2, progress=True, store=None)
+    tournament=2, progress=True, store=None, initial=())
 
     genome: a neubot.genome.Genome; fitness: any callable, given what genome.evaluate passes it (the
     decoded phenotype by default, the trajectory for robot genomes). executor: anything with
@@ -111,6 +111,12 @@ class GA:
       "rank"        p proportional to the rank (N for the best, 1 for the worst): GAlib's rank selector
     store: a path; after every generation the run is saved there (neubot.store.RunStore) with every
     individual evaluated, and GA.resume(path) continues it exactly. The file must not hold a run already.
+    initial: gene sets to start from (incremental evolution: e.g. a gait evolved before, for a genome that
+    adds genes to it), at most `population`; they are the first members of the initial population, which
+    the genome's random gene sets complete (drawn as without them, so initial=() is the run as before).
+    They are evaluated and stored like the random ones (generation 0, ops ("initial",)); each is read
+    back through the genome's to_json/from_json and decoded first, and a gene set the genome refuses
+    (wrong length, outside a real genome's bounds, ...) is a ValueError naming its index.
     """
 
     def __init__(
@@ -125,6 +131,7 @@ class GA:
         progress: bool = True,
         store=None,
         selection: str = "tournament",
+        initial=(),
     ):
         if not isinstance(genome, Genome):
             raise TypeError("genome must be a neubot.genome.Genome")
@@ -138,6 +145,7 @@ class GA:
             raise ValueError(f"selection must be one of {SELECTIONS}, got {selection!r}")
         self.genome, self.fitness = genome, fitness
         self.population_size, self.children = int(population), int(children)
+        self.initial = self._accepted(list(initial))
         self.tournament, self.progress, self.selection = int(tournament), progress, selection
         self.executor = executor if executor is not None else SerialExecutor()
         self.rng = np.random.default_rng(seed)
@@ -164,6 +172,26 @@ class GA:
                     "selection": selection,
                 }
             )
+
+    def _accepted(self, initial: list) -> list:
+        """The initial gene sets as the store will give them back; ValueError for one the genome refuses."""
+        from .genome.real import RealGenome
+
+        if len(initial) > self.population_size:
+            raise ValueError(f"{len(initial)} initial gene sets for a population of {self.population_size}")
+        out = []
+        for k, genes in enumerate(initial):
+            try:
+                genes = self.genome.from_json(self.genome.to_json(genes))
+                if isinstance(self.genome, RealGenome) and not np.all(
+                    (genes >= self.genome.lower) & (genes <= self.genome.upper)
+                ):
+                    raise ValueError("outside the genome's bounds")
+                self.genome.decode(genes)
+            except Exception as e:
+                raise ValueError(f"initial[{k}]: the genome refuses these genes ({type(e).__name__}: {e})") from e
+            out.append(genes)
+        return out
 
     @classmethod
     def resume(cls, store, executor=None, progress: bool = True, read_only: bool = False) -> GA:
@@ -292,11 +320,14 @@ class GA:
         self.history.append(np.array([ind.fitness for ind in self.population]))
 
     def initialise(self) -> None:
-        """Create and evaluate the random initial population (run() calls it when needed); if it fails,
-        the GA is as before and calling it again makes the same population."""
+        """Create and evaluate the initial population, `initial` then random gene sets (run() calls it when
+        needed); if it fails, the GA is as before and calling it again makes the same population."""
         state = self.rng.bit_generator.state
         try:
-            made = [(self.genome.random(self.rng), (), ("random",)) for _ in range(self.population_size)]
+            made = [(genes, (), ("initial",)) for genes in self.initial]
+            made += [
+                (self.genome.random(self.rng), (), ("random",)) for _ in range(self.population_size - len(self.initial))
+            ]
             new = self._evaluate_all(made)
             self._keep_best(new)
             self._checkpoint(new)
