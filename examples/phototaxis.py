@@ -16,6 +16,18 @@ to its heading, left and right, 0.75-1.5 m away (seeded): success = its centre o
 the same robot evolved by the same GA under the same fitness without feedback genes (the thesis's genome:
 the best a fixed gait can do among the four lights), on the same lights. Robots, results, the first test's
 trajectories and paths.png (the tests from above) go to runs/phototaxis-<structure>/.
+
+With --gait-generations G the evolution is incremental (for the arrow, whose random robots all lose a
+joint): first the thesis's ch. 10 genome is evolved for speed alone for G generations (fitness generic, in
+the dark, --gait-duration s, robots that lose a joint ranked last), then the GA among the four lights
+starts from that population (nb.GA(initial=...)), each gait with random gains for the robot with feedback
+and as it is for the robot without; both robots start from the same gaits. --fitness closest scores
+the smallest distance to the light instead of the final one (what the tests count): under reach_light a
+fast robot that swims past a light scores below one that stays at its start. The arrow's run
+(benchmarks/results/phototaxis_arrow_2026-12-14.txt):
+
+    .venv/bin/python examples/phototaxis.py arrow --gait-generations 40 --generations 40 --duration 60 \
+        --test-duration 120 --drive-range 0.2 1.3 --max-gain 0.15 --fitness closest --threads 1
 """
 
 from __future__ import annotations
@@ -61,7 +73,7 @@ def light_at(start, direction, angle: float, distance: float) -> nb.Light:
     return nb.Light((start[0] + distance * d[0], start[1] + distance * d[1], start[2]))
 
 
-def evolve(genome, fitness_function, args, seed: int):
+def evolve(genome, fitness_function, args, seed: int, generations: int | None = None, initial=()):
     with ThreadPoolExecutor(args.threads) as pool:
         ga = nb.GA(
             genome,
@@ -71,9 +83,42 @@ def evolve(genome, fitness_function, args, seed: int):
             seed=seed,
             executor=pool,
             progress=False,
+            initial=initial,
         )
-        ga.run(args.generations)
+        ga.run(args.generations if generations is None else generations)
     return ga
+
+
+def evolve_gait(structure: str, args):
+    """Stage 1 of the incremental evolution (--gait-generations): the thesis's ch. 10 genome (no feedback
+    genes) evolved for speed alone, as in ch. 10: fitness generic, in the dark, --gait-duration s
+    episodes, robots that lose a joint ranked last. Its final population, best first, and how long it took."""
+    t0 = time.time()
+    robot = seeing(nb.structures.STRUCTURES[structure]())
+    genome = nb.CpgRobotGenome(robot, max_range=nb.structures.MAX_RANGE[structure], duration=args.gait_duration)
+    ga = evolve(genome, fitness.generic, args, args.seed, generations=args.gait_generations)
+    best = genome.decode(ga.best.genes)
+    dark = nb.simulate(best, duration=args.gait_duration)
+    print(
+        f"{structure}, gait (stage 1, {args.gait_generations} generations): evolved fitness {ga.best.fitness:.3f} "
+        f"(generic, {args.gait_duration:g} s); {dark.speed_m_per_min:.2f} m/min; "
+        f"{sum(np.isfinite(i.fitness) for i in ga.population)}/{len(ga.population)} of its population intact "
+        f"[{time.time() - t0:.0f} s]",
+        flush=True,
+    )
+    return [i.genes for i in ga.population]
+
+
+def closest_approach(traj) -> float:
+    """1 / (1 + the smallest distance from the centre of mass to the light in the episode), 0 for an episode
+    that ended early (--fitness closest): what the tests count, where reach_light's final distance makes
+    a fast robot that swims past the light score below one that stays at the start."""
+    if traj.status != "ok" or len(traj.t) == 0:
+        return 0.0
+    return float(1.0 / (1.0 + np.min(fitness.light_distance(traj))))
+
+
+FITNESS = {"reach": fitness.reach_light, "closest": closest_approach}
 
 
 def reached(traj, radius: float) -> bool:
@@ -85,9 +130,9 @@ def start_of(robot) -> np.ndarray:
     return np.mean([m.position for m in robot.modules], axis=0)
 
 
-def evolve_among_lights(structure: str, args, feedback: bool):
+def evolve_among_lights(structure: str, args, feedback: bool, gaits=()):
     """The ch. 10 genome (with feedback genes or without) evolved among four lights: the best robot and its
-    fitness."""
+    fitness. gaits (stage 1's population): the initial population, each with random gains when feedback."""
     robot = seeing(nb.structures.STRUCTURES[structure]())
     start, direction = start_of(robot), heading(robot)
     around = [[light_at(start, direction, a, args.distance)] for a in np.arange(4) * np.pi / 2]
@@ -99,8 +144,11 @@ def evolve_among_lights(structure: str, args, feedback: bool):
         keep_intact=args.keep_intact,
         **(dict(feedback=True, max_gain=args.max_gain, drive_range=args.drive_range) if feedback else {}),
     )
-    ga = evolve(genome, fitness.reach_light, args, args.seed)
-    return genome.decode(ga.best.genes), ga.best.fitness
+    rng = np.random.default_rng([args.seed, 1])  # the seeded gains
+    initial = [np.concatenate([g, rng.uniform(-args.max_gain, args.max_gain, genome.n_gains)]) for g in gaits]
+    ga = evolve(genome, FITNESS[args.fitness], args, args.seed, initial=initial)
+    broken = sum(i.outcome is not None and i.outcome.status == "broken" for i in ga.population)
+    return genome.decode(ga.best.genes), ga.best.fitness, broken
 
 
 def test_lights(start, direction, n: int, seed: int):
@@ -119,8 +167,27 @@ def main() -> None:
     p.add_argument("--population", type=int, default=30)
     p.add_argument("--children", type=int, default=15)
     p.add_argument("--duration", type=float, default=60.0, help="episode length [s]")
+    p.add_argument(
+        "--test-duration", type=float, default=None, help="of the 20 test episodes [s] (default: --duration)"
+    )
+    p.add_argument(
+        "--gait-generations",
+        type=int,
+        default=0,
+        help="incremental evolution: first evolve the gait alone for speed for this many generations (ch. 10: "
+        "fitness generic, in the dark, --gait-duration s), then start the GA among the lights from that "
+        "population (with random gains); 0: from random robots",
+    )
+    p.add_argument("--gait-duration", type=float, default=30.0, help="episode length of the gait's evolution [s]")
     p.add_argument("--distance", type=float, default=1.0, help="of the training lights [m]")
     p.add_argument("--max-gain", type=float, default=1.0)
+    p.add_argument(
+        "--fitness",
+        choices=sorted(FITNESS),
+        default="reach",
+        help="among the training lights: reach (reach_light, 1 / (1 + final distance)) or closest "
+        "(1 / (1 + smallest distance))",
+    )
     p.add_argument(
         "--drive-range", type=float, nargs=2, default=None, help="clip of the fed-back drive (default 0.8 1.3)"
     )
@@ -141,23 +208,31 @@ def main() -> None:
         help="test the robots of a previous run (robot-*.json); evolve only those missing",
     )
     args = p.parse_args()
-    out = Path(f"runs/phototaxis-{args.structure}{'' if args.keep_intact else '-allow-broken'}")
+    test_duration = args.duration if args.test_duration is None else args.test_duration
+    staged = f"-staged{args.gait_generations}" if args.gait_generations else ""
+    out = Path(f"runs/phototaxis-{args.structure}{staged}{'' if args.keep_intact else '-allow-broken'}")
     out.mkdir(parents=True, exist_ok=True)
 
     t0 = time.time()
     evolved, scores = {}, {}
     kinds = (("feedback", True),) + ((("evolved without feedback", False),) if args.baseline else ())
+    gaits: list = []
     for name, feedback in kinds:
         path = out / f"robot-{name.replace(' ', '_')}.json"
         if args.load and path.exists():  # the robot a previous run evolved: its tests and picture again
             evolved[name], scores[name] = nb.Robot.load(path), float("nan")
+            broken = ""
         else:
-            evolved[name], scores[name] = evolve_among_lights(args.structure, args, feedback)
+            if args.gait_generations and not gaits:  # one gait population for both robots
+                gaits = evolve_gait(args.structure, args)
+            evolved[name], scores[name], n_broken = evolve_among_lights(args.structure, args, feedback, gaits)
             evolved[name].save(path)
+            broken = f"; {n_broken}/{args.population} of its final population lost a joint"
         dark = nb.simulate(evolved[name], duration=args.duration)
         print(
-            f"{args.structure}, {name}: evolved fitness {scores[name]:.3f} (mean reach_light over the 4 training "
-            f"lights); in the dark {dark.speed_m_per_min:.2f} m/min [{time.time() - t0:.0f} s]",
+            f"{args.structure}, {name}: evolved fitness {scores[name]:.3f} (mean "
+            f"{FITNESS[args.fitness].__name__} over the 4 training lights{broken}); in the dark "
+            f"{dark.speed_m_per_min:.2f} m/min [{time.time() - t0:.0f} s]",
             flush=True,
         )
     seeing_robot = evolved["feedback"]
@@ -178,22 +253,32 @@ def main() -> None:
     )
     for robot_, name in tested:
         trajs = nb.simulate_many(
-            [robot_] * len(lights), duration=args.duration, threads=args.threads, lights=[[x] for x in lights]
+            [robot_] * len(lights), duration=test_duration, threads=args.threads, lights=[[x] for x in lights]
         )
         hits = [reached(t, args.reach) for t in trajs]
+        lost = sum(any(e.kind == "joint_broken" for e in t.events) for t in trajs)
         final = [float(fitness.light_distance(t)[-1]) for t in trajs]
         first = [float(fitness.light_distance(t)[0]) for t in trajs]
-        rows.append({"robot": name, "success": int(sum(hits)), "final_distance": final, "start_distance": first})
+        rows.append(
+            {
+                "robot": name,
+                "success": int(sum(hits)),
+                "final_distance": final,
+                "start_distance": first,
+                "lost_a_joint": int(lost),
+            }
+        )
         halved = sum(f < d / 2 for f, d in zip(final, first))
         print(
             f"  {name:>24}: reached {sum(hits)}/{len(lights)} lights (within {args.reach} m), ended nearer than "
             f"half the start distance for {halved}/{len(lights)}; distance to the light: median "
-            f"{np.median(first):.2f} m at the start, {np.median(final):.2f} m at the end",
+            f"{np.median(first):.2f} m at the start, {np.median(final):.2f} m at the end; lost a joint in "
+            f"{lost}/{len(lights)}",
             flush=True,
         )
         trajs[0].save(out / f"test0-{name.replace(' ', '_')}.npz")
         paths[name] = (trajs, hits)
-    picture(paths, start, direction, args).savefig(out / "paths.png", dpi=90)
+    picture(paths, start, direction, args, test_duration).savefig(out / "paths.png", dpi=90)
     if not args.load:  # the evolution's record stays that of the run that evolved the robot
         (out / "result.json").write_text(
             json.dumps(
@@ -211,7 +296,7 @@ def main() -> None:
     print(f"written to {out} (paths.png: the 20 tests from above) [{time.time() - t0:.0f} s]")
 
 
-def picture(paths, start, direction, args):
+def picture(paths, start, direction, args, duration: float):
     """The test episodes from above, one panel per robot: each light (a star, filled when reached) and the
     centre of mass's path to it, in the same colour."""
     from matplotlib.figure import Figure
@@ -228,9 +313,7 @@ def picture(paths, start, direction, args):
         ax.set(title=f"{args.structure}, {name}: reached {sum(hits)}/{len(hits)}", xlabel="x [m]", aspect="equal")
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("y [m]")
-    fig.suptitle(
-        f"{args.duration:g} s episodes; the arrow: the heading at the start; filled star: within {args.reach} m"
-    )
+    fig.suptitle(f"{duration:g} s episodes; the arrow: the heading at the start; filled star: within {args.reach} m")
     return fig
 
 

@@ -24,7 +24,10 @@ RUNS = {
     "thesis_oscillator.py": ([], "Table 9.3"),
     "make_pictures.py": (["{tmp}/pictures"], "done in"),
     "reconfiguration.py": ([], "into a 6-module snake"),
-    "phototaxis.py": (TINY_GA + ["--duration", "2", "--tests", "2", "--threads", "1"], "reached"),
+    "phototaxis.py": (
+        TINY_GA + ["--duration", "2", "--tests", "2", "--threads", "1", "--gait-generations", "1"],
+        "reached",
+    ),
     "follow_light.py": (TINY_GA + ["--duration", "2", "--threads", "1", "--out", "{tmp}/follow"], "mean"),
 }
 
