@@ -76,6 +76,11 @@ def _real(x) -> float | None:
     return float(x) + 0.0 if x is not None and math.isfinite(x) else None
 
 
+def _kept(x: float) -> float | None:
+    """x as a REAL column gives it back: NaN as NULL, -0.0 as 0.0 (the checksum must see that)."""
+    return None if math.isnan(x) else x + 0.0
+
+
 def _individual(row, fitness: float, genes_from_json) -> dict:
     """The fields of an Individual from its row in `individuals` (fitness: the exact value kept with the
     population, since the column holds NULL for the non-finite ones)."""
@@ -285,15 +290,15 @@ class RunStore:
                     json.dumps(list(ind.ops)),
                 )
             )
-        best, mean = (None if math.isnan(x) else x + 0.0 for x in (best, mean))  # as SQLite gives them back
+        kept_best, kept_mean = _kept(best), _kept(mean)  # as SQLite gives them back
         ids, fitness = zip(*population) if population else ((), ())
         rng, blob = json.dumps(rng_state), pickle.dumps({"ids": list(ids), "fitness": list(fitness)})
-        checksum = _checksum(generation, best, mean, rng, blob, sorted(rows))
+        checksum = _checksum(generation, kept_best, kept_mean, rng, blob, sorted(rows))
         db = self._writable()
         with db:
             db.execute(
                 "INSERT OR REPLACE INTO generations VALUES (?, ?, ?, ?, ?, ?)",
-                (generation, best, mean, rng, blob, checksum),
+                (generation, kept_best, kept_mean, rng, blob, checksum),
             )
             db.executemany("INSERT OR REPLACE INTO individuals VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)", rows)
 
