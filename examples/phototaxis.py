@@ -259,12 +259,15 @@ def main() -> None:
         lost = sum(any(e.kind == "joint_broken" for e in t.events) for t in trajs)
         final = [float(fitness.light_distance(t)[-1]) for t in trajs]
         first = [float(fitness.light_distance(t)[0]) for t in trajs]
+        closest = [float(np.min(fitness.light_distance(t))) for t in trajs]
+        left = len(lights) // 2  # test_lights puts the left ones first
         rows.append(
             {
                 "robot": name,
                 "success": int(sum(hits)),
                 "final_distance": final,
                 "start_distance": first,
+                "closest_distance": closest,
                 "lost_a_joint": int(lost),
             }
         )
@@ -273,7 +276,8 @@ def main() -> None:
             f"  {name:>24}: reached {sum(hits)}/{len(lights)} lights (within {args.reach} m), ended nearer than "
             f"half the start distance for {halved}/{len(lights)}; distance to the light: median "
             f"{np.median(first):.2f} m at the start, {np.median(final):.2f} m at the end; lost a joint in "
-            f"{lost}/{len(lights)}",
+            f"{lost}/{len(lights)}; closest approach: median {np.median(closest):.2f} m; reached "
+            f"{sum(hits[:left])} on the left, {sum(hits[left:])} on the right",
             flush=True,
         )
         trajs[0].save(out / f"test0-{name.replace(' ', '_')}.npz")
