@@ -72,7 +72,13 @@ _COLUMNS = "id, generation, genes, fitness, status, speed, modules, parents, ops
 
 
 def _real(x) -> float | None:
-    return float(x) if x is not None and math.isfinite(x) else None
+    # + 0.0 turns -0.0 into 0.0, as SQLite stores it: the checksum must see what verify() reads back
+    return float(x) + 0.0 if x is not None and math.isfinite(x) else None
+
+
+def _kept(x: float) -> float | None:
+    """x as a REAL column gives it back: NaN as NULL, -0.0 as 0.0 (the checksum must see that)."""
+    return None if math.isnan(x) else x + 0.0
 
 
 def _individual(row, fitness: float, genes_from_json) -> dict:
@@ -284,14 +290,15 @@ class RunStore:
                     json.dumps(list(ind.ops)),
                 )
             )
+        kept_best, kept_mean = _kept(best), _kept(mean)  # as SQLite gives them back
         ids, fitness = zip(*population) if population else ((), ())
         rng, blob = json.dumps(rng_state), pickle.dumps({"ids": list(ids), "fitness": list(fitness)})
-        checksum = _checksum(generation, best, mean, rng, blob, sorted(rows))
+        checksum = _checksum(generation, kept_best, kept_mean, rng, blob, sorted(rows))
         db = self._writable()
         with db:
             db.execute(
                 "INSERT OR REPLACE INTO generations VALUES (?, ?, ?, ?, ?, ?)",
-                (generation, best, mean, rng, blob, checksum),
+                (generation, kept_best, kept_mean, rng, blob, checksum),
             )
             db.executemany("INSERT OR REPLACE INTO individuals VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)", rows)
 
