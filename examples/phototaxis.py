@@ -109,16 +109,7 @@ def evolve_gait(structure: str, args):
     return [i.genes for i in ga.population]
 
 
-def closest_approach(traj) -> float:
-    """1 / (1 + the smallest distance from the centre of mass to the light in the episode), 0 for an episode
-    that ended early (--fitness closest): what the tests count, where reach_light's final distance makes
-    a fast robot that swims past the light score below one that stays at the start."""
-    if traj.status != "ok" or len(traj.t) == 0:
-        return 0.0
-    return float(1.0 / (1.0 + np.min(fitness.light_distance(traj))))
-
-
-FITNESS = {"reach": fitness.reach_light, "closest": closest_approach}
+FITNESS = {"reach": fitness.reach_light, "closest": fitness.closest_to_light}
 
 
 def reached(traj, radius: float) -> bool:

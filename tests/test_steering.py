@@ -25,6 +25,7 @@ def test_reach_and_follow_light_read_the_distance_to_the_light():
     d = 1 + np.clip(traj.t, 0, 2)  # samples at the steps nearest 0, 1, 2 s
     assert fitness.follow_light(traj) == pytest.approx(1 / (1 + np.mean(d)), rel=1e-12)
     assert fitness.reach_light(traj) == pytest.approx(1 / 4, rel=1e-12)
+    assert fitness.closest_to_light(traj) == pytest.approx(1 / 2, rel=1e-12)  # at t = 0
 
 
 def test_obstacle_course_counts_the_samples_near_a_box():

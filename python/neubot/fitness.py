@@ -9,10 +9,11 @@ episodes below all others whatever the function (neubot.genome.robots). Any call
 can stand in for these.
 
 Steering (the thesis's future work, ch. 12), read from the lights, obstacles and positions the trajectory
-keeps: reach_light (final distance), follow_light (mean distance to a moving light), obstacle_course
-(reach the light without touching an obstacle). They score in (0, 1], 1 at the light, 0 for an episode
-that ended early. They are written with the helpers light_distance and clearance, as a user's own
-function would be (traj.sensors holds the readings of the robot's sensors by name).
+keeps: reach_light (final distance), closest_to_light (smallest distance), follow_light (mean distance to
+a moving light), obstacle_course (reach the light without touching an obstacle). They score in (0, 1], 1
+at the light, 0 for an episode that ended early. They are written with the helpers light_distance and
+clearance, as a user's own function would be (traj.sensors holds the readings of the robot's sensors by
+name).
 """
 
 from __future__ import annotations
@@ -108,6 +109,15 @@ def reach_light(traj, light: int = 0) -> float:
     return float(1.0 / (1.0 + light_distance(traj, light)[-1]))
 
 
+def closest_to_light(traj, light: int = 0) -> float:
+    """1 / (1 + the smallest distance from the centre of mass to the light over the samples): reach it at
+    some time. Where reach_light's final distance ranks a fast robot that swims past the light below one
+    that stays at its start (the arrow of docs/steering.md)."""
+    if traj.status != "ok" or len(traj.t) == 0:
+        return 0.0
+    return float(1.0 / (1.0 + np.min(light_distance(traj, light))))
+
+
 def follow_light(traj, light: int = 0) -> float:
     """1 / (1 + mean distance to the light over the samples): for a light moving along its path."""
     if traj.status != "ok" or len(traj.t) == 0:
@@ -123,4 +133,9 @@ def obstacle_course(traj, light: int = 0, margin: float = 0.02) -> float:
     return reach_light(traj, light) * float(np.mean(clearance(traj) > margin))
 
 
-STEERING = {"reach_light": reach_light, "follow_light": follow_light, "obstacle_course": obstacle_course}
+STEERING = {
+    "reach_light": reach_light,
+    "closest_to_light": closest_to_light,
+    "follow_light": follow_light,
+    "obstacle_course": obstacle_course,
+}
