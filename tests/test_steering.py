@@ -94,6 +94,27 @@ def test_light_trials_average_the_fitness_over_episodes():
     assert g.evaluate(genes, fitness.reach_light) == pytest.approx(np.mean(each))
 
 
+def test_trials_give_each_episode_its_own_lights_and_obstacles():
+    ahead, behind = nb.Light((2, 0, 0)), nb.Light((-2, 0, 0))
+    wall = nb.Obstacle((0.6, 0, 0), (0.1, 1.0, 1.0))
+    pairs = [([ahead], [wall]), ([behind], [])]
+    g = nb.CpgRobotGenome(seeing_snake(), feedback=True, duration=2.0, trials=pairs)
+    genes = g.random(np.random.default_rng(2))
+    first, second = g.simulate(genes, trial=0), g.simulate(genes, trial=1)
+    assert first.obstacles == (wall,) and first.lights == (ahead,)
+    assert second.obstacles == () and second.lights == (behind,)
+    alone = nb.simulate(g.decode(genes), duration=2.0, lights=[ahead], obstacles=[wall])
+    assert np.array_equal(first.com, alone.com)  # the same episode as simulated by hand
+    each = [fitness.obstacle_course(t) for t in (first, second)]
+    assert g.evaluate(genes, fitness.obstacle_course) == pytest.approx(np.mean(each))
+    shared = nb.CpgRobotGenome(seeing_snake(), feedback=True, duration=2.0, light_trials=[[ahead], [behind]])
+    assert shared.obstacle_trials is None and shared.simulate(genes, trial=1).obstacles == ()
+    with pytest.raises(ValueError, match="not both"):
+        nb.CpgRobotGenome(seeing_snake(), feedback=True, trials=pairs, obstacles=[wall])
+    with pytest.raises(ValueError, match="pairs"):
+        nb.CpgRobotGenome(seeing_snake(), feedback=True, trials=[([ahead], [wall], [])])
+
+
 def test_feedback_that_does_not_fit_the_sensors_is_refused():
     c = nb.CpgRobotGenome(seeing_snake(), feedback=True).decode(np.zeros(2 + 27 + 4)).controller
     blind = nb.structures.snake(4).with_controller(c)

@@ -42,7 +42,9 @@ class SimulatedRobot:
     Episodes run among `lights` and `obstacles` (neubot.Light, neubot.Obstacle). With `light_trials`, a
     list of light lists, each evaluation is one episode per entry (the same obstacles), and the fitness is
     the mean over them (a robot that fails in one fails): e.g. a light on either side, so that steering
-    towards it, not a lucky turn, is what scores.
+    towards it, not a lucky turn, is what scores. With `trials`, a list of (lights, obstacles) pairs
+    (instead of lights, obstacles and light_trials), each episode also has its own obstacles: e.g. a course
+    with a pillar between the start and that trial's light.
     """
 
     FAILED = -math.inf
@@ -54,6 +56,7 @@ class SimulatedRobot:
     # Genomes pickled in stores before lights existed have none: they run in the dark.
     obstacles: tuple = ()
     light_trials: tuple = ((),)
+    obstacle_trials: tuple | None = None  # one obstacle list per trial (trials=...), else `obstacles` for all
 
     def __init__(
         self,
@@ -66,6 +69,7 @@ class SimulatedRobot:
         lights=(),
         obstacles=(),
         light_trials=None,
+        trials=None,
         **rest,
     ):
         super().__init__(**rest)
@@ -74,12 +78,20 @@ class SimulatedRobot:
         self.keep_intact = bool(keep_intact)
         self.obstacles = tuple(obstacles)
         self.light_trials = (tuple(lights),) if light_trials is None else tuple(tuple(t) for t in light_trials)
+        if trials is not None:
+            if lights or obstacles or light_trials is not None:
+                raise ValueError("give trials=[(lights, obstacles), ...] or lights, obstacles, light_trials, not both")
+            pairs = [tuple(t) for t in trials]
+            if any(len(t) != 2 for t in pairs):
+                raise ValueError("trials must be a list of (lights, obstacles) pairs")
+            self.light_trials = tuple(tuple(lights_) for lights_, _ in pairs)
+            self.obstacle_trials = tuple(tuple(obstacles_) for _, obstacles_ in pairs)
         if not self.light_trials:
             raise ValueError("light_trials must hold at least one list of lights")
 
     def simulate(self, genes, sample_every: float | None = None, trial: int = 0):
         """The full trajectory of these genes (settling time included) among the lights of `trial`, sampled
-        every `sample_every` s (default: the genome's, what the fitness sees)."""
+        every `sample_every` s (default: the genome's, what the fitness sees), and its obstacles."""
         from ..simulation import simulate
 
         return simulate(
@@ -88,7 +100,7 @@ class SimulatedRobot:
             duration=self.settle + self.duration,
             sample_every=self.sample_every if sample_every is None else sample_every,
             lights=self.light_trials[trial],
-            obstacles=self.obstacles,
+            obstacles=self.obstacles if self.obstacle_trials is None else self.obstacle_trials[trial],
         )
 
     def assess(self, genes, fitness) -> Outcome:

@@ -87,7 +87,7 @@ class TreeGenome(SimulatedRobot, Genome):
                        max_gain] are high-level genes "gains" (2 x 4, one per drive level and face 0-3;
                        those of faces holding a child are carried but unused), mutated with sigma_gain
     and, as for every robot genome: settings, duration (30 s of evaluation after `settle`, 5 s), sample_every,
-    keep_intact, lights, obstacles, light_trials (see neubot.genome.robots). oscillator: the unit network
+    keep_intact, lights, obstacles, light_trials, trials (see neubot.genome.robots). oscillator: the unit network
     (Table 9.3 by default).
     """
 
@@ -126,6 +126,7 @@ class TreeGenome(SimulatedRobot, Genome):
         lights=(),
         obstacles=(),
         light_trials=None,
+        trials=None,
     ):
         for name, v, lo in (
             ("max_modules", max_modules, 1),
@@ -171,6 +172,7 @@ class TreeGenome(SimulatedRobot, Genome):
             lights=lights,
             obstacles=obstacles,
             light_trials=light_trials,
+            trials=trials,
         )
         self.feedback, self.max_gain, self.sigma_gain = bool(feedback), float(max_gain), float(sigma_gain)
         self.init_modules, self.max_modules, self.max_depth = int(init_modules), int(max_modules), int(max_depth)
