@@ -25,6 +25,7 @@ RUNS = {
     "make_pictures.py": (["{tmp}/pictures"], "done in"),
     "reconfiguration.py": ([], "into a 6-module snake"),
     "phototaxis.py": (TINY_GA + ["--duration", "2", "--tests", "2", "--threads", "1"], "reached"),
+    "obstacle_course.py": (TINY_GA + ["--duration", "2", "--tests", "2", "--threads", "1"], "success"),
     "follow_light.py": (TINY_GA + ["--duration", "2", "--threads", "1", "--out", "{tmp}/follow"], "mean"),
 }
 
