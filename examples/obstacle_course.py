@@ -21,7 +21,10 @@ Then it meets 20 courses not used in evolution (seeded from --seed + 100): the l
 width (the straight line still runs into it). Success = the centre of mass comes within `--reach` m of the
 light and no module ever touches the pillar (fitness.clearance > margin at every sample, sampled every
 `--test-sample` s, finer than in evolution). Against it: the same robot with all its gains set to zero
-(blind: the same gait), and with only its proximity gains set to zero (light alone). Robots, results, the
+(blind: the same gait), with only its proximity gains set to zero (light alone), and with the proximity
+sensors' constant part kept but their sensing cut ("proximity constant": they read their range when nothing
+is near, so their gains also shift the drive by range x gain; that shift is added to the drive genes and
+the gains set to zero). Robots, results, the
 first test's trajectories and paths.png (the tests from above, pillars drawn) go to
 runs/obstacle-course-<structure>/.
 """
@@ -151,9 +154,20 @@ def main() -> None:
     light_only = best.with_controller(
         replace(best.controller, feedback=tuple(np.where(proximity, 0.0, gains).reshape(-1).tolist()))
     )
+    # proximity sensors read their range when nothing is near, so their gains also shift the drive by a
+    # constant (range x gain): keep that and cut the sensing, to tell avoiding from a mere drive offset
+    ranges = np.array([s.range for s in best.sensors])
+    constant = np.array(best.controller.drive) + (gains * ranges)[:, proximity].sum(1)
+    proximity_constant = light_only.with_controller(replace(light_only.controller, drive=tuple(constant.tolist())))
     courses = test_courses(start, direction, args.tests, args.seed + 100, args)
     rows, paths = [], {}
-    for robot_, name in ((best, "feedback"), (blind, "feedback cut"), (light_only, "proximity cut")):
+    tested = (
+        (best, "feedback"),
+        (blind, "feedback cut"),
+        (light_only, "proximity cut"),
+        (proximity_constant, "proximity constant"),
+    )
+    for robot_, name in tested:
         trajs = nb.simulate_many(
             [robot_] * len(courses),
             duration=args.duration,
@@ -183,7 +197,7 @@ def main() -> None:
             }
         )
         print(
-            f"  {name:>13}: success {sum(hits)}/{len(courses)} (within {args.reach} m of the light, pillar not "
+            f"  {name:>18}: success {sum(hits)}/{len(courses)} (within {args.reach} m of the light, pillar not "
             f"touched); reached {sum(near)}, touched the pillar {sum(touched)}; distance to the light: median "
             f"{np.median(first):.2f} m at the start, {np.median(final):.2f} m at the end; closest to the pillar: "
             f"median {np.median(gap):.3f} m; lost a joint in {sum(broken)}; centre of mass z "
