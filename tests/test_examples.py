@@ -28,6 +28,7 @@ RUNS = {
         TINY_GA + ["--duration", "2", "--tests", "2", "--threads", "1", "--gait-generations", "1"],
         "reached",
     ),
+    "obstacle_course.py": (TINY_GA + ["--duration", "2", "--tests", "2", "--threads", "1"], "success"),
     "follow_light.py": (TINY_GA + ["--duration", "2", "--threads", "1", "--out", "{tmp}/follow"], "mean"),
 }
 
