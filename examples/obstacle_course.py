@@ -100,6 +100,9 @@ def main() -> None:
     p.add_argument("--pillar", type=float, default=0.2, help="the pillar's width [m]")
     p.add_argument("--range", type=float, default=0.5, help="of the proximity sensors [m]")
     p.add_argument("--margin", type=float, default=0.02, help="closer than this to the pillar is a touch [m]")
+    p.add_argument(
+        "--power", type=float, default=1.0, help="of obstacle_course's clear fraction (> 1: a graze costs more)"
+    )
     p.add_argument("--max-gain", type=float, default=1.0)
     p.add_argument(
         "--drive-range", type=float, nargs=2, default=None, help="clip of the fed-back drive (default 0.8 1.3)"
@@ -118,7 +121,7 @@ def main() -> None:
     t0 = time.time()
     robot = sensing(nb.structures.STRUCTURES[args.structure](), args.range)
     start, direction = start_of(robot), heading(robot)
-    score = partial(fitness.obstacle_course, margin=args.margin)
+    score = partial(fitness.obstacle_course, margin=args.margin, power=args.power)
     path = out / "robot.json"
     if args.load and path.exists():
         best, best_fitness = nb.Robot.load(path), float("nan")

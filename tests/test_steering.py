@@ -42,6 +42,8 @@ def test_obstacle_course_counts_the_samples_near_a_box():
     clear = fitness.clearance(near)
     assert clear[0] > 0.02 > clear[-1]
     assert 0 < fitness.obstacle_course(near) < fitness.reach_light(near)
+    clear = float(np.mean(clear > 0.02))
+    assert fitness.obstacle_course(near, power=3) == pytest.approx(fitness.reach_light(near) * clear**3)
 
 
 def test_steering_functions_need_a_light_and_score_failures_0():

@@ -125,12 +125,14 @@ def follow_light(traj, light: int = 0) -> float:
     return float(1.0 / (1.0 + np.mean(light_distance(traj, light))))
 
 
-def obstacle_course(traj, light: int = 0, margin: float = 0.02) -> float:
+def obstacle_course(traj, light: int = 0, margin: float = 0.02, power: float = 1.0) -> float:
     """reach_light times the fraction of samples in which no module came within `margin` [m] of an
-    obstacle: get to the light, around the boxes rather than along them."""
+    obstacle, raised to `power`: get to the light, around the boxes rather than along them. With power 1
+    a graze costs only the share of the episode it lasts; a larger power charges it more (power 10: a
+    graze over 5% of the samples costs 40%)."""
     if traj.status != "ok" or len(traj.t) == 0:
         return 0.0
-    return reach_light(traj, light) * float(np.mean(clearance(traj) > margin))
+    return reach_light(traj, light) * float(np.mean(clearance(traj) > margin)) ** power
 
 
 STEERING = {
