@@ -13,29 +13,21 @@ the same robot with its gains set to zero, and draws both paths seen from above 
 
 from __future__ import annotations
 
-import argparse
 import time
 from dataclasses import replace
 from pathlib import Path
 
-from phototaxis import evolve, seeing, start_of
+from phototaxis import evolve, seeing, start_of, steering_arguments
 
 import neubot as nb
 from neubot import fitness
 
 
 def main() -> None:
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("structure", nargs="?", default="snake", choices=["snake", "arrow", "tetrapod", "spiral"])
-    p.add_argument("--generations", type=int, default=30)
-    p.add_argument("--population", type=int, default=30)
-    p.add_argument("--children", type=int, default=15)
+    p = steering_arguments(__doc__)
     p.add_argument("--radius", type=float, default=1.0)
     p.add_argument("--period", type=float, default=240.0)
     p.add_argument("--duration", type=float, default=120.0)
-    p.add_argument("--max-gain", type=float, default=1.0)
-    p.add_argument("--seed", type=int, default=1)
-    p.add_argument("--threads", type=int, default=2)
     p.add_argument("--out", default=None, help="folder (default runs/follow-light-<structure>)")
     args = p.parse_args()
     out = Path(args.out or f"runs/follow-light-{args.structure}")

@@ -31,15 +31,13 @@ runs/obstacle-course-<structure>/.
 
 from __future__ import annotations
 
-import argparse
-import json
 import time
 from dataclasses import replace
 from functools import partial
 from pathlib import Path
 
 import numpy as np
-from phototaxis import evolve, heading, light_at, reached, seeing, start_of
+from phototaxis import evolve, heading, light_at, reached, seeing, start_of, steering_arguments, write_result
 
 import neubot as nb
 from neubot import fitness
@@ -90,11 +88,7 @@ def test_courses(start, direction, n: int, seed: int, args):
 
 
 def main() -> None:
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("structure", nargs="?", default="snake", choices=["snake", "arrow", "tetrapod", "spiral"])
-    p.add_argument("--generations", type=int, default=30)
-    p.add_argument("--population", type=int, default=30)
-    p.add_argument("--children", type=int, default=15)
+    p = steering_arguments(__doc__)
     p.add_argument("--duration", type=float, default=150.0, help="episode length [s]")
     p.add_argument("--distance", type=float, default=1.5, help="of the training lights [m]")
     p.add_argument("--pillar", type=float, default=0.2, help="the pillar's width [m]")
@@ -103,7 +97,6 @@ def main() -> None:
     p.add_argument(
         "--power", type=float, default=1.0, help="of obstacle_course's clear fraction (> 1: a graze costs more)"
     )
-    p.add_argument("--max-gain", type=float, default=1.0)
     p.add_argument(
         "--drive-range", type=float, nargs=2, default=None, help="clip of the fed-back drive (default 0.8 1.3)"
     )
@@ -111,8 +104,6 @@ def main() -> None:
     p.add_argument("--tests", type=int, default=20)
     p.add_argument("--sample-every", type=float, default=0.25, help="sampling of the episodes in evolution [s]")
     p.add_argument("--test-sample", type=float, default=0.1, help="sampling of the test episodes [s]")
-    p.add_argument("--seed", type=int, default=1)
-    p.add_argument("--threads", type=int, default=2)
     p.add_argument("--load", action="store_true", help="test the robot of a previous run (robot.json)")
     args = p.parse_args()
     out = Path(f"runs/obstacle-course-{args.structure}")
@@ -211,18 +202,14 @@ def main() -> None:
         paths[name] = (trajs, hits, touched)
     picture(paths, start, direction, args).savefig(out / "paths.png", dpi=90)
     if not args.load:
-        (out / "result.json").write_text(
-            json.dumps(
-                {
-                    "args": vars(args),
-                    "heading": direction.tolist(),
-                    "fitness": best_fitness,
-                    "gains": gains.tolist(),
-                    "tests": rows,
-                    "seconds": time.time() - t0,
-                },
-                indent=1,
-            )
+        write_result(
+            out,
+            args,
+            heading=direction.tolist(),
+            fitness=best_fitness,
+            gains=gains.tolist(),
+            tests=rows,
+            seconds=time.time() - t0,
         )
     print(f"written to {out} (paths.png: the {len(courses)} tests from above) [{time.time() - t0:.0f} s]")
 

@@ -73,6 +73,25 @@ def light_at(start, direction, angle: float, distance: float) -> nb.Light:
     return nb.Light((start[0] + distance * d[0], start[1] + distance * d[1], start[2]))
 
 
+def steering_arguments(doc: str) -> argparse.ArgumentParser:
+    """The options the steering examples share: the structure, the GA's budget, the gains' bound, the seed
+    and the threads."""
+    p = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("structure", nargs="?", default="snake", choices=["snake", "arrow", "tetrapod", "spiral"])
+    p.add_argument("--generations", type=int, default=30)
+    p.add_argument("--population", type=int, default=30)
+    p.add_argument("--children", type=int, default=15)
+    p.add_argument("--max-gain", type=float, default=1.0)
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--threads", type=int, default=2)
+    return p
+
+
+def write_result(out: Path, args, **figures) -> None:
+    """The run's options and figures, as result.json in `out`."""
+    (out / "result.json").write_text(json.dumps({"args": vars(args), **figures}, indent=1))
+
+
 def evolve(genome, fitness_function, args, seed: int, generations: int | None = None, initial=()):
     with ThreadPoolExecutor(args.threads) as pool:
         ga = nb.GA(
@@ -152,11 +171,7 @@ def test_lights(start, direction, n: int, seed: int):
 
 
 def main() -> None:
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("structure", nargs="?", default="snake", choices=["snake", "arrow", "tetrapod", "spiral"])
-    p.add_argument("--generations", type=int, default=30)
-    p.add_argument("--population", type=int, default=30)
-    p.add_argument("--children", type=int, default=15)
+    p = steering_arguments(__doc__)
     p.add_argument("--duration", type=float, default=60.0, help="episode length [s]")
     p.add_argument(
         "--test-duration", type=float, default=None, help="of the 20 test episodes [s] (default: --duration)"
@@ -171,7 +186,6 @@ def main() -> None:
     )
     p.add_argument("--gait-duration", type=float, default=30.0, help="episode length of the gait's evolution [s]")
     p.add_argument("--distance", type=float, default=1.0, help="of the training lights [m]")
-    p.add_argument("--max-gain", type=float, default=1.0)
     p.add_argument(
         "--fitness",
         choices=sorted(FITNESS),
@@ -184,8 +198,6 @@ def main() -> None:
     )
     p.add_argument("--reach", type=float, default=0.3, help="success radius [m]")
     p.add_argument("--tests", type=int, default=20)
-    p.add_argument("--seed", type=int, default=1)
-    p.add_argument("--threads", type=int, default=2)
     p.add_argument("--no-baseline", dest="baseline", action="store_false", help="skip the robot without feedback")
     p.add_argument(
         "--allow-broken",
@@ -275,18 +287,14 @@ def main() -> None:
         paths[name] = (trajs, hits)
     picture(paths, start, direction, args, test_duration).savefig(out / "paths.png", dpi=90)
     if not args.load:  # the evolution's record stays that of the run that evolved the robot
-        (out / "result.json").write_text(
-            json.dumps(
-                {
-                    "args": vars(args),
-                    "heading": direction.tolist(),
-                    "fitness": scores,
-                    "gains": gains.tolist(),
-                    "tests": rows,
-                    "seconds": time.time() - t0,
-                },
-                indent=1,
-            )
+        write_result(
+            out,
+            args,
+            heading=direction.tolist(),
+            fitness=scores,
+            gains=gains.tolist(),
+            tests=rows,
+            seconds=time.time() - t0,
         )
     print(f"written to {out} (paths.png: the 20 tests from above) [{time.time() - t0:.0f} s]")
 
