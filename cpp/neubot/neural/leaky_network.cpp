@@ -51,14 +51,6 @@ LeakyNetwork::LeakyNetwork(const std::vector<double>& tau, const std::vector<dou
     require(all_finite(drive_weights_), "drive weights must be finite");
     inv_tau_.resize(n_);
     for (int i = 0; i < n_; ++i) inv_tau_[i] = 1.0 / tau_[i];
-    drive_row_start_.assign(1, 0);
-    for (int i = 0; i < n_; ++i) {
-        for (int k = 0; k < n_drive_; ++k) {
-            const double w = drive_weights_[std::size_t(i) * n_drive_ + k];
-            if (w != 0.0) drive_col_.push_back(k), drive_val_.push_back(w);
-        }
-        drive_row_start_.push_back(int(drive_col_.size()));
-    }
     build(synapses);
     m_.assign(n_, 0.0);
     input_.assign(n_, 0.0);
@@ -68,6 +60,17 @@ LeakyNetwork::LeakyNetwork(const std::vector<double>& tau, const std::vector<dou
     k3_.assign(n_, 0.0);
     k4_.assign(n_, 0.0);
     tmp_.assign(n_, 0.0);
+    // Built last: made before build(), these arrays moved the synapses' on the heap, and that placement
+    // made derivative() 22% slower and a 6-module snake's step 5.4 -> 6.1 us (bench_sensors.py and a
+    // profile, 2026-12-14; not alignment: cache-aligned arrays did not help). Placement-sensitive: measure.
+    drive_row_start_.assign(1, 0);
+    for (int i = 0; i < n_; ++i) {
+        for (int k = 0; k < n_drive_; ++k) {
+            const double w = drive_weights_[std::size_t(i) * n_drive_ + k];
+            if (w != 0.0) drive_col_.push_back(k), drive_val_.push_back(w);
+        }
+        drive_row_start_.push_back(int(drive_col_.size()));
+    }
 }
 
 void LeakyNetwork::build(const std::vector<Synapse>& synapses) {
