@@ -1,7 +1,6 @@
 #include "neubot/ray_cast.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace neubot {
 namespace {
