@@ -44,6 +44,9 @@ def test_obstacle_course_counts_the_samples_near_a_box():
     assert 0 < fitness.obstacle_course(near) < fitness.reach_light(near)
     clear = float(np.mean(clear > 0.02))
     assert fitness.obstacle_course(near, power=3) == pytest.approx(fitness.reach_light(near) * clear**3)
+    for bad in (0, -1, float("nan"), "x"):
+        with pytest.raises(ValueError, match="power must be a finite number > 0"):
+            fitness.obstacle_course(near, power=bad)
 
 
 def test_steering_functions_need_a_light_and_score_failures_0():
@@ -128,8 +131,9 @@ def test_trials_give_each_episode_its_own_lights_and_obstacles():
     assert shared.obstacle_trials is None and shared.simulate(genes, trial=1).obstacles == ()
     with pytest.raises(ValueError, match="not both"):
         nb.CpgRobotGenome(seeing_snake(), feedback=True, trials=pairs, obstacles=[wall])
-    with pytest.raises(ValueError, match="pairs"):
-        nb.CpgRobotGenome(seeing_snake(), feedback=True, trials=[([ahead], [wall], [])])
+    for bad in ([([ahead], [wall], [])], 5, []):
+        with pytest.raises(ValueError, match="pairs"):
+            nb.CpgRobotGenome(seeing_snake(), feedback=True, trials=bad)
 
 
 def test_feedback_that_does_not_fit_the_sensors_is_refused():

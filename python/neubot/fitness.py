@@ -20,6 +20,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._types import is_finite_real
+
 ALPHA = 1.0
 BETA = 0.3
 
@@ -130,6 +132,8 @@ def obstacle_course(traj, light: int = 0, margin: float = 0.02, power: float = 1
     obstacle, raised to `power`: get to the light, around the boxes rather than along them. With power 1
     a graze costs only the share of the episode it lasts; a larger power charges it more (power 10: a
     graze over 5% of the samples costs 40%)."""
+    if not (is_finite_real(power) and power > 0):
+        raise ValueError(f"obstacle_course: power must be a finite number > 0, got {power!r}")
     if traj.status != "ok" or len(traj.t) == 0:
         return 0.0
     return reach_light(traj, light) * float(np.mean(clearance(traj) > margin)) ** power

@@ -81,8 +81,11 @@ class SimulatedRobot:
         if trials is not None:
             if lights or obstacles or light_trials is not None:
                 raise ValueError("give trials=[(lights, obstacles), ...] or lights, obstacles, light_trials, not both")
-            pairs = [tuple(t) for t in trials]
-            if any(len(t) != 2 for t in pairs):
+            try:
+                pairs = [tuple(t) for t in trials]
+            except TypeError:
+                pairs = []  # not a list of sequences: refused below
+            if not pairs or any(len(t) != 2 for t in pairs):
                 raise ValueError("trials must be a list of (lights, obstacles) pairs")
             self.light_trials = tuple(check_all(x, Light, f"trials[{k}] lights") for k, (x, _) in enumerate(pairs))
             self.obstacle_trials = tuple(
