@@ -25,7 +25,7 @@ import numpy as np
 import record
 
 import neubot as nb
-from neubot.ga import _assess
+from neubot.evolution.ga import _assess
 
 
 def rss_mb() -> float:

@@ -20,7 +20,7 @@ import numpy as np
 import record
 
 import neubot as nb
-from neubot.assembly import assembled_robot, self_assembly_scene
+from neubot.model.assembly import assembled_robot, self_assembly_scene
 
 SETTINGS = nb.Settings(magnets=True, ballast=0.01, seabed=False)
 DURATION = 200.0  # module k starts at 25 (k - 1) s: the last at 100 s

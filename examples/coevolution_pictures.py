@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from neubot import coevolution, fitness
-from neubot.genome.tree import shape
+from neubot.evolution.genome.tree import shape
 from neubot.viz import plots
 
 

@@ -216,7 +216,7 @@ def main() -> None:
 
 def pillar_outline(pillar: nb.Obstacle) -> np.ndarray:
     """(4, 2) corners of the pillar seen from above."""
-    from neubot.geometry import quat_to_matrix
+    from neubot.model.geometry import quat_to_matrix
 
     half = np.asarray(pillar.size) / 2
     local = np.array([[1, 1, 0], [-1, 1, 0], [-1, -1, 0], [1, -1, 0]]) * half

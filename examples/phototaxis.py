@@ -48,7 +48,7 @@ from neubot import fitness
 def seeing(robot: nb.Robot) -> nb.Robot:
     """The robot with an occludable light sensor on every free face of its first and last modules whose
     normal is horizontal at placement (the head and the tail look left, right, forwards and back)."""
-    from neubot.geometry import face_normal_world
+    from neubot.model.geometry import face_normal_world
 
     robot = robot.copy()
     for m in (0, robot.n_modules - 1):

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 import neubot as nb
-from neubot.assembly import assembled_robot, replacement_scene, self_assembly_scene
+from neubot.model.assembly import assembled_robot, replacement_scene, self_assembly_scene
 
 SETTINGS = nb.Settings(magnets=True, ballast=0.01, seabed=False)
 C = nb.Command

@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 
 import neubot as nb
-from neubot.ga import Individual
-from neubot.genome import TreeGenome
+from neubot.evolution.ga import Individual
+from neubot.evolution.genome import TreeGenome
 
 cloudpickle.register_pickle_by_value(sys.modules[__name__])  # Dask workers cannot import the tests
 
@@ -117,7 +117,7 @@ def test_a_failed_generation_leaves_no_trace():
 RUNNER = textwrap.dedent("""
     import sys
     import neubot as nb
-    from neubot.genome import TreeGenome
+    from neubot.evolution.genome import TreeGenome
     store, generations = sys.argv[1], int(sys.argv[2])
     genome = TreeGenome(init_modules=4, max_modules=6, settle=1.0, duration=3.0)
     try:

@@ -7,8 +7,8 @@ import pytest
 
 import neubot as nb
 from neubot import oscillators as osc
-from neubot.genome import RealGenome
-from neubot.store import RunStore
+from neubot.evolution.genome import RealGenome
+from neubot.evolution.store import RunStore
 
 
 def sphere(x):  # module-level so that process pools can pickle it

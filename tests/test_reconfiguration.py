@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import neubot as nb
-from neubot.assembly import assembled_robot, attach_offset, is_chain, replacement_scene, self_assembly_scene
+from neubot.model.assembly import assembled_robot, attach_offset, is_chain, replacement_scene, self_assembly_scene
 
 C = nb.Command
 SETTINGS = nb.Settings(magnets=True, ballast=0.01, seabed=False)

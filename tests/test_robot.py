@@ -115,7 +115,7 @@ def test_a_registered_controller_round_trips_through_json_and_runs():
     """register_controller: a user's controller (here a sine of fixed amplitude) loads back from JSON."""
     from dataclasses import dataclass
 
-    from neubot.controllers import register_controller
+    from neubot.model.controllers import register_controller
 
     @dataclass(frozen=True)
     class HalfSine:

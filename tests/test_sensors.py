@@ -166,7 +166,7 @@ def test_bad_lights_and_obstacles_are_refused():
 
 def test_the_cpp_bounds_refuse_what_python_was_not_asked(tmp_path):
     from neubot import _core
-    from neubot.simulation import episode_spec
+    from neubot.sim.simulation import episode_spec
 
     r = one_module()
     r.add_sensor(0, 0, "light")

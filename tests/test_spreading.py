@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import neubot as nb
-from neubot.spreading import connection_classes, link_distances, spread
+from neubot.brains.spreading import connection_classes, link_distances, spread
 
 
 def test_link_distances_on_a_chain_and_a_ring():

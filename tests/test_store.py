@@ -12,9 +12,9 @@ import numpy as np
 import pytest
 
 import neubot as nb
-from neubot.ga import EvaluationError
-from neubot.genome import RealGenome
-from neubot.store import RunStore, StoreError
+from neubot.evolution.ga import EvaluationError
+from neubot.evolution.genome import RealGenome
+from neubot.evolution.store import RunStore, StoreError
 
 
 def square(x):
@@ -36,7 +36,7 @@ def toy(store=None, fitness=square, **kw):
 
 HOLD = textwrap.dedent("""
     import sys, time
-    from neubot.store import RunStore
+    from neubot.evolution.store import RunStore
     store = RunStore(sys.argv[1])
     print("holding", flush=True)
     time.sleep(60)
@@ -60,7 +60,7 @@ def test_two_gas_started_at_once_never_splice(tmp_path):
     path = tmp_path / "run.sqlite"
     script = textwrap.dedent(f"""
         import sys, numpy as np, neubot as nb
-        from neubot.genome import RealGenome
+        from neubot.evolution.genome import RealGenome
         def f(x): return -float(np.sum(x ** 2))
         ga = nb.GA(genome=RealGenome(-np.ones(3), np.ones(3)), fitness=f, population=6, children=3,
                    seed=int(sys.argv[1]), progress=False, store={str(path)!r})

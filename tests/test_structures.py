@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import neubot as nb
-from neubot.genome.robots import SineRobotGenome
+from neubot.evolution.genome.robots import SineRobotGenome
 
 
 @pytest.mark.parametrize("name", sorted(nb.structures.STRUCTURES))

@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 
 import neubot as nb
 from neubot import geometry as geo
-from neubot.genome.tree import SLOTS, TreeGenome, shape
+from neubot.evolution.genome.tree import SLOTS, TreeGenome, shape
 
 
 def node(children=None, pos=(1, 2, 3, 4, 5), offset=0.0, ranges=1.0, **genes):

@@ -4,10 +4,12 @@ The pipeline: a Robot (plain data) -> simulate() (one C++ call) -> Trajectory (N
 -> a fitness function (any Python callable).
 """
 
+import importlib as _importlib
+import sys as _sys
 from importlib.metadata import version
 
-from . import fitness, structures
-from .controllers import (
+from neubot.model import structures
+from neubot.model.controllers import (
     Command,
     CpgController,
     HomingController,
@@ -16,13 +18,15 @@ from .controllers import (
     ScheduleController,
     SineController,
 )
-from .environment import Light, Obstacle
-from .parts import Joint, Module, Sensor
-from .robot import Robot
-from .scene import Scene
-from .settings import Settings
-from .simulation import simulate, simulate_many
-from .trajectory import Event, Trajectory
+from neubot.model.environment import Light, Obstacle
+from neubot.model.parts import Joint, Module, Sensor
+from neubot.model.robot import Robot
+from neubot.model.scene import Scene
+from neubot.model.settings import Settings
+from neubot.sim import fitness
+from neubot.sim.simulation import simulate, simulate_many
+from neubot.sim.task import Outcome, Task, Trial
+from neubot.sim.trajectory import Event, Trajectory
 
 __version__ = version("neubot")  # one source: pyproject.toml
 
@@ -36,6 +40,7 @@ __all__ = [
     "Light",
     "Module",
     "Obstacle",
+    "Outcome",
     "Robot",
     "RotationController",
     "Scene",
@@ -43,7 +48,9 @@ __all__ = [
     "Sensor",
     "Settings",
     "SineController",
+    "Task",
     "Trajectory",
+    "Trial",
     "fitness",
     "simulate",
     "simulate_many",
@@ -51,10 +58,11 @@ __all__ = [
 ]
 
 # neural oscillators and GA
-from . import genome, nonlinear, oscillators
-from ._core import Cpg, CpgCoupling, LeakyNetwork, NonlinearOscillators
-from .ga import GA
-from .genome import CpgRobotGenome, Genome, RealGenome, TreeGenome
+from neubot._core import Cpg, CpgCoupling, LeakyNetwork, NonlinearOscillators
+from neubot.brains import nonlinear, oscillators
+from neubot.evolution import genome
+from neubot.evolution.ga import GA
+from neubot.evolution.genome import CpgRobotGenome, Genome, RealGenome, SineRobotGenome, TreeGenome, TreeOperators
 
 __all__ += [
     "GA",
@@ -65,8 +73,41 @@ __all__ += [
     "LeakyNetwork",
     "NonlinearOscillators",
     "RealGenome",
+    "SineRobotGenome",
     "TreeGenome",
+    "TreeOperators",
     "genome",
     "nonlinear",
     "oscillators",
 ]
+
+# Where modules lived before the package was grouped by job: `import neubot.store`, `from neubot.genome.tree
+# import shape` and pickles that name these paths keep working.
+_MOVED = {
+    "assembly": "model.assembly",
+    "controllers": "model.controllers",
+    "environment": "model.environment",
+    "geometry": "model.geometry",
+    "parts": "model.parts",
+    "polarity": "model.polarity",
+    "robot": "model.robot",
+    "scene": "model.scene",
+    "settings": "model.settings",
+    "structures": "model.structures",
+    "episode_spec": "sim.episode_spec",
+    "fitness": "sim.fitness",
+    "simulation": "sim.simulation",
+    "trajectory": "sim.trajectory",
+    "nonlinear": "brains.nonlinear",
+    "oscillators": "brains.oscillators",
+    "spreading": "brains.spreading",
+    "ga": "evolution.ga",
+    "genome": "evolution.genome",
+    "genome.base": "evolution.genome.base",
+    "genome.real": "evolution.genome.real",
+    "genome.robots": "evolution.genome.robots",
+    "genome.tree": "evolution.genome.tree",
+    "store": "evolution.store",
+}
+for _old, _new in _MOVED.items():
+    _sys.modules[f"{__name__}.{_old}"] = _importlib.import_module(f"{__name__}.{_new}")

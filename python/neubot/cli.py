@@ -8,7 +8,7 @@ import time
 
 import numpy as np
 
-from .ga import EvaluationError
+from neubot.evolution.ga import EvaluationError
 
 
 def _report(traj, wall: float) -> None:
@@ -53,113 +53,88 @@ def _simulate(args) -> int:
 
 
 def _evolve(args) -> int:
-    if args.config:
-        return _evolve_config(args)
-    from . import experiments
-    from .settings import Settings
-
-    settings = Settings.load(args.settings) if args.settings else Settings()
-    generations = 30 if args.generations is None else args.generations
-    seed = 1 if args.seed is None else args.seed
-    out = args.out or f"runs/{args.structure}-{args.controller}-seed{seed}"
-    print(
-        f"neubot evolve: the {args.controller} controller of the {args.structure} (thesis ch. "
-        f"{'10' if args.controller == 'cpg' else '8'}), fitness no. {args.fitness} of Table 10.1, "
-        f"population {args.population}, {args.children} children a generation, {generations} "
-        f"generations in all, seed {seed}, {args.threads} threads"
-    )
-    result = experiments.evolve(
-        args.structure,
-        args.controller,
-        args.fitness,
-        generations,
-        args.population,
-        args.children,
-        seed,
-        args.threads,
-        settings,
-        out=out,
-    )
-    print(result.summary())
-    _report(result.trajectory, 0.0)
-    print(
-        f"wrote {out}/best_genes.json, best_robot.json, best_trajectory.npz, history.csv and ga.sqlite "
-        f"(the same command with a larger --generations continues the run)"
-    )
-    return 0
-
-
-def _evolve_config(args) -> int:
     from dataclasses import replace
 
-    from . import coevolution
+    from neubot.evolution import runfile, runs
 
-    runs = coevolution.load_runs(args.config)
-    if args.seed is not None:
-        runs = [r for r in runs if r.seed == args.seed]
-        if not runs:
-            raise ValueError(f"{args.config}: no run has seed {args.seed}")
-    if args.workers is not None:
-        runs = [replace(r, workers=args.workers) for r in runs]
-    if args.executor is not None:
-        runs = [replace(r, executor=args.executor) for r in runs]
-    base = args.out or f"runs/{runs[0].name}"
-    for run in runs:
+    runs_ = runfile.load_runs(args.run_file, seed=args.seed)
+    changes = {k: getattr(args, k) for k in ("population", "children", "workers", "executor") if getattr(args, k)}
+    if changes:
+        runs_ = [replace(r, **changes) for r in runs_]
+        for r in runs_:
+            try:
+                runfile.check_run(r)
+            except (TypeError, ValueError) as e:
+                raise ValueError(f"{args.run_file}: seed {r.seed}: {e}") from None
+    base = args.out or f"runs/{runs_[0].name}"
+    for run in runs_:
         out = f"{base}/seed{run.seed}"
         total = run.generations if args.generations is None else args.generations
         print(
-            f"neubot evolve: {run.name}, seed {run.seed} (thesis ch. 11): N {run.population}, C {run.children}, "
-            f"{total} generations in all, {run.selection} selection, fitness {run.fitness}, genome "
-            f"{run.genome}, {run.workers} {run.executor} -> {out}",
+            f"neubot evolve: {run.name}, seed {run.seed}: a {run.kind} genome {_options(run.genome)}, "
+            f"N {run.population}, C {run.children}, {total} generation{'s' * (total != 1)} in all, "
+            f"{run.selection} selection, fitness {run.fitness or 'default'}, {run.workers} {run.executor} -> {out}",
             flush=True,
         )
-        result = coevolution.evolve(run, out, generations=total, views=not args.no_views)
+        result = runs.evolve(run, out, generations=total, views=not args.no_views)
         print(result.summary())
-        print(
-            f"wrote {out}: ga.sqlite (every individual), best_robot.json, best_robot.txt, best_genes.json, "
-            f"best_trajectory.npz, history.csv{'' if args.no_views else ', best.html, best.gif'}"
-        )
-    if len(runs) > 1:
-        print(coevolution.format_table(coevolution.runs_table(base)))
+        if result.trajectory is not None:
+            _report(result.trajectory, 0.0)
+        print(f"wrote {out}: ga.sqlite (every individual), " + ", ".join(_written(result, args.no_views)))
+    if len(runs_) > 1:
+        print(runs.format_table(runs.runs_table(base)))
     return 0
 
 
-def _resume(args) -> int:
-    from . import coevolution
+def _options(genome: dict) -> str:
+    return "(" + ", ".join(f"{k} {v}" for k, v in genome.items() if k != "kind") + ")"
 
-    _, run = coevolution.load_result(args.run)
-    folder = coevolution.store_path(args.run).parent
+
+def _written(result, no_views: bool) -> list[str]:
+    files = ["best_genes.json", "history.csv"]
+    if result.trajectory is not None:
+        files[1:1] = ["best_robot.json", "best_robot.txt", "best_trajectory.npz"]
+        files += [] if no_views else ["best.html", "best.gif"]
+    return files
+
+
+def _resume(args) -> int:
+    from neubot.evolution import runs
+
+    store = runs.store_path(args.run)
+    _, run = runs.load_result(store)
+    if store.name != "ga.sqlite":
+        raise ValueError(f"{store}: a run's store is its folder's ga.sqlite; give the folder that holds it")
+    folder = store.parent
     total = run.generations if args.generations is None else args.generations
     print(f"neubot resume: {run.name} seed {run.seed} in {folder}, up to {total} generations in all", flush=True)
-    result = coevolution.evolve(run, folder, generations=total, views=not args.no_views)
+    result = runs.evolve(run, folder, generations=total, views=not args.no_views)
     print(result.summary())
     return 0
 
 
 def _best(args) -> int:
-    from . import coevolution
+    from neubot.evolution import runs
 
-    ga, _ = coevolution.load_result(args.run)
-    traj = ga.genome.simulate(ga.best.genes)
-    written = coevolution.write_best(ga, traj, args.out, views=not args.no_views)
+    ga, _ = runs.load_result(args.run)
+    traj = ga.simulate() if ga.task is not None else None
+    written = runs.write_best(ga, traj, args.out, views=not args.no_views)
     best = ga.best
-    print(
-        f"best of {args.run} at generation {ga.generation}: individual {best.id}, fitness {best.fitness:.3f}, "
-        f"{traj.after(ga.genome.settle).speed_m_per_min:.2f} m/min, {best.robot.n_modules} modules"
-    )
+    speed = f", {traj.after(ga.task.settle).speed_m_per_min:.2f} m/min, {best.robot.n_modules} modules" if traj else ""
+    print(f"best of {args.run} at generation {ga.generation}: individual {best.id}, fitness {best.fitness:.3f}{speed}")
     for path in written:
         print(f"wrote {path}")
     return 0
 
 
 def _runs(args) -> int:
-    from . import coevolution
+    from neubot.evolution import runs
 
-    rows = coevolution.runs_table(args.folder)
+    rows = runs.runs_table(args.folder)
     if not rows:
         print(f"no run stores (ga.sqlite) under {args.folder}")
         return 1
-    print(coevolution.table_csv(rows) if args.csv else coevolution.format_table(rows), end="\n" * (not args.csv))
+    print(runs.table_csv(rows) if args.csv else runs.format_table(rows), end="\n" * (not args.csv))
     return 0
 
 
@@ -187,43 +162,25 @@ def main(argv=None) -> int:
     e = sub.add_parser(
         "evolve",
         formatter_class=fmt,
-        help="co-evolve body and brain from a run file (thesis ch. 11), or evolve the controller "
-        "of a predefined robot (ch. 8, 10)",
-        description="With CONFIG (a TOML run file, e.g. examples/runs/set1.toml): every run of it "
-        "(or the one of --seed) into OUT/seedN, each continued where it stopped if its "
-        "store exists. Without: the --structure options.",
+        help="run the evolution a run file describes (thesis ch. 8-11: examples/runs/*.toml)",
+        description="Every run of RUN_FILE (one per seed; only the --seed one if given) into OUT/seedN, "
+        "each continued where it stopped if its store exists. Run files: neubot.evolution.runfile.",
     )
-    e.add_argument("config", nargs="?", help="a TOML run file (see neubot.coevolution)")
+    e.add_argument("run_file", help="a TOML run file, e.g. examples/runs/set1.toml")
     e.add_argument(
-        "--generations",
-        type=int,
-        default=None,
-        help="generations in all (a stored run continues up to this); default: the run file's, or 30",
+        "--generations", type=int, help="generations in all (a stored run continues up to this); default: the file's"
     )
-    e.add_argument("--seed", type=int, default=None, help="with CONFIG: only the run of this seed; else the seed (1)")
-    e.add_argument("--out", help="output folder (default runs/NAME, or runs/STRUCTURE-CONTROLLER-seedSEED)")
-    e.add_argument("--workers", type=int, default=None, help="with CONFIG: evaluations in parallel (the file's)")
     e.add_argument(
-        "--executor",
-        choices=["threads", "processes", "dask"],
-        default=None,
-        help="with CONFIG: where evaluations run (the file's)",
+        "--seed", type=int, help="only this seed's run (a seed the file does not list takes its first seed's values)"
     )
-    e.add_argument("--no-views", action="store_true", help="with CONFIG: skip best.html and best.gif")
+    e.add_argument("--out", help="output folder; default: runs/NAME")
+    e.add_argument("--population", type=int, help="N, the population size; default: the file's")
+    e.add_argument("--children", type=int, help="C, children a generation; default: the file's")
+    e.add_argument("--workers", type=int, help="evaluations in parallel; default: the file's")
     e.add_argument(
-        "--structure",
-        default="snake",
-        choices=["snake", "tetrapod", "arrow", "spiral"],
-        help="without CONFIG: the predefined robot (ch. 10)",
+        "--executor", choices=["threads", "processes", "dask"], help="where evaluations run; default: the file's"
     )
-    e.add_argument("--controller", default="cpg", choices=["cpg", "sine"], help="without CONFIG: ch. 10 or 8")
-    e.add_argument(
-        "--fitness", type=int, default=1, choices=[1, 2, 3, 4, 5], help="without CONFIG: the Table 10.1 number"
-    )
-    e.add_argument("--population", type=int, default=100, help="without CONFIG: N")
-    e.add_argument("--children", type=int, default=50, help="without CONFIG: C, children a generation")
-    e.add_argument("--threads", type=int, default=2, help="without CONFIG: evaluations in parallel")
-    e.add_argument("--settings", help="without CONFIG: a settings file (thesis Table A.1 grammar)")
+    e.add_argument("--no-views", action="store_true", help="skip best.html and best.gif")
     e.set_defaults(handler=_evolve)
 
     r = sub.add_parser("resume", formatter_class=fmt, help="continue a stored co-evolution run")
@@ -243,6 +200,10 @@ def main(argv=None) -> int:
     t.add_argument("--csv", action="store_true", help="CSV instead of aligned text")
     t.set_defaults(handler=_runs)
 
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv == ["evolve"]:  # bare: the usage, not a default run
+        sub.choices["evolve"].print_help()
+        return 2
     args = p.parse_args(argv)
     try:
         return args.handler(args)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from .._types import is_finite_real, is_int
+from neubot._types import is_finite_real, is_int
 
 _MODULE_VECTORS = {
     "position": 3,
@@ -84,7 +84,7 @@ def _joint(j, path: str) -> None:
 
 
 def _controller(c, path: str) -> None:
-    from ..controllers import _KINDS
+    from neubot.model.controllers import _KINDS
 
     _need(isinstance(c, dict), path, "null or an object", c)
     cls = _KINDS.get(c.get("kind"))
@@ -159,7 +159,7 @@ def _sensor(s, path: str) -> None:
 
 
 def _command(c, path: str) -> None:
-    from ..controllers import Command
+    from neubot.model.controllers import Command
 
     fields = {f.name: str(f.type) for f in dataclasses.fields(Command)}
     _object(c, path, required=("t", "kind", "module"), optional=fields)

@@ -19,8 +19,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import geometry as geo
-from ..parts import Joint, Module, make_module
+from neubot.model import geometry as geo
+from neubot.model.parts import Joint, Module, make_module
 
 
 class _Lines:

@@ -9,10 +9,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import style
-from ._deps import require
+from neubot.viz import style
+from neubot.viz._deps import require
 
-# The 8-neuron oscillator's order (neubot.oscillators): left side M A B C, then the right side.
+# The 8-neuron oscillator's order (neubot.brains.oscillators): left side M A B C, then the right side.
 NEURONS = ("M_l", "A_l", "B_l", "C_l", "M_r", "A_r", "B_r", "C_r")
 OUTPUT = "output"  # x(M_l) - x(M_r), what an oscillator sends to its joint (ch. 10.1)
 
@@ -138,7 +138,7 @@ def _sweep_arrays(sweep):
 
 def frequency_vs_drive(*sweeps, titles=None):
     """Fig. 9.4: oscillation frequency against the tonic drive BS, one panel per sweep. A sweep is a
-    neubot.oscillators.Sweep or a (drive, frequency) pair; frequency 0 marks a quiet network."""
+    neubot.brains.oscillators.Sweep or a (drive, frequency) pair; frequency 0 marks a quiet network."""
     if not sweeps:
         raise ValueError("no sweep to draw")
     titles = list(titles) if titles is not None else [None] * len(sweeps)
@@ -161,7 +161,7 @@ def trajectory_views(traj, modules: bool = False, title: str | None = None):
     outline at the start (grey) and the end (blue); modules=True also draws each module's path. The
     episode's lights are drawn where they were (a star at the end, their path dotted), its obstacles as
     grey outlines."""
-    from .scene import Scene
+    from neubot.viz.scene import Scene
 
     scene = Scene.from_trajectory(traj)  # the samples before any non-finite one
     com = scene.com
@@ -341,7 +341,7 @@ def morphology(robot, plane: str | None = None, faces: bool = True, title: str |
     """
     from matplotlib.patches import Circle, FancyArrowPatch, Polygon
 
-    from .scene import Scene
+    from neubot.viz.scene import Scene
 
     if plane is None:
         a, b = _plane(robot)
@@ -455,9 +455,9 @@ def _face_numbers(ax, scene, m, a, b, depth, root):
 
 def face_numbering():
     """Fig. 11.2: one module and the numbers of its faces (0 = +x, 1 = -x, 2 = +y, 3 = -y, 4 = +z, 5 = -z)."""
-    from ..geometry import FACE_NAMES, FACE_NORMALS
-    from ..robot import Robot
-    from ..settings import Settings
+    from neubot.model.geometry import FACE_NAMES, FACE_NORMALS
+    from neubot.model.robot import Robot
+    from neubot.model.settings import Settings
 
     r = Robot()
     r.add_module(side=1.0)
@@ -480,8 +480,8 @@ def robot_3d(
 ):
     """A still 3D picture of a Robot (as placed) or of a Trajectory at time t (default: the last sample),
     with the centre of mass's path (as thesis Fig. 10.3)."""
-    from .render3d import Drawing
-    from .scene import Scene
+    from neubot.viz.render3d import Drawing
+    from neubot.viz.scene import Scene
 
     scene = Scene.from_trajectory(obj) if hasattr(obj, "positions") else Scene.from_robot(obj, settings)
     i = scene.n_frames - 1 if t is None else int(np.argmin(np.abs(scene.t - float(t))))

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import style
-from .scene import FACE_CORNERS, Scene
+from neubot.viz import style
+from neubot.viz.scene import FACE_CORNERS, Scene
 
 
 def view_box(scene: Scene) -> np.ndarray:

@@ -12,12 +12,12 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .. import _core
-from ..geometry import FACE_NORMALS
-from ..parts import Joint
+from neubot import _core
+from neubot.model.geometry import FACE_NORMALS
+from neubot.model.parts import Joint
 
 if TYPE_CHECKING:
-    from ..robot import Robot
+    from neubot.model.robot import Robot
 
 # Corner k of a unit cube sits at the signs of bits (x, y, z) = (k & 1, k & 2, k & 4).
 CORNER_SIGNS = np.array([[1 if k & b else -1 for b in (1, 2, 4)] for k in range(8)], dtype=float)
@@ -275,7 +275,7 @@ def _joints_over_time(traj):
 
 def _settings(settings):
     if settings is None:
-        from ..settings import Settings
+        from neubot.model.settings import Settings
 
         return Settings()
     return settings

@@ -9,8 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ._deps import require
-from .scene import Scene
+from neubot.viz._deps import require
+from neubot.viz.scene import Scene
 
 FORMATS = (".gif", ".mp4")
 
@@ -69,7 +69,7 @@ def save_video(trajectory, path, fps: int = 20, speed: float = 1.0, size=(6.4, 4
     require("matplotlib", "matplotlib")
     from matplotlib.figure import Figure
 
-    from .render3d import Drawing
+    from neubot.viz.render3d import Drawing
 
     fig = Figure(figsize=size, dpi=dpi)
     fig.subplots_adjust(left=0, right=0.92, bottom=0.03, top=0.94)

@@ -19,10 +19,10 @@ from typing import Any
 
 import numpy as np
 
-from .._io import write_text_atomic
-from . import style
-from ._deps import require
-from .scene import CUBE_EDGES, FACE_CORNERS, Scene
+from neubot._io import write_text_atomic
+from neubot.viz import style
+from neubot.viz._deps import require
+from neubot.viz.scene import CUBE_EDGES, FACE_CORNERS, Scene
 
 MAX_FRAMES = 200  # more frames make the page heavy without looking smoother
 
@@ -512,8 +512,8 @@ def show(
     labels: face numbers visible at first (a click on the legend toggles them; None: for robots of up to 3
     modules); speed: x real time; follow: the box follows the robot (False: it holds the whole path; None,
     the default: False when the episode had lights or obstacles, which a box on the robot would leave out)."""
-    from ..robot import Robot
-    from ..trajectory import Trajectory
+    from neubot.model.robot import Robot
+    from neubot.sim.trajectory import Trajectory
 
     if isinstance(obj, Robot):
         scene = Scene.from_robot(obj, settings)

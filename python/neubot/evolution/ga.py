@@ -1,0 +1,399 @@
+"""The genetic algorithm of thesis ch. 9.2.2 (Table 9.1), reused unchanged in ch. 10 and 11 (11.2).
+
+Steady-state scheme: N individuals; each generation C children are made (two parents by selection, the
+genome's crossover, then its mutation), evaluated, and the C worst of parents + children are dropped.
+Everything random is drawn in this process from one seeded numpy Generator, and evaluations are
+collected in submission order, so a seed gives a bit-identical history whatever the executor and however
+many workers it has.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from concurrent.futures import Future
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from neubot._warnings import warn
+from neubot.evolution.genome.base import Genome, genome_from_config
+from neubot.evolution.genome.real import RealGenome
+from neubot.evolution.references import reference, resolve
+from neubot.evolution.store import RunStore
+from neubot.model.robot import Robot
+from neubot.sim.task import Outcome, Task, fitness_value
+
+SELECTIONS = ("tournament", "roulette", "rank")
+
+
+class EvaluationError(RuntimeError):
+    """An evaluation raised; the message names the generation and the individual, the cause is chained."""
+
+
+class SerialExecutor:
+    """The default executor: runs each submitted call at once, in this process."""
+
+    def submit(self, fn, /, *args, **kwargs) -> Future:
+        future: Future = Future()
+        try:
+            future.set_result(fn(*args, **kwargs))
+        except Exception as exc:  # handed back through the future, as a pool would
+            future.set_exception(exc)
+        return future
+
+
+def _assess(genome: Genome, task: Task | None, genes: Any, fitness: Callable) -> Outcome:
+    """The unit of work sent to executors (module-level, so that it pickles): decode, then let the task
+    evaluate the robot, or (no task: a phenotype that is not a robot) the fitness read the phenotype."""
+    phenotype = genome.decode(genes)
+    if task is None:
+        return Outcome(fitness_value(fitness(phenotype)))
+    return task.evaluate(phenotype, fitness)
+
+
+@dataclass(eq=False)
+class Individual:
+    """One evaluated gene set. id: its number in the run (0, 1, ... in order of creation); parents: the
+    ids it was made from; ops: the operators that made it; outcome: what its evaluation saw."""
+
+    genes: Any
+    fitness: float
+    genome: Genome = field(repr=False)
+    id: int = -1
+    generation: int = 0
+    parents: tuple = ()
+    ops: tuple = ()
+    outcome: Outcome | None = field(default=None, repr=False)
+
+    @property
+    def phenotype(self):
+        """The decoded object (e.g. a LeakyNetwork), built on each access."""
+        return self.genome.decode(self.genes)
+
+    @property
+    def robot(self) -> Robot:
+        """The decoded Robot, for robot genomes (neubot.evolution.genome.robots)."""
+        phenotype = self.phenotype
+        if not isinstance(phenotype, Robot):
+            raise AttributeError(f"this genome decodes to a {type(phenotype).__name__}, not a Robot")
+        return phenotype
+
+
+@dataclass
+class History:
+    """Best and mean fitness of the population after each generation (index 0: the initial population)."""
+
+    best: np.ndarray = field(default_factory=lambda: np.empty(0))
+    mean: np.ndarray = field(default_factory=lambda: np.empty(0))
+
+    def append(self, fitnesses: np.ndarray) -> None:
+        finite = fitnesses[np.isfinite(fitnesses)]
+        self.best = np.append(self.best, finite.max() if finite.size else np.nan)
+        self.mean = np.append(self.mean, finite.mean() if finite.size else np.nan)
+
+
+def _rank_key(fitness: float) -> float:
+    return fitness if math.isfinite(fitness) else -math.inf  # NaN or inf fitness: never selected first
+
+
+class GA:
+    """GA(genome, fitness, population=100, children=50, seed=None, executor=None, selection="tournament",
+    tournament=2, progress=True, store=None, initial=())
+
+    genome: a neubot.evolution.genome.Genome; fitness: any callable, given what genome.evaluate passes it (the
+    decoded phenotype by default, the trajectory for robot genomes). executor: anything with
+    concurrent.futures' submit() (a ThreadPoolExecutor: robot episodes release the GIL; a
+    ProcessPoolExecutor; a dask.distributed Client for a cluster, which also runs again the episodes of a
+    worker that dies); genome and fitness must then be picklable.
+    selection: how parents are drawn.
+      "tournament"  the fittest of `tournament` individuals drawn at random (binary by default: it is
+                    insensitive to the scale of the fitness; ch. 9 and 10 do not name their GAlib selector)
+      "roulette"    ch. 11.2: p = fitness / sum of fitnesses (the text calls it "rank-proportional" but
+                    gives this fitness-proportional formula); negative and failed (-inf) fitnesses weigh 0,
+                    and when all weigh 0 the draw is uniform
+      "rank"        p proportional to the rank (N for the best, 1 for the worst): GAlib's rank selector
+    store: a path; after every generation the run is saved there (neubot.evolution.store.RunStore) with every
+    individual evaluated, and GA.resume(path) continues it exactly. The file must not hold a run already.
+    initial: gene sets to start from (incremental evolution: e.g. a gait evolved before, for a genome that
+    adds genes to it), at most `population`; they are the first members of the initial population, which
+    the genome's random gene sets complete (drawn as without them, so initial=() is the run as before).
+    They are evaluated and stored like the random ones (generation 0, ops ("initial",)); each is read
+    back through the genome's to_json/from_json and decoded first, and a gene set the genome refuses
+    (wrong length, outside a real genome's bounds, ...) is a ValueError naming its index.
+    """
+
+    def __init__(
+        self,
+        genome: Genome,
+        task: Task | None = None,
+        fitness: Callable | None = None,
+        population: int = 100,
+        children: int = 50,
+        seed: int | None = None,
+        executor=None,
+        tournament: int = 2,
+        progress: bool = True,
+        store=None,
+        selection: str = "tournament",
+        initial=(),
+    ):
+        if not isinstance(genome, Genome):
+            raise TypeError("genome must be a neubot.evolution.genome.Genome")
+        if not callable(fitness):
+            raise TypeError("fitness must be callable")
+        if population < 2 or children < 1:
+            raise ValueError("need population >= 2 and children >= 1")
+        if tournament < 1:
+            raise ValueError("tournament size must be >= 1")
+        if selection not in SELECTIONS:
+            raise ValueError(f"selection must be one of {SELECTIONS}, got {selection!r}")
+        self.genome, self.task, self.fitness = genome, task, fitness
+        self.population_size, self.children = int(population), int(children)
+        self.initial = self._accepted(list(initial))
+        self.tournament, self.progress, self.selection = int(tournament), progress, selection
+        self.executor = executor if executor is not None else SerialExecutor()
+        self.rng = np.random.default_rng(seed)
+        self.population: list[Individual] = []
+        self.history = History()
+        self.generation = 0
+        self.evaluations = 0  # individuals evaluated so far; the next one gets this id
+        self.nonfinite = 0  # fitness values that were NaN or +inf (ranked last)
+        self._unrecorded: list[Individual] = []  # members not yet in the store's individuals table
+        self.store: RunStore | None = None
+        if store is not None:
+            setup = {
+                "genome": genome.to_config(),
+                "task": None if task is None else task.to_dict(),
+                "fitness": reference(fitness, "fitness function"),
+                "population": self.population_size,
+                "children": self.children,
+                "tournament": self.tournament,
+                "selection": selection,
+            }
+            self.store = RunStore(store)
+            if self.store.generations():
+                raise ValueError(f"{store}: holds a run already; continue it with GA.resume({str(store)!r})")
+            self.store.save_setup(setup)
+
+    def _accepted(self, initial: list) -> list:
+        """The initial gene sets as the store will give them back; ValueError for one the genome refuses."""
+        if len(initial) > self.population_size:
+            raise ValueError(f"{len(initial)} initial gene sets for a population of {self.population_size}")
+        out = []
+        for k, genes in enumerate(initial):
+            try:
+                genes = self.genome.from_json(self.genome.to_json(genes))
+                if isinstance(self.genome, RealGenome) and not np.all(
+                    (genes >= self.genome.lower) & (genes <= self.genome.upper)
+                ):
+                    raise ValueError("outside the genome's bounds")
+                self.genome.decode(genes)
+            except Exception as e:
+                raise ValueError(f"initial[{k}]: the genome refuses these genes ({type(e).__name__}: {e})") from e
+            out.append(genes)
+        return out
+
+    @classmethod
+    def resume(cls, store, executor=None, progress: bool = True, read_only: bool = False) -> GA:
+        """The GA saved in `store`, at its last stored generation; run() continues it as if it had not
+        stopped (same random stream, same population). Its stored generations are checked first
+        (neubot.evolution.store). read_only: to look at a run, even one that another process is writing; run()
+        then refuses to go on."""
+        if not Path(store).exists():
+            raise FileNotFoundError(f"{store}: no such GA store")
+        saved = RunStore(store, writer=not read_only)
+        if not read_only:
+            saved.verify()
+        setup = saved.load_setup()
+        try:
+            genome = genome_from_config(setup["genome"])
+            task = None if setup["task"] is None else Task.from_dict(setup["task"])
+            fitness = resolve(setup["fitness"], "fitness function")
+        except (TypeError, ValueError, KeyError) as e:
+            saved.close()
+            raise ValueError(f"{store}: the stored run cannot be rebuilt here ({type(e).__name__}: {e})") from None
+        ga = cls(
+            genome,
+            task,
+            fitness,
+            setup["population"],
+            setup["children"],
+            executor=executor,
+            tournament=setup["tournament"],
+            progress=progress,
+            selection=setup.get("selection", "tournament"),
+        )
+        ga.generation, rng_state, population = saved.last_generation(ga.genome.from_json)
+        ga.rng.bit_generator.state = rng_state
+        ga.population = [Individual(genome=ga.genome, **fields) for fields in population]
+        ga.evaluations = saved.evaluations()
+        best, mean = saved.history()
+        ga.history = History(np.array(best, dtype=float), np.array(mean, dtype=float))
+        ga.store = saved
+        return ga
+
+    def _checkpoint(self, new: list[Individual]) -> None:
+        if self.store is not None:
+            self.store.save_generation(
+                self.generation,
+                float(self.history.best[-1]),
+                float(self.history.mean[-1]),
+                self.rng.bit_generator.state,
+                [(ind.id, ind.fitness) for ind in self.population],
+                [(ind, self.genome.to_json(ind.genes)) for ind in self._unrecorded + new],
+            )
+            self._unrecorded = []
+
+    def _evaluate_all(self, made: list[tuple[Any, tuple, tuple]]) -> list[Individual]:
+        """Evaluate (genes, parents, ops) triples through the executor; Individuals in submission order.
+
+        A fitness that raises stops the generation with an error naming the individual; one that gives
+        NaN or +inf ranks that individual last (as a failed episode's -inf does), is counted in
+        `nonfinite` and warned about once per GA. Futures not yet started are cancelled on any error
+        (Ctrl-C included), so that the executor stops soon."""
+        futures = [self.executor.submit(_assess, self.genome, self.task, g, self.fitness) for g, _, _ in made]
+        out = []
+        try:
+            for k, ((genes, parents, ops), future) in enumerate(zip(made, futures)):
+                ident = self.evaluations + k
+                try:
+                    outcome = future.result()
+                except Exception as e:
+                    of = f" (child of {parents[0]} and {parents[1]})" if len(parents) == 2 else ""
+                    raise EvaluationError(
+                        f"generation {self.generation}, individual {ident}{of}: {type(e).__name__}: {e}"
+                    ) from e
+                fitness = float(outcome.fitness)
+                if math.isnan(fitness) or fitness == math.inf:
+                    self._nonfinite(fitness, ident)
+                out.append(Individual(genes, fitness, self.genome, ident, self.generation, parents, ops, outcome))
+        except BaseException:
+            for f in futures:
+                f.cancel()
+            raise
+        self.evaluations += len(out)
+        return out
+
+    def _nonfinite(self, fitness: float, ident: int) -> None:
+        if not self.nonfinite:
+            warn(
+                f"the fitness function returned {fitness} for individual {ident} (generation "
+                f"{self.generation}); such individuals rank last (counted in GA.nonfinite; warned once)",
+                RuntimeWarning,
+            )
+        self.nonfinite += 1
+
+    def _selection_weights(self) -> np.ndarray | None:
+        """Roulette or rank probabilities over the population (best first), None for a tournament."""
+        if self.selection == "tournament":
+            return None
+        if self.selection == "rank":
+            w = np.arange(len(self.population), 0, -1, dtype=float)
+        else:
+            f = np.array([_rank_key(ind.fitness) for ind in self.population])
+            w = np.where(np.isfinite(f) & (f > 0), f, 0.0)
+            if not w.sum() > 0:
+                w = np.ones(len(self.population))
+        return w / w.sum()
+
+    def _select(self, weights: np.ndarray | None) -> Individual:
+        if weights is not None:
+            return self.population[int(self.rng.choice(len(self.population), p=weights))]
+        picks = self.rng.integers(len(self.population), size=self.tournament)
+        return max((self.population[i] for i in picks), key=lambda ind: _rank_key(ind.fitness))
+
+    def _offspring(self) -> list[tuple[Any, tuple, tuple]]:
+        """The children of this generation: (genes, parent ids, operator names)."""
+        weights = self._selection_weights()
+        kids: list = []
+        while len(kids) < self.children:
+            a, b = self._select(weights), self._select(weights)
+            ops: list = []
+            for child in self.genome.crossover(a.genes, b.genes, self.rng, ops=ops):
+                child_ops = list(ops)
+                kids.append((self.genome.mutate(child, self.rng, ops=child_ops), (a.id, b.id), tuple(child_ops)))
+        return kids[: self.children]
+
+    def _keep_best(self, individuals: list[Individual]) -> None:
+        # Stable sort: among equal fitnesses the older individual (listed first) survives.
+        order = sorted(range(len(individuals)), key=lambda i: -_rank_key(individuals[i].fitness))
+        self.population = [individuals[i] for i in order[: self.population_size]]
+        self.history.append(np.array([ind.fitness for ind in self.population]))
+
+    def initialise(self) -> None:
+        """Create and evaluate the initial population, `initial` then random gene sets (run() calls it when
+        needed); if it fails, the GA is as before and calling it again makes the same population."""
+        state = self.rng.bit_generator.state
+        try:
+            made = [(genes, (), ("initial",)) for genes in self.initial]
+            made += [
+                (self.genome.random(self.rng), (), ("random",)) for _ in range(self.population_size - len(self.initial))
+            ]
+            new = self._evaluate_all(made)
+            self._keep_best(new)
+            self._checkpoint(new)
+        except BaseException:
+            if not self._committed():
+                self.rng.bit_generator.state, self.population, self.history = state, [], History()
+                self.evaluations = 0
+            raise
+
+    def _committed(self) -> bool:
+        """Whether the store holds the generation being made: an interrupt that lands just after the commit
+        leaves it done, on disk and here, so that memory and store never disagree."""
+        if self.store is not None and self.store.holds(self.generation):
+            self._unrecorded = []
+            return True
+        return False
+
+    def run(self, generations: int) -> Individual:
+        """Run `generations` more generations (continuing any earlier run); returns the best individual."""
+        if generations < 0:
+            raise ValueError("generations must be >= 0")
+        if self.store is not None and not self.store.writer:
+            raise ValueError(f"{self.store.path}: this GA was resumed read-only; GA.resume(path) to continue it")
+        if not self.population:
+            self.initialise()
+        from tqdm import tqdm  # here, not at import. (tqdm.auto wants ipywidgets in notebooks, and warns)
+
+        bar = tqdm(range(generations), desc="GA", unit="gen", disable=not self.progress)
+        t0 = time.perf_counter()
+        for done, _ in enumerate(bar, start=1):
+            before = (self.generation, self.evaluations, self.rng.bit_generator.state, self.population)
+            try:
+                self.generation += 1
+                new = self._evaluate_all(self._offspring())
+                self._keep_best(self.population + new)
+                self._checkpoint(new)
+            except BaseException:
+                if self._committed():
+                    raise
+                # A generation that did not finish (a fitness raised, Ctrl-C, a lost executor) leaves no
+                # trace: run() again repeats it from the same random state, as a resume from the store would.
+                self.generation, self.evaluations, self.rng.bit_generator.state, self.population = before
+                if len(self.history.best) > self.generation + 1:
+                    self.history.best, self.history.mean = (self.history.best[:-1], self.history.mean[:-1])
+                raise
+            rate = self.children * done / max(time.perf_counter() - t0, 1e-9)
+            bar.set_postfix(
+                best=f"{self.history.best[-1]:.4g}", mean=f"{self.history.mean[-1]:.4g}", evals_per_s=f"{rate:.1f}"
+            )
+        return self.best
+
+    def simulate(self, individual: Individual | None = None, trial: int = 0, sample_every: float | None = None):
+        """The whole episode (settling included) of `individual`'s robot (default: the best) in `trial` of
+        the task, sampled every `sample_every` s (default: the task's, what the fitness saw)."""
+        if self.task is None:
+            raise ValueError("this GA has no task: its phenotypes are not robots")
+        individual = self.best if individual is None else individual
+        return self.task.simulate(individual.robot, trial, sample_every)
+
+    @property
+    def best(self) -> Individual:
+        if not self.population:
+            raise RuntimeError("the GA has not run yet")
+        return self.population[0]

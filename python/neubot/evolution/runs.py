@@ -1,0 +1,255 @@
+"""Running run files: start or continue each run in its folder (its store ga.sqlite, then its best
+robot's files), and tables of the runs stored under a folder. The run files themselves are
+neubot.evolution.runfile."""
+
+from __future__ import annotations
+
+import contextlib
+import csv
+import io
+import json
+import math
+import sqlite3
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from neubot._io import write_text_atomic
+from neubot.evolution.ga import GA
+from neubot.evolution.genome.tree import TreeGenome, shape
+from neubot.evolution.runfile import Run
+from neubot.evolution.store import RunStore, StoreError
+from neubot.formats.structure_file import dumps_structure
+from neubot.model.robot import Robot
+from neubot.sim.trajectory import Trajectory
+
+FILM_SAMPLE = 0.25  # [s] between the frames of the best robot's view and film (4x real time at 10 fps)
+
+
+@contextlib.contextmanager
+def executor_for(run: Run):
+    """The executor a run's evaluations go to, shut down afterwards."""
+    if run.executor == "threads":
+        from concurrent.futures import ThreadPoolExecutor
+
+        with ThreadPoolExecutor(max_workers=run.workers) as pool:
+            yield pool
+    elif run.executor == "processes":
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(max_workers=run.workers) as pool:
+            yield pool
+    else:
+        try:
+            from dask.distributed import Client, LocalCluster
+        except ImportError:
+            raise RuntimeError("the dask executor needs dask.distributed: pip install 'neubot[cluster]'") from None
+        if run.scheduler:
+            with Client(run.scheduler) as client:
+                yield client
+        else:
+            with (
+                LocalCluster(
+                    n_workers=run.workers, threads_per_worker=1, processes=True, dashboard_address=None
+                ) as cluster,
+                Client(cluster) as client,
+            ):
+                yield client
+
+
+@dataclass
+class RunResult:
+    run: Run
+    ga: GA
+    trajectory: Trajectory | None  # the best robot's whole episode (settling included); None: not a robot
+    generations_run: int  # by this call
+    seconds: float  # wall time of this call
+    out: Path
+
+    @property
+    def best_speed(self) -> float:
+        """The best robot's net speed over the scored part of its episode [m/min] (NaN: not a robot)."""
+        return self.ga.best.outcome.speed if self.ga.best.outcome else math.nan
+
+    def summary(self) -> str:
+        best = self.ga.best
+        per = f" ({self.seconds / self.generations_run:.2f} s/generation)" if self.generations_run else ""
+        what = ""
+        if self.trajectory is not None:
+            body = f" {shape(best.genes)}" if isinstance(self.ga.genome, TreeGenome) else ""
+            what = f", {self.best_speed:.2f} m/min with {best.robot.n_modules} modules{body}"
+        return (
+            f"{self.run.name} seed {self.run.seed}: generation {self.ga.generation}, best fitness "
+            f"{best.fitness:.3f}{what}; {self.generations_run} generations in {self.seconds:.0f} s{per}"
+        )
+
+
+def run_folder(run: Run, out=None) -> Path:
+    return Path(out) if out is not None else Path("runs") / run.name / f"seed{run.seed}"
+
+
+def start_or_continue(run: Run, store: Path, executor, progress: bool) -> GA:
+    """The GA of `run` in `store`: continued (after checking that the store holds this run), or new."""
+    if store.exists():
+        ga = GA.resume(store, executor=executor, progress=progress)
+        assert ga.store is not None  # resumed from it
+        stored = ga.store.load_setup().get("run_config")
+        if stored is None or Run(**stored).label != run.label:
+            ga.store.close()
+            raise ValueError(f"{store} holds another run; choose another output folder")
+        return ga
+    genome = run.make_genome()
+    ga = GA(
+        genome,
+        run.make_task(genome),
+        run.fitness_function(),
+        population=run.population,
+        children=run.children,
+        seed=run.seed,
+        executor=executor,
+        tournament=run.tournament,
+        selection=run.selection,
+        progress=progress,
+        store=store,
+    )
+    assert ga.store is not None
+    ga.store.save_setup({"run_config": asdict(run)})
+    return ga
+
+
+def evolve(
+    run: Run, out=None, generations: int | None = None, progress: bool = True, executor=None, views: bool = False
+) -> RunResult:
+    """Start or continue `run` in its folder up to `generations` in all (default: the run's), then write
+    the best individual (see write_best). executor: one to use instead of the run's own."""
+    total = run.generations if generations is None else int(generations)
+    out = run_folder(run, out)
+    store = out / "ga.sqlite"
+    t0 = time.perf_counter()
+    with contextlib.ExitStack() as stack:
+        pool = executor if executor is not None else stack.enter_context(executor_for(run))
+        ga = start_or_continue(run, store, pool, progress)
+        if ga.generation > total:
+            raise ValueError(f"{store} is at generation {ga.generation}, past the {total} asked for")
+        assert ga.store is not None  # every run has one
+        ga.store.save_setup({"run_config": asdict(run)})  # the executor and workers of this session
+        start_generation = ga.generation
+        ga.run(total - ga.generation)
+    trajectory = ga.simulate() if ga.task is not None else None
+    result = RunResult(run, ga, trajectory, ga.generation - start_generation, time.perf_counter() - t0, out)
+    write_best(result.ga, result.trajectory, out, views=views)
+    return result
+
+
+def write_best(ga: GA, trajectory, out, views: bool = True) -> list[Path]:
+    """The best individual of a run into `out`: best_genes.json and history.csv, and for robots
+    best_robot.json, best_robot.txt (the thesis's structure format, Table A.2), best_trajectory.npz and,
+    with views, the 3D page best.html and the film best.gif (these need neubot[viz])."""
+    out = Path(out)
+    best = ga.best
+    meta: dict = {"generation": ga.generation, "id": best.id, "fitness": best.fitness}
+    written = []
+    if trajectory is not None:
+        robot = best.robot
+        written.append(robot.save(out / "best_robot.json"))
+        written.append(write_text_atomic(out / "best_robot.txt", _structure_text(robot)))
+        meta.update(
+            modules=robot.n_modules,
+            shape=shape(best.genes) if isinstance(ga.genome, TreeGenome) else "",
+            speed_m_per_min=best.outcome.speed if best.outcome else None,
+            status=trajectory.status,
+        )
+    meta["genes"] = json.loads(ga.genome.to_json(best.genes))
+    written.append(write_text_atomic(out / "best_genes.json", json.dumps(meta, indent=1)))
+    if trajectory is not None:
+        written.append(trajectory.save(out / "best_trajectory.npz"))
+    written.append(write_history(ga.history, out / "history.csv"))
+    if views and trajectory is not None:
+        film = ga.simulate(sample_every=FILM_SAMPLE)
+        written.append(film.save_html(out / "best.html"))
+        written.append(film.save_video(out / "best.gif", fps=10, speed=FILM_SAMPLE * 10))
+    return written
+
+
+def write_history(history, path) -> Path:
+    """Best and mean fitness per generation as CSV (plain numbers; generation 0: the first population)."""
+    return write_text_atomic(
+        path,
+        "generation,best,mean\n"
+        + "".join(f"{k},{float(b)!r},{float(m)!r}\n" for k, (b, m) in enumerate(zip(history.best, history.mean))),
+    )
+
+
+def _structure_text(robot: Robot) -> str:
+    """The body in the thesis's structure format (its links too); the controller lives in the JSON."""
+    return dumps_structure(robot.with_controller(None))
+
+
+def store_path(run) -> Path:
+    """The store of a run given as its folder or as the store itself."""
+    path = Path(run)
+    return path / "ga.sqlite" if path.is_dir() else path
+
+
+def load_result(folder):
+    """(GA, Run) of a stored run folder (or its ga.sqlite), without running anything."""
+    store = store_path(folder)
+    if not store.exists():
+        raise FileNotFoundError(f"{store}: no run store here")
+    ga = GA.resume(store, progress=False, read_only=True)
+    assert ga.store is not None
+    cfg = ga.store.load_setup().get("run_config")
+    if cfg is None:
+        raise ValueError(f"{store}: not a run file's run (no run description stored)")
+    return ga, Run(**cfg)
+
+
+def runs_table(folder) -> list[dict]:
+    """One row per run store under `folder`: run, seed, generations, best fitness, best speed, modules, shape."""
+    rows: list[dict[str, object]] = []
+    for store in sorted(Path(folder).rglob("ga.sqlite")):
+        try:
+            stored = RunStore(store, writer=False)  # refuses foreign files; rolls back a killed writer's journal
+            generations, best = stored.generations() - 1, stored.best_recorded()
+            stored.close()
+        except (StoreError, sqlite3.Error) as e:
+            rows.append({"run": str(store.parent), "error": str(e)})
+            continue
+        row: dict[str, object] = {
+            "run": str(store.parent.relative_to(folder)) if store.parent != Path(folder) else ".",
+            "generations": generations,
+        }
+        if best is not None:
+            genes = best["genes"]
+            row.update(
+                fitness=best["fitness"],
+                speed=best["speed"],
+                modules=best["modules"],
+                shape=shape(genes) if isinstance(genes, dict) and "tree" in genes else "",
+            )
+        rows.append(row)
+    return rows
+
+
+def format_table(rows: list[dict]) -> str:
+    """The runs table as aligned text."""
+    cols = ("run", "generations", "fitness", "speed", "modules", "shape")
+    heads = ("run", "gens", "best fitness", "speed m/min", "modules", "shape")
+
+    def cell(row, c):
+        v = row.get(c, row.get("error", "") if c == "shape" else "")
+        return f"{v:.3f}" if isinstance(v, float) else ("" if v is None else str(v))
+
+    table = [heads] + [tuple(cell(r, c) for c in cols) for r in rows]
+    widths = [max(len(r[i]) for r in table) for i in range(len(cols))]
+    return "\n".join("  ".join(v.ljust(w) for v, w in zip(r, widths)).rstrip() for r in table)
+
+
+def table_csv(rows: list[dict]) -> str:
+    buf = io.StringIO()
+    w = csv.DictWriter(
+        buf, fieldnames=["run", "generations", "fitness", "speed", "modules", "shape", "error"], extrasaction="ignore"
+    )
+    w.writeheader()
+    w.writerows(rows)
+    return buf.getvalue()

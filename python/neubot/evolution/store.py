@@ -1,0 +1,362 @@
+"""A GA run kept in one SQLite file, so that a long evolution survives a crash and can be continued
+(the thesis restarted its week-long GA runs "retrieving the same population, seed, etc.", 11.3), and can
+be studied afterwards with sqlite3 or pandas.
+
+After every generation one transaction writes the population, the fitness history, the random
+generator's state and every individual evaluated in that generation: a crash loses at most the generation
+being computed, and a resumed run continues bit for bit as if it had never stopped. Everything is plain
+data: the genome's options, the task and the fitness function (by its importable name) are JSON, and no
+pickle is read, so a store from anyone can be opened.
+
+Tables:
+  setup        key -> JSON value (genome config, task, fitness reference, GA parameters, the run file's
+               description of the run)
+  generations  generation, best, mean, rng (JSON), population (JSON ids and fitnesses, best first)
+  individuals  one row per evaluation: id, generation, genes (JSON), fitness, status, speed [m/min],
+               modules, parents (JSON list of ids), ops (JSON list of operator names)
+e.g. pandas.read_sql("SELECT generation, MAX(speed) FROM individuals GROUP BY generation", sqlite3.connect(p)).
+
+What the store promises, and how:
+  one writer      a writing RunStore holds an exclusive lock (flock on PATH.lock, which holds its pid)
+                  for its whole life: a writer in another process gets an error naming the file and that
+                  process; the lock goes with the process, so a killed run leaves none behind. Within one
+                  process the newest writer takes the store over and the older one is closed (as when a
+                  notebook resumes the run it has just made). Readers need no lock.
+  its own files   SQLite's application_id marks a run store: a foreign database, or a file that holds no
+                  run, is refused by name.
+  intact history  each generation row carries a SHA-256 of itself and of its individuals, checked when
+                  the store is opened to continue it (and SQLite's own quick_check of its pages).
+  its version     PRAGMA user_version: 2 since the setup is JSON (neubot 0.2). Stores of version 1 and
+                  0 (neubot 0.1, pickled setup) are migrated when opened (neubot.evolution.store_migration)
+                  if they describe their run as plain data (run files), and refused with what to do if not.
+"""
+
+from __future__ import annotations
+
+import fcntl
+import hashlib
+import json
+import math
+import os
+import sqlite3
+import weakref
+from collections.abc import Mapping
+from pathlib import Path
+
+from neubot.sim.task import Outcome
+
+_WRITERS: dict[str, weakref.ref] = {}  # realpath -> the RunStore of this process that holds its lock
+APPLICATION_ID = 0x4E42_5354  # "NBST"
+VERSION = 2  # PRAGMA user_version of the stores this neubot writes: JSON setup and populations
+
+_SCHEMA = """
+CREATE TABLE IF NOT EXISTS setup (key TEXT PRIMARY KEY, value TEXT NOT NULL);  -- JSON values
+CREATE TABLE IF NOT EXISTS generations (
+    generation INTEGER PRIMARY KEY,
+    best REAL, mean REAL,
+    rng TEXT NOT NULL,          -- numpy bit generator state, JSON
+    population TEXT NOT NULL,   -- JSON {"ids": [...], "fitness": [...]}, best first (the rest is in individuals)
+    checksum TEXT               -- SHA-256 of this row and of the generation's individuals
+);
+CREATE TABLE IF NOT EXISTS individuals (
+    id INTEGER PRIMARY KEY,
+    generation INTEGER NOT NULL,
+    genes TEXT NOT NULL,        -- JSON
+    fitness REAL,               -- NULL for -inf (failed) and NaN
+    status TEXT,
+    speed REAL,                 -- net speed of the centre of mass over the evaluation [m/min]
+    modules INTEGER,
+    parents TEXT NOT NULL,      -- JSON list of ids
+    ops TEXT NOT NULL           -- JSON list of operator names
+);
+CREATE INDEX IF NOT EXISTS individuals_generation ON individuals (generation);
+"""
+
+
+_COLUMNS = "id, generation, genes, fitness, status, speed, modules, parents, ops"
+
+
+def _real(x) -> float | None:
+    # + 0.0 turns -0.0 into 0.0, as SQLite stores it: the checksum must see what verify() reads back
+    return float(x) + 0.0 if x is not None and math.isfinite(x) else None
+
+
+def _kept(x: float) -> float | None:
+    """x as a REAL column gives it back: NaN as NULL, -0.0 as 0.0 (the checksum must see that)."""
+    return None if math.isnan(x) else x + 0.0
+
+
+def _individual(row, fitness: float, genes_from_json) -> dict:
+    """The fields of an Individual from its row in `individuals` (fitness: the exact value kept with the
+    population, since the column holds NULL for the non-finite ones)."""
+    _, generation, genes, _, status, speed, modules, parents, ops = row
+    outcome = Outcome(fitness, status, math.nan if speed is None else speed, modules or 0)
+    return {
+        "genes": genes_from_json(genes),
+        "fitness": fitness,
+        "id": row[0],
+        "generation": generation,
+        "parents": tuple(json.loads(parents)),
+        "ops": tuple(json.loads(ops)),
+        "outcome": outcome,
+    }
+
+
+def _checksum(generation, best, mean, rng: str, population: str | bytes, individuals) -> str:
+    h = hashlib.sha256()
+    h.update(json.dumps([generation, best, mean, rng]).encode())
+    h.update(population.encode() if isinstance(population, str) else population)
+    h.update(json.dumps([list(r) for r in individuals]).encode())
+    return h.hexdigest()
+
+
+def _take_lock(path: Path) -> int:
+    """An exclusive lock on PATH.lock, which then holds our pid; StoreError if another process has it."""
+    lock = path.with_name(path.name + ".lock")
+    fd = os.open(lock, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        other = os.pread(fd, 32, 0).decode(errors="replace").strip() or "unknown"
+        os.close(fd)
+        raise StoreError(
+            f"{path}: another process (pid {other}) is writing this run store; wait for it to end, or use another file"
+        ) from None
+    os.ftruncate(fd, 0)
+    os.pwrite(fd, str(os.getpid()).encode(), 0)
+    return fd
+
+
+class StoreError(ValueError):
+    """A file that is not a usable run store: foreign, empty, damaged, or held by another writer."""
+
+
+class RunStore:
+    """RunStore(path, writer=True): the run store at `path`, created if need be. A writer holds the
+    store's lock; writer=False opens an existing store to read it, even while a run writes it."""
+
+    def __init__(self, path, writer: bool = True):
+        self.path = Path(path)
+        self.writer = bool(writer)
+        self._lock: int | None = None
+        self._db: sqlite3.Connection | None = None
+        if writer:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            key = os.path.realpath(self.path)
+            earlier = _WRITERS.get(key)
+            earlier = earlier() if earlier is not None else None
+            if earlier is not None and earlier._lock is not None:
+                self._lock, earlier._lock = earlier._lock, None  # this process's newest writer takes over
+                earlier.close()
+            else:
+                self._lock = _take_lock(self.path)
+            _WRITERS[key] = weakref.ref(self)
+        elif not self.path.exists():
+            raise FileNotFoundError(f"{self.path}: no such run store")
+        try:
+            # Readers connect read-write too, though they never write: after a writer was killed mid-way,
+            # SQLite must roll its hot journal back before anyone can read, which a read-only connection
+            # cannot do. SQLite's own locks keep a live writer's transaction safe from them.
+            db = self._db = sqlite3.connect(self.path)
+            app = db.execute("PRAGMA application_id").fetchone()[0]
+            tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
+            # A store of neubot 0.1's first format had no application id: it is migrated, or refused, below.
+            upgrade = app == 0 and "setup" in tables and tables <= {"setup", "generations", "individuals"}
+            if app != APPLICATION_ID and (app != 0 or tables) and not upgrade:
+                raise StoreError(f"{self.path}: not a neubot run store (a foreign SQLite database)")
+            version = db.execute("PRAGMA user_version").fetchone()[0]
+            if version > VERSION:
+                raise StoreError(
+                    f"{self.path}: a run store of version {version}, newer than this neubot's ({VERSION}): "
+                    "upgrade neubot (pip install -U neubot) to read it"
+                )
+            if tables and version < VERSION:
+                from neubot.evolution.store_migration import migrate
+
+                migrate(self.path, db, version)
+            if writer:
+                with db:
+                    db.execute(f"PRAGMA application_id = {APPLICATION_ID}")
+                    db.execute(f"PRAGMA user_version = {VERSION}")
+                    db.executescript(_SCHEMA)
+            elif not tables:
+                raise StoreError(f"{self.path}: holds no run (an empty file)")
+        except sqlite3.DatabaseError as e:
+            self.close()
+            raise StoreError(f"{self.path}: not a readable run store ({e})") from None
+        except BaseException:
+            self.close()
+            raise
+
+    def close(self) -> None:
+        db, lock = getattr(self, "_db", None), getattr(self, "_lock", None)
+        self._db = self._lock = None
+        if db is not None:
+            db.close()
+        if lock is not None:
+            os.close(lock)  # releases the flock
+
+    __del__ = close
+
+    def _open(self) -> sqlite3.Connection:
+        if self._db is None:
+            raise StoreError(f"{self.path}: this store was closed (another GA of this process took it over)")
+        return self._db
+
+    def _writable(self) -> sqlite3.Connection:
+        if not self.writer:
+            raise StoreError(f"{self.path}: opened to read only")
+        return self._open()
+
+    def verify(self) -> None:
+        """Raise StoreError naming the generation when a stored generation is not what was written."""
+        try:
+            problems = self._open().execute("PRAGMA quick_check").fetchall()
+            if problems != [("ok",)]:
+                raise StoreError(f"{self.path}: damaged SQLite file ({problems[0][0]})")
+            rows = (
+                self._open()
+                .execute(
+                    "SELECT generation, best, mean, rng, population, checksum FROM generations ORDER BY generation"
+                )
+                .fetchall()
+            )
+            for generation, best, mean, rng, population, checksum in rows:
+                individuals = (
+                    self._open()
+                    .execute(f"SELECT {_COLUMNS} FROM individuals WHERE generation = ? ORDER BY id", (generation,))
+                    .fetchall()
+                )
+                if checksum is not None and checksum != _checksum(generation, best, mean, rng, population, individuals):
+                    raise StoreError(
+                        f"{self.path}: generation {generation} does not match its checksum "
+                        "(the file was changed after it was written)"
+                    )
+        except sqlite3.DatabaseError as e:
+            raise StoreError(f"{self.path}: damaged SQLite file ({e})") from None
+
+    def generations(self) -> int:
+        """How many generations are stored (0: none, not even the initial population)."""
+        return self._open().execute("SELECT COUNT(*) FROM generations").fetchone()[0]
+
+    def holds(self, generation: int) -> bool:
+        """Whether `generation` was committed here (False once the store is closed: nothing more commits)."""
+        return (
+            self._db is not None
+            and self._db.execute("SELECT 1 FROM generations WHERE generation = ?", (generation,)).fetchone() is not None
+        )
+
+    def evaluations(self) -> int:
+        """How many individuals were evaluated (the next id)."""
+        last = self._open().execute("SELECT MAX(id) FROM individuals").fetchone()[0]
+        return 0 if last is None else last + 1
+
+    def save_setup(self, setup: dict) -> None:
+        """Keys and plain-data (JSON) values describing the run."""
+        rows = []
+        for k, v in setup.items():
+            try:
+                rows.append((k, json.dumps(v)))
+            except (TypeError, ValueError) as e:
+                raise TypeError(f"{self.path}: the run's {k} is not plain data ({e})") from None
+        db = self._writable()
+        with db:
+            db.executemany("INSERT OR REPLACE INTO setup VALUES (?, ?)", rows)
+
+    def load_setup(self) -> dict:
+        setup = {}
+        for k, v in self._open().execute("SELECT key, value FROM setup"):
+            try:
+                setup[k] = json.loads(v)
+            except (TypeError, ValueError) as e:
+                raise StoreError(f"{self.path}: the run's {k} is damaged ({e})") from None
+        if "genome" not in setup:
+            raise StoreError(f"{self.path}: holds no run (no GA was started in it)")
+        return setup
+
+    def save_generation(
+        self, generation: int, best: float, mean: float, rng_state: Mapping, population, individuals=()
+    ) -> None:
+        """One transaction: the generation, its population as (id, fitness) pairs (best first), and the
+        individuals (Individual, genes as JSON) it evaluated."""
+        rows = []
+        for ind, genes_json in individuals:
+            o = ind.outcome
+            rows.append(
+                (
+                    ind.id,
+                    ind.generation,
+                    genes_json,
+                    _real(ind.fitness),
+                    o.status if o else None,
+                    _real(o.speed) if o else None,
+                    o.modules if o else None,
+                    json.dumps(list(ind.parents)),
+                    json.dumps(list(ind.ops)),
+                )
+            )
+        kept_best, kept_mean = _kept(best), _kept(mean)  # as SQLite gives them back
+        ids, fitness = zip(*population) if population else ((), ())
+        rng, blob = json.dumps(rng_state), json.dumps({"ids": list(ids), "fitness": list(fitness)})
+        checksum = _checksum(generation, kept_best, kept_mean, rng, blob, sorted(rows))
+        db = self._writable()
+        with db:
+            db.execute(
+                "INSERT OR REPLACE INTO generations VALUES (?, ?, ?, ?, ?, ?)",
+                (generation, kept_best, kept_mean, rng, blob, checksum),
+            )
+            db.executemany("INSERT OR REPLACE INTO individuals VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)", rows)
+
+    def history(self) -> tuple[list[float], list[float]]:
+        rows = self._open().execute("SELECT best, mean FROM generations ORDER BY generation").fetchall()
+        return [r[0] for r in rows], [r[1] for r in rows]
+
+    def last_generation(self, genes_from_json=json.loads) -> tuple[int, dict, list[dict]]:
+        """(generation, random state, population as dicts of Individual fields), the genes read back
+        with genes_from_json (the genome's from_json)."""
+        row = (
+            self._open()
+            .execute("SELECT generation, rng, population FROM generations ORDER BY generation DESC LIMIT 1")
+            .fetchone()
+        )
+        if row is None:
+            raise ValueError(f"{self.path}: the store holds no generation yet")
+        try:
+            saved = json.loads(row[2])
+        except (TypeError, ValueError) as e:
+            raise StoreError(f"{self.path}: generation {row[0]}'s population is damaged ({e})") from None
+        if not (isinstance(saved, dict) and len(saved.get("ids", ())) == len(saved.get("fitness", ()))):
+            raise StoreError(f"{self.path}: generation {row[0]}'s population is damaged")
+        rows = {
+            r[0]: r
+            for r in self._open().execute(
+                f"SELECT {_COLUMNS} FROM individuals WHERE id IN ({','.join('?' * len(saved['ids']))})",
+                saved["ids"],
+            )
+        }
+        missing = [i for i in saved["ids"] if i not in rows]
+        if missing:
+            raise StoreError(f"{self.path}: generation {row[0]} names individuals {missing[:5]} that are not stored")
+        population = [_individual(rows[i], f, genes_from_json) for i, f in zip(saved["ids"], saved["fitness"])]
+        return row[0], json.loads(row[1]), population
+
+    def individuals(self, generation: int | None = None) -> list[dict]:
+        """The recorded evaluations (of one generation, or all), genes decoded from JSON."""
+        if generation is None:
+            return self._rows("ORDER BY id")
+        return self._rows("WHERE generation = ? ORDER BY id", (generation,))
+
+    def best_recorded(self) -> dict | None:
+        """The fittest individual ever recorded (the first of equals), or None."""
+        rows = self._rows("WHERE fitness IS NOT NULL ORDER BY fitness DESC, id LIMIT 1")
+        return rows[0] if rows else None
+
+    def _rows(self, where: str, args=()) -> list[dict]:
+        keys = tuple(k.strip() for k in _COLUMNS.split(","))
+        out = []
+        for row in self._open().execute(f"SELECT {_COLUMNS} FROM individuals {where}", args):
+            d = dict(zip(keys, row))
+            for k in ("genes", "parents", "ops"):
+                d[k] = json.loads(d[k])
+            out.append(d)
+        return out

@@ -1,0 +1,561 @@
+"""Controllers: plain data that the C++ core turns into setpoints for the actuated joints each step.
+
+A controller here is a description (it pickles and goes to JSON); the stepping happens in C++. Each one
+builds its own C++ spec (`to_spec`), so the simulation needs no list of kinds.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+from typing import Any, Protocol
+
+import numpy as np
+
+from neubot import _core
+from neubot._types import is_int, is_real
+from neubot.model.polarity import POLARITIES, polarity_code
+
+# The C++ CpgSpec's defaults (spec.hpp), written there once.
+_CPG = _core.CpgSpec()
+
+
+class Controller(Protocol):
+    """What a robot's controller is: plain data that goes to JSON and builds its own C++ spec."""
+
+    kind: str
+
+    def to_dict(self) -> dict: ...
+
+    def to_spec(self, n_actuated: int, settings) -> Any: ...
+
+
+@dataclass(frozen=True)
+class SineController:
+    """The sine baseline of thesis ch. 8: a wave travelling along the actuated joints.
+
+    setpoint_j(t) = offset + amplitude * sin(2 pi frequency t - j * phase_lag), for the j-th actuated joint
+    in the robot's joint order. Angles in radians, frequency in Hz. The defaults are the fastest of the
+    sweep in examples/sine_snake.py on the 6-module snake (3.3 m/min): the thesis's PID is soft, so a
+    joint reaches only about a fifth of a 1 Hz setpoint's amplitude.
+    """
+
+    amplitude: float = 3.0
+    frequency: float = 1.0
+    phase_lag: float = 2.5
+    offset: float = 0.0
+    kind = "sine"
+
+    def __post_init__(self):
+        for name in ("amplitude", "frequency", "phase_lag", "offset"):
+            if not is_real(getattr(self, name)):
+                raise ValueError(f"SineController.{name} must be a real number, got {getattr(self, name)!r}")
+
+    def to_dict(self) -> dict:
+        return {"kind": self.kind, **asdict(self)}
+
+    def to_spec(self, n_actuated: int, settings):
+        spec = _core.ControllerSpec()
+        spec.kind = "sine"
+        sine = _core.SineSpec()
+        for name in ("amplitude", "frequency", "phase_lag", "offset"):
+            setattr(sine, name, float(getattr(self, name)))
+        spec.sine = sine
+        return spec
+
+
+def _floats(x) -> tuple:
+    return tuple(float(v) for v in np.asarray(x, dtype=float).reshape(-1))
+
+
+@dataclass(frozen=True)
+class CpgController:
+    """Coupled neural oscillators (thesis ch. 10, appendix A.3): one copy of a unit network per actuated
+    joint, in joint order, coupled by `couplings`; joint k's setpoint is gain * output_k + offsets[k],
+    output_k = x(M_l) - x(M_r) of oscillator k.
+
+    The unit is stored as plain arrays (tau [s], bias, weights n x n with w[target, source], drive_weights
+    n x n_drive) so that the controller pickles and goes to JSON. couplings: (from_osc, source, to_osc,
+    target, weight) tuples, neurons numbered inside the unit. drive: the tonic levels (BS_l, BS_r) given to
+    every oscillator. gain None: Settings.force (Table A.4, "usually 5"). Build one with from_network().
+
+    Sensory feedback (ch. 12's future work; cpp/neubot/controllers/sensory_drive.hpp): with `feedback`,
+    n_drive x n_sensors gains row-major (the robot's sensors in Robot.sensors order), every step drive
+    level d becomes clip(drive[d] + sum_s feedback[d, s] * x_s, *drive_range), x_s the reading of sensor
+    s, or with feedback_normalise a light sensor's share of the sum of the light readings (direction, not
+    distance). drive_range defaults to where the Table 9.3 oscillator oscillates (docs/oscillators.md).
+    """
+
+    tau: tuple
+    bias: tuple
+    weights: tuple
+    drive_weights: tuple
+    motoneurons: tuple = (_CPG.motor_left, _CPG.motor_right)
+    couplings: tuple = ()
+    drive: tuple = (1.0, 1.0)
+    offsets: tuple = ()
+    gain: float | None = None
+    dt: float = _CPG.dt
+    seed: int = 0
+    feedback: tuple = ()
+    feedback_normalise: bool = False
+    drive_range: tuple = (_CPG.drive_min, _CPG.drive_max)
+    kind = "cpg"
+
+    def __post_init__(self):
+        # What the C++ spec cannot hold would surface as pybind11's TypeError listing signatures: name the
+        # field instead. (Sizes and ranges that depend on the network are checked by the C++ core.)
+        for name in ("tau", "bias", "weights", "drive_weights", "drive", "offsets"):
+            if not all(is_real(v) for v in getattr(self, name)):
+                raise ValueError(f"CpgController.{name} must hold real numbers, got {getattr(self, name)!r}")
+        n = len(self.tau)
+        left_right = self.motoneurons
+        if not (len(left_right) == 2 and all(is_int(m) and 0 <= m < n for m in left_right)):
+            raise ValueError(f"CpgController.motoneurons must be two neuron indices in [0, {n}), got {left_right!r}")
+        for c in self.couplings:
+            if not (len(c) == 5 and all(is_int(i) and 0 <= i < 2**31 for i in c[:4]) and is_real(c[4])):
+                raise ValueError(
+                    "CpgController.couplings must be (from_osc, source, to_osc, target, weight) tuples of "
+                    f"indices >= 0 and a real weight, got {c!r}"
+                )
+        if not (self.gain is None or is_real(self.gain)):
+            raise ValueError(f"CpgController.gain must be None or a real number, got {self.gain!r}")
+        if not (is_real(self.dt) and self.dt > 0):
+            raise ValueError(f"CpgController.dt must be a real number > 0 [s], got {self.dt!r}")
+        if not (is_int(self.seed) and 0 <= self.seed < 2**64):
+            raise ValueError(f"CpgController.seed must be an integer in [0, 2**64), got {self.seed!r}")
+        bound = _core.BOUNDS["max_feedback_gain"]
+        if not all(is_real(g) and abs(g) <= bound for g in self.feedback):
+            raise ValueError(f"CpgController.feedback must hold real numbers of at most {bound:g} in size")
+        if len(self.drive) and len(self.feedback) % len(self.drive):
+            raise ValueError(
+                f"CpgController.feedback: {len(self.feedback)} gains do not fill rows of {len(self.drive)} drive levels"
+            )
+        if not (len(self.drive_range) == 2 and all(is_real(x) and np.isfinite(x) for x in self.drive_range)):
+            raise ValueError(f"CpgController.drive_range must be two finite numbers, got {self.drive_range!r}")
+        lo, hi = (float(x) for x in self.drive_range)
+        if not lo <= hi:
+            raise ValueError(
+                f"CpgController.drive_range must be (low, high) with low <= high, got {self.drive_range!r}"
+            )
+        object.__setattr__(self, "feedback", tuple(float(g) for g in self.feedback))
+        object.__setattr__(self, "drive_range", (lo, hi))
+
+    @classmethod
+    def from_network(
+        cls, network, n_oscillators: int, couplings=(), drive=(1.0, 1.0), offsets=None, gain=None, seed: int = 0
+    ) -> CpgController:
+        offsets = np.zeros(n_oscillators) if offsets is None else np.asarray(offsets, dtype=float)
+        if offsets.shape != (n_oscillators,):
+            raise ValueError(f"need one offset per oscillator ({n_oscillators}), got {offsets.shape}")
+        motor = getattr(network, "motoneurons", None) or cls.motoneurons
+        return cls(
+            tau=_floats(network.tau),
+            bias=_floats(network.bias),
+            weights=_floats(network.weights),
+            drive_weights=_floats(network.drive_weights),
+            motoneurons=tuple(int(m) for m in motor),
+            couplings=tuple((int(a), int(b), int(c), int(d), float(w)) for a, b, c, d, w in couplings),
+            drive=_floats(drive),
+            offsets=_floats(offsets),
+            gain=None if gain is None else float(gain),
+            seed=int(seed),
+        )
+
+    @property
+    def n_oscillators(self) -> int:
+        return len(self.offsets)
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["couplings"] = [list(c) for c in self.couplings]
+        if not self.feedback:  # a controller without feedback keeps its JSON (and the hashes of stores)
+            for k in ("feedback", "feedback_normalise", "drive_range"):
+                d.pop(k)
+        return {"kind": self.kind, **{k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> CpgController:
+        d = dict(d)
+        d["couplings"] = tuple(tuple(c) for c in d.get("couplings", ()))
+        for k in (
+            "tau",
+            "bias",
+            "weights",
+            "drive_weights",
+            "motoneurons",
+            "drive",
+            "offsets",
+            "feedback",
+            "drive_range",
+        ):
+            if k in d:
+                d[k] = tuple(d[k])
+        return cls(**d)
+
+    def cpg_spec(self, settings):
+        """The C++ CpgSpec (gain None: Settings.force)."""
+        cpg = _core.CpgSpec()
+        cpg.tau, cpg.bias = list(self.tau), list(self.bias)
+        cpg.weights, cpg.drive_weights = list(self.weights), list(self.drive_weights)
+        cpg.n_drive = len(self.drive_weights) // len(self.tau)
+        cpg.motor_left, cpg.motor_right = self.motoneurons
+        cpg.couplings = [_core.CpgCoupling(*c) for c in self.couplings]
+        cpg.drive, cpg.offsets = list(self.drive), list(self.offsets)
+        cpg.gain = settings.force if self.gain is None else self.gain
+        cpg.dt, cpg.seed = self.dt, self.seed
+        cpg.feedback, cpg.feedback_normalise = list(self.feedback), self.feedback_normalise
+        cpg.drive_min, cpg.drive_max = self.drive_range
+        return cpg
+
+    def to_spec(self, n_actuated: int, settings):
+        if self.n_oscillators != n_actuated:
+            raise ValueError(f"the CPG has {self.n_oscillators} oscillators for {n_actuated} actuated joints")
+        spec = _core.ControllerSpec()
+        spec.kind = "cpg"
+        spec.cpg = self.cpg_spec(settings)
+        return spec
+
+
+@dataclass(frozen=True)
+class RotationController:
+    """Continuous rotation (thesis ch. 11.6, Table A.4's type_osc 3): actuated joint k turns at constant
+    speed in the sense directions[k] (+1 or -1: the sign of its hinge angle), its setpoint advancing at
+    `speed` rad/s and its PID following. A joint whose direction is 0 oscillates instead, driven by `cpg`,
+    a CpgController with one oscillator per such joint in joint order: a robot mixing both kinds (ch. 12).
+
+    Speed, not torque: Table A.4 defines rot_vel as "the magnitude of the torque" (0.4 N m, applied in
+    opposite senses on the two modules) and then says it makes "0.8 ~ PI/4 / second"; the text of 11.6
+    speaks of "a controller which makes the motors turn at a given angular velocity", and the thesis found
+    that changing it changed the robot's speed. We drive a speed, through the same PID as oscillating
+    joints, so that one motor model serves both kinds of joint and the speed is what the genome's robot
+    gets whatever its size. Neither Table A.4 figure fixes it: measured here, 0.4 N m turns a lone pair
+    of modules at 25 rad/s relative to each other, while 0.8 rad/s moves evolved propellers at about
+    0.5 m/min. The default is one turn per second (2 pi rad/s).
+    """
+
+    directions: tuple
+    speed: float = 2.0 * np.pi
+    cpg: CpgController | None = None
+    kind = "rotation"
+
+    def __post_init__(self):
+        dirs = tuple(int(d) for d in self.directions)
+        if any(d not in (-1, 0, 1) for d in dirs) or any(d != float(e) for d, e in zip(dirs, self.directions)):
+            raise ValueError(f"directions must each be -1, 0 or 1, got {self.directions!r}")
+        object.__setattr__(self, "directions", dirs)
+        oscillating = dirs.count(0)
+        if oscillating and (self.cpg is None or self.cpg.n_oscillators != oscillating):
+            have = "no CPG" if self.cpg is None else f"a CPG of {self.cpg.n_oscillators} oscillators"
+            raise ValueError(f"{oscillating} joints have direction 0 (oscillating) but the controller has {have}")
+        if not oscillating and self.cpg is not None:
+            raise ValueError("a CPG is given but no joint has direction 0 (oscillating)")
+        if not (isinstance(self.speed, (int, float)) and np.isfinite(self.speed)):
+            raise ValueError(f"speed must be a finite number [rad/s], got {self.speed!r}")
+        object.__setattr__(self, "speed", float(self.speed))
+
+    def to_dict(self) -> dict:
+        return {
+            "kind": self.kind,
+            "directions": list(self.directions),
+            "speed": self.speed,
+            "cpg": None if self.cpg is None else self.cpg.to_dict(),
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict) -> RotationController:
+        cpg = d.get("cpg")
+        if cpg is not None:
+            cpg = dict(cpg)
+            cpg.pop("kind", None)
+            cpg = CpgController.from_dict(cpg)
+        return cls(directions=tuple(d["directions"]), speed=d.get("speed", 2.0 * np.pi), cpg=cpg)
+
+    def to_spec(self, n_actuated: int, settings):
+        if len(self.directions) != n_actuated:
+            raise ValueError(
+                f"the rotation controller has {len(self.directions)} directions for {n_actuated} actuated joints"
+            )
+        spec = _core.ControllerSpec()
+        spec.kind = "rotation"
+        rotation = _core.RotationSpec()
+        rotation.speed = self.speed
+        rotation.directions = list(self.directions)
+        spec.rotation = rotation
+        if self.cpg is not None:
+            spec.cpg = self.cpg.cpg_spec(settings)
+        return spec
+
+
+N_JETS = len(_core.JETS)  # eight per module (ch. 3.1.2); the layout is docs/physics.md's table
+
+
+def _thrusts(thrust) -> tuple:
+    """Eight thrusts [N] from a sequence of eight or a {jet: thrust} mapping (the others 0)."""
+    if isinstance(thrust, dict):
+        by_jet = [0.0] * N_JETS
+        for jet, v in thrust.items():
+            if not (isinstance(jet, (int, np.integer)) and 0 <= jet < N_JETS):
+                raise ValueError(f"jet {jet!r} does not exist (jets are 0 to {N_JETS - 1})")
+            by_jet[jet] = v
+        thrust = by_jet
+    values = tuple(thrust) if isinstance(thrust, (list, tuple, np.ndarray)) else None
+    if values is None or len(values) != N_JETS:
+        raise ValueError(f"thrust must be {N_JETS} values (one per jet) or a {{jet: thrust}} mapping, got {thrust!r}")
+    for jet, v in enumerate(values):
+        if not (isinstance(v, (int, float, np.floating, np.integer)) and math.isfinite(v) and v >= 0):
+            raise ValueError(f"jet {jet}: thrust must be a finite number >= 0 [N], got {v!r}")
+    return tuple(float(v) for v in values)
+
+
+@dataclass(frozen=True)
+class JetController:
+    """Constant thrust on the eight water jets of every module (ch. 3.1.2), e.g. ``JetController({0: 0.02,
+    1: 0.02})`` swims forward along the module's +x; joints hold. Thrusts [N] are clamped to
+    Settings.jet_max_thrust; the jets are numbered as in docs/physics.md."""
+
+    thrust: tuple = (0.0,) * 8
+    kind = "jet"
+
+    def __post_init__(self):
+        object.__setattr__(self, "thrust", _thrusts(self.thrust))
+
+    def to_dict(self) -> dict:
+        return {"kind": self.kind, "thrust": list(self.thrust)}
+
+    def to_spec(self, n_actuated: int, settings):
+        spec = _core.ControllerSpec()
+        spec.kind = "jet"
+        spec.jet_thrust = list(self.thrust)
+        return spec
+
+
+_COMMAND_KINDS = ("thrust", "polarity", "release", "drive")
+
+
+@dataclass(frozen=True)
+class Command:
+    """One time-stamped command of a ScheduleController, applied at the step nearest `t` [s] and held:
+
+    ``Command.thrust(t, module, value, jet=None)`` (jet None: all eight), ``Command.polarity(t, module,
+    face, inner, outer)``, ``Command.release(t, module, face)`` (both rings repel: the face undocks and,
+    with magnets on, pushes its neighbour away; ch. 6.4), ``Command.drive(t, gain)`` (the joints follow
+    gain x the base controller's setpoints: 0 holds them still, 1 as given)."""
+
+    t: float
+    kind: str
+    module: int
+    face: int = 0
+    jet: int | None = None
+    value: float = 0.0
+    inner: str = "attract"
+    outer: str = "attract"
+
+    def __post_init__(self):
+        where = f"command at t = {self.t!r}"
+        if not (isinstance(self.t, (int, float)) and math.isfinite(self.t)):
+            raise ValueError(f"{where}: t must be a finite number [s]")
+        if self.kind not in _COMMAND_KINDS:
+            raise ValueError(f"{where}: kind must be one of {', '.join(_COMMAND_KINDS)}, got {self.kind!r}")
+        for name in ("module", "face"):
+            if not isinstance(getattr(self, name), (int, np.integer)):
+                raise ValueError(f"{where}: {name} must be an integer, got {getattr(self, name)!r}")
+        if self.jet is not None and not (isinstance(self.jet, (int, np.integer)) and 0 <= self.jet < N_JETS):
+            raise ValueError(f"{where}: jet must be None (all) or 0 to {N_JETS - 1}, got {self.jet!r}")
+        lo = -math.inf if self.kind == "drive" else 0.0
+        if not (isinstance(self.value, (int, float)) and math.isfinite(self.value) and self.value >= lo):
+            what = (
+                "drive must be a finite number" if self.kind == "drive" else "thrust must be a finite number >= 0 [N]"
+            )
+            raise ValueError(f"{where}: {what}, got {self.value!r}")
+        polarity_code(self.inner, f"{where}: inner ring")
+        polarity_code(self.outer, f"{where}: outer ring")
+
+    @classmethod
+    def thrust(cls, t, module, value, jet=None) -> Command:
+        return cls(float(t), "thrust", module, jet=jet, value=float(value))
+
+    @classmethod
+    def polarity(cls, t, module, face, inner="attract", outer="attract") -> Command:
+        return cls(float(t), "polarity", module, face, inner=inner, outer=outer)
+
+    @classmethod
+    def release(cls, t, module, face) -> Command:
+        return cls(float(t), "release", module, face)
+
+    @classmethod
+    def drive(cls, t, gain) -> Command:
+        return cls(float(t), "drive", 0, value=float(gain))
+
+    def to_core(self):
+        c = _core.Command()
+        c.t, c.kind, c.module, c.face = float(self.t), self.kind, int(self.module), int(self.face)
+        c.jet = -1 if self.jet is None else int(self.jet)
+        c.value = float(self.value)
+        c.inner, c.outer = POLARITIES[self.inner], POLARITIES[self.outer]
+        return c
+
+
+@dataclass(frozen=True)
+class ScheduleController:
+    """Time-stamped commands run in C++ (Command: jet thrusts, polarities, releases, drive), while `base`
+    (a Sine-, Cpg- or RotationController, or None: hold) drives the joints; a sine base also drives the
+    joints its robot docks during the run (the wave goes on along them). Commands are kept in time order
+    (those at the same time in the order given). Module and face indices are checked against the robot
+    when it is simulated."""
+
+    commands: tuple | list
+    base: Any = None  # a joint controller (its to_spec and to_dict), or None
+    kind = "schedule"
+
+    def __post_init__(self):
+        commands = tuple(self.commands)
+        for c in commands:
+            if not isinstance(c, Command):
+                raise TypeError(f"commands must be neubot.Command objects, got {type(c).__name__}")
+        if self.base is not None and getattr(self.base, "kind", None) not in ("sine", "cpg", "rotation"):
+            raise ValueError(f"base must be a Sine-, Cpg- or RotationController or None, got {self.base!r}")
+        object.__setattr__(self, "commands", tuple(sorted(commands, key=lambda c: c.t)))
+
+    def to_dict(self) -> dict:
+        return {
+            "kind": self.kind,
+            "commands": [asdict(c) for c in self.commands],
+            "base": None if self.base is None else self.base.to_dict(),
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict) -> ScheduleController:
+        return cls(tuple(Command(**c) for c in d["commands"]), controller_from_dict(d.get("base")))
+
+    def to_spec(self, n_actuated: int, settings):
+        spec = self.base.to_spec(n_actuated, settings) if self.base is not None else _core.ControllerSpec()
+        spec.base, spec.kind = spec.kind, "schedule"
+        spec.commands = [c.to_core() for c in self.commands]
+        return spec
+
+
+def _real(name, v, lo=-math.inf):
+    if not (isinstance(v, (int, float, np.floating, np.integer)) and math.isfinite(v) and v >= lo):
+        raise ValueError(f"{name} must be a finite number{f' >= {lo:g}' if lo > -math.inf else ''}, got {v!r}")
+    return float(v)
+
+
+@dataclass(frozen=True)
+class HomingController:
+    """A lone module steering itself on its jets, in C++ (cpp/neubot/controllers/homing_controller.hpp).
+
+    target "pose": to `position` [m] with its +x axis at `yaw` [rad]; its polarities are left as they
+    are. target "face": docks its face 0 onto the nearest free face of another module within `range` [m]
+    whose magnets attract (and which is horizontal and, if `faces` is given, one of those faces), going
+    round that face's module if it is not in front of it. Until `start` [s] it idles with its magnets
+    neutral; then its face 0's inner ring attracts and outer ring repels (two homing modules do not dock
+    to each other) and the other faces are neutral; once docked it stops its jets and its face `offer`
+    (None: none) attracts by its inner ring: the target of the next module (selective self-assembly).
+    Gains: kp [N/m], kd [N s/m] on the position, kp_yaw [N m/rad], kd_yaw [N m s/rad] on the heading.
+    Every module of the robot it drives is steered alike (give each lone module its own).
+    """
+
+    target: str = "face"
+    position: tuple = (0.0, 0.0, 0.0)
+    yaw: float = 0.0
+    faces: tuple = ()
+    range: float = 2.0
+    start: float = 0.0
+    offer: int | None = 1
+    kp: float = _core.HomingSpec().kp
+    kd: float = _core.HomingSpec().kd
+    kp_yaw: float = _core.HomingSpec().kp_yaw
+    kd_yaw: float = _core.HomingSpec().kd_yaw
+    kind = "homing"
+
+    def __post_init__(self):
+        if self.target not in ("pose", "face"):
+            raise ValueError(f"target must be 'pose' or 'face', got {self.target!r}")
+        pos = tuple(self.position)
+        if len(pos) != 3:
+            raise ValueError(f"position must be 3 numbers [m], got {self.position!r}")
+        object.__setattr__(self, "position", tuple(_real("position", v) for v in pos))
+        faces = tuple(self.faces)
+        if any(not isinstance(f, (int, np.integer)) or not 0 <= f <= 5 for f in faces):
+            raise ValueError(f"faces must be face numbers 0 to 5 (Fig. 11.2), got {self.faces!r}")
+        object.__setattr__(self, "faces", tuple(int(f) for f in faces))
+        object.__setattr__(self, "yaw", _real("yaw", self.yaw))
+        if self.offer is not None and self.offer not in (1, 2, 3, 4, 5):
+            raise ValueError(f"offer must be a face 1 to 5 (face 0 docks) or None, got {self.offer!r}")
+        for name in ("range", "start", "kp", "kd", "kp_yaw", "kd_yaw"):
+            object.__setattr__(self, name, _real(name, getattr(self, name), 0.0))
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        return {"kind": self.kind, **{k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}}
+
+    def to_spec(self, n_actuated: int, settings):
+        spec = _core.ControllerSpec()
+        spec.kind = "homing"
+        h = _core.HomingSpec()
+        h.target, h.position, h.yaw, h.target_faces = self.target, list(self.position), self.yaw, list(self.faces)
+        h.range, h.start = self.range, self.start
+        h.offer = -1 if self.offer is None else int(self.offer)
+        h.kp, h.kd, h.kp_yaw, h.kd_yaw = self.kp, self.kd, self.kp_yaw, self.kd_yaw
+        spec.homing = h
+        return spec
+
+
+@dataclass(frozen=True)
+class SceneControllers:
+    """The controllers of a Scene's parts (None: hold), each on its own consecutive modules and actuated
+    joints, as nb.Scene builds it; run in C++ as one controller."""
+
+    parts: tuple[Any, ...]  # controllers (each with to_spec and to_dict), or None
+    modules: tuple  # modules per part
+    actuated: tuple  # actuated joints per part
+    kind = "scene"
+
+    def to_dict(self) -> dict:
+        return {
+            "kind": self.kind,
+            "parts": [None if c is None else c.to_dict() for c in self.parts],
+            "modules": list(self.modules),
+            "actuated": list(self.actuated),
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict) -> SceneControllers:
+        return cls(tuple(controller_from_dict(c) for c in d["parts"]), tuple(d["modules"]), tuple(d["actuated"]))
+
+    def to_spec(self, n_actuated: int, settings):
+        spec = _core.ControllerSpec()
+        spec.kind = "scene"
+        spec.parts = [
+            _core.ControllerSpec() if c is None else c.to_spec(n, settings) for c, n in zip(self.parts, self.actuated)
+        ]
+        spec.part_modules, spec.part_actuated = list(self.modules), list(self.actuated)
+        return spec
+
+
+_KINDS = {
+    "sine": SineController,
+    "cpg": CpgController,
+    "rotation": RotationController,
+    "jet": JetController,
+    "schedule": ScheduleController,
+    "homing": HomingController,
+    "scene": SceneControllers,
+}
+
+
+def controller_from_dict(d: dict | None):
+    if d is None:
+        return None
+    d = dict(d)
+    kind = d.pop("kind", None)
+    if kind not in _KINDS:
+        raise ValueError(f"unknown controller kind {kind!r}; known: {sorted(_KINDS)}")
+    cls = _KINDS[kind]
+    return cls.from_dict(d) if hasattr(cls, "from_dict") else cls(**d)
+
+
+def register_controller(kind: str, cls) -> None:
+    """Make a controller class known to controller_from_dict (used by JSON loading)."""
+    _KINDS[kind] = cls

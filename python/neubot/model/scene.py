@@ -1,0 +1,76 @@
+"""Scenes: several robots and lone modules in one world (issue 11), simulated like one robot.
+
+A Scene lays its parts end to end: the modules of part 0, then those of part 1, and so on, and their
+joints likewise; each part keeps its own controller, which sees only its own modules and joints (a
+ScheduleController's module numbers, a CPG's oscillators). simulate(scene) gives one Trajectory whose
+per-module arrays follow that order (Scene.first_module says where each part begins) and whose events
+("dock", "undock", "joint_broken") name modules in it. A scene may hold its own lights and obstacles
+(issue 12): simulate(scene, lights=..., obstacles=...) adds those given to them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from neubot.model.controllers import SceneControllers
+from neubot.model.environment import Light, Obstacle, check_all
+from neubot.model.parts import Joint, Module
+from neubot.model.robot import Robot
+
+
+class Scene:
+    """Robots and lone modules (nb.Module, or a one-module Robot with its controller) in one world, with
+    its lights (nb.Light) and obstacles (nb.Obstacle)."""
+
+    def __init__(self, parts, lights=(), obstacles=()):
+        self.lights = check_all(lights, Light, "lights")
+        self.obstacles = check_all(obstacles, Obstacle, "obstacles")
+        self.parts = []
+        for k, p in enumerate(parts):
+            if isinstance(p, Module):
+                r = Robot()
+                r.modules.append(replace(p))
+                p = r
+            if not isinstance(p, Robot):
+                raise TypeError(f"scene part {k} must be a neubot Robot or Module, got {type(p).__name__}")
+            if not p.modules:
+                raise ValueError(f"scene part {k} has no module")
+            self.parts.append(p.copy())
+        if not self.parts:
+            raise ValueError("a scene needs at least one robot or module")
+
+    @property
+    def first_module(self) -> list[int]:
+        """Where each part's modules begin in the scene's (and the trajectory's) module order."""
+        starts, n = [], 0
+        for p in self.parts:
+            starts.append(n)
+            n += p.n_modules
+        return starts
+
+    def to_robot(self) -> Robot:
+        """One Robot holding every part, driven by the parts' own controllers (what simulate runs)."""
+        robot = Robot()
+        joints_before = 0
+        for start, p in zip(self.first_module, self.parts):
+            robot.modules.extend(replace(m) for m in p.modules)
+            robot.joints.extend(
+                Joint(j.parent + start, j.parent_face, j.child + start, j.child_face, j.offset, j.actuated)
+                for j in p.joints
+            )
+            robot.links.extend((a + joints_before, b + joints_before) for a, b in p.links)
+            robot.polarity.update({(m + start, f): v for (m, f), v in p.polarity.items()})
+            robot.sensors.extend(replace(s, module=s.module + start) for s in p.sensors)  # read and recorded
+            joints_before += len(p.actuated_joints)
+        robot.controller = SceneControllers(
+            tuple(p.controller for p in self.parts),
+            tuple(p.n_modules for p in self.parts),
+            tuple(len(p.actuated_joints) for p in self.parts),
+        )
+        return robot
+
+    def __repr__(self) -> str:
+        world = "".join(
+            f", {len(x)} {name}" for x, name in ((self.lights, "lights"), (self.obstacles, "obstacles")) if x
+        )
+        return f"Scene({len(self.parts)} parts, {sum(p.n_modules for p in self.parts)} modules{world})"

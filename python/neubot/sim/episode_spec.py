@@ -1,0 +1,79 @@
+"""The C++ EpisodeSpec of a robot, its settings, lights and obstacles: plain data in, plain data out.
+
+Apart from simulation.py (which runs the spec and wraps the result in a Trajectory) so that Robot can ask
+the C++ core about its own spec (Robot.overlaps) without importing the simulation and trajectory layer.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from functools import lru_cache
+
+from neubot import _core
+from neubot.model.environment import Light, Obstacle, check_all
+from neubot.model.settings import Settings
+
+
+@lru_cache(maxsize=16)
+def _mesh(path: str, mtime_ns: int):
+    return _core.read_obj(path)
+
+
+def _controller_spec(controller, n_actuated: int, settings):
+    if controller is None:
+        return _core.ControllerSpec()  # "none": every joint holds its placement angle
+    if not hasattr(controller, "to_spec"):
+        raise TypeError(f"{type(controller).__name__} is not a neubot controller (it has no to_spec method)")
+    return controller.to_spec(n_actuated, settings)
+
+
+def episode_spec(robot, settings=None, duration=30.0, sample_every=1.0, lights=(), obstacles=()):
+    """The C++ EpisodeSpec for this robot, settings, lights and obstacles (checks what the C++ side would
+    reject)."""
+    settings = settings if settings is not None else Settings()
+    settings.validate()
+    if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration >= 0):
+        raise ValueError(f"duration must be a finite number >= 0, got {duration!r}")
+    if not (isinstance(sample_every, (int, float)) and math.isfinite(sample_every) and sample_every > 0):
+        raise ValueError(f"sample_every must be a finite number > 0, got {sample_every!r}")
+    spec = _core.EpisodeSpec()
+    spec.settings = settings.physics_spec()
+    rs = _core.RobotSpec()
+    modules = []
+    for m in robot.modules:
+        ms = _core.ModuleSpec()
+        ms.position, ms.orientation = m.position, m.orientation
+        ms.velocity, ms.angular_velocity = m.velocity, m.angular_velocity
+        ms.side = m.side
+        ms.mass = m.mass if m.mass is not None else settings.mass_for(m.side)
+        ms.external_force, ms.external_torque = m.external_force, m.external_torque
+        ms.polarity = robot.polarity_of(len(modules))
+        modules.append(ms)
+    rs.modules = modules
+    joints = []
+    for j in robot.joints:
+        js = _core.JointSpec()
+        js.parent, js.parent_face, js.child, js.child_face = j.parent, j.parent_face, j.child, j.child_face
+        js.actuated = j.actuated
+        joints.append(js)
+    rs.joints = joints
+    rs.controller = _controller_spec(robot.controller, len(robot.actuated_joints), settings)
+    sensors = []
+    for s in robot.sensors:
+        ss = _core.SensorSpec()
+        ss.module, ss.face, ss.kind, ss.range, ss.occlusion = s.module, s.face, s.kind, float(s.range), s.occlusion
+        sensors.append(ss)
+    rs.sensors = sensors
+    if settings.shape:
+        path = os.path.abspath(settings.shape)
+        try:
+            rs.mesh = _mesh(path, os.stat(path).st_mtime_ns)
+        except OSError as e:
+            raise OSError(f"{settings.shape}: cannot read the .obj shape ({e.strerror})") from e
+    spec.robot = rs
+    spec.lights = [x.to_spec() for x in check_all(lights, Light, "lights")]
+    spec.obstacles = [x.to_spec() for x in check_all(obstacles, Obstacle, "obstacles")]
+    spec.duration = float(duration)
+    spec.sample_every = float(sample_every)
+    return spec

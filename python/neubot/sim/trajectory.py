@@ -1,0 +1,183 @@
+"""What one episode recorded: NumPy arrays sampled every `sample_every` seconds, events and a status."""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import TYPE_CHECKING, NamedTuple
+
+import numpy as np
+
+from neubot import _core
+
+if TYPE_CHECKING:  # at run time these import this module
+    from neubot.model.robot import Robot
+    from neubot.model.settings import Settings
+
+STATUSES = tuple(_core.STATUSES)  # name -> meaning in _core.STATUSES (cpp/neubot/fields.hpp)
+# The recorded arrays come from C++ (cpp/neubot/fields.hpp); these go into the `sensors` dict (the face
+# sensors' columns one key each, named by Sensor.name), the rest are fields of Trajectory.
+SENSORS = ("depth", "sensor_values")
+ARRAYS = tuple(name for name in _core.EpisodeResult.arrays if name not in SENSORS)
+
+
+class Event(NamedTuple):
+    """Something that happened during an episode. For "dock", "undock" and "joint_broken": `joint` is the
+    joint's index (docks number theirs after the robot's joints, in order), `modules` and `faces` the two
+    modules (parent, child) and their faces; a dock's `offset` is the child's turn about the parent
+    face's normal [rad], as Robot.attach(offset=) takes it."""
+
+    t: float  # simulated time [s]
+    kind: str  # "dock", "undock", "joint_broken", "nan", "unstable", "ode_error"
+    joint: int  # joint index, or -1
+    detail: str
+    modules: tuple = (-1, -1)
+    faces: tuple = (-1, -1)
+    offset: float = 0.0
+
+
+@dataclass(eq=False)
+class Trajectory:
+    """Samples of one episode. Shapes: S samples, M modules, J joints.
+
+    t (S,), com (S, 3) mass-weighted centre, positions (S, M, 3), quaternions (S, M, 4) as (w, x, y, z),
+    joint_angles (S, J) hinge angle since placement [rad] (0 for rigid joints, NaN once broken),
+    setpoints (S, J) the controller's target per joint, sensors {"depth": (S, M)} pressure sensors [m] and
+    one (S,) array per face sensor of the robot, named by Sensor.name ("light_m0_f2": module 0, face 2),
+    neural (S, K) the controller's signals: for a CPG, each oscillator's output x(M_l) - x(M_r);
+    thrust (S, M, 8) each jet's thrust [N], polarity (S, M, 12) each face's ring polarities
+    [face * 2 + ring] (1 attract, 0 neutral, -1 repel). J counts the robot's joints; joints made by
+    docking are in `events` (see Event).
+    status: "ok", or why the episode ended early: "nan", "unstable" (thesis 11.3), "stacked" (modules
+    overlapping at placement, nothing simulated), "ode_error" (ODE itself reported an error: a last
+    resort, see docs/physics.md). Fitness functions give such episodes 0, and robot genomes rank them last.
+    """
+
+    t: np.ndarray
+    com: np.ndarray
+    positions: np.ndarray
+    quaternions: np.ndarray
+    joint_angles: np.ndarray
+    setpoints: np.ndarray
+    sensors: dict
+    neural: np.ndarray
+    thrust: np.ndarray
+    polarity: np.ndarray
+    events: tuple
+    status: str
+    steps: int = 0
+    robot: Robot | None = field(default=None, repr=False)
+    settings: Settings | None = field(default=None, repr=False)
+    lights: tuple = ()  # the neubot.Light and neubot.Obstacle of the episode
+    obstacles: tuple = ()
+
+    def after(self, start: float) -> Trajectory:
+        """The samples from time `start` on (e.g. to leave out the thesis's 5 s of stabilisation, ch. 11.3)."""
+        keep = self.t >= start - 1e-9
+        return replace(
+            self, **{k: getattr(self, k)[keep] for k in ARRAYS}, sensors={k: v[keep] for k, v in self.sensors.items()}
+        )
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "ok"
+
+    @property
+    def duration(self) -> float:
+        return float(self.t[-1] - self.t[0]) if len(self.t) > 1 else 0.0
+
+    @property
+    def displacement(self) -> np.ndarray:
+        """Net displacement of the centre of mass from the first to the last sample [m]."""
+        return self.com[-1] - self.com[0]
+
+    @property
+    def speed_m_per_min(self) -> float:
+        """Net speed of the centre of mass over the episode [m/min] (the thesis's unit); 0 if too short."""
+        if self.duration <= 0:
+            return 0.0
+        return float(np.linalg.norm(self.displacement) / self.duration * 60.0)
+
+    def save(self, path) -> Path:
+        """Write to a NumPy .npz file (atomically), robot and settings included."""
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        arrays = {k: getattr(self, k) for k in ARRAYS}
+        arrays.update({f"sensor_{k}": v for k, v in self.sensors.items()})
+        arrays["events"] = np.array([json.dumps(e._asdict()) for e in self.events], dtype=str)
+        arrays["meta"] = np.array(
+            json.dumps(
+                {
+                    "status": self.status,
+                    "steps": self.steps,
+                    "robot": None if self.robot is None else self.robot.to_dict(),
+                    "settings": None if self.settings is None else self.settings.dumps(),
+                    "lights": [x.to_dict() for x in self.lights],
+                    "obstacles": [x.to_dict() for x in self.obstacles],
+                }
+            )
+        )
+        tmp = path.with_name(f".{path.name}.tmp")
+        with open(tmp, "wb") as f:
+            np.savez_compressed(f, **arrays)
+        os.replace(tmp, path)
+        return path
+
+    @classmethod
+    def load(cls, path) -> Trajectory:
+        from neubot.model.environment import Light, Obstacle
+        from neubot.model.robot import Robot
+        from neubot.model.settings import Settings
+
+        with np.load(path, allow_pickle=False) as z:
+            meta = json.loads(str(z["meta"]))
+            return cls(
+                **{k: z[k] if k in z.files else _missing(k, z) for k in ARRAYS},
+                sensors={k[len("sensor_") :]: z[k] for k in z.files if k.startswith("sensor_")},
+                events=tuple(_event(json.loads(e)) for e in z["events"]),
+                status=meta["status"],
+                steps=meta["steps"],
+                robot=None if meta["robot"] is None else Robot.from_dict(meta["robot"], str(path)),
+                settings=None if meta["settings"] is None else Settings.parse(meta["settings"], str(path)),
+                lights=tuple(Light(**x) for x in meta.get("lights", [])),
+                obstacles=tuple(Obstacle(**x) for x in meta.get("obstacles", [])),
+            )
+
+    def __repr__(self) -> str:
+        return (
+            f"Trajectory(status={self.status!r}, samples={len(self.t)}, modules={self.positions.shape[1]}, "
+            f"duration={self.duration:g} s, speed={self.speed_m_per_min:.3g} m/min, events={len(self.events)})"
+        )
+
+    # --- viewing (neubot.viz) ---
+    def show(self, **options):
+        """An interactive 3D view of the episode (inline in Jupyter); options as neubot.viz.show."""
+        from neubot.viz import show
+
+        return show(self, **options)
+
+    def save_html(self, path, **options):
+        """One HTML file that plays the episode in any browser, offline; returns its path."""
+        return self.show(**options).save_html(path)
+
+    def save_video(self, path, fps: int = 20, **options):
+        """The episode as a video, .mp4 or .gif by the extension of `path`; returns its path."""
+        from neubot.viz import save_video
+
+        return save_video(self, path, fps=fps, **options)
+
+
+def _event(d: dict) -> Event:
+    for k in ("modules", "faces"):
+        if k in d:
+            d[k] = tuple(d[k])
+    return Event(**d)
+
+
+def _missing(name: str, z) -> np.ndarray:
+    """An array that files written before it existed lack (jets and polarity): none fired, all attract."""
+    samples, modules = z["positions"].shape[:2]
+    width = {"thrust": 8, "polarity": 12}[name]
+    return np.full((samples, modules, width), 0.0 if name == "thrust" else 1.0)
