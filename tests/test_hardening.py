@@ -14,6 +14,8 @@ import pytest
 
 import neubot as nb
 from neubot import _core
+from neubot.evolution.runfile import load_runs
+from neubot.sim.episode_spec import episode_spec
 
 INF, NAN = float("inf"), float("nan")
 
@@ -69,10 +71,11 @@ REPRODUCERS = {  # each: (code that once crashed or said "ok" for nothing, what 
         "sample_every must be finite and at least dt",
     ),
     "bounce>1": (lambda: nb.Settings(module_bounce=1.5), "Settings.module_bounce must be in [0, 1]"),
-    "type_osc=7": (lambda: nb.Settings(type_osc=7), "Settings.type_osc must be 2"),
-    "max_modules=-3": (lambda: nb.Settings(max_modules=-3), "Settings.max_modules must be at least 1"),
+    # Table A.4's GA variables: the tree genome's options since issue 18 (type_osc is its controller)
+    "type_osc=7": (lambda: nb.TreeGenome(controller=7), "TreeGenome: controller must be one of"),
+    "max_modules=-3": (lambda: nb.TreeGenome(max_modules=-3), "TreeGenome: max_modules must be an integer >= 1"),
     "shape=1": (lambda: nb.Settings(shape=1), "Settings.shape must be a string"),
-    "max_depth=1.5": (lambda: nb.Settings(max_depth=1.5), "Settings.max_depth must be an integer"),
+    "max_depth=1.5": (lambda: nb.TreeGenome(max_depth=1.5), "TreeGenome: max_depth must be an integer >= 0"),
 }
 
 
@@ -84,7 +87,7 @@ def test_reproducer_is_a_clean_error(name):
 
 def test_the_lowest_level_checks_too():
     # A spec built by hand, past Settings and Robot, is checked by the C++ World itself.
-    spec = nb.simulation.episode_spec(nb.structures.snake(3), nb.Settings(), 1.0)
+    spec = episode_spec(nb.structures.snake(3), nb.Settings(), 1.0)
     ps = spec.settings
     ps.kp = INF
     spec.settings = ps
@@ -92,7 +95,7 @@ def test_the_lowest_level_checks_too():
         _core.run_episode(spec)
     mesh = _core.MeshSpec()
     mesh.vertices, mesh.triangles = [0, 0, 0, 1, 0, 0, 0, 1, 0], [0, 1, 2]
-    spec = nb.simulation.episode_spec(nb.structures.snake(3), nb.Settings(), 1.0)
+    spec = episode_spec(nb.structures.snake(3), nb.Settings(), 1.0)
     robot = spec.robot
     robot.mesh = mesh
     spec.robot = robot
@@ -182,30 +185,32 @@ def test_mesh_episodes_from_python_threads_match_serial_ones(tmp_path):
     assert all(np.array_equal(a.positions, b.positions) for a, b in zip(serial, many))
 
 
+@pytest.mark.slow
 def test_neubot_evolve_with_a_mesh_on_two_threads(tmp_path):
-    """`neubot evolve --settings mesh.txt` crashed 4 times in 4 (issue 9): its thread pool calls simulate."""
-    cube_obj(tmp_path / "cube.obj")
-    (tmp_path / "mesh.txt").write_text("$shape=cube.obj\n")  # found beside the settings file
-    args = ["--structure", "snake", "--generations", "2", "--population", "6", "--children", "4", "--threads", "2"]
+    """`neubot evolve` with a mesh crashed 4 times in 4 (issue 9): its thread pool calls simulate."""
+    mesh = cube_obj(tmp_path / "cube.obj")
+    run_file = tmp_path / "mesh.toml"
+    run_file.write_text(
+        'name = "mesh"\ngenerations = 2\nfitness = 1\nseeds = [1]\n'
+        '[genome]\nkind = "cpg"\nstructure = "snake"\n[task]\nduration = 10.0\n'
+        f"[settings]\nshape = {json.dumps(mesh)}\n"
+        '[ga]\npopulation = 6\nchildren = 4\nexecutor = "threads"\nworkers = 2\n'
+    )
     for k in (1, 2):  # the same seed twice: the same result, whatever the threads did
+        out = tmp_path / f"run{k}"
         done = subprocess.run(
-            [
-                sys.executable,
-                "-m",
-                "neubot.cli",
-                "evolve",
-                *args,
-                "--settings",
-                str(tmp_path / "mesh.txt"),
-                "--out",
-                str(tmp_path / f"run{k}"),
-            ],
+            [sys.executable, "-m", "neubot.cli", "evolve", str(run_file), "--no-views", "--out", str(out)],
             capture_output=True,
             text=True,
             timeout=300,
         )
         assert done.returncode == 0, done.stderr[-3000:]
-    first, second = (json.loads((tmp_path / f"run{k}" / "best_genes.json").read_text()) for k in (1, 2))
+        assert "neubot evolve: mesh, seed 1: a cpg genome (structure snake), N 6, C 4, 2 generations" in done.stdout
+        assert "2 threads" in done.stdout and "status            ok" in done.stdout, done.stdout
+        ga = nb.GA.resume(out / "seed1" / "ga.sqlite", progress=False, read_only=True)
+        assert ga.generation == 2 and ga.task.settings.shape == mesh  # the episodes used the mesh
+        ga.store.close()
+    first, second = (json.loads((tmp_path / f"run{k}" / "seed1" / "best_genes.json").read_text()) for k in (1, 2))
     assert first["fitness"] == second["fitness"] and first["genes"] == second["genes"]
 
 
@@ -298,9 +303,6 @@ def test_json_fields_are_checked_with_the_file_name(tmp_path, robot, message):
     "line, message",
     [
         ("#shape=1", "s.txt:2: 'shape' is a string: write it as $shape=value"),
-        ("#max_depth=1e999", "s.txt:2: 'max_depth' must be an integer, got inf"),
-        ("#max_modules=-3", "s.txt:2: Settings.max_modules must be at least 1"),
-        ("#type_osc=7", "s.txt:2: Settings.type_osc must be 2"),
         ("#Neubot_EPSN=1.5", "s.txt:2: Settings.module_bounce must be in [0, 1]"),
         ("#KP=1e308", "s.txt:2: Settings.kp must be in"),
         ("#seabed=2", "s.txt:2: 'seabed' is a switch: 0 or 1"),
@@ -310,6 +312,27 @@ def test_settings_files_name_the_line_of_a_bad_value(tmp_path, line, message):
     path = tmp_path / "s.txt"
     path.write_text(f"#dt=0.0075\n{line}\n")
     raises_value_error(lambda: nb.Settings.load(path), message)
+
+
+@pytest.mark.parametrize(
+    "setting, line, message",
+    [
+        ("#max_depth=1e999", "max_depth = inf", "TreeGenome: max_depth must be an integer >= 0, got inf"),
+        ("#max_modules=-3", "max_modules = -3", "TreeGenome: max_modules must be an integer >= 1, got -3"),
+        ("#type_osc=7", "controller = 7", "TreeGenome: controller must be one of ('cpg', 'rotation', 'mixed'), got 7"),
+    ],
+)
+def test_ga_variables_are_checked_where_they_now_belong(tmp_path, setting, line, message):
+    """Table A.4's GA variables left Settings (issue 18): a settings file naming them warns with its line
+    and ignores them, and their bad values are refused in a run file's [genome], naming file and table."""
+    settings_file = tmp_path / "s.txt"
+    settings_file.write_text(f"#dt=0.0075\n{setting}\n")
+    key = setting[1:].split("=")[0]
+    with pytest.warns(UserWarning, match=rf"s\.txt:2: '{key}' is a genome option, not a setting"):
+        assert nb.Settings.load(settings_file) == nb.Settings()
+    run_file = tmp_path / "r.toml"
+    run_file.write_text(f'[genome]\nkind = "tree"\n{line}\n')
+    raises_value_error(lambda: load_runs(run_file), f"r.toml: seed 1: [genome] {message}")
 
 
 @pytest.mark.parametrize(

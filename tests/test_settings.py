@@ -1,4 +1,5 @@
 import dataclasses
+import re
 import warnings
 
 import pytest
@@ -23,10 +24,9 @@ TABLE_A4 = {
     "ki": 0.0001,
     "kd": 0.07,
     "force": 5,
-    "rot_vel": 0.4,
-    "type_osc": 2,
-    "encode_pmut": False,
 }
+# Table A.4's genetic-algorithm variables are the genome's options since issue 18 (neubot 0.2).
+TABLE_A4_GENOME = {"max_depth": 15, "max_modules": 15, "init_modules": 5, "encode_pmut": False}
 
 
 def test_defaults_are_table_a4():
@@ -34,6 +34,44 @@ def test_defaults_are_table_a4():
     for name, value in TABLE_A4.items():
         assert getattr(s, name) == value, name
     assert s.module_mass is None and s.mass_for(0.1) == pytest.approx(1.0)  # neutral buoyancy
+
+
+def test_table_a4_ga_variables_are_the_tree_genomes_defaults():
+    g = nb.TreeGenome()
+    for name, value in TABLE_A4_GENOME.items():
+        assert getattr(g, name) == value, name
+        assert not hasattr(nb.Settings(), name), name
+    assert g.controller == "cpg"  # type_osc 2: oscillators
+    names = {f.name for f in dataclasses.fields(nb.Settings)}
+    assert not names & {"max_depth", "max_modules", "init_modules", "encode_pmut", "type_osc", "rot_vel"}
+    with pytest.raises(TypeError, match="max_modules"):
+        nb.Settings(max_modules=9)
+
+
+@pytest.mark.parametrize(
+    "line, belongs",
+    [
+        ("#max_modules=10", r"\[genome\] max_modules"),
+        ("#max_depth=4", r"\[genome\] max_depth"),
+        ("#init_modules=3", r"\[genome\] init_modules"),
+        ("#encode_pmut=1", r"\[genome\] encode_pmut"),
+        ("#type_osc=3", r"\[genome\] controller"),
+        ("#rot_vel=0.4", r"\[genome\] rot_speed"),
+    ],
+)
+def test_a_ga_variable_in_a_settings_file_warns_with_file_line_and_where_it_belongs(tmp_path, line, belongs):
+    f = tmp_path / "thesis.txt"
+    f.write_text(f"#dt=0.005\n{line} from the thesis\n#KD=0.035\n")
+    key = line[1:].split("=")[0]
+    with pytest.warns(UserWarning) as caught:
+        s = nb.Settings.load(f)
+    messages = [str(w.message) for w in caught]
+    assert len(messages) == 1, messages
+    assert messages[0].startswith(f"{f}:2: '{key}' is a genome option, not a setting"), messages[0]
+    assert re.search(belongs, messages[0]), messages[0]
+    assert caught[0].filename == __file__  # the caller's line, not one inside neubot
+    assert (s.dt, s.kd) == (0.005, 0.035)  # the rest of the file is read
+    assert s == nb.Settings(dt=0.005, kd=0.035)  # and the GA variable is ignored
 
 
 def test_thesis_grammar_and_names(tmp_path):
@@ -66,7 +104,7 @@ def test_bad_number_names_file_and_line(tmp_path):
 
 
 def test_save_load_round_trip(tmp_path):
-    s = nb.Settings(dt=0.004, module_mass=1.1, seabed=False, max_modules=9, shape=str(tmp_path / "a.obj"))
+    s = nb.Settings(dt=0.004, module_mass=1.1, seabed=False, kp=0.2, shape=str(tmp_path / "a.obj"))
     path = s.save(tmp_path / "out" / "settings.txt")
     with warnings.catch_warnings():
         warnings.simplefilter("error")

@@ -111,3 +111,5 @@ _MOVED = {
 }
 for _old, _new in _MOVED.items():
     _sys.modules[f"{__name__}.{_old}"] = _importlib.import_module(f"{__name__}.{_new}")
+    if "." not in _old and _old not in globals():  # `import neubot.store; neubot.store.RunStore` too
+        globals()[_old] = _sys.modules[f"{__name__}.{_old}"]
