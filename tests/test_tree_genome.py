@@ -1,6 +1,8 @@
 """The tree genome of ch. 11: operators keep trees valid, decoding puts modules where the genes say, the
 oscillator links follow ch. 11.3, stacked trees are caught before simulating."""
 
+import dataclasses
+import inspect
 import json
 import pickle
 
@@ -11,7 +13,7 @@ from hypothesis import strategies as st
 
 import neubot as nb
 from neubot import geometry as geo
-from neubot.evolution.genome.tree import SLOTS, TreeGenome, shape
+from neubot.evolution.genome.tree import SLOTS, TreeGenome, TreeOperators, shape
 
 
 def node(children=None, pos=(1, 2, 3, 4, 5), offset=0.0, ranges=1.0, **genes):
@@ -26,16 +28,17 @@ def depth(n):
     return 1 + max((depth(c) for c in n["children"] if c is not None), default=-1)
 
 
-OPTIONS = [
-    dict(),
-    dict(controller="rotation"),
-    dict(controller="mixed", solid_gene=True),
-    dict(solid_gene=True, zero_new_ranges=True, build="width"),
-    dict(encode_pmut=True, struct_scope="tree"),
-    dict(crossover_children=1),
+OPTIONS = [  # (genome options, operator options)
+    (dict(), dict()),
+    (dict(controller="rotation"), dict()),
+    (dict(controller="mixed", solid_gene=True), dict()),
+    (dict(solid_gene=True, zero_new_ranges=True, build="width"), dict()),
+    (dict(encode_pmut=True), dict(struct_scope="tree")),
+    (dict(), dict(crossover_children=1)),
 ]
 
 
+@pytest.mark.slow
 @settings(max_examples=40, deadline=None)
 @given(
     seed=st.integers(0, 2**32 - 1),
@@ -45,8 +48,13 @@ OPTIONS = [
 )
 def test_every_operator_keeps_trees_valid_and_within_limits(seed, which, max_modules, max_depth):
     # Structural mutation 20 times the thesis's rate, so that every operator acts often.
+    options, operators = OPTIONS[which]
     g = TreeGenome(
-        init_modules=min(5, max_modules), max_modules=max_modules, max_depth=max_depth, p_struct=0.5, **OPTIONS[which]
+        init_modules=min(5, max_modules),
+        max_modules=max_modules,
+        max_depth=max_depth,
+        operators=TreeOperators(p_struct=0.5, **operators),
+        **options,
     )
     rng = np.random.default_rng(seed)
     pop = [g.random(rng) for _ in range(6)]
@@ -192,9 +200,13 @@ def test_a_stacked_tree_is_caught_before_simulating():
     g = TreeGenome(init_modules=10)
     rng = np.random.default_rng(4)
     stacked = next(t for t in (g.random(rng) for _ in range(200)) if g.decode(t).overlaps())
-    outcome = g.assess(stacked, nb.fitness.generic)
+    task = g.default_task()
+    outcome = task.evaluate(g.decode(stacked), nb.fitness.generic)
     assert outcome.status == "stacked" and outcome.fitness == -np.inf
-    assert g.simulate(stacked).steps == 0  # caught by collision detection at placement
+    assert task.simulate(g.decode(stacked)).steps == 0  # caught by collision detection at placement
+    ga = nb.GA(g, fitness=nb.fitness.generic, population=2, children=1, progress=False, initial=[stacked])
+    ga.initialise()  # the GA's default task is the genome's, and ranks the stacked tree last
+    assert ga.task == task and ga.population[-1].outcome.status == "stacked"
 
 
 def test_bad_genes_and_options_are_clear_errors():
@@ -215,8 +227,15 @@ def test_bad_genes_and_options_are_clear_errors():
         TreeGenome(controller="jets")
     with pytest.raises(ValueError, match="init_modules .* exceeds max_modules"):
         TreeGenome(init_modules=20)
-    with pytest.raises(ValueError, match="p_mut must be in"):
-        TreeGenome(p_mut=1.5)
+    with pytest.raises(ValueError, match=r"TreeOperators: p_mutation must be in \[0, 1\], got 1.5"):
+        TreeGenome(operators=TreeOperators(p_mutation=1.5))
+    with pytest.raises(ValueError, match=r"TreeOperators: p_mutation must be in \[0, 1\], got 1.5"):
+        TreeGenome.from_config({"p_mutation": 1.5})  # a run file's [genome]: the operators' keys flat
+    for old in ("p_mut", "p_cross"):  # one name per idea since issue 18, as RealGenome's
+        with pytest.raises(TypeError, match=f"unknown option '{old}'"):
+            TreeGenome.from_config({old: 0.5})
+    with pytest.raises(TypeError, match="operators must be a TreeOperators"):
+        TreeGenome(operators={"p_struct": 0.1})
 
 
 def test_the_gene_probabilities_evolve_with_encode_pmut():
@@ -233,7 +252,7 @@ def test_the_gene_probabilities_evolve_with_encode_pmut():
 
 
 def test_feedback_genes_put_light_sensors_on_the_head_and_gains_into_the_cpg():
-    genome = nb.TreeGenome(init_modules=6, feedback=True, max_gain=0.5, duration=2.0, settle=0.5)
+    genome = nb.TreeGenome(init_modules=6, feedback=True, max_gain=0.5)
     rng = np.random.default_rng(4)
     genes = genome.random(rng)
     assert len(genes["gains"]) == 8 and max(abs(g) for g in genes["gains"]) <= 0.5
@@ -255,8 +274,69 @@ def test_feedback_genes_put_light_sensors_on_the_head_and_gains_into_the_cpg():
 
 def test_a_tree_robot_with_feedback_reads_a_light_and_evolves_among_lights():
     light, behind = [nb.Light((1.0, 0.0, 0.0))], [nb.Light((-1.0, 0.0, 0.0))]
-    genome = nb.TreeGenome(init_modules=4, feedback=True, duration=2.0, settle=0.5, light_trials=[light, behind])
-    ga = nb.GA(genome=genome, fitness=nb.fitness.reach_light, population=4, children=2, seed=1, progress=False)
+    genome = nb.TreeGenome(init_modules=4, feedback=True)
+    task = nb.Task(duration=2.0, settle=0.5, trials=(nb.Trial(tuple(light)), nb.Trial(tuple(behind))))
+    ga = nb.GA(genome, task, nb.fitness.reach_light, population=4, children=2, seed=1, progress=False)
     ga.run(1)
+    assert ga.generation == 1 and np.isfinite(ga.best.fitness)
+    scores = []
+    for trial, lights in enumerate((light, behind)):  # each trial's episode among its own light
+        whole = ga.simulate(trial=trial)
+        assert whole.steps == round(2.5 / task.settings.dt) and whole.lights == tuple(lights)  # settle + duration
+        scores.append(nb.fitness.reach_light(task.scored(whole)))
+    assert ga.best.fitness == np.mean(scores)  # the fitness is the mean over the trials
     traj = nb.simulate(ga.best.robot, lights=light, duration=1.0)
     assert traj.sensors["light_m0_f0"][-1] > 0  # the head's front faces the light
+
+
+# Issue 18: the episode conditions left the genome for nb.Task and nb.Trial (old name -> new name).
+EPISODE_CONDITIONS = {
+    "settings": "settings",
+    "duration": "duration",
+    "settle": "settle",
+    "sample_every": "sample_every",
+    "lights": "lights",
+    "obstacles": "obstacles",
+    "light_trials": "trials",  # nb.Task(trials=(nb.Trial(lights1), nb.Trial(lights2)))
+    "trials": "trials",
+    "keep_intact": "broken",  # nb.Task(broken="fail" | "pieces")
+}
+
+
+def test_the_tree_genome_has_at_most_15_parameters_and_no_episode_condition():
+    parameters = inspect.signature(TreeGenome).parameters
+    assert len(parameters) <= 15, list(parameters)
+    assert all(p.kind is p.POSITIONAL_OR_KEYWORD for p in parameters.values())  # no **options hiding more
+    assert not set(parameters) & set(EPISODE_CONDITIONS)
+    for old in EPISODE_CONDITIONS:
+        with pytest.raises(TypeError, match=old):
+            TreeGenome(**{old: None})
+        with pytest.raises(TypeError, match=f"unknown option '{old}'"):
+            TreeGenome.from_config({old: None})  # nor can a run file's [genome] give one
+
+
+def test_each_episode_condition_is_a_field_of_exactly_one_dataclass():
+    fields = {cls: {f.name for f in dataclasses.fields(cls)} for cls in (nb.Task, nb.Trial)}
+    for old, new in EPISODE_CONDITIONS.items():
+        owners = [cls.__name__ for cls, names in fields.items() if new in names]
+        assert len(owners) == 1, (old, new, owners)
+    assert fields[nb.Trial] == {"lights", "obstacles"}
+    assert fields[nb.Task] == {"settings", "duration", "settle", "sample_every", "trials", "broken"}
+    assert not {"light_trials", "keep_intact"} & (fields[nb.Task] | fields[nb.Trial])  # one name each
+
+
+def test_no_genome_constructor_takes_an_episode_condition():
+    snake = nb.structures.snake(3)
+    makers = {
+        nb.TreeGenome: lambda **kw: nb.TreeGenome(**kw),
+        nb.CpgRobotGenome: lambda **kw: nb.CpgRobotGenome(snake, **kw),
+        nb.SineRobotGenome: lambda **kw: nb.SineRobotGenome(snake, **kw),
+        nb.RealGenome: lambda **kw: nb.RealGenome([0.0], [1.0], **kw),
+    }
+    for cls, make in makers.items():
+        assert not set(inspect.signature(cls).parameters) & set(EPISODE_CONDITIONS), cls.__name__
+        make()  # the genome is made without them
+        for old in EPISODE_CONDITIONS:
+            value = nb.Settings() if old == "settings" else 1.0
+            with pytest.raises(TypeError, match=old):  # **operators (robot genomes) refuses them too
+                make(**{old: value})

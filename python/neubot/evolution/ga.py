@@ -101,11 +101,12 @@ def _rank_key(fitness: float) -> float:
 
 
 class GA:
-    """GA(genome, fitness, population=100, children=50, seed=None, executor=None, selection="tournament",
-    tournament=2, progress=True, store=None, initial=())
+    """GA(genome, task=None, fitness=..., population=100, children=50, seed=None, executor=None,
+    tournament=2, progress=True, store=None, selection="tournament", initial=())
 
-    genome: a neubot.evolution.genome.Genome; fitness: any callable, given what genome.evaluate passes it (the
-    decoded phenotype by default, the trajectory for robot genomes). executor: anything with
+    genome: a neubot.evolution.genome.Genome; task: the neubot.Task its robots are evaluated by (None: the
+    genome's default_task(); that is None for genomes whose phenotype is not a robot); fitness: any
+    callable, given the scored trajectory (task.evaluate), or the decoded phenotype when there is no task. executor: anything with
     concurrent.futures' submit() (a ThreadPoolExecutor: robot episodes release the GIL; a
     ProcessPoolExecutor; a dask.distributed Client for a cluster, which also runs again the episodes of a
     worker that dies); genome and fitness must then be picklable.
@@ -151,6 +152,10 @@ class GA:
             raise ValueError("tournament size must be >= 1")
         if selection not in SELECTIONS:
             raise ValueError(f"selection must be one of {SELECTIONS}, got {selection!r}")
+        if task is None:
+            task = genome.default_task()  # None for genomes whose phenotype is not a robot
+        elif not isinstance(task, Task):
+            raise TypeError(f"task must be a neubot.Task or None, got {type(task).__name__}")
         self.genome, self.task, self.fitness = genome, task, fitness
         self.population_size, self.children = int(population), int(children)
         self.initial = self._accepted(list(initial))
