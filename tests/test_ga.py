@@ -61,23 +61,36 @@ def test_same_seed_same_history_whatever_the_executor():
     assert not np.array_equal(run(None, seed=12)[0].mean, h1.mean)
 
 
-class Simulated(RealGenome):
-    """A genome whose fitness needs a simulation first, as robot genomes do."""
-
-    def evaluate(self, genes, fitness):
-        return fitness({"trajectory": self.decode(genes) * 2})
+def doubled(genes):  # a decoder: genes -> phenotype
+    return {"trajectory": genes * 2}
 
 
-def test_the_genome_owns_the_evaluation_step():
+def test_the_task_owns_the_evaluation_step():
+    """The genome decodes; the task (if any) simulates; the fitness scores what the task gives it."""
     seen = []
 
     def fitness(result):
         seen.append(result)
         return 0.0
 
-    ga = nb.GA(genome=Simulated([0.0], [1.0]), fitness=fitness, population=4, children=2, seed=0, progress=False)
+    genome = RealGenome([0.0], [1.0], decoder=doubled)
+    ga = nb.GA(genome, fitness=fitness, population=4, children=2, seed=0, progress=False)
+    assert ga.task is None and genome.default_task() is None  # not a robot: the fitness reads the phenotype
     ga.run(1)
-    assert len(seen) == 6 and all(isinstance(s, dict) for s in seen)
+    assert len(seen) == 6 and all(isinstance(s, dict) and 0 <= s["trajectory"][0] <= 2 for s in seen)
+    # a robot genome: the fitness reads the scored part (after `settle`) of each trial's episode
+    seen.clear()
+    light = nb.Light((1.0, 0.0, 0.0))
+    task = nb.Task(duration=1.0, settle=0.5, trials=(nb.Trial(), nb.Trial((light,))))
+    ga = nb.GA(nb.SineRobotGenome(nb.structures.snake(3)), task, fitness, population=4, children=2, progress=False)
+    assert ga.task is task
+    ga.run(1)
+    assert len(seen) == 12 and all(isinstance(s, nb.Trajectory) for s in seen)
+    assert all(s.t[0] >= 0.5 for s in seen) and [s.lights for s in seen[:2]] == [(), (light,)]
+    default = nb.GA(nb.SineRobotGenome(nb.structures.snake(3)), fitness=fitness, progress=False)
+    assert default.task == nb.Task()  # ch. 8 and 10: 30 s scored whole
+    with pytest.raises(TypeError, match="task must be a neubot.Task"):
+        nb.GA(genome, fitness, population=4, children=2)  # positional order: genome, task, fitness
 
 
 def test_nan_fitness_ranks_last():
@@ -119,7 +132,7 @@ def test_a_stored_run_resumes_bit_for_bit(tmp_path):
     assert again.generation == 4
     with pytest.raises(ValueError, match="holds a run already"):
         nb.GA(genome=genome, fitness=sphere, population=8, children=4, store=path)
-    with pytest.raises(TypeError, match="fitness cannot be stored"):
+    with pytest.raises(TypeError, match="the fitness function .* cannot be stored by name"):
         nb.GA(genome=genome, fitness=lambda x: 0.0, population=8, children=4, store=tmp_path / "other.sqlite")
     with pytest.raises(FileNotFoundError, match="no such GA store"):
         nb.GA.resume(tmp_path / "missing.sqlite")
@@ -131,7 +144,7 @@ def test_initial_gene_sets_start_the_run(tmp_path):
     seeds = [np.full(5, 0.3), [0.1, 0.2, 0.3, 0.4, 0.5]]  # a list is taken as the genome reads it back
 
     def run(initial, store=None, generations=3):
-        ga = nb.GA(genome, sphere, population=8, children=4, seed=5, progress=False, initial=initial, store=store)
+        ga = nb.GA(genome, None, sphere, population=8, children=4, seed=5, progress=False, initial=initial, store=store)
         ga.run(generations)
         return ga
 
@@ -147,7 +160,7 @@ def test_initial_gene_sets_start_the_run(tmp_path):
     # the random members are drawn as without initial gene sets; initial=() is the run as before
     plain = run(())
     assert [r["genes"] for r in stored[2:]] == [list(g) for g in _randoms(genome, 5, 6)]
-    unseeded = nb.GA(genome, sphere, population=8, children=4, seed=5, progress=False)
+    unseeded = nb.GA(genome, None, sphere, population=8, children=4, seed=5, progress=False)
     unseeded.run(3)
     assert np.array_equal(plain.history.best, unseeded.history.best)
     # a stored seeded run resumes as it would have gone on
@@ -171,7 +184,7 @@ def test_initial_gene_sets_the_genome_refuses():
         ([np.zeros(5)] * 9, "9 initial gene sets for a population of 8"),
     ):
         with pytest.raises(ValueError, match=match):
-            nb.GA(genome, sphere, population=8, children=4, initial=bad)
+            nb.GA(genome, None, sphere, population=8, children=4, initial=bad)
     tree = nb.TreeGenome(init_modules=3)
     with pytest.raises(ValueError, match=r"initial\[0\].*tree genes must be a dict"):
-        nb.GA(tree, sphere, population=4, children=2, initial=[[1.0, 2.0]])
+        nb.GA(tree, fitness=sphere, population=4, children=2, initial=[[1.0, 2.0]])

@@ -106,8 +106,8 @@ class GA:
 
     genome: a neubot.evolution.genome.Genome; task: the neubot.Task its robots are evaluated by (None: the
     genome's default_task(); that is None for genomes whose phenotype is not a robot); fitness: any
-    callable, given the scored trajectory (task.evaluate), or the decoded phenotype when there is no task. executor: anything with
-    concurrent.futures' submit() (a ThreadPoolExecutor: robot episodes release the GIL; a
+    callable, given the scored trajectory (task.evaluate), or the decoded phenotype when there is no task.
+    executor: anything with concurrent.futures' submit() (a ThreadPoolExecutor: robot episodes release the GIL; a
     ProcessPoolExecutor; a dask.distributed Client for a cluster, which also runs again the episodes of a
     worker that dies); genome and fitness must then be picklable.
     selection: how parents are drawn.
@@ -144,6 +144,10 @@ class GA:
     ):
         if not isinstance(genome, Genome):
             raise TypeError("genome must be a neubot.evolution.genome.Genome")
+        if task is not None and not isinstance(task, Task):
+            raise TypeError(
+                f"task must be a neubot.Task or None, got {type(task).__name__} (GA(genome, task, fitness, ...))"
+            )
         if not callable(fitness):
             raise TypeError("fitness must be callable")
         if population < 2 or children < 1:
@@ -154,8 +158,6 @@ class GA:
             raise ValueError(f"selection must be one of {SELECTIONS}, got {selection!r}")
         if task is None:
             task = genome.default_task()  # None for genomes whose phenotype is not a robot
-        elif not isinstance(task, Task):
-            raise TypeError(f"task must be a neubot.Task or None, got {type(task).__name__}")
         self.genome, self.task, self.fitness = genome, task, fitness
         self.population_size, self.children = int(population), int(children)
         self.initial = self._accepted(list(initial))
