@@ -81,8 +81,9 @@ def _setup_from_run_config(path: Path, version: int, old: dict) -> dict:
             fitness = _global_name(old["fitness"]) or fitness
     except (pickle.UnpicklingError, KeyError, TypeError, ValueError) as e:
         _refuse(path, version, f"its run description cannot be read ({type(e).__name__}: {e})")
-    run = dict(run)
-    run["genome"] = {OLD_GENOME_KEYS.get(k, k): v for k, v in run["genome"].items()}
+    # the run's description in the run-file schema of 0.2 (neubot.evolution.runfile.Run), so that it
+    # builds the genome and the task stored beside it: the task's keys leave [genome] for [task]
+    run = {**run, "genome": {"kind": "tree", **genome_options}, "task": task, "settings": settings}
     return {
         "genome": genome.to_config(),
         "task": task_obj.to_dict(),
@@ -100,6 +101,8 @@ def migrate(path: Path, db: sqlite3.Connection, version: int) -> None:
     from neubot.evolution.store import VERSION, StoreError, _checksum
 
     tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
+    if version == 0 and "individuals" in tables:
+        version = 1  # neubot 0.1 set no user_version; its later format (individuals, checksums) is version 1
     if "individuals" not in tables:
         _refuse(path, version, "it keeps no individuals (neubot 0.1's first format)")
     old = dict(db.execute("SELECT key, value FROM setup").fetchall())
