@@ -22,13 +22,16 @@ cloudpickle.register_pickle_by_value(sys.modules[__name__])  # Dask workers cann
 
 
 def small_genome():
-    """Tiny, fast episodes: 1 s of settling and 3 s of evaluation."""
-    return TreeGenome(init_modules=4, max_modules=6, settle=1.0, duration=3.0)
+    return TreeGenome(init_modules=4, max_modules=6)
+
+
+SMALL_TASK = nb.Task(settle=1.0, duration=3.0)  # tiny, fast episodes: 1 s of settling and 3 s of evaluation
 
 
 def small_ga(**options):
     defaults = dict(
         genome=small_genome(),
+        task=SMALL_TASK,
         fitness=nb.fitness.generic,
         population=8,
         children=4,
@@ -119,16 +122,19 @@ RUNNER = textwrap.dedent("""
     import neubot as nb
     from neubot.evolution.genome import TreeGenome
     store, generations = sys.argv[1], int(sys.argv[2])
-    genome = TreeGenome(init_modules=4, max_modules=6, settle=1.0, duration=3.0)
+    genome, task = TreeGenome(init_modules=4, max_modules=6), nb.Task(settle=1.0, duration=3.0)
     try:
         ga = nb.GA.resume(store, progress=False)
     except FileNotFoundError:
-        ga = nb.GA(genome=genome, fitness=nb.fitness.generic, population=8, children=4, seed=5,
+        ga = nb.GA(genome, task, nb.fitness.generic, population=8, children=4, seed=5,
                    selection="roulette", progress=False, store=store)
+    print(f"from generation {ga.generation}", flush=True)
     ga.run(generations - ga.generation)
+    print(f"done at generation {ga.generation}")
 """)
 
 
+@pytest.mark.slow
 def test_kill_9_then_resume_gives_the_uninterrupted_run(tmp_path):
     script = tmp_path / "runner.py"
     script.write_text(RUNNER)
@@ -148,7 +154,9 @@ def test_kill_9_then_resume_gives_the_uninterrupted_run(tmp_path):
     proc.wait()
     stopped_at = nb.GA.resume(store, progress=False, read_only=True).generation
     assert 3 <= stopped_at < 40  # killed mid-run
-    subprocess.run([sys.executable, str(script), str(store), "40"], check=True, timeout=300)
+    done = subprocess.run([sys.executable, str(script), str(store), "40"], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert done.stdout.split("\n")[:2] == [f"from generation {stopped_at}", "done at generation 40"]
     resumed = nb.GA.resume(store, progress=False)
     reference = small_ga()
     reference.run(40)
@@ -182,6 +190,7 @@ def dask_client():
         yield client
 
 
+@pytest.mark.slow
 def test_a_local_cluster_run_equals_the_serial_one(dask_client):
     serial = small_ga()
     serial.run(3)
@@ -191,6 +200,7 @@ def test_a_local_cluster_run_equals_the_serial_one(dask_client):
     assert np.array_equal(clustered.history.best, serial.history.best)
 
 
+@pytest.mark.slow
 def test_a_killed_dask_worker_loses_nothing(dask_client, tmp_path):
     marker = tmp_path / "killed"
     serial = small_ga()
@@ -215,6 +225,7 @@ def test_a_failed_first_population_leaves_no_trace():
     assert population(ga) == population(reference)
 
 
+@pytest.mark.slow
 def test_a_process_pool_run_equals_the_serial_one():
     from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 
