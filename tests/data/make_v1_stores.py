@@ -11,6 +11,8 @@ Writes:
   v1_coevolution.json     what neubot 0.1 gives when the same run goes on to generation 3 (history,
                           population), for the migrated store to be compared with
   v1_python_genome.sqlite a GA started from Python (its genome only a pickled TreeGenome), 2 generations
+  v1_runs.json            short GA runs of every kind of genome under neubot 0.1's API (RUNS below), for
+                          test_same_as_0_1.py to check that 0.2 gives the same runs bit for bit
 """
 
 import json
@@ -22,6 +24,7 @@ from pathlib import Path
 
 import neubot as nb
 from neubot import coevolution
+from neubot.genome.robots import SineRobotGenome
 
 assert not hasattr(nb, "Task"), "run this with neubot 0.1 (commit 6a11766) on PYTHONPATH"
 
@@ -46,6 +49,83 @@ settle = 1.0
 [settings]
 module_mu = 0.5
 """
+
+
+L1, L2 = nb.Light((1.0, 0.0, 0.0)), nb.Light((-1.0, 0.5, 0.0))
+O1, O2 = nb.Obstacle((0.6, 0.0, 0.0), (0.1, 0.4, 0.4)), nb.Obstacle((0.0, -0.5, 0.0), (0.3, 0.1, 0.3))
+RUNS = {  # name: (genome and fitness under neubot 0.1's API, GA options, generations)
+    "tree": (
+        lambda: (nb.TreeGenome(init_modules=4, max_modules=6, settle=1.0, duration=3.0), nb.fitness.generic),
+        dict(population=6, children=3, seed=5, selection="roulette"),
+        2,
+    ),
+    "tree_operators_pieces": (
+        lambda: (
+            nb.TreeGenome(
+                init_modules=5,
+                p_struct=0.2,
+                p_mut=0.3,
+                p_cross=0.7,
+                struct_scope="tree",
+                keep_intact=False,
+                duration=2.0,
+                sample_every=0.5,
+                settings=nb.Settings(joint_force_limit=0.5),
+            ),
+            nb.fitness.generic,
+        ),
+        dict(population=6, children=4, seed=2, selection="rank"),
+        2,
+    ),
+    "tree_light_trials": (
+        lambda: (
+            nb.TreeGenome(init_modules=4, feedback=True, duration=2.0, settle=0.5, light_trials=[[L1], [L2]]),
+            nb.fitness.reach_light,
+        ),
+        dict(population=4, children=2, seed=1),
+        2,
+    ),
+    "tree_obstacle_trials": (
+        lambda: (
+            nb.TreeGenome(init_modules=3, duration=2.0, settle=0.5, trials=[([L1], [O1]), ([], [O2])]),
+            nb.fitness.generic,
+        ),
+        dict(population=4, children=2, seed=6),
+        2,
+    ),
+    "cpg": (
+        lambda: (nb.CpgRobotGenome(nb.structures.snake(), duration=5.0), nb.fitness.generic),
+        dict(population=4, children=2, seed=3),
+        2,
+    ),
+    "sine": (
+        lambda: (SineRobotGenome(nb.structures.snake(), duration=5.0, lights=[L1]), nb.fitness.TABLE_10_1[2]),
+        dict(population=4, children=2, seed=4, tournament=3),
+        2,
+    ),
+    "oscillator": (
+        lambda: (nb.oscillators.genome(), nb.oscillators.fitness),
+        dict(population=6, children=3, seed=2),
+        3,
+    ),
+}
+
+
+def runs() -> dict:
+    out = {}
+    for name, (make, options, generations) in RUNS.items():
+        genome, fitness = make()
+        ga = nb.GA(genome=genome, fitness=fitness, progress=False, **options)
+        ga.run(generations)
+        out[name] = {
+            "best": [float(x) for x in ga.history.best],
+            "mean": [float(x) for x in ga.history.mean],
+            "population": [[ind.id, ind.fitness] for ind in ga.population],
+            "best_genes": json.loads(genome.to_json(ga.best.genes)),
+            "best_status": ga.best.outcome.status if ga.best.outcome else None,
+            "best_speed": ga.best.outcome.speed if ga.best.outcome else None,
+        }
+    return out
 
 
 def main(out: Path) -> None:
@@ -76,6 +156,7 @@ def main(out: Path) -> None:
         with sqlite3.connect(out / name) as db:
             db.execute("VACUUM")
     shutil.rmtree(work)
+    (out / "v1_runs.json").write_text(json.dumps(runs(), indent=1) + "\n")
 
 
 if __name__ == "__main__":
