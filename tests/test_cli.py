@@ -239,9 +239,14 @@ def test_run_file_errors_name_the_file_and_key(tmp_path, capsys):
     )
     # the command line's overrides are checked as the file's values are
     cfg = small_run_file(tmp_path)
-    assert f"{cfg}: seed 4: [ga] population must be a whole number >= 1, got -1" in refused(
-        cfg, "--population=-1", capsys=capsys
-    )
+    for option, message in (
+        ("--population=-1", "[ga] population must be a whole number >= 1, got -1"),
+        ("--population=0", "[ga] population must be a whole number >= 1, got 0"),  # 0 is not "the file's"
+        ("--children=0", "[ga] children must be a whole number >= 1, got 0"),
+        ("--workers=0", "[ga] workers must be a whole number >= 1, got 0"),
+    ):
+        assert f"{cfg}: seed 4: {message}" in refused(cfg, option, "--out", str(tmp_path / "out"), capsys=capsys)
+    assert not (tmp_path / "out").exists()  # nothing ran
 
 
 def test_every_option_shows_its_default():

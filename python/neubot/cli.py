@@ -58,7 +58,9 @@ def _evolve(args) -> int:
     from neubot.evolution import runfile, runs
 
     runs_ = runfile.load_runs(args.run_file, seed=args.seed)
-    changes = {k: getattr(args, k) for k in ("population", "children", "workers", "executor") if getattr(args, k)}
+    changes = {
+        k: getattr(args, k) for k in ("population", "children", "workers", "executor") if getattr(args, k) is not None
+    }
     if changes:
         runs_ = [replace(r, **changes) for r in runs_]
         for r in runs_:
