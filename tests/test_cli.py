@@ -31,6 +31,12 @@ RUNS = Path(__file__).resolve().parent.parent / "examples" / "runs"
 ONE_GENERATION = ["--generations", "1", "--population", "4", "--children", "2", "--workers", "1", "--no-views"]
 
 
+def blob_test(db, table) -> str:
+    """SQL that is true for a row with a BLOB, or a text that starts with the pickle header, in any column."""
+    columns = [r[1] for r in db.execute(f"PRAGMA table_info({table})")]
+    return " OR ".join(f"typeof({c}) = 'blob' OR substr(CAST({c} AS TEXT), 1, 1) = char(128)" for c in columns)
+
+
 def generations(store) -> list[int]:
     with sqlite3.connect(store) as db:
         return [g for (g,) in db.execute("SELECT generation FROM generations ORDER BY generation")]
@@ -100,6 +106,11 @@ def test_evolve_runs_one_generation_of_each_kind_of_run_file(tmp_path, capsys, n
     assert summary.endswith(" s/generation)") and "; 1 generations in " in summary
     assert rest[-1] == f"wrote {folder}: ga.sqlite (every individual), {files}"
     assert generations(folder / "ga.sqlite") == [0, 1]
+    with sqlite3.connect(folder / "ga.sqlite") as db:  # no pickle: the setup is JSON, the run file's run in it
+        setup = {k: json.loads(v) for k, v in db.execute("SELECT key, value FROM setup")}
+        for table in ("setup", "generations", "individuals"):
+            assert not db.execute(f"SELECT * FROM {table} WHERE {blob_test(db, table)}").fetchall(), table
+    assert setup["run_config"]["genome"]["kind"] == kind and setup["run_config"]["population"] == 4
     for file in files.split(", "):
         assert (folder / file).stat().st_size > 0, file
     ga = nb.GA.resume(folder / "ga.sqlite", progress=False, read_only=True)

@@ -82,7 +82,9 @@ def test_the_task_owns_the_evaluation_step():
     seen.clear()
     light = nb.Light((1.0, 0.0, 0.0))
     task = nb.Task(duration=1.0, settle=0.5, trials=(nb.Trial(), nb.Trial((light,))))
-    ga = nb.GA(nb.SineRobotGenome(nb.structures.snake(3)), task, fitness, population=4, children=2, progress=False)
+    ga = nb.GA(
+        nb.SineRobotGenome(nb.structures.snake(3)), task, fitness, population=4, children=2, seed=0, progress=False
+    )
     assert ga.task is task
     ga.run(1)
     assert len(seen) == 12 and all(isinstance(s, nb.Trajectory) for s in seen)

@@ -47,6 +47,16 @@ OPTIONS = [  # (genome options, operator options)
     max_depth=st.integers(1, 6),
 )
 def test_every_operator_keeps_trees_valid_and_within_limits(seed, which, max_modules, max_depth):
+    operators_keep_trees_valid(seed, which, max_modules, max_depth)
+
+
+@pytest.mark.parametrize("which", range(len(OPTIONS)))
+def test_every_operator_keeps_trees_valid_for_each_kind_of_tree(which):
+    """The fast loop's share of the test above: one seed per kind of tree."""
+    operators_keep_trees_valid(seed=which, which=which, max_modules=7, max_depth=4)
+
+
+def operators_keep_trees_valid(seed, which, max_modules, max_depth):
     # Structural mutation 20 times the thesis's rate, so that every operator acts often.
     options, operators = OPTIONS[which]
     g = TreeGenome(
@@ -204,9 +214,10 @@ def test_a_stacked_tree_is_caught_before_simulating():
     outcome = task.evaluate(g.decode(stacked), nb.fitness.generic)
     assert outcome.status == "stacked" and outcome.fitness == -np.inf
     assert task.simulate(g.decode(stacked)).steps == 0  # caught by collision detection at placement
-    ga = nb.GA(g, fitness=nb.fitness.generic, population=2, children=1, progress=False, initial=[stacked])
-    ga.initialise()  # the GA's default task is the genome's, and ranks the stacked tree last
-    assert ga.task == task and ga.population[-1].outcome.status == "stacked"
+    ga = nb.GA(g, fitness=nb.fitness.generic, population=2, children=1, seed=0, progress=False, initial=[stacked])
+    ga.initialise()  # the GA's default task is the genome's, which fails the stacked tree
+    (first,) = [ind for ind in ga.population if ind.id == 0]
+    assert ga.task == task and first.outcome.status == "stacked" and first.fitness == -np.inf
 
 
 def test_bad_genes_and_options_are_clear_errors():
