@@ -96,8 +96,12 @@ KINDS = {  # run file: (kind, the header's genome, selection, fitness, files wri
 def test_evolve_runs_one_generation_of_each_kind_of_run_file(tmp_path, capsys, name):
     kind, genome, selection, files = KINDS[name]
     assert tomllib.loads((RUNS / name).read_text())["genome"]["kind"] == kind
-    assert cli.main(["evolve", str(RUNS / name), *ONE_GENERATION, "--out", str(tmp_path)]) == 0
-    out = capsys.readouterr().out
+    args = ["evolve", str(RUNS / name), *ONE_GENERATION, "--out", str(tmp_path)]
+    if kind == "oscillator":  # a process pool: forked from a fresh process, not from pytest and its threads
+        out = run(*args)
+    else:
+        assert cli.main(args) == 0
+        out = capsys.readouterr().out
     (header, summary, *rest) = out.splitlines()
     executor = "processes" if kind == "oscillator" else "threads"
     folder = tmp_path / "seed1"
