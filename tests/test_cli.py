@@ -252,6 +252,9 @@ def test_run_file_errors_name_the_file_and_key(tmp_path, capsys):
     assert f"{cfg}: [task] 'keep_intact' is not known here; known: broken, duration, sample_every, settle" in refused(
         cfg, capsys=capsys
     )
+    # a run file's [settings] max_modules did nothing before issue 18: it is refused now
+    cfg.write_text("seeds = [1]\n[settings]\nmax_modules = 10\n")
+    assert f"{cfg}: [settings] 'max_modules' is not known here; known: ballast," in refused(cfg, capsys=capsys)
     # the command line's overrides are checked as the file's values are
     cfg = small_run_file(tmp_path)
     for option, message in (

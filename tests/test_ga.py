@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import neubot as nb
-from neubot import oscillators as osc
+from neubot.brains import oscillators as osc
 from neubot.evolution.genome import RealGenome
 from neubot.evolution.store import RunStore
 

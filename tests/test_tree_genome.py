@@ -12,8 +12,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import neubot as nb
-from neubot import geometry as geo
 from neubot.evolution.genome.tree import SLOTS, TreeGenome, TreeOperators, shape
+from neubot.model import geometry as geo
 
 
 def node(children=None, pos=(1, 2, 3, 4, 5), offset=0.0, ranges=1.0, **genes):
