@@ -73,8 +73,9 @@ def network_from_dict(d: dict) -> LeakyNetwork:
     keys = ("tau", "bias", "weights", "drive_weights")
     if not (isinstance(d, dict) and all(k in d for k in keys)):
         raise ValueError(f"an oscillator must be a dict with {', '.join(keys)} (and motoneurons), got {d!r}")
+    tau, bias, weights, drive_weights = (np.asarray(d[k], dtype=float) for k in keys)
     m = d.get("motoneurons")
-    return LeakyNetwork(*(np.asarray(d[k], dtype=float) for k in keys), None if m is None else tuple(m))
+    return LeakyNetwork(tau, bias, weights, drive_weights, None if m is None else tuple(m))
 
 
 def connection_count(network: LeakyNetwork) -> int:

@@ -38,6 +38,7 @@ import dataclasses
 import math
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import Any
 
 import tomllib
 
@@ -53,7 +54,7 @@ from neubot.sim.task import Task
 
 KINDS = ("tree", "cpg", "sine", "oscillator")
 EXECUTORS = ("threads", "processes", "dask")
-GA_DEFAULTS = {
+GA_DEFAULTS: dict[str, Any] = {
     "population": 100,
     "children": 50,
     "selection": "tournament",
@@ -152,7 +153,7 @@ def _table(path: Path, cfg: dict, key: str) -> dict:
 
 def _per_seed(path: Path, genome: dict, seeds: list) -> list[dict]:
     """The [genome] options of each seed: a list gives one value per seed (a list of lists for LIST_OPTIONS)."""
-    out = [{} for _ in seeds]
+    out: list[dict] = [{} for _ in seeds]
     for k, v in genome.items():
         per_seed = isinstance(v, list) and (k not in LIST_OPTIONS or all(isinstance(x, list) for x in v))
         if per_seed and len(v) != len(seeds):

@@ -166,8 +166,10 @@ def write_best(ga: GA, trajectory, out, views: bool = True) -> list[Path]:
     written.append(write_history(ga.history, out / "history.csv"))
     if views and trajectory is not None:
         film = ga.simulate(sample_every=FILM_SAMPLE)
-        written.append(film.save_html(out / "best.html"))
-        written.append(film.save_video(out / "best.gif", fps=10, speed=FILM_SAMPLE * 10))
+        from neubot import viz  # the optional extra neubot[viz], only when views are asked for
+
+        written.append(viz.save_html(film, out / "best.html"))
+        written.append(viz.save_video(film, out / "best.gif", fps=10, speed=FILM_SAMPLE * 10))
     return written
 
 

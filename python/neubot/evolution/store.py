@@ -171,7 +171,7 @@ class RunStore:
                     "upgrade neubot (pip install -U neubot) to read it"
                 )
             if tables and version < VERSION:
-                from neubot.evolution.store_migration import migrate
+                from neubot.evolution.store_migration import migrate  # it imports this module
 
                 migrate(self.path, db, version)
             if writer:

@@ -16,6 +16,12 @@ import pickletools
 import sqlite3
 from pathlib import Path
 
+from neubot.evolution.genome.tree import TreeGenome
+from neubot.evolution.store import VERSION, StoreError, _checksum  # store imports this module when it migrates
+from neubot.model.settings import Settings
+from neubot.sim import fitness as functions
+from neubot.sim.task import Task
+
 OLD_GENOME_KEYS = {"p_mut": "p_mutation", "p_cross": "p_crossover"}  # TreeGenome's names before 0.2
 TASK_KEYS = ("duration", "settle", "sample_every")  # TreeGenome options before 0.2 that are the task's
 GA_SETTINGS = ("encode_pmut", "max_depth", "max_modules", "init_modules", "type_osc", "rot_vel")
@@ -33,12 +39,13 @@ def _plain(blob: bytes):
 
 def _global_name(blob: bytes) -> str | None:
     """'module:name' of a pickle that is one reference to a function (how a fitness was pickled)."""
-    strings, names = [], []
+    strings: list[str] = []
+    names: list[str] = []
     for op, arg, _ in pickletools.genops(blob):
         if op.name in ("SHORT_BINUNICODE", "BINUNICODE", "UNICODE"):
-            strings.append(arg)
+            strings.append(str(arg))
         elif op.name == "GLOBAL":
-            names.append(arg.replace(" ", ":"))
+            names.append(str(arg).replace(" ", ":"))
         elif op.name == "STACK_GLOBAL" and len(strings) >= 2:
             names.append(f"{strings[-2]}:{strings[-1]}")
         elif op.name in ("REDUCE", "BUILD", "NEWOBJ", "OBJ", "INST"):
@@ -47,8 +54,6 @@ def _global_name(blob: bytes) -> str | None:
 
 
 def _refuse(path: Path, version: int, why: str):
-    from neubot.evolution.store import StoreError
-
     raise StoreError(
         f"{path}: a run store of version {version} (neubot 0.1: pickled setup), which this neubot (store "
         f"version 2) reads only when it can rebuild the run from plain data; {why}. Continue the run with "
@@ -58,10 +63,6 @@ def _refuse(path: Path, version: int, why: str):
 
 def _setup_from_run_config(path: Path, version: int, old: dict) -> dict:
     """The version-2 setup rows of a co-evolution run of neubot 0.1."""
-    from neubot.evolution.genome.tree import TreeGenome
-    from neubot.model.settings import Settings
-    from neubot.sim.task import Task
-
     try:
         run = _plain(old["run_config"])
         genome_options = {OLD_GENOME_KEYS.get(k, k): v for k, v in run["genome"].items()}
@@ -73,8 +74,6 @@ def _setup_from_run_config(path: Path, version: int, old: dict) -> dict:
         task_obj = Task(settings=Settings(**settings), **{"settle": 5.0, **task})
         fitness = run["fitness"]
         if isinstance(fitness, int):
-            from neubot.sim import fitness as functions
-
             f = functions.TABLE_10_1[fitness]
             fitness = f"{f.__module__}:{f.__qualname__}"
         else:
@@ -97,8 +96,6 @@ def _setup_from_run_config(path: Path, version: int, old: dict) -> dict:
 
 def migrate(path: Path, db: sqlite3.Connection, version: int) -> None:
     """Rewrite the store behind `db` as version 2 in one transaction, or raise StoreError saying why not."""
-    from neubot.evolution.store import VERSION, StoreError, _checksum
-
     tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
     if "individuals" not in tables:
         _refuse(path, version, "it keeps no individuals (neubot 0.1's first format)")

@@ -13,7 +13,10 @@ from collections import deque
 import numpy as np
 
 from neubot.model import geometry as geo
+from neubot.model import structures
+from neubot.model.controllers import Command, HomingController, ScheduleController, SineController
 from neubot.model.robot import Robot
+from neubot.model.scene import Scene
 
 
 def attach_offset(q_parent, parent_face: int, q_child, child_face: int) -> float:
@@ -77,8 +80,6 @@ def self_assembly_scene(n: int = 6, seed: int = 0, stagger: float = 25.0, near: 
     predecessor offers. Positions lie `near` to `far` metres from the seed, at least 0.3 m apart, all at
     the seed's depth, upright, with random headings. Returns a Scene (simulate it with
     Settings(magnets=True, ballast=...))."""
-    from neubot.model.controllers import HomingController
-    from neubot.model.scene import Scene
 
     rng = np.random.default_rng(seed)
     first = Robot()
@@ -122,9 +123,6 @@ def replacement_scene(
     are neutral, which holds joints as well: only repulsion undocks). From `swim_at` the snake swims with
     its sine wave (nb.SineController()), which drives the newcomer's joint as its last one.
     Returns (Scene, the tail's Joint)."""
-    from neubot.model import structures
-    from neubot.model.controllers import Command, HomingController, ScheduleController, SineController
-    from neubot.model.scene import Scene
 
     snake = structures.snake(n)
     tail = snake.joints[-1]

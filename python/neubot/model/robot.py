@@ -17,10 +17,12 @@ from neubot import _core
 from neubot._io import read_text, write_text_atomic
 from neubot.brains.spreading import check_links
 from neubot.formats.robot_json import check_robot_dict
+from neubot.formats.structure_file import dumps_structure, parse_structure
 from neubot.model import geometry as geo
 from neubot.model.controllers import Controller, controller_from_dict
 from neubot.model.parts import Joint, Sensor, check_module, check_sensor, make_module
 from neubot.model.polarity import NAMES, polarity_code
+from neubot.sim.episode_spec import episode_spec
 
 
 @dataclass
@@ -237,8 +239,6 @@ class Robot:
 
     def overlaps(self, settings=None) -> list[tuple[int, int]]:
         """Pairs of modules whose collision shapes interpenetrate (docked pairs excepted)."""
-        from neubot.sim.episode_spec import episode_spec
-
         return [(int(a), int(b)) for a, b in _core.find_overlaps(episode_spec(self, settings, 0.0, 1.0))]
 
     def __repr__(self) -> str:  # a summary: to_dict() holds the data
@@ -303,8 +303,6 @@ class Robot:
             return write_text_atomic(path, self.to_json())
         if self.sensors:
             raise ValueError(f"{path}: the thesis's structure format has no sensors; save the robot as .json")
-        from neubot.formats.structure_file import dumps_structure
-
         return write_text_atomic(path, dumps_structure(self))
 
     @classmethod
@@ -315,8 +313,6 @@ class Robot:
         if path.suffix.lower() == ".json":
             robot = cls.from_json(text, str(path))
         else:
-            from neubot.formats.structure_file import parse_structure
-
             modules, joints, links = parse_structure(text, str(path))
             robot = cls(modules=modules, joints=joints, links=links)
         try:
@@ -324,13 +320,6 @@ class Robot:
         except ValueError as e:
             raise ValueError(f"{path}: {e}") from None
         return robot
-
-    # --- viewing (neubot.viz) ---
-    def show(self, **options):
-        """An interactive 3D view of the robot as placed (inline in Jupyter); options as neubot.viz.show."""
-        from neubot.viz import show
-
-        return show(self, **options)
 
 
 def _has_cycle(n_modules: int, joints) -> bool:

@@ -144,8 +144,8 @@ class Task:
             obstacles=[t.obstacles for t in self.trials],
         )
         scores, speeds = [], []
+        n = robot.n_modules
         for traj in trajectories:
-            n = traj.robot.n_modules
             if not traj.ok:
                 return Outcome(FAILED, traj.status, math.nan, n)
             scored = self.scored(traj)

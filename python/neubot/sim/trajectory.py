@@ -6,15 +6,14 @@ import json
 import os
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import TYPE_CHECKING, NamedTuple
+from typing import NamedTuple
 
 import numpy as np
 
 from neubot import _core
-
-if TYPE_CHECKING:  # at run time these import this module
-    from neubot.model.robot import Robot
-    from neubot.model.settings import Settings
+from neubot.model.environment import Light, Obstacle
+from neubot.model.robot import Robot
+from neubot.model.settings import Settings
 
 STATUSES = tuple(_core.STATUSES)  # name -> meaning in _core.STATUSES (cpp/neubot/fields.hpp)
 # The recorded arrays come from C++ (cpp/neubot/fields.hpp); these go into the `sensors` dict (the face
@@ -127,10 +126,6 @@ class Trajectory:
 
     @classmethod
     def load(cls, path) -> Trajectory:
-        from neubot.model.environment import Light, Obstacle
-        from neubot.model.robot import Robot
-        from neubot.model.settings import Settings
-
         with np.load(path, allow_pickle=False) as z:
             meta = json.loads(str(z["meta"]))
             return cls(
@@ -150,23 +145,6 @@ class Trajectory:
             f"Trajectory(status={self.status!r}, samples={len(self.t)}, modules={self.positions.shape[1]}, "
             f"duration={self.duration:g} s, speed={self.speed_m_per_min:.3g} m/min, events={len(self.events)})"
         )
-
-    # --- viewing (neubot.viz) ---
-    def show(self, **options):
-        """An interactive 3D view of the episode (inline in Jupyter); options as neubot.viz.show."""
-        from neubot.viz import show
-
-        return show(self, **options)
-
-    def save_html(self, path, **options):
-        """One HTML file that plays the episode in any browser, offline; returns its path."""
-        return self.show(**options).save_html(path)
-
-    def save_video(self, path, fps: int = 20, **options):
-        """The episode as a video, .mp4 or .gif by the extension of `path`; returns its path."""
-        from neubot.viz import save_video
-
-        return save_video(self, path, fps=fps, **options)
 
 
 def _event(d: dict) -> Event:

@@ -4,7 +4,11 @@ Needs the extra: pip install 'neubot[viz]'. Submodules load their libraries only
 `import neubot` stays fast:
 
 - neubot.viz.show(robot_or_trajectory) -> View (inline in Jupyter; View.save_html(path) for one offline file)
+- neubot.viz.save_html(robot_or_trajectory, "run.html"): that one offline file, which plays in any browser
 - neubot.viz.save_video(trajectory, "run.mp4" or "run.gif", fps=...)
+
+The model and the simulation know nothing of this package (Robot and Trajectory have no view methods):
+views are built here, from the plain data they hold.
 - neubot.viz.plots: one function per figure, each returning a matplotlib Figure
 - neubot.viz.browser.screenshot(html, png): a page seen by headless Chromium (for tests and docs)
 """
@@ -13,9 +17,14 @@ from __future__ import annotations
 
 import importlib
 
-__all__ = ["View", "browser", "plots", "save_video", "scene", "show"]
+__all__ = ["View", "browser", "plots", "save_html", "save_video", "scene", "show"]
 
-_LAZY = {"show": ("viewer", "show"), "View": ("viewer", "View"), "save_video": ("video", "save_video")}
+_LAZY = {
+    "show": ("viewer", "show"),
+    "save_html": ("viewer", "save_html"),
+    "View": ("viewer", "View"),
+    "save_video": ("video", "save_video"),
+}
 
 
 def __getattr__(name):

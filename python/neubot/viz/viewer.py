@@ -15,11 +15,14 @@ however far it swims. The play buttons, the time slider and the legend sit below
 from __future__ import annotations
 
 import os
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from neubot._io import write_text_atomic
+from neubot.model.robot import Robot
+from neubot.sim.trajectory import Trajectory
 from neubot.viz import style
 from neubot.viz._deps import require
 from neubot.viz.scene import CUBE_EDGES, FACE_CORNERS, Scene
@@ -512,9 +515,6 @@ def show(
     labels: face numbers visible at first (a click on the legend toggles them; None: for robots of up to 3
     modules); speed: x real time; follow: the box follows the robot (False: it holds the whole path; None,
     the default: False when the episode had lights or obstacles, which a box on the robot would leave out)."""
-    from neubot.model.robot import Robot
-    from neubot.sim.trajectory import Trajectory
-
     if isinstance(obj, Robot):
         scene = Scene.from_robot(obj, settings)
     elif isinstance(obj, Trajectory):
@@ -524,3 +524,9 @@ def show(
     if follow is None:
         follow = not (scene.lights or scene.obstacles)
     return View(scene, start=_frame_at(scene, t), labels=labels, speed=speed, autoplay=autoplay, follow=follow)
+
+
+def save_html(obj, path, **options) -> Path:
+    """One HTML file that shows a Robot or plays a Trajectory in any browser, offline (options as show);
+    returns its path."""
+    return show(obj, **options).save_html(path)

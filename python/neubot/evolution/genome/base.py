@@ -54,7 +54,7 @@ class Genome:
         return json.loads(text)
 
 
-KINDS: dict[str, type] = {}  # "kind" of to_config -> the genome class (each registers itself)
+KINDS: dict[str, Any] = {}  # "kind" of to_config -> the genome class (each registers itself)
 
 
 def register(kind: str):

@@ -29,6 +29,9 @@ class RobotGenome(RealGenome):
     """A fixed-length real genome decoding to a Robot (subclasses implement robot(genes)); `operators`:
     RealGenome's (p_crossover, p_mutation, p_prune, sigma)."""
 
+    base: Robot  # the robot the genes give a controller (subclasses set it, and `options`)
+    options: dict
+
     def __init__(self, lower, upper, **operators):
         operators.setdefault("p_prune", 0.0)  # ch. 10.2: "the pruning operator is not useful and removed"
         super().__init__(lower=lower, upper=upper, **operators)
