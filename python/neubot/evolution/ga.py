@@ -173,6 +173,8 @@ class GA:
                 "children": self.children,
                 "tournament": self.tournament,
                 "selection": selection,
+                "rng": self.rng.bit_generator.state,  # a store stopped before generation 0 starts from it
+                "initial": [genome.to_json(g) for g in self.initial],
             }
             self.store = RunStore(store)
             if self.store.generations():
@@ -200,14 +202,18 @@ class GA:
     @classmethod
     def resume(cls, store, executor=None, progress: bool = True, read_only: bool = False) -> GA:
         """The GA saved in `store`, at its last stored generation; run() continues it as if it had not
-        stopped (same random stream, same population). Its stored generations are checked first
+        stopped (same random stream, same population); a store stopped before its generation 0 was
+        committed makes it again. Its stored generations and setup are checked first
         (neubot.evolution.store). read_only: to look at a run, even one that another process is writing; run()
         then refuses to go on."""
         if not Path(store).exists():
             raise FileNotFoundError(f"{store}: no such GA store")
         saved = RunStore(store, writer=not read_only)
-        if not read_only:
-            saved.verify()
+        try:
+            saved.verify()  # readers too: a damaged store gives an error, never another best robot
+        except BaseException:
+            saved.close()
+            raise
         setup = saved.load_setup()
         try:
             genome = genome_from_config(setup["genome"])
@@ -227,13 +233,17 @@ class GA:
             progress=progress,
             selection=setup.get("selection", "tournament"),
         )
+        ga.store = saved
+        if not saved.generations():  # stopped while making generation 0: run() makes it again
+            ga.rng.bit_generator.state = setup["rng"]
+            ga.initial = [ga.genome.from_json(g) for g in setup["initial"]]
+            return ga
         ga.generation, rng_state, population = saved.last_generation(ga.genome.from_json)
         ga.rng.bit_generator.state = rng_state
         ga.population = [Individual(genome=ga.genome, **fields) for fields in population]
         ga.evaluations = saved.evaluations()
         best, mean = saved.history()
         ga.history = History(np.array(best, dtype=float), np.array(mean, dtype=float))
-        ga.store = saved
         return ga
 
     def _checkpoint(self, new: list[Individual]) -> None:

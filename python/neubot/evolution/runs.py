@@ -212,6 +212,7 @@ def runs_table(folder) -> list[dict]:
     for store in sorted(Path(folder).rglob("ga.sqlite")):
         try:
             stored = RunStore(store, writer=False)  # refuses foreign files; rolls back a killed writer's journal
+            stored.verify()
             generations, best = stored.generations() - 1, stored.best_recorded()
             stored.close()
         except (StoreError, sqlite3.Error) as e:

@@ -47,6 +47,9 @@ from neubot.sim.task import Outcome
 
 _WRITERS: dict[str, weakref.ref] = {}  # realpath -> the RunStore of this process that holds its lock
 APPLICATION_ID = 0x4E42_5354  # "NBST"
+BUSY_TIMEOUT = 60.0  # [s] SQLite waits this long for another connection's lock before it gives up
+CHUNK = 10_000  # ids per SELECT ... IN (...): SQLite allows 32,766 variables
+SETUP_CHECKSUM = "checksum"  # the setup row that holds a SHA-256 of the others
 VERSION = 2  # PRAGMA user_version of the stores this neubot writes: JSON setup and populations
 
 _SCHEMA = """
@@ -127,6 +130,12 @@ def _take_lock(path: Path) -> int:
     return fd
 
 
+def setup_checksum(db: sqlite3.Connection) -> str:
+    """SHA-256 of the setup rows other than the checksum's own."""
+    rows = db.execute("SELECT key, value FROM setup WHERE key != ? ORDER BY key", (SETUP_CHECKSUM,)).fetchall()
+    return hashlib.sha256(json.dumps(rows).encode()).hexdigest()
+
+
 class StoreError(ValueError):
     """A file that is not a usable run store: foreign, empty, damaged, or held by another writer."""
 
@@ -148,8 +157,8 @@ class RunStore:
             if earlier is not None and earlier._lock is not None:
                 self._lock, earlier._lock = earlier._lock, None  # this process's newest writer takes over
                 earlier.close()
-            else:
-                self._lock = _take_lock(self.path)
+            else:  # the lock of the file itself: another path to it (a symlink, ../) finds the same lock
+                self._lock = _take_lock(Path(key))
             _WRITERS[key] = weakref.ref(self)
         elif not self.path.exists():
             raise FileNotFoundError(f"{self.path}: no such run store")
@@ -157,7 +166,8 @@ class RunStore:
             # Readers connect read-write too, though they never write: after a writer was killed mid-way,
             # SQLite must roll its hot journal back before anyone can read, which a read-only connection
             # cannot do. SQLite's own locks keep a live writer's transaction safe from them.
-            db = self._db = sqlite3.connect(self.path)
+            # A writer waits up to a minute for readers (sqlite3 CLI, pandas) to finish their transaction.
+            db = self._db = sqlite3.connect(self.path, timeout=BUSY_TIMEOUT)
             app = db.execute("PRAGMA application_id").fetchone()[0]
             tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
             # A store of neubot 0.1's first format had no application id: it is migrated, or refused, below.
@@ -227,13 +237,28 @@ class RunStore:
                     .execute(f"SELECT {_COLUMNS} FROM individuals WHERE generation = ? ORDER BY id", (generation,))
                     .fetchall()
                 )
-                if checksum is not None and checksum != _checksum(generation, best, mean, rng, population, individuals):
+                if checksum != _checksum(generation, best, mean, rng, population, individuals):
                     raise StoreError(
                         f"{self.path}: generation {generation} does not match its checksum "
                         "(the file was changed after it was written)"
                     )
+            self._check_populations(rows)
+            self.load_setup()  # checks the setup's checksum
         except sqlite3.DatabaseError as e:
             raise StoreError(f"{self.path}: damaged SQLite file ({e})") from None
+
+    def _check_populations(self, rows) -> None:
+        """Every generation's population names individuals that exist, with the fitness they were given
+        (two writers that spliced one store make them disagree)."""
+        fitness = dict(self._open().execute("SELECT id, fitness FROM individuals"))
+        for generation, *_, population, _ in rows:
+            saved = json.loads(population)
+            for i, f in zip(saved["ids"], saved["fitness"]):
+                if i not in fitness or fitness[i] != _real(f):
+                    raise StoreError(
+                        f"{self.path}: generation {generation}'s population disagrees with individual {i} "
+                        "(two runs wrote this store, or it was changed)"
+                    )
 
     def generations(self) -> int:
         """How many generations are stored (0: none, not even the initial population)."""
@@ -252,9 +277,11 @@ class RunStore:
         return 0 if last is None else last + 1
 
     def save_setup(self, setup: dict) -> None:
-        """Keys and plain-data (JSON) values describing the run."""
+        """Keys and plain-data (JSON) values describing the run; with them, a checksum of the whole setup."""
         rows = []
         for k, v in setup.items():
+            if k == SETUP_CHECKSUM:
+                raise ValueError(f"{SETUP_CHECKSUM!r} is the store's own key")
             try:
                 rows.append((k, json.dumps(v)))
             except (TypeError, ValueError) as e:
@@ -262,6 +289,10 @@ class RunStore:
         db = self._writable()
         with db:
             db.executemany("INSERT OR REPLACE INTO setup VALUES (?, ?)", rows)
+            db.execute("INSERT OR REPLACE INTO setup VALUES (?, ?)", (SETUP_CHECKSUM, json.dumps(self._setup_sum())))
+
+    def _setup_sum(self) -> str:
+        return setup_checksum(self._open())
 
     def load_setup(self) -> dict:
         setup = {}
@@ -270,6 +301,8 @@ class RunStore:
                 setup[k] = json.loads(v)
             except (TypeError, ValueError) as e:
                 raise StoreError(f"{self.path}: the run's {k} is damaged ({e})") from None
+        if setup and setup.pop(SETUP_CHECKSUM, None) != self._setup_sum():
+            raise StoreError(f"{self.path}: the run's setup does not match its checksum (the file was changed)")
         if "genome" not in setup:
             raise StoreError(f"{self.path}: holds no run (no GA was started in it)")
         return setup
@@ -327,13 +360,11 @@ class RunStore:
             raise StoreError(f"{self.path}: generation {row[0]}'s population is damaged ({e})") from None
         if not (isinstance(saved, dict) and len(saved.get("ids", ())) == len(saved.get("fitness", ()))):
             raise StoreError(f"{self.path}: generation {row[0]}'s population is damaged")
-        rows = {
-            r[0]: r
-            for r in self._open().execute(
-                f"SELECT {_COLUMNS} FROM individuals WHERE id IN ({','.join('?' * len(saved['ids']))})",
-                saved["ids"],
-            )
-        }
+        rows: dict[int, tuple] = {}
+        for k in range(0, len(saved["ids"]), CHUNK):
+            ids = saved["ids"][k : k + CHUNK]
+            query = f"SELECT {_COLUMNS} FROM individuals WHERE id IN ({','.join('?' * len(ids))})"
+            rows.update((r[0], r) for r in self._open().execute(query, ids))
         missing = [i for i in saved["ids"] if i not in rows]
         if missing:
             raise StoreError(f"{self.path}: generation {row[0]} names individuals {missing[:5]} that are not stored")

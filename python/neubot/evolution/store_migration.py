@@ -17,7 +17,13 @@ import sqlite3
 from pathlib import Path
 
 from neubot.evolution.genome.tree import TreeGenome
-from neubot.evolution.store import VERSION, StoreError, _checksum  # store imports this module when it migrates
+from neubot.evolution.store import (  # store imports this module when it migrates
+    SETUP_CHECKSUM,
+    VERSION,
+    StoreError,
+    _checksum,
+    setup_checksum,
+)
 from neubot.model.settings import Settings
 from neubot.sim import fitness as functions
 from neubot.sim.task import Task
@@ -124,5 +130,6 @@ def migrate(path: Path, db: sqlite3.Connection, version: int) -> None:
         db.execute("DROP TABLE setup")
         db.execute("CREATE TABLE setup (key TEXT PRIMARY KEY, value TEXT NOT NULL)")
         db.executemany("INSERT INTO setup VALUES (?, ?)", [(k, json.dumps(v)) for k, v in setup.items()])
+        db.execute("INSERT INTO setup VALUES (?, ?)", (SETUP_CHECKSUM, json.dumps(setup_checksum(db))))
         db.executemany("UPDATE generations SET population = ?, checksum = ? WHERE generation = ?", new_rows)
         db.execute(f"PRAGMA user_version = {VERSION}")
