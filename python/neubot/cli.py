@@ -83,6 +83,12 @@ def _evolve(args) -> int:
         print(f"wrote {out}: ga.sqlite (every individual), " + ", ".join(_written(result, args.no_views)))
     if len(runs_) > 1:
         print(runs.format_table(runs.runs_table(base)))
+    print(
+        f"next: open {out}/best.html in a browser (the best robot swimming); `neubot runs {base}` tabulates the "
+        f"runs; the same command with --generations N (more than {total}) takes the run further"
+        if not args.no_views and runs_[-1].kind != "oscillator"
+        else f"next: `neubot runs {base}` tabulates the runs; the same command with --generations N continues"
+    )
     return 0
 
 
@@ -138,10 +144,19 @@ def _runs(args) -> int:
     return 0
 
 
+class _DefaultsFormatter(argparse.ArgumentDefaultsHelpFormatter):
+    """Shows an option's default, except where it has none to show (None, a switch that is off)."""
+
+    def _get_help_string(self, action):
+        if action.default is None or action.default is False or action.required:
+            return action.help
+        return super()._get_help_string(action)
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="neubot", description="Simulate and evolve underwater modular robots.")
     sub = p.add_subparsers(dest="command", required=True)
-    fmt = argparse.ArgumentDefaultsHelpFormatter  # every option's help shows its default
+    fmt = _DefaultsFormatter  # every option's help shows its default
 
     d = sub.add_parser("demo", help="simulate a predefined robot swimming and print what it did", formatter_class=fmt)
     d.add_argument("--modules", type=int, default=6, help="modules of the snake")
@@ -196,7 +211,7 @@ def main(argv=None) -> int:
     b.set_defaults(handler=_best)
 
     t = sub.add_parser("runs", formatter_class=fmt, help="a table of the runs stored under a folder")
-    t.add_argument("folder")
+    t.add_argument("folder", help="a folder holding run folders (each with its ga.sqlite), e.g. runs/set1")
     t.add_argument("--csv", action="store_true", help="CSV instead of aligned text")
     t.set_defaults(handler=_runs)
 
@@ -210,6 +225,12 @@ def main(argv=None) -> int:
     except (ValueError, OSError, EvaluationError) as e:
         print(f"neubot: error: {e}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print(
+            "neubot: stopped. Every finished generation is stored: the same command continues the run.",
+            file=sys.stderr,
+        )
+        return 130
 
 
 if __name__ == "__main__":

@@ -80,7 +80,8 @@ class RunResult:
             what = f", {self.best_speed:.2f} m/min with {best.robot.n_modules} modules{body}"
         return (
             f"{self.run.name} seed {self.run.seed}: generation {self.ga.generation}, best fitness "
-            f"{best.fitness:.3f}{what}; {self.generations_run} generations in {self.seconds:.0f} s{per}"
+            f"{best.fitness:.3f}{what}; {self.generations_run} generation{'s' * (self.generations_run != 1)} in "
+            f"{self.seconds:.0f} s{per}"
         )
 
 
