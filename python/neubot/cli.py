@@ -11,12 +11,18 @@ import numpy as np
 from neubot.evolution.ga import EvaluationError
 
 
-def _report(traj, wall: float) -> None:
+def _report(traj, wall: float, settle: float = 0.0) -> None:
+    """What an episode did; the speeds over the part after `settle` seconds (what a task scores)."""
     print(f"status            {traj.status}")
     wall_text = f", {wall * 1e3:.1f} ms wall ({traj.steps / wall:,.0f} steps/s)" if wall > 0 else ""
     print(f"simulated         {traj.duration:g} s in {traj.steps} steps{wall_text}")
-    print(f"start -> end (m)  {np.round(traj.com[0], 3)} -> {np.round(traj.com[-1], 3)}")
-    print(f"net speed         {traj.speed_m_per_min:.2f} m/min")
+    scored = traj.after(settle) if settle > 0 else traj
+    window = f"from t = {scored.t[0]:g} s to {scored.t[-1]:g} s" if settle > 0 else "the whole episode"
+    print(f"start -> end (m)  {np.round(scored.com[0], 3)} -> {np.round(scored.com[-1], 3)} ({window})")
+    print(
+        f"speed (m/min)     {scored.horizontal_speed_m_per_min:.2f} horizontal, {scored.speed_m_per_min:.2f} net 3-D "
+        f"(centre of mass, {window})"
+    )
     for e in traj.events:
         joint = f"joint {e.joint} " if e.joint >= 0 else ""
         where = f"modules {e.modules} faces {e.faces} " if e.modules[0] >= 0 else ""
@@ -79,7 +85,7 @@ def _evolve(args) -> int:
         result = runs.evolve(run, out, generations=total, views=not args.no_views)
         print(result.summary())
         if result.trajectory is not None:
-            _report(result.trajectory, 0.0)
+            _report(result.trajectory, 0.0, result.ga.task.settle if result.ga.task else 0.0)
         print(f"wrote {out}: ga.sqlite (every individual), " + ", ".join(_written(result, args.no_views)))
     if len(runs_) > 1:
         print(runs.format_table(runs.runs_table(base)))

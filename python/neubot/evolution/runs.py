@@ -77,7 +77,9 @@ class RunResult:
         what = ""
         if self.trajectory is not None:
             body = f" {shape(best.genes)}" if isinstance(self.ga.genome, TreeGenome) else ""
-            what = f", {self.best_speed:.2f} m/min with {best.robot.n_modules} modules{body}"
+            o = best.outcome
+            horizontal = f"{o.speed_xy:.2f} m/min horizontal, " if o is not None else ""
+            what = f", {horizontal}{self.best_speed:.2f} net 3-D, with {best.robot.n_modules} modules{body}"
         return (
             f"{self.run.name} seed {self.run.seed}: generation {self.ga.generation}, best fitness "
             f"{best.fitness:.3f}{what}; {self.generations_run} generation{'s' * (self.generations_run != 1)} in "

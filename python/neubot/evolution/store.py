@@ -12,8 +12,11 @@ Tables:
   setup        key -> JSON value (genome config, task, fitness reference, GA parameters, the run file's
                description of the run)
   generations  generation, best, mean, rng (JSON), population (JSON ids and fitnesses, best first)
-  individuals  one row per evaluation: id, generation, genes (JSON), fitness, status, speed [m/min],
-               modules, parents (JSON list of ids), ops (JSON list of operator names)
+  individuals  one row per evaluation: id, generation, genes (JSON), fitness, status, modules, parents
+               (JSON list of ids), ops (JSON list of operator names), the speeds of the scored part
+               [m/min] (speed: net 3-D, the thesis's; speed_xy: net horizontal; path_speed: path of the
+               centre of mass; head_speed: path of module 0; neubot.Trajectory says more), and broken
+               (1 when a joint broke, whatever the task's policy)
 e.g. pandas.read_sql("SELECT generation, MAX(speed) FROM individuals GROUP BY generation", sqlite3.connect(p)).
 
 What the store promises, and how:
@@ -67,16 +70,22 @@ CREATE TABLE IF NOT EXISTS individuals (
     genes TEXT NOT NULL,        -- JSON
     fitness REAL,               -- NULL for -inf (failed) and NaN
     status TEXT,
-    speed REAL,                 -- net speed of the centre of mass over the evaluation [m/min]
+    speed REAL,                 -- net 3-D speed of the centre of mass over the scored part [m/min]
     modules INTEGER,
     parents TEXT NOT NULL,      -- JSON list of ids
-    ops TEXT NOT NULL           -- JSON list of operator names
+    ops TEXT NOT NULL,          -- JSON list of operator names
+    speed_xy REAL,              -- net horizontal speed of the centre of mass [m/min]
+    path_speed REAL,            -- path length of the centre of mass per minute [m/min]
+    head_speed REAL,            -- path length of module 0 per minute [m/min]
+    broken INTEGER              -- 1: a joint broke in the evaluation
 );
 CREATE INDEX IF NOT EXISTS individuals_generation ON individuals (generation);
 """
 
 
-_COLUMNS = "id, generation, genes, fitness, status, speed, modules, parents, ops"
+_COLUMNS = (
+    "id, generation, genes, fitness, status, speed, modules, parents, ops, speed_xy, path_speed, head_speed, broken"
+)
 
 
 def _real(x) -> float | None:
@@ -92,8 +101,14 @@ def _kept(x: float) -> float | None:
 def _individual(row, fitness: float, genes_from_json) -> dict:
     """The fields of an Individual from its row in `individuals` (fitness: the exact value kept with the
     population, since the column holds NULL for the non-finite ones)."""
-    _, generation, genes, _, status, speed, modules, parents, ops = row
-    outcome = Outcome(fitness, status, math.nan if speed is None else speed, modules or 0)
+    _, generation, genes, _, status, speed, modules, parents, ops, speed_xy, path_speed, head_speed, broken = row
+
+    def real(x):
+        return math.nan if x is None else x
+
+    outcome = Outcome(
+        fitness, status, real(speed), modules or 0, real(speed_xy), real(path_speed), real(head_speed), bool(broken)
+    )
     return {
         "genes": genes_from_json(genes),
         "fitness": fitness,
@@ -326,6 +341,10 @@ class RunStore:
                     o.modules if o else None,
                     json.dumps(list(ind.parents)),
                     json.dumps(list(ind.ops)),
+                    _real(o.speed_xy) if o else None,
+                    _real(o.path_speed) if o else None,
+                    _real(o.head_speed) if o else None,
+                    int(o.broken) if o else None,
                 )
             )
         kept_best, kept_mean = _kept(best), _kept(mean)  # as SQLite gives them back
@@ -338,7 +357,7 @@ class RunStore:
                 "INSERT OR REPLACE INTO generations VALUES (?, ?, ?, ?, ?, ?)",
                 (generation, kept_best, kept_mean, rng, blob, checksum),
             )
-            db.executemany("INSERT OR REPLACE INTO individuals VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)", rows)
+            db.executemany(f"INSERT OR REPLACE INTO individuals VALUES ({', '.join('?' * 13)})", rows)
 
     def history(self) -> tuple[list[float], list[float]]:
         rows = self._open().execute("SELECT best, mean FROM generations ORDER BY generation").fetchall()

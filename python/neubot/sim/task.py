@@ -52,8 +52,12 @@ class Outcome:
 
     fitness: float
     status: str = "ok"  # the episode's status ("ok", "stacked", "nan", "unstable", "broken")
-    speed: float = math.nan  # net speed of the centre of mass over the scored part [m/min]
+    speed: float = math.nan  # net 3-D speed of the centre of mass over the scored part [m/min]
     modules: int = 0  # modules of the robot (0: not a robot)
+    speed_xy: float = math.nan  # net horizontal speed of the centre of mass [m/min]
+    path_speed: float = math.nan  # path length of the centre of mass per minute [m/min]
+    head_speed: float = math.nan  # path length of module 0 per minute [m/min]
+    broken: bool = False  # a joint broke (whatever the task's policy)
 
 
 @dataclass(frozen=True)
@@ -145,15 +149,18 @@ class Task:
         )
         scores, speeds = [], []
         n = robot.n_modules
+        broke = False
         for traj in trajectories:
+            broke = broke or any(e.kind == "joint_broken" for e in traj.events)
             if not traj.ok:
-                return Outcome(FAILED, traj.status, math.nan, n)
+                return Outcome(FAILED, traj.status, math.nan, n, broken=broke)
             scored = self.scored(traj)
-            if self.broken == "fail" and any(e.kind == "joint_broken" for e in traj.events):
-                return Outcome(FAILED, "broken", scored.speed_m_per_min, n)
+            if self.broken == "fail" and broke:
+                return Outcome(FAILED, "broken", modules=n, broken=True, **scored.speeds())
             scores.append(fitness_value(fitness(scored)))
-            speeds.append(scored.speed_m_per_min)
-        return Outcome(float(np.mean(scores)), traj.status, float(np.mean(speeds)), n)
+            speeds.append(scored.speeds())
+        mean = {k: float(np.mean([s[k] for s in speeds])) for k in speeds[0]}
+        return Outcome(float(np.mean(scores)), traj.status, modules=n, broken=broke, **mean)
 
     # --- plain data (run stores keep it as JSON) --------------------------------------------------
     def to_dict(self) -> dict:

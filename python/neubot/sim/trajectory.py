@@ -15,6 +15,13 @@ from neubot.model.environment import Light, Obstacle
 from neubot.model.robot import Robot
 from neubot.model.settings import Settings
 
+# The speed measures [m/min]: run-store column -> Trajectory property.
+SPEEDS = {
+    "speed": "speed_m_per_min",
+    "speed_xy": "horizontal_speed_m_per_min",
+    "path_speed": "path_speed_m_per_min",
+    "head_speed": "head_speed_m_per_min",
+}
 STATUSES = tuple(_core.STATUSES)  # name -> meaning in _core.STATUSES (cpp/neubot/fields.hpp)
 # The recorded arrays come from C++ (cpp/neubot/fields.hpp); these go into the `sensors` dict (the face
 # sensors' columns one key each, named by Sensor.name), the rest are fields of Trajectory.
@@ -94,10 +101,34 @@ class Trajectory:
 
     @property
     def speed_m_per_min(self) -> float:
-        """Net speed of the centre of mass over the episode [m/min] (the thesis's unit); 0 if too short."""
-        if self.duration <= 0:
-            return 0.0
-        return float(np.linalg.norm(self.displacement) / self.duration * 60.0)
+        """Net 3-D speed of the centre of mass [m/min] (the thesis's unit; it counts sinking and rising);
+        0 if too short. The other measures: horizontal_speed_m_per_min, path_speed_m_per_min,
+        head_speed_m_per_min (docs/coevolution.md says which one is compared with the thesis)."""
+        return self._per_minute(float(np.linalg.norm(self.displacement)))
+
+    @property
+    def horizontal_speed_m_per_min(self) -> float:
+        """Net speed of the centre of mass in the horizontal plane [m/min]: swimming, not sinking."""
+        return self._per_minute(float(np.linalg.norm(self.displacement[:2])))
+
+    @property
+    def path_speed_m_per_min(self) -> float:
+        """Length of the centre of mass's path, sample to sample, per minute [m/min] (a robot that swims in
+        a circle scores here and not in the net speeds; it grows with the sampling rate)."""
+        return self._per_minute(float(np.sum(np.linalg.norm(np.diff(self.com, axis=0), axis=1))))
+
+    @property
+    def head_speed_m_per_min(self) -> float:
+        """Length of the path of module 0 (the head of a tree robot), sample to sample, per minute [m/min]."""
+        steps = np.diff(self.positions[:, 0, :], axis=0) if self.positions.shape[1] else np.zeros((0, 3))
+        return self._per_minute(float(np.sum(np.linalg.norm(steps, axis=1))))
+
+    def speeds(self) -> dict[str, float]:
+        """Every speed measure [m/min], by the names the run store uses."""
+        return {name: getattr(self, attribute) for name, attribute in SPEEDS.items()}
+
+    def _per_minute(self, metres: float) -> float:
+        return metres / self.duration * 60.0 if self.duration > 0 else 0.0
 
     def save(self, path) -> Path:
         """Write to a NumPy .npz file (atomically), robot and settings included."""
