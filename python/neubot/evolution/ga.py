@@ -23,11 +23,11 @@ from neubot._warnings import warn
 from neubot.evolution.genome.base import Genome, genome_from_config
 from neubot.evolution.genome.real import RealGenome
 from neubot.evolution.references import reference, resolve
+from neubot.evolution.selection import SELECTIONS
+from neubot.evolution.selection import weights as selection_weights
 from neubot.evolution.store import RunStore
 from neubot.model.robot import Robot
 from neubot.sim.task import Outcome, Task, fitness_value
-
-SELECTIONS = ("tournament", "roulette", "rank")
 
 
 class EvaluationError(RuntimeError):
@@ -109,13 +109,8 @@ class GA:
     concurrent.futures' submit() (a ThreadPoolExecutor: robot episodes release the GIL; a
     ProcessPoolExecutor; a dask.distributed Client for a cluster, which also runs again the episodes of a
     worker that dies); genome and fitness must then be picklable.
-    selection: how parents are drawn.
-      "tournament"  the fittest of `tournament` individuals drawn at random (binary by default: it is
-                    insensitive to the scale of the fitness; ch. 9 and 10 do not name their GAlib selector)
-      "roulette"    ch. 11.2: p = fitness / sum of fitnesses (the text calls it "rank-proportional" but
-                    gives this fitness-proportional formula); negative and failed (-inf) fitnesses weigh 0,
-                    and when all weigh 0 the draw is uniform
-      "rank"        p proportional to the rank (N for the best, 1 for the worst): GAlib's rank selector
+    selection: how parents are drawn: "tournament", "roulette" (ch. 11.2 read literally), "scaled_roulette"
+      (GAlib's, as the thesis ran it: linear scaling, multiplier 1.2) or "rank" (neubot.evolution.selection).
     store: a path; after every generation the run is saved there (neubot.evolution.store.RunStore) with every
     individual evaluated, and GA.resume(path) continues it exactly. The file must not hold a run already.
     initial: gene sets to start from (incremental evolution: e.g. a gait evolved before, for a genome that
@@ -298,17 +293,8 @@ class GA:
         self.nonfinite += 1
 
     def _selection_weights(self) -> np.ndarray | None:
-        """Roulette or rank probabilities over the population (best first), None for a tournament."""
-        if self.selection == "tournament":
-            return None
-        if self.selection == "rank":
-            w = np.arange(len(self.population), 0, -1, dtype=float)
-        else:
-            f = np.array([_rank_key(ind.fitness) for ind in self.population])
-            w = np.where(np.isfinite(f) & (f > 0), f, 0.0)
-            if not w.sum() > 0:
-                w = np.ones(len(self.population))
-        return w / w.sum()
+        """The draw's probabilities over the population (best first), None for a tournament."""
+        return selection_weights(self.selection, [ind.fitness for ind in self.population])
 
     def _select(self, weights: np.ndarray | None) -> Individual:
         if weights is not None:

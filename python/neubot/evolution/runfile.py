@@ -22,7 +22,8 @@ One schema for every kind of run (examples/runs/ holds the thesis's)::
     [ga]
     population = 100              # N (Table 11.2)
     children = 50                 # C
-    selection = "roulette"        # "tournament" (the default), "roulette" (ch. 11.2), "rank"
+    selection = "roulette"        # "tournament" (the default), "roulette" (ch. 11.2), "scaled_roulette"
+                                  # (GAlib's linear scaling first, as the thesis ran it), "rank"
     tournament = 2
     executor = "threads"          # "threads" (C++ episodes, GIL released), "processes" or "dask"
     workers = 2                   # threads, processes or local Dask workers
@@ -44,9 +45,9 @@ import tomllib
 
 from neubot._types import is_int
 from neubot.brains import oscillators
-from neubot.evolution.ga import SELECTIONS
 from neubot.evolution.genome import CpgRobotGenome, Genome, SineRobotGenome, TreeGenome
 from neubot.evolution.references import resolve
+from neubot.evolution.selection import SELECTIONS
 from neubot.model import structures
 from neubot.model.settings import Settings
 from neubot.sim import fitness as fitness_functions

@@ -14,10 +14,12 @@ distance fitness (never negative) but would reward failing under Table 10.1's no
 negative for most robots. With several trials the fitness is the mean over them, and a robot that fails
 in one fails.
 
-Broken joints (a joint whose constraint force passed jointForceLimit), `broken`:
-  "fail"    the robot fails, status "broken" (the default): the thesis is silent on it, but otherwise the
-            GA learns to shed modules
-  "pieces"  the robot goes on in pieces and the fitness scores what it does
+Broken joints (a joint whose constraint force passed jointForceLimit), `broken` (the thesis never says
+what it did; each reading is measured in docs/coevolution.md):
+  "fail"         the robot fails, status "broken" (the default): otherwise the GA learns to shed modules
+  "pieces"       the robot goes on in pieces and the fitness scores what it does
+  "unbreakable"  joints do not break (the episodes run with joint_force_limit = inf)
+Whatever the policy, Outcome.broken (and the run store) says whether a joint broke.
 """
 
 from __future__ import annotations
@@ -34,7 +36,7 @@ from neubot.model.settings import Settings
 from neubot.sim.simulation import simulate, simulate_many
 from neubot.sim.trajectory import Trajectory
 
-BROKEN = ("fail", "pieces")
+BROKEN = ("fail", "pieces", "unbreakable")
 FAILED = -math.inf  # the fitness of an episode that failed (see the module's docs)
 
 
@@ -119,13 +121,20 @@ class Task:
     def replace(self, **changes) -> Task:
         return dataclasses.replace(self, **changes)
 
+    @property
+    def physics(self) -> Settings:
+        """The settings the episodes run with: the task's, with unbreakable joints if `broken` says so."""
+        if self.broken == "unbreakable":
+            return self.settings.replace(joint_force_limit=math.inf)
+        return self.settings
+
     def simulate(self, robot, trial: int = 0, sample_every: float | None = None) -> Trajectory:
         """The whole episode of `trial` (settling included), sampled every `sample_every` s (default: the
         task's, what the fitness sees)."""
         t = self.trials[trial]
         return simulate(
             robot,
-            self.settings,
+            self.physics,
             self.settle + self.duration,
             self.sample_every if sample_every is None else sample_every,
             t.lights,
@@ -140,7 +149,7 @@ class Task:
         """Run every trial (one C++ call, on this thread) and score them with `fitness`(trajectory)."""
         trajectories = simulate_many(
             [robot] * len(self.trials),
-            self.settings,
+            self.physics,
             self.settle + self.duration,
             self.sample_every,
             threads=1,
