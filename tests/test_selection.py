@@ -17,11 +17,11 @@ def test_linear_scaling_keeps_the_mean_and_puts_the_best_at_the_multiplier_times
 
 
 def test_linear_scaling_takes_the_worst_to_zero_when_the_multiplier_would_send_it_below():
-    f = np.array([1.0, 1.0, 1.0, 0.9, 0.0])  # max' = 1.2 mean would need a negative worst
+    f = np.array([1.0] * 9 + [0.1])  # max' = 1.2 mean would need a negative worst
     s = linear_scaling(f)
     assert s.mean() == pytest.approx(f.mean())
     assert s.min() == pytest.approx(0.0)
-    assert s.max() < SCALING_MULTIPLIER * f.mean() + 0.25
+    assert s.max() < SCALING_MULTIPLIER * f.mean()
 
 
 def test_failed_members_count_as_the_thesis_scores_them_zero():
