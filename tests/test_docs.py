@@ -65,3 +65,12 @@ def test_every_page_is_covered():
             after = text[m.end() :].split("-->", 1)
             assert len(after) == 2, f"{doc}: a '<!-- not run:' comment is not closed"
             assert after[1].lstrip().startswith("```python\n"), f"{doc}: '<!-- not run' is not above a Python block"
+
+
+def test_architecture_names_every_module():
+    """docs/architecture.md gives every module of python/neubot and every file of cpp/neubot its job."""
+    text = (ROOT / "docs/architecture.md").read_text(encoding="utf-8")
+    python = {p.stem for p in (ROOT / "python/neubot").rglob("*.py") if p.name != "__init__.py"}
+    cpp = {p.name.split(".")[0] for p in (ROOT / "cpp/neubot").rglob("*") if p.suffix in (".hpp", ".cpp")}
+    missing = sorted(n for n in python | cpp if not re.search(rf"\b{re.escape(n)}(\.|`)", text))
+    assert not missing, f"docs/architecture.md does not say what these do: {missing}"
