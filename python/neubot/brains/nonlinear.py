@@ -6,12 +6,12 @@ before choosing neural oscillators; `genome(n)` encodes exactly those. The C++ c
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
 
 from neubot import _core
-from neubot.evolution.genome.real import RealGenome
 
 NonlinearOscillators = _core.NonlinearOscillators
 
@@ -36,25 +36,23 @@ class NonlinearController:
         return self.offset + self.oscillators.simulate(start[0], start[1], duration, every)
 
 
-class _Decoder:
-    """genes -> NonlinearController; a class so that it pickles for process executors."""
-
-    def __init__(self, n: int):
-        self.n = n
-
-    def __call__(self, genes: np.ndarray) -> NonlinearController:
-        n = self.n
-        energy, offset = genes[:n], genes[n : 2 * n]
-        a = genes[2 * n : 2 * n + n * n].reshape(n, n)
-        b = genes[2 * n + n * n :].reshape(n, n)
-        return NonlinearController(NonlinearOscillators(TAU, ALPHA, energy, a, b), offset.copy())
+def decode(genes: np.ndarray, n: int) -> NonlinearController:
+    """The NonlinearController of n oscillators that these genes describe (layout: see genome)."""
+    energy, offset = genes[:n], genes[n : 2 * n]
+    a = genes[2 * n : 2 * n + n * n].reshape(n, n)
+    b = genes[2 * n + n * n :].reshape(n, n)
+    return NonlinearController(NonlinearOscillators(TAU, ALPHA, energy, a, b), offset.copy())
 
 
-def genome(n: int, **operators) -> RealGenome:
-    """Genes: E_i (n), x0_i (n), a_ij (n*n), b_ij (n*n); couplings are prunable (the self terms included)."""
+def genome(n: int, **operators):
+    """Genes: E_i (n), x0_i (n), a_ij (n*n), b_ij (n*n); couplings are prunable (the self terms included).
+    The decoder is decode with n bound (a partial of an importable function: it pickles, and a run store
+    keeps it by name)."""
+    from neubot.evolution.genome.real import RealGenome  # evolution sits above the brains: not at import
+
     if n < 1:
         raise ValueError("need at least one oscillator")
     lower = np.concatenate([np.full(n, ENERGY[0]), np.full(n, OFFSET[0]), np.full(2 * n * n, COUPLING[0])])
     upper = np.concatenate([np.full(n, ENERGY[1]), np.full(n, OFFSET[1]), np.full(2 * n * n, COUPLING[1])])
     prunable = np.arange(lower.size) >= 2 * n
-    return RealGenome(lower, upper, decoder=_Decoder(n), prunable=prunable, **operators)
+    return RealGenome(lower, upper, decoder=functools.partial(decode, n=n), prunable=prunable, **operators)

@@ -4,8 +4,8 @@ mass `com` only (the thesis records the position once a second over 30 s of eval
 p_1 and p_N are the first and last samples, (x, y, z) = p_N - p_1 the net displacement projected on the
 axes, integrated_traj = sum_i ||p_{i+1} - p_i|| the length of the sampled path; alpha = 1, beta = 0.3
 "in order to favour the robots moving in a straight way". An episode that ended early (status other than
-"ok": NaN, unstable, stacked) scores 0, as in the thesis (ch. 11.3); in a GA the robot genomes rank such
-episodes below all others whatever the function (neubot.evolution.genome.robots). Any callable f(trajectory) -> float
+"ok": NaN, unstable, stacked) scores 0, as in the thesis (ch. 11.3); in a GA the task ranks such
+episodes below all others whatever the function (neubot.sim.task). Any callable f(trajectory) -> float
 can stand in for these.
 
 Steering (the thesis's future work, ch. 12), read from the lights, obstacles and positions the trajectory

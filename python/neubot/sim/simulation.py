@@ -1,4 +1,4 @@
-"""The one call per episode: spec in, Trajectory out (DESIGN.md's pipeline).
+"""The one call per episode: spec in, Trajectory out (the pipeline of docs/architecture.md).
 
 simulate() converts the plain-data Robot and Settings into the C++ spec, runs the whole episode in C++
 with the GIL released, and wraps the arrays. simulate_many() runs independent episodes on C++ threads.
