@@ -11,12 +11,18 @@ import numpy as np
 from neubot.evolution.ga import EvaluationError
 
 
-def _report(traj, wall: float) -> None:
+def _report(traj, wall: float, settle: float = 0.0) -> None:
+    """What an episode did; the speeds over the part after `settle` seconds (what a task scores)."""
     print(f"status            {traj.status}")
     wall_text = f", {wall * 1e3:.1f} ms wall ({traj.steps / wall:,.0f} steps/s)" if wall > 0 else ""
     print(f"simulated         {traj.duration:g} s in {traj.steps} steps{wall_text}")
-    print(f"start -> end (m)  {np.round(traj.com[0], 3)} -> {np.round(traj.com[-1], 3)}")
-    print(f"net speed         {traj.speed_m_per_min:.2f} m/min")
+    scored = traj.after(settle) if settle > 0 else traj
+    window = f"from t = {scored.t[0]:g} s to {scored.t[-1]:g} s" if settle > 0 else "the whole episode"
+    print(f"start -> end (m)  {np.round(scored.com[0], 3)} -> {np.round(scored.com[-1], 3)} ({window})")
+    print(
+        f"speed (m/min)     {scored.horizontal_speed_m_per_min:.2f} horizontal, {scored.speed_m_per_min:.2f} net 3-D "
+        f"(centre of mass, {window})"
+    )
     for e in traj.events:
         joint = f"joint {e.joint} " if e.joint >= 0 else ""
         where = f"modules {e.modules} faces {e.faces} " if e.modules[0] >= 0 else ""
@@ -81,10 +87,16 @@ def _evolve(args) -> int:
         result = runs.evolve(run, out, generations=total, views=not args.no_views)
         print(result.summary())
         if result.trajectory is not None:
-            _report(result.trajectory, 0.0)
+            _report(result.trajectory, 0.0, result.ga.task.settle if result.ga.task else 0.0)
         print(f"wrote {out}: ga.sqlite (every individual), " + ", ".join(_written(result, args.no_views)))
     if len(runs_) > 1:
         print(runs.format_table(runs.runs_table(base)))
+    print(
+        f"next: open {out}/best.html in a browser (the best robot swimming); `neubot runs {base}` tabulates the "
+        f"runs; the same command with --generations N (more than {total}) takes the run further"
+        if not args.no_views and runs_[-1].kind != "oscillator"
+        else f"next: `neubot runs {base}` tabulates the runs; the same command with --generations N continues"
+    )
     return 0
 
 
@@ -140,10 +152,19 @@ def _runs(args) -> int:
     return 0
 
 
+class _DefaultsFormatter(argparse.ArgumentDefaultsHelpFormatter):
+    """Shows an option's default, except where it has none to show (None, a switch that is off)."""
+
+    def _get_help_string(self, action):
+        if action.default is None or action.default is False or action.required:
+            return action.help
+        return super()._get_help_string(action)
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="neubot", description="Simulate and evolve underwater modular robots.")
     sub = p.add_subparsers(dest="command", required=True)
-    fmt = argparse.ArgumentDefaultsHelpFormatter  # every option's help shows its default
+    fmt = _DefaultsFormatter  # every option's help shows its default
 
     d = sub.add_parser("demo", help="simulate a predefined robot swimming and print what it did", formatter_class=fmt)
     d.add_argument("--modules", type=int, default=6, help="modules of the snake")
@@ -198,7 +219,7 @@ def main(argv=None) -> int:
     b.set_defaults(handler=_best)
 
     t = sub.add_parser("runs", formatter_class=fmt, help="a table of the runs stored under a folder")
-    t.add_argument("folder")
+    t.add_argument("folder", help="a folder holding run folders (each with its ga.sqlite), e.g. runs/set1")
     t.add_argument("--csv", action="store_true", help="CSV instead of aligned text")
     t.set_defaults(handler=_runs)
 
@@ -212,6 +233,12 @@ def main(argv=None) -> int:
     except (ValueError, OSError, EvaluationError) as e:
         print(f"neubot: error: {e}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print(
+            "neubot: stopped. Every finished generation is stored: the same command continues the run.",
+            file=sys.stderr,
+        )
+        return 130
 
 
 if __name__ == "__main__":

@@ -23,11 +23,11 @@ from neubot._warnings import warn
 from neubot.evolution.genome.base import Genome, genome_from_config
 from neubot.evolution.genome.real import RealGenome
 from neubot.evolution.references import reference, resolve
+from neubot.evolution.selection import SELECTIONS
+from neubot.evolution.selection import weights as selection_weights
 from neubot.evolution.store import RunStore
 from neubot.model.robot import Robot
 from neubot.sim.task import Outcome, Task, fitness_value
-
-SELECTIONS = ("tournament", "roulette", "rank")
 
 
 class EvaluationError(RuntimeError):
@@ -110,13 +110,8 @@ class GA:
     executor: anything with concurrent.futures' submit() (a ThreadPoolExecutor: robot episodes release the GIL; a
     ProcessPoolExecutor; a dask.distributed Client for a cluster, which also runs again the episodes of a
     worker that dies); genome and fitness must then be picklable.
-    selection: how parents are drawn.
-      "tournament"  the fittest of `tournament` individuals drawn at random (binary by default: it is
-                    insensitive to the scale of the fitness; ch. 9 and 10 do not name their GAlib selector)
-      "roulette"    ch. 11.2: p = fitness / sum of fitnesses (the text calls it "rank-proportional" but
-                    gives this fitness-proportional formula); negative and failed (-inf) fitnesses weigh 0,
-                    and when all weigh 0 the draw is uniform
-      "rank"        p proportional to the rank (N for the best, 1 for the worst): GAlib's rank selector
+    selection: how parents are drawn: "tournament", "roulette" (ch. 11.2 read literally), "scaled_roulette"
+      (GAlib's, as the thesis ran it: linear scaling, multiplier 1.2) or "rank" (neubot.evolution.selection).
     store: a path; after every generation the run is saved there (neubot.evolution.store.RunStore) with every
     individual evaluated, and GA.resume(path) continues it exactly. The file must not hold a run already.
     initial: gene sets to start from (incremental evolution: e.g. a gait evolved before, for a genome that
@@ -180,6 +175,8 @@ class GA:
                 "children": self.children,
                 "tournament": self.tournament,
                 "selection": selection,
+                "rng": self.rng.bit_generator.state,  # a store stopped before generation 0 starts from it
+                "initial": [genome.to_json(g) for g in self.initial],
             }
             self.store = RunStore(store)
             if self.store.generations():
@@ -207,14 +204,18 @@ class GA:
     @classmethod
     def resume(cls, store, executor=None, progress: bool = True, read_only: bool = False) -> GA:
         """The GA saved in `store`, at its last stored generation; run() continues it as if it had not
-        stopped (same random stream, same population). Its stored generations are checked first
+        stopped (same random stream, same population); a store stopped before its generation 0 was
+        committed makes it again. Its stored generations and setup are checked first
         (neubot.evolution.store). read_only: to look at a run, even one that another process is writing; run()
         then refuses to go on."""
         if not Path(store).exists():
             raise FileNotFoundError(f"{store}: no such GA store")
         saved = RunStore(store, writer=not read_only)
-        if not read_only:
-            saved.verify()
+        try:
+            saved.verify()  # readers too: a damaged store gives an error, never another best robot
+        except BaseException:
+            saved.close()
+            raise
         setup = saved.load_setup()
         try:
             genome = genome_from_config(setup["genome"])
@@ -234,13 +235,17 @@ class GA:
             progress=progress,
             selection=setup.get("selection", "tournament"),
         )
+        ga.store = saved
+        if not saved.generations():  # stopped while making generation 0: run() makes it again
+            ga.rng.bit_generator.state = setup["rng"]
+            ga.initial = [ga.genome.from_json(g) for g in setup["initial"]]
+            return ga
         ga.generation, rng_state, population = saved.last_generation(ga.genome.from_json)
         ga.rng.bit_generator.state = rng_state
         ga.population = [Individual(genome=ga.genome, **fields) for fields in population]
         ga.evaluations = saved.evaluations()
         best, mean = saved.history()
         ga.history = History(np.array(best, dtype=float), np.array(mean, dtype=float))
-        ga.store = saved
         return ga
 
     def _checkpoint(self, new: list[Individual]) -> None:
@@ -295,17 +300,8 @@ class GA:
         self.nonfinite += 1
 
     def _selection_weights(self) -> np.ndarray | None:
-        """Roulette or rank probabilities over the population (best first), None for a tournament."""
-        if self.selection == "tournament":
-            return None
-        if self.selection == "rank":
-            w = np.arange(len(self.population), 0, -1, dtype=float)
-        else:
-            f = np.array([_rank_key(ind.fitness) for ind in self.population])
-            w = np.where(np.isfinite(f) & (f > 0), f, 0.0)
-            if not w.sum() > 0:
-                w = np.ones(len(self.population))
-        return w / w.sum()
+        """The draw's probabilities over the population (best first), None for a tournament."""
+        return selection_weights(self.selection, [ind.fitness for ind in self.population])
 
     def _select(self, weights: np.ndarray | None) -> Individual:
         if weights is not None:

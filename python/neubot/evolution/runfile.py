@@ -22,7 +22,8 @@ One schema for every kind of run (examples/runs/ holds the thesis's)::
     [ga]
     population = 100              # N (Table 11.2)
     children = 50                 # C
-    selection = "roulette"        # "tournament" (the default), "roulette" (ch. 11.2), "rank"
+    selection = "roulette"        # "tournament" (the default), "roulette" (ch. 11.2), "scaled_roulette"
+                                  # (GAlib's linear scaling first, as the thesis ran it), "rank"
     tournament = 2
     executor = "threads"          # "threads" (C++ episodes, GIL released), "processes" or "dask"
     workers = 2                   # threads, processes or local Dask workers
@@ -38,14 +39,15 @@ import dataclasses
 import math
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import Any
 
 import tomllib
 
 from neubot._types import is_int
 from neubot.brains import oscillators
-from neubot.evolution.ga import SELECTIONS
 from neubot.evolution.genome import CpgRobotGenome, Genome, SineRobotGenome, TreeGenome
 from neubot.evolution.references import resolve
+from neubot.evolution.selection import SELECTIONS
 from neubot.model import structures
 from neubot.model.settings import Settings
 from neubot.sim import fitness as fitness_functions
@@ -53,7 +55,7 @@ from neubot.sim.task import Task
 
 KINDS = ("tree", "cpg", "sine", "oscillator")
 EXECUTORS = ("threads", "processes", "dask")
-GA_DEFAULTS = {
+GA_DEFAULTS: dict[str, Any] = {
     "population": 100,
     "children": 50,
     "selection": "tournament",
@@ -152,7 +154,7 @@ def _table(path: Path, cfg: dict, key: str) -> dict:
 
 def _per_seed(path: Path, genome: dict, seeds: list) -> list[dict]:
     """The [genome] options of each seed: a list gives one value per seed (a list of lists for LIST_OPTIONS)."""
-    out = [{} for _ in seeds]
+    out: list[dict] = [{} for _ in seeds]
     for k, v in genome.items():
         per_seed = isinstance(v, list) and (k not in LIST_OPTIONS or all(isinstance(x, list) for x in v))
         if per_seed and len(v) != len(seeds):

@@ -77,10 +77,13 @@ class RunResult:
         what = ""
         if self.trajectory is not None:
             body = f" {shape(best.genes)}" if isinstance(self.ga.genome, TreeGenome) else ""
-            what = f", {self.best_speed:.2f} m/min with {best.robot.n_modules} modules{body}"
+            o = best.outcome
+            horizontal = f"{o.speed_xy:.2f} m/min horizontal, " if o is not None else ""
+            what = f", {horizontal}{self.best_speed:.2f} net 3-D, with {best.robot.n_modules} modules{body}"
         return (
             f"{self.run.name} seed {self.run.seed}: generation {self.ga.generation}, best fitness "
-            f"{best.fitness:.3f}{what}; {self.generations_run} generations in {self.seconds:.0f} s{per}"
+            f"{best.fitness:.3f}{what}; {self.generations_run} generation{'s' * (self.generations_run != 1)} in "
+            f"{self.seconds:.0f} s{per}"
         )
 
 
@@ -166,8 +169,10 @@ def write_best(ga: GA, trajectory, out, views: bool = True) -> list[Path]:
     written.append(write_history(ga.history, out / "history.csv"))
     if views and trajectory is not None:
         film = ga.simulate(sample_every=FILM_SAMPLE)
-        written.append(film.save_html(out / "best.html"))
-        written.append(film.save_video(out / "best.gif", fps=10, speed=FILM_SAMPLE * 10))
+        from neubot import viz  # the optional extra neubot[viz], only when views are asked for
+
+        written.append(viz.save_html(film, out / "best.html"))
+        written.append(viz.save_video(film, out / "best.gif", fps=10, speed=FILM_SAMPLE * 10))
     return written
 
 
@@ -210,6 +215,7 @@ def runs_table(folder) -> list[dict]:
     for store in sorted(Path(folder).rglob("ga.sqlite")):
         try:
             stored = RunStore(store, writer=False)  # refuses foreign files; rolls back a killed writer's journal
+            stored.verify()
             generations, best = stored.generations() - 1, stored.best_recorded()
             stored.close()
         except (StoreError, sqlite3.Error) as e:

@@ -12,8 +12,11 @@ Tables:
   setup        key -> JSON value (genome config, task, fitness reference, GA parameters, the run file's
                description of the run)
   generations  generation, best, mean, rng (JSON), population (JSON ids and fitnesses, best first)
-  individuals  one row per evaluation: id, generation, genes (JSON), fitness, status, speed [m/min],
-               modules, parents (JSON list of ids), ops (JSON list of operator names)
+  individuals  one row per evaluation: id, generation, genes (JSON), fitness, status, modules, parents
+               (JSON list of ids), ops (JSON list of operator names), the speeds of the scored part
+               [m/min] (speed: net 3-D, the thesis's; speed_xy: net horizontal; path_speed: path of the
+               centre of mass; head_speed: path of module 0; neubot.Trajectory says more), and broken
+               (1 when a joint broke, whatever the task's policy)
 e.g. pandas.read_sql("SELECT generation, MAX(speed) FROM individuals GROUP BY generation", sqlite3.connect(p)).
 
 What the store promises, and how:
@@ -47,6 +50,9 @@ from neubot.sim.task import Outcome
 
 _WRITERS: dict[str, weakref.ref] = {}  # realpath -> the RunStore of this process that holds its lock
 APPLICATION_ID = 0x4E42_5354  # "NBST"
+BUSY_TIMEOUT = 60.0  # [s] SQLite waits this long for another connection's lock before it gives up
+CHUNK = 10_000  # ids per SELECT ... IN (...): SQLite allows 32,766 variables
+SETUP_CHECKSUM = "checksum"  # the setup row that holds a SHA-256 of the others
 VERSION = 2  # PRAGMA user_version of the stores this neubot writes: JSON setup and populations
 
 _SCHEMA = """
@@ -64,16 +70,22 @@ CREATE TABLE IF NOT EXISTS individuals (
     genes TEXT NOT NULL,        -- JSON
     fitness REAL,               -- NULL for -inf (failed) and NaN
     status TEXT,
-    speed REAL,                 -- net speed of the centre of mass over the evaluation [m/min]
+    speed REAL,                 -- net 3-D speed of the centre of mass over the scored part [m/min]
     modules INTEGER,
     parents TEXT NOT NULL,      -- JSON list of ids
-    ops TEXT NOT NULL           -- JSON list of operator names
+    ops TEXT NOT NULL,          -- JSON list of operator names
+    speed_xy REAL,              -- net horizontal speed of the centre of mass [m/min]
+    path_speed REAL,            -- path length of the centre of mass per minute [m/min]
+    head_speed REAL,            -- path length of module 0 per minute [m/min]
+    broken INTEGER              -- 1: a joint broke in the evaluation
 );
 CREATE INDEX IF NOT EXISTS individuals_generation ON individuals (generation);
 """
 
 
-_COLUMNS = "id, generation, genes, fitness, status, speed, modules, parents, ops"
+_COLUMNS = (
+    "id, generation, genes, fitness, status, speed, modules, parents, ops, speed_xy, path_speed, head_speed, broken"
+)
 
 
 def _real(x) -> float | None:
@@ -89,8 +101,14 @@ def _kept(x: float) -> float | None:
 def _individual(row, fitness: float, genes_from_json) -> dict:
     """The fields of an Individual from its row in `individuals` (fitness: the exact value kept with the
     population, since the column holds NULL for the non-finite ones)."""
-    _, generation, genes, _, status, speed, modules, parents, ops = row
-    outcome = Outcome(fitness, status, math.nan if speed is None else speed, modules or 0)
+    _, generation, genes, _, status, speed, modules, parents, ops, speed_xy, path_speed, head_speed, broken = row
+
+    def real(x):
+        return math.nan if x is None else x
+
+    outcome = Outcome(
+        fitness, status, real(speed), modules or 0, real(speed_xy), real(path_speed), real(head_speed), bool(broken)
+    )
     return {
         "genes": genes_from_json(genes),
         "fitness": fitness,
@@ -127,6 +145,12 @@ def _take_lock(path: Path) -> int:
     return fd
 
 
+def setup_checksum(db: sqlite3.Connection) -> str:
+    """SHA-256 of the setup rows other than the checksum's own."""
+    rows = db.execute("SELECT key, value FROM setup WHERE key != ? ORDER BY key", (SETUP_CHECKSUM,)).fetchall()
+    return hashlib.sha256(json.dumps(rows).encode()).hexdigest()
+
+
 class StoreError(ValueError):
     """A file that is not a usable run store: foreign, empty, damaged, or held by another writer."""
 
@@ -148,8 +172,8 @@ class RunStore:
             if earlier is not None and earlier._lock is not None:
                 self._lock, earlier._lock = earlier._lock, None  # this process's newest writer takes over
                 earlier.close()
-            else:
-                self._lock = _take_lock(self.path)
+            else:  # the lock of the file itself: another path to it (a symlink, ../) finds the same lock
+                self._lock = _take_lock(Path(key))
             _WRITERS[key] = weakref.ref(self)
         elif not self.path.exists():
             raise FileNotFoundError(f"{self.path}: no such run store")
@@ -157,7 +181,8 @@ class RunStore:
             # Readers connect read-write too, though they never write: after a writer was killed mid-way,
             # SQLite must roll its hot journal back before anyone can read, which a read-only connection
             # cannot do. SQLite's own locks keep a live writer's transaction safe from them.
-            db = self._db = sqlite3.connect(self.path)
+            # A writer waits up to a minute for readers (sqlite3 CLI, pandas) to finish their transaction.
+            db = self._db = sqlite3.connect(self.path, timeout=BUSY_TIMEOUT)
             app = db.execute("PRAGMA application_id").fetchone()[0]
             tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
             # A store of neubot 0.1's first format had no application id: it is migrated, or refused, below.
@@ -171,7 +196,7 @@ class RunStore:
                     "upgrade neubot (pip install -U neubot) to read it"
                 )
             if tables and version < VERSION:
-                from neubot.evolution.store_migration import migrate
+                from neubot.evolution.store_migration import migrate  # it imports this module
 
                 migrate(self.path, db, version)
             if writer:
@@ -227,13 +252,28 @@ class RunStore:
                     .execute(f"SELECT {_COLUMNS} FROM individuals WHERE generation = ? ORDER BY id", (generation,))
                     .fetchall()
                 )
-                if checksum is not None and checksum != _checksum(generation, best, mean, rng, population, individuals):
+                if checksum != _checksum(generation, best, mean, rng, population, individuals):
                     raise StoreError(
                         f"{self.path}: generation {generation} does not match its checksum "
                         "(the file was changed after it was written)"
                     )
+            self._check_populations(rows)
+            self.load_setup()  # checks the setup's checksum
         except sqlite3.DatabaseError as e:
             raise StoreError(f"{self.path}: damaged SQLite file ({e})") from None
+
+    def _check_populations(self, rows) -> None:
+        """Every generation's population names individuals that exist, with the fitness they were given
+        (two writers that spliced one store make them disagree)."""
+        fitness = dict(self._open().execute("SELECT id, fitness FROM individuals"))
+        for generation, *_, population, _ in rows:
+            saved = json.loads(population)
+            for i, f in zip(saved["ids"], saved["fitness"]):
+                if i not in fitness or fitness[i] != _real(f):
+                    raise StoreError(
+                        f"{self.path}: generation {generation}'s population disagrees with individual {i} "
+                        "(two runs wrote this store, or it was changed)"
+                    )
 
     def generations(self) -> int:
         """How many generations are stored (0: none, not even the initial population)."""
@@ -252,9 +292,11 @@ class RunStore:
         return 0 if last is None else last + 1
 
     def save_setup(self, setup: dict) -> None:
-        """Keys and plain-data (JSON) values describing the run."""
+        """Keys and plain-data (JSON) values describing the run; with them, a checksum of the whole setup."""
         rows = []
         for k, v in setup.items():
+            if k == SETUP_CHECKSUM:
+                raise ValueError(f"{SETUP_CHECKSUM!r} is the store's own key")
             try:
                 rows.append((k, json.dumps(v)))
             except (TypeError, ValueError) as e:
@@ -262,6 +304,10 @@ class RunStore:
         db = self._writable()
         with db:
             db.executemany("INSERT OR REPLACE INTO setup VALUES (?, ?)", rows)
+            db.execute("INSERT OR REPLACE INTO setup VALUES (?, ?)", (SETUP_CHECKSUM, json.dumps(self._setup_sum())))
+
+    def _setup_sum(self) -> str:
+        return setup_checksum(self._open())
 
     def load_setup(self) -> dict:
         setup = {}
@@ -270,6 +316,8 @@ class RunStore:
                 setup[k] = json.loads(v)
             except (TypeError, ValueError) as e:
                 raise StoreError(f"{self.path}: the run's {k} is damaged ({e})") from None
+        if setup and setup.pop(SETUP_CHECKSUM, None) != self._setup_sum():
+            raise StoreError(f"{self.path}: the run's setup does not match its checksum (the file was changed)")
         if "genome" not in setup:
             raise StoreError(f"{self.path}: holds no run (no GA was started in it)")
         return setup
@@ -293,6 +341,10 @@ class RunStore:
                     o.modules if o else None,
                     json.dumps(list(ind.parents)),
                     json.dumps(list(ind.ops)),
+                    _real(o.speed_xy) if o else None,
+                    _real(o.path_speed) if o else None,
+                    _real(o.head_speed) if o else None,
+                    int(o.broken) if o else None,
                 )
             )
         kept_best, kept_mean = _kept(best), _kept(mean)  # as SQLite gives them back
@@ -305,7 +357,7 @@ class RunStore:
                 "INSERT OR REPLACE INTO generations VALUES (?, ?, ?, ?, ?, ?)",
                 (generation, kept_best, kept_mean, rng, blob, checksum),
             )
-            db.executemany("INSERT OR REPLACE INTO individuals VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)", rows)
+            db.executemany(f"INSERT OR REPLACE INTO individuals VALUES ({', '.join('?' * 13)})", rows)
 
     def history(self) -> tuple[list[float], list[float]]:
         rows = self._open().execute("SELECT best, mean FROM generations ORDER BY generation").fetchall()
@@ -327,13 +379,11 @@ class RunStore:
             raise StoreError(f"{self.path}: generation {row[0]}'s population is damaged ({e})") from None
         if not (isinstance(saved, dict) and len(saved.get("ids", ())) == len(saved.get("fitness", ()))):
             raise StoreError(f"{self.path}: generation {row[0]}'s population is damaged")
-        rows = {
-            r[0]: r
-            for r in self._open().execute(
-                f"SELECT {_COLUMNS} FROM individuals WHERE id IN ({','.join('?' * len(saved['ids']))})",
-                saved["ids"],
-            )
-        }
+        rows: dict[int, tuple] = {}
+        for k in range(0, len(saved["ids"]), CHUNK):
+            ids = saved["ids"][k : k + CHUNK]
+            query = f"SELECT {_COLUMNS} FROM individuals WHERE id IN ({','.join('?' * len(ids))})"
+            rows.update((r[0], r) for r in self._open().execute(query, ids))
         missing = [i for i in saved["ids"] if i not in rows]
         if missing:
             raise StoreError(f"{self.path}: generation {row[0]} names individuals {missing[:5]} that are not stored")

@@ -16,6 +16,18 @@ import pickletools
 import sqlite3
 from pathlib import Path
 
+from neubot.evolution.genome.tree import TreeGenome
+from neubot.evolution.store import (  # store imports this module when it migrates
+    SETUP_CHECKSUM,
+    VERSION,
+    StoreError,
+    _checksum,
+    setup_checksum,
+)
+from neubot.model.settings import Settings
+from neubot.sim import fitness as functions
+from neubot.sim.task import Task
+
 OLD_GENOME_KEYS = {"p_mut": "p_mutation", "p_cross": "p_crossover"}  # TreeGenome's names before 0.2
 TASK_KEYS = ("duration", "settle", "sample_every")  # TreeGenome options before 0.2 that are the task's
 GA_SETTINGS = ("encode_pmut", "max_depth", "max_modules", "init_modules", "type_osc", "rot_vel")
@@ -33,12 +45,13 @@ def _plain(blob: bytes):
 
 def _global_name(blob: bytes) -> str | None:
     """'module:name' of a pickle that is one reference to a function (how a fitness was pickled)."""
-    strings, names = [], []
+    strings: list[str] = []
+    names: list[str] = []
     for op, arg, _ in pickletools.genops(blob):
         if op.name in ("SHORT_BINUNICODE", "BINUNICODE", "UNICODE"):
-            strings.append(arg)
+            strings.append(str(arg))
         elif op.name == "GLOBAL":
-            names.append(arg.replace(" ", ":"))
+            names.append(str(arg).replace(" ", ":"))
         elif op.name == "STACK_GLOBAL" and len(strings) >= 2:
             names.append(f"{strings[-2]}:{strings[-1]}")
         elif op.name in ("REDUCE", "BUILD", "NEWOBJ", "OBJ", "INST"):
@@ -47,8 +60,6 @@ def _global_name(blob: bytes) -> str | None:
 
 
 def _refuse(path: Path, version: int, why: str):
-    from neubot.evolution.store import StoreError
-
     raise StoreError(
         f"{path}: a run store of version {version} (neubot 0.1: pickled setup), which this neubot (store "
         f"version 2) reads only when it can rebuild the run from plain data; {why}. Continue the run with "
@@ -58,10 +69,6 @@ def _refuse(path: Path, version: int, why: str):
 
 def _setup_from_run_config(path: Path, version: int, old: dict) -> dict:
     """The version-2 setup rows of a co-evolution run of neubot 0.1."""
-    from neubot.evolution.genome.tree import TreeGenome
-    from neubot.model.settings import Settings
-    from neubot.sim.task import Task
-
     try:
         run = _plain(old["run_config"])
         genome_options = {OLD_GENOME_KEYS.get(k, k): v for k, v in run["genome"].items()}
@@ -73,8 +80,6 @@ def _setup_from_run_config(path: Path, version: int, old: dict) -> dict:
         task_obj = Task(settings=Settings(**settings), **{"settle": 5.0, **task})
         fitness = run["fitness"]
         if isinstance(fitness, int):
-            from neubot.sim import fitness as functions
-
             f = functions.TABLE_10_1[fitness]
             fitness = f"{f.__module__}:{f.__qualname__}"
         else:
@@ -98,8 +103,6 @@ def _setup_from_run_config(path: Path, version: int, old: dict) -> dict:
 
 def migrate(path: Path, db: sqlite3.Connection, version: int) -> None:
     """Rewrite the store behind `db` as version 2 in one transaction, or raise StoreError saying why not."""
-    from neubot.evolution.store import VERSION, StoreError, _checksum
-
     tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
     if version == 0 and "individuals" in tables:
         version = 1  # neubot 0.1 set no user_version; its later format (individuals, checksums) is version 1
@@ -130,5 +133,6 @@ def migrate(path: Path, db: sqlite3.Connection, version: int) -> None:
         db.execute("DROP TABLE setup")
         db.execute("CREATE TABLE setup (key TEXT PRIMARY KEY, value TEXT NOT NULL)")
         db.executemany("INSERT INTO setup VALUES (?, ?)", [(k, json.dumps(v)) for k, v in setup.items()])
+        db.execute("INSERT INTO setup VALUES (?, ?)", (SETUP_CHECKSUM, json.dumps(setup_checksum(db))))
         db.executemany("UPDATE generations SET population = ?, checksum = ? WHERE generation = ?", new_rows)
         db.execute(f"PRAGMA user_version = {VERSION}")

@@ -14,10 +14,12 @@ distance fitness (never negative) but would reward failing under Table 10.1's no
 negative for most robots. With several trials the fitness is the mean over them, and a robot that fails
 in one fails.
 
-Broken joints (a joint whose constraint force passed jointForceLimit), `broken`:
-  "fail"    the robot fails, status "broken" (the default): the thesis is silent on it, but otherwise the
-            GA learns to shed modules
-  "pieces"  the robot goes on in pieces and the fitness scores what it does
+Broken joints (a joint whose constraint force passed jointForceLimit), `broken` (the thesis never says
+what it did; each reading is measured in docs/coevolution.md):
+  "fail"         the robot fails, status "broken" (the default): otherwise the GA learns to shed modules
+  "pieces"       the robot goes on in pieces and the fitness scores what it does
+  "unbreakable"  joints do not break (the episodes run with joint_force_limit = inf)
+Whatever the policy, Outcome.broken (and the run store) says whether a joint broke.
 """
 
 from __future__ import annotations
@@ -34,7 +36,7 @@ from neubot.model.settings import Settings
 from neubot.sim.simulation import simulate, simulate_many
 from neubot.sim.trajectory import Trajectory
 
-BROKEN = ("fail", "pieces")
+BROKEN = ("fail", "pieces", "unbreakable")
 FAILED = -math.inf  # the fitness of an episode that failed (see the module's docs)
 
 
@@ -52,8 +54,12 @@ class Outcome:
 
     fitness: float
     status: str = "ok"  # the episode's status ("ok", "stacked", "nan", "unstable", "broken")
-    speed: float = math.nan  # net speed of the centre of mass over the scored part [m/min]
+    speed: float = math.nan  # net 3-D speed of the centre of mass over the scored part [m/min]
     modules: int = 0  # modules of the robot (0: not a robot)
+    speed_xy: float = math.nan  # net horizontal speed of the centre of mass [m/min]
+    path_speed: float = math.nan  # path length of the centre of mass per minute [m/min]
+    head_speed: float = math.nan  # path length of module 0 per minute [m/min]
+    broken: bool = False  # a joint broke (whatever the task's policy)
 
 
 @dataclass(frozen=True)
@@ -115,13 +121,20 @@ class Task:
     def replace(self, **changes) -> Task:
         return dataclasses.replace(self, **changes)
 
+    @property
+    def physics(self) -> Settings:
+        """The settings the episodes run with: the task's, with unbreakable joints if `broken` says so."""
+        if self.broken == "unbreakable":
+            return self.settings.replace(joint_force_limit=math.inf)
+        return self.settings
+
     def simulate(self, robot, trial: int = 0, sample_every: float | None = None) -> Trajectory:
         """The whole episode of `trial` (settling included), sampled every `sample_every` s (default: the
         task's, what the fitness sees)."""
         t = self.trials[trial]
         return simulate(
             robot,
-            self.settings,
+            self.physics,
             self.settle + self.duration,
             self.sample_every if sample_every is None else sample_every,
             t.lights,
@@ -136,7 +149,7 @@ class Task:
         """Run every trial (one C++ call, on this thread) and score them with `fitness`(trajectory)."""
         trajectories = simulate_many(
             [robot] * len(self.trials),
-            self.settings,
+            self.physics,
             self.settle + self.duration,
             self.sample_every,
             threads=1,
@@ -144,16 +157,19 @@ class Task:
             obstacles=[t.obstacles for t in self.trials],
         )
         scores, speeds = [], []
+        n = robot.n_modules
+        broke = False
         for traj in trajectories:
-            n = traj.robot.n_modules
+            broke = broke or any(e.kind == "joint_broken" for e in traj.events)
             if not traj.ok:
-                return Outcome(FAILED, traj.status, math.nan, n)
+                return Outcome(FAILED, traj.status, math.nan, n, broken=broke)
             scored = self.scored(traj)
-            if self.broken == "fail" and any(e.kind == "joint_broken" for e in traj.events):
-                return Outcome(FAILED, "broken", scored.speed_m_per_min, n)
+            if self.broken == "fail" and broke:
+                return Outcome(FAILED, "broken", modules=n, broken=True, **scored.speeds())
             scores.append(fitness_value(fitness(scored)))
-            speeds.append(scored.speed_m_per_min)
-        return Outcome(float(np.mean(scores)), traj.status, float(np.mean(speeds)), n)
+            speeds.append(scored.speeds())
+        mean = {k: float(np.mean([s[k] for s in speeds])) for k in speeds[0]}
+        return Outcome(float(np.mean(scores)), traj.status, modules=n, broken=broke, **mean)
 
     # --- plain data (run stores keep it as JSON) --------------------------------------------------
     def to_dict(self) -> dict:

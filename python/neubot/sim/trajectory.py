@@ -6,16 +6,22 @@ import json
 import os
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import TYPE_CHECKING, NamedTuple
+from typing import NamedTuple
 
 import numpy as np
 
 from neubot import _core
+from neubot.model.environment import Light, Obstacle
+from neubot.model.robot import Robot
+from neubot.model.settings import Settings
 
-if TYPE_CHECKING:  # at run time these import this module
-    from neubot.model.robot import Robot
-    from neubot.model.settings import Settings
-
+# The speed measures [m/min]: run-store column -> Trajectory property.
+SPEEDS = {
+    "speed": "speed_m_per_min",
+    "speed_xy": "horizontal_speed_m_per_min",
+    "path_speed": "path_speed_m_per_min",
+    "head_speed": "head_speed_m_per_min",
+}
 STATUSES = tuple(_core.STATUSES)  # name -> meaning in _core.STATUSES (cpp/neubot/fields.hpp)
 # The recorded arrays come from C++ (cpp/neubot/fields.hpp); these go into the `sensors` dict (the face
 # sensors' columns one key each, named by Sensor.name), the rest are fields of Trajectory.
@@ -95,10 +101,34 @@ class Trajectory:
 
     @property
     def speed_m_per_min(self) -> float:
-        """Net speed of the centre of mass over the episode [m/min] (the thesis's unit); 0 if too short."""
-        if self.duration <= 0:
-            return 0.0
-        return float(np.linalg.norm(self.displacement) / self.duration * 60.0)
+        """Net 3-D speed of the centre of mass [m/min] (the thesis's unit; it counts sinking and rising);
+        0 if too short. The other measures: horizontal_speed_m_per_min, path_speed_m_per_min,
+        head_speed_m_per_min (docs/coevolution.md says which one is compared with the thesis)."""
+        return self._per_minute(float(np.linalg.norm(self.displacement)))
+
+    @property
+    def horizontal_speed_m_per_min(self) -> float:
+        """Net speed of the centre of mass in the horizontal plane [m/min]: swimming, not sinking."""
+        return self._per_minute(float(np.linalg.norm(self.displacement[:2])))
+
+    @property
+    def path_speed_m_per_min(self) -> float:
+        """Length of the centre of mass's path, sample to sample, per minute [m/min] (a robot that swims in
+        a circle scores here and not in the net speeds; it grows with the sampling rate)."""
+        return self._per_minute(float(np.sum(np.linalg.norm(np.diff(self.com, axis=0), axis=1))))
+
+    @property
+    def head_speed_m_per_min(self) -> float:
+        """Length of the path of module 0 (the head of a tree robot), sample to sample, per minute [m/min]."""
+        steps = np.diff(self.positions[:, 0, :], axis=0) if self.positions.shape[1] else np.zeros((0, 3))
+        return self._per_minute(float(np.sum(np.linalg.norm(steps, axis=1))))
+
+    def speeds(self) -> dict[str, float]:
+        """Every speed measure [m/min], by the names the run store uses."""
+        return {name: getattr(self, attribute) for name, attribute in SPEEDS.items()}
+
+    def _per_minute(self, metres: float) -> float:
+        return metres / self.duration * 60.0 if self.duration > 0 else 0.0
 
     def save(self, path) -> Path:
         """Write to a NumPy .npz file (atomically), robot and settings included."""
@@ -127,10 +157,6 @@ class Trajectory:
 
     @classmethod
     def load(cls, path) -> Trajectory:
-        from neubot.model.environment import Light, Obstacle
-        from neubot.model.robot import Robot
-        from neubot.model.settings import Settings
-
         with np.load(path, allow_pickle=False) as z:
             meta = json.loads(str(z["meta"]))
             return cls(
@@ -150,23 +176,6 @@ class Trajectory:
             f"Trajectory(status={self.status!r}, samples={len(self.t)}, modules={self.positions.shape[1]}, "
             f"duration={self.duration:g} s, speed={self.speed_m_per_min:.3g} m/min, events={len(self.events)})"
         )
-
-    # --- viewing (neubot.viz) ---
-    def show(self, **options):
-        """An interactive 3D view of the episode (inline in Jupyter); options as neubot.viz.show."""
-        from neubot.viz import show
-
-        return show(self, **options)
-
-    def save_html(self, path, **options):
-        """One HTML file that plays the episode in any browser, offline; returns its path."""
-        return self.show(**options).save_html(path)
-
-    def save_video(self, path, fps: int = 20, **options):
-        """The episode as a video, .mp4 or .gif by the extension of `path`; returns its path."""
-        from neubot.viz import save_video
-
-        return save_video(self, path, fps=fps, **options)
 
 
 def _event(d: dict) -> Event:
