@@ -24,7 +24,7 @@ def run(*args, cwd=None):
 
 def test_demo_runs():
     out = run("demo", "--duration", "3")
-    assert "net speed" in out and "status            ok" in out
+    assert "net 3-D (centre of mass, the whole episode)" in out and "status            ok" in out
 
 
 RUNS = Path(__file__).resolve().parent.parent / "examples" / "runs"

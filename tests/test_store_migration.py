@@ -97,6 +97,10 @@ def test_a_coevolution_store_of_neubot_0_1_is_migrated_and_continues_bit_for_bit
     assert [[i.id, i.fitness] for i in ga.population] == expected["population"]
     assert ga.best.genes == expected["best_genes"]
     ga.store.close()
+    with sqlite3.connect(path) as db:  # the speeds 0.2 added: unknown for 0.1's evaluations, known for ours
+        rows = db.execute("SELECT generation, speed, speed_xy, path_speed, head_speed, broken FROM individuals")
+        for generation, speed, *added in rows:
+            assert speed is not None and (added == [None] * 4) == (generation < 3), (generation, added)
     again = nb.GA.resume(path, progress=False)  # its checksums hold: the migration rewrote them
     assert again.generation == 3 and [i.fitness for i in again.population] == [f for _, f in expected["population"]]
 
@@ -110,7 +114,7 @@ def test_neubot_resume_and_runs_read_a_migrated_run_folder(tmp_path, capsys):
     out = capsys.readouterr().out
     assert f"neubot resume: v1 seed 7 in {path.parent}, up to 3 generations in all" in out
     best = json.loads((DATA / "v1_coevolution.json").read_text())["best"][-1]
-    assert f"v1 seed 7: generation 3, best fitness {best:.3f}" in out and "1 generations in" in out
+    assert f"v1 seed 7: generation 3, best fitness {best:.3f}" in out and "; 1 generation in " in out
     ga, run = runs.load_result(path.parent)
     assert ga.generation == 3 and run.name == "v1" and run.seed == 7
 

@@ -18,6 +18,7 @@ from pathlib import Path
 
 from neubot.evolution.genome.tree import TreeGenome
 from neubot.evolution.store import (  # store imports this module when it migrates
+    _COLUMNS,
     SETUP_CHECKSUM,
     VERSION,
     StoreError,
@@ -31,6 +32,7 @@ from neubot.sim.task import Task
 OLD_GENOME_KEYS = {"p_mut": "p_mutation", "p_cross": "p_crossover"}  # TreeGenome's names before 0.2
 TASK_KEYS = ("duration", "settle", "sample_every")  # TreeGenome options before 0.2 that are the task's
 GA_SETTINGS = ("encode_pmut", "max_depth", "max_modules", "init_modules", "type_osc", "rot_vel")
+NEW_COLUMNS = (("speed_xy", "REAL"), ("path_speed", "REAL"), ("head_speed", "REAL"), ("broken", "INTEGER"))
 
 
 class _PlainUnpickler(pickle.Unpickler):
@@ -128,11 +130,28 @@ def migrate(path: Path, db: sqlite3.Connection, version: int) -> None:
         if not isinstance(population, dict):
             _refuse(path, version, f"generation {generation} holds whole individuals (neubot 0.1's first format)")
         text = json.dumps({"ids": list(population["ids"]), "fitness": list(population["fitness"])})
-        new_rows.append((text, _checksum(generation, best, mean, rng, text, individuals), generation))
+        new_rows.append((text, None, generation))
     with db:
+        db.execute("BEGIN IMMEDIATE")  # sqlite3 opens none before DDL: without it, DROP TABLE would commit alone
         db.execute("DROP TABLE setup")
         db.execute("CREATE TABLE setup (key TEXT PRIMARY KEY, value TEXT NOT NULL)")
         db.executemany("INSERT INTO setup VALUES (?, ?)", [(k, json.dumps(v)) for k, v in setup.items()])
         db.execute("INSERT INTO setup VALUES (?, ?)", (SETUP_CHECKSUM, json.dumps(setup_checksum(db))))
-        db.executemany("UPDATE generations SET population = ?, checksum = ? WHERE generation = ?", new_rows)
+        # the columns 0.2 added to `individuals` (unknown for 0.1's evaluations: NULL), then the checksums
+        # of the generations over every column, as verify() reads them
+        have = {r[1] for r in db.execute("PRAGMA table_info(individuals)")}
+        for column, kind in NEW_COLUMNS:
+            if column not in have:
+                db.execute(f"ALTER TABLE individuals ADD COLUMN {column} {kind}")
+        for text, _, generation in new_rows:
+            best, mean, rng = db.execute(
+                "SELECT best, mean, rng FROM generations WHERE generation = ?", (generation,)
+            ).fetchone()
+            individuals = db.execute(
+                f"SELECT {_COLUMNS} FROM individuals WHERE generation = ? ORDER BY id", (generation,)
+            ).fetchall()
+            checksum = _checksum(generation, best, mean, rng, text, individuals)
+            db.execute(
+                "UPDATE generations SET population = ?, checksum = ? WHERE generation = ?", (text, checksum, generation)
+            )
         db.execute(f"PRAGMA user_version = {VERSION}")
