@@ -59,7 +59,7 @@ def test_evolve_writes_what_it_found(tmp_path):
     assert history[0] == "generation,best,mean" and len(history) == 3
     # the same command with more generations continues the stored run
     out = run(*args, "--generations", "2", "--workers", "1", "--no-views", "--out", str(tmp_path))
-    assert "snake-cpg seed 3: generation 2" in out and "1 generations in" in out
+    assert "snake-cpg seed 3: generation 2" in out and "; 1 generation in " in out
     assert len((folder / "history.csv").read_text().splitlines()) == 4
     assert nb.GA.resume(folder / "ga.sqlite", progress=False, read_only=True).generation == 2
 
@@ -107,8 +107,12 @@ def test_evolve_runs_one_generation_of_each_kind_of_run_file(tmp_path, capsys, n
     folder = tmp_path / "seed1"
     assert header == f"neubot evolve: {genome}, N 4, C 2, 1 generation in all, {selection}, 1 {executor} -> {folder}"
     assert summary.startswith(f"{genome.split(',')[0]} seed 1: generation 1, best fitness ")
-    assert summary.endswith(" s/generation)") and "; 1 generations in " in summary
-    assert rest[-1] == f"wrote {folder}: ga.sqlite (every individual), {files}"
+    assert summary.endswith(" s/generation)") and "; 1 generation in " in summary
+    assert rest[-2] == f"wrote {folder}: ga.sqlite (every individual), {files}"
+    assert (
+        rest[-1]
+        == f"next: `neubot runs {tmp_path}` tabulates the runs; the same command with --generations N continues"
+    )
     assert generations(folder / "ga.sqlite") == [0, 1]
     with sqlite3.connect(folder / "ga.sqlite") as db:  # no pickle: the setup is JSON, the run file's run in it
         setup = {k: json.loads(v) for k, v in db.execute("SELECT key, value FROM setup")}
@@ -125,7 +129,9 @@ def test_evolve_runs_one_generation_of_each_kind_of_run_file(tmp_path, capsys, n
         assert ga.task is None and isinstance(ga.best.phenotype, nb.LeakyNetwork)
     else:
         assert ga.task.settle == (5.0 if kind == "tree" else 0.0) and ga.task.duration == 30.0
-        assert rest[0] == "status            ok" and rest[3].startswith("net speed         ")
+        assert rest[0] == "status            ok" and rest[3].startswith("speed (m/min)     ")
+        window = "the whole episode" if kind != "tree" else "from t = 5"
+        assert window in rest[2] and window in rest[3], rest[2:4]  # the part the task scored
         assert f"{ga.best.robot.n_modules} modules" in summary
 
 
@@ -203,7 +209,7 @@ def test_evolve_a_run_file_then_resume_best_and_runs(tmp_path):
         assert meta["genes"] == ga.best.genes and meta["modules"] == robot.n_modules
     # resume continues one run to more generations; runs lists both
     out = run("resume", str(tmp_path / "set" / "seed4"), "--generations", "3", "--no-views")
-    assert "generation 3" in out and "1 generations in" in out
+    assert "generation 3" in out and "; 1 generation in " in out
     table = run("runs", str(tmp_path / "set"))
     assert table.splitlines()[0].split()[:2] == ["run", "gens"]
     assert "seed4  3" in table and "seed5  2" in table and "H(" in table
@@ -268,9 +274,13 @@ def test_run_file_errors_name_the_file_and_key(tmp_path, capsys):
 
 
 def test_every_option_shows_its_default():
+    """Where an option has a default, its help shows it; where the run file gives it, the help says so."""
+    demo = " ".join(run("demo", "--help").split())
+    for default in ("modules of the snake (default: 6)", "(default: 3.0)", "[Hz] (default: 1.0)", "(default: 30.0)"):
+        assert default in demo
     text = " ".join(run("evolve", "--help").split())
-    options = ["--generations", "--seed", "--out", "--population", "--children", "--workers", "--executor"]
-    assert text.count("(default: None)") == len(options) and "(default: False)" in text  # --no-views
-    for option in options:
+    assert "(default: None)" not in text and "(default: False)" not in text  # none to show
+    for option in ("--generations", "--population", "--children", "--workers", "--executor"):
         assert option in text
+    assert text.count("default: the file's") == 5 and "output folder; default: runs/NAME" in text
     assert "--structure" not in text and "--threads" not in text and "--settings" not in text  # gone (issue 18)
