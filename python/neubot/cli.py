@@ -48,13 +48,41 @@ def _demo(args) -> int:
 
 
 def _simulate(args) -> int:
-    import neubot as nb
+    from pathlib import Path
 
-    settings = nb.Settings.load(args.settings) if args.settings else nb.Settings()
-    robot = nb.Robot.load(args.robot, settings)
+    import neubot as nb
+    from neubot.evolution.store import RunStore
+
+    robot_file = Path(args.robot)
+    run = Path(args.run) if args.run else robot_file.parent
+    store = run / "ga.sqlite" if run.is_dir() else run
+    if args.run and not store.exists():
+        raise ValueError(f"{args.run}: no run store (ga.sqlite) here")
+    task, source = nb.Task(), "the defaults (no run beside the robot file)"
+    if store.exists():  # a run's robot: simulate it as the run scored it
+        stored = RunStore(store, writer=False)
+        try:
+            stored.verify()
+            setup = stored.load_setup()
+        finally:
+            stored.close()
+        if setup.get("task"):
+            task, source = nb.Task.from_dict(setup["task"]), f"the run's, from {store}"
+    if args.settings:
+        task = task.replace(settings=nb.Settings.load(args.settings))
+    changes = {k: getattr(args, k) for k in ("duration", "settle", "sample_every") if getattr(args, k) is not None}
+    task = task.replace(**changes)
+    robot = nb.Robot.load(robot_file, task.settings)
+    if robot.controller is None and robot.actuated_joints:
+        print(
+            f"neubot: warning: {robot_file} has no controller (the thesis's structure format holds none): its "
+            "joints hold still; a run's best_robot.json holds the evolved controller",
+            file=sys.stderr,
+        )
+    print(f"task              {task.settle:g} s of settling, then {task.duration:g} s scored ({source})")
     t0 = time.perf_counter()
-    traj = nb.simulate(robot, settings=settings, duration=args.duration, sample_every=args.sample_every)
-    _report(traj, time.perf_counter() - t0)
+    traj = task.simulate(robot)
+    _report(traj, time.perf_counter() - t0, task.settle)
     return 0 if traj.ok else 1
 
 
@@ -174,10 +202,12 @@ def main(argv=None) -> int:
     d.set_defaults(handler=_demo)
 
     s = sub.add_parser("simulate", help="simulate a robot file (.json or thesis structure format)", formatter_class=fmt)
-    s.add_argument("robot", help="a robot file")
-    s.add_argument("--duration", type=float, default=30.0, help="[s]")
-    s.add_argument("--sample-every", type=float, default=1.0, help="[s] between recorded samples")
-    s.add_argument("--settings", help="a settings file (thesis Table A.1 grammar)")
+    s.add_argument("robot", help="a robot file; one in a run's folder is simulated as that run scored it")
+    s.add_argument("--run", help="the run (folder or ga.sqlite) whose task to use; default: the robot file's folder")
+    s.add_argument("--duration", type=float, help="[s] scored, after the settling; default: the run's, or 30")
+    s.add_argument("--settle", type=float, help="[s] simulated before the scored part; default: the run's, or 0")
+    s.add_argument("--sample-every", type=float, help="[s] between recorded samples; default: the run's, or 1")
+    s.add_argument("--settings", help="a settings file (thesis Table A.1 grammar); default: the run's")
     s.set_defaults(handler=_simulate)
 
     e = sub.add_parser(

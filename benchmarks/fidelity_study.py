@@ -1,0 +1,137 @@
+"""Issue 17's study: which motor reading and scoring reproduce ch. 11's 9-11 m/min co-evolved robots.
+
+Every candidate profile (a reading of the thesis where it is ambiguous: the PID, the broken-joint rule,
+the selection) runs the thesis's first set (examples/runs/set1.toml, its seeds 1-4: INM 5, 5, 5, 3) and
+rotation (rotation.toml, seeds 1-3: INM 5, 5, 7) in run stores under OUT/PROFILE/{set1,rotation}/seedN.
+Every run resumes where it stopped, so the study can run in the background over several sessions:
+
+    python benchmarks/fidelity_study.py run --generations 150 [--profiles literal-fail,...] [--out DIR]
+    python benchmarks/fidelity_study.py table [--out DIR]      # the table, from the stores, any time
+
+The table gives, per profile and set, the best robot's speeds by every measure (net 3-D, horizontal,
+centre-of-mass path, head path; neubot.Trajectory), its modules and straightness (horizontal net /
+path), and over all evaluations the shares that tripped the angular-speed guard ("unstable"), broke a
+joint, or were stacked at placement, beside the thesis's figures.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sqlite3
+import time
+from dataclasses import replace
+from pathlib import Path
+
+from neubot.evolution import runfile, runs
+
+RUNS = Path(__file__).resolve().parents[1] / "examples" / "runs"
+SETS = {"set1": ("set1.toml", (1, 2, 3, 4)), "rotation": ("rotation.toml", (1, 2, 3))}
+# Profile -> ([settings], [task], [ga]) changes to the run file. The K_D sweep keeps K_P and scales K_D so
+# that the joint's lag K_D / K_P is 0.7 s (Table A.4 read literally), 0.35 s and 0.175 s.
+PROFILES = {
+    "literal-fail": ({}, {}, {}),
+    "literal-pieces": ({}, {"broken": "pieces"}, {}),
+    "perstep-fail": ({"motor": "per_step"}, {}, {}),
+    "perstep-pieces": ({"motor": "per_step"}, {"broken": "pieces"}, {}),
+    "kd0.35-fail": ({"kd": 0.035}, {}, {}),
+    "kd0.175-fail": ({"kd": 0.0175}, {}, {}),
+}
+THESIS = {  # ch. 11.4 and 11.6: the best speeds the thesis reports [m/min]
+    "set1": "9.5, 11, 9 (three of its eight runs); robots of 4-6 modules",
+    "rotation": "9.25 (a 4-module propeller, in all six runs)",
+}
+
+
+def the_runs(profile: str, set_name: str) -> list[runfile.Run]:
+    settings, task, ga = PROFILES[profile]
+    file, seeds = SETS[set_name]
+    out = []
+    for seed in seeds:
+        (run,) = runfile.load_runs(RUNS / file, seed=seed)
+        run = replace(run, name=f"{profile}-{set_name}", settings={**run.settings, **settings},
+                      task={**run.task, **task}, **ga)
+        runfile.check_run(run)
+        out.append(run)
+    return out
+
+
+def run_all(profiles: list[str], generations: int, out: Path, workers: int) -> None:
+    for profile in profiles:
+        for set_name in SETS:
+            for run in the_runs(profile, set_name):
+                folder = out / profile / set_name / f"seed{run.seed}"
+                t0 = time.perf_counter()
+                result = runs.evolve(replace(run, workers=workers), folder, generations=generations, views=False)
+                print(f"{profile} {set_name} seed {run.seed}: {result.summary()} ({time.perf_counter() - t0:.0f} s)",
+                      flush=True)
+
+
+def _summary(store: Path) -> dict | None:
+    db = sqlite3.connect(f"file:{store}?mode=ro", uri=True)
+    try:
+        gens = db.execute("SELECT MAX(generation) FROM generations").fetchone()[0]
+        best = db.execute(
+            "SELECT speed, speed_xy, path_speed, head_speed, modules FROM individuals WHERE fitness IS NOT NULL "
+            "ORDER BY fitness DESC, id LIMIT 1"
+        ).fetchone()
+        counts = dict(db.execute("SELECT status, COUNT(*) FROM individuals GROUP BY status").fetchall())
+        broken = db.execute("SELECT COUNT(*) FROM individuals WHERE broken = 1").fetchone()[0]
+    finally:
+        db.close()
+    if best is None:
+        return None
+    n = sum(counts.values())
+    speed, speed_xy, path_speed, head_speed, modules = best
+    return {
+        "generations": gens, "speed": speed, "speed_xy": speed_xy, "path_speed": path_speed,
+        "head_speed": head_speed, "modules": modules,
+        "straightness": speed_xy / path_speed if path_speed else math.nan,
+        "unstable": counts.get("unstable", 0) / n, "broken": broken / n, "stacked": counts.get("stacked", 0) / n,
+    }
+
+
+def table(out: Path) -> str:
+    head = ("profile", "set", "runs", "gens", "3-D", "horiz.", "path", "head", "modules", "straight",
+            "unstable", "broken", "stacked")
+    rows = [head]
+    for profile in PROFILES:
+        for set_name in SETS:
+            found = [s for s in (_summary(p) for p in sorted((out / profile / set_name).glob("seed*/ga.sqlite")))
+                     if s is not None]
+            if not found:
+                continue
+            best = max(found, key=lambda s: s["speed_xy"])  # the fastest run by horizontal speed
+            mean = {k: sum(s[k] for s in found) / len(found) for k in ("unstable", "broken", "stacked")}
+            rows.append((
+                profile, set_name, str(len(found)), f"{min(s['generations'] for s in found)}",
+                f"{best['speed']:.2f}", f"{best['speed_xy']:.2f}", f"{best['path_speed']:.2f}",
+                f"{best['head_speed']:.2f}", str(best["modules"]), f"{best['straightness']:.2f}",
+                f"{mean['unstable']:.1%}", f"{mean['broken']:.1%}", f"{mean['stacked']:.1%}",
+            ))
+    widths = [max(len(r[i]) for r in rows) for i in range(len(head))]
+    text = "\n".join("  ".join(v.ljust(w) for v, w in zip(r, widths)) for r in rows)
+    notes = "\n".join(f"thesis, {k}: {v}" for k, v in THESIS.items())
+    return (f"{text}\n(speeds [m/min] of the best robot of the fastest run by horizontal speed, over the scored "
+            f"30 s; shares over every evaluation of the runs)\n{notes}")
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("command", choices=["run", "table"])
+    p.add_argument("--generations", type=int, default=150, help="generations in all for each run")
+    p.add_argument("--profiles", default=",".join(PROFILES), help="comma-separated, from: " + ", ".join(PROFILES))
+    p.add_argument("--out", type=Path, default=Path("runs/fidelity"), help="where the run stores are")
+    p.add_argument("--workers", type=int, default=2, help="threads for the evaluations")
+    args = p.parse_args()
+    if args.command == "run":
+        profiles = args.profiles.split(",")
+        unknown = sorted(set(profiles) - set(PROFILES))
+        if unknown:
+            p.error(f"unknown profile {unknown[0]!r}; known: {', '.join(PROFILES)}")
+        run_all(profiles, args.generations, args.out, args.workers)
+    print(table(args.out))
+
+
+if __name__ == "__main__":
+    main()
