@@ -16,7 +16,7 @@ import pytest
 
 import neubot as nb
 from neubot import cli
-from neubot.evolution import runfile, runs
+from neubot.evolution import runfile, runs, store_migration
 from neubot.evolution.store import APPLICATION_ID, VERSION, RunStore, StoreError, _checksum
 
 DATA = Path(__file__).parent / "data"
@@ -103,6 +103,34 @@ def test_a_coevolution_store_of_neubot_0_1_is_migrated_and_continues_bit_for_bit
             assert speed is not None and (added == [None] * 4) == (generation < 3), (generation, added)
     again = nb.GA.resume(path, progress=False)  # its checksums hold: the migration rewrote them
     assert again.generation == 3 and [i.fitness for i in again.population] == [f for _, f in expected["population"]]
+
+
+def test_a_migration_that_fails_half_way_leaves_the_old_store(tmp_path, monkeypatch):
+    """One transaction: a migration interrupted after it dropped the old setup leaves the store as 0.1 wrote
+    it, and the next open migrates it."""
+    path = copy("v1_coevolution.sqlite", tmp_path)
+    calls = []
+
+    def interrupted(*args):
+        calls.append(args)
+        if len(calls) > 3:  # the 3 generations' old checksums are checked before the transaction
+            raise KeyboardInterrupt
+        return checksum(*args)
+
+    checksum = store_migration._checksum
+
+    monkeypatch.setattr(store_migration, "_checksum", interrupted)  # the new checksums: the last step
+    with pytest.raises(KeyboardInterrupt):
+        nb.GA.resume(path)
+    assert len(calls) == 1 + 3  # the old generations checked (0.1's checksums), then the first new one
+    monkeypatch.undo()
+    assert pragmas(path) == (APPLICATION_ID, 0)
+    with sqlite3.connect(path) as db:
+        setup = dict(db.execute("SELECT key, value FROM setup"))
+        columns = [r[1] for r in db.execute("PRAGMA table_info(individuals)")]
+    assert "run_config" in setup and all(v.startswith(b"\x80") for v in setup.values())
+    assert "speed_xy" not in columns
+    assert nb.GA.resume(path, progress=False).generation == 2
 
 
 def test_neubot_resume_and_runs_read_a_migrated_run_folder(tmp_path, capsys):

@@ -132,7 +132,8 @@ def migrate(path: Path, db: sqlite3.Connection, version: int) -> None:
         text = json.dumps({"ids": list(population["ids"]), "fitness": list(population["fitness"])})
         new_rows.append((text, None, generation))
     with db:
-        db.execute("BEGIN IMMEDIATE")  # sqlite3 opens none before DDL: without it, DROP TABLE would commit alone
+        if not db.in_transaction:  # sqlite3 opens none before DDL: without it, DROP TABLE would commit alone
+            db.execute("BEGIN IMMEDIATE")
         db.execute("DROP TABLE setup")
         db.execute("CREATE TABLE setup (key TEXT PRIMARY KEY, value TEXT NOT NULL)")
         db.executemany("INSERT INTO setup VALUES (?, ?)", [(k, json.dumps(v)) for k, v in setup.items()])
