@@ -64,7 +64,7 @@ def test_evolve_writes_what_it_found(tmp_path):
     assert nb.GA.resume(folder / "ga.sqlite", progress=False, read_only=True).generation == 2
 
 
-KINDS = {  # run file: (kind, the header's genome, selection, fitness, files written besides the store)
+KINDS = {  # run file: (kind, the header's run and genome, its selection and fitness, files beside the store)
     "main.toml": (
         "tree",
         "main-job, seed 1: a tree genome (controller cpg, init_modules 5, max_modules 15, max_range 4)",
