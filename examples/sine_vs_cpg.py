@@ -1,11 +1,14 @@
-"""The sine baseline of ch. 8 against the coupled CPG of ch. 10 on the 6-module snake, same GA budget.
+"""The sine baseline of ch. 8 against the coupled CPG of ch. 10 on the 6-module snake, same GA budget
+(the run files examples/runs/sine_snake.toml and snake_cpg.toml at that budget).
 
 .venv/bin/python examples/sine_vs_cpg.py [--generations 40] [--seed 1]
 """
 
 import argparse
 
-from neubot import experiments
+from evolve_predefined import predefined_run
+
+from neubot.evolution import runs
 
 p = argparse.ArgumentParser()
 p.add_argument("--generations", type=int, default=40)
@@ -15,20 +18,20 @@ p.add_argument("--seed", type=int, default=1)
 args = p.parse_args()
 rows = []
 for controller in ("sine", "cpg"):
-    r = experiments.evolve(
+    run = predefined_run(
         "snake",
         controller,
-        1,
-        args.generations,
-        args.population,
-        args.children,
         args.seed,
-        threads=2,
-        out=f"runs/snake-{controller}-seed{args.seed}",
-        progress=False,
+        fitness=1,
+        generations=args.generations,
+        population=args.population,
+        children=args.children,
+        workers=2,
     )
-    rows.append(r)
+    r = runs.evolve(run, f"runs/snake-{controller}-seed{args.seed}", progress=False)
+    rows.append((controller, r))
     print(r.summary(), flush=True)
 print(f"\n{'controller':>10} {'fitness':>8} {'m/min':>7} {'s/gen':>6}")
-for r in rows:
-    print(f"{r.controller:>10} {r.ga.best.fitness:>8.3f} {r.speed_m_per_min:>7.2f} {r.seconds_per_generation:>6.2f}")
+for controller, r in rows:
+    per_generation = r.seconds / max(1, r.generations_run)
+    print(f"{controller:>10} {r.ga.best.fitness:>8.3f} {r.best_speed:>7.2f} {per_generation:>6.2f}")
