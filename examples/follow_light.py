@@ -20,7 +20,7 @@ from pathlib import Path
 from phototaxis import evolve, seeing, start_of, steering_arguments
 
 import neubot as nb
-from neubot import fitness
+from neubot.sim import fitness
 
 
 def main() -> None:
@@ -41,10 +41,8 @@ def main() -> None:
         max_range=nb.structures.MAX_RANGE[args.structure],
         feedback=True,
         max_gain=args.max_gain,
-        duration=args.duration,
-        lights=[light],
     )
-    ga = evolve(genome, fitness.follow_light, args, args.seed)
+    ga = evolve(genome, nb.Task.of(lights=[light], duration=args.duration), fitness.follow_light, args, args.seed)
     best = genome.decode(ga.best.genes)
     blind = best.with_controller(replace(best.controller, feedback=(0.0,) * genome.n_gains))
     print(

@@ -12,7 +12,7 @@ snake with examples/phototaxis.py's occluded light sensors on the free horizonta
 (the pillar hides the light from those behind it) and a proximity sensor (`--range` m) on each of the same
 faces. The GA of ch. 9.2.2 evolves the ch. 10 genome with feedback genes (gait and 2 x 12 gains together),
 each robot evaluated on four courses, the light ahead, behind, left and right of its heading (each with its
-own pillar: the genome's trials=[(lights, obstacles), ...]), fitness obstacle_course (reach_light times the
+own pillar: one nb.Trial(lights, obstacles) of the task each), fitness obstacle_course (reach_light times the
 fraction of samples, every `--sample-every` s, in which no module came within `--margin` m of the pillar)
 averaged.
 
@@ -40,7 +40,7 @@ import numpy as np
 from phototaxis import evolve, heading, light_at, reached, seeing, start_of, steering_arguments, write_result
 
 import neubot as nb
-from neubot import fitness
+from neubot.sim import fitness
 
 PILLAR_TOP = 1.5  # [m] above the start
 
@@ -123,11 +123,13 @@ def main() -> None:
             feedback=True,
             max_gain=args.max_gain,
             drive_range=args.drive_range,
+        )
+        task = nb.Task(
             duration=args.duration,
             sample_every=args.sample_every,
-            trials=[([light], [pillar]) for light, pillar in training_courses(start, direction, args)],
+            trials=tuple(nb.Trial((light,), (pillar,)) for light, pillar in training_courses(start, direction, args)),
         )
-        ga = evolve(genome, score, args, args.seed)
+        ga = evolve(genome, task, score, args, args.seed)
         best, best_fitness = genome.decode(ga.best.genes), ga.best.fitness
         best.save(path)
         marks = sorted({0, *range(10, args.generations + 1, 10), args.generations})

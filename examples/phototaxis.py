@@ -42,7 +42,7 @@ from pathlib import Path
 import numpy as np
 
 import neubot as nb
-from neubot import fitness
+from neubot.sim import fitness
 
 
 def seeing(robot: nb.Robot) -> nb.Robot:
@@ -92,10 +92,13 @@ def write_result(out: Path, args, **figures) -> None:
     (out / "result.json").write_text(json.dumps({"args": vars(args), **figures}, indent=1))
 
 
-def evolve(genome, fitness_function, args, seed: int, generations: int | None = None, initial=()):
+def evolve(genome, task: nb.Task, fitness_function, args, seed: int, generations: int | None = None, initial=()):
+    """The GA (no store: nothing here resumes) of `genome` on `task`, run for --generations (or
+    `generations`) on --threads threads."""
     with ThreadPoolExecutor(args.threads) as pool:
         ga = nb.GA(
             genome,
+            task,
             fitness_function,
             population=args.population,
             children=args.children,
@@ -114,8 +117,9 @@ def evolve_gait(structure: str, args):
     episodes, robots that lose a joint ranked last. Its final population, best first, and how long it took."""
     t0 = time.time()
     robot = seeing(nb.structures.STRUCTURES[structure]())
-    genome = nb.CpgRobotGenome(robot, max_range=nb.structures.MAX_RANGE[structure], duration=args.gait_duration)
-    ga = evolve(genome, fitness.generic, args, args.seed, generations=args.gait_generations)
+    genome = nb.CpgRobotGenome(robot, max_range=nb.structures.MAX_RANGE[structure])
+    task = nb.Task(duration=args.gait_duration)
+    ga = evolve(genome, task, fitness.generic, args, args.seed, generations=args.gait_generations)
     best = genome.decode(ga.best.genes)
     dark = nb.simulate(best, duration=args.gait_duration)
     print(
@@ -145,18 +149,16 @@ def evolve_among_lights(structure: str, args, feedback: bool, gaits=()):
     fitness. gaits (stage 1's population): the initial population, each with random gains when feedback."""
     robot = seeing(nb.structures.STRUCTURES[structure]())
     start, direction = start_of(robot), heading(robot)
-    around = [[light_at(start, direction, a, args.distance)] for a in np.arange(4) * np.pi / 2]
+    around = tuple(nb.Trial((light_at(start, direction, a, args.distance),)) for a in np.arange(4) * np.pi / 2)
+    task = nb.Task(duration=args.duration, trials=around, broken="fail" if args.keep_intact else "pieces")
     genome = nb.CpgRobotGenome(
         robot,
         max_range=nb.structures.MAX_RANGE[structure],
-        duration=args.duration,
-        light_trials=around,
-        keep_intact=args.keep_intact,
         **(dict(feedback=True, max_gain=args.max_gain, drive_range=args.drive_range) if feedback else {}),
     )
     rng = np.random.default_rng([args.seed, 1])  # the seeded gains
     initial = [np.concatenate([g, rng.uniform(-args.max_gain, args.max_gain, genome.n_gains)]) for g in gaits]
-    ga = evolve(genome, FITNESS[args.fitness], args, args.seed, initial=initial)
+    ga = evolve(genome, task, FITNESS[args.fitness], args, args.seed, initial=initial)
     broken = sum(i.outcome is not None and i.outcome.status == "broken" for i in ga.population)
     return genome.decode(ga.best.genes), ga.best.fitness, broken
 
