@@ -14,8 +14,9 @@ from pathlib import Path
 
 import numpy as np
 
-from neubot import coevolution, fitness
+from neubot.evolution import runs
 from neubot.evolution.genome.tree import shape
+from neubot.sim import fitness
 from neubot.viz import plots
 
 
@@ -26,16 +27,15 @@ def main(argv=None) -> None:
     args = p.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    runs = sorted(store.parent for store in Path(args.folder).rglob("ga.sqlite"))
-    if not runs:
+    folders = sorted(store.parent for store in Path(args.folder).rglob("ga.sqlite"))
+    if not folders:
         raise SystemExit(f"no run store (ga.sqlite) under {args.folder}")
     histories, robots, titles = [], [], []
-    for folder in runs:
-        ga, run = coevolution.load_result(folder)
+    for folder in folders:
+        ga, run = runs.load_result(folder)
         name = f"{run.name}-seed{run.seed}"
         best = ga.best
-        traj = ga.genome.simulate(best.genes, sample_every=0.05)
-        scored = traj.after(ga.genome.settle)
+        scored = ga.task.scored(ga.simulate(best, sample_every=0.05))
         label = (
             f"seed {run.seed} (INM {run.genome.get('init_modules', '?')}): "
             f"{best.outcome.speed:.1f} m/min, {best.robot.n_modules} modules"
@@ -54,7 +54,7 @@ def main(argv=None) -> None:
             out / f"{name}_statistics.png", dpi=110
         )
         # straightness: net displacement over the path's length, from the 1 s samples the fitness sees
-        coarse = ga.genome.simulate(best.genes).after(ga.genome.settle)
+        coarse = ga.task.scored(ga.simulate(best))
         straight = np.linalg.norm(coarse.com[-1] - coarse.com[0]) / max(fitness.integrated_traj(coarse), 1e-12)
         first = [r["modules"] for r in rows if r["generation"] == 0]
         last = [r["modules"] for r in rows if r["generation"] == ga.generation]

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 import neubot as nb
-from neubot import oscillators as osc
+from neubot.brains import oscillators as osc
 
 
 def main():

@@ -66,8 +66,8 @@ def swimming_pictures(out: Path) -> None:
     traj.after(10.0).save_video(out / "snake.gif", fps=8, speed=2.0, size=(4.8, 3.6), dpi=80)
     print("  snake.gif")
     # A CPG on the snake (ch. 10): genes drawn at random, not evolved; the outputs are what Fig. 10.6 plots.
-    genome = nb.CpgRobotGenome(snake, max_range=5, duration=10.0, sample_every=0.02)
-    cpg = genome.simulate(genome.random(np.random.default_rng(4)))
+    genome = nb.CpgRobotGenome(snake, max_range=5)
+    cpg = nb.Task(duration=10.0, sample_every=0.02).simulate(genome.decode(genome.random(np.random.default_rng(4))))
     save(
         plots.neural_outputs(cpg, title="CPG of the snake (random genes): oscillator outputs"),
         out,

@@ -12,7 +12,7 @@ import time
 import numpy as np
 
 import neubot as nb
-from neubot import nonlinear
+from neubot.brains import nonlinear
 
 N = 4
 EVERY = 0.01

@@ -8,7 +8,7 @@ measured) that let slow growth near the edges of the range reach the limit cycle
 
 import numpy as np
 
-from neubot import oscillators as osc
+from neubot.brains import oscillators as osc
 
 
 def curve(net, levels, duration, transient):
