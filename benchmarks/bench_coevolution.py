@@ -36,9 +36,9 @@ def rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
-def evaluate(genome, trees, threads: int):
+def evaluate(genome, task, trees, threads: int):
     with ThreadPoolExecutor(threads) as pool:
-        futures = [pool.submit(_assess, genome, g, nb.fitness.generic) for g in trees]
+        futures = [pool.submit(_assess, genome, task, g, nb.fitness.generic) for g in trees]
         return [f.result() for f in futures]
 
 
@@ -50,7 +50,8 @@ def main() -> None:
     p.add_argument("--store", help="also time the last population of this run store (evolved robots)")
     args = p.parse_args()
 
-    genome = nb.TreeGenome(init_modules=15, max_modules=15, settle=5.0, duration=30.0)
+    genome = nb.TreeGenome(init_modules=15, max_modules=15)
+    task = nb.Task(settle=5.0, duration=30.0)  # ch. 11.3 (the tree genome's default task, spelt out)
     rng = np.random.default_rng(1)
     trees = [genome.random(rng) for _ in range(args.evaluations)]
     sizes = [genome.n_modules(t) for t in trees]
@@ -62,7 +63,7 @@ def main() -> None:
     figures = []
     for threads in (1, 2):
         t0 = time.perf_counter()
-        outcomes = evaluate(genome, trees, threads)
+        outcomes = evaluate(genome, task, trees, threads)
         wall = time.perf_counter() - t0
         print(f"  {threads} thread(s): {len(trees) / wall:6.1f} evaluations/s  ({wall:.1f} s)")
         figures.append((f"random trees, {threads} thread(s)", len(trees) / wall, "evaluations/s"))
@@ -71,8 +72,9 @@ def main() -> None:
 
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(2) as pool:
         ga = nb.GA(
-            genome=genome,
-            fitness=nb.fitness.generic,
+            genome,
+            task,
+            nb.fitness.generic,
             population=100,
             children=50,
             seed=1,
@@ -96,7 +98,7 @@ def main() -> None:
         sizes = [stored.genome.n_modules(g) for g in evolved]
         for threads in (1, 2):
             t0 = time.perf_counter()
-            outcomes = evaluate(stored.genome, evolved, threads)
+            outcomes = evaluate(stored.genome, stored.task, evolved, threads)
             wall = time.perf_counter() - t0
             print(
                 f"the population of {args.store} at generation {stored.generation} ({len(evolved)} robots of "
@@ -114,7 +116,7 @@ def main() -> None:
         with ThreadPoolExecutor(2) as pool:
             while done < args.memory:
                 batch = [genome.random(rng) for _ in range(step)]
-                list(pool.map(lambda g: genome.assess(g, nb.fitness.generic), batch))
+                list(pool.map(lambda g: task.evaluate(genome.decode(g), nb.fitness.generic), batch))
                 done += step
                 now = rss_mb()
                 first = now if first is None else first

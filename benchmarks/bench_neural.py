@@ -8,7 +8,7 @@ import numpy as np
 import record
 
 import neubot as nb
-from neubot import oscillators as osc
+from neubot.brains import oscillators as osc
 
 DT = nb.LeakyNetwork.default_dt
 

@@ -24,9 +24,12 @@ RUNNER = textwrap.dedent("""
     store, generations = sys.argv[1], int(sys.argv[2])
     try:
         ga = nb.GA.resume(store, progress=False)
-    except FileNotFoundError:
-        genome = nb.TreeGenome(init_modules=4, max_modules=6, settle=1.0, duration=3.0)
-        ga = nb.GA(genome=genome, fitness=nb.fitness.generic, population=8, children=4, seed=5,
+    except (FileNotFoundError, ValueError):
+        # no store yet, or one killed before its first generation was committed (a stored generation
+        # makes nb.GA refuse the file below, so a damaged run is not started over)
+        genome = nb.TreeGenome(init_modules=4, max_modules=6)
+        task = nb.Task(settle=1.0, duration=3.0)
+        ga = nb.GA(genome, task, nb.fitness.generic, population=8, children=4, seed=5,
                    selection="roulette", progress=False, store=store)
     ga.run(generations - ga.generation)
 """)

@@ -78,8 +78,6 @@ SETTINGS_FIELDS = [
     "guard_interval",
     "box_ratio",
     "module_mass",
-    "max_modules",
-    "type_osc",
     "seabed",
     "p_magnet",
     "magnet_depth",
