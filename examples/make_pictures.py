@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 import neubot as nb
-from neubot.viz import browser, plots
+from neubot.viz import browser, plots, save_video, show
 
 DRIVE = 1.0  # tonic drive of the ch. 9 oscillator pictures
 DT = 0.0025  # the network's default step
@@ -63,7 +63,7 @@ def swimming_pictures(out: Path) -> None:
     save(
         plots.trajectory_views(traj, modules=True, title="sine-driven snake, 20 s"), out, "fig10_3_snake_trajectory.png"
     )
-    traj.after(10.0).save_video(out / "snake.gif", fps=8, speed=2.0, size=(4.8, 3.6), dpi=80)
+    save_video(traj.after(10.0), out / "snake.gif", fps=8, speed=2.0, size=(4.8, 3.6), dpi=80)
     print("  snake.gif")
     # A CPG on the snake (ch. 10): genes drawn at random, not evolved; the outputs are what Fig. 10.6 plots.
     genome = nb.CpgRobotGenome(snake, max_range=5)
@@ -77,7 +77,7 @@ def swimming_pictures(out: Path) -> None:
         print("  (no Chromium: skipping the viewer's picture)")
         return
     html = out / "snake_view.html"
-    traj.after(15.0).show(t=traj.t[-1], autoplay=False).save_html(html)  # the last 5 s: a closer view
+    show(traj.after(15.0), t=traj.t[-1], autoplay=False).save_html(html)  # the last 5 s: a closer view
     try:
         png = browser.screenshot(html, out / "viewer_snake.png", size=(1000, 700))
     finally:

@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 
 import neubot as nb
+from neubot import viz
 from neubot.model.assembly import assembled_robot, replacement_scene, self_assembly_scene
 
 SETTINGS = nb.Settings(magnets=True, ballast=0.01, seabed=False)
@@ -73,8 +74,8 @@ def main() -> None:
     if args.pictures:
         args.pictures.mkdir(parents=True, exist_ok=True)
         for name, traj in runs.items():
-            traj.save_html(args.pictures / f"{name}.html")
-            traj.save_video(args.pictures / f"{name}.gif", fps=10)
+            viz.save_html(traj, args.pictures / f"{name}.html")
+            viz.save_video(traj, args.pictures / f"{name}.gif", fps=10)
             print(f"wrote {args.pictures / name}.html and .gif")
 
 
