@@ -2,17 +2,20 @@
 
     python fuzz/fuzz_readers.py READER -n INPUTS [--stats FILE] [--crashes DIR] [libFuzzer options...]
 
-READER is settings, structure, json or obj. The seeds are fuzz/corpus/READER (copied to a scratch folder,
-so that the repo's corpus is not changed). Each input is written to a file and, in a forked child
-(isolate.py), read and, if accepted, simulated for a short episode: an abort, a segfault or a hang is
-then an outcome that is counted and saved to --crashes, not the end of the run. After a child that did
-not crash, the reader runs again in this process, so that libFuzzer sees the Python coverage it reached.
+READER is settings, structure, json, obj or run (a run file of neubot.evolution.runfile's schema). The
+seeds are fuzz/corpus/READER (copied to a scratch folder, so that the repo's corpus is not changed). Each
+input is written to a file and, in a forked child (isolate.py), read and, if accepted, simulated for a
+short episode (for a run file: a random robot of its first run's genome, in its task's settings): an
+abort, a segfault or a hang is then an outcome that is counted and saved to --crashes, not the end of the
+run. After a child that did not crash, the reader runs again in this process, so that libFuzzer sees the
+Python coverage it reached.
 
 Outcomes: "clean" (ValueError or OSError, the documented errors of bad input), "unclear:TYPE" (any other
-exception), "status:S" (accepted and simulated to status S), "crash" and "hang". After INPUTS inputs the
-counts are written as JSON to --stats (and printed) and the process exits 0; it exits 1 if any input
-crashed or hung. Half of the mutations are token-level (one number or literal replaced by an extreme
-value, a line dropped or repeated), and each outcome class feeds back as coverage (see feedback()).
+exception), "status:S" (accepted and simulated to status S; "status:network" for an oscillator run file,
+which has no robot), "crash" and "hang". After INPUTS inputs the counts are written as JSON to --stats
+(and printed) and the process exits 0; it exits 1 if any input crashed or hung. Half of the mutations
+are token-level (one number or literal replaced by an extreme value, a line dropped or repeated), and
+each outcome class feeds back as coverage (see feedback()).
 """
 
 from __future__ import annotations
@@ -30,6 +33,7 @@ from collections import Counter
 from pathlib import Path
 
 import atheris
+import numpy as np
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
@@ -37,15 +41,19 @@ import isolate  # noqa: E402
 
 with atheris.instrument_imports():
     import neubot as nb
+    from neubot.evolution import runfile
 
 warnings.simplefilter("ignore")  # unknown settings are warned about: a fuzzer makes thousands
-SUFFIX = {"settings": ".txt", "structure": ".txt", "json": ".json", "obj": ".obj"}
+SUFFIX = {"settings": ".txt", "structure": ".txt", "json": ".json", "obj": ".obj", "run": ".toml"}
 EPISODE = {"duration": 0.5, "sample_every": 0.1}  # short: the point is what reaches ODE, not swimming
 CHILD_TIMEOUT = 60.0
 
 
 def read(reader: str, path: str):
-    """The reader's result: Settings, a Robot, or Settings with the mesh as shape (read_obj runs in simulate)."""
+    """The reader's result: Settings, a Robot, Settings with the mesh as shape (read_obj runs in simulate),
+    or the runs of a run file (each checked, genome and task built, by load_runs)."""
+    if reader == "run":
+        return runfile.load_runs(path)
     if reader == "settings":
         return nb.Settings.load(path)
     if reader in ("structure", "json"):
@@ -55,6 +63,14 @@ def read(reader: str, path: str):
 
 def read_and_simulate(reader: str, path: str) -> str:
     got = read(reader, path)
+    if reader == "run":  # a random robot of the first run's genome, in its task's water, for a short episode
+        run = got[0]
+        genome = run.make_genome()
+        task = run.make_task(genome)
+        if task is None:  # an oscillator run: its phenotype is a network, not a robot
+            return "network"
+        robot = genome.decode(genome.random(np.random.default_rng(run.seed)))
+        return task.replace(settle=0.0, **EPISODE).simulate(robot).status
     if reader == "settings":
         got.shape = ""  # a settings file may name any file: keep the episode about the settings
         robot = nb.structures.snake(3).with_controller(nb.SineController())

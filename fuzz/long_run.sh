@@ -8,7 +8,7 @@ INPUTS=${INPUTS:-20000}; CALLS=${CALLS:-10000}; OUT=${OUT:-out/fuzz}
 PY=${PYTHON:-.venv/bin/python}
 mkdir -p "$OUT"
 status=0
-for reader in settings structure json obj; do
+for reader in settings structure json obj run; do
   nice -n 19 "$PY" fuzz/fuzz_readers.py "$reader" -n "$INPUTS" --stats "$OUT/$reader.json" \
     --crashes "$OUT/crashes" 2>"$OUT/$reader.log" || status=1
 done
