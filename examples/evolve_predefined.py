@@ -7,9 +7,9 @@ its speed.
 
 Each is a run file of examples/runs/ (STRUCTURE_cpg.toml, or sine_snake.toml with the structure changed)
 run by neubot.evolution.runs, as `neubot evolve` runs it, at a smaller budget. The thesis ran 1000
-generations of N = 100, C = 50; the default budget here (N = 40, C = 20, 40 generations) takes minutes on
-2 cores. Results go to OUT/<structure>-<controller>-f<fitness>-seed<seed>/ (OUT: --out, default runs);
-running the same command again continues a stored run.
+generations of N = 100, C = 50 (the run files: 300); the default budget here (N = 40, C = 20, 40
+generations) takes minutes on 2 cores. Results go to OUT/<structure>-<controller>-f<fitness>-seed<seed>/
+(OUT: --out, default runs); running the same command again continues a stored run.
 """
 
 from __future__ import annotations
