@@ -49,8 +49,9 @@ def the_runs(profile: str, set_name: str) -> list[runfile.Run]:
     out = []
     for seed in seeds:
         (run,) = runfile.load_runs(RUNS / file, seed=seed)
-        run = replace(run, name=f"{profile}-{set_name}", settings={**run.settings, **settings},
-                      task={**run.task, **task}, **ga)
+        run = replace(
+            run, name=f"{profile}-{set_name}", settings={**run.settings, **settings}, task={**run.task, **task}, **ga
+        )
         runfile.check_run(run)
         out.append(run)
     return out
@@ -63,8 +64,10 @@ def run_all(profiles: list[str], generations: int, out: Path, workers: int) -> N
                 folder = out / profile / set_name / f"seed{run.seed}"
                 t0 = time.perf_counter()
                 result = runs.evolve(replace(run, workers=workers), folder, generations=generations, views=False)
-                print(f"{profile} {set_name} seed {run.seed}: {result.summary()} ({time.perf_counter() - t0:.0f} s)",
-                      flush=True)
+                print(
+                    f"{profile} {set_name} seed {run.seed}: {result.summary()} ({time.perf_counter() - t0:.0f} s)",
+                    flush=True,
+                )
 
 
 def _summary(store: Path) -> dict | None:
@@ -84,36 +87,71 @@ def _summary(store: Path) -> dict | None:
     n = sum(counts.values())
     speed, speed_xy, path_speed, head_speed, modules = best
     return {
-        "generations": gens, "speed": speed, "speed_xy": speed_xy, "path_speed": path_speed,
-        "head_speed": head_speed, "modules": modules,
+        "generations": gens,
+        "speed": speed,
+        "speed_xy": speed_xy,
+        "path_speed": path_speed,
+        "head_speed": head_speed,
+        "modules": modules,
         "straightness": speed_xy / path_speed if path_speed else math.nan,
-        "unstable": counts.get("unstable", 0) / n, "broken": broken / n, "stacked": counts.get("stacked", 0) / n,
+        "unstable": counts.get("unstable", 0) / n,
+        "broken": broken / n,
+        "stacked": counts.get("stacked", 0) / n,
     }
 
 
 def table(out: Path) -> str:
-    head = ("profile", "set", "runs", "gens", "3-D", "horiz.", "path", "head", "modules", "straight",
-            "unstable", "broken", "stacked")
+    head = (
+        "profile",
+        "set",
+        "runs",
+        "gens",
+        "3-D",
+        "horiz.",
+        "path",
+        "head",
+        "modules",
+        "straight",
+        "unstable",
+        "broken",
+        "stacked",
+    )
     rows = [head]
     for profile in PROFILES:
         for set_name in SETS:
-            found = [s for s in (_summary(p) for p in sorted((out / profile / set_name).glob("seed*/ga.sqlite")))
-                     if s is not None]
+            found = [
+                s
+                for s in (_summary(p) for p in sorted((out / profile / set_name).glob("seed*/ga.sqlite")))
+                if s is not None
+            ]
             if not found:
                 continue
             best = max(found, key=lambda s: s["speed_xy"])  # the fastest run by horizontal speed
             mean = {k: sum(s[k] for s in found) / len(found) for k in ("unstable", "broken", "stacked")}
-            rows.append((
-                profile, set_name, str(len(found)), f"{min(s['generations'] for s in found)}",
-                f"{best['speed']:.2f}", f"{best['speed_xy']:.2f}", f"{best['path_speed']:.2f}",
-                f"{best['head_speed']:.2f}", str(best["modules"]), f"{best['straightness']:.2f}",
-                f"{mean['unstable']:.1%}", f"{mean['broken']:.1%}", f"{mean['stacked']:.1%}",
-            ))
+            rows.append(
+                (
+                    profile,
+                    set_name,
+                    str(len(found)),
+                    f"{min(s['generations'] for s in found)}",
+                    f"{best['speed']:.2f}",
+                    f"{best['speed_xy']:.2f}",
+                    f"{best['path_speed']:.2f}",
+                    f"{best['head_speed']:.2f}",
+                    str(best["modules"]),
+                    f"{best['straightness']:.2f}",
+                    f"{mean['unstable']:.1%}",
+                    f"{mean['broken']:.1%}",
+                    f"{mean['stacked']:.1%}",
+                )
+            )
     widths = [max(len(r[i]) for r in rows) for i in range(len(head))]
     text = "\n".join("  ".join(v.ljust(w) for v, w in zip(r, widths)) for r in rows)
     notes = "\n".join(f"thesis, {k}: {v}" for k, v in THESIS.items())
-    return (f"{text}\n(speeds [m/min] of the best robot of the fastest run by horizontal speed, over the scored "
-            f"30 s; shares over every evaluation of the runs)\n{notes}")
+    return (
+        f"{text}\n(speeds [m/min] of the best robot of the fastest run by horizontal speed, over the scored "
+        f"30 s; shares over every evaluation of the runs)\n{notes}"
+    )
 
 
 def main() -> None:
