@@ -67,25 +67,25 @@ def test_evolve_writes_what_it_found(tmp_path):
 KINDS = {  # run file: (kind, the header's run and genome, its selection and fitness, files beside the store)
     "main.toml": (
         "tree",
-        "main-job, seed 1: a tree genome (controller cpg, init_modules 5, max_modules 15, max_range 4)",
+        "main-job, seed 1: genome tree (controller cpg, init_modules 5, max_modules 15, max_range 4)",
         "roulette selection, fitness 1",
         "best_genes.json, best_robot.json, best_robot.txt, best_trajectory.npz, history.csv",
     ),
     "snake_cpg.toml": (
         "cpg",
-        "snake-cpg, seed 1: a cpg genome (structure snake)",
+        "snake-cpg, seed 1: genome cpg (structure snake)",
         "tournament selection, fitness 1",
         "best_genes.json, best_robot.json, best_robot.txt, best_trajectory.npz, history.csv",
     ),
     "sine_snake.toml": (
         "sine",
-        "sine-snake, seed 1: a sine genome (structure snake, amplitude_max 5.0)",
+        "sine-snake, seed 1: genome sine (structure snake, amplitude_max 5.0)",
         "tournament selection, fitness 1",
         "best_genes.json, best_robot.json, best_robot.txt, best_trajectory.npz, history.csv",
     ),
     "oscillator.toml": (
         "oscillator",
-        "oscillator, seed 1: a oscillator genome ()",
+        "oscillator, seed 1: genome oscillator, N",
         "tournament selection, fitness neubot.brains.oscillators:fitness",
         "best_genes.json, history.csv",
     ),
@@ -149,7 +149,7 @@ def test_any_seed_of_a_run_file_is_accepted(tmp_path, capsys):
         assert cli.main([*args, "--seed", str(seed), "--workers", "1", "--no-views", "--out", str(tmp_path)]) == 0
         out = capsys.readouterr().out
         assert out.splitlines()[0] == (
-            f"neubot evolve: set1, seed {seed}: a tree genome (controller cpg, init_modules {inm}, max_modules 15, "
+            f"neubot evolve: set1, seed {seed}: genome tree (controller cpg, init_modules {inm}, max_modules 15, "
             f"max_range 4), N 2, C 1, 0 generations in all, roulette selection, fitness 1, 1 threads -> "
             f"{tmp_path}/seed{seed}"
         )

@@ -205,7 +205,7 @@ def test_neubot_evolve_with_a_mesh_on_two_threads(tmp_path):
             timeout=300,
         )
         assert done.returncode == 0, done.stderr[-3000:]
-        assert "neubot evolve: mesh, seed 1: a cpg genome (structure snake), N 6, C 4, 2 generations" in done.stdout
+        assert "neubot evolve: mesh, seed 1: genome cpg (structure snake), N 6, C 4, 2 generations" in done.stdout
         assert "2 threads" in done.stdout and "status            ok" in done.stdout, done.stdout
         ga = nb.GA.resume(out / "seed1" / "ga.sqlite", progress=False, read_only=True)
         assert ga.generation == 2 and ga.task.settings.shape == mesh  # the episodes used the mesh

@@ -107,7 +107,7 @@ def _evolve(args) -> int:
         out = f"{base}/seed{run.seed}"
         total = run.generations if args.generations is None else args.generations
         print(
-            f"neubot evolve: {run.name}, seed {run.seed}: a {run.kind} genome {_options(run.genome)}, "
+            f"neubot evolve: {run.name}, seed {run.seed}: genome {run.kind}{_options(run.genome)}, "
             f"N {run.population}, C {run.children}, {total} generation{'s' * (total != 1)} in all, "
             f"{run.selection} selection, fitness {run.fitness or 'default'}, {run.workers} {run.executor} -> {out}",
             flush=True,
@@ -129,7 +129,8 @@ def _evolve(args) -> int:
 
 
 def _options(genome: dict) -> str:
-    return "(" + ", ".join(f"{k} {v}" for k, v in genome.items() if k != "kind") + ")"
+    options = ", ".join(f"{k} {v}" for k, v in genome.items() if k != "kind")
+    return f" ({options})" if options else ""
 
 
 def _written(result, no_views: bool) -> list[str]:

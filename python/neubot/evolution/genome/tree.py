@@ -234,7 +234,8 @@ class TreeGenome(Genome):
         options = dict(config)
         unknown = sorted(set(options) - set(inspect.signature(cls).parameters) - set(_OPERATOR_KEYS) - {"operators"})
         if unknown:
-            raise TypeError(f"TreeGenome: unknown option {unknown[0]!r}")
+            known = sorted({*inspect.signature(cls).parameters, *_OPERATOR_KEYS} - {"operators"})
+            raise TypeError(f"TreeGenome: unknown option {unknown[0]!r}; known: {', '.join(known)}")
         operators = TreeOperators(**{k: options.pop(k) for k in _OPERATOR_KEYS if k in options})
         if options.get("oscillator") is not None:
             options["oscillator"] = network_from_dict(options["oscillator"])
