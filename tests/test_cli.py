@@ -4,10 +4,10 @@ import json
 import sqlite3
 import subprocess
 import sys
+import tomllib
 from pathlib import Path
 
 import pytest
-import tomllib
 
 import neubot as nb
 from neubot import cli
