@@ -73,9 +73,12 @@ REPRODUCERS = {  # each: (code that once crashed or said "ok" for nothing, what 
     "bounce>1": (lambda: nb.Settings(module_bounce=1.5), "Settings.module_bounce must be in [0, 1]"),
     # Table A.4's GA variables: the tree genome's options since issue 18 (type_osc is its controller)
     "type_osc=7": (lambda: nb.TreeGenome(controller=7), "TreeGenome: controller must be one of"),
-    "max_modules=-3": (lambda: nb.TreeGenome(max_modules=-3), "TreeGenome: max_modules must be an integer >= 1"),
+    "max_modules=-3": (
+        lambda: nb.TreeGenome(max_modules=-3),
+        "TreeGenome: max_modules must be an integer in [1, 10000]",
+    ),
     "shape=1": (lambda: nb.Settings(shape=1), "Settings.shape must be a string"),
-    "max_depth=1.5": (lambda: nb.TreeGenome(max_depth=1.5), "TreeGenome: max_depth must be an integer >= 0"),
+    "max_depth=1.5": (lambda: nb.TreeGenome(max_depth=1.5), "TreeGenome: max_depth must be an integer in [0, 200]"),
 }
 
 
@@ -317,8 +320,8 @@ def test_settings_files_name_the_line_of_a_bad_value(tmp_path, line, message):
 @pytest.mark.parametrize(
     "setting, line, message",
     [
-        ("#max_depth=1e999", "max_depth = inf", "TreeGenome: max_depth must be an integer >= 0, got inf"),
-        ("#max_modules=-3", "max_modules = -3", "TreeGenome: max_modules must be an integer >= 1, got -3"),
+        ("#max_depth=1e999", "max_depth = inf", "TreeGenome: max_depth must be an integer in [0, 200], got inf"),
+        ("#max_modules=-3", "max_modules = -3", "TreeGenome: max_modules must be an integer in [1, 10000], got -3"),
         ("#type_osc=7", "controller = 7", "TreeGenome: controller must be one of ('cpg', 'rotation', 'mixed'), got 7"),
     ],
 )

@@ -225,12 +225,22 @@ def test_bad_genes_and_options_are_clear_errors():
     genes = {"drive": [1.0, 1.0], "tree": node(pos=(1, 1, 2, 3, 4))}
     with pytest.raises(ValueError, match="node 0: 'pos' must be a permutation"):
         g.decode(genes)
-    with pytest.raises(ValueError, match=r"node 0.1: 'offset' must be a finite angle"):
+    with pytest.raises(ValueError, match=r"node 0.1: 'offset' must be an angle in \[-pi, pi\]"):
         g.decode({"drive": [1.0, 1.0], "tree": node(children={1: node(offset=float("nan"))})})
     with pytest.raises(ValueError, match=r"node 0.0: must be a dict"):
         g.decode({"drive": [1.0, 1.0], "tree": node(children={0: 7})})
-    with pytest.raises(ValueError, match="'drive' must be two finite numbers"):
+    with pytest.raises(ValueError, match=r"'drive' must be two numbers in \[0.2, 1.12\]"):
         g.decode({"drive": [1.0], "tree": node()})
+    # Issue 19, item 11: genes outside their documented range are refused naming the gene (a range of
+    # 9.2e19 used to overflow when rounded to whole links, silently giving another robot)
+    with pytest.raises(ValueError, match=r"node 0.1: needs 8 ranges in \[0, max_range 4\]"):
+        g.decode({"drive": [1.0, 1.0], "tree": node(children={1: node(ranges=9.2e19)})})
+    with pytest.raises(ValueError, match=r"'drive' must be two numbers in \[0.2, 1.12\]"):
+        g.decode({"drive": [1.0, 50.0], "tree": node()})
+    with pytest.raises(ValueError, match=r"node 0: 'pos' must be a permutation of 1..5, got \[1, 'a'"):
+        g.decode({"drive": [1.0, 1.0], "tree": node(pos=(1, "a", 2, 3, 4))})
+    with pytest.raises(ValueError, match=r"max_depth must be an integer in \[0, 200\]"):
+        TreeGenome(max_depth=600)  # a tree that deep could not be stored: JSON recurses per level
     with pytest.raises(ValueError, match="more than max_modules"):
         three = {"drive": [1, 1], "tree": node(children={0: node(), 1: node()})}
         TreeGenome(max_modules=2, init_modules=2).decode(three)

@@ -50,6 +50,7 @@ from neubot.evolution.selection import SELECTIONS
 from neubot.model import structures
 from neubot.model.settings import Settings
 from neubot.sim import fitness as fitness_functions
+from neubot.sim.episode_spec import check_shape
 from neubot.sim.task import Task
 
 KINDS = ("tree", "cpg", "sine", "oscillator")
@@ -240,6 +241,8 @@ def check_run(run: Run) -> None:
         task = run.make_task(genome)
     except (TypeError, ValueError) as e:
         raise ValueError(f"[task] or [settings]: {e}") from None
+    if task is not None and task.settings.shape:
+        check_shape(task.settings.shape)
     if task is not None:
         steps = (task.settle + task.duration) / task.settings.dt
         if not math.isfinite(steps) or (task.settle + task.duration) / task.sample_every > 1e6:

@@ -36,6 +36,7 @@ What the store promises, and how:
 
 from __future__ import annotations
 
+import contextlib
 import fcntl
 import hashlib
 import json
@@ -228,6 +229,15 @@ class RunStore:
             raise StoreError(f"{self.path}: this store was closed (another GA of this process took it over)")
         return self._db
 
+    @contextlib.contextmanager
+    def _writing(self):
+        """SQLite's errors while writing (a full disk, a lock held too long) as StoreError naming the file;
+        the transaction is rolled back, so the store keeps its last generation whole."""
+        try:
+            yield
+        except sqlite3.OperationalError as e:
+            raise StoreError(f"{self.path}: cannot write the run store ({e}); it keeps its last generation") from e
+
     def _writable(self) -> sqlite3.Connection:
         if not self.writer:
             raise StoreError(f"{self.path}: opened to read only")
@@ -302,7 +312,7 @@ class RunStore:
             except (TypeError, ValueError) as e:
                 raise TypeError(f"{self.path}: the run's {k} is not plain data ({e})") from None
         db = self._writable()
-        with db:
+        with self._writing(), db:
             db.executemany("INSERT OR REPLACE INTO setup VALUES (?, ?)", rows)
             db.execute("INSERT OR REPLACE INTO setup VALUES (?, ?)", (SETUP_CHECKSUM, json.dumps(self._setup_sum())))
 
@@ -352,7 +362,7 @@ class RunStore:
         rng, blob = json.dumps(rng_state), json.dumps({"ids": list(ids), "fitness": list(fitness)})
         checksum = _checksum(generation, kept_best, kept_mean, rng, blob, sorted(rows))
         db = self._writable()
-        with db:
+        with self._writing(), db:
             db.execute(
                 "INSERT OR REPLACE INTO generations VALUES (?, ?, ?, ?, ?, ?)",
                 (generation, kept_best, kept_mean, rng, blob, checksum),

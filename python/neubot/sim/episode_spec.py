@@ -8,11 +8,28 @@ from __future__ import annotations
 
 import math
 import os
+import stat
 from functools import lru_cache
 
 from neubot import _core
 from neubot.model.environment import Light, Obstacle, check_all
 from neubot.model.settings import Settings
+
+MAX_SHAPE_BYTES = 64 * 2**20  # a collision shape of a module: far below this
+
+
+def check_shape(shape: str) -> tuple[str, int]:
+    """(absolute path, mtime) of a readable .obj shape file; OSError or ValueError naming it if not."""
+    path = os.path.abspath(shape)
+    try:
+        info = os.stat(path)
+    except OSError as e:
+        raise OSError(f"{shape}: cannot read the .obj shape ({e.strerror})") from e
+    if not stat.S_ISREG(info.st_mode):  # /dev/zero, a FIFO: reading would never end
+        raise ValueError(f"{shape}: the .obj shape must be a regular file")
+    if info.st_size > MAX_SHAPE_BYTES:
+        raise ValueError(f"{shape}: the .obj shape is {info.st_size:,} bytes, over {MAX_SHAPE_BYTES:,}")
+    return path, info.st_mtime_ns
 
 
 @lru_cache(maxsize=16)
@@ -66,11 +83,10 @@ def episode_spec(robot, settings=None, duration=30.0, sample_every=1.0, lights=(
         sensors.append(ss)
     rs.sensors = sensors
     if settings.shape:
-        path = os.path.abspath(settings.shape)
         try:
-            rs.mesh = _mesh(path, os.stat(path).st_mtime_ns)
+            rs.mesh = _mesh(*check_shape(settings.shape))
         except OSError as e:
-            raise OSError(f"{settings.shape}: cannot read the .obj shape ({e.strerror})") from e
+            raise OSError(f"{settings.shape}: cannot read the .obj shape ({e.strerror or e})") from e
     spec.robot = rs
     spec.lights = [x.to_spec() for x in check_all(lights, Light, "lights")]
     spec.obstacles = [x.to_spec() for x in check_all(obstacles, Obstacle, "obstacles")]

@@ -66,6 +66,10 @@ CONTROLLERS = ("cpg", "rotation", "mixed")
 # With feedback: an occludable light sensor on each free horizontal face of the head (faces 0-3; face 0,
 # the front, is always free), and a gain per drive level (BS_l, BS_r) and face among them (ch. 12).
 HEAD_SENSOR_FACES = (0, 1, 2, 3)
+# Bounds of the options: JSON nests two levels a node, and Python's JSON reader and writer recurse (their
+# limit is about 1,000 levels), so deeper trees could not be stored; ranges are whole links.
+MAX_DEPTH = 200
+MAX_MODULES = 10_000
 
 
 @dataclass(frozen=True)
@@ -159,14 +163,14 @@ class TreeGenome(Genome):
         feedback: bool = False,
         max_gain: float = 1.0,
     ):
-        for name, v, lo in (
-            ("max_modules", max_modules, 1),
-            ("init_modules", init_modules, 1),
-            ("max_depth", max_depth, 0),
-            ("max_range", max_range, 0),
+        for name, v, lo, hi in (
+            ("max_modules", max_modules, 1, MAX_MODULES),
+            ("init_modules", init_modules, 1, MAX_MODULES),
+            ("max_depth", max_depth, 0, MAX_DEPTH),
+            ("max_range", max_range, 0, MAX_MODULES),
         ):
-            if not (is_int(v) and v >= lo):
-                raise ValueError(f"TreeGenome: {name} must be an integer >= {lo}, got {v!r}")
+            if not (is_int(v) and lo <= v <= hi):
+                raise ValueError(f"TreeGenome: {name} must be an integer in [{lo}, {hi}], got {v!r}")
         if init_modules > max_modules:
             raise ValueError(f"TreeGenome: init_modules ({init_modules}) exceeds max_modules ({max_modules})")
         if controller not in CONTROLLERS:
@@ -292,10 +296,13 @@ class TreeGenome(Genome):
         if not isinstance(genes, dict) or "tree" not in genes or "drive" not in genes:
             raise ValueError("tree genes must be a dict with 'drive' and 'tree'")
         drive = genes["drive"]
-        if not (isinstance(drive, (list, tuple)) and len(drive) == 2 and all(is_finite_real(x) for x in drive)):
-            raise ValueError(f"'drive' must be two finite numbers (BS_l, BS_r), got {drive!r}")
+        lo, hi = DRIVE_RANGE
+        if not (
+            isinstance(drive, (list, tuple)) and len(drive) == 2 and all(is_real(x) and lo <= x <= hi for x in drive)
+        ):
+            raise ValueError(f"'drive' must be two numbers in [{lo}, {hi}] (BS_l, BS_r), got {drive!r}")
         p = genes.get("p", [0.0] * 3)
-        if not (len(p) == 3 and all(is_finite_real(x) and 0 <= x <= 1 for x in p)):
+        if not (isinstance(p, (list, tuple)) and len(p) == 3 and all(is_finite_real(x) and 0 <= x <= 1 for x in p)):
             raise ValueError(f"'p' must be three probabilities (P_struct, P_mut, P_cross), got {genes['p']!r}")
         if self.feedback:
             gains = genes.get("gains")
@@ -315,18 +322,28 @@ class TreeGenome(Genome):
             count += 1
             if not isinstance(node, dict) or not {"pos", "offset", "children"} <= set(node):
                 raise ValueError(f"node {path}: must be a dict with 'pos', 'offset' and 'children'")
-            if sorted(node["pos"]) != list(range(1, SLOTS + 1)):
-                raise ValueError(f"node {path}: 'pos' must be a permutation of 1..5, got {node['pos']}")
-            if not is_finite_real(node["offset"]):
-                raise ValueError(f"node {path}: 'offset' must be a finite angle, got {node['offset']!r}")
+            pos = node["pos"]
+            if not (isinstance(pos, list) and all(is_int(x) for x in pos) and sorted(pos) == list(range(1, SLOTS + 1))):
+                raise ValueError(f"node {path}: 'pos' must be a permutation of 1..5, got {pos!r}")
+            if not (is_real(node["offset"]) and -math.pi <= node["offset"] <= math.pi):
+                raise ValueError(f"node {path}: 'offset' must be an angle in [-pi, pi], got {node['offset']!r}")
             if not (isinstance(node["children"], list) and len(node["children"]) == SLOTS):
                 raise ValueError(f"node {path}: 'children' must be a list of {SLOTS} slots")
             if depth > self.max_depth:
                 raise ValueError(f"node {path}: depth {depth} exceeds max_depth {self.max_depth}")
             if self.oscillates:
                 ranges = node.get("ranges", ())
-                if len(ranges) != len(self.classes) or not all(is_finite_real(r) and r >= 0 for r in ranges):
-                    raise ValueError(f"node {path}: needs {len(self.classes)} finite ranges >= 0, got {ranges!r}")
+                if not (
+                    isinstance(ranges, list)
+                    and len(ranges) == len(self.classes)
+                    and all(is_real(r) and 0 <= r <= self.max_range for r in ranges)
+                ):
+                    n = len(self.classes)
+                    raise ValueError(
+                        f"node {path}: needs {n} ranges in [0, max_range {self.max_range}], got {ranges!r}"
+                    )
+            if self.solid_gene and not isinstance(node.get("solid"), bool):
+                raise ValueError(f"node {path}: 'solid' must be true or false, got {node.get('solid')!r}")
             if self.controller != "cpg" and node.get("turn") not in (-1, 0, 1):
                 raise ValueError(f"node {path}: 'turn' must be -1, 0 or 1, got {node.get('turn')!r}")
             todo.extend((f"{path}.{k}", c, depth + 1) for k, c in enumerate(node["children"]) if c is not None)

@@ -1,0 +1,57 @@
+"""Issue 19 (hardening, round 3): inputs that hung or gave raw tracebacks end with one clear error."""
+
+import sqlite3
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+
+import neubot as nb
+from neubot.evolution.genome import RealGenome
+from neubot.evolution.runfile import load_runs
+from neubot.evolution.store import StoreError
+
+
+def sphere(x) -> float:
+    return -float(np.sum(np.asarray(x) ** 2))
+
+
+def test_a_shape_that_is_not_a_regular_file_is_refused_at_once():
+    # /dev/zero used to be read for ever, memory growing by gigabytes: run in a child with a deadline
+    code = textwrap.dedent("""
+        import neubot as nb
+        try:
+            nb.simulate(nb.structures.snake(2), nb.Settings(shape="/dev/zero"), duration=1.0)
+        except ValueError as e:
+            print("refused:", e)
+    """)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    assert "refused: /dev/zero: the .obj shape must be a regular file" in out.stdout
+
+
+def test_a_run_files_shape_is_checked_before_any_store_is_made(tmp_path):
+    run_file = tmp_path / "r.toml"
+    run_file.write_text('[genome]\nkind = "tree"\n[settings]\nshape = "/dev/zero"\n')
+    with pytest.raises(ValueError, match=r"r.toml: seed 1: .*/dev/zero: the .obj shape must be a regular file"):
+        load_runs(run_file)
+    assert not (tmp_path / "runs").exists()
+
+
+def test_a_full_disk_is_a_store_error_naming_the_file_and_the_store_keeps_its_generation(tmp_path):
+    path = tmp_path / "run.sqlite"
+    ga = nb.GA(
+        RealGenome(-np.ones(3), np.ones(3)), None, sphere, population=6, children=3, seed=1, progress=False, store=path
+    )
+    ga.run(1)
+    db = ga.store._open()
+    pages = db.execute("PRAGMA page_count").fetchone()[0]
+    db.execute(f"PRAGMA max_page_count = {pages}")  # SQLite's own way to say "database or disk is full"
+    with pytest.raises(StoreError, match=r"run.sqlite: cannot write the run store \(database or disk is full\)"):
+        ga.run(50)
+    ga.store.close()
+    assert sqlite3.connect(path).execute("SELECT MAX(generation) FROM generations").fetchone()[0] >= 1
+    resumed = nb.GA.resume(path, progress=False)  # whole: it verifies and continues
+    resumed.run(1)
