@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import neubot as nb
-from neubot import geometry as geo
+from neubot.model import geometry as geo
 
 
 def faces_meet(robot, j):
@@ -84,6 +84,23 @@ def test_json_and_pickle_round_trip(tmp_path):
     assert hash(nb.Robot.from_json(r.to_json())) == hash(r)
     path = r.save(tmp_path / "snake.json")
     assert nb.Robot.load(path) == r
+
+
+def test_the_module_paths_from_before_the_regrouping_still_work():
+    """Issue 18 grouped the package by job; `import neubot.store`, `neubot.spreading...` and pickles that
+    name the old paths still work, as the new modules themselves."""
+    import importlib
+
+    import neubot.genome.tree
+    import neubot.store
+
+    assert neubot.store.RunStore is importlib.import_module("neubot.evolution.store").RunStore
+    assert neubot.genome.tree.TreeGenome is nb.TreeGenome
+    for old, new in (("geometry", "model.geometry"), ("spreading", "brains.spreading"), ("ga", "evolution.ga")):
+        assert getattr(nb, old) is importlib.import_module(f"neubot.{old}") is importlib.import_module(f"neubot.{new}")
+    r = nb.structures.snake(2).with_controller(nb.SineController())
+    old_pickle = pickle.dumps(r, protocol=0).replace(b"neubot.model.robot\n", b"neubot.robot\n")
+    assert b"neubot.robot\nRobot" in old_pickle and pickle.loads(old_pickle) == r
 
 
 def test_bad_json_names_file_and_line(tmp_path):
