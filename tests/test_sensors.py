@@ -184,7 +184,7 @@ def test_the_cpp_bounds_refuse_what_python_was_not_asked(tmp_path):
 
 
 def test_simulate_many_takes_lights_per_robot_and_matches_simulate():
-    g = nb.CpgRobotGenome(nb.structures.snake(3).copy(), duration=2.0)
+    g = nb.CpgRobotGenome(nb.structures.snake(3).copy())
     robot = g.decode(g.random(np.random.default_rng(0)))
     robot.add_sensor(0, 0, "light", occlusion=True)
     robot.add_sensor(2, 2, "proximity")

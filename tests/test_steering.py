@@ -75,7 +75,7 @@ def test_the_genome_without_feedback_is_the_thesis_one():
 
 
 def test_feedback_genes_decode_to_gains_and_steer_the_drive():
-    g = nb.CpgRobotGenome(seeing_snake(), feedback=True, max_gain=0.5, duration=3.0)
+    g = nb.CpgRobotGenome(seeing_snake(), feedback=True, max_gain=0.5)
     assert len(g) == 2 + 9 * 3 + 2 * 2
     genes = g.random(np.random.default_rng(1))
     genes[-4:] = [0.5, -0.5, -0.5, 0.5]  # BS_l follows the +x light, BS_r the -x one
@@ -93,47 +93,64 @@ def test_feedback_genes_decode_to_gains_and_steer_the_drive():
 
 
 def test_light_trials_average_the_fitness_over_episodes():
-    lights = [[nb.Light((2, 0, 0))], [nb.Light((-2, 0, 0))]]
-    g = nb.CpgRobotGenome(seeing_snake(), feedback=True, duration=2.0, light_trials=lights)
-    genes = g.random(np.random.default_rng(2))
-    each = [fitness.reach_light(g.simulate(genes, trial=k)) for k in range(2)]
-    assert g.evaluate(genes, fitness.reach_light) == pytest.approx(np.mean(each))
+    g = nb.CpgRobotGenome(seeing_snake(), feedback=True)
+    task = nb.Task(duration=2.0, trials=(nb.Trial((nb.Light((2, 0, 0)),)), nb.Trial((nb.Light((-2, 0, 0)),))))
+    robot = g.decode(g.random(np.random.default_rng(2)))
+    each = [fitness.reach_light(task.simulate(robot, trial=k)) for k in range(2)]
+    outcome = task.evaluate(robot, fitness.reach_light)
+    assert isinstance(outcome, nb.Outcome) and outcome.status == "ok" and outcome.modules == 4
+    assert outcome.fitness == pytest.approx(np.mean(each))
 
 
-def test_lights_and_obstacles_of_the_wrong_type_are_refused_when_the_genome_is_built():
-    snake, light = nb.structures.snake(3), nb.Light((1, 0, 0))
-    for kw, message in (
-        (dict(light_trials=[[light], ["x"]]), r"light_trials\[1\]\[0\] must be a neubot.Light, got str"),
-        (dict(light_trials=[5]), r"light_trials\[0\] must be a list of neubot.Light, got int"),
-        (dict(lights=light), "lights must be a list of neubot.Light, got Light"),
-        (dict(obstacles=[light]), r"obstacles\[0\] must be a neubot.Obstacle, got Light"),
+def test_lights_and_obstacles_of_the_wrong_type_are_refused_when_the_task_is_built():
+    light = nb.Light((1, 0, 0))
+    for make, message in (
+        (
+            lambda: nb.Task(trials=(nb.Trial((light,)), nb.Trial(("x",)))),
+            r"Trial lights\[0\] must be a neubot.Light, got str",
+        ),
+        (lambda: nb.Task(trials=(nb.Trial((light,)), 5)), r"Task.trials\[1\] must be a neubot.Trial, got int"),
+        (lambda: nb.Task.of(lights=light), "Trial lights must be a list of neubot.Light, got Light"),
+        (lambda: nb.Trial(light), "Trial lights must be a list of neubot.Light, got Light"),
+        (lambda: nb.Task.of(obstacles=[light]), r"Trial obstacles\[0\] must be a neubot.Obstacle, got Light"),
+        (lambda: nb.Trial(((1, 0, 0),)), r"Trial lights\[0\] must be a neubot.Light"),
     ):
         with pytest.raises(TypeError, match=message):
-            nb.CpgRobotGenome(snake, **kw)
-    with pytest.raises(TypeError, match=r"light_trials\[0\]\[0\] must be a neubot.Light"):
-        nb.TreeGenome(light_trials=[[(1, 0, 0)]])
+            make()
+    for old in ("lights", "obstacles", "light_trials", "trials", "duration"):  # episode conditions: the task's
+        with pytest.raises(TypeError, match=old):
+            nb.CpgRobotGenome(nb.structures.snake(3), **{old: [light]})
+        with pytest.raises(TypeError, match=old):
+            nb.TreeGenome(**{old: [light]})
 
 
 def test_trials_give_each_episode_its_own_lights_and_obstacles():
     ahead, behind = nb.Light((2, 0, 0)), nb.Light((-2, 0, 0))
     wall = nb.Obstacle((0.6, 0, 0), (0.1, 1.0, 1.0))
     pairs = [([ahead], [wall]), ([behind], [])]
-    g = nb.CpgRobotGenome(seeing_snake(), feedback=True, duration=2.0, trials=pairs)
-    genes = g.random(np.random.default_rng(2))
-    first, second = g.simulate(genes, trial=0), g.simulate(genes, trial=1)
+    task = nb.Task(duration=2.0, trials=tuple(nb.Trial(l, o) for l, o in pairs))
+    g = nb.CpgRobotGenome(seeing_snake(), feedback=True)
+    robot = g.decode(g.random(np.random.default_rng(2)))
+    first, second = task.simulate(robot, trial=0), task.simulate(robot, trial=1)
     assert first.obstacles == (wall,) and first.lights == (ahead,)
     assert second.obstacles == () and second.lights == (behind,)
-    alone = nb.simulate(g.decode(genes), duration=2.0, lights=[ahead], obstacles=[wall])
+    alone = nb.simulate(robot, duration=2.0, lights=[ahead], obstacles=[wall])
     assert np.array_equal(first.com, alone.com)  # the same episode as simulated by hand
     each = [fitness.obstacle_course(t) for t in (first, second)]
-    assert g.evaluate(genes, fitness.obstacle_course) == pytest.approx(np.mean(each))
-    shared = nb.CpgRobotGenome(seeing_snake(), feedback=True, duration=2.0, light_trials=[[ahead], [behind]])
-    assert shared.obstacle_trials is None and shared.simulate(genes, trial=1).obstacles == ()
-    with pytest.raises(ValueError, match="not both"):
-        nb.CpgRobotGenome(seeing_snake(), feedback=True, trials=pairs, obstacles=[wall])
-    for bad in ([([ahead], [wall], [])], 5, []):
-        with pytest.raises(ValueError, match="pairs"):
-            nb.CpgRobotGenome(seeing_snake(), feedback=True, trials=bad)
+    assert task.evaluate(robot, fitness.obstacle_course).fitness == pytest.approx(np.mean(each))
+    shared = nb.Task(duration=2.0, trials=(nb.Trial((ahead,)), nb.Trial((behind,))))  # lights only
+    assert shared.trials[1].obstacles == () and shared.simulate(robot, trial=1).obstacles == ()
+    one = nb.Task.of(lights=[ahead], obstacles=[wall], duration=2.0)
+    assert one.trials == (nb.Trial((ahead,), (wall,)),) and np.array_equal(one.simulate(robot).com, alone.com)
+    with pytest.raises(TypeError, match="multiple values for keyword argument 'trials'"):
+        nb.Task.of(lights=[ahead], trials=task.trials)  # one trial or a list of them, not both
+    for bad, error, message in (
+        ([([ahead], [wall])], TypeError, r"Task.trials\[0\] must be a neubot.Trial, got tuple"),
+        (5, TypeError, "Task.trials must be a list of neubot.Trial, got int"),
+        ([], ValueError, "at least one"),
+    ):
+        with pytest.raises(error, match=message):
+            nb.Task(trials=bad)
 
 
 def test_feedback_that_does_not_fit_the_sensors_is_refused():
@@ -145,14 +162,22 @@ def test_feedback_that_does_not_fit_the_sensors_is_refused():
         nb.CpgRobotGenome(nb.structures.snake(4), feedback=True)
 
 
-def test_a_genome_pickled_before_lights_existed_still_evaluates():
+def test_a_genome_and_its_task_round_trip_and_evaluate_the_same():
+    """Stores keep genome and task as JSON (no pickles, so no shims for old pickles); executors still
+    pickle them."""
+    import json
     import pickle
 
-    g = nb.CpgRobotGenome(nb.structures.snake(3), duration=1.0)
+    g = nb.CpgRobotGenome(nb.structures.snake(3))
+    task = nb.Task(duration=1.0, trials=(nb.Trial((nb.Light((1, 0, 0)),), (nb.Obstacle((0, 2, 0), (1, 1, 1)),)),))
     genes = g.random(np.random.default_rng(0))
-    before = g.evaluate(genes, fitness.generic)
-    old = pickle.loads(pickle.dumps(g))
-    for name in ("obstacles", "light_trials"):  # what a store written before issue 12 lacks
-        del old.__dict__[name]
-    assert "n_gains" not in old.__dict__
-    assert old.evaluate(genes, fitness.generic) == before
+    before = task.evaluate(g.decode(genes), fitness.generic)
+    assert before.status == "ok" and np.isfinite(before.fitness)
+    config = json.loads(json.dumps(g.to_config()))
+    again = nb.genome.genome_from_config(config)
+    assert type(again) is nb.CpgRobotGenome and again.to_config() == g.to_config()
+    assert nb.Task.from_dict(json.loads(json.dumps(task.to_dict()))) == task
+    assert nb.Task.from_dict(task.to_dict()).evaluate(again.decode(genes), fitness.generic) == before
+    old = pickle.loads(pickle.dumps((g, task)))
+    assert "n_gains" not in old[0].__dict__  # without feedback: the class's 0
+    assert old[1].evaluate(old[0].decode(genes), fitness.generic) == before

@@ -116,7 +116,7 @@ class Task:
     @classmethod
     def of(cls, lights=(), obstacles=(), **options) -> Task:
         """The task of one trial among `lights` and `obstacles`."""
-        return cls(trials=(Trial(tuple(lights), tuple(obstacles)),), **options)
+        return cls(trials=(Trial(lights, obstacles),), **options)  # Trial checks and names what is wrong
 
     def replace(self, **changes) -> Task:
         return dataclasses.replace(self, **changes)
