@@ -8,6 +8,7 @@ import neubot as nb
 pytest.importorskip("plotly")
 pytest.importorskip("matplotlib")
 
+from neubot.model import geometry
 from neubot.viz import plots
 from neubot.viz.scene import Scene
 
@@ -24,7 +25,7 @@ def test_cube_corners_and_faces_follow_fig_11_2():
     s = Scene.from_robot(r)
     assert np.allclose(np.abs(s.corners(0) - [1, 2, 3]), 0.05)
     faces = s.face_points(0)[0] - [1, 2, 3]
-    assert np.allclose(faces, 0.05 * nb.geometry.FACE_NORMALS)
+    assert np.allclose(faces, 0.05 * geometry.FACE_NORMALS)
 
 
 def test_robot_centre_of_mass_weighs_the_modules():
@@ -123,8 +124,8 @@ def test_robot_and_trajectory_plots(traj):
     with pytest.raises(ValueError, match="no neural outputs"):
         plots.neural_outputs(traj)  # a sine controller has no oscillators
     snake = nb.structures.snake(4)
-    genome = nb.CpgRobotGenome(snake, duration=1.0, sample_every=0.1)
-    cpg = genome.simulate(genome.random(np.random.default_rng(0)))
+    genome = nb.CpgRobotGenome(snake)
+    cpg = nb.Task(duration=1.0, sample_every=0.1).simulate(genome.decode(genome.random(np.random.default_rng(0))))
     assert len(plots.neural_outputs(cpg).axes) == len(snake.actuated_joints)  # Fig. 10.6
     assert len(plots.morphology(nb.structures.snake(4)).axes) == 1
     with pytest.raises(ValueError, match="plane"):
@@ -175,10 +176,11 @@ def test_import_neubot_loads_no_plotting_library():
 
 
 def test_coevolution_plots(tmp_path):
-    from neubot import coevolution
+    from neubot.evolution import runfile, runs
 
     ga = nb.GA(
-        genome=nb.TreeGenome(init_modules=4, settle=1.0, duration=2.0),
+        genome=nb.TreeGenome(init_modules=4),
+        task=nb.Task(settle=1.0, duration=2.0),
         fitness=nb.fitness.generic,
         population=6,
         children=3,
@@ -204,15 +206,17 @@ def test_coevolution_plots(tmp_path):
     )
     example = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(example)
-    run = coevolution.Run(
+    run = runfile.Run(
         name="t",
         seed=2,
         generations=2,
         population=6,
         children=3,
-        genome={"init_modules": 4, "settle": 1.0, "duration": 2.0},
+        genome={"kind": "tree", "init_modules": 4},
+        task={"settle": 1.0, "duration": 2.0},
     )
-    coevolution.evolve(run, tmp_path / "set" / "seed2", progress=False)
+    runfile.check_run(run)
+    runs.evolve(run, tmp_path / "set" / "seed2", progress=False)
     example.main([str(tmp_path / "set"), "--out", str(tmp_path / "pictures")])
     names = {p.name for p in (tmp_path / "pictures").iterdir()}
     assert {"fitness.png", "gallery.png", "t-seed2_morphology.png", "t-seed2_trajectory.png"} <= names
