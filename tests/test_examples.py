@@ -58,8 +58,10 @@ def test_coevolution_pictures_of_a_tiny_run(tmp_path):
 
     config = tmp_path / "tiny.toml"
     config.write_text(
-        'name = "tiny"\nseeds = [1]\ngenerations = 1\npopulation = 4\nchildren = 2\nworkers = 1\n'
-        "[genome]\ninit_modules = 3\nduration = 2.0\nsettle = 0.5\n"
+        'name = "tiny"\nseeds = [1]\ngenerations = 1\n'
+        '[genome]\nkind = "tree"\ninit_modules = 3\n'
+        "[task]\nduration = 2.0\nsettle = 0.5\n"
+        "[ga]\npopulation = 4\nchildren = 2\nworkers = 1\n"
     )
     assert cli.main(["evolve", str(config), "--out", str(tmp_path / "runs"), "--no-views"]) == 0
     out = run("coevolution_pictures.py", [str(tmp_path / "runs"), "--out", str(tmp_path / "png")], tmp_path)
@@ -68,12 +70,30 @@ def test_coevolution_pictures_of_a_tiny_run(tmp_path):
 
 def test_every_run_file_loads_and_the_main_job_runs_one_generation(tmp_path):
     """The run files are part of the repo (a stray .gitignore pattern once kept them out of it)."""
-    from neubot import cli, coevolution
+    from neubot import cli
+    from neubot.evolution import runfile
 
     files = sorted((EXAMPLES / "runs").glob("*.toml"))
     assert {f.stem for f in files} >= {"main", "set1", "set2", "set3", "set4", "rotation", "mixed"}
+    # issue 18: the predefined-robot (ch. 8, 10) and oscillator (ch. 9) experiments are run files too
+    assert {f.stem for f in files} >= {
+        "snake_cpg",
+        "tetrapod_cpg",
+        "arrow_cpg",
+        "spiral_cpg",
+        "sine_snake",
+        "oscillator",
+    }
+    kinds = set()
     for f in files:
-        assert coevolution.load_runs(f), f
+        runs = runfile.load_runs(f)
+        assert runs, f
+        for run in runs:  # every run of every file builds its genome, task and fitness
+            genome = run.make_genome()
+            assert (run.make_task(genome) is None) == (run.kind == "oscillator"), f
+            assert callable(run.fitness_function()), f
+            kinds.add(run.kind)
+    assert kinds == set(runfile.KINDS)
     main = EXAMPLES / "runs" / "main.toml"
     out = tmp_path / "main-job"
     assert cli.main(["evolve", str(main), "--generations", "1", "--out", str(out), "--no-views"]) == 0

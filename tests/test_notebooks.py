@@ -1,4 +1,7 @@
-"""Every notebook in notebooks/ runs end to end (headless, fresh kernel), and is stored without outputs."""
+"""Every notebook in notebooks/ runs end to end (headless, fresh kernel), and is stored without outputs.
+
+How long one takes is printed (`pytest -s`), not asserted: the suite checks behaviour, the benchmarks
+time things (issue 18)."""
 
 import time
 from pathlib import Path
@@ -10,7 +13,6 @@ nbclient = pytest.importorskip("nbclient")
 pytest.importorskip("ipykernel")
 
 NOTEBOOKS = sorted((Path(__file__).resolve().parents[1] / "notebooks").glob("*.ipynb"))
-BUDGET = 30.0  # s per notebook: they are tours, not experiments
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
@@ -23,8 +25,7 @@ def test_notebook_runs(path, tmp_path):
     took = time.perf_counter() - t0
     print(f"{path.name}: {took:.1f} s")
     errors = [o for c in nb.cells for o in c.get("outputs", []) if o.output_type == "error"]
-    assert not errors
-    assert took < BUDGET
+    assert not errors, errors
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
@@ -35,6 +36,12 @@ def test_notebook_is_stored_without_outputs(path):
 
 
 def test_there_are_notebooks():
-    assert {"01_quickstart", "02_oscillator", "03_water_and_joints", "04_predefined_robots", "05_coevolution"} <= {
-        p.stem for p in NOTEBOOKS
-    }
+    assert {
+        "01_quickstart",
+        "02_oscillator",
+        "03_water_and_joints",
+        "04_predefined_robots",
+        "05_coevolution",
+        "06_reconfiguration",
+        "07_steering",
+    } <= {p.stem for p in NOTEBOOKS}

@@ -92,7 +92,7 @@ def test_feedback_genes_decode_to_gains_and_steer_the_drive():
     assert np.array_equal(a.neural, b.neural)  # zero gains: blind
 
 
-def test_light_trials_average_the_fitness_over_episodes():
+def test_a_task_of_several_trials_averages_the_fitness_over_them():
     g = nb.CpgRobotGenome(seeing_snake(), feedback=True)
     task = nb.Task(duration=2.0, trials=(nb.Trial((nb.Light((2, 0, 0)),)), nb.Trial((nb.Light((-2, 0, 0)),))))
     robot = g.decode(g.random(np.random.default_rng(2)))
