@@ -47,12 +47,14 @@ def run(script, args, cwd):
     return done.stdout
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("script", sorted(RUNS))
 def test_example_runs_at_a_tiny_budget(script, tmp_path):
     args, expected = RUNS[script]
     assert expected in run(script, args, tmp_path)
 
 
+@pytest.mark.slow
 def test_coevolution_pictures_of_a_tiny_run(tmp_path):
     from neubot import cli
 
@@ -68,9 +70,8 @@ def test_coevolution_pictures_of_a_tiny_run(tmp_path):
     assert sorted(p.name for p in (tmp_path / "png").glob("*.png")), out
 
 
-def test_every_run_file_loads_and_the_main_job_runs_one_generation(tmp_path):
+def test_every_run_file_loads_and_builds_its_runs():
     """The run files are part of the repo (a stray .gitignore pattern once kept them out of it)."""
-    from neubot import cli
     from neubot.evolution import runfile
 
     files = sorted((EXAMPLES / "runs").glob("*.toml"))
@@ -94,6 +95,12 @@ def test_every_run_file_loads_and_the_main_job_runs_one_generation(tmp_path):
             assert callable(run.fitness_function()), f
             kinds.add(run.kind)
     assert kinds == set(runfile.KINDS)
+
+
+@pytest.mark.slow
+def test_the_main_job_runs_one_generation(tmp_path):
+    from neubot import cli
+
     main = EXAMPLES / "runs" / "main.toml"
     out = tmp_path / "main-job"
     assert cli.main(["evolve", str(main), "--generations", "1", "--out", str(out), "--no-views"]) == 0

@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 
 FUZZ = Path(__file__).resolve().parent.parent / "fuzz"
+pytestmark = pytest.mark.slow  # 30-50 s per fuzzer
 
 
 @pytest.mark.parametrize("reader", ["settings", "structure", "json", "obj"])

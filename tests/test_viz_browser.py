@@ -8,7 +8,10 @@ import neubot as nb
 pytest.importorskip("plotly")
 from neubot.viz import browser
 
-pytestmark = pytest.mark.skipif(browser.find_browser() is None, reason="no Chromium (apt-get install chromium)")
+pytestmark = [
+    pytest.mark.skipif(browser.find_browser() is None, reason="no Chromium (apt-get install chromium)"),
+    pytest.mark.slow,  # Chromium renders each page for seconds
+]
 Image = pytest.importorskip("PIL.Image")
 
 SIZE = (640, 480)
