@@ -117,3 +117,28 @@ def test_obj_mesh_shape(tmp_path):
     bad.write_text("v 0 0 0\nf 1 2 3\n")
     with pytest.raises(ValueError, match=r"bad\.obj:2: face index 2 out of range"):
         nb.simulate(r, settings=nb.Settings(shape=str(bad)), duration=1.0)
+
+
+def test_a_task_runs_settle_plus_duration_and_scores_the_part_after_settle():
+    """nb.Task holds the episode conditions (issue 18); its episode is simulate()'s, bit for bit."""
+    robot = nb.structures.snake(4).with_controller(nb.SineController())
+    settings = nb.Settings(seabed=False)
+    light = nb.Light((1, 0, 0))
+    task = nb.Task.of(lights=[light], settings=settings, duration=2.0, settle=1.0, sample_every=0.5)
+    traj = task.simulate(robot)
+    by_hand = nb.simulate(robot, settings, duration=3.0, sample_every=0.5, lights=[light])
+    assert np.array_equal(traj.positions, by_hand.positions) and traj.lights == (light,)
+    assert np.array_equal(task.simulate(robot, sample_every=0.25).t, nb.simulate(robot, settings, 3.0, 0.25).t)
+    scored = task.scored(traj)
+    kept = traj.t >= 1.0 - 1e-9  # the samples from 1 s on (the one at step 133, 0.9975 s, is settling)
+    assert 0 < kept.sum() < len(traj.t) and np.array_equal(scored.com, traj.com[kept])
+    outcome = task.evaluate(robot, nb.fitness.generic)
+    assert outcome == nb.Outcome(nb.fitness.generic(scored), "ok", scored.speed_m_per_min, 4)
+    assert task.evaluate(robot, lambda t: t.t[0]).fitness == scored.t[0]  # the fitness sees the scored part
+    for name, bad in (("duration", -1.0), ("settle", float("nan")), ("sample_every", 0.0)):
+        with pytest.raises(ValueError, match=f"Task.{name} must be a finite number"):
+            task.replace(**{name: bad})
+    with pytest.raises(TypeError, match="Task.settings must be a neubot.Settings"):
+        nb.Task(settings={"dt": 0.01})
+    with pytest.raises(TypeError, match="not a real number"):
+        task.evaluate(robot, lambda t: "fast")
