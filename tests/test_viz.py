@@ -49,9 +49,9 @@ def test_joints_sit_between_docked_modules():
 
 
 def test_trajectory_view_has_one_frame_per_sample_and_embeds_plotly(traj, tmp_path):
-    view = traj.show()
+    view = nb.viz.show(traj)
     assert len(view.figure["frames"]) == len(traj.t)
-    path = traj.save_html(tmp_path / "snake.html")
+    path = nb.viz.save_html(traj, tmp_path / "snake.html")
     html = path.read_text()
     assert path.stat().st_size > 3_000_000  # plotly.js inside: no network needed
     assert "<script src=" not in html.replace('<script src="data:', "")  # nothing fetched
@@ -71,7 +71,7 @@ def test_view_frames_are_capped_and_start_where_asked(traj):
 
 
 def test_robot_view_is_still(tmp_path):
-    view = nb.structures.snake(3).show()
+    view = nb.viz.show(nb.structures.snake(3))
     assert not view.figure["frames"] and "sliders" not in view.figure["layout"]
     assert "oscillators (actuated joints)" in {t["name"] for t in view.figure["data"]}
 
@@ -82,18 +82,18 @@ def test_bad_input_is_refused(traj):
     with pytest.raises(TypeError, match="Robot or Trajectory"):
         nb.viz.show(42)
     with pytest.raises(ValueError, match="unknown video format"):
-        traj.save_video("run.avi")
+        nb.viz.save_video(traj, "run.avi")
     with pytest.raises(ValueError, match="fps"):
-        traj.save_video("run.gif", fps=0)
+        nb.viz.save_video(traj, "run.gif", fps=0)
 
 
 def test_gif_and_mp4(traj, tmp_path):
     from PIL import Image
 
-    gif = traj.save_video(tmp_path / "run.gif", fps=4)
+    gif = nb.viz.save_video(traj, tmp_path / "run.gif", fps=4)
     with Image.open(gif) as im:
         assert im.n_frames == 9  # 2 s at 4 frames per second, both ends included
-    mp4 = traj.save_video(tmp_path / "run.mp4", fps=4, speed=2.0)
+    mp4 = nb.viz.save_video(traj, tmp_path / "run.mp4", fps=4, speed=2.0)
     assert mp4.read_bytes()[4:8] == b"ftyp"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["run.gif", "run.mp4"]
 
@@ -173,6 +173,11 @@ def test_import_neubot_loads_no_plotting_library():
     code = "import sys, neubot, neubot.viz; print(sorted(m for m in ('plotly', 'matplotlib') if m in sys.modules))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
+    # the model and the simulation know nothing of viz (issue 18): views are nb.viz.show(data)
+    code = "import sys, neubot; print(sorted(m for m in sys.modules if m.startswith('neubot.viz')))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
+    assert not [m for m in ("show", "save_html", "save_video") if hasattr(nb.Robot, m) or hasattr(nb.Trajectory, m)]
 
 
 def test_coevolution_plots(tmp_path):
@@ -225,7 +230,7 @@ def test_coevolution_plots(tmp_path):
 def test_the_view_follows_the_robot(traj):
     from neubot.viz.scene import Scene
 
-    view = traj.show()
+    view = nb.viz.show(traj)
     scene = Scene.from_trajectory(traj, max_frames=200)
     layout = view.figure["layout"]["scene"]
     assert layout["domain"]["y"][0] > 0.1 and layout["domain"]["x"][1] < 1  # controls and legend outside
@@ -237,7 +242,7 @@ def test_the_view_follows_the_robot(traj):
         sides.add(ranges[0][1] - ranges[0][0])
     reach = np.ptp(scene.corners(0).reshape(-1, 3), axis=0).max()
     assert max(sides) - min(sides) < 1e-3 and max(sides) < 3 * reach  # one cube, about the robot's size
-    whole = traj.show(follow=False).figure
+    whole = nb.viz.show(traj, follow=False).figure
     assert "layout" not in whole["frames"][0]
 
 
@@ -246,7 +251,7 @@ def test_lights_glow_along_their_path_and_obstacles_are_boxes():
     box = nb.Obstacle((0.5, -0.5, 0), (0.2, 0.3, 0.4))
     robot = nb.structures.snake(3).with_controller(nb.SineController())
     traj = nb.simulate(robot, duration=2.0, sample_every=0.5, lights=[light], obstacles=[box])
-    view = traj.show()
+    view = nb.viz.show(traj)
     assert "layout" not in view.figure["frames"][0]  # the whole scene, not a box on the robot
     static = {t["name"]: t for t in view.figure["data"]}
     assert np.allclose(static["light path"]["x"][-1], light.at(2.0)[0], atol=1e-3)

@@ -37,7 +37,7 @@ def robot_pixels(img):
 
 
 def shot(traj, tmp_path, name, wait_ms=1500, **view):
-    html = traj.save_html(tmp_path / f"{name}.html", **view)
+    html = nb.viz.save_html(traj, tmp_path / f"{name}.html", **view)
     return pixels(browser.screenshot(html, tmp_path / f"{name}.png", size=SIZE, wait_ms=wait_ms))
 
 
