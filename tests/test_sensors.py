@@ -242,6 +242,10 @@ def test_a_scene_holds_its_own_lights_and_obstacles():
     second = nb.Light((-1.0, 0, 0))
     both = nb.simulate_many([held], S, duration=2.0, lights=[second])[0]  # added after the scene's own
     assert both.lights == (light, second)
+    task = nb.Task.of(lights=[second], settings=S, duration=2.0)  # a task runs a scene as simulate() does
+    assert np.array_equal(task.simulate(held).positions, both.positions)
+    outcome = task.evaluate(held, nb.fitness.generic)
+    assert outcome.modules == robot.n_modules and outcome.speed == both.speed_m_per_min
     with pytest.raises(TypeError, match=r"lights\[0\] must be a neubot.Light"):
         nb.Scene([robot], lights=[(1, 0, 0)])
 

@@ -133,7 +133,8 @@ def test_a_task_runs_settle_plus_duration_and_scores_the_part_after_settle():
     kept = traj.t >= 1.0 - 1e-9  # the samples from 1 s on (the one at step 133, 0.9975 s, is settling)
     assert 0 < kept.sum() < len(traj.t) and np.array_equal(scored.com, traj.com[kept])
     outcome = task.evaluate(robot, nb.fitness.generic)
-    assert outcome == nb.Outcome(nb.fitness.generic(scored), "ok", scored.speed_m_per_min, 4)
+    assert outcome == nb.Outcome(nb.fitness.generic(scored), "ok", modules=4, **scored.speeds())
+    assert outcome.speed == scored.speed_m_per_min and not outcome.broken
     assert task.evaluate(robot, lambda t: t.t[0]).fitness == scored.t[0]  # the fitness sees the scored part
     for name, bad in (("duration", -1.0), ("settle", float("nan")), ("sample_every", 0.0)):
         with pytest.raises(ValueError, match=f"Task.{name} must be a finite number"):

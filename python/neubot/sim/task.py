@@ -157,7 +157,8 @@ class Task:
             obstacles=[t.obstacles for t in self.trials],
         )
         scores, speeds = [], []
-        n = robot.n_modules
+        ran = trajectories[0].robot  # the robot that ran: a Scene runs as its to_robot()
+        n = ran.n_modules if ran is not None else robot.n_modules
         broke = False
         for traj in trajectories:
             broke = broke or any(e.kind == "joint_broken" for e in traj.events)
