@@ -184,7 +184,7 @@ def test_the_cpp_bounds_refuse_what_python_was_not_asked(tmp_path):
 
 
 def test_simulate_many_takes_lights_per_robot_and_matches_simulate():
-    g = nb.CpgRobotGenome(nb.structures.snake(3).copy(), duration=2.0)
+    g = nb.CpgRobotGenome(nb.structures.snake(3).copy())
     robot = g.decode(g.random(np.random.default_rng(0)))
     robot.add_sensor(0, 0, "light", occlusion=True)
     robot.add_sensor(2, 2, "proximity")
@@ -242,6 +242,10 @@ def test_a_scene_holds_its_own_lights_and_obstacles():
     second = nb.Light((-1.0, 0, 0))
     both = nb.simulate_many([held], S, duration=2.0, lights=[second])[0]  # added after the scene's own
     assert both.lights == (light, second)
+    task = nb.Task.of(lights=[second], settings=S, duration=2.0)  # a task runs a scene as simulate() does
+    assert np.array_equal(task.simulate(held).positions, both.positions)
+    outcome = task.evaluate(held, nb.fitness.generic)
+    assert outcome.modules == robot.n_modules and outcome.speed == both.speed_m_per_min
     with pytest.raises(TypeError, match=r"lights\[0\] must be a neubot.Light"):
         nb.Scene([robot], lights=[(1, 0, 0)])
 

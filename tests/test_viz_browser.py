@@ -8,7 +8,10 @@ import neubot as nb
 pytest.importorskip("plotly")
 from neubot.viz import browser
 
-pytestmark = pytest.mark.skipif(browser.find_browser() is None, reason="no Chromium (apt-get install chromium)")
+pytestmark = [
+    pytest.mark.skipif(browser.find_browser() is None, reason="no Chromium (apt-get install chromium)"),
+    pytest.mark.slow,  # Chromium renders each page for seconds
+]
 Image = pytest.importorskip("PIL.Image")
 
 SIZE = (640, 480)
@@ -34,7 +37,7 @@ def robot_pixels(img):
 
 
 def shot(traj, tmp_path, name, wait_ms=1500, **view):
-    html = traj.save_html(tmp_path / f"{name}.html", **view)
+    html = nb.viz.save_html(traj, tmp_path / f"{name}.html", **view)
     return pixels(browser.screenshot(html, tmp_path / f"{name}.png", size=SIZE, wait_ms=wait_ms))
 
 

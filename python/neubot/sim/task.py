@@ -116,7 +116,7 @@ class Task:
     @classmethod
     def of(cls, lights=(), obstacles=(), **options) -> Task:
         """The task of one trial among `lights` and `obstacles`."""
-        return cls(trials=(Trial(tuple(lights), tuple(obstacles)),), **options)
+        return cls(trials=(Trial(lights, obstacles),), **options)  # Trial checks and names what is wrong
 
     def replace(self, **changes) -> Task:
         return dataclasses.replace(self, **changes)
@@ -157,7 +157,8 @@ class Task:
             obstacles=[t.obstacles for t in self.trials],
         )
         scores, speeds = [], []
-        n = robot.n_modules
+        ran = trajectories[0].robot  # the robot that ran: a Scene runs as its to_robot()
+        n = ran.n_modules if ran is not None else robot.n_modules
         broke = False
         for traj in trajectories:
             broke = broke or any(e.kind == "joint_broken" for e in traj.events)
