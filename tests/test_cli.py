@@ -85,7 +85,7 @@ KINDS = {  # run file: (kind, the header's run and genome, its selection and fit
     ),
     "oscillator.toml": (
         "oscillator",
-        "oscillator, seed 1: genome oscillator, N",
+        "oscillator, seed 1: genome oscillator",
         "tournament selection, fitness neubot.brains.oscillators:fitness",
         "best_genes.json, history.csv",
     ),
@@ -242,7 +242,7 @@ def test_run_file_errors_name_the_file_and_key(tmp_path, capsys):
         cfg, capsys=capsys
     )
     cfg.write_text('seeds = [1]\n[genome]\ninit_modules = "five"\n')
-    assert f"{cfg}: seed 1: [genome] TreeGenome: init_modules must be an integer >= 1, got 'five'" in refused(
+    assert f"{cfg}: seed 1: [genome] TreeGenome: init_modules must be an integer in [1, 10000], got 'five'" in refused(
         cfg, capsys=capsys
     )
     # what moved in issue 18: the GA's keys into [ga], the episode's out of [genome], p_mut renamed
