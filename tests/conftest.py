@@ -1,3 +1,4 @@
+import signal
 import sys
 from pathlib import Path
 
@@ -7,6 +8,12 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "fuzz"))  # isolate.py, the fuzzers
 
 import neubot as nb
+
+# A suite started as a background job (`cmd &` without job control) inherits SIGINT ignored, and so would
+# every child that the Ctrl-C tests start, which then never stops: give the suite Python's own handler,
+# which a child resets to the default at exec.
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 @pytest.fixture
