@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 namespace neubot {
@@ -22,22 +23,95 @@ std::string num(double x) {
 
 [[noreturn]] void fail(const std::string& what) { throw std::invalid_argument(what); }
 
-// lo <= x <= hi, finite unless hi is infinite (an infinite friction or break limit means "never").
-void in_range(const char* field, double x, double lo, double hi) {
-    if (!(x >= lo && x <= hi) || (std::isinf(x) && !std::isinf(hi)))
-        fail(std::string("Settings.") + field + " must be in [" + num(lo) + ", " + num(hi) + "], got " + num(x));
+// The checks of fields.hpp's `check` column, on one number.
+bool within(Check check, double x, double lo, double hi) {
+    if (check == Check::above) return x > lo && x <= hi && std::isfinite(x);
+    return x >= lo && x <= hi && (!std::isinf(x) || std::isinf(hi));  // closed
 }
 
-bool polarity_ok(int p) { return p == kAttract || p == kNeutral || p == kRepel; }
+std::string bounds_text(Check check, double lo, double hi) {
+    if (lo == -kHuge && hi == kHuge) return "finite";
+    const std::string op = check == Check::above ? " > " : " >= ";
+    if (hi == kHuge) return "finite and" + op + num(lo);
+    return std::string("in ") + (check == Check::above ? "(" : "[") + num(lo) + ", " + num(hi) + "]";
+}
 
-void vector_bound(const std::string& where, const Vec3& v, double bound, const char* unit) {
-    double norm2 = 0;
-    for (double x : v) {
-        if (!std::isfinite(x)) fail(where + " must be finite");
-        norm2 += x * x;
+// Numbers, and arrays and lists of them (of each element): what a bound applies to.
+template <class T>
+struct Bounded : std::is_arithmetic<T> {};
+template <class T, std::size_t N>
+struct Bounded<std::array<T, N>> : Bounded<T> {};
+template <class T>
+struct Bounded<std::vector<T>> : Bounded<T> {};
+
+// Whether every number in x is within; else *bad is the first that is not.
+template <class T>
+bool all_within(const T& x, Check check, double lo, double hi, double* bad) {
+    if constexpr (std::is_arithmetic_v<T>) {
+        *bad = static_cast<double>(x);
+        return within(check, *bad, lo, hi);
+    } else {
+        for (const auto& e : x)
+            if (!all_within(e, check, lo, hi, bad)) return false;
+        return true;
     }
-    if (std::sqrt(norm2) > bound) fail(where + " must be at most " + num(bound) + " " + unit + " in size");
 }
+
+// One field against the bounds of its line in fields.hpp; `where` names the struct ("module 3: ").
+template <class E>
+void check_field(const std::string& where, const char* field, const Named<E>& x, Check, double, double) {
+    if (!x.valid()) fail(where + field + " must be " + enum_names<E>());
+}
+
+template <class T>
+void check_field(const std::string& where, const char* field, const T& x, Check check, double lo, double hi) {
+    if constexpr (Bounded<T>::value) {
+        double bad = 0;
+        if (check == Check::closed || check == Check::above) {
+            if constexpr (std::is_arithmetic_v<T>) {
+                if (!all_within(x, check, lo, hi, &bad))
+                    fail(where + field + " must be " + bounds_text(check, lo, hi) + ", got " + num(bad));
+            } else {
+                for (std::size_t k = 0; k < x.size(); ++k)
+                    if (!all_within(x[k], check, lo, hi, &bad))
+                        fail(where + field + "[" + std::to_string(k) + "] must be " + bounds_text(check, lo, hi) +
+                             ", got " + num(bad));
+            }
+        } else if constexpr (std::is_same_v<T, Vec3>) {
+            if (check == Check::norm) {
+                if (!all_within(x, Check::closed, -kHuge, kHuge, &bad)) fail(where + field + " must be finite");
+                if (std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) > hi)
+                    fail(where + field + " must be at most " + num(hi) + " in size");
+            }
+        } else if constexpr (std::is_same_v<T, Quat>) {
+            if (check == Check::unit) {
+                double q2 = 0;
+                for (double c : x) q2 += c * c;
+                if (!(std::abs(std::sqrt(q2) - 1.0) <= 1e-6)) fail(where + field + " must be a unit quaternion");
+            }
+        }
+    }
+}
+
+// check_fields(where, s): every field of s against its bounds, generated from its list.
+#define NEUBOT_CHECK_FIELD(type, name, value, check, lo, hi, doc) \
+    check_field(where, #name, s.name, Check::check, lo, hi);
+#define NEUBOT_FIELD_CHECKS(Struct, LIST) \
+    void check_fields(const std::string& where, const Struct& s) { LIST(NEUBOT_CHECK_FIELD) }
+NEUBOT_FIELD_CHECKS(ModuleSpec, NEUBOT_MODULE_FIELDS)
+NEUBOT_FIELD_CHECKS(JointSpec, NEUBOT_JOINT_FIELDS)
+NEUBOT_FIELD_CHECKS(SineSpec, NEUBOT_SINE_FIELDS)
+NEUBOT_FIELD_CHECKS(CpgSpec, NEUBOT_CPG_FIELDS)
+NEUBOT_FIELD_CHECKS(RotationSpec, NEUBOT_ROTATION_FIELDS)
+NEUBOT_FIELD_CHECKS(Command, NEUBOT_COMMAND_FIELDS)
+NEUBOT_FIELD_CHECKS(HomingSpec, NEUBOT_HOMING_FIELDS)
+NEUBOT_FIELD_CHECKS(ControllerSpec, NEUBOT_CONTROLLER_FIELDS)
+NEUBOT_FIELD_CHECKS(SensorSpec, NEUBOT_SENSOR_FIELDS)
+NEUBOT_FIELD_CHECKS(LightSpec, NEUBOT_LIGHT_FIELDS)
+NEUBOT_FIELD_CHECKS(ObstacleSpec, NEUBOT_OBSTACLE_FIELDS)
+NEUBOT_FIELD_CHECKS(PhysicsSettings, NEUBOT_PHYSICS_FIELDS)
+#undef NEUBOT_FIELD_CHECKS
+#undef NEUBOT_CHECK_FIELD
 
 Eigen::Vector3d corner(const MeshSpec& mesh, int t, int k) {
     const double* v = &mesh.vertices[3 * static_cast<std::size_t>(mesh.triangles[3 * static_cast<std::size_t>(t) + k])];
@@ -50,44 +124,11 @@ Eigen::Vector3d triangle_normal(const MeshSpec& mesh, int t) {
     return (corner(mesh, t, 1) - a).cross(corner(mesh, t, 2) - a);
 }
 
-void check_point(const std::string& where, const Vec3& p) {
-    for (double x : p)
-        if (!(std::abs(x) <= kMaxLength)) fail(where + " must be finite and within " + num(kMaxLength) + " m");
-}
-
-void check_unit(const std::string& where, const Quat& q) {
-    double q2 = 0;
-    for (double x : q) q2 += x * x;
-    if (!(std::abs(std::sqrt(q2) - 1.0) <= 1e-6)) fail(where + " must be a unit quaternion");
-}
-
-void check_module(int i, const ModuleSpec& m) {
-    const std::string where = "module " + std::to_string(i) + ": ";
-    if (!(m.side >= kMinSide && m.side <= kMaxSide))
-        fail(where + "side must be in [" + num(kMinSide) + ", " + num(kMaxSide) + "] m, got " + num(m.side));
-    if (!(m.mass >= kMinMass && m.mass <= kMaxMass))
-        fail(where + "mass must be in [" + num(kMinMass) + ", " + num(kMaxMass) + "] kg, got " + num(m.mass));
-    for (double x : m.position)
-        if (!(std::abs(x) <= kMaxLength)) fail(where + "position must be within " + num(kMaxLength) + " m");
-    check_unit(where + "orientation", m.orientation);
-    vector_bound(where + "velocity", m.velocity, kMaxSpeed, "m/s");
-    vector_bound(where + "angular_velocity", m.angular_velocity, kMaxSpeed, "rad/s");
-    vector_bound(where + "external_force", m.external_force, kMaxLoad, "N");
-    vector_bound(where + "external_torque", m.external_torque, kMaxLoad, "N m");
-    for (int k = 0; k < 6 * kRings; ++k)
-        if (!polarity_ok(m.polarity[k]))
-            fail(where + "face " + std::to_string(k / kRings) + ": the " + (k % kRings ? "outer" : "inner") +
-                 " ring's polarity must be 1 (attract), 0 (neutral) or -1 (repel), got " +
-                 std::to_string(m.polarity[k]));
-}
-
-// The schedule controller's commands: indices within the robot, values within the bounds.
+// The schedule controller's commands: indices within the robot, values within the bounds of their kind.
 void check_command(std::size_t k, const Command& c, int n_modules, const std::string& part) {
     const std::string where = part + "schedule command " + std::to_string(k) + " (t = " + num(c.t) + " s): ";
-    if (!std::isfinite(c.t)) fail(where + "the time must be finite");
-    if (c.kind != "thrust" && c.kind != "polarity" && c.kind != "release" && c.kind != "drive")
-        fail(where + "unknown kind '" + c.kind + "' (thrust, polarity, release or drive)");
-    if (c.kind == "drive") {
+    check_fields(where, c);
+    if (c.kind == CommandKind::drive) {
         if (!(std::abs(c.value) <= kMaxGain)) fail(where + "drive must be within +-" + num(kMaxGain));
         return;
     }
@@ -95,16 +136,12 @@ void check_command(std::size_t k, const Command& c, int n_modules, const std::st
         fail(where + "module " + std::to_string(c.module) + " does not exist (" + std::to_string(n_modules) +
              " modules)");
     const std::string at = "module " + std::to_string(c.module);
-    if (c.kind == "thrust") {
-        if (c.jet < -1 || c.jet >= kJets)
-            fail(where + at + ": jet " + std::to_string(c.jet) + " does not exist (0 to 7)");
+    if (c.kind == CommandKind::thrust) {
         if (!(c.value >= 0 && c.value <= kMaxLoad))
             fail(where + at + ": thrust must be in [0, " + num(kMaxLoad) + "] N");
         return;
     }
     if (c.face < 0 || c.face > 5) fail(where + at + ": face " + std::to_string(c.face) + " does not exist (0 to 5)");
-    if (c.kind == "polarity" && !(polarity_ok(c.inner) && polarity_ok(c.outer)))
-        fail(where + at + ", face " + std::to_string(c.face) + ": polarities must be 1, 0 or -1");
 }
 
 void check_feedback(const CpgSpec& c, std::size_t n_sensors, const std::string& part) {
@@ -112,23 +149,43 @@ void check_feedback(const CpgSpec& c, std::size_t n_sensors, const std::string& 
     if (c.feedback.size() != c.drive.size() * n_sensors)
         fail(part + "controller feedback: " + std::to_string(c.feedback.size()) + " gains for " +
              std::to_string(c.drive.size()) + " drive levels x " + std::to_string(n_sensors) + " sensors");
-    for (double g : c.feedback)
-        if (!(std::abs(g) <= kMaxFeedbackGain))
-            fail(part + "controller feedback: gains must be finite and at most " + num(kMaxFeedbackGain) + " in size");
     for (double d : c.drive)
         if (!(std::abs(d) <= kMaxFeedbackGain)) fail(part + "controller drive levels must be finite");
-    if (!(std::isfinite(c.drive_min) && std::isfinite(c.drive_max) && c.drive_min <= c.drive_max))
-        fail(part + "controller feedback: drive_min <= drive_max must be finite, got [" + num(c.drive_min) + ", " +
+    if (!(c.drive_min <= c.drive_max))
+        fail(part + "controller feedback: drive_min must be at most drive_max, got [" + num(c.drive_min) + ", " +
              num(c.drive_max) + "]");
 }
 
-// What only the robot can tell: the modules a schedule names, how a scene's parts share the modules, and
-// the feedback gains against the sensors a controller sees (those on modules first .. first + n_modules).
+bool drives_joints(ControllerKind k) {
+    return k == ControllerKind::none || k == ControllerKind::sine || k == ControllerKind::cpg ||
+           k == ControllerKind::rotation;
+}
+
+// Each field of the controller's specs, then what only the robot can tell: the modules a schedule names,
+// how a scene's parts share the modules, and the feedback gains against the sensors a controller sees
+// (those on modules first .. first + n_modules).
 void check_controller(const ControllerSpec& c, int first, int n_modules, const std::vector<SensorSpec>& sensors,
                       const std::string& part) {
-    if (c.kind == "schedule")
+    const std::string where = part + "controller: ";
+    check_fields(where, c);
+    check_fields(where + "sine.", c.sine);
+    check_fields(where + "cpg.", c.cpg);
+    check_fields(where + "rotation.", c.rotation);
+    check_fields(where + "homing.", c.homing);
+    if (c.homing.offer == 0) fail(where + "homing.offer must be 1 to 5 (face 0 docks), or -1 for none");
+    if (c.kind == ControllerKind::jet && c.jet_thrust.size() != static_cast<std::size_t>(kJets))
+        fail(where + "jet_thrust: " + std::to_string(c.jet_thrust.size()) + " thrusts for " + std::to_string(kJets) +
+             " jets");
+    if (c.kind == ControllerKind::schedule) {
+        if (!drives_joints(c.base))
+            fail(where + "schedule: the base controller must be none, sine, cpg or rotation, not '" + c.base.name() +
+                 "'");
         for (std::size_t k = 0; k < c.commands.size(); ++k) check_command(k, c.commands[k], n_modules, part);
-    if (c.kind != "scene") {
+        if (!std::is_sorted(c.commands.begin(), c.commands.end(),
+                            [](const Command& a, const Command& b) { return a.t < b.t; }))
+            fail(where + "schedule: the commands must be sorted by time");
+    }
+    if (c.kind != ControllerKind::scene) {
         const auto seen = std::count_if(sensors.begin(), sensors.end(), [&](const SensorSpec& s) {
             return s.module >= first && s.module < first + n_modules;
         });
@@ -138,7 +195,11 @@ void check_controller(const ControllerSpec& c, int first, int n_modules, const s
     for (int n : c.part_modules) total += n;
     if (total != n_modules || c.part_modules.size() != c.parts.size())
         fail("scene: the parts hold " + std::to_string(total) + " modules, the world " + std::to_string(n_modules));
+    if (c.part_actuated.size() != c.parts.size()) fail("scene: one module count and one joint count per part");
     for (std::size_t p = 0; p < c.parts.size(); ++p) {
+        if (c.parts[p].kind == ControllerKind::scene) fail("scene: a part cannot be a scene");
+        if (c.part_modules[p] < 1 || c.part_actuated[p] < 0)
+            fail("scene: part " + std::to_string(p) + " has no module");
         check_controller(c.parts[p], first, c.part_modules[p], sensors, "scene part " + std::to_string(p) + ": ");
         first += c.part_modules[p];
     }
@@ -148,64 +209,28 @@ void check_sensor(std::size_t k, const SensorSpec& s, const RobotSpec& robot) {
     const std::string where = "sensor " + std::to_string(k) + " (module " + std::to_string(s.module) + ", face " +
                               std::to_string(s.face) + "): ";
     if (s.module < 0 || s.module >= static_cast<int>(robot.modules.size())) fail(where + "no such module");
-    if (s.face < 0 || s.face > 5) fail(where + "faces are numbered 0 to 5");
-    if (s.kind != "light" && s.kind != "proximity")
-        fail(where + "kind must be \"light\" or \"proximity\", got \"" + s.kind + "\"");
-    if (!(s.range > 0 && s.range <= kMaxLength)) fail(where + "range must be in (0, " + num(kMaxLength) + "] m");
+    check_fields(where, s);
 }
 
 void check_light(std::size_t k, const LightSpec& l) {
     const std::string where = "light " + std::to_string(k) + ": ";
-    check_point(where + "position", l.position);
-    if (!(l.intensity >= 0 && l.intensity <= kMaxIntensity))
-        fail(where + "intensity must be in [0, " + num(kMaxIntensity) + "], got " + num(l.intensity));
+    check_fields(where, l);
     if (l.times.size() != l.points.size())
         fail(where + "the path needs one time per point (" + std::to_string(l.times.size()) + " times, " +
              std::to_string(l.points.size()) + " points)");
-    for (std::size_t i = 0; i < l.times.size(); ++i) {
-        if (!std::isfinite(l.times[i]) || (i > 0 && !(l.times[i] > l.times[i - 1])))
-            fail(where + "the path's times must be finite and increasing");
-        check_point(where + "path point " + std::to_string(i), l.points[i]);
-    }
+    for (std::size_t i = 1; i < l.times.size(); ++i)
+        if (!(l.times[i] > l.times[i - 1])) fail(where + "the path's times must be increasing");
 }
 
 }  // namespace
 
 void check_physics(const PhysicsSettings& s) {
-    const double inf = INFINITY;
-    in_range("dt", s.dt, kMinDt, kMaxDt);
-    in_range("g", s.g, 0, kMaxCoefficient);
-    in_range("rho", s.rho, 0, kMaxCoefficient);
-    in_range("c_d", s.c_d, 0, kMaxCoefficient);
-    in_range("c_t", s.c_t, 0, kMaxCoefficient);
-    in_range("module_mu", s.module_mu, 0, inf);
-    in_range("module_bounce", s.module_bounce, 0, 1);
-    in_range("module_cfm", s.module_cfm, 0, kMaxCoefficient);
-    in_range("module_erp", s.module_erp, 0, 1);
-    in_range("joint_force_limit", s.joint_force_limit, 0, inf);
-    in_range("world_cfm", s.world_cfm, 0, kMaxCoefficient);
-    in_range("world_erp", s.world_erp, 0, 1);
-    // The gains act only as products with force (C of ch. 6.6): bound the products, then each factor.
-    for (auto [name, gain] : {std::pair{"kp", s.kp}, {"ki", s.ki}, {"kd", s.kd}}) {
-        in_range(name, gain, 0, kMaxGain);
+    check_fields("Settings.", s);
+    // The gains act only as products with force (C of ch. 6.6): each factor is bounded, and the products.
+    for (auto [name, gain] : {std::pair{"kp", s.kp}, {"ki", s.ki}, {"kd", s.kd}})
         if (!(s.force * gain <= kMaxGain))
             fail(std::string("Settings.") + name + ": force * " + name + " = " + num(s.force * gain) +
                  " must be at most " + num(kMaxGain));
-    }
-    in_range("force", s.force, 0, kMaxGain);
-    in_range("seabed_z", s.seabed_z, -kMaxLength, kMaxLength);
-    in_range("surface_z", s.surface_z, -kMaxLength, kMaxLength);
-    in_range("max_angular_speed", s.max_angular_speed, 1e-9, kMaxCoefficient);
-    in_range("guard_interval", s.guard_interval, 1e-9, kMaxLength);
-    if (!(s.box_ratio > 0 && s.box_ratio <= 1)) fail("Settings.box_ratio must be in (0, 1], got " + num(s.box_ratio));
-    // Magnets and jets add to a module's load: bounded so that the sum stays near kMaxLoad.
-    in_range("p_magnet", s.p_magnet, 0, kMaxCoefficient);
-    in_range("magnet_depth", s.magnet_depth, kMinSide * 1e-3, kMaxSide);  // d_0 = 2 depth > 0
-    in_range("magnet_range", s.magnet_range, 0, kMaxSide);
-    in_range("dock_distance", s.dock_distance, 0, kMaxSide);
-    in_range("dock_angle", s.dock_angle, 0, M_PI);
-    in_range("jet_max_thrust", s.jet_max_thrust, 0, kMaxLoad / kJets);
-    in_range("ballast", s.ballast, 0, kMaxSide);
 }
 
 std::string mesh_problem(const MeshSpec& mesh, int* triangle) {
@@ -271,7 +296,7 @@ void check_spec(const EpisodeSpec& spec) {
     const int m = static_cast<int>(robot.modules.size());
     if (m == 0) fail("the robot has no module");
     for (int i = 0; i < m; ++i) {
-        check_module(i, robot.modules[i]);
+        check_fields("module " + std::to_string(i) + ": ", robot.modules[i]);
         // The ballast's couple, at most h m g, is a torque like the external one.
         const double couple = spec.settings.ballast * robot.modules[i].mass * spec.settings.g;
         if (!(couple <= kMaxLoad))
@@ -283,20 +308,13 @@ void check_spec(const EpisodeSpec& spec) {
         const std::string where = "joint " + std::to_string(j) + ": ";
         if (js.parent < 0 || js.parent >= m || js.child < 0 || js.child >= m || js.parent == js.child)
             fail(where + "bad module indices");
-        if (js.parent_face < 0 || js.parent_face > 5 || js.child_face < 0 || js.child_face > 5)
-            fail(where + "faces are numbered 0 to 5");
+        check_fields(where, js);
     }
     for (std::size_t k = 0; k < robot.sensors.size(); ++k) check_sensor(k, robot.sensors[k], robot);
     check_controller(robot.controller, 0, m, robot.sensors, "");
     for (std::size_t k = 0; k < spec.lights.size(); ++k) check_light(k, spec.lights[k]);
-    for (std::size_t k = 0; k < spec.obstacles.size(); ++k) {
-        const ObstacleSpec& o = spec.obstacles[k];
-        const std::string where = "obstacle " + std::to_string(k) + ": ";
-        check_point(where + "position", o.position);
-        for (double x : o.size)
-            if (!(x > 0 && x <= kMaxLength)) fail(where + "size must be in (0, " + num(kMaxLength) + "] m per axis");
-        check_unit(where + "orientation", o.orientation);
-    }
+    for (std::size_t k = 0; k < spec.obstacles.size(); ++k)
+        check_fields("obstacle " + std::to_string(k) + ": ", spec.obstacles[k]);
     if (!robot.mesh.empty() || !robot.mesh.vertices.empty()) {
         int t;
         const std::string problem = mesh_problem(robot.mesh, &t);
@@ -305,11 +323,9 @@ void check_spec(const EpisodeSpec& spec) {
     }
 }
 
-bool is_status(const std::string& status) {
-#define NEUBOT_IS(name, doc) \
-    if (status == #name) return true;
-    NEUBOT_STATUSES(NEUBOT_IS)
-#undef NEUBOT_IS
+bool is_status(std::string_view status) {
+    for (const char* name : EnumTraits<Status>::kNames)
+        if (status == name) return true;
     return false;
 }
 

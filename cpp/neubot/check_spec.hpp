@@ -7,6 +7,7 @@
 // errors, forces over masses, angular velocity times dt) stay far below the largest double; physically
 // failing motion within these bounds is stopped by the World's guards with a status.
 //
+// The bounds themselves are NEUBOT_BOUNDS (fields.hpp, as constants in spec.hpp's namespace bounds).
 // The World checks every spec here (the one place every entry point passes); Settings.validate in Python
 // asks the same function, so that a settings file names the line of a bad value.
 #pragma once
@@ -14,19 +15,15 @@
 #include "neubot/spec.hpp"
 
 #include <string>
+#include <string_view>
 
 namespace neubot {
 
-namespace bounds {
-#define NEUBOT_BOUND(type, name, key, value, doc) constexpr type name = value;
-NEUBOT_BOUNDS(NEUBOT_BOUND)
-#undef NEUBOT_BOUND
-}  // namespace bounds
-
 // Whether `status` is one of NEUBOT_STATUSES.
-bool is_status(const std::string& status);
+bool is_status(std::string_view status);
 
-// Each throws std::invalid_argument naming the field ("Settings.kp: ...", "module 3: mass ...").
+// Each throws std::invalid_argument naming the field ("Settings.kp: ...", "module 3: mass ..."): first
+// each field's own bounds (the lists of fields.hpp), then the relations between fields and the robot.
 void check_physics(const PhysicsSettings& s);
 void check_spec(const EpisodeSpec& spec);
 

@@ -60,7 +60,7 @@ EpisodeResult run_in_this_thread(const EpisodeSpec& spec, const KeepGoing& keep_
     const double surface = spec.settings.surface_z;
 
     if (!world.overlapping_modules().empty()) {
-        r.status = "stacked";
+        r.status = Status::stacked;
         record(world, surface, spec.settings.jet_max_thrust, r);
     } else {
         const double dt = spec.settings.dt;
@@ -77,7 +77,7 @@ EpisodeResult run_in_this_thread(const EpisodeSpec& spec, const KeepGoing& keep_
                 record(world, surface, spec.settings.jet_max_thrust, r);
                 next_sample = sample_step(++k);
             }
-            if (world.steps() >= n_steps || world.status() != "ok") break;
+            if (world.steps() >= n_steps || world.status() != Status::ok) break;
             if (keep_going && world.steps() % kStepsPerClockRead == 0 && Clock::now() - last_poll > kPollPeriod) {
                 if (!keep_going()) throw Interrupted();
                 last_poll = Clock::now();

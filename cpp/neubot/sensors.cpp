@@ -32,7 +32,7 @@ double light_reading(const Eigen::Vector3d& centre, const Eigen::Vector3d& norma
 
 Sensors::Sensors(const std::vector<SensorSpec>& sensors, const std::vector<LightSpec>& lights)
     : sensors_(sensors), lights_(lights), light_now_(lights.size()), values_(sensors.size(), 0.0) {
-    for (const SensorSpec& s : sensors_) is_light_.push_back(s.kind == "light");  // check_spec knows the kinds
+    for (const SensorSpec& s : sensors_) is_light_.push_back(s.kind == SensorKind::light);
 }
 
 void Sensors::read(double t, World& world) {

@@ -354,19 +354,18 @@ bool World::ode_call(F&& f) {
         return true;
     } catch (const OdeError& e) {
         ode_failed_ = true;
-        end("ode_error", e.what());
+        end(Status::ode_error, e.what());
         return false;
     }
 }
 
-void World::end(const std::string& status, const std::string& detail) {
-    if (!is_status(status)) throw std::logic_error("unlisted episode status '" + status + "' (fields.hpp)");
+void World::end(Status status, const std::string& detail) {
     status_ = status;
-    events_.push_back(Event{t_, status, -1, detail});
+    events_.push_back(Event{t_, event_kind(status), -1, detail});
 }
 
 void World::step() {
-    if (status_ != "ok") return;
+    if (status_ != Status::ok) return;
     const double dt = spec_.settings.dt;
 
     const PhysicsSettings& s = spec_.settings;
@@ -392,9 +391,9 @@ void World::step() {
             continue;
         }
         const double setpoint = setpoints_[slot];
-        if (!std::isfinite(setpoint)) return end("nan", "controller gave a non-finite setpoint");
+        if (!std::isfinite(setpoint)) return end(Status::nan, "controller gave a non-finite setpoint");
         // A setpoint this far out would make the motor's target rate overflow inside ODE.
-        if (std::abs(setpoint) > bounds::kMaxSetpoint) return end("unstable", "controller setpoint runs away");
+        if (std::abs(setpoint) > bounds::kMaxSetpoint) return end(Status::unstable, "controller setpoint runs away");
         motors_[k].drive(setpoint);
     }
 
@@ -413,12 +412,12 @@ void World::step() {
             }
         }
         // Debian's ODE aborts on NaN input: check before anything reaches it.
-        if (!finite(w.force) || !finite(w.torque)) return end("nan", "non-finite water or jet force");
+        if (!finite(w.force) || !finite(w.torque)) return end(Status::nan, "non-finite water or jet force");
         m.add_wrench(w);  // at the module's centre, which is not its body's in a rigid group
     }
     if (s.magnets) {
         dock_and_apply_magnets();
-        if (status_ != "ok") return;
+        if (status_ != Status::ok) return;
     }
 
     const bool stepped = ode_call([&] {
@@ -436,7 +435,7 @@ void World::step() {
     sense_joints();
     apply_guards();
     // Read for the next step's controller and for recording; only a finite state may reach a ray test.
-    if (status_ == "ok" && !sensors_.empty()) sensors_.read(t_, *this);
+    if (status_ == Status::ok && !sensors_.empty()) sensors_.read(t_, *this);
 }
 
 double World::ray_distance(const Eigen::Vector3d& from, const Eigen::Vector3d& dir, double length, int skip) {
@@ -465,11 +464,11 @@ void World::break_overloaded_joints() {
         const double force = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
         if (!(force > limit)) continue;  // NaN is left to the guards
         // Thesis 6.4: "in case of a too strong force which separates the modules, we break the joint".
-        detach(static_cast<int>(j), "joint_broken", "force " + std::to_string(force) + " N");
+        detach(static_cast<int>(j), EventKind::joint_broken, "force " + std::to_string(force) + " N");
     }
 }
 
-void World::detach(int j, const char* kind, const std::string& detail) {
+void World::detach(int j, EventKind kind, const std::string& detail) {
     Joint& joint = joints_[j];
     dJointDestroy(joint.id);
     joint.id = nullptr;
@@ -495,7 +494,7 @@ void World::undock_repelling_joints() {
         const JointSpec& js = joint.spec;
         if (face_pair_sign(actuators_.polarity[js.parent], js.parent_face, actuators_.polarity[js.child],
                            js.child_face) < 0)
-            detach(static_cast<int>(j), "undock", "repelling polarity");
+            detach(static_cast<int>(j), EventKind::undock, "repelling polarity");
     }
 }
 
@@ -537,7 +536,7 @@ void World::dock_and_apply_magnets() {
         const int index = n_joints();
         joints_.emplace_back();
         const JointSpec js{c.a, c.face_a, c.b, c.face_b, true};
-        Event e{t_, "dock", index, ""};
+        Event e{t_, EventKind::dock, index, ""};
         e.offset = dock_offset(*modules_[c.a], c.face_a, *modules_[c.b], c.face_b);
         build_joint(index, js);
         last_dock_step_ = steps_;
@@ -546,7 +545,7 @@ void World::dock_and_apply_magnets() {
         e.faces = {c.face_a, c.face_b};
         events_.push_back(e);
     }
-    if (!apply_magnets(modules_, actuators_.polarity, pairs, magnets_)) end("nan", "non-finite magnet force");
+    if (!apply_magnets(modules_, actuators_.polarity, pairs, magnets_)) end(Status::nan, "non-finite magnet force");
 }
 
 void World::apply_guards() {
@@ -557,14 +556,15 @@ void World::apply_guards() {
         const dReal* w = dBodyGetAngularVel(b);
         const dReal* v = dBodyGetLinearVel(b);
         if (!finite(dBodyGetPosition(b), 3) || !finite(dBodyGetQuaternion(b), 4) || !finite(v, 3) || !finite(w, 3))
-            return end("nan", "module " + std::to_string(i) + " has a non-finite state");
+            return end(Status::nan, "module " + std::to_string(i) + " has a non-finite state");
         const double speed_w = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
         const double speed_v = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
         if (speed_w > kRunawaySpeed || speed_v > kRunawaySpeed)
-            return end("unstable", "module " + std::to_string(i) + " runs away");
+            return end(Status::unstable, "module " + std::to_string(i) + " runs away");
         // Thesis 11.3: every simulated second, excessive angular velocity ends the episode.
         if (periodic && speed_w > max_w)
-            return end("unstable", "module " + std::to_string(i) + " spins at " + std::to_string(speed_w) + " rad/s");
+            return end(Status::unstable,
+                       "module " + std::to_string(i) + " spins at " + std::to_string(speed_w) + " rad/s");
     }
 }
 

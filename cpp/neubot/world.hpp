@@ -45,7 +45,7 @@ public:
 
     double time() const { return t_; }
     long steps() const { return steps_; }
-    const std::string& status() const { return status_; }
+    Named<Status> status() const { return status_; }
     const std::vector<Event>& events() const { return events_; }
 
     int n_modules() const { return static_cast<int>(modules_.size()); }
@@ -91,14 +91,14 @@ private:
     void build_joint(int index, const JointSpec& js);
     void break_overloaded_joints();
     // Destroys joint j and puts its faces back in the water and the magnet field; records `kind`.
-    void detach(int j, const char* kind, const std::string& detail);
+    void detach(int j, EventKind kind, const std::string& detail);
     void undock_repelling_joints();
     // Gives the motor of joint `index`, just docked, its place in the controller's setpoints (or none).
     void link_docked_motor(int index);
     void dock_and_apply_magnets();
     void sense_joints();  // each unbroken hinge read once per step, for the controller and the record
     void apply_guards();
-    void end(const std::string& status, const std::string& detail);
+    void end(Status status, const std::string& detail);
     // Held around trimesh creation, collision and destruction (a no-op lock without a mesh).
     std::unique_lock<std::mutex> trimesh_lock() const;
     Placement placement(int module) const;
@@ -143,7 +143,7 @@ private:
     long steps_ = 0;
     long guard_every_steps_ = 1;
     long last_dock_step_ = -2;  // the step of the last dock (see break_overloaded_joints)
-    std::string status_ = "ok";
+    Named<Status> status_ = Status::ok;
     bool ode_failed_ = false;  // an ODE call threw: see release()
     std::vector<Event> events_;
 };

@@ -31,20 +31,9 @@ std::array<double, kJets> allocate(const Eigen::Vector3d& f, double moment, doub
 
 }  // namespace
 
-HomingController::HomingController(const HomingSpec& spec) : spec_(spec) {
-    if (spec_.target != "pose" && spec_.target != "face")
-        throw std::invalid_argument("homing: target must be 'pose' or 'face', not '" + spec_.target + "'");
-    for (int f : spec_.target_faces) {
-        if (f < 0 || f > 5) throw std::invalid_argument("homing: target face " + std::to_string(f) + " does not exist");
-        allowed_[f] = true;
-    }
+HomingController::HomingController(const HomingSpec& spec) : spec_(spec) {  // check_spec bounds its fields
+    for (int f : spec_.target_faces) allowed_[f] = true;
     if (spec_.target_faces.empty()) allowed_.fill(true);
-    if (spec_.offer < -1 || spec_.offer > 5 || spec_.offer == 0)
-        throw std::invalid_argument("homing: the offered face must be 1 to 5 (face 0 docks), or -1 for none");
-    for (double x : {spec_.kp, spec_.kd, spec_.kp_yaw, spec_.kd_yaw, spec_.range, spec_.start, spec_.yaw})
-        if (!std::isfinite(x)) throw std::invalid_argument("homing: gains, range, start and yaw must be finite");
-    for (double x : spec_.position)
-        if (!std::isfinite(x)) throw std::invalid_argument("homing: the target position must be finite");
 }
 
 void HomingController::setpoints(const ControllerInput&, std::vector<double>& out) {
@@ -57,7 +46,7 @@ void HomingController::actuate(const ControllerInput& in, Actuators& out) {
         const int self = in.first_module + static_cast<int>(k);
         const Module& me = *modules[self];
         out.thrust[k].fill(0.0);
-        const bool docking = spec_.target == "face";  // a module holding a pose keeps its polarities
+        const bool docking = spec_.target == HomingTarget::face;  // a module holding a pose keeps its polarities
         if (docking) out.polarity[k].fill(kNeutral);
         if (in.t < spec_.start) continue;
         FacePolarity& polarity = out.polarity[k];
@@ -76,7 +65,7 @@ void HomingController::actuate(const ControllerInput& in, Actuators& out) {
         const BodyState s = me.state();
         Eigen::Vector3d goal = Eigen::Vector3d(spec_.position[0], spec_.position[1], spec_.position[2]);
         double heading = spec_.yaw;
-        if (spec_.target == "face") {
+        if (spec_.target == HomingTarget::face) {
             // The sensor: the nearest suitable free face of another module within range.
             double best = spec_.range;
             int found = -1;

@@ -27,7 +27,7 @@ namespace neubot {
 
 class HomingController final : public Controller {
 public:
-    // Throws std::invalid_argument for an unknown target, a face outside 0-5 or bad gains.
+    // The spec within the bounds of check_spec (faces 0-5, finite gains).
     explicit HomingController(const HomingSpec& spec);
     void setpoints(const ControllerInput&, std::vector<double>& out) override;
     void actuate(const ControllerInput& in, Actuators& out) override;

@@ -8,7 +8,7 @@ namespace neubot {
 
 class JetController final : public Controller {
 public:
-    // Throws std::invalid_argument unless `thrust` holds kJets finite values >= 0 [N].
+    // Throws std::invalid_argument unless `thrust` holds kJets values [N] (each finite and >= 0: check_spec).
     explicit JetController(const std::vector<double>& thrust);
     void setpoints(const ControllerInput&, std::vector<double>& out) override;
     void actuate(const ControllerInput&, Actuators& out) override;

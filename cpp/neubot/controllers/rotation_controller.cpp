@@ -1,6 +1,5 @@
 #include "neubot/controllers/rotation_controller.hpp"
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -12,13 +11,8 @@ RotationController::RotationController(const ControllerSpec& spec, int n_actuate
     if (static_cast<int>(spec_.directions.size()) != n_actuated)
         throw std::invalid_argument("rotation: " + std::to_string(spec_.directions.size()) + " directions for " +
                                     std::to_string(n_actuated) + " actuated joints");
-    if (!std::isfinite(spec_.speed)) throw std::invalid_argument("rotation: the speed must be finite");
-    for (int k = 0; k < n_actuated; ++k) {
-        const int d = spec_.directions[k];
-        if (d < -1 || d > 1)
-            throw std::invalid_argument("rotation: direction of joint " + std::to_string(k) + " must be -1, 0 or 1");
-        if (d == 0) oscillating_.push_back(k);
-    }
+    for (int k = 0; k < n_actuated; ++k)  // each -1, 0 or 1, the speed finite: check_spec
+        if (spec_.directions[k] == 0) oscillating_.push_back(k);
     if (!oscillating_.empty()) {
         cpg_ = std::make_unique<CpgController>(spec.cpg, static_cast<int>(oscillating_.size()), sensors);
         cpg_setpoints_.assign(oscillating_.size(), 0.0);

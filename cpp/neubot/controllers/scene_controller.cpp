@@ -7,13 +7,8 @@
 namespace neubot {
 
 SceneController::SceneController(const ControllerSpec& spec, int n_actuated, const std::vector<SensorSpec>& sensors) {
-    if (spec.part_modules.size() != spec.parts.size() || spec.part_actuated.size() != spec.parts.size())
-        throw std::invalid_argument("scene: one module count and one joint count per part");
-    int module = 0, joint = 0;
+    int module = 0, joint = 0;  // the parts' counts fit the modules: check_spec
     for (std::size_t p = 0; p < spec.parts.size(); ++p) {
-        if (spec.parts[p].kind == "scene") throw std::invalid_argument("scene: a part cannot be a scene");
-        if (spec.part_modules[p] < 1 || spec.part_actuated[p] < 0)
-            throw std::invalid_argument("scene: part " + std::to_string(p) + " has no module");
         Part part;
         part.first_module = module;
         part.n_modules = spec.part_modules[p];

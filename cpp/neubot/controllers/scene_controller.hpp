@@ -12,7 +12,7 @@ namespace neubot {
 class SceneController final : public Controller {
 public:
     // Throws std::invalid_argument when the parts' joint counts do not add up to n_actuated; their
-    // module counts are checked against the robot by check_spec.
+    // counts and kinds are checked against the robot by check_spec.
     SceneController(const ControllerSpec& spec, int n_actuated, const std::vector<SensorSpec>& sensors = {});
     void setpoints(const ControllerInput& in, std::vector<double>& out) override;
     void actuate(const ControllerInput& in, Actuators& out) override;

@@ -10,8 +10,7 @@ namespace neubot {
 
 class ScheduleController final : public Controller {
 public:
-    // Throws std::invalid_argument for a base that is not a joint controller or unsorted commands.
-    // Module, face and jet indices are checked against the robot by check_spec.
+    // The base a joint controller, the commands sorted and their indices within the robot: check_spec.
     // sensors: what a base CPG with feedback reads (make_controller).
     ScheduleController(const ControllerSpec& spec, int n_actuated, const std::vector<SensorSpec>& sensors = {});
     void setpoints(const ControllerInput& in, std::vector<double>& out) override;

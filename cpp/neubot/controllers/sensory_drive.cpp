@@ -25,7 +25,7 @@ SensoryDrive::SensoryDrive(const CpgSpec& spec, const std::vector<SensorSpec>& s
         if (!std::isfinite(g)) throw std::invalid_argument("cpg: feedback gains must be finite");
     if (!(std::isfinite(lo_) && std::isfinite(hi_) && lo_ <= hi_))
         throw std::invalid_argument("cpg: the drive range [drive_min, drive_max] must be finite and not empty");
-    for (const SensorSpec& s : sensors) is_light_.push_back(s.kind == "light");
+    for (const SensorSpec& s : sensors) is_light_.push_back(s.kind == SensorKind::light);
 }
 
 const std::vector<double>& SensoryDrive::levels(const std::vector<double>& readings) {
