@@ -23,6 +23,7 @@ add_library(neubot_core STATIC
   controllers/make_controller.cpp
   ray_cast.cpp
   sensors.cpp
+  docking.cpp
   world.cpp
   episode.cpp
 )

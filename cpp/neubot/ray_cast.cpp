@@ -1,6 +1,9 @@
 #include "neubot/ray_cast.hpp"
 
+#include "neubot/ode_runtime.hpp"
+
 #include <algorithm>
+#include <mutex>
 
 namespace neubot {
 namespace {
@@ -62,6 +65,7 @@ void RayScene::add_module(dGeomID space, double radius) {
 }
 
 double RayScene::cast(const Eigen::Vector3d& from, const Eigen::Vector3d& dir, double length, int skip) {
+    const auto lock = meshes_ ? std::unique_lock<std::mutex>(trimesh_mutex()) : std::unique_lock<std::mutex>();
     Hit hit{ray_, from, dir, length};
     for (const Plane& p : planes_) {  // met if either end of the segment is at or below the plane
         const double start = p.normal.dot(from) - p.offset;

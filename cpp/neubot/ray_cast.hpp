@@ -16,15 +16,16 @@ namespace neubot {
 class RayScene {
 public:
     RayScene() = default;
-    explicit RayScene(dGeomID ray) : ray_(ray) {}
+    // meshes: the modules' shapes are trimeshes, whose collider each cast holds the process lock for
+    // (ode_runtime.hpp).
+    explicit RayScene(dGeomID ray, bool meshes = false) : ray_(ray), meshes_(meshes) {}
     void add_plane(dGeomID plane);
     void add_obstacle(dGeomID box, const Eigen::Vector3d& centre, double radius);
     // Module k's space of geoms (k = the number added before); its centre is set by move_module.
     void add_module(dGeomID space, double radius);
     void move_module(int k, const Eigen::Vector3d& centre) { modules_[k].centre = centre; }
     // Distance from `from` along the unit vector `dir` to the first geom hit within `length`, or `length` if
-    // none is; module `skip` (the sensor's own) is not seen. Meshes: the caller holds the trimesh lock
-    // (ode_runtime.hpp).
+    // none is; module `skip` (the sensor's own) is not seen.
     double cast(const Eigen::Vector3d& from, const Eigen::Vector3d& dir, double length, int skip);
 
 private:
@@ -39,6 +40,7 @@ private:
         double offset;
     };
     dGeomID ray_ = nullptr;  // in no space; owned by the World
+    bool meshes_ = false;
     std::vector<Target> modules_, obstacles_;
     std::vector<Plane> planes_;
 };

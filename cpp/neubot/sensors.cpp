@@ -1,7 +1,5 @@
 #include "neubot/sensors.hpp"
 
-#include "neubot/world.hpp"
-
 #include <algorithm>
 #include <iterator>
 
@@ -35,15 +33,23 @@ Sensors::Sensors(const std::vector<SensorSpec>& sensors, const std::vector<Light
     for (const SensorSpec& s : sensors_) is_light_.push_back(s.kind == SensorKind::light);
 }
 
-void Sensors::read(double t, World& world) {
+void Sensors::read(double t, const std::vector<std::unique_ptr<Module>>& modules, RayScene& rays) {
+    bool placed = false;  // the modules' centres, given to the scene once for all the rays, if any is cast
+    const auto ray_distance = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& dir, double length, int skip) {
+        if (!placed)
+            for (std::size_t k = 0; k < modules.size(); ++k)
+                rays.move_module(static_cast<int>(k), modules[k]->centre());
+        placed = true;
+        return rays.cast(from, dir, length, skip);
+    };
     for (std::size_t l = 0; l < lights_.size(); ++l) light_now_[l] = light_position(lights_[l], t);
     for (std::size_t k = 0; k < sensors_.size(); ++k) {
         const SensorSpec& s = sensors_[k];
-        const Module& m = world.module(s.module);
+        const Module& m = *modules[s.module];
         const Eigen::Vector3d centre = m.face_centre_world(s.face);
         const Eigen::Vector3d normal = m.face_normal_world(s.face);
         if (!is_light_[k]) {
-            values_[k] = world.ray_distance(centre, normal, s.range, s.module);
+            values_[k] = ray_distance(centre, normal, s.range, s.module);
             continue;
         }
         double sum = 0.0;
@@ -52,7 +58,7 @@ void Sensors::read(double t, World& world) {
             if (reading > 0.0 && s.occlusion) {
                 const Eigen::Vector3d to_light = light_now_[l] - centre;
                 const double d = to_light.norm();
-                if (d > 0.0 && world.ray_distance(centre, to_light / d, d, s.module) < d) continue;  // in shadow
+                if (d > 0.0 && ray_distance(centre, to_light / d, d, s.module) < d) continue;  // in shadow
             }
             sum += reading;
         }

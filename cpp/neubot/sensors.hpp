@@ -6,17 +6,19 @@
 //              hits anything first (another module, an obstacle, the seabed).
 //   proximity  distance from the face centre along its outward normal to the nearest module, obstacle
 //              or seabed, or the sensor's range when nothing is nearer.
+// They read the modules' poses and the ray scene, nothing else of the World.
 #pragma once
 
+#include "neubot/module.hpp"
+#include "neubot/ray_cast.hpp"
 #include "neubot/spec.hpp"
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <vector>
 
 namespace neubot {
-
-class World;
 
 // Closer than this the light reading stops growing (the sensor is not a point): it keeps I / d^2
 // finite for a light on the face itself.
@@ -34,8 +36,9 @@ public:
     Sensors(const std::vector<SensorSpec>& sensors, const std::vector<LightSpec>& lights);
     int size() const { return static_cast<int>(sensors_.size()); }
     bool empty() const { return sensors_.empty(); }
-    // Reads every sensor in the world's current pose, the lights where they are at time t.
-    void read(double t, World& world);
+    // Reads every sensor in the modules' current poses, the lights where they are at time t; the rays
+    // see what `rays` holds (its modules those of `modules`, in order).
+    void read(double t, const std::vector<std::unique_ptr<Module>>& modules, RayScene& rays);
     const std::vector<double>& values() const { return values_; }
 
 private:

@@ -104,8 +104,8 @@ void World::build() {
         dGeomSetData(obstacles_.back(), nullptr);
     }
 
-    docked_.assign(static_cast<std::size_t>(m) * m, 0);
-    for (const JointSpec& js : spec_.robot.joints) set_docked(js.parent, js.child, true);
+    docking_ = Docking(m);
+    for (const JointSpec& js : spec_.robot.joints) docking_.set_docked(js.parent, js.child, true);
     if (lock) lock.unlock();                 // the probe takes it again
     overlaps_ = find_overlapping_modules();  // before merging: ODE never pairs the geoms of one body
     if (s.merge_rigid) {
@@ -116,10 +116,7 @@ void World::build() {
     for (std::size_t j = 0; j < spec_.robot.joints.size(); ++j) build_joint(static_cast<int>(j), spec_.robot.joints[j]);
     out_of_reach_.assign(static_cast<std::size_t>(m) * m, 0);
     for (std::size_t j = 0; j < joints_.size(); ++j) mark_out_of_reach(static_cast<int>(j));
-    for (std::size_t k = 0; k < motors_.size(); ++k) {
-        slot_motor_.push_back(static_cast<int>(k));
-        slot_.push_back(static_cast<int>(k));
-    }
+    docking_.drive_motors(static_cast<int>(motors_.size()));
     sense_joints();
 
     controller_ = make_controller(spec_.robot.controller, static_cast<int>(motors_.size()), spec_.robot.sensors);
@@ -134,7 +131,7 @@ void World::build() {
     if (!sensors_.empty()) {
         ray_ = dCreateRay(nullptr, 1.0);
         dGeomRaySetClosestHit(ray_, 1);  // a mesh may be hit several times: keep the nearest
-        rays_ = RayScene(ray_);
+        rays_ = RayScene(ray_, !spec_.robot.mesh.empty());
         if (seabed_) rays_.add_plane(seabed_);
         for (std::size_t k = 0; k < obstacles_.size(); ++k) {
             const ObstacleSpec& o = spec_.obstacles[k];
@@ -144,7 +141,7 @@ void World::build() {
         }
         for (const auto& module : modules_)
             rays_.add_module(reinterpret_cast<dGeomID>(module->space()), module->bounding_radius());
-        sensors_.read(t_, *this);
+        sensors_.read(t_, modules_, rays_);
     }
 }
 
@@ -183,16 +180,12 @@ void World::release() {
     threading_ = nullptr;
 }
 
-void World::set_docked(int a, int b, bool on) {
-    docked_[a * n_modules() + b] = docked_[b * n_modules() + a] = on ? 1 : 0;
-}
-
 void World::build_joint(int index, const JointSpec& js) {
     Module& parent = *modules_[js.parent];
     Module& child = *modules_[js.child];
     if (parent.covered()[js.parent_face] || child.covered()[js.child_face])
         throw std::invalid_argument("joint " + std::to_string(index) + ": a face already holds another module");
-    Joint& joint = joints_[index];
+    WorldJoint& joint = joints_[index];
     joint.spec = js;
     if (js.actuated && parent.body() == child.body())
         throw std::invalid_argument("joint " + std::to_string(index) +
@@ -216,7 +209,7 @@ void World::build_joint(int index, const JointSpec& js) {
     if (joint.id) dJointSetFeedback(joint.id, &joint.feedback);
     parent.set_covered(js.parent_face, true);
     child.set_covered(js.child_face, true);
-    set_docked(js.parent, js.child, true);
+    docking_.set_docked(js.parent, js.child, true);
 }
 
 // Across one hinge, each module of the child's rigid group turns about the hinge's axis relative to each
@@ -225,7 +218,7 @@ void World::build_joint(int index, const JointSpec& js) {
 // pair whose bounding spheres stay further apart than that cannot touch while the hinge holds. (Modules
 // further apart in the tree move with several joints and are always tested: a robot folds onto itself.)
 void World::mark_out_of_reach(int j) {
-    const Joint& joint = joints_[j];
+    const WorldJoint& joint = joints_[j];
     if (!joint.spec.actuated) return;
     const Module& parent = *modules_[joint.spec.parent];
     const Module& child = *modules_[joint.spec.child];
@@ -259,14 +252,14 @@ bool World::may_touch(int a, int b) const {
 }
 
 double World::joint_angle(int j) const {
-    const Joint& joint = joints_[j];
+    const WorldJoint& joint = joints_[j];
     if (joint.broken) return std::nan("");
     return joint.motor >= 0 ? motors_[joint.motor].angle() : 0.0;
 }
 
 double World::joint_setpoint(int j) const {
-    const Joint& joint = joints_[j];
-    const int slot = joint.motor >= 0 ? slot_[joint.motor] : -1;
+    const WorldJoint& joint = joints_[j];
+    const int slot = joint.motor >= 0 ? docking_.slot(joint.motor) : -1;
     return slot >= 0 ? setpoints_[slot] : 0.0;
 }
 
@@ -369,8 +362,9 @@ void World::step() {
     const double dt = spec_.settings.dt;
 
     const PhysicsSettings& s = spec_.settings;
-    for (std::size_t k = 0; k < slot_motor_.size(); ++k) {
-        const int motor = slot_motor_[k];
+    const std::vector<int>& slot_motors = docking_.slot_motors();
+    for (std::size_t k = 0; k < slot_motors.size(); ++k) {
+        const int motor = slot_motors[k];
         angles_[k] = joints_[motor_joint_[motor]].broken ? 0.0 : motors_[motor].angle();
     }
     ControllerInput in;  // by name: other inputs (sensors) may join the struct
@@ -382,10 +376,10 @@ void World::step() {
     in.sensors = &sensors_.values();
     controller_->setpoints(in, setpoints_);
     controller_->actuate(in, actuators_);
-    undock_repelling_joints();
+    for (int j : docking_.repelling(joints_, actuators_.polarity)) detach(j, EventKind::undock, "repelling polarity");
     for (std::size_t k = 0; k < motors_.size(); ++k) {
         if (joints_[motor_joint_[k]].broken) continue;
-        const int slot = slot_[k];
+        const int slot = docking_.slot(static_cast<int>(k));
         if (slot < 0) {  // made by a dock the controller did not adopt: holds the docking angle
             motors_[k].drive(0.0);
             continue;
@@ -435,16 +429,7 @@ void World::step() {
     sense_joints();
     apply_guards();
     // Read for the next step's controller and for recording; only a finite state may reach a ray test.
-    if (status_ == Status::ok && !sensors_.empty()) sensors_.read(t_, *this);
-}
-
-double World::ray_distance(const Eigen::Vector3d& from, const Eigen::Vector3d& dir, double length, int skip) {
-    if (rays_placed_at_ != steps_) {  // the modules' centres, once per step for all the rays
-        for (int k = 0; k < n_modules(); ++k) rays_.move_module(k, modules_[k]->centre());
-        rays_placed_at_ = steps_;
-    }
-    const auto lock = trimesh_lock();
-    return rays_.cast(from, dir, length, skip);
+    if (status_ == Status::ok && !sensors_.empty()) sensors_.read(t_, modules_, rays_);
 }
 
 void World::sense_joints() {
@@ -455,11 +440,9 @@ void World::sense_joints() {
 void World::break_overloaded_joints() {
     const double limit = spec_.settings.joint_force_limit;
     for (std::size_t j = 0; j < joints_.size(); ++j) {
-        Joint& joint = joints_[j];
+        WorldJoint& joint = joints_[j];
         if (joint.broken || !joint.id) continue;  // no ODE joint: a rigid group's, which cannot break
-        // The step of a dock latches the pair: it stops their approach (and any misalignment within the
-        // docking tolerance) at once, an impulse through every joint of the structure that is not a load.
-        if (steps_ == last_dock_step_ + 1) continue;
+        if (docking_.latching(steps_)) continue;  // the impulse of a dock is not a load (docking.hpp)
         const dReal* f = joint.feedback.f1;
         const double force = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
         if (!(force > limit)) continue;  // NaN is left to the guards
@@ -469,14 +452,14 @@ void World::break_overloaded_joints() {
 }
 
 void World::detach(int j, EventKind kind, const std::string& detail) {
-    Joint& joint = joints_[j];
+    WorldJoint& joint = joints_[j];
     dJointDestroy(joint.id);
     joint.id = nullptr;
     joint.broken = true;
     const JointSpec& js = joint.spec;
     modules_[js.parent]->set_covered(js.parent_face, false);
     modules_[js.child]->set_covered(js.child_face, false);
-    set_docked(js.parent, js.child, false);
+    docking_.set_docked(js.parent, js.child, false);
     unmark_out_of_reach(j);
     Event e{t_, kind, j, detail};
     e.modules = {js.parent, js.child};
@@ -484,63 +467,22 @@ void World::detach(int j, EventKind kind, const std::string& detail) {
     events_.push_back(e);
 }
 
-void World::undock_repelling_joints() {
-    // Ch. 6.4: "the decoupling is done by changing the polarity of the rings of one module so that the
-    // magnet forces become repulsive, and we destroy the ODE joint". Whether magnets push the modules
-    // apart afterwards depends on Settings.magnets; the joint goes either way.
-    for (std::size_t j = 0; j < joints_.size(); ++j) {
-        const Joint& joint = joints_[j];
-        if (joint.broken || !joint.id) continue;  // a rigid group's joint has no ODE joint to release
-        const JointSpec& js = joint.spec;
-        if (face_pair_sign(actuators_.polarity[js.parent], js.parent_face, actuators_.polarity[js.child],
-                           js.child_face) < 0)
-            detach(static_cast<int>(j), EventKind::undock, "repelling polarity");
-    }
-}
-
-void World::link_docked_motor(int index) {
-    // After a dock the two are one robot (ch. 3.1). A newcomer on a face that a gone joint held takes
-    // that joint's place in the controller (its oscillator: the repair of ch. 3.2); otherwise a
-    // controller that can drives the new joint as its last one; otherwise it holds its docking angle.
-    const JointSpec& js = joints_[index].spec;
-    const int motor = joints_[index].motor;
-    const auto held = [&](const JointSpec& o, int m, int f) {
-        return (o.parent == m && o.parent_face == f) || (o.child == m && o.child_face == f);
-    };
-    for (int j = 0; j < index; ++j) {
-        const Joint& gone = joints_[j];
-        if (!gone.broken || gone.motor < 0 || slot_[gone.motor] < 0) continue;
-        if (!held(gone.spec, js.parent, js.parent_face) && !held(gone.spec, js.child, js.child_face)) continue;
-        slot_.push_back(slot_[gone.motor]);
-        slot_motor_[slot_[gone.motor]] = motor;
-        slot_[gone.motor] = -1;
-        return;
-    }
-    const bool adopted = controller_->adopt_joint(js.parent, js.child);
-    slot_.push_back(adopted ? static_cast<int>(slot_motor_.size()) : -1);
-    if (adopted) {
-        slot_motor_.push_back(motor);
-        angles_.push_back(0.0);
-        setpoints_.push_back(0.0);
-    }
-}
-
 void World::dock_and_apply_magnets() {
     const PhysicsSettings& s = spec_.settings;
     const std::vector<std::pair<int, int>> pairs =
         near_pairs(modules_, std::max(2.0 * s.magnet_range, s.dock_distance));
-    // Ch. 6.4: "when two modules are close enough to each other, and the alignment is correct, we create
-    // an ODE joint between them and we remove the magnetic spheres of the concerning faces".
-    for (const DockCandidate& c : find_docks(modules_, actuators_.polarity, pairs, s.dock_distance, s.dock_angle)) {
-        if (docked(c.a, c.b)) continue;  // one joint per pair of modules
+    for (const DockCandidate& c : docking_.new_docks(modules_, actuators_.polarity, pairs, s)) {
         const int index = n_joints();
         joints_.emplace_back();
         const JointSpec js{c.a, c.face_a, c.b, c.face_b, true};
         Event e{t_, EventKind::dock, index, ""};
         e.offset = dock_offset(*modules_[c.a], c.face_a, *modules_[c.b], c.face_b);
         build_joint(index, js);
-        last_dock_step_ = steps_;
-        link_docked_motor(index);
+        docking_.docked_at(steps_);
+        if (docking_.link_docked_motor(joints_, index, *controller_)) {  // the controller drives it as its last
+            angles_.push_back(0.0);
+            setpoints_.push_back(0.0);
+        }
         e.modules = {c.a, c.b};
         e.faces = {c.face_a, c.face_b};
         events_.push_back(e);

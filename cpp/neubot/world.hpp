@@ -1,14 +1,16 @@
 // The mutable physics of one episode: ODE world, collision space, modules, joints, motors and guards.
-// Built from an EpisodeSpec, stepped, read, and thrown away (the model/state split of DESIGN.md).
+// Built from an EpisodeSpec, stepped, read, and thrown away (the model/state split of docs/architecture.md).
 //
 // Each step (thesis ch. 5 and 6): controller (setpoints, jets, polarities) -> undocking of repelling
 // joints -> PID motors -> water, ballast, jets and external forces -> docking and magnets (when
-// Settings.magnets) -> contacts -> dWorldStep -> joint-break check -> guards -> sensors. dWorldStep (not QuickStep) is
-// used because QuickStep reorders constraints with ODE's global random generator, which would make results depend on
-// what ran before and on thread timing; for robots of a few dozen constraints it is also fast enough.
+// Settings.magnets; which faces dock and undock is docking.hpp's, the ODE joints the World's) -> contacts -> dWorldStep
+// -> joint-break check -> guards -> sensors. dWorldStep (not QuickStep) is used because QuickStep reorders constraints
+// with ODE's global random generator, which would make results depend on what ran before and on thread timing; for
+// robots of a few dozen constraints it is also fast enough.
 #pragma once
 
 #include "neubot/controllers/controller.hpp"
+#include "neubot/docking.hpp"
 #include "neubot/magnets.hpp"
 #include "neubot/mesh_overlap.hpp"
 #include "neubot/module.hpp"
@@ -19,7 +21,6 @@
 
 #include <ode/ode.h>
 
-#include <deque>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -67,34 +68,20 @@ public:
     // The face sensors' readings in the current pose (RobotSpec::sensors order; sensors.hpp).
     const std::vector<double>& sensor_values() const { return sensors_.values(); }
     int n_sensors() const { return sensors_.size(); }
-    // Distance along unit dir from `from` to the nearest geom within length (else length), module skip unseen.
-    double ray_distance(const Eigen::Vector3d& from, const Eigen::Vector3d& dir, double length, int skip);
 
 private:
-    struct Joint {
-        JointSpec spec;
-        dJointID id = nullptr;  // none for a rigid joint inside a merged group (rigid_group.hpp)
-        dJointFeedback feedback{};
-        int motor = -1;       // index into motors_, or -1 for a rigid joint
-        bool broken = false;  // broken or undocked: the ODE joint is gone
-    };
-
     void build();
     std::vector<std::pair<int, int>> find_overlapping_modules();
     void release();
     static void near_callback(void* data, dGeomID a, dGeomID b);
     void collide(dGeomID a, dGeomID b);
-    bool docked(int a, int b) const { return docked_[a * n_modules() + b] != 0; }
-    void set_docked(int a, int b, bool on);
+    bool docked(int a, int b) const { return docking_.docked(a, b); }
     void mark_out_of_reach(int joint);
     void unmark_out_of_reach(int joint);
     void build_joint(int index, const JointSpec& js);
     void break_overloaded_joints();
     // Destroys joint j and puts its faces back in the water and the magnet field; records `kind`.
     void detach(int j, EventKind kind, const std::string& detail);
-    void undock_repelling_joints();
-    // Gives the motor of joint `index`, just docked, its place in the controller's setpoints (or none).
-    void link_docked_motor(int index);
     void dock_and_apply_magnets();
     void sense_joints();  // each unbroken hinge read once per step, for the controller and the record
     void apply_guards();
@@ -114,22 +101,18 @@ private:
     dJointGroupID contacts_ = nullptr;
     dGeomID seabed_ = nullptr;
     std::vector<dGeomID> obstacles_;
-    dGeomID ray_ = nullptr;     // the sensors' ray, in no space
-    RayScene rays_;             // what ray_ can hit
-    long rays_placed_at_ = -1;  // the step at which rays_ last had the modules' centres
+    dGeomID ray_ = nullptr;  // the sensors' ray, in no space
+    RayScene rays_;          // what ray_ can hit
     std::vector<dTriMeshDataID> meshes_;
     std::vector<std::vector<double>> mesh_vertices_;  // ODE keeps pointers into these
     std::vector<std::unique_ptr<Module>> modules_;
-    std::deque<Joint> joints_;  // a deque: ODE keeps pointers to each joint's feedback as joints are added
+    WorldJoints joints_;
     std::vector<PidMotor> motors_;
     std::vector<int> motor_joint_;   // joint index of each motor
-    std::vector<char> docked_;       // M x M
+    Docking docking_;                // docked pairs, the controller's motors (docking.hpp)
     std::vector<int> out_of_reach_;  // M x M: 1 + the joint whose hinge keeps the pair apart, or 0
     std::unique_ptr<Controller> controller_;
-    // The motors the controller drives, in its order: the spec's, then those of docks it adopts (the
-    // others hold their docking angle). slot_[motor] is the motor's place in angles_/setpoints_, or -1.
-    std::vector<int> slot_motor_, slot_;
-    std::vector<double> angles_, setpoints_;  // per controlled motor
+    std::vector<double> angles_, setpoints_;  // per motor the controller drives (docking_.slot_motors())
     Actuators actuators_;
     MagnetParams magnets_;
     Sensors sensors_{{}, {}};
@@ -142,7 +125,6 @@ private:
     double t_ = 0.0;
     long steps_ = 0;
     long guard_every_steps_ = 1;
-    long last_dock_step_ = -2;  // the step of the last dock (see break_overloaded_joints)
     Named<Status> status_ = Status::ok;
     bool ode_failed_ = false;  // an ODE call threw: see release()
     std::vector<Event> events_;
