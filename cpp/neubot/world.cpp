@@ -111,6 +111,7 @@ void World::build() {
     if (s.merge_rigid) {
         if (lock.mutex()) lock.lock();  // the geoms move onto the group's body
         merge_rigid_groups(world_, rigid_groups(m, spec_.robot.joints), modules_);
+        if (lock) lock.unlock();  // the sensors' first read below takes it for each ray
     }
     joints_.resize(spec_.robot.joints.size());
     for (std::size_t j = 0; j < spec_.robot.joints.size(); ++j) build_joint(static_cast<int>(j), spec_.robot.joints[j]);

@@ -132,3 +132,25 @@ TEST(Sensors, RaySceneFindsWhatTestingEveryGeomFinds) {
     dGeomDestroy(ray);
     dWorldDestroy(world);
 }
+
+// A mesh shape with sensors: the first read, at build, casts rays under the trimesh lock that merging the
+// rigid groups had taken (it waited for itself, and the episode never started).
+TEST(Sensors, ProximityWithAMeshShapeReads) {
+    EpisodeSpec spec;
+    spec.robot.modules.resize(1);
+    for (double x : {-.5, .5})
+        for (double y : {-.5, .5})
+            for (double z : {-.5, .5}) spec.robot.mesh.vertices.insert(spec.robot.mesh.vertices.end(), {x, y, z});
+    const int quads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+    for (const auto& q : quads)
+        spec.robot.mesh.triangles.insert(spec.robot.mesh.triangles.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
+    SensorSpec s;
+    s.face = 5;  // -z, towards the seabed 0.95 m below the face
+    s.kind = "proximity";
+    s.range = 2.0;
+    spec.robot.sensors = {s};
+    spec.duration = 0.1;
+    const EpisodeResult r = run_episode(spec);
+    ASSERT_EQ(r.status, "ok");
+    EXPECT_NEAR(r.sensor_values[0], 0.95, 1e-3);
+}
