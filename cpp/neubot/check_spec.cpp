@@ -36,6 +36,13 @@ std::string bounds_text(Check check, double lo, double hi) {
     return std::string("in ") + (check == Check::above ? "(" : "[") + num(lo) + ", " + num(hi) + "]";
 }
 
+// " m" for a doc "... [m] ...": the unit a message gives a bound in (the first bracket of its doc).
+std::string unit_of(std::string_view doc) {
+    const auto open = doc.find('['), close = doc.find(']');
+    return open < close && close != std::string_view::npos ? " " + std::string(doc.substr(open + 1, close - open - 1))
+                                                           : "";
+}
+
 // Numbers, and arrays and lists of them (of each element): what a bound applies to.
 template <class T>
 struct Bounded : std::is_arithmetic<T> {};
@@ -59,29 +66,30 @@ bool all_within(const T& x, Check check, double lo, double hi, double* bad) {
 
 // One field against the bounds of its line in fields.hpp; `where` names the struct ("module 3: ").
 template <class E>
-void check_field(const std::string& where, const char* field, const Named<E>& x, Check, double, double) {
+void check_field(const std::string& where, const char* field, const Named<E>& x, Check, double, double, const char*) {
     if (!x.valid()) fail(where + field + " must be " + enum_names<E>());
 }
 
 template <class T>
-void check_field(const std::string& where, const char* field, const T& x, Check check, double lo, double hi) {
+void check_field(const std::string& where, const char* field, const T& x, Check check, double lo, double hi,
+                 const char* doc) {
     if constexpr (Bounded<T>::value) {
         double bad = 0;
         if (check == Check::closed || check == Check::above) {
+            const std::string bounds = bounds_text(check, lo, hi) + unit_of(doc);
             if constexpr (std::is_arithmetic_v<T>) {
                 if (!all_within(x, check, lo, hi, &bad))
-                    fail(where + field + " must be " + bounds_text(check, lo, hi) + ", got " + num(bad));
+                    fail(where + field + " must be " + bounds + ", got " + num(bad));
             } else {
                 for (std::size_t k = 0; k < x.size(); ++k)
                     if (!all_within(x[k], check, lo, hi, &bad))
-                        fail(where + field + "[" + std::to_string(k) + "] must be " + bounds_text(check, lo, hi) +
-                             ", got " + num(bad));
+                        fail(where + field + "[" + std::to_string(k) + "] must be " + bounds + ", got " + num(bad));
             }
         } else if constexpr (std::is_same_v<T, Vec3>) {
             if (check == Check::norm) {
                 if (!all_within(x, Check::closed, -kHuge, kHuge, &bad)) fail(where + field + " must be finite");
                 if (std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) > hi)
-                    fail(where + field + " must be at most " + num(hi) + " in size");
+                    fail(where + field + " must be at most " + num(hi) + unit_of(doc) + " in size");
             }
         } else if constexpr (std::is_same_v<T, Quat>) {
             if (check == Check::unit) {
@@ -95,7 +103,7 @@ void check_field(const std::string& where, const char* field, const T& x, Check 
 
 // check_fields(where, s): every field of s against its bounds, generated from its list.
 #define NEUBOT_CHECK_FIELD(type, name, value, check, lo, hi, doc) \
-    check_field(where, #name, s.name, Check::check, lo, hi);
+    check_field(where, #name, s.name, Check::check, lo, hi, doc);
 #define NEUBOT_FIELD_CHECKS(Struct, LIST) \
     void check_fields(const std::string& where, const Struct& s) { LIST(NEUBOT_CHECK_FIELD) }
 NEUBOT_FIELD_CHECKS(ModuleSpec, NEUBOT_MODULE_FIELDS)

@@ -15,7 +15,8 @@
 //   unit    a unit quaternion
 //   any     not bounded here: nested specs (checked field by field in turn), NaN that the guards turn
 //           into a status, or a value whose bounds depend on others (check_spec.cpp's relations)
-// A default holding commas is parenthesised. The bounds' names are NEUBOT_BOUNDS' (check_spec.hpp says why).
+// A doc's first [bracket] is the unit, which messages give with the bound. A default holding commas is
+// parenthesised. The bounds' names are NEUBOT_BOUNDS' (check_spec.hpp says why).
 
 // PhysicsSettings: thesis Table A.4 plus what the thesis leaves implicit (module size, seabed, guards).
 // Python's Settings takes its defaults from here; the products force * kp, ki, kd are bounded apart.
@@ -68,7 +69,7 @@
     X(Vec3, external_force, (Vec3{0, 0, 0}), norm, 0, kMaxLoad, "constant, world frame, at the centre [N]") \
     X(Vec3, external_torque, (Vec3{0, 0, 0}), norm, 0, kMaxLoad, "constant, world frame [N m]")             \
     X(FacePolarity, polarity, kAllAttract, closed, kRepel, kAttract,                                        \
-      "ring polarities at the start, [face * 2 + ring]; controllers may change them (magnets.hpp)")
+      "ring polarities at the start, by face * 2 + ring; controllers may change them (magnets.hpp)")
 
 // Two docked faces; the joint is a hinge about the parent face's outward normal. Module indices are
 // checked against the robot.
