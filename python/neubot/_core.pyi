@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BOUNDS', 'Command', 'ControllerSpec', 'Cpg', 'CpgCoupling', 'CpgSpec', 'EpisodeResult', 'EpisodeSpec', 'Event', 'HomingSpec', 'JETS', 'JointSpec', 'LeakyNetwork', 'LightSpec', 'MeshSpec', 'ModuleSpec', 'NonlinearOscillators', 'ObstacleSpec', 'PhysicsSettings', 'RobotSpec', 'RotationSpec', 'STATUSES', 'SensorSpec', 'SineSpec', 'check_physics', 'find_overlaps', 'oscillator8', 'read_obj', 'run_episode', 'run_episodes']
+__all__: list[str] = ['BOUNDS', 'COMMAND_KINDS', 'CONTROLLER_KINDS', 'Command', 'ControllerSpec', 'Cpg', 'CpgCoupling', 'CpgSpec', 'EVENT_KINDS', 'EpisodeResult', 'EpisodeSpec', 'Event', 'HOMING_TARGETS', 'HomingSpec', 'JETS', 'JointSpec', 'LeakyNetwork', 'LightSpec', 'MeshSpec', 'ModuleSpec', 'NonlinearOscillators', 'ObstacleSpec', 'PhysicsSettings', 'RobotSpec', 'RotationSpec', 'SENSOR_KINDS', 'STATUSES', 'SensorSpec', 'SineSpec', 'check_physics', 'find_overlaps', 'oscillator8', 'read_obj', 'run_episode', 'run_episodes']
 class LeakyNetwork:
     """
     Leaky-integrator neural network (thesis ch. 9.2.1), integrated in C++ with fixed-step RK4:
@@ -142,6 +142,7 @@ class NonlinearOscillators:
     def tau(self) -> float:
         ...
 class PhysicsSettings:
+    bounds: typing.ClassVar[dict]
     defaults: typing.ClassVar[dict] = {'dt': 0.0075, 'g': 9.81, 'rho': 1000.0, 'c_d': 1.0, 'c_t': 1.0, 'module_mu': 0.4, 'module_bounce': 0.0, 'module_cfm': 0.15, 'module_erp': 0.2, 'joint_force_limit': 11.0, 'world_cfm': 0.001, 'world_erp': 0.2, 'kp': 0.1, 'ki': 0.0001, 'kd': 0.07, 'force': 5.0, 'seabed': True, 'seabed_z': -1.0, 'surface_z': 10.0, 'max_angular_speed': 30.0, 'guard_interval': 1.0, 'box_ratio': 0.7, 'magnets': False, 'p_magnet': 9.0, 'magnet_depth': 0.005, 'magnet_range': 0.05, 'dock_distance': 0.005, 'dock_angle': 0.1, 'jet_max_thrust': 0.05, 'ballast': 0.0, 'merge_rigid': True}
     fields: typing.ClassVar[tuple] = ('dt', 'g', 'rho', 'c_d', 'c_t', 'module_mu', 'module_bounce', 'module_cfm', 'module_erp', 'joint_force_limit', 'world_cfm', 'world_erp', 'kp', 'ki', 'kd', 'force', 'seabed', 'seabed_z', 'surface_z', 'max_angular_speed', 'guard_interval', 'box_ratio', 'magnets', 'p_magnet', 'magnet_depth', 'magnet_range', 'dock_distance', 'dock_angle', 'jet_max_thrust', 'ballast', 'merge_rigid')
     def __init__(self) -> None:
@@ -269,7 +270,7 @@ class PhysicsSettings:
     @property
     def magnet_depth(self) -> float:
         """
-        depth of the ring centres behind their face [m]
+        depth of the ring centres behind their face [m] (d_0 = 2 depth > 0)
         """
     @magnet_depth.setter
     def magnet_depth(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -395,136 +396,194 @@ class PhysicsSettings:
     def world_erp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class ModuleSpec:
+    bounds: typing.ClassVar[dict] = {'position': ('closed', -1000000.0, 1000000.0), 'orientation': ('unit', 0.0, 0.0), 'velocity': ('norm', 0.0, 1000.0), 'angular_velocity': ('norm', 0.0, 1000.0), 'mass': ('closed', 1e-06, 1000000000.0), 'side': ('closed', 0.001, 1000.0), 'external_force': ('norm', 0.0, 1000000000.0), 'external_torque': ('norm', 0.0, 1000000000.0), 'polarity': ('closed', -1.0, 1.0)}
+    defaults: typing.ClassVar[dict] = {'position': [0.0, 0.0, 0.0], 'orientation': [1.0, 0.0, 0.0, 0.0], 'velocity': [0.0, 0.0, 0.0], 'angular_velocity': [0.0, 0.0, 0.0], 'mass': 1.0, 'side': 0.1, 'external_force': [0.0, 0.0, 0.0], 'external_torque': [0.0, 0.0, 0.0], 'polarity': [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]}
+    fields: typing.ClassVar[tuple] = ('position', 'orientation', 'velocity', 'angular_velocity', 'mass', 'side', 'external_force', 'external_torque', 'polarity')
     def __init__(self) -> None:
         ...
     @property
     def angular_velocity(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
-        ...
+        """
+        [rad/s]
+        """
     @angular_velocity.setter
     def angular_velocity(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
         ...
     @property
     def external_force(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
-        ...
+        """
+        constant, world frame, at the centre [N]
+        """
     @external_force.setter
     def external_force(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
         ...
     @property
     def external_torque(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
-        ...
+        """
+        constant, world frame [N m]
+        """
     @external_torque.setter
     def external_torque(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
         ...
     @property
     def mass(self) -> float:
-        ...
+        """
+        [kg]
+        """
     @mass.setter
     def mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def orientation(self) -> typing.Annotated[list[float], "FixedSize(4)"]:
-        ...
+        """
+        (w, x, y, z)
+        """
     @orientation.setter
     def orientation(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(4)"]) -> None:
         ...
     @property
     def polarity(self) -> typing.Annotated[list[int], "FixedSize(12)"]:
-        ...
+        """
+        ring polarities at the start, by face * 2 + ring; controllers may change them (magnets.hpp)
+        """
     @polarity.setter
     def polarity(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], "FixedSize(12)"]) -> None:
         ...
     @property
     def position(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
-        ...
+        """
+        [m]
+        """
     @position.setter
     def position(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
         ...
     @property
     def side(self) -> float:
-        ...
+        """
+        [m]
+        """
     @side.setter
     def side(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def velocity(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
-        ...
+        """
+        [m/s]
+        """
     @velocity.setter
     def velocity(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
         ...
 class JointSpec:
-    actuated: bool
+    bounds: typing.ClassVar[dict] = {'parent': ('any', 0.0, 0.0), 'parent_face': ('closed', 0.0, 5.0), 'child': ('any', 0.0, 0.0), 'child_face': ('closed', 0.0, 5.0), 'actuated': ('any', 0.0, 1.0)}
+    defaults: typing.ClassVar[dict] = {'parent': 0, 'parent_face': 0, 'child': 1, 'child_face': 0, 'actuated': True}
+    fields: typing.ClassVar[tuple] = ('parent', 'parent_face', 'child', 'child_face', 'actuated')
     def __init__(self) -> None:
         ...
     @property
-    def child(self) -> int:
+    def actuated(self) -> bool:
+        """
+        a joint that is not actuated is rigid
+        """
+    @actuated.setter
+    def actuated(self, arg0: bool) -> None:
         ...
+    @property
+    def child(self) -> int:
+        """
+        module index
+        """
     @child.setter
     def child(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def child_face(self) -> int:
-        ...
+        """
+        face of the child
+        """
     @child_face.setter
     def child_face(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def parent(self) -> int:
-        ...
+        """
+        module index
+        """
     @parent.setter
     def parent(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def parent_face(self) -> int:
-        ...
+        """
+        face of the parent (Fig. 11.2)
+        """
     @parent_face.setter
     def parent_face(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
 class SineSpec:
+    bounds: typing.ClassVar[dict] = {'amplitude': ('any', 0.0, 0.0), 'frequency': ('any', 0.0, 0.0), 'phase_lag': ('any', 0.0, 0.0), 'offset': ('any', 0.0, 0.0)}
+    defaults: typing.ClassVar[dict] = {'amplitude': 0.0, 'frequency': 1.0, 'phase_lag': 0.0, 'offset': 0.0}
+    fields: typing.ClassVar[tuple] = ('amplitude', 'frequency', 'phase_lag', 'offset')
     def __init__(self) -> None:
         ...
     @property
     def amplitude(self) -> float:
-        ...
+        """
+        [rad]
+        """
     @amplitude.setter
     def amplitude(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def frequency(self) -> float:
-        ...
+        """
+        [Hz]
+        """
     @frequency.setter
     def frequency(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def offset(self) -> float:
-        ...
+        """
+        [rad]
+        """
     @offset.setter
     def offset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def phase_lag(self) -> float:
-        ...
+        """
+        [rad] between successive actuated joints
+        """
     @phase_lag.setter
     def phase_lag(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class CpgSpec:
-    feedback_normalise: bool
+    bounds: typing.ClassVar[dict] = {'tau': ('any', 0.0, 0.0), 'bias': ('any', 0.0, 0.0), 'weights': ('any', 0.0, 0.0), 'drive_weights': ('any', 0.0, 0.0), 'n_drive': ('any', 0.0, 0.0), 'motor_left': ('any', 0.0, 0.0), 'motor_right': ('any', 0.0, 0.0), 'couplings': ('any', 0.0, 0.0), 'drive': ('any', 0.0, 0.0), 'offsets': ('any', 0.0, 0.0), 'gain': ('any', 0.0, 0.0), 'dt': ('any', 0.0, 0.0), 'seed': ('any', 0.0, 0.0), 'feedback': ('closed', -1000000.0, 1000000.0), 'feedback_normalise': ('any', 0.0, 1.0), 'drive_min': ('closed', -1.7976931348623157e+308, 1.7976931348623157e+308), 'drive_max': ('closed', -1.7976931348623157e+308, 1.7976931348623157e+308)}
+    defaults: typing.ClassVar[dict] = {'tau': list(), 'bias': list(), 'weights': list(), 'drive_weights': list(), 'n_drive': 2, 'motor_left': 0, 'motor_right': 4, 'couplings': list(), 'drive': list(), 'offsets': list(), 'gain': 5.0, 'dt': 0.0025, 'seed': 0, 'feedback': list(), 'feedback_normalise': False, 'drive_min': 0.8, 'drive_max': 1.3}
+    fields: typing.ClassVar[tuple] = ('tau', 'bias', 'weights', 'drive_weights', 'n_drive', 'motor_left', 'motor_right', 'couplings', 'drive', 'offsets', 'gain', 'dt', 'seed', 'feedback', 'feedback_normalise', 'drive_min', 'drive_max')
     def __init__(self) -> None:
         ...
     @property
     def bias(self) -> list[float]:
-        ...
+        """
+        its biases
+        """
     @bias.setter
     def bias(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
     @property
     def couplings(self) -> list[CpgCoupling]:
-        ...
+        """
+        synaptic spreading between oscillators
+        """
     @couplings.setter
     def couplings(self, arg0: collections.abc.Sequence[CpgCoupling]) -> None:
         ...
     @property
     def drive(self) -> list[float]:
-        ...
+        """
+        n_drive tonic levels (BS_l, BS_r), every oscillator's
+        """
     @drive.setter
     def drive(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
@@ -536,329 +595,461 @@ class CpgSpec:
         ...
     @property
     def drive_min(self) -> float:
-        ...
+        """
+        the fed-back drive's clip (oscillators.md)
+        """
     @drive_min.setter
     def drive_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def drive_weights(self) -> list[float]:
-        ...
+        """
+        n x n_drive
+        """
     @drive_weights.setter
     def drive_weights(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
     @property
     def dt(self) -> float:
-        ...
+        """
+        the network's own integration step [s]
+        """
     @dt.setter
     def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def feedback(self) -> list[float]:
-        ...
+        """
+        n_drive x n_sensors gains, row-major (empty: the constant drive of the thesis)
+        """
     @feedback.setter
     def feedback(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
     @property
-    def gain(self) -> float:
+    def feedback_normalise(self) -> bool:
+        """
+        a light sensor reads its share of the light readings
+        """
+    @feedback_normalise.setter
+    def feedback_normalise(self, arg0: bool) -> None:
         ...
+    @property
+    def gain(self) -> float:
+        """
+        Table A.4 'force': the output's amplification (appendix A.3)
+        """
     @gain.setter
     def gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def motor_left(self) -> int:
-        ...
+        """
+        motoneuron M_l
+        """
     @motor_left.setter
     def motor_left(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def motor_right(self) -> int:
-        ...
+        """
+        motoneuron M_r
+        """
     @motor_right.setter
     def motor_right(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def n_drive(self) -> int:
-        ...
+        """
+        drive levels
+        """
     @n_drive.setter
     def n_drive(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def offsets(self) -> list[float]:
-        ...
+        """
+        one per oscillator [rad]
+        """
     @offsets.setter
     def offsets(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
     @property
     def seed(self) -> int:
-        ...
+        """
+        the small asymmetry every episode starts from
+        """
     @seed.setter
     def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def tau(self) -> list[float]:
-        ...
+        """
+        the unit network's time constants [s]
+        """
     @tau.setter
     def tau(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
     @property
     def weights(self) -> list[float]:
-        ...
+        """
+        n x n row-major, w[target * n + source]
+        """
     @weights.setter
     def weights(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
 class RotationSpec:
+    bounds: typing.ClassVar[dict] = {'speed': ('closed', -1.7976931348623157e+308, 1.7976931348623157e+308), 'directions': ('closed', -1.0, 1.0)}
+    defaults: typing.ClassVar[dict] = {'speed': 0.8, 'directions': list()}
+    fields: typing.ClassVar[tuple] = ('speed', 'directions')
     def __init__(self) -> None:
         ...
     @property
     def directions(self) -> list[int]:
-        ...
+        """
+        +1, -1, or 0 (oscillating)
+        """
     @directions.setter
     def directions(self, arg0: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> None:
         ...
     @property
     def speed(self) -> float:
-        ...
+        """
+        [rad/s]
+        """
     @speed.setter
     def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class Command:
-    kind: str
+    bounds: typing.ClassVar[dict] = {'t': ('closed', -1.7976931348623157e+308, 1.7976931348623157e+308), 'kind': ('any', 0.0, 0.0), 'module': ('any', 0.0, 0.0), 'face': ('any', 0.0, 0.0), 'jet': ('closed', -1.0, 7.0), 'value': ('any', 0.0, 0.0), 'inner': ('closed', -1.0, 1.0), 'outer': ('closed', -1.0, 1.0)}
+    defaults: typing.ClassVar[dict] = {'t': 0.0, 'kind': 'thrust', 'module': 0, 'face': 0, 'jet': -1, 'value': 0.0, 'inner': 1, 'outer': 1}
+    fields: typing.ClassVar[tuple] = ('t', 'kind', 'module', 'face', 'jet', 'value', 'inner', 'outer')
     def __init__(self) -> None:
         ...
     @property
     def face(self) -> int:
-        ...
+        """
+        polarity, release: the face
+        """
     @face.setter
     def face(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def inner(self) -> int:
-        ...
+        """
+        polarity: the inner ring's
+        """
     @inner.setter
     def inner(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def jet(self) -> int:
-        ...
+        """
+        thrust: the jet (-1: all eight)
+        """
     @jet.setter
     def jet(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
-    def module(self) -> int:
+    def kind(self) -> str:
+        """
+        thrust, polarity, release or drive
+        """
+    @kind.setter
+    def kind(self, arg0: str) -> None:
         ...
+    @property
+    def module(self) -> int:
+        """
+        module index
+        """
     @module.setter
     def module(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def outer(self) -> int:
-        ...
+        """
+        polarity: the outer ring's
+        """
     @outer.setter
     def outer(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def t(self) -> float:
-        ...
+        """
+        [s]
+        """
     @t.setter
     def t(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def value(self) -> float:
-        ...
+        """
+        thrust [N] or drive
+        """
     @value.setter
     def value(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class HomingSpec:
-    target: str
+    bounds: typing.ClassVar[dict] = {'target': ('any', 0.0, 0.0), 'position': ('closed', -1.7976931348623157e+308, 1.7976931348623157e+308), 'yaw': ('closed', -1.7976931348623157e+308, 1.7976931348623157e+308), 'target_faces': ('closed', 0.0, 5.0), 'range': ('closed', 0.0, 1.7976931348623157e+308), 'start': ('closed', 0.0, 1.7976931348623157e+308), 'offer': ('closed', -1.0, 5.0), 'kp': ('closed', 0.0, 1.7976931348623157e+308), 'kd': ('closed', 0.0, 1.7976931348623157e+308), 'kp_yaw': ('closed', 0.0, 1.7976931348623157e+308), 'kd_yaw': ('closed', 0.0, 1.7976931348623157e+308)}
+    defaults: typing.ClassVar[dict] = {'target': 'pose', 'position': [0.0, 0.0, 0.0], 'yaw': 0.0, 'target_faces': list(), 'range': 2.0, 'start': 0.0, 'offer': 1, 'kp': 0.5, 'kd': 2.0, 'kp_yaw': 0.01, 'kd_yaw': 0.005}
+    fields: typing.ClassVar[tuple] = ('target', 'position', 'yaw', 'target_faces', 'range', 'start', 'offer', 'kp', 'kd', 'kp_yaw', 'kd_yaw')
     def __init__(self) -> None:
         ...
     @property
     def kd(self) -> float:
-        ...
+        """
+        [N s/m]
+        """
     @kd.setter
     def kd(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def kd_yaw(self) -> float:
-        ...
+        """
+        [N m s/rad]
+        """
     @kd_yaw.setter
     def kd_yaw(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def kp(self) -> float:
-        ...
+        """
+        position gain [N/m]
+        """
     @kp.setter
     def kp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def kp_yaw(self) -> float:
-        ...
+        """
+        heading gain [N m/rad]
+        """
     @kp_yaw.setter
     def kp_yaw(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def offer(self) -> int:
-        ...
+        """
+        the face it makes attract once docked, 1 to 5 (-1: none)
+        """
     @offer.setter
     def offer(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def position(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
-        ...
+        """
+        pose: where to [m]
+        """
     @position.setter
     def position(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
         ...
     @property
     def range(self) -> float:
-        ...
+        """
+        face: how far its sensor sees [m]
+        """
     @range.setter
     def range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def start(self) -> float:
-        ...
+        """
+        [s]: idle, its magnets neutral, until then
+        """
     @start.setter
     def start(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def target_faces(self) -> list[int]:
+    def target(self) -> str:
+        """
+        pose or face
+        """
+    @target.setter
+    def target(self, arg0: str) -> None:
         ...
+    @property
+    def target_faces(self) -> list[int]:
+        """
+        face: the faces it may dock onto (empty: any)
+        """
     @target_faces.setter
     def target_faces(self, arg0: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> None:
         ...
     @property
     def yaw(self) -> float:
-        ...
+        """
+        pose: heading of its +x axis about z [rad]
+        """
     @yaw.setter
     def yaw(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class ControllerSpec:
-    base: str
-    cpg: CpgSpec
-    homing: HomingSpec
-    kind: str
-    rotation: RotationSpec
-    sine: SineSpec
+    bounds: typing.ClassVar[dict] = {'kind': ('any', 0.0, 0.0), 'sine': ('any', 0.0, 0.0), 'cpg': ('any', 0.0, 0.0), 'rotation': ('any', 0.0, 0.0), 'jet_thrust': ('closed', 0.0, 1.7976931348623157e+308), 'commands': ('any', 0.0, 0.0), 'base': ('any', 0.0, 0.0), 'homing': ('any', 0.0, 0.0), 'parts': ('any', 0.0, 0.0), 'part_modules': ('any', 0.0, 0.0), 'part_actuated': ('any', 0.0, 0.0)}
+    defaults: typing.ClassVar[dict]
+    fields: typing.ClassVar[tuple] = ('kind', 'sine', 'cpg', 'rotation', 'jet_thrust', 'commands', 'base', 'homing', 'parts', 'part_modules', 'part_actuated')
     def __init__(self) -> None:
         ...
     @property
-    def commands(self) -> list[Command]:
+    def base(self) -> str:
+        """
+        schedule: the kind driving the joints
+        """
+    @base.setter
+    def base(self, arg0: str) -> None:
         ...
+    @property
+    def commands(self) -> list[Command]:
+        """
+        schedule: sorted by time
+        """
     @commands.setter
     def commands(self, arg0: collections.abc.Sequence[Command]) -> None:
         ...
     @property
-    def jet_thrust(self) -> list[float]:
+    def cpg(self) -> CpgSpec:
+        """
+        cpg; rotation: drives the joints of direction 0
+        """
+    @cpg.setter
+    def cpg(self, arg0: CpgSpec) -> None:
         ...
+    @property
+    def homing(self) -> HomingSpec:
+        """
+        homing
+        """
+    @homing.setter
+    def homing(self, arg0: HomingSpec) -> None:
+        ...
+    @property
+    def jet_thrust(self) -> list[float]:
+        """
+        jet: one thrust per jet [N], every module's
+        """
     @jet_thrust.setter
     def jet_thrust(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
     @property
-    def part_actuated(self) -> list[int]:
+    def kind(self) -> str:
+        """
+        none, sine, cpg, rotation, jet, schedule, homing or scene
+        """
+    @kind.setter
+    def kind(self, arg0: str) -> None:
         ...
+    @property
+    def part_actuated(self) -> list[int]:
+        """
+        scene: and how many actuated joints
+        """
     @part_actuated.setter
     def part_actuated(self, arg0: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> None:
         ...
     @property
     def part_modules(self) -> list[int]:
-        ...
+        """
+        scene: how many modules each part has
+        """
     @part_modules.setter
     def part_modules(self, arg0: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> None:
         ...
     @property
     def parts(self) -> list[ControllerSpec]:
-        ...
+        """
+        scene: each on consecutive modules and joints
+        """
     @parts.setter
     def parts(self, arg0: collections.abc.Sequence[ControllerSpec]) -> None:
         ...
+    @property
+    def rotation(self) -> RotationSpec:
+        """
+        rotation
+        """
+    @rotation.setter
+    def rotation(self, arg0: RotationSpec) -> None:
+        ...
+    @property
+    def sine(self) -> SineSpec:
+        """
+        sine
+        """
+    @sine.setter
+    def sine(self, arg0: SineSpec) -> None:
+        ...
 class MeshSpec:
+    bounds: typing.ClassVar[dict] = {'vertices': ('any', 0.0, 0.0), 'triangles': ('any', 0.0, 0.0)}
+    defaults: typing.ClassVar[dict] = {'vertices': list(), 'triangles': list()}
+    fields: typing.ClassVar[tuple] = ('vertices', 'triangles')
     def __init__(self) -> None:
         ...
     @property
     def triangles(self) -> list[int]:
-        ...
+        """
+        i0 j0 k0 i1 ...
+        """
     @triangles.setter
     def triangles(self, arg0: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> None:
         ...
     @property
     def vertices(self) -> list[float]:
-        ...
+        """
+        x0 y0 z0 x1 ...
+        """
     @vertices.setter
     def vertices(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
 class SensorSpec:
-    kind: str
-    occlusion: bool
+    bounds: typing.ClassVar[dict] = {'module': ('any', 0.0, 0.0), 'face': ('closed', 0.0, 5.0), 'kind': ('any', 0.0, 0.0), 'range': ('above', 0.0, 1000000.0), 'occlusion': ('any', 0.0, 1.0)}
+    defaults: typing.ClassVar[dict] = {'module': 0, 'face': 0, 'kind': 'light', 'range': 1.0, 'occlusion': False}
+    fields: typing.ClassVar[tuple] = ('module', 'face', 'kind', 'range', 'occlusion')
     def __init__(self) -> None:
         ...
     @property
     def face(self) -> int:
-        ...
+        """
+        face (Fig. 11.2)
+        """
     @face.setter
     def face(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
-    def module(self) -> int:
+    def kind(self) -> str:
+        """
+        light or proximity
+        """
+    @kind.setter
+    def kind(self, arg0: str) -> None:
         ...
+    @property
+    def module(self) -> int:
+        """
+        module index
+        """
     @module.setter
     def module(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
-    def range(self) -> float:
+    def occlusion(self) -> bool:
+        """
+        light: a ray test; anything between the face and a light hides it
+        """
+    @occlusion.setter
+    def occlusion(self, arg0: bool) -> None:
         ...
+    @property
+    def range(self) -> float:
+        """
+        proximity: how far along the face normal it looks [m]
+        """
     @range.setter
     def range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-class LightSpec:
-    def __init__(self) -> None:
-        ...
-    @property
-    def intensity(self) -> float:
-        ...
-    @intensity.setter
-    def intensity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def points(self) -> list[typing.Annotated[list[float], "FixedSize(3)"]]:
-        ...
-    @points.setter
-    def points(self, arg0: collections.abc.Sequence[typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]]) -> None:
-        ...
-    @property
-    def position(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
-        ...
-    @position.setter
-    def position(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
-        ...
-    @property
-    def times(self) -> list[float]:
-        ...
-    @times.setter
-    def times(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
-        ...
-class ObstacleSpec:
-    def __init__(self) -> None:
-        ...
-    @property
-    def orientation(self) -> typing.Annotated[list[float], "FixedSize(4)"]:
-        ...
-    @orientation.setter
-    def orientation(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(4)"]) -> None:
-        ...
-    @property
-    def position(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
-        ...
-    @position.setter
-    def position(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
-        ...
-    @property
-    def size(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
-        ...
-    @size.setter
-    def size(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
-        ...
 class RobotSpec:
+    bounds: typing.ClassVar[dict] = {'modules': ('any', 0.0, 0.0), 'joints': ('any', 0.0, 0.0), 'controller': ('any', 0.0, 0.0), 'mesh': ('any', 0.0, 0.0), 'sensors': ('any', 0.0, 0.0)}
+    defaults: typing.ClassVar[dict]
+    fields: typing.ClassVar[tuple] = ('modules', 'joints', 'controller', 'mesh', 'sensors')
     controller: ControllerSpec
-    mesh: MeshSpec
     def __init__(self) -> None:
         ...
     @property
@@ -866,6 +1057,14 @@ class RobotSpec:
         ...
     @joints.setter
     def joints(self, arg0: collections.abc.Sequence[JointSpec]) -> None:
+        ...
+    @property
+    def mesh(self) -> MeshSpec:
+        """
+        empty: the three boxes
+        """
+    @mesh.setter
+    def mesh(self, arg0: MeshSpec) -> None:
         ...
     @property
     def modules(self) -> list[ModuleSpec]:
@@ -879,14 +1078,87 @@ class RobotSpec:
     @sensors.setter
     def sensors(self, arg0: collections.abc.Sequence[SensorSpec]) -> None:
         ...
+class LightSpec:
+    bounds: typing.ClassVar[dict] = {'position': ('closed', -1000000.0, 1000000.0), 'intensity': ('closed', 0.0, 1000000000.0), 'times': ('closed', -1.7976931348623157e+308, 1.7976931348623157e+308), 'points': ('closed', -1000000.0, 1000000.0)}
+    defaults: typing.ClassVar[dict] = {'position': [0.0, 0.0, 0.0], 'intensity': 1.0, 'times': list(), 'points': list()}
+    fields: typing.ClassVar[tuple] = ('position', 'intensity', 'times', 'points')
+    def __init__(self) -> None:
+        ...
+    @property
+    def intensity(self) -> float:
+        """
+        I: a sensor facing it at distance d reads I / d^2
+        """
+    @intensity.setter
+    def intensity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def points(self) -> list[typing.Annotated[list[float], "FixedSize(3)"]]:
+        """
+        [m]
+        """
+    @points.setter
+    def points(self, arg0: collections.abc.Sequence[typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]]) -> None:
+        ...
+    @property
+    def position(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
+        """
+        [m], when the path is empty
+        """
+    @position.setter
+    def position(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+    @property
+    def times(self) -> list[float]:
+        """
+        [s]
+        """
+    @times.setter
+    def times(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+class ObstacleSpec:
+    bounds: typing.ClassVar[dict] = {'position': ('closed', -1000000.0, 1000000.0), 'size': ('above', 0.0, 1000000.0), 'orientation': ('unit', 0.0, 0.0)}
+    defaults: typing.ClassVar[dict] = {'position': [0.0, 0.0, 0.0], 'size': [1.0, 1.0, 1.0], 'orientation': [1.0, 0.0, 0.0, 0.0]}
+    fields: typing.ClassVar[tuple] = ('position', 'size', 'orientation')
+    def __init__(self) -> None:
+        ...
+    @property
+    def orientation(self) -> typing.Annotated[list[float], "FixedSize(4)"]:
+        """
+        (w, x, y, z)
+        """
+    @orientation.setter
+    def orientation(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(4)"]) -> None:
+        ...
+    @property
+    def position(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
+        """
+        [m]
+        """
+    @position.setter
+    def position(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+    @property
+    def size(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
+        """
+        edge lengths along the box's own axes [m]
+        """
+    @size.setter
+    def size(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
 class EpisodeSpec:
+    bounds: typing.ClassVar[dict] = {'robot': ('any', 0.0, 0.0), 'settings': ('any', 0.0, 0.0), 'lights': ('any', 0.0, 0.0), 'obstacles': ('any', 0.0, 0.0), 'duration': ('any', 0.0, 0.0), 'sample_every': ('any', 0.0, 0.0)}
+    defaults: typing.ClassVar[dict]
+    fields: typing.ClassVar[tuple] = ('robot', 'settings', 'lights', 'obstacles', 'duration', 'sample_every')
     robot: RobotSpec
     settings: PhysicsSettings
     def __init__(self) -> None:
         ...
     @property
     def duration(self) -> float:
-        ...
+        """
+        [s]
+        """
     @duration.setter
     def duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -904,32 +1176,49 @@ class EpisodeSpec:
         ...
     @property
     def sample_every(self) -> float:
-        ...
+        """
+        [s]
+        """
     @sample_every.setter
     def sample_every(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class Event:
+    bounds: typing.ClassVar[dict] = {'t': ('any', 0.0, 0.0), 'kind': ('any', 0.0, 0.0), 'joint': ('any', 0.0, 0.0), 'detail': ('any', 0.0, 0.0), 'modules': ('any', 0.0, 0.0), 'faces': ('any', 0.0, 0.0), 'offset': ('any', 0.0, 0.0)}
+    defaults: typing.ClassVar[dict] = {'t': 0.0, 'kind': 'ok', 'joint': -1, 'detail': '', 'modules': [-1, -1], 'faces': [-1, -1], 'offset': 0.0}
+    fields: typing.ClassVar[tuple] = ('t', 'kind', 'joint', 'detail', 'modules', 'faces', 'offset')
     @property
     def detail(self) -> str:
         ...
     @property
     def faces(self) -> typing.Annotated[list[int], "FixedSize(2)"]:
-        ...
+        """
+        and their faces
+        """
     @property
     def joint(self) -> int:
-        ...
+        """
+        the joint concerned, or -1
+        """
     @property
     def kind(self) -> str:
-        ...
+        """
+        a status, dock, undock or joint_broken
+        """
     @property
     def modules(self) -> typing.Annotated[list[int], "FixedSize(2)"]:
-        ...
+        """
+        dock, undock, joint_broken: the two (parent, child)
+        """
     @property
     def offset(self) -> float:
-        ...
+        """
+        dock: the child's turn about the parent face's normal [rad]
+        """
     @property
     def t(self) -> float:
-        ...
+        """
+        [s]
+        """
 class EpisodeResult:
     arrays: typing.ClassVar[tuple] = ('t', 'com', 'positions', 'quaternions', 'joint_angles', 'setpoints', 'depth', 'neural', 'thrust', 'polarity', 'sensor_values')
     @property
@@ -1017,7 +1306,12 @@ def run_episodes(specs: collections.abc.Sequence[EpisodeSpec], threads: typing.S
     Run independent episodes on C++ threads.
     """
 BOUNDS: dict = {'min_dt': 1e-06, 'max_dt': 0.1, 'max_steps': 100000000.0, 'max_samples': 1000000.0, 'max_gain': 1000000.0, 'max_coefficient': 1000000.0, 'max_length': 1000000.0, 'min_side': 0.001, 'max_side': 1000.0, 'min_mass': 1e-06, 'max_mass': 1000000000.0, 'max_speed': 1000.0, 'max_load': 1000000000.0, 'max_setpoint': 1000000.0, 'max_mesh_extent': 1.0, 'max_intensity': 1000000000.0, 'max_feedback_gain': 1000000.0, 'min_mesh_triangles': 4, 'min_mesh_volume': 0.001}
+COMMAND_KINDS: dict = {'thrust': 'jet `jet` (-1: all eight) of `module` fires at `value` [N]', 'polarity': 'the rings of face `face` of `module` become `inner`, `outer`', 'release': 'both rings of that face repel, which undocks it (ch. 6.4)', 'drive': "the base controller's setpoints are multiplied by `value` (0: hold still)"}
+CONTROLLER_KINDS: dict = {'none': 'hold every joint at its placement angle', 'sine': 'a travelling sine wave (ch. 8)', 'cpg': 'coupled neural oscillators (ch. 10), with sensory feedback (ch. 12)', 'rotation': 'continuous rotation (ch. 11.6), a CPG on the joints of direction 0', 'jet': 'constant jet thrusts, joints held', 'schedule': 'time-stamped commands, the joints driven by the controller of kind `base`', 'homing': 'a lone module steering itself on its jets', 'scene': 'one controller per part of a scene'}
+EVENT_KINDS: dict = {'ok': 'the episode ran to its end', 'nan': "a non-finite value appeared: a setpoint, a water force or a module's state", 'unstable': 'a module spun past max_angular_speed (thesis 11.3) or ran away, or a setpoint ran away', 'stacked': 'modules interpenetrate at placement (thesis 11.3): nothing was simulated', 'ode_error': 'ODE itself reported an error (a last resort: the bounds keep it out of reach)', 'dock': 'two faces docked (ch. 6.4): a new joint', 'undock': "a joint's faces repelled and it was released", 'joint_broken': "a joint's constraint force exceeded joint_force_limit (thesis 6.4)"}
+HOMING_TARGETS: dict = {'pose': 'to position, its +x axis at yaw', 'face': 'dock its face 0 onto a free face of another module'}
 JETS: tuple = (((-0.5, 0.5, 0.0), (1.0, 0.0, 0.0)), ((-0.5, -0.5, 0.0), (1.0, 0.0, 0.0)), ((0.5, 0.5, 0.0), (-1.0, 0.0, 0.0)), ((0.5, -0.5, 0.0), (-1.0, 0.0, 0.0)), ((0.0, -0.5, 0.0), (0.0, 1.0, 0.0)), ((0.0, 0.5, 0.0), (0.0, -1.0, 0.0)), ((0.0, 0.0, -0.5), (0.0, 0.0, 1.0)), ((0.0, 0.0, 0.5), (0.0, 0.0, -1.0)))
+SENSOR_KINDS: dict = {'light': 'sum over the lights of I cos(angle) / d^2', 'proximity': 'distance along the face normal to the nearest thing, at most range'}
 STATUSES: dict = {'ok': 'the episode ran to its end', 'nan': "a non-finite value appeared: a setpoint, a water force or a module's state", 'unstable': 'a module spun past max_angular_speed (thesis 11.3) or ran away, or a setpoint ran away', 'stacked': 'modules interpenetrate at placement (thesis 11.3): nothing was simulated', 'ode_error': 'ODE itself reported an error (a last resort: the bounds keep it out of reach)'}
 
 

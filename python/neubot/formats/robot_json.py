@@ -19,8 +19,9 @@ _MODULE_VECTORS = {
     "external_torque": 3,
 }
 _JOINT_INTS = ("parent", "parent_face", "child", "child_face")
-# Controller fields that hold integers or integer tuples (the rest of a tuple field holds reals).
-_INT_TUPLES = {"motoneurons", "directions", "faces"}
+# Controller fields that hold integers or integer tuples (the rest of a tuple field holds reals): the
+# types are the controller dataclasses' annotations, the bounds theirs (neubot.model.controllers).
+_INT_TUPLES = {"motoneurons", "directions", "faces", "modules", "actuated"}
 _COUPLING = ("int", "int", "int", "int", "real")  # (from_osc, source, to_osc, target, weight)
 _INT_RANGES = {"seed": (0, 2**64)}  # [lo, hi); every other integer is a C++ int (indices, counts, flags)
 _INT32 = (-(2**31), 2**31)
@@ -108,10 +109,6 @@ def _controller(c, path: str) -> None:
             for k, c in enumerate(_list(v, where)):
                 if c is not None:
                     _controller(c, f"{where}[{k}]")
-        elif name in ("modules", "actuated"):
-            _need(all(_fits(x) for x in _list(v, where)), where, "a list of integers", v)
-        elif name in ("target",):
-            _need(isinstance(v, str), where, "a string", v)
         elif name == "commands":
             for k, row in enumerate(_list(v, where)):
                 _command(row, f"{where}[{k}]")
@@ -144,6 +141,8 @@ def _controller(c, path: str) -> None:
             _need(is_finite_real(v), where, "a finite number", v)
         elif kind == "bool":
             _need(isinstance(v, bool), where, "true or false", v)
+        elif kind == "str":
+            _need(isinstance(v, str), where, "a string", v)
 
 
 def _sensor(s, path: str) -> None:

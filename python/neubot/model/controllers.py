@@ -1,12 +1,15 @@
 """Controllers: plain data that the C++ core turns into setpoints for the actuated joints each step.
 
 A controller here is a description (it pickles and goes to JSON); the stepping happens in C++. Each one
-builds its own C++ spec (`to_spec`), so the simulation needs no list of kinds.
+builds its own C++ spec (`to_spec`), so the simulation needs no list of kinds. The bounds of a field are
+its C++ spec's (`_core.<Spec>.bounds`, from cpp/neubot/fields.hpp, which check_spec.cpp applies again):
+checked here so that the message names the controller's field.
 """
 
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import asdict, dataclass
 from typing import Any, Protocol
 
@@ -18,6 +21,38 @@ from neubot.model.polarity import POLARITIES, polarity_code
 
 # The C++ CpgSpec's defaults (spec.hpp), written there once.
 _CPG = _core.CpgSpec()
+
+
+def _bounds_text(check: str, lo: float, hi: float) -> str:
+    """How check_spec.cpp words a bound."""
+    huge = sys.float_info.max
+    if lo == -huge and hi == huge:
+        return "finite"
+    if hi == huge:
+        return f"finite and {'>' if check == 'above' else '>='} {lo:g}"
+    return f"in {'(' if check == 'above' else '['}{lo:g}, {hi:g}]"
+
+
+def _bounded(where: str, value, spec, field: str, integer: bool = False):
+    """`value` (a number, or a sequence of them) as float(s), or int(s) if `integer`; ValueError naming
+    `where` unless each is a number within the bounds the C++ spec class `spec` gives its `field` (any
+    real number, NaN included, for a field the C++ line leaves unbounded)."""
+    check, lo, hi = spec.bounds[field]
+    many = isinstance(value, (tuple, list, np.ndarray))
+    kind = is_int if integer else is_real
+    for v in value if many else (value,):
+        if check == "any":
+            ok = kind(v)
+        else:
+            inside = kind(v) and (lo < v <= hi if check == "above" else lo <= v <= hi)
+            ok = inside and (math.isfinite(v) or math.isinf(hi))
+        if not ok:
+            bound = "" if check == "any" else " " + _bounds_text(check, lo, hi)
+            number = "integer" if integer else "real number"
+            what = f"hold {number}s{bound}" if many else f"be {'an' if integer else 'a'} {number}{bound}"
+            raise ValueError(f"{where} must {what}, got {value!r}")
+    cast = int if integer else float
+    return tuple(cast(v) for v in value) if many else cast(value)
 
 
 class Controller(Protocol):
@@ -47,9 +82,8 @@ class SineController:
     kind = "sine"
 
     def __post_init__(self):
-        for name in ("amplitude", "frequency", "phase_lag", "offset"):
-            if not is_real(getattr(self, name)):
-                raise ValueError(f"SineController.{name} must be a real number, got {getattr(self, name)!r}")
+        for name in _core.SineSpec.fields:  # the fields of SineSpec, by name
+            _bounded(f"SineController.{name}", getattr(self, name), _core.SineSpec, name)
 
     def to_dict(self) -> dict:
         return {"kind": self.kind, **asdict(self)}
@@ -58,7 +92,7 @@ class SineController:
         spec = _core.ControllerSpec()
         spec.kind = "sine"
         sine = _core.SineSpec()
-        for name in ("amplitude", "frequency", "phase_lag", "offset"):
+        for name in _core.SineSpec.fields:
             setattr(sine, name, float(getattr(self, name)))
         spec.sine = sine
         return spec
@@ -124,21 +158,19 @@ class CpgController:
             raise ValueError(f"CpgController.dt must be a real number > 0 [s], got {self.dt!r}")
         if not (is_int(self.seed) and 0 <= self.seed < 2**64):
             raise ValueError(f"CpgController.seed must be an integer in [0, 2**64), got {self.seed!r}")
-        bound = _core.BOUNDS["max_feedback_gain"]
-        if not all(is_real(g) and abs(g) <= bound for g in self.feedback):
-            raise ValueError(f"CpgController.feedback must hold real numbers of at most {bound:g} in size")
+        feedback = _bounded("CpgController.feedback", tuple(self.feedback), _core.CpgSpec, "feedback")
         if len(self.drive) and len(self.feedback) % len(self.drive):
             raise ValueError(
                 f"CpgController.feedback: {len(self.feedback)} gains do not fill rows of {len(self.drive)} drive levels"
             )
-        if not (len(self.drive_range) == 2 and all(is_real(x) and np.isfinite(x) for x in self.drive_range)):
-            raise ValueError(f"CpgController.drive_range must be two finite numbers, got {self.drive_range!r}")
-        lo, hi = (float(x) for x in self.drive_range)
+        if len(self.drive_range) != 2:
+            raise ValueError(f"CpgController.drive_range must be (low, high), got {self.drive_range!r}")
+        lo, hi = _bounded("CpgController.drive_range", tuple(self.drive_range), _core.CpgSpec, "drive_min")
         if not lo <= hi:
             raise ValueError(
                 f"CpgController.drive_range must be (low, high) with low <= high, got {self.drive_range!r}"
             )
-        object.__setattr__(self, "feedback", tuple(float(g) for g in self.feedback))
+        object.__setattr__(self, "feedback", feedback)
         object.__setattr__(self, "drive_range", (lo, hi))
 
     @classmethod
@@ -240,9 +272,8 @@ class RotationController:
     kind = "rotation"
 
     def __post_init__(self):
-        dirs = tuple(int(d) for d in self.directions)
-        if any(d not in (-1, 0, 1) for d in dirs) or any(d != float(e) for d, e in zip(dirs, self.directions)):
-            raise ValueError(f"directions must each be -1, 0 or 1, got {self.directions!r}")
+        whole = tuple(int(d) if is_real(d) and float(d).is_integer() else d for d in self.directions)  # 1.0: 1
+        dirs = _bounded("RotationController.directions", whole, _core.RotationSpec, "directions", integer=True)
         object.__setattr__(self, "directions", dirs)
         oscillating = dirs.count(0)
         if oscillating and (self.cpg is None or self.cpg.n_oscillators != oscillating):
@@ -250,9 +281,7 @@ class RotationController:
             raise ValueError(f"{oscillating} joints have direction 0 (oscillating) but the controller has {have}")
         if not oscillating and self.cpg is not None:
             raise ValueError("a CPG is given but no joint has direction 0 (oscillating)")
-        if not (isinstance(self.speed, (int, float)) and np.isfinite(self.speed)):
-            raise ValueError(f"speed must be a finite number [rad/s], got {self.speed!r}")
-        object.__setattr__(self, "speed", float(self.speed))
+        object.__setattr__(self, "speed", _bounded("RotationController.speed", self.speed, _core.RotationSpec, "speed"))
 
     def to_dict(self) -> dict:
         return {
@@ -302,10 +331,9 @@ def _thrusts(thrust) -> tuple:
     values = tuple(thrust) if isinstance(thrust, (list, tuple, np.ndarray)) else None
     if values is None or len(values) != N_JETS:
         raise ValueError(f"thrust must be {N_JETS} values (one per jet) or a {{jet: thrust}} mapping, got {thrust!r}")
-    for jet, v in enumerate(values):
-        if not (isinstance(v, (int, float, np.floating, np.integer)) and math.isfinite(v) and v >= 0):
-            raise ValueError(f"jet {jet}: thrust must be a finite number >= 0 [N], got {v!r}")
-    return tuple(float(v) for v in values)
+    return tuple(
+        _bounded(f"jet {jet}: thrust [N]", v, _core.ControllerSpec, "jet_thrust") for jet, v in enumerate(values)
+    )
 
 
 @dataclass(frozen=True)
@@ -330,9 +358,6 @@ class JetController:
         return spec
 
 
-_COMMAND_KINDS = ("thrust", "polarity", "release", "drive")
-
-
 @dataclass(frozen=True)
 class Command:
     """One time-stamped command of a ScheduleController, applied at the step nearest `t` [s] and held:
@@ -353,15 +378,14 @@ class Command:
 
     def __post_init__(self):
         where = f"command at t = {self.t!r}"
-        if not (isinstance(self.t, (int, float)) and math.isfinite(self.t)):
-            raise ValueError(f"{where}: t must be a finite number [s]")
-        if self.kind not in _COMMAND_KINDS:
-            raise ValueError(f"{where}: kind must be one of {', '.join(_COMMAND_KINDS)}, got {self.kind!r}")
+        _bounded(f"{where}: t [s]", self.t, _core.Command, "t")
+        if self.kind not in _core.COMMAND_KINDS:
+            raise ValueError(f"{where}: kind must be one of {', '.join(_core.COMMAND_KINDS)}, got {self.kind!r}")
         for name in ("module", "face"):
-            if not isinstance(getattr(self, name), (int, np.integer)):
+            if not is_int(getattr(self, name)):
                 raise ValueError(f"{where}: {name} must be an integer, got {getattr(self, name)!r}")
-        if self.jet is not None and not (isinstance(self.jet, (int, np.integer)) and 0 <= self.jet < N_JETS):
-            raise ValueError(f"{where}: jet must be None (all) or 0 to {N_JETS - 1}, got {self.jet!r}")
+        if self.jet is not None:  # None: all, -1 in C++
+            _bounded(f"{where}: jet (None: all)", self.jet, _core.Command, "jet", integer=True)
         lo = -math.inf if self.kind == "drive" else 0.0
         if not (isinstance(self.value, (int, float)) and math.isfinite(self.value) and self.value >= lo):
             what = (
@@ -435,12 +459,6 @@ class ScheduleController:
         return spec
 
 
-def _real(name, v, lo=-math.inf):
-    if not (isinstance(v, (int, float, np.floating, np.integer)) and math.isfinite(v) and v >= lo):
-        raise ValueError(f"{name} must be a finite number{f' >= {lo:g}' if lo > -math.inf else ''}, got {v!r}")
-    return float(v)
-
-
 @dataclass(frozen=True)
 class HomingController:
     """A lone module steering itself on its jets, in C++ (cpp/neubot/controllers/homing_controller.hpp).
@@ -463,28 +481,26 @@ class HomingController:
     range: float = 2.0
     start: float = 0.0
     offer: int | None = 1
-    kp: float = _core.HomingSpec().kp
-    kd: float = _core.HomingSpec().kd
-    kp_yaw: float = _core.HomingSpec().kp_yaw
-    kd_yaw: float = _core.HomingSpec().kd_yaw
+    kp: float = _core.HomingSpec.defaults["kp"]
+    kd: float = _core.HomingSpec.defaults["kd"]
+    kp_yaw: float = _core.HomingSpec.defaults["kp_yaw"]
+    kd_yaw: float = _core.HomingSpec.defaults["kd_yaw"]
     kind = "homing"
 
     def __post_init__(self):
-        if self.target not in ("pose", "face"):
-            raise ValueError(f"target must be 'pose' or 'face', got {self.target!r}")
+        if self.target not in _core.HOMING_TARGETS:
+            raise ValueError(f"target must be one of {', '.join(_core.HOMING_TARGETS)}, got {self.target!r}")
         pos = tuple(self.position)
         if len(pos) != 3:
             raise ValueError(f"position must be 3 numbers [m], got {self.position!r}")
-        object.__setattr__(self, "position", tuple(_real("position", v) for v in pos))
-        faces = tuple(self.faces)
-        if any(not isinstance(f, (int, np.integer)) or not 0 <= f <= 5 for f in faces):
-            raise ValueError(f"faces must be face numbers 0 to 5 (Fig. 11.2), got {self.faces!r}")
-        object.__setattr__(self, "faces", tuple(int(f) for f in faces))
-        object.__setattr__(self, "yaw", _real("yaw", self.yaw))
+        spec = _core.HomingSpec
+        object.__setattr__(self, "position", _bounded("HomingController.position", pos, spec, "position"))
+        faces = _bounded("HomingController.faces (Fig. 11.2)", tuple(self.faces), spec, "target_faces", integer=True)
+        object.__setattr__(self, "faces", faces)
         if self.offer is not None and self.offer not in (1, 2, 3, 4, 5):
             raise ValueError(f"offer must be a face 1 to 5 (face 0 docks) or None, got {self.offer!r}")
-        for name in ("range", "start", "kp", "kd", "kp_yaw", "kd_yaw"):
-            object.__setattr__(self, name, _real(name, getattr(self, name), 0.0))
+        for name in ("yaw", "range", "start", "kp", "kd", "kp_yaw", "kd_yaw"):
+            object.__setattr__(self, name, _bounded(f"HomingController.{name}", getattr(self, name), spec, name))
 
     def to_dict(self) -> dict:
         d = asdict(self)
