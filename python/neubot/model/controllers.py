@@ -23,14 +23,16 @@ from neubot.model.polarity import POLARITIES, polarity_code
 _CPG = _core.CpgSpec()
 
 
-def _bounds_text(check: str, lo: float, hi: float) -> str:
-    """How check_spec.cpp words a bound."""
+def _described(number: str, check: str, lo: float, hi: float) -> str:
+    """What a value must be, in words: "finite real number >= 0", "integer in [-1, 1]" (check_spec.cpp's bounds)."""
     huge = sys.float_info.max
+    if check == "any":
+        return number
     if lo == -huge and hi == huge:
-        return "finite"
+        return f"finite {number}"
     if hi == huge:
-        return f"finite and {'>' if check == 'above' else '>='} {lo:g}"
-    return f"in {'(' if check == 'above' else '['}{lo:g}, {hi:g}]"
+        return f"finite {number} {'>' if check == 'above' else '>='} {lo:g}"
+    return f"{number} in {'(' if check == 'above' else '['}{lo:g}, {hi:g}]"
 
 
 def _bounded(where: str, value, spec, field: str, integer: bool = False):
@@ -47,9 +49,12 @@ def _bounded(where: str, value, spec, field: str, integer: bool = False):
             inside = kind(v) and (lo < v <= hi if check == "above" else lo <= v <= hi)
             ok = inside and (math.isfinite(v) or math.isinf(hi))
         if not ok:
-            bound = "" if check == "any" else " " + _bounds_text(check, lo, hi)
             number = "integer" if integer else "real number"
-            what = f"hold {number}s{bound}" if many else f"be {'an' if integer else 'a'} {number}{bound}"
+            if many:
+                what = "hold " + _described(number + "s", check, lo, hi)
+            else:
+                text = _described(number, check, lo, hi)
+                what = f"be {'an' if text[0] in 'aeiou' else 'a'} {text}"
             raise ValueError(f"{where} must {what}, got {value!r}")
     cast = int if integer else float
     return tuple(cast(v) for v in value) if many else cast(value)
