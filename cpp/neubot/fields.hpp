@@ -85,7 +85,8 @@
     X(double, amplitude, 0.0, any, 0, 0, "[rad]")                                    \
     X(double, frequency, 1.0, any, 0, 0, "[Hz]")                                     \
     X(double, phase_lag, 0.0, any, 0, 0, "[rad] between successive actuated joints") \
-    X(double, offset, 0.0, any, 0, 0, "[rad]")
+    X(double, offset, 0.0, any, 0, 0, "[rad]")                                       \
+    X(double, ramp, 0.0, closed, 0, kHuge, "the amplitude grows from 0 over the first ramp seconds [s]")
 
 // Coupled neural oscillators (ch. 10): the unit network is checked by LeakyNetwork and Cpg, the feedback
 // against the sensors by check_spec.cpp; spec.hpp's CpgSpec says what each field does.

@@ -1,8 +1,10 @@
-// Whole episodes: terminal velocity, the implicit PID, guards, joint breaking and determinism.
+// Whole episodes: terminal velocity, the implicit PID, guards, joint breaking and determinism; the sine's ramp.
+#include "neubot/controllers/sine_controller.hpp"
 #include "neubot/episode.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace neubot;
@@ -40,6 +42,21 @@ TEST(Episode, LoneModuleReachesTerminalVelocity) {
     ASSERT_EQ(r.status, "ok");
     const double expected = std::sqrt(2 * 1.0 / (1000 * 0.01 * 1.0));
     EXPECT_NEAR(last_speed_x(r), expected, 1e-3 * expected);
+}
+
+TEST(Sine, RampGrowsTheAmplitudeFromZero) {
+    SineSpec spec;
+    spec.amplitude = 2.0;
+    spec.frequency = 0.25;  // sin(2 pi f t) = 1 at t = 1
+    spec.ramp = 4.0;
+    SineController sine(spec);
+    ControllerInput in;
+    std::vector<double> out(1);
+    for (double t : {0.0, 1.0, 4.0, 5.0}) {
+        in.t = t;
+        sine.setpoints(in, out);
+        EXPECT_NEAR(out[0], 2.0 * std::min(1.0, t / 4.0) * std::sin(M_PI * t / 2), 1e-12) << t;
+    }
 }
 
 TEST(Episode, ImplicitPidFollowsBackwardEulerLaw) {

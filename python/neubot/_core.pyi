@@ -520,9 +520,9 @@ class JointSpec:
     def parent_face(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
 class SineSpec:
-    bounds: typing.ClassVar[dict] = {'amplitude': ('any', 0.0, 0.0), 'frequency': ('any', 0.0, 0.0), 'phase_lag': ('any', 0.0, 0.0), 'offset': ('any', 0.0, 0.0)}
-    defaults: typing.ClassVar[dict] = {'amplitude': 0.0, 'frequency': 1.0, 'phase_lag': 0.0, 'offset': 0.0}
-    fields: typing.ClassVar[tuple] = ('amplitude', 'frequency', 'phase_lag', 'offset')
+    bounds: typing.ClassVar[dict] = {'amplitude': ('any', 0.0, 0.0), 'frequency': ('any', 0.0, 0.0), 'phase_lag': ('any', 0.0, 0.0), 'offset': ('any', 0.0, 0.0), 'ramp': ('closed', 0.0, 1.7976931348623157e+308)}
+    defaults: typing.ClassVar[dict] = {'amplitude': 0.0, 'frequency': 1.0, 'phase_lag': 0.0, 'offset': 0.0, 'ramp': 0.0}
+    fields: typing.ClassVar[tuple] = ('amplitude', 'frequency', 'phase_lag', 'offset', 'ramp')
     def __init__(self) -> None:
         ...
     @property
@@ -556,6 +556,14 @@ class SineSpec:
         """
     @phase_lag.setter
     def phase_lag(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ramp(self) -> float:
+        """
+        the amplitude grows from 0 over the first ramp seconds [s]
+        """
+    @ramp.setter
+    def ramp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class CpgSpec:
     bounds: typing.ClassVar[dict] = {'tau': ('any', 0.0, 0.0), 'bias': ('any', 0.0, 0.0), 'weights': ('any', 0.0, 0.0), 'drive_weights': ('any', 0.0, 0.0), 'n_drive': ('any', 0.0, 0.0), 'motor_left': ('any', 0.0, 0.0), 'motor_right': ('any', 0.0, 0.0), 'couplings': ('any', 0.0, 0.0), 'drive': ('any', 0.0, 0.0), 'offsets': ('any', 0.0, 0.0), 'gain': ('any', 0.0, 0.0), 'dt': ('any', 0.0, 0.0), 'seed': ('any', 0.0, 0.0), 'feedback': ('closed', -1000000.0, 1000000.0), 'feedback_normalise': ('any', 0.0, 1.0), 'drive_min': ('closed', -1.7976931348623157e+308, 1.7976931348623157e+308), 'drive_max': ('closed', -1.7976931348623157e+308, 1.7976931348623157e+308)}

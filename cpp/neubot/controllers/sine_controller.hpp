@@ -1,5 +1,6 @@
 // The sine baseline of thesis ch. 8: a travelling wave along the actuated joints,
-//   setpoint_j(t) = offset + amplitude * sin(2 pi f t - j * phase_lag),  j = 0, 1, ... in joint order.
+//   setpoint_j(t) = offset + a(t) * sin(2 pi f t - j * phase_lag),  j = 0, 1, ... in joint order,
+// a(t) = amplitude * min(1, t / ramp): a soft start over the first `ramp` seconds (0: none, the thesis's).
 #pragma once
 
 #include "neubot/controllers/controller.hpp"

@@ -84,6 +84,7 @@ class SineController:
     frequency: float = 1.0
     phase_lag: float = 2.5
     offset: float = 0.0
+    ramp: float = 0.0  # [s]: the amplitude grows linearly from 0 over the first `ramp` seconds
     kind = "sine"
 
     def __post_init__(self):
@@ -91,7 +92,10 @@ class SineController:
             _bounded(f"SineController.{name}", getattr(self, name), _core.SineSpec, name)
 
     def to_dict(self) -> dict:
-        return {"kind": self.kind, **asdict(self)}
+        d = {"kind": self.kind, **asdict(self)}
+        if not self.ramp:  # robots without a ramp keep their JSON (and the hashes of stores)
+            del d["ramp"]
+        return d
 
     def to_spec(self, n_actuated: int, settings):
         spec = _core.ControllerSpec()
