@@ -76,14 +76,16 @@ void check_field(const std::string& where, const char* field, const T& x, Check 
     if constexpr (Bounded<T>::value) {
         double bad = 0;
         if (check == Check::closed || check == Check::above) {
-            const auto bounds = [&] { return bounds_text(check, lo, hi) + unit_of(doc); };  // worded only to fail
+            // Worded only to fail: "must be in [0, 1], got 2 m".
+            const auto must = [&] {
+                return " must be " + bounds_text(check, lo, hi) + ", got " + num(bad) + unit_of(doc);
+            };
             if constexpr (std::is_arithmetic_v<T>) {
-                if (!all_within(x, check, lo, hi, &bad))
-                    fail(where + field + " must be " + bounds() + ", got " + num(bad));
+                if (!all_within(x, check, lo, hi, &bad)) fail(where + field + must());
             } else {
                 for (std::size_t k = 0; k < x.size(); ++k)
                     if (!all_within(x[k], check, lo, hi, &bad))
-                        fail(where + field + "[" + std::to_string(k) + "] must be " + bounds() + ", got " + num(bad));
+                        fail(where + field + "[" + std::to_string(k) + "]" + must());
             }
         } else if constexpr (std::is_same_v<T, Vec3>) {
             if (check == Check::norm) {
