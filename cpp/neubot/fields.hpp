@@ -37,6 +37,8 @@
     X(double, ki, 0.0001, closed, 0, kMaxGain, "PID integral gain")                                                  \
     X(double, kd, 0.07, closed, 0, kMaxGain, "PID derivative gain")                                                  \
     X(double, force, 5.0, closed, 0, kMaxGain, "C, the PID output multiplier")                                       \
+    X(Named<MotorReading>, motor, MotorReading::literal, any, 0, 0,                                                  \
+      "how the PID of ch. 6.6 reads its gains: literal or per_step (motor.hpp)")                                     \
     X(bool, seabed, true, any, 0, 1, "a horizontal plane at z = seabed_z")                                           \
     X(double, seabed_z, -1.0, closed, -kMaxLength, kMaxLength, "height of the seabed [m]")                           \
     X(double, surface_z, 10.0, closed, -kMaxLength, kMaxLength, "water surface, for the depth sensor only [m]")      \
@@ -278,6 +280,12 @@
     X(polarity, "the rings of face `face` of `module` become `inner`, `outer`") \
     X(release, "both rings of that face repel, which undocks it (ch. 6.4)")     \
     X(drive, "the base controller's setpoints are multiplied by `value` (0: hold still)")
+
+// How the PID of ch. 6.6 reads K_D and K_I (motor.hpp): the thesis's formula does not say whether its
+// code differenced the angle per second or per step.
+#define NEUBOT_MOTOR_READINGS(X)                                                                        \
+    X(literal, "as printed: K_D multiplies d(theta)/dt [rad/s], K_I the integral of the error [rad s]") \
+    X(per_step, "as step-based code writes it: K_D the angle change per step, K_I the sum of errors per step")
 
 #define NEUBOT_SENSOR_KINDS(X)                            \
     X(light, "sum over the lights of I cos(angle) / d^2") \

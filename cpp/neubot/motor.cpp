@@ -4,8 +4,19 @@
 
 namespace neubot {
 
+namespace {
+
+// The factor that turns a derivative per step into one per second (and a sum per step into an integral).
+double per_step(const PhysicsSettings& s) { return s.motor == MotorReading::per_step ? s.dt : 1.0; }
+
+}  // namespace
+
 PidMotor::PidMotor(dJointID hinge, const PhysicsSettings& s)
-    : hinge_(hinge), kp_(s.force * s.kp), ki_(s.force * s.ki), kd_(s.force * s.kd), h_(s.dt) {
+    : hinge_(hinge),
+      kp_(s.force * s.kp),
+      ki_(s.force * s.ki / per_step(s)),
+      kd_(s.force * s.kd * per_step(s)),
+      h_(s.dt) {
     const double stiffness = h_ * kp_ + kd_;
     dJointSetHingeParam(hinge_, dParamFMax, dInfinity);
     dJointSetHingeParam(hinge_, dParamCFM, stiffness > 0 ? 1.0 / stiffness : 0.0);

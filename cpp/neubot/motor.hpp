@@ -12,6 +12,15 @@
 // which makes ODE apply T = -kp (theta_next - theta*) - kd dtheta_next/dt, i.e. the PD law evaluated at
 // the end of the step (backward Euler), including all the coupling with the rest of the robot. It is
 // stable for any gains and tends to the thesis's law as dt -> 0. The small integral part is explicit.
+//
+// Two readings of the gains (PhysicsSettings::motor), since the thesis does not say how its code took
+// the derivative and the integral, and the choice sets how fast a joint follows its setpoint:
+//   literal   K_D on d(theta)/dt [rad/s] and K_I on the integral of the error [rad s], as printed. The
+//             joint is then a first-order lag of time constant K_D / K_P = 0.7 s at Table A.4's gains:
+//             its amplitude ratio to a sine setpoint of frequency f is 1 / sqrt(1 + (2 pi f K_D/K_P)^2).
+//   per_step  K_D on the angle change over one step and K_I on the sum of the errors of every step, as
+//             step-based code often writes a PID: kd = C K_D dt and ki = C K_I / dt in the law above,
+//             a lag of K_D dt / K_P = 5 ms, so the joint follows as far as its inertia and the water let it.
 #pragma once
 
 #include "neubot/spec.hpp"

@@ -46,6 +46,7 @@ NEUBOT_ENUM(ControllerKind, NEUBOT_CONTROLLER_KINDS, "controller kind")
 NEUBOT_ENUM(CommandKind, NEUBOT_COMMAND_KINDS, "command kind")
 NEUBOT_ENUM(SensorKind, NEUBOT_SENSOR_KINDS, "sensor kind")
 NEUBOT_ENUM(HomingTarget, NEUBOT_HOMING_TARGETS, "homing target")
+NEUBOT_ENUM(MotorReading, NEUBOT_MOTOR_READINGS, "motor reading")
 
 // How a field's lo and hi bound it (fields.hpp).
 enum class Check { closed, above, norm, unit, any };

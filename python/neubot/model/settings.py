@@ -79,6 +79,9 @@ class Settings:
     ki: float = _physics("ki", "KI", "PID integral gain")
     kd: float = _physics("kd", "KD", "PID derivative gain")
     force: float = _physics("force", "force", "C: the PID's response is multiplied by this factor")
+    motor: str = _physics(
+        "motor", None, "how the PID reads K_D and K_I: 'literal' (as printed) or 'per_step' (docs/physics.md)"
+    )
     # What the thesis leaves implicit
     # The side of each module belongs to the robot (as in the thesis's structure files): see Robot.add_module.
     module_mass: float | None = _f(None, None, "mass of modules that set none [kg]; None: neutral, rho * side^3")
