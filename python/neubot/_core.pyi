@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BOUNDS', 'COMMAND_KINDS', 'CONTROLLER_KINDS', 'Command', 'ControllerSpec', 'Cpg', 'CpgCoupling', 'CpgSpec', 'EVENT_KINDS', 'EpisodeResult', 'EpisodeSpec', 'Event', 'HOMING_TARGETS', 'HomingSpec', 'JETS', 'JointSpec', 'LeakyNetwork', 'LightSpec', 'MeshSpec', 'ModuleSpec', 'NonlinearOscillators', 'ObstacleSpec', 'PhysicsSettings', 'RobotSpec', 'RotationSpec', 'SENSOR_KINDS', 'STATUSES', 'SensorSpec', 'SineSpec', 'check_physics', 'find_overlaps', 'oscillator8', 'read_obj', 'run_episode', 'run_episodes']
+__all__: list[str] = ['BOUNDS', 'COMMAND_KINDS', 'CONTROLLER_KINDS', 'Command', 'ControllerSpec', 'Cpg', 'CpgCoupling', 'CpgSpec', 'EVENT_KINDS', 'EpisodeResult', 'EpisodeSpec', 'Event', 'HOMING_TARGETS', 'HomingSpec', 'JETS', 'JointSpec', 'LeakyNetwork', 'LightSpec', 'MOTOR_READINGS', 'MeshSpec', 'ModuleSpec', 'NonlinearOscillators', 'ObstacleSpec', 'PhysicsSettings', 'RobotSpec', 'RotationSpec', 'SENSOR_KINDS', 'STATUSES', 'SensorSpec', 'SineSpec', 'check_physics', 'find_overlaps', 'oscillator8', 'read_obj', 'run_episode', 'run_episodes']
 class LeakyNetwork:
     """
     Leaky-integrator neural network (thesis ch. 9.2.1), integrated in C++ with fixed-step RK4:
@@ -143,8 +143,8 @@ class NonlinearOscillators:
         ...
 class PhysicsSettings:
     bounds: typing.ClassVar[dict]
-    defaults: typing.ClassVar[dict] = {'dt': 0.0075, 'g': 9.81, 'rho': 1000.0, 'c_d': 1.0, 'c_t': 1.0, 'module_mu': 0.4, 'module_bounce': 0.0, 'module_cfm': 0.15, 'module_erp': 0.2, 'joint_force_limit': 11.0, 'world_cfm': 0.001, 'world_erp': 0.2, 'kp': 0.1, 'ki': 0.0001, 'kd': 0.07, 'force': 5.0, 'seabed': True, 'seabed_z': -1.0, 'surface_z': 10.0, 'max_angular_speed': 30.0, 'guard_interval': 1.0, 'box_ratio': 0.7, 'magnets': False, 'p_magnet': 9.0, 'magnet_depth': 0.005, 'magnet_range': 0.05, 'dock_distance': 0.005, 'dock_angle': 0.1, 'jet_max_thrust': 0.05, 'ballast': 0.0, 'merge_rigid': True}
-    fields: typing.ClassVar[tuple] = ('dt', 'g', 'rho', 'c_d', 'c_t', 'module_mu', 'module_bounce', 'module_cfm', 'module_erp', 'joint_force_limit', 'world_cfm', 'world_erp', 'kp', 'ki', 'kd', 'force', 'seabed', 'seabed_z', 'surface_z', 'max_angular_speed', 'guard_interval', 'box_ratio', 'magnets', 'p_magnet', 'magnet_depth', 'magnet_range', 'dock_distance', 'dock_angle', 'jet_max_thrust', 'ballast', 'merge_rigid')
+    defaults: typing.ClassVar[dict] = {'dt': 0.0075, 'g': 9.81, 'rho': 1000.0, 'c_d': 1.0, 'c_t': 1.0, 'module_mu': 0.4, 'module_bounce': 0.0, 'module_cfm': 0.15, 'module_erp': 0.2, 'joint_force_limit': 11.0, 'world_cfm': 0.001, 'world_erp': 0.2, 'kp': 0.1, 'ki': 0.0001, 'kd': 0.07, 'force': 5.0, 'motor': 'literal', 'seabed': True, 'seabed_z': -1.0, 'surface_z': 10.0, 'max_angular_speed': 30.0, 'guard_interval': 1.0, 'box_ratio': 0.7, 'magnets': False, 'p_magnet': 9.0, 'magnet_depth': 0.005, 'magnet_range': 0.05, 'dock_distance': 0.005, 'dock_angle': 0.1, 'jet_max_thrust': 0.05, 'ballast': 0.0, 'merge_rigid': True}
+    fields: typing.ClassVar[tuple] = ('dt', 'g', 'rho', 'c_d', 'c_t', 'module_mu', 'module_bounce', 'module_cfm', 'module_erp', 'joint_force_limit', 'world_cfm', 'world_erp', 'kp', 'ki', 'kd', 'force', 'motor', 'seabed', 'seabed_z', 'surface_z', 'max_angular_speed', 'guard_interval', 'box_ratio', 'magnets', 'p_magnet', 'magnet_depth', 'magnet_range', 'dock_distance', 'dock_angle', 'jet_max_thrust', 'ballast', 'merge_rigid')
     def __init__(self) -> None:
         ...
     @property
@@ -338,6 +338,14 @@ class PhysicsSettings:
         """
     @module_mu.setter
     def module_mu(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def motor(self) -> str:
+        """
+        how the PID of ch. 6.6 reads its gains: literal or per_step (motor.hpp)
+        """
+    @motor.setter
+    def motor(self, arg0: str) -> None:
         ...
     @property
     def p_magnet(self) -> float:
@@ -1319,6 +1327,7 @@ CONTROLLER_KINDS: dict = {'none': 'hold every joint at its placement angle', 'si
 EVENT_KINDS: dict = {'ok': 'the episode ran to its end', 'nan': "a non-finite value appeared: a setpoint, a water force or a module's state", 'unstable': 'a module spun past max_angular_speed (thesis 11.3) or ran away, or a setpoint ran away', 'stacked': 'modules interpenetrate at placement (thesis 11.3): nothing was simulated', 'ode_error': 'ODE itself reported an error (a last resort: the bounds keep it out of reach)', 'dock': 'two faces docked (ch. 6.4): a new joint', 'undock': "a joint's faces repelled and it was released", 'joint_broken': "a joint's constraint force exceeded joint_force_limit (thesis 6.4)"}
 HOMING_TARGETS: dict = {'pose': 'to position, its +x axis at yaw', 'face': 'dock its face 0 onto a free face of another module'}
 JETS: tuple = (((-0.5, 0.5, 0.0), (1.0, 0.0, 0.0)), ((-0.5, -0.5, 0.0), (1.0, 0.0, 0.0)), ((0.5, 0.5, 0.0), (-1.0, 0.0, 0.0)), ((0.5, -0.5, 0.0), (-1.0, 0.0, 0.0)), ((0.0, -0.5, 0.0), (0.0, 1.0, 0.0)), ((0.0, 0.5, 0.0), (0.0, -1.0, 0.0)), ((0.0, 0.0, -0.5), (0.0, 0.0, 1.0)), ((0.0, 0.0, 0.5), (0.0, 0.0, -1.0)))
+MOTOR_READINGS: dict = {'literal': 'as printed: K_D multiplies d(theta)/dt [rad/s], K_I the integral of the error [rad s]', 'per_step': 'as step-based code writes it: K_D the angle change per step, K_I the sum of errors per step'}
 SENSOR_KINDS: dict = {'light': 'sum over the lights of I cos(angle) / d^2', 'proximity': 'distance along the face normal to the nearest thing, at most range'}
 STATUSES: dict = {'ok': 'the episode ran to its end', 'nan': "a non-finite value appeared: a setpoint, a water force or a module's state", 'unstable': 'a module spun past max_angular_speed (thesis 11.3) or ran away, or a setpoint ran away', 'stacked': 'modules interpenetrate at placement (thesis 11.3): nothing was simulated', 'ode_error': 'ODE itself reported an error (a last resort: the bounds keep it out of reach)'}
 
