@@ -160,6 +160,7 @@ def write_best(ga: GA, trajectory, out, views: bool = True) -> list[Path]:
             modules=robot.n_modules,
             shape=shape(best.genes) if isinstance(ga.genome, TreeGenome) else "",
             speed_m_per_min=best.outcome.speed if best.outcome else None,
+            horizontal_speed_m_per_min=best.outcome.speed_xy if best.outcome else None,
             status=trajectory.status,
         )
     meta["genes"] = json.loads(ga.genome.to_json(best.genes))
@@ -210,7 +211,8 @@ def load_result(folder):
 
 
 def runs_table(folder) -> list[dict]:
-    """One row per run store under `folder`: run, seed, generations, best fitness, best speed, modules, shape."""
+    """One row per run store under `folder`: run, generations, best fitness, the best's horizontal and 3-D
+    speeds (m/min, the centre of mass over the scored part), modules, shape."""
     rows: list[dict[str, object]] = []
     for store in sorted(Path(folder).rglob("ga.sqlite")):
         try:
@@ -230,6 +232,7 @@ def runs_table(folder) -> list[dict]:
             row.update(
                 fitness=best["fitness"],
                 speed=best["speed"],
+                speed_xy=best["speed_xy"],
                 modules=best["modules"],
                 shape=shape(genes) if isinstance(genes, dict) and "tree" in genes else "",
             )
@@ -239,8 +242,8 @@ def runs_table(folder) -> list[dict]:
 
 def format_table(rows: list[dict]) -> str:
     """The runs table as aligned text."""
-    cols = ("run", "generations", "fitness", "speed", "modules", "shape")
-    heads = ("run", "gens", "best fitness", "speed m/min", "modules", "shape")
+    cols = ("run", "generations", "fitness", "speed_xy", "speed", "modules", "shape")
+    heads = ("run", "gens", "best fitness", "horizontal m/min", "3-D m/min", "modules", "shape")
 
     def cell(row, c):
         v = row.get(c, row.get("error", "") if c == "shape" else "")
@@ -254,7 +257,9 @@ def format_table(rows: list[dict]) -> str:
 def table_csv(rows: list[dict]) -> str:
     buf = io.StringIO()
     w = csv.DictWriter(
-        buf, fieldnames=["run", "generations", "fitness", "speed", "modules", "shape", "error"], extrasaction="ignore"
+        buf,
+        fieldnames=["run", "generations", "fitness", "speed_xy", "speed", "modules", "shape", "error"],
+        extrasaction="ignore",
     )
     w.writeheader()
     w.writerows(rows)
