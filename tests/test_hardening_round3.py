@@ -55,3 +55,24 @@ def test_a_full_disk_is_a_store_error_naming_the_file_and_the_store_keeps_its_ge
     assert sqlite3.connect(path).execute("SELECT MAX(generation) FROM generations").fetchone()[0] >= 1
     resumed = nb.GA.resume(path, progress=False)  # whole: it verifies and continues
     resumed.run(1)
+
+
+def test_a_module_inside_an_obstacle_at_placement_is_stacked_not_flung():
+    robot = nb.structures.snake(3)  # no controller: it cannot swim
+    speck = nb.Obstacle(robot.modules[1].position, (1e-9, 1e-9, 1e-9))  # 1 nm, at a module's centre
+    traj = nb.simulate(robot, duration=5.0, obstacles=[speck])
+    assert traj.status == "stacked" and traj.steps == 0  # it used to "swim" 3.7 m/min, status ok
+    beside = nb.Obstacle((0.1, 0.2, 0.0), (0.1, 0.1, 0.1))  # touching nothing
+    assert nb.simulate(robot, duration=1.0, obstacles=[beside]).status == "ok"
+    assert nb.Task.of(obstacles=[speck]).evaluate(robot, nb.fitness.generic).status == "stacked"
+
+
+def test_modules_that_fall_through_the_seabed_end_the_episode_with_a_status():
+    robot = nb.structures.snake(3)
+    for m in robot.modules:
+        m.mass = 1e3  # allowed (up to 1e9 kg), far more than the seabed's contacts hold
+    traj = nb.simulate(robot, duration=30.0)
+    assert traj.status == "sunk"  # it used to end "ok" with the module centres 2 m under the seabed
+    assert [e.detail for e in traj.events if e.kind == "sunk"] == ["module 0 fell through the seabed"]
+    assert traj.com[-1][2] > -6.0 and traj.t[-1] < 30.0  # stopped at the guard, not at the end
+    assert nb.fitness.generic(traj) == 0.0  # a failed episode scores 0, as the thesis's do

@@ -59,7 +59,7 @@ EpisodeResult run_in_this_thread(const EpisodeSpec& spec, const KeepGoing& keep_
     r.n_sensors = world.n_sensors();
     const double surface = spec.settings.surface_z;
 
-    if (!world.overlapping_modules().empty()) {
+    if (!world.overlapping_modules().empty() || !world.modules_in_environment().empty()) {
         r.status = Status::stacked;
         record(world, surface, spec.settings.jet_max_thrust, r);
     } else {

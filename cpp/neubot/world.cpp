@@ -292,12 +292,16 @@ void World::collide(dGeomID a, dGeomID b) {
     const int n = dCollide(a, b, kMaxContacts, &contact[0].geom, sizeof(dContact));
     if (n == 0) return;
     if (probing_) {
-        if (ia < 0 || ib < 0) return;
         // Neighbours that merely touch are not stacked: require a real interpenetration.
-        const double tolerance = 1e-3 * std::min(modules_[ia]->side(), modules_[ib]->side());
+        const double side = ia < 0   ? modules_[ib]->side()
+                            : ib < 0 ? modules_[ia]->side()
+                                     : std::min(modules_[ia]->side(), modules_[ib]->side());
         for (int k = 0; k < n; ++k)
-            if (contact[k].geom.depth > tolerance) {
-                probe_pairs_.emplace_back(std::min(ia, ib), std::max(ia, ib));
+            if (contact[k].geom.depth > 1e-3 * side) {
+                if (ia >= 0 && ib >= 0)
+                    probe_pairs_.emplace_back(std::min(ia, ib), std::max(ia, ib));
+                else  // a module in an obstacle or the seabed
+                    in_environment_.push_back(std::max(ia, ib));
                 return;
             }
         return;
@@ -322,11 +326,14 @@ void World::collide(dGeomID a, dGeomID b) {
 std::vector<std::pair<int, int>> World::find_overlapping_modules() {
     probing_ = true;
     probe_pairs_.clear();
+    in_environment_.clear();
     ode_call([&] {
         const auto lock = trimesh_lock();
         dSpaceCollide(space_, this, &World::near_callback);
     });
     probing_ = false;
+    std::sort(in_environment_.begin(), in_environment_.end());
+    in_environment_.erase(std::unique(in_environment_.begin(), in_environment_.end()), in_environment_.end());
     std::sort(probe_pairs_.begin(), probe_pairs_.end());
     probe_pairs_.erase(std::unique(probe_pairs_.begin(), probe_pairs_.end()), probe_pairs_.end());
     return probe_pairs_;
@@ -504,6 +511,9 @@ void World::apply_guards() {
         const double speed_v = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
         if (speed_w > kRunawaySpeed || speed_v > kRunawaySpeed)
             return end(Status::unstable, "module " + std::to_string(i) + " runs away");
+        // A module this far below the seabed went through it (heavier than its contacts can hold).
+        if (periodic && spec_.settings.seabed && dBodyGetPosition(b)[2] < spec_.settings.seabed_z - modules_[i]->side())
+            return end(Status::sunk, "module " + std::to_string(i) + " fell through the seabed");
         // Thesis 11.3: every simulated second, excessive angular velocity ends the episode.
         if (periodic && speed_w > max_w)
             return end(Status::unstable,

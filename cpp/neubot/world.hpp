@@ -40,6 +40,9 @@ public:
     // Pairs (i < j) of modules whose collision shapes interpenetrate at placement, docked pairs excepted
     // (thesis 11.3: modules stacked at placement).
     const std::vector<std::pair<int, int>>& overlapping_modules() const { return overlaps_; }
+    // Modules whose collision shapes interpenetrate an obstacle or the seabed at placement (sorted): a
+    // robot placed in a pillar would be flung out of it, which is no swimming either.
+    const std::vector<int>& modules_in_environment() const { return in_environment_; }
 
     // Advances one time step. Afterwards status() tells whether the episode can go on.
     void step();
@@ -121,6 +124,7 @@ private:
     bool probing_ = false;
     std::vector<std::pair<int, int>> probe_pairs_;
     std::vector<std::pair<int, int>> overlaps_;  // found at build time
+    std::vector<int> in_environment_;            // found at build time too
 
     double t_ = 0.0;
     long steps_ = 0;
