@@ -56,3 +56,13 @@ def test_ctrl_c_of_evolve_prints_one_line_and_no_traceback(tmp_path):
     assert "neubot evolve: main-job, seed 1" in out  # the run had started
     assert "Traceback" not in err
     assert "neubot: stopped. Every finished generation is stored: the same command continues the run." in err
+
+
+def test_a_finished_run_leaves_nothing_beside_its_store(run_folder):
+    assert sorted(p.name for p in run_folder.iterdir() if "sqlite" in p.name) == ["ga.sqlite"]  # no .lock
+    from neubot.evolution.store import RunStore
+
+    store = RunStore(run_folder / "ga.sqlite")  # a writer takes the lock again, and leaves none when closed
+    assert (run_folder / "ga.sqlite.lock").exists()
+    store.close()
+    assert not (run_folder / "ga.sqlite.lock").exists()

@@ -113,6 +113,8 @@ def _evolve(args) -> int:
             flush=True,
         )
         result = runs.evolve(run, out, generations=total, views=not args.no_views)
+        if result.ga.store is not None:
+            result.ga.store.close()  # the run is done: its lock goes (nothing is left beside the store)
         print(result.summary())
         if result.trajectory is not None:
             _report(result.trajectory, 0.0, result.ga.task.settle if result.ga.task else 0.0)
@@ -152,6 +154,8 @@ def _resume(args) -> int:
     total = run.generations if args.generations is None else args.generations
     print(f"neubot resume: {run.name} seed {run.seed} in {folder}, up to {total} generations in all", flush=True)
     result = runs.evolve(run, folder, generations=total, views=not args.no_views)
+    if result.ga.store is not None:
+        result.ga.store.close()
     print(result.summary())
     return 0
 

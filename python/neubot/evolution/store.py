@@ -129,18 +129,32 @@ def _checksum(generation, best, mean, rng: str, population: str | bytes, individ
     return h.hexdigest()
 
 
+def _lock_file(path: Path) -> Path:
+    return path.with_name(path.name + ".lock")
+
+
 def _take_lock(path: Path) -> int:
-    """An exclusive lock on PATH.lock, which then holds our pid; StoreError if another process has it."""
-    lock = path.with_name(path.name + ".lock")
-    fd = os.open(lock, os.O_RDWR | os.O_CREAT, 0o644)
-    try:
-        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-    except BlockingIOError:
-        other = os.pread(fd, 32, 0).decode(errors="replace").strip() or "unknown"
+    """An exclusive lock on PATH.lock, which then holds our pid; StoreError if another process has it.
+    A writer removes the file when it closes (nothing is left beside a finished run): a lock taken on a
+    file that was removed meanwhile is no lock, so it is taken again on the file that is there."""
+    lock = _lock_file(path)
+    while True:
+        fd = os.open(lock, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            other = os.pread(fd, 32, 0).decode(errors="replace").strip() or "unknown"
+            os.close(fd)
+            raise StoreError(
+                f"{path}: another process (pid {other}) is writing this run store; wait for it to end, or use "
+                "another file"
+            ) from None
+        try:
+            if os.stat(lock).st_ino == os.fstat(fd).st_ino:
+                break
+        except FileNotFoundError:
+            pass
         os.close(fd)
-        raise StoreError(
-            f"{path}: another process (pid {other}) is writing this run store; wait for it to end, or use another file"
-        ) from None
     os.ftruncate(fd, 0)
     os.pwrite(fd, str(os.getpid()).encode(), 0)
     return fd
@@ -183,7 +197,9 @@ class RunStore:
             # SQLite must roll its hot journal back before anyone can read, which a read-only connection
             # cannot do. SQLite's own locks keep a live writer's transaction safe from them.
             # A writer waits up to a minute for readers (sqlite3 CLI, pandas) to finish their transaction.
-            db = self._db = sqlite3.connect(self.path, timeout=BUSY_TIMEOUT)
+            # check_same_thread off: the garbage collector may close a store from any thread (its owner uses
+            # it from one thread only).
+            db = self._db = sqlite3.connect(self.path, timeout=BUSY_TIMEOUT, check_same_thread=False)
             app = db.execute("PRAGMA application_id").fetchone()[0]
             tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
             # A store of neubot 0.1's first format had no application id: it is migrated, or refused, below.
@@ -220,6 +236,8 @@ class RunStore:
         if db is not None:
             db.close()
         if lock is not None:
+            with contextlib.suppress(OSError):
+                _lock_file(Path(os.path.realpath(self.path))).unlink()  # while it is still held: see _take_lock
             os.close(lock)  # releases the flock
 
     __del__ = close
