@@ -7,15 +7,12 @@ import textwrap
 
 import numpy as np
 import pytest
+from stored_fitness import square
 
 import neubot as nb
 from neubot.evolution.genome import RealGenome
 from neubot.evolution.runfile import load_runs
 from neubot.evolution.store import StoreError
-
-
-def sphere(x) -> float:
-    return -float(np.sum(np.asarray(x) ** 2))
 
 
 def test_a_shape_that_is_not_a_regular_file_is_refused_at_once():
@@ -43,7 +40,7 @@ def test_a_run_files_shape_is_checked_before_any_store_is_made(tmp_path):
 def test_a_full_disk_is_a_store_error_naming_the_file_and_the_store_keeps_its_generation(tmp_path):
     path = tmp_path / "run.sqlite"
     ga = nb.GA(
-        RealGenome(-np.ones(3), np.ones(3)), None, sphere, population=6, children=3, seed=1, progress=False, store=path
+        RealGenome(-np.ones(3), np.ones(3)), None, square, population=6, children=3, seed=1, progress=False, store=path
     )
     ga.run(1)
     db = ga.store._open()

@@ -9,19 +9,16 @@ import textwrap
 
 import numpy as np
 import pytest
+from stored_fitness import square
 
 import neubot as nb
 from neubot.evolution.genome import RealGenome
 from neubot.evolution.store import RunStore, StoreError
 
 
-def sphere(x) -> float:
-    return -float(np.sum(np.asarray(x) ** 2))
-
-
 def toy(**options) -> nb.GA:
     return nb.GA(
-        RealGenome(-np.ones(3), np.ones(3)), None, sphere, population=6, children=3, seed=3, progress=False, **options
+        RealGenome(-np.ones(3), np.ones(3)), None, square, population=6, children=3, seed=3, progress=False, **options
     )
 
 
@@ -92,7 +89,7 @@ def test_a_population_larger_than_sqlites_variable_limit_resumes(tmp_path, monke
     monkeypatch.setattr(store, "CHUNK", 4)  # the same code path as 250,000 ids with the real chunk
     path = tmp_path / "run.sqlite"
     ga = nb.GA(
-        RealGenome(-np.ones(2), np.ones(2)), None, sphere, population=11, children=5, seed=1, progress=False, store=path
+        RealGenome(-np.ones(2), np.ones(2)), None, square, population=11, children=5, seed=1, progress=False, store=path
     )
     ga.run(2)
     resumed = nb.GA.resume(path, progress=False)
@@ -110,5 +107,5 @@ def test_stores_hold_no_pickle_and_the_setup_is_json(tmp_path):
     assert not any(isinstance(v, str) and v.startswith("\x80") for v in cells)
     assert db.execute("PRAGMA user_version").fetchone()[0] == 2
     setup = dict(db.execute("SELECT key, value FROM setup"))
-    assert setup["fitness"] == '"test_store_hardening:sphere"'
+    assert setup["fitness"] == '"stored_fitness:square"'
     assert '"kind": "real"' in setup["genome"]

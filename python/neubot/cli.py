@@ -51,11 +51,11 @@ def _simulate(args) -> int:
     from pathlib import Path
 
     import neubot as nb
+    from neubot.evolution import runs
     from neubot.evolution.store import RunStore
 
     robot_file = Path(args.robot)
-    run = Path(args.run) if args.run else robot_file.parent
-    store = run / "ga.sqlite" if run.is_dir() else run
+    store = runs.store_path(args.run or robot_file.parent)
     if args.run and not store.exists():
         raise ValueError(f"{args.run}: no run store (ga.sqlite) here")
     task, source = nb.Task(), "the defaults (no run beside the robot file)"
