@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 import neubot as nb
-from neubot.viz import browser, plots, save_video, show
+from neubot.viz import browser, plots, save_video, view
 
 DRIVE = 1.0  # tonic drive of the ch. 9 oscillator pictures
 DT = 0.0025  # the network's default step
@@ -77,7 +77,7 @@ def swimming_pictures(out: Path) -> None:
         print("  (no Chromium: skipping the viewer's picture)")
         return
     html = out / "snake_view.html"
-    show(traj.after(15.0), t=traj.t[-1], autoplay=False).save_html(html)  # the last 5 s: a closer view
+    view(traj.after(15.0), t=traj.t[-1], autoplay=False, follow=True).save_html(html)  # the last 5 s: a closer view
     try:
         png = browser.screenshot(html, out / "viewer_snake.png", size=(1000, 700))
     finally:

@@ -25,5 +25,20 @@ fi
 VPY=.venv/bin/python
 $VPY -m pip install -q --upgrade pip >/dev/null
 $VPY -m pip install -q "scikit-build-core>=0.10" "pybind11>=2.12" "cmake>=3.18" ninja
-echo "[bootstrap] building and installing neubot into .venv"
-$VPY -m pip install -q --no-build-isolation ".[${NEUBOT_EXTRAS:-test}]"
+# The first build compiles the C++ core; pip -v shows the compiler's progress, which is all a newcomer sees
+# of the first minutes (the whole output goes to the log, printed on failure).
+LOG=build/bootstrap-install.log
+mkdir -p build
+echo "[bootstrap] building and installing neubot into .venv: the first build compiles the C++ core, about" \
+     "3 minutes on 2 cores; later runs rebuild only what changed (log: $LOG)"
+set +e
+$VPY -m pip install -v --no-build-isolation ".[${NEUBOT_EXTRAS:-test,notebooks}]" 2>&1 | tee "$LOG" \
+  | grep --line-buffered -E '^ *\[[0-9]+/[0-9]+\] ' \
+  | sed -u -E 's|^ *\[([0-9]+)/([0-9]+)\] .*[ /]([^ /]+)$|[bootstrap] build step \1 of \2: \3|'
+status=${PIPESTATUS[0]}
+set -e
+if [ "$status" -ne 0 ]; then
+  tail -n 40 "$LOG"
+  echo "[bootstrap] pip install failed (exit $status); the whole output is in $LOG" >&2
+  exit "$status"
+fi

@@ -66,3 +66,13 @@ def test_a_finished_run_leaves_nothing_beside_its_store(run_folder):
     assert (run_folder / "ga.sqlite.lock").exists()
     store.close()
     assert not (run_folder / "ga.sqlite.lock").exists()
+
+
+def test_the_notebook_tools_the_docs_use_are_in_the_environment():
+    # issue 20, item 11: `jupyter nbconvert` was missing from the venv the README's commands make
+    # (scripts/bootstrap.sh installs the extras test and notebooks).
+    jupyter = Path(sys.executable).with_name("jupyter")
+    for tool in ("lab", "nbconvert"):
+        out = subprocess.run([str(jupyter), tool, "--version"], capture_output=True, text=True, timeout=120)
+        assert out.returncode == 0, out.stderr
+        assert out.stdout.strip()[0].isdigit(), out.stdout  # it ran and printed its version

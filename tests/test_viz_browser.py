@@ -75,7 +75,8 @@ def edge_pixels(img):
 
 def test_the_robot_fills_the_view(tmp_path):
     swim = nb.simulate(nb.structures.snake(6).with_controller(nb.SineController()), duration=20.0, sample_every=0.5)
-    near = edge_pixels(shot(swim, tmp_path, "near", t=10.0, autoplay=False)).sum()
+    near = edge_pixels(shot(swim, tmp_path, "near", t=10.0, autoplay=False, follow=True)).sum()
     far = edge_pixels(shot(swim, tmp_path, "far", t=10.0, autoplay=False, follow=False)).sum()  # the whole path
     print(f"edge pixels: {near} with the following box, {far} with the whole path's")
-    assert near > 3 * far
+    assert near > 1.5 * far  # the whole path's camera frames its box closely (issue 20, item 13)
+    assert "layout" not in nb.viz.view(swim).figure["frames"][0]  # a 1 m swim: by default, the whole path

@@ -113,3 +113,11 @@ for _old, _new in _MOVED.items():
     _sys.modules[f"{__name__}.{_old}"] = _importlib.import_module(f"{__name__}.{_new}")
     if "." not in _old and _old not in globals():  # `import neubot.store; neubot.store.RunStore` too
         globals()[_old] = _sys.modules[f"{__name__}.{_old}"]
+
+
+def __getattr__(name: str):
+    # `nb.viz.show(...)` without `from neubot import viz` first; neubot.viz loads no plotting library until a
+    # view is made, so `import neubot` stays light.
+    if name == "viz":
+        return _importlib.import_module(f"{__name__}.viz")
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

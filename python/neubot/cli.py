@@ -163,11 +163,11 @@ def _resume(args) -> int:
 def _best(args) -> int:
     from neubot.evolution import runs
 
-    ga, _ = runs.load_result(args.run)
+    ga, run = runs.load_result(args.run)
     traj = ga.simulate() if ga.task is not None else None
-    written = runs.write_best(ga, traj, args.out, views=not args.no_views)
+    written = runs.write_best(ga, traj, args.out, views=not args.no_views, name=f"{run.name} seed {run.seed}")
     best = ga.best
-    speed = f", {traj.after(ga.task.settle).speed_m_per_min:.2f} m/min, {best.robot.n_modules} modules" if traj else ""
+    speed = f", {runs.best_speeds(best)}" if traj else ""
     print(f"best of {args.run} at generation {ga.generation}: individual {best.id}, fitness {best.fitness:.3f}{speed}")
     for path in written:
         print(f"wrote {path}")

@@ -77,14 +77,20 @@ class RunResult:
         what = ""
         if self.trajectory is not None:
             body = f" {shape(best.genes)}" if isinstance(self.ga.genome, TreeGenome) else ""
-            o = best.outcome
-            horizontal = f"{o.speed_xy:.2f} m/min horizontal, " if o is not None else ""
-            what = f", {horizontal}{self.best_speed:.2f} net 3-D, with {best.robot.n_modules} modules{body}"
+            what = f", {best_speeds(best)}{body}"
         return (
             f"{self.run.name} seed {self.run.seed}: generation {self.ga.generation}, best fitness "
             f"{best.fitness:.3f}{what}; {self.generations_run} generation{'s' * (self.generations_run != 1)} in "
             f"{self.seconds:.0f} s{per}"
         )
+
+
+def best_speeds(best) -> str:
+    """A robot's speeds as the outputs quote them: horizontal first (the figure compared with the thesis,
+    docs/coevolution.md), then net 3-D, and its modules."""
+    o = best.outcome
+    speeds = f"{o.speed_xy:.2f} m/min horizontal, {o.speed:.2f} net 3-D, " if o is not None else ""
+    return f"{speeds}with {best.robot.n_modules} modules"
 
 
 def run_folder(run: Run, out=None) -> Path:
@@ -140,14 +146,15 @@ def evolve(
         ga.run(total - ga.generation)
     trajectory = ga.simulate() if ga.task is not None else None
     result = RunResult(run, ga, trajectory, ga.generation - start_generation, time.perf_counter() - t0, out)
-    write_best(result.ga, result.trajectory, out, views=views)
+    write_best(result.ga, result.trajectory, out, views=views, name=f"{run.name} seed {run.seed}")
     return result
 
 
-def write_best(ga: GA, trajectory, out, views: bool = True) -> list[Path]:
+def write_best(ga: GA, trajectory, out, views: bool = True, name: str = "") -> list[Path]:
     """The best individual of a run into `out`: best_genes.json and history.csv, and for robots
     best_robot.json, best_robot.txt (the thesis's structure format, Table A.2), best_trajectory.npz and,
-    with views, the 3D page best.html and the film best.gif (these need neubot[viz])."""
+    with views, the 3D page best.html and the film best.gif (these need neubot[viz]), titled with `name`
+    (the run), the robot's speeds and its fitness."""
     out = Path(out)
     best = ga.best
     meta: dict = {"generation": ga.generation, "id": best.id, "fitness": best.fitness}
@@ -172,8 +179,9 @@ def write_best(ga: GA, trajectory, out, views: bool = True) -> list[Path]:
         film = ga.simulate(sample_every=FILM_SAMPLE)
         from neubot import viz  # the optional extra neubot[viz], only when views are asked for
 
-        written.append(viz.save_html(film, out / "best.html"))
-        written.append(viz.save_video(film, out / "best.gif", fps=10, speed=FILM_SAMPLE * 10))
+        title = f"{name + ': ' if name else ''}{best_speeds(best)}, fitness {best.fitness:.3f}"
+        written.append(viz.save_html(film, out / "best.html", title=title))
+        written.append(viz.save_video(film, out / "best.gif", fps=10, speed=FILM_SAMPLE * 10, title=title))
     return written
 
 

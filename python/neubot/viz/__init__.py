@@ -3,7 +3,8 @@
 Needs the extra: pip install 'neubot[viz]'. Submodules load their libraries only when used, so that
 `import neubot` stays fast:
 
-- neubot.viz.show(robot_or_trajectory) -> View (inline in Jupyter; View.save_html(path) for one offline file)
+- neubot.viz.show(robot_or_trajectory) -> View, drawn inline in Jupyter (a script gets a warning: use save_html)
+- neubot.viz.view(robot_or_trajectory) -> the same View without drawing it (View.save_html(path), View.figure)
 - neubot.viz.save_html(robot_or_trajectory, "run.html"): that one offline file, which plays in any browser
 - neubot.viz.save_video(trajectory, "run.mp4" or "run.gif", fps=...)
 
@@ -17,10 +18,11 @@ from __future__ import annotations
 
 import importlib
 
-__all__ = ["View", "browser", "plots", "save_html", "save_video", "scene", "show"]
+__all__ = ["View", "browser", "plots", "save_html", "save_video", "scene", "show", "view"]
 
 _LAZY = {
     "show": ("viewer", "show"),
+    "view": ("viewer", "view"),
     "save_html": ("viewer", "save_html"),
     "View": ("viewer", "View"),
     "save_video": ("video", "save_video"),

@@ -147,7 +147,7 @@ class Scene:
         faces = self.face_points(i)
         return np.array([faces[j.parent, j.parent_face] for j in self.joints]).reshape(-1, 3)
 
-    def joint_rings(self, i: int, radius: float = 0.75, points: int = 24):
+    def joint_rings(self, i: int, radius: float = 0.75, points: int = 16):
         """Each joint drawn as a ring around the seam of its two faces (outside the cubes, so it shows), and a
         point just above the ring for its label: (J, points, 3) rings and (J, 3) label points, at frame i."""
         joints = self.joints

@@ -7,14 +7,21 @@ the centre of mass's path and the seabed; for runs with magnets, joints docked d
 water of jets that fire and the polarity of free faces (red attract, blue repel); and the episode's lights
 (glowing points, with their paths) and obstacles (grey boxes).
 
-Framing: the 3D box is a cube a little larger than the robot, centred on its centre of mass, and follows
-it from frame to frame (follow=False: one box for the whole path instead), so the robot fills the view
-however far it swims. The play buttons, the time slider and the legend sit below the 3D area.
+Framing: one box holds the whole path, the seabed (when it is near) and the episode's lights and
+obstacles, so the path and the seabed are in view from the first frame. For a robot that swims far compared
+with its size (the box over FOLLOW_BEYOND robot sizes), the box instead follows the robot from frame to
+frame, so that it does not shrink to a dot; `follow` chooses either. The play buttons, the time slider and
+the legend sit below the 3D area.
+
+Size: plotly.js itself (about 4.6 MB) is in the page, so that it works offline; the frames carry only
+what changes between them (module corners, not the triangles, colours and hover texts of every face).
 """
 
 from __future__ import annotations
 
 import os
+import sys
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -28,6 +35,7 @@ from neubot.viz._deps import require
 from neubot.viz.scene import CUBE_EDGES, FACE_CORNERS, Scene
 
 MAX_FRAMES = 200  # more frames make the page heavy without looking smoother
+FOLLOW_BEYOND = 8.0  # robot sizes: a scene box larger than this follows the robot (see Framing above)
 
 
 def _faces_triangles(n_modules: int):
@@ -206,11 +214,16 @@ class _Builder:
         return traces
 
     def _rings(self, rings: np.ndarray, color: str, name: str, width: int) -> list:
-        """One Scatter3d of closed rings (N, P, 3); kept when empty, so that every frame has the same traces."""
-        segments = np.stack([rings, np.roll(rings, -1, axis=1)], axis=2).reshape(-1, 2, 3)
+        """One Scatter3d of closed rings (N, P, 3), each one polyline; kept when empty, so that every frame
+        has the same traces."""
+        closed = np.concatenate([rings, rings[:, :1]], axis=1)
+        out: list[list] = [[], [], []]
+        for ring in closed:
+            for d in range(3):
+                out[d] += [*ring[:, d], None]
         return [
             _scatter3d(
-                _lines(segments),
+                out,
                 mode="lines",
                 name=name,
                 line=dict(color=color, width=width),
@@ -263,7 +276,7 @@ class _Builder:
                     hoverinfo="name",
                 )
             )
-        if s.seabed_z is not None:
+        if s.seabed_z is not None and box[0, 2] <= s.seabed_z:  # in view: the legend names only what it shows
             (x0, y0, _), (x1, y1, _) = box
             traces.append(
                 _trace(
@@ -285,8 +298,16 @@ class _Builder:
         return traces
 
 
+def _robot_size(scene: Scene) -> float:
+    return float(np.ptp(scene.corners(0).reshape(-1, 3), axis=0).max())
+
+
 def _scene_box(scene: Scene) -> np.ndarray:
-    lo, hi = scene.bounds()
+    """The box holding every frame, the lights and obstacles, and the seabed when the robot comes within
+    its own size of it (a seabed far below would squash the robot to the top of the view)."""
+    lo, hi = scene.bounds(seabed=False)
+    if scene.seabed_z is not None and lo[2] - scene.seabed_z < _robot_size(scene):
+        lo[2] = min(lo[2], scene.seabed_z)
     pad = 0.6 * scene.sides.max()
     return np.array([lo - pad, hi + pad])
 
@@ -308,18 +329,6 @@ def _ranges(box: np.ndarray) -> dict:
     }
 
 
-def _camera(scene: Scene, box: np.ndarray) -> dict:
-    """Look at the middle of the path from a distance that frames the robot and its path (the scene box also
-    holds the seabed, which can be far below: zoom out to see it)."""
-    mid, scale = box.mean(0), (box[1] - box[0]).max()
-    lo, hi = scene.bounds(seabed=False)
-    centre = ((lo + hi) / 2 - mid) / scale  # plotly's camera works in the box's normalised coordinates
-    robot = float(np.ptp(scene.corners(0).reshape(-1, 3), axis=0).max())
-    reach = max(float((hi - lo).max()), 1.8 * robot) / scale
-    eye = centre + 3.0 * reach * np.array([0.55, -0.7, 0.45])
-    return dict(center=dict(zip("xyz", centre)), eye=dict(zip("xyz", eye)))
-
-
 def _caption(scene: Scene, i: int, title: str) -> str:
     """The title, with the latest dock, undock or break under it in runs that had one."""
     event = scene.last_event(i) if scene.events else ""
@@ -332,7 +341,7 @@ def _frame_layout(scene: Scene, i: int, follow: bool, half, title: str) -> dict:
     if follow:
         layout["scene"] = _ranges(_follow_box(scene, i, half))
     if scene.events:
-        layout["title"] = dict(text=_caption(scene, i, title), x=0.02)
+        layout["title"] = dict(text=_caption(scene, i, title), x=0.02, font=dict(size=14))
     return {"layout": layout} if layout else {}
 
 
@@ -340,10 +349,18 @@ CONTROLS = 0.18  # below the 3D box: the slider and the buttons
 LEGEND = 0.8  # right of the 3D box: the legend
 
 
-def figure(scene: Scene, start: int = 0, labels: bool | None = None, speed: float = 1.0, follow: bool = True) -> dict:
+def figure(
+    scene: Scene,
+    start: int = 0,
+    labels: bool | None = None,
+    speed: float = 1.0,
+    follow: bool = False,
+    title: str | None = None,
+) -> dict:
     """The plotly figure of a Scene as a dict (plotly.graph_objects.Figure(it) to edit it), showing frame
     `start` first; its frames play at `speed` x real time. labels: face numbers shown at first (None: for
-    robots of up to 3 modules; they crowd larger ones); follow: the box follows the robot."""
+    robots of up to 3 modules; they crowd larger ones); follow: the box follows the robot; title: the line
+    over the view (default: modules and oscillators)."""
     if not 0 <= start < scene.n_frames:
         raise ValueError(f"start frame {start} is outside 0..{scene.n_frames - 1}")
     if not speed > 0:
@@ -357,15 +374,16 @@ def figure(scene: Scene, start: int = 0, labels: bool | None = None, speed: floa
     box = _follow_box(scene, start, half) if half is not None else whole
     span = box[1] - box[0]
     robot = scene.robot
-    title = f"{len(robot.modules)} modules, {len(b.osc_joints)} oscillators" + (
+    title = (title or f"{len(robot.modules)} modules, {len(b.osc_joints)} oscillators") + (
         f" (status {scene.status})" if scene.status != "ok" else ""
     )
     axes = _ranges(box)
     for a in "xyz":
         axes[f"{a}axis"]["title"] = f"{a} [m]"
-    camera = dict(center=dict(x=0, y=0, z=0), eye=dict(x=1.1, y=-1.4, z=0.9)) if follow else _camera(scene, box)
+    # The box fills the view from the same corner whether it follows the robot or holds the whole scene.
+    camera = dict(center=dict(x=0, y=0, z=0), eye=dict(x=1.1, y=-1.4, z=0.9) if follow else dict(x=0.95, y=-1.2, z=0.8))
     fig["layout"].update(
-        title=dict(text=_caption(scene, start, title), x=0.02),
+        title=dict(text=_caption(scene, start, title), x=0.02, font=dict(size=14)),
         margin=dict(l=0, r=0, t=40, b=0),
         paper_bgcolor="white",
         legend=dict(x=LEGEND + 0.01, y=0.95, xanchor="left", yanchor="top", font=dict(size=11)),
@@ -380,8 +398,9 @@ def figure(scene: Scene, start: int = 0, labels: bool | None = None, speed: floa
     if scene.n_frames > 1:
         ms = _frame_ms(scene, speed)
         names = [f"{t:.2f}" for t in scene.t]
+        data = _changing_only([b.dynamic(i) for i in range(scene.n_frames)])
         fig["frames"] = [
-            dict(data=b.dynamic(i), traces=moving, name=names[i], **_frame_layout(scene, i, follow, half, title))
+            dict(data=data[i], traces=moving, name=names[i], **_frame_layout(scene, i, follow, half, title))
             for i in range(scene.n_frames)
         ]
         play = dict(
@@ -442,6 +461,17 @@ def figure(scene: Scene, start: int = 0, labels: bool | None = None, speed: floa
     return fig
 
 
+def _changing_only(frames: list[list[dict]]) -> list[list[dict]]:
+    """The frames' traces without the attributes that are the same in every frame: the figure's own traces
+    hold those, and plotly merges a frame's data into them."""
+    first = frames[0]
+    same = [
+        {key for key, value in trace.items() if key != "type" and all(f[t].get(key) == value for f in frames[1:])}
+        for t, trace in enumerate(first)
+    ]
+    return [[{k: v for k, v in trace.items() if k not in same[t]} for t, trace in enumerate(f)] for f in frames]
+
+
 def _frame_ms(scene: Scene, speed: float) -> int:
     """Milliseconds per frame for `speed` x real time (browsers redraw no faster than about 50 per s)."""
     if scene.n_frames < 2:
@@ -459,11 +489,12 @@ class View:
         labels: bool | None = None,
         speed: float = 1.0,
         autoplay: bool = True,
-        follow: bool = True,
+        follow: bool = False,
+        title: str | None = None,
     ):
         self.scene = scene
         self.frame_ms = _frame_ms(scene, speed)
-        self.figure = figure(scene, start, labels, speed, follow)
+        self.figure = figure(scene, start, labels, speed, follow, title)
         self.autoplay = bool(autoplay) and scene.n_frames > 1
 
     def to_html(self, full_html: bool = True) -> str:
@@ -501,7 +532,27 @@ def _frame_at(scene: Scene, t) -> int:
     return int(np.argmin(np.abs(scene.t - float(t))))
 
 
-def show(
+def _in_notebook() -> bool:
+    """True under a Jupyter-like kernel, where a returned View is drawn; a script or the terminal IPython
+    draws nothing."""
+    ipython = sys.modules.get("IPython")
+    shell = ipython.get_ipython() if ipython is not None else None
+    return shell is not None and type(shell).__name__ != "TerminalInteractiveShell"
+
+
+def show(obj, **options) -> View:
+    """A View of a Robot (as placed) or a Trajectory (animated), drawn inline in Jupyter (options: see
+    view). Outside a notebook nothing can draw it: a warning says to save the page with save_html."""
+    if not _in_notebook():
+        warnings.warn(
+            "neubot.viz.show draws inline in Jupyter only; in a script or a terminal, write the view to a page "
+            "and open it in a browser: neubot.viz.save_html(obj, 'view.html')",
+            stacklevel=2,
+        )
+    return view(obj, **options)
+
+
+def view(
     obj,
     t=None,
     labels: bool | None = None,
@@ -510,23 +561,36 @@ def show(
     max_frames: int = MAX_FRAMES,
     settings=None,
     follow: bool | None = None,
+    title: str | None = None,
 ) -> View:
     """A View of a Robot (as placed) or a Trajectory (animated). t: the time shown first (default the start);
     labels: face numbers visible at first (a click on the legend toggles them; None: for robots of up to 3
     modules); speed: x real time; follow: the box follows the robot (False: it holds the whole path; None,
-    the default: False when the episode had lights or obstacles, which a box on the robot would leave out)."""
+    the default: it follows only a robot that swims more than FOLLOW_BEYOND robot sizes, in an episode
+    without lights or obstacles, which a box on the robot would leave out); title: the line over the view
+    (default: modules and oscillators, and for a trajectory its speeds over the time shown)."""
     if isinstance(obj, Robot):
         scene = Scene.from_robot(obj, settings)
     elif isinstance(obj, Trajectory):
         scene = Scene.from_trajectory(obj, max_frames=max_frames)
+        if title is None:
+            title = (
+                f"{len(scene.sides)} modules, {len(scene.oscillators)} oscillators: "
+                f"{obj.horizontal_speed_m_per_min:.2f} m/min horizontal, {obj.speed_m_per_min:.2f} net 3-D "
+                f"over the {obj.duration:.0f} s shown"
+            )
     else:
         raise TypeError(f"can show a neubot Robot or Trajectory, not {type(obj).__name__}")
     if follow is None:
-        follow = not (scene.lights or scene.obstacles)
-    return View(scene, start=_frame_at(scene, t), labels=labels, speed=speed, autoplay=autoplay, follow=follow)
+        box = _scene_box(scene)
+        far = float((box[1] - box[0]).max()) > FOLLOW_BEYOND * _robot_size(scene)
+        follow = far and not (scene.lights or scene.obstacles)
+    return View(
+        scene, start=_frame_at(scene, t), labels=labels, speed=speed, autoplay=autoplay, follow=follow, title=title
+    )
 
 
 def save_html(obj, path, **options) -> Path:
-    """One HTML file that shows a Robot or plays a Trajectory in any browser, offline (options as show);
+    """One HTML file that shows a Robot or plays a Trajectory in any browser, offline (options as view);
     returns its path."""
-    return show(obj, **options).save_html(path)
+    return view(obj, **options).save_html(path)
