@@ -2,7 +2,8 @@
 
     python fuzz/fuzz_readers.py READER -n INPUTS [--stats FILE] [--crashes DIR] [libFuzzer options...]
 
-READER is settings, structure, json, obj or run (a run file of neubot.evolution.runfile's schema). The
+READER is settings, structure, json, obj, run (a run file of neubot.evolution.runfile's schema) or tree (a
+TreeGenome's genes as JSON, read with the default genome, the thesis's first set). The
 seeds are fuzz/corpus/READER (copied to a scratch folder, so that the repo's corpus is not changed). Each
 input is written to a file and, in a forked child (isolate.py), read and, if accepted, simulated for a
 short episode (for a run file: a random robot of its first run's genome, in its task's settings): an
@@ -44,16 +45,21 @@ with atheris.instrument_imports():
     from neubot.evolution import runfile
 
 warnings.simplefilter("ignore")  # unknown settings are warned about: a fuzzer makes thousands
-SUFFIX = {"settings": ".txt", "structure": ".txt", "json": ".json", "obj": ".obj", "run": ".toml"}
+SUFFIX = {"settings": ".txt", "structure": ".txt", "json": ".json", "obj": ".obj", "run": ".toml", "tree": ".json"}
+TREE = nb.TreeGenome()
 EPISODE = {"duration": 0.5, "sample_every": 0.1}  # short: the point is what reaches ODE, not swimming
 CHILD_TIMEOUT = 60.0
 
 
 def read(reader: str, path: str):
-    """The reader's result: Settings, a Robot, Settings with the mesh as shape (read_obj runs in simulate),
-    or the runs of a run file (each checked, genome and task built, by load_runs)."""
+    """The reader's result: Settings, a Robot (from a structure, JSON or tree genes), Settings with the mesh
+    as shape (read_obj runs in simulate), or the runs of a run file (each checked, genome and task built, by
+    load_runs)."""
     if reader == "run":
         return runfile.load_runs(path)
+    if reader == "tree":
+        with open(path, "rb") as f:  # from_json takes text: what is not UTF-8 reaches it replaced
+            return TREE.decode(TREE.from_json(f.read().decode("utf-8", errors="replace")))
     if reader == "settings":
         return nb.Settings.load(path)
     if reader in ("structure", "json"):

@@ -121,7 +121,14 @@ class Run:
             if self.task or self.settings:
                 raise ValueError(f"a {self.kind} genome is not a robot: it takes no [task] or [settings]")
             return None
-        return base.replace(settings=Settings(**self.settings), **self.task)
+        try:
+            settings = Settings(**self.settings)
+        except (TypeError, ValueError) as e:
+            raise ValueError(f"[settings] {e}") from None
+        try:
+            return base.replace(settings=settings, **self.task)
+        except (TypeError, ValueError) as e:
+            raise ValueError(f"[task] {e}") from None
 
     def fitness_function(self):
         spec = self.fitness
@@ -237,10 +244,7 @@ def check_run(run: Run) -> None:
         raise ValueError(f"[genome] {e}") from None
     except ValueError as e:
         raise ValueError(f"[genome] {e}") from None
-    try:
-        task = run.make_task(genome)
-    except (TypeError, ValueError) as e:
-        raise ValueError(f"[task] or [settings]: {e}") from None
+    task = run.make_task(genome)  # its errors name the table
     if task is not None and task.settings.shape:
         check_shape(task.settings.shape)
     if task is not None:

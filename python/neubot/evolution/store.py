@@ -123,10 +123,22 @@ def _individual(row, fitness: float, genes_from_json) -> dict:
 
 def _checksum(generation, best, mean, rng: str, population: str | bytes, individuals) -> str:
     h = hashlib.sha256()
-    h.update(json.dumps([generation, best, mean, rng]).encode())
+    h.update(json.dumps([generation, best, mean, rng], default=_foreign).encode())
     h.update(population.encode() if isinstance(population, str) else population)
-    h.update(json.dumps([list(r) for r in individuals]).encode())
+    h.update(json.dumps([list(r) for r in individuals], default=_foreign).encode())
     return h.hexdigest()
+
+
+def _foreign(value) -> str:
+    """A value no writer stores (a BLOB where a number or text was written): hashed by its type and bytes,
+    so that the checksum differs instead of the hashing failing."""
+    return f"<{type(value).__name__} {value!r}>"
+
+
+def _one_line(error) -> str:
+    """SQLite's message on one line, at most 300 characters: some quote the schema or list several pages."""
+    text = " ".join(str(error).split())
+    return text if len(text) <= 300 else text[:297] + "..."
 
 
 def _lock_file(path: Path) -> Path:
@@ -161,9 +173,11 @@ def _take_lock(path: Path) -> int:
 
 
 def setup_checksum(db: sqlite3.Connection) -> str:
-    """SHA-256 of the setup rows other than the checksum's own."""
-    rows = db.execute("SELECT key, value FROM setup WHERE key != ? ORDER BY key", (SETUP_CHECKSUM,)).fetchall()
-    return hashlib.sha256(json.dumps(rows).encode()).hexdigest()
+    """SHA-256 of the setup rows other than the checksum's own. Read from the table itself, as load_setup
+    reads them: through the key's index, a key damaged in the table would hash as it was written."""
+    rows = db.execute("SELECT key, value FROM setup NOT INDEXED").fetchall()
+    rows = sorted((r for r in rows if r[0] != SETUP_CHECKSUM), key=lambda r: str(r[0]))
+    return hashlib.sha256(json.dumps(rows, default=_foreign).encode()).hexdigest()
 
 
 class StoreError(ValueError):
@@ -225,7 +239,7 @@ class RunStore:
                 raise StoreError(f"{self.path}: holds no run (an empty file)")
         except sqlite3.DatabaseError as e:
             self.close()
-            raise StoreError(f"{self.path}: not a readable run store ({e})") from None
+            raise StoreError(f"{self.path}: not a readable run store ({_one_line(e)})") from None
         except BaseException:
             self.close()
             raise
@@ -266,7 +280,8 @@ class RunStore:
         try:
             problems = self._open().execute("PRAGMA quick_check").fetchall()
             if problems != [("ok",)]:
-                raise StoreError(f"{self.path}: damaged SQLite file ({problems[0][0]})")
+                what = _one_line(str(problems[0][0]).replace("*** in database main ***", ""))
+                raise StoreError(f"{self.path}: damaged SQLite file ({what})")
             rows = (
                 self._open()
                 .execute(
@@ -285,10 +300,27 @@ class RunStore:
                         f"{self.path}: generation {generation} does not match its checksum "
                         "(the file was changed after it was written)"
                     )
+            self._check_generations([r[0] for r in rows])
             self._check_populations(rows)
             self.load_setup()  # checks the setup's checksum
         except sqlite3.DatabaseError as e:
-            raise StoreError(f"{self.path}: damaged SQLite file ({e})") from None
+            raise StoreError(f"{self.path}: damaged SQLite file ({_one_line(e)})") from None
+
+    def _check_generations(self, generations: list[int]) -> None:
+        """Generations 0..N-1, each with its individuals (they commit together, so individuals of a missing
+        generation mean that its row was deleted)."""
+        if generations != list(range(len(generations))):
+            missing = next(k for k, g in enumerate(generations) if g != k)
+            raise StoreError(f"{self.path}: generation {missing} is missing")
+        orphan = (
+            self._open()
+            .execute(
+                "SELECT MIN(generation) FROM individuals WHERE generation NOT IN (SELECT generation FROM generations)"
+            )
+            .fetchone()[0]
+        )
+        if orphan is not None:
+            raise StoreError(f"{self.path}: generation {orphan} is missing (its individuals are stored)")
 
     def _check_populations(self, rows) -> None:
         """Every generation's population names individuals that exist, with the fitness they were given
@@ -339,7 +371,7 @@ class RunStore:
 
     def load_setup(self) -> dict:
         setup = {}
-        for k, v in self._open().execute("SELECT key, value FROM setup"):
+        for k, v in self._open().execute("SELECT key, value FROM setup NOT INDEXED"):
             try:
                 setup[k] = json.loads(v)
             except (TypeError, ValueError) as e:

@@ -50,8 +50,12 @@ class Genome:
         return json.dumps(np.asarray(genes).tolist() if isinstance(genes, np.ndarray) else genes)
 
     def from_json(self, text: str) -> Any:
-        """The genes to_json wrote (a resumed run rebuilds its population from them)."""
-        return json.loads(text)
+        """The genes to_json wrote (a resumed run rebuilds its population from them); ValueError naming
+        the genome for text that is not JSON."""
+        try:
+            return json.loads(text)
+        except (TypeError, ValueError) as e:
+            raise ValueError(f"{type(self).__name__} genes are not JSON ({e})") from None
 
 
 KINDS: dict[str, Any] = {}  # "kind" of to_config -> the genome class (each registers itself)

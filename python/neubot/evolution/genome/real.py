@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable
 from typing import Any
 
@@ -117,7 +116,7 @@ class RealGenome(Genome):
         return cls(decoder=None if decoder is None else resolve(decoder, "decoder"), **config)
 
     def from_json(self, text: str) -> np.ndarray:
-        return self.check(json.loads(text))
+        return self.check(super().from_json(text))
 
     def decode(self, genes):
         g = self.check(genes)

@@ -49,8 +49,6 @@ class RobotGenome(RealGenome):
         robot = config.pop("robot", None)
         if not isinstance(robot, dict):
             raise ValueError(f"a {cls.kind} genome needs its robot (a robot's JSON dict), got {robot!r}")
-        if config.get("oscillator") is not None:
-            config["oscillator"] = network_from_dict(config["oscillator"])
         return cls(Robot.from_dict(robot), **config)
 
     def decode(self, genes):
@@ -93,7 +91,12 @@ class CpgRobotGenome(RobotGenome):
         drive_range=None,
         **operators,
     ):
-        oscillator = thesis_best() if oscillator is None else oscillator
+        if oscillator is None:
+            oscillator = thesis_best()
+        elif isinstance(oscillator, dict):  # as a run file's [genome] or a stored config gives it
+            oscillator = network_from_dict(oscillator)
+        elif not isinstance(oscillator, _core.LeakyNetwork):
+            raise ValueError(f"oscillator must be a LeakyNetwork or its dict (network_to_dict), got {oscillator!r}")
         self.options = {
             "max_range": max_range,
             "oscillator": network_to_dict(oscillator),

@@ -359,7 +359,7 @@ class TreeGenome(Genome):
         return hashlib.sha256(self.to_json(genes).encode()).hexdigest()
 
     def from_json(self, text: str) -> dict:
-        return self.check(json.loads(text))
+        return self.check(super().from_json(text))
 
     @staticmethod
     def n_modules(genes) -> int:
