@@ -73,3 +73,38 @@ def test_modules_that_fall_through_the_seabed_end_the_episode_with_a_status():
     assert [e.detail for e in traj.events if e.kind == "sunk"] == ["module 0 fell through the seabed"]
     assert traj.com[-1][2] > -6.0 and traj.t[-1] < 30.0  # stopped at the guard, not at the end
     assert nb.fitness.generic(traj) == 0.0  # a failed episode scores 0, as the thesis's do
+
+
+RUN = '[genome]\nkind = "tree"\n[ga]\npopulation = 4\nchildren = 2\n'
+
+
+@pytest.mark.parametrize(
+    ("table", "line", "message"),
+    [
+        ("task", "sample_every = 0", r"\[task\] Task.sample_every must be a finite number > 0, got 0"),
+        ("task", "duration = nan", r"\[task\] Task.duration must be a finite number >= 0, got nan"),
+        ("task", "settle = -1", r"\[task\] Task.settle must be a finite number >= 0, got -1"),
+        ("task", "sample_every = inf", r"\[task\] Task.sample_every must be a finite number > 0, got inf"),
+        ("task", "broken = 'sometimes'", r"\[task\] .*broken.*sometimes"),
+        ("settings", "dt = 0", r"\[settings\] .*dt"),
+        ("settings", "kp = nan", r"\[settings\] .*kp"),
+    ],
+)
+def test_every_run_file_value_is_checked_before_a_store_is_made(tmp_path, table, line, message):
+    # item 2: these were refused only at the first evaluation, leaving a store that could not go on
+    from neubot import cli
+
+    run_file = tmp_path / "r.toml"
+    run_file.write_text(f"{RUN}[{table}]\n{line}\n")
+    with pytest.raises(ValueError, match=rf"r.toml: seed 1: {message}"):
+        load_runs(run_file)
+    assert cli.main(["evolve", str(run_file), "--out", str(tmp_path / "out"), "--no-views"]) == 2
+    assert not (tmp_path / "out").exists()  # no store was made
+
+
+def test_a_cpg_oscillator_that_is_not_a_network_is_refused_naming_it(tmp_path):
+    # item 13: `oscillator = "..."` in a run file's [genome] raised an uncaught error from deep inside
+    run_file = tmp_path / "r.toml"
+    run_file.write_text('[genome]\nkind = "cpg"\nstructure = "snake"\noscillator = "..."\n')
+    with pytest.raises(ValueError, match=r"r.toml: seed 1: \[genome\] oscillator must be a LeakyNetwork or its dict"):
+        load_runs(run_file)
