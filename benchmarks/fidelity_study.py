@@ -27,16 +27,19 @@ from neubot.evolution import runfile, runs
 
 RUNS = Path(__file__).resolve().parents[1] / "examples" / "runs"
 SETS = {"set1": ("set1.toml", (1, 2, 3, 4)), "rotation": ("rotation.toml", (1, 2, 3))}
-# Profile -> ([settings], [task], [ga]) changes to the run file. The K_D sweep keeps K_P and scales K_D so
-# that the joint's lag K_D / K_P is 0.7 s (Table A.4 read literally), 0.35 s and 0.175 s.
+# Profile -> ([settings], [task], [ga], [genome]) changes to the run file. The K_D sweep keeps K_P and
+# scales K_D so that the joint's lag K_D / K_P is 0.7 s (Table A.4 read literally), 0.35 s and 0.175 s.
+# torque-onoff reads ch. 11.6 as Table A.4 writes it: rot_vel a torque, one on/off gene per joint.
 PROFILES = {
-    "literal-fail": ({}, {}, {}),
-    "literal-pieces": ({}, {"broken": "pieces"}, {}),
-    "perstep-fail": ({"motor": "per_step"}, {}, {}),
-    "perstep-pieces": ({"motor": "per_step"}, {"broken": "pieces"}, {}),
-    "kd0.35-fail": ({"kd": 0.035}, {}, {}),
-    "kd0.175-fail": ({"kd": 0.0175}, {}, {}),
+    "literal-fail": ({}, {}, {}, {}),
+    "literal-pieces": ({}, {"broken": "pieces"}, {}, {}),
+    "perstep-fail": ({"motor": "per_step"}, {}, {}, {}),
+    "perstep-pieces": ({"motor": "per_step"}, {"broken": "pieces"}, {}, {}),
+    "kd0.35-fail": ({"kd": 0.035}, {}, {}, {}),
+    "kd0.175-fail": ({"kd": 0.0175}, {}, {}, {}),
+    "torque-onoff-fail": ({}, {}, {}, {"rot_drive": "torque", "rot_gene": "on_off"}),
 }
+ONLY = {"torque-onoff-fail": ("rotation",)}  # profiles that change nothing in the other sets
 THESIS = {  # ch. 11.4 and 11.6: the best speeds the thesis reports [m/min]
     "set1": "9.5, 11, 9 (three of its eight runs); robots of 4-6 modules",
     "rotation": "9.25 (a 4-module propeller, in all six runs)",
@@ -44,13 +47,18 @@ THESIS = {  # ch. 11.4 and 11.6: the best speeds the thesis reports [m/min]
 
 
 def the_runs(profile: str, set_name: str) -> list[runfile.Run]:
-    settings, task, ga = PROFILES[profile]
+    settings, task, ga, genome = PROFILES[profile]
     file, seeds = SETS[set_name]
     out = []
     for seed in seeds:
         (run,) = runfile.load_runs(RUNS / file, seed=seed)
         run = replace(
-            run, name=f"{profile}-{set_name}", settings={**run.settings, **settings}, task={**run.task, **task}, **ga
+            run,
+            name=f"{profile}-{set_name}",
+            settings={**run.settings, **settings},
+            task={**run.task, **task},
+            genome={**run.genome, **genome},
+            **ga,
         )
         runfile.check_run(run)
         out.append(run)
@@ -59,7 +67,7 @@ def the_runs(profile: str, set_name: str) -> list[runfile.Run]:
 
 def run_all(profiles: list[str], generations: int, out: Path, workers: int) -> None:
     for profile in profiles:
-        for set_name in SETS:
+        for set_name in ONLY.get(profile, SETS):
             for run in the_runs(profile, set_name):
                 folder = out / profile / set_name / f"seed{run.seed}"
                 t0 = time.perf_counter()
@@ -118,7 +126,7 @@ def table(out: Path) -> str:
     )
     rows = [head]
     for profile in PROFILES:
-        for set_name in SETS:
+        for set_name in ONLY.get(profile, SETS):
             found = [
                 s
                 for s in (_summary(p) for p in sorted((out / profile / set_name).glob("seed*/ga.sqlite")))

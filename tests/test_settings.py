@@ -56,7 +56,7 @@ def test_table_a4_ga_variables_are_the_tree_genomes_defaults():
         ("#init_modules=3", r"\[genome\] init_modules"),
         ("#encode_pmut=1", r"\[genome\] encode_pmut"),
         ("#type_osc=3", r"\[genome\] controller"),
-        ("#rot_vel=0.4", r"\[genome\] rot_speed"),
+        ("#rot_vel=0.4", r"\[genome\] rot_torque"),
     ],
 )
 def test_a_ga_variable_in_a_settings_file_warns_with_file_line_and_where_it_belongs(tmp_path, line, belongs):

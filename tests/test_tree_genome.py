@@ -12,6 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import neubot as nb
+from neubot.evolution.genome import genome_from_config
 from neubot.evolution.genome.tree import SLOTS, TreeGenome, TreeOperators, shape
 from neubot.model import geometry as geo
 
@@ -22,6 +23,14 @@ def node(children=None, pos=(1, 2, 3, 4, 5), offset=0.0, ranges=1.0, **genes):
     for slot, child in (children or {}).items():
         slots[slot] = child
     return {"pos": list(pos), "offset": offset, "ranges": [float(ranges)] * 8, **genes, "children": slots}
+
+
+def tree_nodes(n):
+    """Every node of a tree, depth-first."""
+    yield n
+    for c in n["children"]:
+        if c is not None:
+            yield from tree_nodes(c)
 
 
 def depth(n):
@@ -193,6 +202,33 @@ def test_rotation_nodes_have_seven_genes_and_decode_to_a_rotation_controller():
     assert turned[0] > 2.0 and turned[1] < -2.0  # about one turn (2 pi rad) a second, each its way
 
 
+def test_the_thesis_reading_of_rotation_torque_and_an_on_off_gene():
+    # Issue 17, item 1: Table A.4's rot_vel as a torque, and ch. 11.6's one gene "specifying if the module
+    # must be actuated or not" beside the direction gene; each one setting away, the defaults unchanged.
+    g = TreeGenome(controller="rotation", rotation=nb.TreeRotation(rot_drive="torque", rot_gene="on_off"))
+    assert g.to_config()["rot_drive"] == "torque" and g.to_config()["rot_gene"] == "on_off"
+    assert "rot_drive" not in TreeGenome(controller="rotation").to_config()  # earlier stores' setups as they were
+    assert genome_from_config(g.to_config()).to_config() == g.to_config()
+    rng = np.random.default_rng(4)
+    turns = {n["turn"] for _ in range(20) for n in tree_nodes(g.random(rng)["tree"])}
+    assert turns == {0, 1}
+    for _ in range(50):  # mutation keeps the gene on or off
+        genes = g.mutate(g.random(rng), rng)
+        assert {n["turn"] for n in tree_nodes(genes["tree"])} <= {0, 1}
+    with pytest.raises(ValueError, match=r"node 0: 'turn' must be one of \(0, 1\), got -1"):
+        g.decode({"drive": [1.0, 1.0], "tree": {k: v for k, v in node(turn=-1).items() if k != "ranges"}})
+    tree = {k: v for k, v in node(turn=0, children={0: node(turn=1)}).items() if k != "ranges"}
+    tree["children"][0].pop("ranges")
+    robot = g.decode({"drive": [1.0, 1.0], "tree": tree})
+    assert robot.controller == nb.RotationController(directions=(1,), drive="torque", torque=0.4)
+    spun = nb.simulate(robot, duration=6.0, sample_every=1.0).joint_angles[:, 0]
+    assert spun[-1] - spun[-2] > 10.0  # 0.4 N m on a pair spins it far faster than one turn a second
+    with pytest.raises(ValueError, match="rot_drive must be one of"):
+        TreeGenome.from_config({"rot_drive": "pid"})  # a run file's [genome]: the keys flat
+    with pytest.raises(ValueError, match="rot_gene must be one of"):
+        nb.TreeRotation(rot_gene="yes")
+
+
 def test_mixed_robots_oscillate_some_joints_and_rotate_others():
     g = TreeGenome(controller="mixed")
     tree = node(turn=0, children={0: node(turn=0), 1: node(turn=1), 2: node(turn=0)})
@@ -361,3 +397,19 @@ def test_no_genome_constructor_takes_an_episode_condition():
             value = nb.Settings() if old == "settings" else 1.0
             with pytest.raises(TypeError, match=old):  # **operators (robot genomes) refuses them too
                 make(**{old: value})
+
+
+def test_a_torque_driven_joint_turns_alike_alone_in_a_scene_and_under_a_schedule():
+    # The scene and schedule controllers hand each joint's torque on from the controller that owns it.
+    spinner = nb.structures.snake(2).with_controller(nb.RotationController(directions=(-1,), drive="torque"))
+    alone = nb.simulate(spinner, duration=3.0, sample_every=1.0)
+    other = nb.structures.snake(2).with_controller(nb.SineController())
+    other.modules[0].position = (0.0, 2.0, 0.0)
+    other.modules[1].position = (0.0, 2.1, 0.0)
+    scene = nb.simulate(nb.Scene([other, spinner]), duration=3.0, sample_every=1.0)
+    assert np.allclose(scene.joint_angles[:, 1], alone.joint_angles[:, 0], atol=1e-9)
+    assert alone.joint_angles[-1, 0] < -10.0  # it spun the other way, fast
+    halted = spinner.with_controller(
+        nb.ScheduleController([nb.Command.drive(0.0, 0.0)], base=spinner.controller)
+    )  # drive 0 from the start: no torque, the free pair stays put
+    assert np.all(nb.simulate(halted, duration=3.0, sample_every=1.0).joint_angles == 0.0)

@@ -113,9 +113,11 @@
     X(double, drive_max, 1.3, closed, -kHuge, kHuge, "")
 
 // Continuous rotation (ch. 11.6); one direction per actuated joint, 0 for those the CPG drives.
-#define NEUBOT_ROTATION_FIELDS(X)                           \
-    X(double, speed, 0.8, closed, -kHuge, kHuge, "[rad/s]") \
-    X(std::vector<int>, directions, {}, closed, -1, 1, "+1, -1, or 0 (oscillating)")
+#define NEUBOT_ROTATION_FIELDS(X)                                                                       \
+    X(double, speed, 0.8, closed, -kHuge, kHuge, "[rad/s]")                                             \
+    X(std::vector<int>, directions, {}, closed, -1, 1, "+1, -1, or 0 (oscillating)")                    \
+    X(Named<RotationDrive>, drive, RotationDrive::speed, any, 0, 0, "speed (a PID setpoint) or torque") \
+    X(double, torque, 0.4, closed, 0, 1e6, "[N m] on each of the two modules, in opposite senses (torque)")
 
 // A command of the schedule controller (spec.hpp's Command says what each kind does). Its module, face
 // and value are bounded by kind and robot (check_spec.cpp).
@@ -286,6 +288,10 @@
 
 // How the PID of ch. 6.6 reads K_D and K_I (motor.hpp): the thesis's formula does not say whether its
 // code differenced the angle per second or per step.
+#define NEUBOT_ROTATION_DRIVES(X)                                            \
+    X(speed, "the setpoint turns at `speed` and the joint's PID follows it") \
+    X(torque, "Table A.4's rot_vel: a constant torque on the hinge, no PID; drag sets the speed")
+
 #define NEUBOT_MOTOR_READINGS(X)                                                                        \
     X(literal, "as printed: K_D multiplies d(theta)/dt [rad/s], K_I the integral of the error [rad s]") \
     X(per_step, "as step-based code writes it: K_D the angle change per step, K_I the sum of errors per step")

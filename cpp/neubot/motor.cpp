@@ -37,6 +37,11 @@ void PidMotor::sense() {
     angle_ = raw + 2.0 * M_PI * static_cast<double>(turns_);
 }
 
+void PidMotor::push(double torque) {
+    dJointSetHingeParam(hinge_, dParamFMax, 0.0);  // no velocity row: the hinge turns freely under the torque
+    dJointAddHingeTorque(hinge_, torque);
+}
+
 void PidMotor::drive(double setpoint) {
     const double error = angle_ - setpoint;
     integral_ += error * h_;

@@ -36,6 +36,9 @@ public:
     void sense();
     // Sets the motor for the coming step towards `setpoint` [rad] from angle().
     void drive(double setpoint);
+    // Turns the motor off for good and applies `torque` [N m] on the hinge for the coming step: on body 1
+    // about the axis and the opposite on body 2 (continuous rotation's torque reading).
+    void push(double torque);
     // The hinge angle since placement, counted across turns: ODE's hinge angle wraps at +-pi, which a
     // continuously rotating joint (ch. 11.6) or a setpoint beyond pi would see as a jump of 2 pi.
     double angle() const { return angle_; }

@@ -392,6 +392,11 @@ void World::step() {
             motors_[k].drive(0.0);
             continue;
         }
+        const double torque = controller_->torque(static_cast<std::size_t>(slot));
+        if (!std::isnan(torque)) {
+            motors_[k].push(torque);
+            continue;
+        }
         const double setpoint = setpoints_[slot];
         if (!std::isfinite(setpoint)) return end(Status::nan, "controller gave a non-finite setpoint");
         // A setpoint this far out would make the motor's target rate overflow inside ODE.

@@ -186,6 +186,32 @@ TEST(Episode, RotatingJointTurnsPastPiAtConstantSpeed) {
     for (std::size_t k = 1; k < s; ++k) EXPECT_LT(r.joint_angles[k], r.joint_angles[k - 1]);
 }
 
+// The torque reading of Table A.4's rot_vel: no PID, a constant torque on the hinge; the pair spins up
+// until the water's rotational drag balances it, faster under a larger torque, and the other way round
+// for direction -1.
+TEST(Episode, RotationByTorqueSpinsUpToWhereDragBalancesIt) {
+    auto spin = [](double torque, int direction) {
+        EpisodeSpec spec = bar(true);
+        spec.robot.controller.kind = "rotation";
+        spec.robot.controller.rotation.drive = RotationDrive::torque;
+        spec.robot.controller.rotation.torque = torque;
+        spec.robot.controller.rotation.directions = {direction};
+        spec.duration = 12.0;
+        spec.sample_every = 1.0;
+        const EpisodeResult r = run_episode(spec);
+        EXPECT_EQ(r.status, "ok");
+        return r.joint_angles;
+    };
+    const std::vector<double> a = spin(0.4, 1), b = spin(0.8, 1), back = spin(0.4, -1);
+    const std::size_t s = a.size();
+    const double settled = a[s - 1] - a[s - 2];  // rad per second over the last second
+    EXPECT_GT(settled, 1.0);
+    EXPECT_NEAR(a[s - 2] - a[s - 3], settled, 0.01 * settled);  // steady: drag balances the torque
+    EXPECT_GT(b[s - 1] - b[s - 2], 1.3 * settled);
+    for (std::size_t k = 0; k < s; ++k) EXPECT_NEAR(back[k], -a[k], 1e-6 * (1.0 + std::abs(a[k])));
+    EXPECT_EQ(spin(0.0, 1), std::vector<double>(s, 0.0));  // no torque, no PID: the free pair stays put
+}
+
 TEST(Episode, RotationRefusesDirectionsThatDoNotFitTheJoints) {
     EpisodeSpec spec = bar(true);
     spec.robot.controller.kind = "rotation";

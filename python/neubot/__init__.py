@@ -62,7 +62,15 @@ from neubot._core import Cpg, CpgCoupling, LeakyNetwork, NonlinearOscillators
 from neubot.brains import nonlinear, oscillators
 from neubot.evolution import genome
 from neubot.evolution.ga import GA
-from neubot.evolution.genome import CpgRobotGenome, Genome, RealGenome, SineRobotGenome, TreeGenome, TreeOperators
+from neubot.evolution.genome import (
+    CpgRobotGenome,
+    Genome,
+    RealGenome,
+    SineRobotGenome,
+    TreeGenome,
+    TreeOperators,
+    TreeRotation,
+)
 
 __all__ += [
     "GA",
@@ -76,6 +84,7 @@ __all__ += [
     "SineRobotGenome",
     "TreeGenome",
     "TreeOperators",
+    "TreeRotation",
     "genome",
     "nonlinear",
     "oscillators",

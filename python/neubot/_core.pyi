@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BOUNDS', 'COMMAND_KINDS', 'CONTROLLER_KINDS', 'Command', 'ControllerSpec', 'Cpg', 'CpgCoupling', 'CpgSpec', 'EVENT_KINDS', 'EpisodeResult', 'EpisodeSpec', 'Event', 'HOMING_TARGETS', 'HomingSpec', 'JETS', 'JointSpec', 'LeakyNetwork', 'LightSpec', 'MOTOR_READINGS', 'MeshSpec', 'ModuleSpec', 'NonlinearOscillators', 'ObstacleSpec', 'PhysicsSettings', 'RobotSpec', 'RotationSpec', 'SENSOR_KINDS', 'STATUSES', 'SensorSpec', 'SineSpec', 'check_physics', 'find_overlaps', 'oscillator8', 'read_obj', 'run_episode', 'run_episodes']
+__all__: list[str] = ['BOUNDS', 'COMMAND_KINDS', 'CONTROLLER_KINDS', 'Command', 'ControllerSpec', 'Cpg', 'CpgCoupling', 'CpgSpec', 'EVENT_KINDS', 'EpisodeResult', 'EpisodeSpec', 'Event', 'HOMING_TARGETS', 'HomingSpec', 'JETS', 'JointSpec', 'LeakyNetwork', 'LightSpec', 'MOTOR_READINGS', 'MeshSpec', 'ModuleSpec', 'NonlinearOscillators', 'ObstacleSpec', 'PhysicsSettings', 'ROTATION_DRIVES', 'RobotSpec', 'RotationSpec', 'SENSOR_KINDS', 'STATUSES', 'SensorSpec', 'SineSpec', 'check_physics', 'find_overlaps', 'oscillator8', 'read_obj', 'run_episode', 'run_episodes']
 class LeakyNetwork:
     """
     Leaky-integrator neural network (thesis ch. 9.2.1), integrated in C++ with fixed-step RK4:
@@ -714,9 +714,9 @@ class CpgSpec:
     def weights(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
 class RotationSpec:
-    bounds: typing.ClassVar[dict] = {'speed': ('closed', -1.7976931348623157e+308, 1.7976931348623157e+308), 'directions': ('closed', -1.0, 1.0)}
-    defaults: typing.ClassVar[dict] = {'speed': 0.8, 'directions': list()}
-    fields: typing.ClassVar[tuple] = ('speed', 'directions')
+    bounds: typing.ClassVar[dict] = {'speed': ('closed', -1.7976931348623157e+308, 1.7976931348623157e+308), 'directions': ('closed', -1.0, 1.0), 'drive': ('any', 0.0, 0.0), 'torque': ('closed', 0.0, 1000000.0)}
+    defaults: typing.ClassVar[dict] = {'speed': 0.8, 'directions': list(), 'drive': 'speed', 'torque': 0.4}
+    fields: typing.ClassVar[tuple] = ('speed', 'directions', 'drive', 'torque')
     def __init__(self) -> None:
         ...
     @property
@@ -728,12 +728,28 @@ class RotationSpec:
     def directions(self, arg0: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> None:
         ...
     @property
+    def drive(self) -> str:
+        """
+        speed (a PID setpoint) or torque
+        """
+    @drive.setter
+    def drive(self, arg0: str) -> None:
+        ...
+    @property
     def speed(self) -> float:
         """
         [rad/s]
         """
     @speed.setter
     def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def torque(self) -> float:
+        """
+        [N m] on each of the two modules, in opposite senses (torque)
+        """
+    @torque.setter
+    def torque(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class Command:
     bounds: typing.ClassVar[dict] = {'t': ('closed', -1.7976931348623157e+308, 1.7976931348623157e+308), 'kind': ('any', 0.0, 0.0), 'module': ('any', 0.0, 0.0), 'face': ('any', 0.0, 0.0), 'jet': ('closed', -1.0, 7.0), 'value': ('any', 0.0, 0.0), 'inner': ('closed', -1.0, 1.0), 'outer': ('closed', -1.0, 1.0)}
@@ -1328,6 +1344,7 @@ EVENT_KINDS: dict = {'ok': 'the episode ran to its end', 'nan': "a non-finite va
 HOMING_TARGETS: dict = {'pose': 'to position, its +x axis at yaw', 'face': 'dock its face 0 onto a free face of another module'}
 JETS: tuple = (((-0.5, 0.5, 0.0), (1.0, 0.0, 0.0)), ((-0.5, -0.5, 0.0), (1.0, 0.0, 0.0)), ((0.5, 0.5, 0.0), (-1.0, 0.0, 0.0)), ((0.5, -0.5, 0.0), (-1.0, 0.0, 0.0)), ((0.0, -0.5, 0.0), (0.0, 1.0, 0.0)), ((0.0, 0.5, 0.0), (0.0, -1.0, 0.0)), ((0.0, 0.0, -0.5), (0.0, 0.0, 1.0)), ((0.0, 0.0, 0.5), (0.0, 0.0, -1.0)))
 MOTOR_READINGS: dict = {'literal': 'as printed: K_D multiplies d(theta)/dt [rad/s], K_I the integral of the error [rad s]', 'per_step': 'as step-based code writes it: K_D the angle change per step, K_I the sum of errors per step'}
+ROTATION_DRIVES: dict = {'speed': "the setpoint turns at `speed` and the joint's PID follows it", 'torque': "Table A.4's rot_vel: a constant torque on the hinge, no PID; drag sets the speed"}
 SENSOR_KINDS: dict = {'light': 'sum over the lights of I cos(angle) / d^2', 'proximity': 'distance along the face normal to the nearest thing, at most range'}
 STATUSES: dict = {'ok': 'the episode ran to its end', 'nan': "a non-finite value appeared: a setpoint, a water force or a module's state", 'unstable': 'a module spun past max_angular_speed (thesis 11.3) or ran away, or a setpoint ran away', 'stacked': 'modules interpenetrate each other (thesis 11.3), an obstacle or the seabed at placement: nothing was simulated', 'ode_error': 'ODE itself reported an error (a last resort: the bounds keep it out of reach)', 'sunk': 'a module fell through the seabed: heavier than its contacts hold (checked every guard_interval)'}
 

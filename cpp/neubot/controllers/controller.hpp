@@ -6,6 +6,7 @@
 #include "neubot/spec.hpp"
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -37,6 +38,9 @@ public:
     virtual ~Controller() = default;
     // Writes the setpoint of each actuated joint [rad] into out (already sized).
     virtual void setpoints(const ControllerInput& in, std::vector<double>& out) = 0;
+    // A joint this controller drives by a torque instead of a setpoint: the torque [N m] for slot k in
+    // the coming step (after setpoints()), NaN for the joints whose PID follows their setpoint.
+    virtual double torque(std::size_t /*k*/) const { return std::numeric_limits<double>::quiet_NaN(); }
     // Sets jets and polarities for the coming step (after setpoints()); most controllers leave them.
     virtual void actuate(const ControllerInput& /*in*/, Actuators& /*out*/) {}
     // A dock joined modules `parent` and `child` (World indices) by a new actuated joint: true if this

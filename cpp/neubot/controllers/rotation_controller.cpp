@@ -1,5 +1,6 @@
 #include "neubot/controllers/rotation_controller.hpp"
 
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -17,6 +18,12 @@ RotationController::RotationController(const ControllerSpec& spec, int n_actuate
         cpg_ = std::make_unique<CpgController>(spec.cpg, static_cast<int>(oscillating_.size()), sensors);
         cpg_setpoints_.assign(oscillating_.size(), 0.0);
     }
+}
+
+double RotationController::torque(std::size_t k) const {
+    if (spec_.drive != RotationDrive::torque || k >= spec_.directions.size() || spec_.directions[k] == 0)
+        return std::numeric_limits<double>::quiet_NaN();
+    return spec_.directions[k] * spec_.torque;
 }
 
 void RotationController::setpoints(const ControllerInput& in, std::vector<double>& out) {

@@ -20,7 +20,10 @@ SceneController::SceneController(const ControllerSpec& spec, int n_actuated, con
             }
         part.readings.assign(own.size(), 0.0);
         part.controller = make_controller(spec.parts[p], spec.part_actuated[p], own);
-        for (int k = 0; k < spec.part_actuated[p]; ++k) part.joints.push_back(joint + k);
+        for (int k = 0; k < spec.part_actuated[p]; ++k) {
+            part.joints.push_back(joint + k);
+            owner_.emplace_back(static_cast<int>(p), k);
+        }
         part.angles.assign(part.joints.size(), 0.0);
         part.setpoints.assign(part.joints.size(), 0.0);
         part.actuators.thrust.assign(part.n_modules, {});
@@ -40,12 +43,18 @@ bool SceneController::adopt_joint(int parent, int child) {
         for (Part& p : parts_)
             if (module >= p.first_module && module < p.first_module + p.n_modules &&
                 p.controller->adopt_joint(parent, child)) {
+                owner_.emplace_back(static_cast<int>(&p - parts_.data()), static_cast<int>(p.joints.size()));
                 p.joints.push_back(n_joints_++);
                 p.angles.push_back(0.0);
                 p.setpoints.push_back(0.0);
                 return true;
             }
     return false;
+}
+
+double SceneController::torque(std::size_t k) const {
+    const auto [part, local] = owner_[k];
+    return parts_[part].controller->torque(static_cast<std::size_t>(local));
 }
 
 ControllerInput SceneController::Part::input(const ControllerInput& scene) {

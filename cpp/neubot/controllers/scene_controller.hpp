@@ -7,6 +7,9 @@
 
 #include "neubot/controllers/controller.hpp"
 
+#include <utility>
+#include <vector>
+
 namespace neubot {
 
 class SceneController final : public Controller {
@@ -16,6 +19,7 @@ public:
     SceneController(const ControllerSpec& spec, int n_actuated, const std::vector<SensorSpec>& sensors = {});
     void setpoints(const ControllerInput& in, std::vector<double>& out) override;
     void actuate(const ControllerInput& in, Actuators& out) override;
+    double torque(std::size_t k) const override;
     bool adopt_joint(int parent, int child) override;
     int signal_count() const override;
     void signals(double* out) const override;
@@ -33,7 +37,8 @@ private:
         ControllerInput input(const ControllerInput& scene);
     };
     std::vector<Part> parts_;
-    int n_joints_ = 0;  // the scene's controlled joints so far
+    std::vector<std::pair<int, int>> owner_;  // per scene joint: its part and its place among the part's
+    int n_joints_ = 0;                        // the scene's controlled joints so far
 };
 
 }  // namespace neubot

@@ -260,24 +260,28 @@ class CpgController:
 
 @dataclass(frozen=True)
 class RotationController:
-    """Continuous rotation (thesis ch. 11.6, Table A.4's type_osc 3): actuated joint k turns at constant
-    speed in the sense directions[k] (+1 or -1: the sign of its hinge angle), its setpoint advancing at
-    `speed` rad/s and its PID following. A joint whose direction is 0 oscillates instead, driven by `cpg`,
-    a CpgController with one oscillator per such joint in joint order: a robot mixing both kinds (ch. 12).
+    """Continuous rotation (thesis ch. 11.6, Table A.4's type_osc 3): actuated joint k turns in the sense
+    directions[k] (+1 or -1: the sign of its hinge angle). A joint whose direction is 0 oscillates
+    instead, driven by `cpg`, a CpgController with one oscillator per such joint in joint order: a robot
+    mixing both kinds (ch. 12).
 
-    Speed, not torque: Table A.4 defines rot_vel as "the magnitude of the torque" (0.4 N m, applied in
-    opposite senses on the two modules) and then says it makes "0.8 ~ PI/4 / second"; the text of 11.6
-    speaks of "a controller which makes the motors turn at a given angular velocity", and the thesis found
-    that changing it changed the robot's speed. We drive a speed, through the same PID as oscillating
-    joints, so that one motor model serves both kinds of joint and the speed is what the genome's robot
-    gets whatever its size. Neither Table A.4 figure fixes it: measured here, 0.4 N m turns a lone pair
-    of modules at 25 rad/s relative to each other, while 0.8 rad/s moves evolved propellers at about
-    0.5 m/min. The default is one turn per second (2 pi rad/s).
+    drive: how a rotating joint is driven, since the thesis gives two readings (ROTATION_DRIVES):
+      "speed"   (default) its setpoint advances at `speed` rad/s and its PID follows, as the text of 11.6
+                says ("a controller which makes the motors turn at a given angular velocity"): one motor
+                model for both kinds of joint, and the same speed whatever the robot's size;
+      "torque"  its PID is off and `torque` N m acts on its two modules in opposite senses, as Table A.4
+                defines rot_vel ("the magnitude of the torque applied on the module in direction of the
+                hinge axis", 0.4); the water's drag sets the speed, which then depends on the body.
+    Neither Table A.4 figure fixes the other: measured here, 0.4 N m turns a lone pair of modules at about
+    25 rad/s relative to each other, where the table says "0.8 ~ PI/4 / second". The default speed is
+    one turn per second (2 pi rad/s); docs/physics.md compares the readings.
     """
 
     directions: tuple
     speed: float = 2.0 * np.pi
     cpg: CpgController | None = None
+    drive: str = "speed"
+    torque: float = 0.4
     kind = "rotation"
 
     def __post_init__(self):
@@ -291,14 +295,23 @@ class RotationController:
         if not oscillating and self.cpg is not None:
             raise ValueError("a CPG is given but no joint has direction 0 (oscillating)")
         object.__setattr__(self, "speed", _bounded("RotationController.speed", self.speed, _core.RotationSpec, "speed"))
+        if self.drive not in _core.ROTATION_DRIVES:
+            raise ValueError(
+                f"RotationController.drive must be one of {tuple(_core.ROTATION_DRIVES)}, got {self.drive!r}"
+            )
+        torque = _bounded("RotationController.torque", self.torque, _core.RotationSpec, "torque")
+        object.__setattr__(self, "torque", torque)
 
     def to_dict(self) -> dict:
-        return {
+        d = {
             "kind": self.kind,
             "directions": list(self.directions),
             "speed": self.speed,
             "cpg": None if self.cpg is None else self.cpg.to_dict(),
         }
+        if self.drive != "speed":  # left out at the default: robots saved before keep their JSON and hashes
+            d.update(drive=self.drive, torque=self.torque)
+        return d
 
     @classmethod
     def from_dict(cls, d: dict) -> RotationController:
@@ -307,7 +320,13 @@ class RotationController:
             cpg = dict(cpg)
             cpg.pop("kind", None)
             cpg = CpgController.from_dict(cpg)
-        return cls(directions=tuple(d["directions"]), speed=d.get("speed", 2.0 * np.pi), cpg=cpg)
+        return cls(
+            directions=tuple(d["directions"]),
+            speed=d.get("speed", 2.0 * np.pi),
+            cpg=cpg,
+            drive=d.get("drive", "speed"),
+            torque=d.get("torque", 0.4),
+        )
 
     def to_spec(self, n_actuated: int, settings):
         if len(self.directions) != n_actuated:
@@ -319,6 +338,8 @@ class RotationController:
         rotation = _core.RotationSpec()
         rotation.speed = self.speed
         rotation.directions = list(self.directions)
+        rotation.drive = self.drive
+        rotation.torque = self.torque
         spec.rotation = rotation
         if self.cpg is not None:
             spec.cpg = self.cpg.cpg_spec(settings)

@@ -42,7 +42,7 @@ GENOME_VARIABLES = {
     "init_modules": "[genome] init_modules",
     "encode_pmut": "[genome] encode_pmut",
     "type_osc": '[genome] controller ("cpg" for 2, "rotation" for 3)',
-    "rot_vel": "[genome] rot_speed (a speed in rad/s, where Table A.4 gives a torque)",
+    "rot_vel": "[genome] rot_torque with rot_drive = 'torque' (Table A.4's reading), or rot_speed [rad/s]",
 }
 
 

@@ -4,7 +4,7 @@ for fixed-length real genomes (ch. 9, 10) and the tree genomes of ch. 11."""
 from neubot.evolution.genome.base import Genome, genome_from_config
 from neubot.evolution.genome.real import RealGenome
 from neubot.evolution.genome.robots import CpgRobotGenome, SineRobotGenome
-from neubot.evolution.genome.tree import TreeGenome, TreeOperators
+from neubot.evolution.genome.tree import TreeGenome, TreeOperators, TreeRotation
 
 __all__ = [
     "CpgRobotGenome",
@@ -13,5 +13,6 @@ __all__ = [
     "SineRobotGenome",
     "TreeGenome",
     "TreeOperators",
+    "TreeRotation",
     "genome_from_config",
 ]

@@ -8,7 +8,8 @@ Genes are plain data (JSON-ready dicts and lists), so they pickle, hash and go i
     node = {"pos": [5 faces],                 a permutation of 1..5: slot i of `children` docks on face pos[i]
             "offset": angle,                  the angular offset of the joint to the father [rad]
             "ranges": [8 reals],              spreading range of each internal connection (cpg, mixed)
-            "turn": -1 | 0 | 1,               rotation: turn backwards / rigid / forwards;
+            "turn": -1 | 0 | 1,               rotation: turn backwards / rigid / forwards (0 | 1 with
+                                              rot_gene "on_off");
                                               mixed: rotate backwards / oscillate / rotate forwards
             "solid": bool,                    with solid_gene (set 4): the joint to the father is rigid
             "children": [node or None] * 5}
@@ -63,6 +64,7 @@ from neubot.sim.task import Task
 SLOTS = 5  # a child docks on one of the faces 1-5 of its father (face 0 holds the father)
 DRIVE_RANGE = (0.2, 1.12)  # BS, as in ch. 10.3
 CONTROLLERS = ("cpg", "rotation", "mixed")
+TURNS = {"direction": (-1, 0, 1), "on_off": (0, 1)}  # the values of a node's "turn" gene, by rot_gene
 # With feedback: an occludable light sensor on each free horizontal face of the head (faces 0-3; face 0,
 # the front, is always free), and a gain per drive level (BS_l, BS_r) and face among them (ch. 12).
 HEAD_SENSOR_FACES = (0, 1, 2, 3)
@@ -116,6 +118,51 @@ class TreeOperators:
 _OPERATOR_KEYS = tuple(f.name for f in fields(TreeOperators))
 
 
+@dataclass(frozen=True)
+class TreeRotation:
+    """How the rotating joints of controller "rotation" or "mixed" are driven and encoded (ch. 11.6), in
+    the readings the thesis leaves open (docs/physics.md). A run file's [genome] gives these keys flat.
+      rot_speed   the speed of rotating joints [rad/s] (rot_drive "speed")
+      rot_drive   "speed" (the setpoint turns at rot_speed, the PID follows: the text of 11.6) or
+                  "torque" (Table A.4's rot_vel: rot_torque N m on the hinge, no PID):
+                  RotationController.drive
+      rot_torque  the torque of rotating joints [N m] (rot_drive "torque"; Table A.4: 0.4)
+      rot_gene    "direction": a node's "turn" gene is -1, 0 or 1 (backwards, rigid or oscillating,
+                  forwards); "on_off": 0 or 1 (11.6: "a single parameter specifying if the module must be
+                  actuated or not", every rotating joint turning forwards)
+    """
+
+    rot_speed: float = 2.0 * math.pi
+    rot_drive: str = "speed"
+    rot_torque: float = 0.4
+    rot_gene: str = "direction"
+
+    def __post_init__(self):
+        if not (is_finite_real(self.rot_speed) and self.rot_speed >= 0):
+            raise ValueError(f"TreeGenome: rot_speed must be a finite number >= 0, got {self.rot_speed!r}")
+        if self.rot_drive not in _core.ROTATION_DRIVES:
+            raise ValueError(
+                f"TreeGenome: rot_drive must be one of {tuple(_core.ROTATION_DRIVES)}, got {self.rot_drive!r}"
+            )
+        hi = _core.RotationSpec.bounds["torque"][2]
+        if not (is_finite_real(self.rot_torque) and 0 <= self.rot_torque <= hi):
+            raise ValueError(f"TreeGenome: rot_torque must be a number in [0, {hi:g}] N m, got {self.rot_torque!r}")
+        if self.rot_gene not in TURNS:
+            raise ValueError(f"TreeGenome: rot_gene must be one of {tuple(TURNS)}, got {self.rot_gene!r}")
+
+    def options(self) -> dict:
+        """As a genome's config holds them: rot_speed always, the others only away from their defaults (so
+        that the configs, and the setups of stores, of runs made before them stay as they were)."""
+        out: dict = {"rot_speed": float(self.rot_speed)}
+        for f in fields(self)[1:]:
+            if getattr(self, f.name) != f.default:
+                out[f.name] = getattr(self, f.name)
+        return out
+
+
+_ROTATION_KEYS = tuple(f.name for f in fields(TreeRotation))
+
+
 @register("tree")
 class TreeGenome(Genome):
     """TreeGenome(init_modules=5, max_modules=15, max_depth=15, max_range=4, controller="cpg", ...)
@@ -134,7 +181,7 @@ class TreeGenome(Genome):
       build            "depth" or "width": how random trees are grown (see the module docs)
       encode_pmut      the GA's probabilities evolve with each robot (HLP "p"), as in Marbach's Adam
       operators        TreeOperators (probabilities, mutation steps, crossover)
-      rot_speed        the speed of rotating joints [rad/s]
+      rotation         TreeRotation: how rotating joints are driven (speed or torque) and encoded
       side             the modules' side [m]
       oscillator       the unit network (Table 9.3 by default)
       feedback         ch. 12's sensory feedback with controller="cpg": light sensors on the head's free
@@ -157,7 +204,7 @@ class TreeGenome(Genome):
         build: str = "depth",
         encode_pmut: bool = False,
         operators: TreeOperators | None = None,
-        rot_speed: float = 2.0 * math.pi,
+        rotation: TreeRotation | None = None,
         side: float = DEFAULT_SIDE,
         oscillator=None,
         feedback: bool = False,
@@ -184,8 +231,9 @@ class TreeGenome(Genome):
             raise ValueError(f"TreeGenome: feedback needs controller='cpg', got {controller!r}")
         if not (is_finite_real(max_gain) and 0 < max_gain <= _core.BOUNDS["max_feedback_gain"]):
             raise ValueError(f"TreeGenome: max_gain must be in (0, {_core.BOUNDS['max_feedback_gain']:g}]")
-        if not (is_finite_real(rot_speed) and rot_speed >= 0):
-            raise ValueError(f"TreeGenome: rot_speed must be a finite number >= 0, got {rot_speed!r}")
+        rotation = TreeRotation() if rotation is None else rotation
+        if not isinstance(rotation, TreeRotation):
+            raise TypeError(f"TreeGenome: rotation must be a TreeRotation, got {type(rotation).__name__}")
         self.options = {
             "init_modules": int(init_modules),
             "max_modules": int(max_modules),
@@ -196,7 +244,7 @@ class TreeGenome(Genome):
             "solid_gene": bool(solid_gene),
             "build": build,
             "encode_pmut": bool(encode_pmut),
-            "rot_speed": float(rot_speed),
+            **rotation.options(),
             "side": float(side),
             "feedback": bool(feedback),
             "max_gain": float(max_gain),
@@ -212,7 +260,7 @@ class TreeGenome(Genome):
         self.sigma_offset, self.sigma_range = float(operators.sigma_offset), float(operators.sigma_range)
         self.sigma_drive, self.sigma_p = float(operators.sigma_drive), float(operators.sigma_p)
         self.crossover_children, self.crossover_tries = operators.crossover_children, operators.crossover_tries
-        self.side, self.rot_speed = float(side), float(rot_speed)
+        self.side, self.rotation, self.turns = float(side), rotation, TURNS[rotation.rot_gene]
         self.network = thesis_best() if oscillator is None else oscillator
         self.template = CpgController.from_network(self.network, 1)
         n = len(self.template.tau)
@@ -236,11 +284,13 @@ class TreeGenome(Genome):
         """The genome of a to_config() dict, or of a run file's [genome] table (the operators' keys flat
         among the others; every key optional). TypeError names an unknown key."""
         options = dict(config)
-        unknown = sorted(set(options) - set(inspect.signature(cls).parameters) - set(_OPERATOR_KEYS) - {"operators"})
+        flat = {"operators", "rotation"}  # given by their fields' keys
+        unknown = sorted(set(options) - set(inspect.signature(cls).parameters) - {*_OPERATOR_KEYS, *_ROTATION_KEYS})
         if unknown:
-            known = sorted({*inspect.signature(cls).parameters, *_OPERATOR_KEYS} - {"operators"})
+            known = sorted({*inspect.signature(cls).parameters, *_OPERATOR_KEYS, *_ROTATION_KEYS} - flat)
             raise TypeError(f"TreeGenome: unknown option {unknown[0]!r}; known: {', '.join(known)}")
         operators = TreeOperators(**{k: options.pop(k) for k in _OPERATOR_KEYS if k in options})
+        options["rotation"] = TreeRotation(**{k: options.pop(k) for k in _ROTATION_KEYS if k in options})
         if options.get("oscillator") is not None:
             options["oscillator"] = network_from_dict(options["oscillator"])
         return cls(operators=operators, **options)
@@ -259,7 +309,7 @@ class TreeGenome(Genome):
                 else [float(r) for r in rng.uniform(0.0, self.max_range, len(self.classes))]
             )
         if self.controller != "cpg":
-            node["turn"] = int(rng.integers(-1, 2))
+            node["turn"] = int(rng.integers(self.turns[0], self.turns[-1] + 1))
         if self.solid_gene:
             node["solid"] = bool(rng.random() < 0.5)
         node["children"] = [None] * SLOTS
@@ -344,8 +394,8 @@ class TreeGenome(Genome):
                     )
             if self.solid_gene and not isinstance(node.get("solid"), bool):
                 raise ValueError(f"node {path}: 'solid' must be true or false, got {node.get('solid')!r}")
-            if self.controller != "cpg" and node.get("turn") not in (-1, 0, 1):
-                raise ValueError(f"node {path}: 'turn' must be -1, 0 or 1, got {node.get('turn')!r}")
+            if self.controller != "cpg" and node.get("turn") not in self.turns:
+                raise ValueError(f"node {path}: 'turn' must be one of {self.turns}, got {node.get('turn')!r}")
             todo.extend((f"{path}.{k}", c, depth + 1) for k, c in enumerate(node["children"]) if c is not None)
         if count > self.max_modules:
             raise ValueError(f"the tree has {count} modules, more than max_modules {self.max_modules}")
@@ -465,7 +515,7 @@ class TreeGenome(Genome):
                 node["pos"][i], node["pos"][j] = node["pos"][j], node["pos"][i]
                 changed = True
             if "turn" in node and rng.random() < p_struct:
-                node["turn"] = int(rng.choice([t for t in (-1, 0, 1) if t != node["turn"]]))
+                node["turn"] = int(rng.choice([t for t in self.turns if t != node["turn"]]))
                 changed = True
             if "solid" in node and rng.random() < p_struct:
                 node["solid"] = not node["solid"]
@@ -584,7 +634,10 @@ class TreeGenome(Genome):
         if self.controller == "cpg" or not actuated:
             return cpg
         directions = [0 if motors[m] == "osc" else (1 if motors[m] == "rot+" else -1) for m in actuated]
-        return RotationController(directions=tuple(directions), speed=self.rot_speed, cpg=cpg)
+        r = self.rotation
+        return RotationController(
+            directions=tuple(directions), speed=r.rot_speed, cpg=cpg, drive=r.rot_drive, torque=r.rot_torque
+        )
 
 
 def _links(father: list[int], oscillates: list[bool], channel: dict[int, int]) -> list[tuple[int, int]]:
