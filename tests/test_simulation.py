@@ -143,3 +143,23 @@ def test_a_task_runs_settle_plus_duration_and_scores_the_part_after_settle():
         nb.Task(settings={"dt": 0.01})
     with pytest.raises(TypeError, match="not a real number"):
         task.evaluate(robot, lambda t: "fast")
+
+
+def test_an_outcome_fixed_by_a_break_ends_the_episode_there():
+    # Issue 21, item 4: under the "fail" policy a broken joint fixes the robot's score, so its episode
+    # ends at the break (status "broken"); "pieces" runs on; an episode without a break is bit-identical.
+    pulled = nb.structures.snake(2)
+    pulled.modules[0].external_force = (-30.0, 0.0, 0.0)
+    pulled.modules[1].external_force = (30.0, 0.0, 0.0)
+    fail = nb.Task(duration=5.0, sample_every=0.1)
+    ended = nb.simulate(pulled, duration=5.0, sample_every=0.1, end_when_broken=True)
+    assert ended.status == "broken" and [e.kind for e in ended.events] == ["joint_broken", "broken"]
+    assert ended.t[-1] < 0.2 and not ended.ok
+    outcome = fail.evaluate(pulled, nb.fitness.generic)
+    assert (outcome.status, outcome.fitness, outcome.broken) == ("broken", -np.inf, True)
+    pieces = fail.replace(broken="pieces").evaluate(pulled, nb.fitness.generic)
+    assert pieces.status == "ok" and pieces.broken and np.isfinite(pieces.fitness)
+    swimmer = nb.structures.snake(4).with_controller(nb.SineController())
+    a = nb.simulate(swimmer, duration=5.0, end_when_broken=True)
+    b = nb.simulate(swimmer, duration=5.0)
+    assert a.status == "ok" and np.array_equal(a.positions, b.positions) and np.array_equal(a.com, b.com)

@@ -200,7 +200,8 @@
     X(std::vector<LightSpec>, lights, {}, any, 0, 0, "")       \
     X(std::vector<ObstacleSpec>, obstacles, {}, any, 0, 0, "") \
     X(double, duration, 30.0, any, 0, 0, "[s]")                \
-    X(double, sample_every, 1.0, any, 0, 0, "[s]")
+    X(double, sample_every, 1.0, any, 0, 0, "[s]")             \
+    X(bool, end_when_broken, false, any, 0, 1, "a joint that breaks ends the episode, status broken")
 
 // What happened during an episode (read-only in Python).
 #define NEUBOT_EVENT_FIELDS(X)                                                                               \
@@ -253,15 +254,16 @@
 
 // The enums, X(name, doc): named.hpp makes each an enum class; Python sees the names as strings.
 // How an episode ends, EpisodeResult::status. Python reads them as neubot._core.STATUSES.
-#define NEUBOT_STATUSES(X)                                                                                    \
-    X(ok, "the episode ran to its end")                                                                       \
-    X(nan, "a non-finite value appeared: a setpoint, a water force or a module's state")                      \
-    X(unstable, "a module spun past max_angular_speed (thesis 11.3) or ran away, or a setpoint ran away")     \
-    X(stacked,                                                                                                \
-      "modules interpenetrate each other (thesis 11.3), an obstacle or the seabed at placement: nothing was " \
-      "simulated")                                                                                            \
-    X(ode_error, "ODE itself reported an error (a last resort: the bounds keep it out of reach)")             \
-    X(sunk, "a module fell through the seabed: heavier than its contacts hold (checked every guard_interval)")
+#define NEUBOT_STATUSES(X)                                                                                     \
+    X(ok, "the episode ran to its end")                                                                        \
+    X(nan, "a non-finite value appeared: a setpoint, a water force or a module's state")                       \
+    X(unstable, "a module spun past max_angular_speed (thesis 11.3) or ran away, or a setpoint ran away")      \
+    X(stacked,                                                                                                 \
+      "modules interpenetrate each other (thesis 11.3), an obstacle or the seabed at placement: nothing was "  \
+      "simulated")                                                                                             \
+    X(ode_error, "ODE itself reported an error (a last resort: the bounds keep it out of reach)")              \
+    X(sunk, "a module fell through the seabed: heavier than its contacts hold (checked every guard_interval)") \
+    X(broken, "a joint broke in an episode set to end there (end_when_broken: a task whose policy fails it)")
 
 // Events besides an episode's end (which records its status as an event of that kind).
 #define NEUBOT_EVENT_KINDS(X)                                 \

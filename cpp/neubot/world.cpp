@@ -439,6 +439,7 @@ void World::step() {
     t_ = static_cast<double>(++steps_) * dt;
 
     break_overloaded_joints();
+    if (status_ != Status::ok) return;
     sense_joints();
     apply_guards();
     // Read for the next step's controller and for recording; only a finite state may reach a ray test.
@@ -461,6 +462,8 @@ void World::break_overloaded_joints() {
         if (!(force > limit)) continue;  // NaN is left to the guards
         // Thesis 6.4: "in case of a too strong force which separates the modules, we break the joint".
         detach(static_cast<int>(j), EventKind::joint_broken, "force " + std::to_string(force) + " N");
+        // Its outcome is fixed (a task that fails a robot with a broken joint): the rest would be wasted.
+        if (spec_.end_when_broken) return end(Status::broken, "joint " + std::to_string(j) + " broke");
     }
 }
 

@@ -127,7 +127,8 @@ TEST(Interrupt, KeepGoingFalseStopsOneEpisodeAndABatch) {
 }
 
 TEST(CheckSpec, StatusesAreTheListedOnes) {
-    for (const char* s : {"ok", "nan", "unstable", "stacked", "ode_error"}) EXPECT_TRUE(neubot::is_status(s)) << s;
-    EXPECT_FALSE(neubot::is_status("broken"));  // a genome's verdict on an episode, not an episode's status
+    for (const char* s : {"ok", "nan", "unstable", "stacked", "ode_error", "sunk", "broken"})
+        EXPECT_TRUE(neubot::is_status(s)) << s;       // broken: an episode set to end when a joint breaks
+    EXPECT_FALSE(neubot::is_status("joint_broken"));  // an event, not a status
     EXPECT_FALSE(neubot::is_status(""));
 }

@@ -143,6 +143,28 @@ TEST(Episode, OverloadedJointBreaks) {
     EXPECT_TRUE(std::isnan(r.joint_angles.back()));
 }
 
+// Issue 21, item 4: an episode whose outcome a break fixes ends there, with what it recorded until then.
+TEST(Episode, EndWhenBrokenStopsAtTheBreakWithTheSamplesSoFar) {
+    EpisodeSpec spec = bar(true);
+    spec.robot.modules[0].external_force = {-30, 0, 0};
+    spec.robot.modules[1].external_force = {30, 0, 0};
+    spec.duration = 5.0;
+    spec.sample_every = 0.0075;  // every step: the arrays end at the step of the break
+    const EpisodeResult whole = run_episode(spec);
+    spec.end_when_broken = true;
+    const EpisodeResult ended = run_episode(spec);
+    ASSERT_EQ(whole.status, "ok");
+    ASSERT_EQ(ended.status, "broken");
+    ASSERT_EQ(ended.events.size(), 2u);
+    EXPECT_EQ(ended.events[0].kind, "joint_broken");
+    EXPECT_EQ(ended.events[1].kind, "broken");
+    EXPECT_EQ(ended.events[1].t, ended.events[0].t);
+    EXPECT_LT(ended.steps, whole.steps / 10);
+    const std::size_t s = ended.samples();
+    EXPECT_EQ(ended.t.back(), ended.events[0].t);  // the last sample is the state the break left
+    EXPECT_EQ(std::vector<double>(whole.com.begin(), whole.com.begin() + 3 * s), ended.com);  // bit for bit
+}
+
 TEST(Episode, DeterministicAlsoOnThreads) {
     EpisodeSpec spec = bar(true);
     spec.robot.controller.kind = "sine";

@@ -45,9 +45,11 @@ def _controller_spec(controller, n_actuated: int, settings):
     return controller.to_spec(n_actuated, settings)
 
 
-def episode_spec(robot, settings=None, duration=30.0, sample_every=1.0, lights=(), obstacles=()):
+def episode_spec(
+    robot, settings=None, duration=30.0, sample_every=1.0, lights=(), obstacles=(), end_when_broken: bool = False
+):
     """The C++ EpisodeSpec for this robot, settings, lights and obstacles (checks what the C++ side would
-    reject)."""
+    reject); end_when_broken: a joint that breaks ends the episode with status "broken"."""
     settings = settings if settings is not None else Settings()
     settings.validate()
     if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration >= 0):
@@ -55,6 +57,7 @@ def episode_spec(robot, settings=None, duration=30.0, sample_every=1.0, lights=(
     if not (isinstance(sample_every, (int, float)) and math.isfinite(sample_every) and sample_every > 0):
         raise ValueError(f"sample_every must be a finite number > 0, got {sample_every!r}")
     spec = _core.EpisodeSpec()
+    spec.end_when_broken = bool(end_when_broken)
     spec.settings = settings.physics_spec()
     rs = _core.RobotSpec()
     modules = []

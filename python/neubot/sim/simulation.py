@@ -59,10 +59,18 @@ def _trajectory(result, robot, settings, lights, obstacles) -> Trajectory:
 
 
 def simulate(
-    robot, settings=None, duration: float = 30.0, sample_every: float = 1.0, lights=(), obstacles=()
+    robot,
+    settings=None,
+    duration: float = 30.0,
+    sample_every: float = 1.0,
+    lights=(),
+    obstacles=(),
+    end_when_broken: bool = False,
 ) -> Trajectory:
     """Simulate `robot` (or a Scene) for `duration` seconds, sampling every `sample_every` seconds (one C++
     call), among `lights` (neubot.Light) and `obstacles` (neubot.Obstacle, fixed boxes), after a Scene's own.
+    end_when_broken: the episode ends when a joint breaks, with status "broken" and the samples taken
+    until then (what a Task whose policy fails such a robot asks: the rest could not change its score).
 
     The episode runs round(duration / dt) steps, so it ends at the whole step nearest `duration` (5 s at
     the default dt 0.0075 s is 667 steps: traj.t[-1] is 5.0025). Values outside the bounds of
@@ -72,7 +80,7 @@ def simulate(
     lights, obstacles = _environment(robot, lights, obstacles)
     robot = _as_robot(robot)
     _check_robot(robot, settings)
-    spec = episode_spec(robot, settings, duration, sample_every, lights, obstacles)
+    spec = episode_spec(robot, settings, duration, sample_every, lights, obstacles, end_when_broken)
     return _trajectory(_core.run_episode(spec), robot, settings, lights, obstacles)
 
 

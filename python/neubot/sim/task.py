@@ -2,9 +2,10 @@
 
 A Task is plain data: the settings, how long an episode lasts and which part of it is scored, how often
 it is sampled, the trials (each one episode among its own lights and obstacles), and what happens to a
-robot that breaks a joint. `Task.evaluate(robot, fitness)` runs every trial through simulate_many and
-gives an Outcome; the GA calls it for every individual (as Revolve2 keeps its evaluator apart from its
-reproducer), so a genome says only how robots are represented, varied and decoded.
+robot that breaks a joint. `Task.evaluate(robot, fitness)` runs the trials in turn, stopping at the first
+whose outcome is fixed, and gives an Outcome; the GA calls it for every individual (as Revolve2 keeps
+its evaluator apart from its reproducer), so a genome says only how robots are represented, varied and
+decoded.
 
 Scoring (thesis ch. 11.3): each episode runs `settle + duration` seconds and the fitness reads the part
 after `settle` (5 s of stabilisation, then 30 s, in ch. 11). An episode that ends early (NaN, unstable,
@@ -16,7 +17,9 @@ in one fails.
 
 Broken joints (a joint whose constraint force passed jointForceLimit), `broken` (the thesis never says
 what it did; each reading is measured in docs/coevolution.md):
-  "fail"         the robot fails, status "broken" (the default): otherwise the GA learns to shed modules
+  "fail"         the robot fails, status "broken" (the default): otherwise the GA learns to shed modules;
+                 its episode ends when the joint breaks (simulate's end_when_broken), as the rest could
+                 not change its score
   "pieces"       the robot goes on in pieces and the fitness scores what it does
   "unbreakable"  joints do not break (the episodes run with joint_force_limit = inf)
 Whatever the policy, Outcome.broken (and the run store) says whether a joint broke.
@@ -33,7 +36,7 @@ import numpy as np
 from neubot._types import is_finite_real, is_real
 from neubot.model.environment import Light, Obstacle, check_all
 from neubot.model.settings import Settings
-from neubot.sim.simulation import simulate, simulate_many
+from neubot.sim.simulation import simulate
 from neubot.sim.trajectory import Trajectory
 
 BROKEN = ("fail", "pieces", "unbreakable")
@@ -146,27 +149,27 @@ class Task:
         return trajectory.after(self.settle)
 
     def evaluate(self, robot, fitness) -> Outcome:
-        """Run every trial (one C++ call, on this thread) and score them with `fitness`(trajectory)."""
-        trajectories = simulate_many(
-            [robot] * len(self.trials),
-            self.physics,
-            self.settle + self.duration,
-            self.sample_every,
-            threads=1,
-            lights=[t.lights for t in self.trials],
-            obstacles=[t.obstacles for t in self.trials],
-        )
+        """Run the trials in turn (on this thread) and score them with `fitness`(trajectory). An outcome
+        that is fixed ends the evaluation at once: a failed trial leaves the others unrun, and under the
+        "fail" policy the episode ends when a joint breaks (status "broken")."""
         scores, speeds = [], []
-        ran = trajectories[0].robot  # the robot that ran: a Scene runs as its to_robot()
-        n = ran.n_modules if ran is not None else robot.n_modules
         broke = False
-        for traj in trajectories:
+        for trial in self.trials:
+            traj = simulate(
+                robot,
+                self.physics,
+                self.settle + self.duration,
+                self.sample_every,
+                trial.lights,
+                trial.obstacles,
+                end_when_broken=self.broken == "fail",
+            )
+            ran = traj.robot  # the robot that ran: a Scene runs as its to_robot()
+            n = ran.n_modules if ran is not None else robot.n_modules
             broke = broke or any(e.kind == "joint_broken" for e in traj.events)
             if not traj.ok:
                 return Outcome(FAILED, traj.status, math.nan, n, broken=broke)
-            scored = self.scored(traj)
-            if self.broken == "fail" and broke:
-                return Outcome(FAILED, "broken", modules=n, broken=True, **scored.speeds())
+            scored = self.scored(traj)  # under "fail", a break has ended the episode as "broken" above
             scores.append(fitness_value(fitness(scored)))
             speeds.append(scored.speeds())
         mean = {k: float(np.mean([s[k] for s in speeds])) for k in speeds[0]}
