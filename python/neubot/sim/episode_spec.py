@@ -60,7 +60,7 @@ def episode_spec(
     spec.end_when_broken = bool(end_when_broken)
     spec.settings = settings.physics_spec()
     rs = _core.RobotSpec()
-    modules = []
+    modules: list = []
     for m in robot.modules:
         ms = _core.ModuleSpec()
         ms.position, ms.orientation = m.position, m.orientation
