@@ -108,3 +108,14 @@ def test_a_cpg_oscillator_that_is_not_a_network_is_refused_naming_it(tmp_path):
     run_file.write_text('[genome]\nkind = "cpg"\nstructure = "snake"\noscillator = "..."\n')
     with pytest.raises(ValueError, match=r"r.toml: seed 1: \[genome\] oscillator must be a LeakyNetwork or its dict"):
         load_runs(run_file)
+
+
+@pytest.mark.parametrize("value", ["5e-324", "0", "8", "1.5", "true"])
+def test_a_cpg_mirror_half_off_the_oscillator_is_refused_naming_it(tmp_path, value):
+    # found by fuzz/long_run.sh (run files): mirror_half = 5e-324 raised an IndexError from the spreading
+    run_file = tmp_path / "r.toml"
+    run_file.write_text(f'[genome]\nkind = "cpg"\nstructure = "tetrapod"\nmirror_half = {value}\n')
+    with pytest.raises(
+        ValueError, match=r"r.toml: seed 1: \[genome\] mirror_half must be None or an integer in \[1, 7\]"
+    ):
+        load_runs(run_file)

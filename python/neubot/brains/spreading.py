@@ -33,6 +33,8 @@ def connection_classes(weights, mirror_half: int | None = None) -> list[list[tup
     synapses = [(s, t) for s in range(n) for t in range(n) if w[t, s] != 0.0]
     if mirror_half is None:
         return [[(s, t, float(w[t, s]))] for s, t in synapses]
+    if not (is_int(mirror_half) and 0 < mirror_half < n):
+        raise ValueError(f"mirror_half must be None or an integer in [1, {n - 1}], got {mirror_half!r}")
     classes, seen = [], set()
     for s, t in synapses:
         if (s, t) in seen:
