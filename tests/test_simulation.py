@@ -163,3 +163,20 @@ def test_an_outcome_fixed_by_a_break_ends_the_episode_there():
     a = nb.simulate(swimmer, duration=5.0, end_when_broken=True)
     b = nb.simulate(swimmer, duration=5.0)
     assert a.status == "ok" and np.array_equal(a.positions, b.positions) and np.array_equal(a.com, b.com)
+
+
+def test_a_wall_clock_budget_ends_an_episode_with_its_own_status():
+    # Issue 21, item 2: a budget per episode, for searches that may meet robots too costly to simulate
+    import time
+
+    snake = nb.structures.snake(6).with_controller(nb.SineController())
+    t0 = time.perf_counter()
+    traj = nb.simulate(snake, duration=100_000.0, sample_every=10.0, max_seconds=0.3)
+    assert time.perf_counter() - t0 < 3.0 and traj.status == "over_budget" and not traj.ok
+    task = nb.Task(duration=100_000.0, sample_every=10.0, max_seconds=0.3)
+    outcome = task.evaluate(snake, nb.fitness.generic)
+    assert (outcome.status, outcome.fitness) == ("over_budget", -np.inf)
+    assert nb.Task.from_dict(task.to_dict()) == task
+    assert "max_seconds" not in nb.Task().to_dict()  # the tasks of earlier stores keep their JSON
+    with pytest.raises(ValueError, match="Task.max_seconds must be None or a finite number > 0"):
+        nb.Task(max_seconds=0)

@@ -11,6 +11,7 @@
 #include <condition_variable>
 #include <exception>
 #include <mutex>
+#include <string>
 #include <thread>
 
 namespace neubot {
@@ -71,16 +72,29 @@ EpisodeResult run_in_this_thread(const EpisodeSpec& spec, const KeepGoing& keep_
             return s > static_cast<double>(n_steps) + 1 ? n_steps + 1 : std::lround(s);  // no overflow
         };
         long next_sample = 0, k = 0;
-        auto last_poll = Clock::now();
+        const auto start = Clock::now();
+        auto last_poll = start;
+        const bool budget = spec.max_seconds > 0;
+        const auto deadline = budget ? start + std::chrono::duration_cast<Clock::duration>(
+                                                   std::chrono::duration<double>(std::min(spec.max_seconds, 1e9)))
+                                     : start;
         while (true) {
             if (world.steps() == next_sample) {
                 record(world, surface, spec.settings.jet_max_thrust, r);
                 next_sample = sample_step(++k);
             }
             if (world.steps() >= n_steps || world.status() != Status::ok) break;
-            if (keep_going && world.steps() % kStepsPerClockRead == 0 && Clock::now() - last_poll > kPollPeriod) {
-                if (!keep_going()) throw Interrupted();
-                last_poll = Clock::now();
+            if ((keep_going || budget) && world.steps() % kStepsPerClockRead == 0) {
+                const auto now = Clock::now();
+                if (budget && now > deadline) {
+                    world.stop(Status::over_budget,
+                               "the wall-clock budget of " + std::to_string(spec.max_seconds) + " s ran out");
+                    break;  // the samples taken so far are the result
+                }
+                if (keep_going && now - last_poll > kPollPeriod) {
+                    if (!keep_going()) throw Interrupted();
+                    last_poll = now;
+                }
             }
             world.step();
         }

@@ -194,14 +194,15 @@
     X(Quat, orientation, (Quat{1, 0, 0, 0}), unit, 0, 0, "(w, x, y, z)")
 
 // One episode; duration and sample_every are bounded in steps of dt (check_spec.cpp).
-#define NEUBOT_EPISODE_FIELDS(X)                               \
-    X(RobotSpec, robot, {}, any, 0, 0, "")                     \
-    X(PhysicsSettings, settings, {}, any, 0, 0, "")            \
-    X(std::vector<LightSpec>, lights, {}, any, 0, 0, "")       \
-    X(std::vector<ObstacleSpec>, obstacles, {}, any, 0, 0, "") \
-    X(double, duration, 30.0, any, 0, 0, "[s]")                \
-    X(double, sample_every, 1.0, any, 0, 0, "[s]")             \
-    X(bool, end_when_broken, false, any, 0, 1, "a joint that breaks ends the episode, status broken")
+#define NEUBOT_EPISODE_FIELDS(X)                                                                      \
+    X(RobotSpec, robot, {}, any, 0, 0, "")                                                            \
+    X(PhysicsSettings, settings, {}, any, 0, 0, "")                                                   \
+    X(std::vector<LightSpec>, lights, {}, any, 0, 0, "")                                              \
+    X(std::vector<ObstacleSpec>, obstacles, {}, any, 0, 0, "")                                        \
+    X(double, duration, 30.0, any, 0, 0, "[s]")                                                       \
+    X(double, sample_every, 1.0, any, 0, 0, "[s]")                                                    \
+    X(bool, end_when_broken, false, any, 0, 1, "a joint that breaks ends the episode, status broken") \
+    X(double, max_seconds, 0.0, closed, 0, kHuge, "wall-clock budget [s] (0: none), status over_budget")
 
 // What happened during an episode (read-only in Python).
 #define NEUBOT_EVENT_FIELDS(X)                                                                               \
@@ -263,7 +264,8 @@
       "simulated")                                                                                             \
     X(ode_error, "ODE itself reported an error (a last resort: the bounds keep it out of reach)")              \
     X(sunk, "a module fell through the seabed: heavier than its contacts hold (checked every guard_interval)") \
-    X(broken, "a joint broke in an episode set to end there (end_when_broken: a task whose policy fails it)")
+    X(broken, "a joint broke in an episode set to end there (end_when_broken: a task whose policy fails it)")  \
+    X(over_budget, "the episode's wall-clock budget ran out (max_seconds): depends on the machine's speed")
 
 // Events besides an episode's end (which records its status as an event of that kind).
 #define NEUBOT_EVENT_KINDS(X)                                 \

@@ -46,6 +46,8 @@ public:
 
     // Advances one time step. Afterwards status() tells whether the episode can go on.
     void step();
+    // Ends the episode from outside its physics (the wall-clock budget), with this status.
+    void stop(Status status, const std::string& detail) { end(status, detail); }
 
     double time() const { return t_; }
     long steps() const { return steps_; }

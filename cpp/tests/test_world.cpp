@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 using namespace neubot;
@@ -163,6 +164,27 @@ TEST(Episode, EndWhenBrokenStopsAtTheBreakWithTheSamplesSoFar) {
     const std::size_t s = ended.samples();
     EXPECT_EQ(ended.t.back(), ended.events[0].t);  // the last sample is the state the break left
     EXPECT_EQ(std::vector<double>(whole.com.begin(), whole.com.begin() + 3 * s), ended.com);  // bit for bit
+}
+
+// Issue 21, item 2: a wall-clock budget ends an episode that would run too long, with its own status.
+TEST(Episode, AWallClockBudgetEndsTheEpisode) {
+    EpisodeSpec spec = bar(true);
+    spec.robot.controller.kind = "sine";
+    spec.robot.controller.sine.amplitude = 1.0;
+    spec.duration = 5e5;  // 67 million steps: minutes of work
+    spec.max_seconds = 0.2;
+    const auto t0 = std::chrono::steady_clock::now();
+    const EpisodeResult r = run_episode(spec);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(r.status, "over_budget");
+    EXPECT_EQ(r.events.back().kind, "over_budget");
+    EXPECT_LT(wall, 2.0);  // far below the episode's length; the budget is checked every 32 steps
+    EXPECT_GT(r.steps, 100);
+    spec.duration = 1.0;  // an episode within its budget is the episode without one
+    const EpisodeResult within = run_episode(spec);
+    spec.max_seconds = 0.0;
+    EXPECT_EQ(within.status, "ok");
+    EXPECT_EQ(within.positions, run_episode(spec).positions);
 }
 
 TEST(Episode, DeterministicAlsoOnThreads) {

@@ -1179,9 +1179,9 @@ class ObstacleSpec:
     def size(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
         ...
 class EpisodeSpec:
-    bounds: typing.ClassVar[dict] = {'robot': ('any', 0.0, 0.0), 'settings': ('any', 0.0, 0.0), 'lights': ('any', 0.0, 0.0), 'obstacles': ('any', 0.0, 0.0), 'duration': ('any', 0.0, 0.0), 'sample_every': ('any', 0.0, 0.0), 'end_when_broken': ('any', 0.0, 1.0)}
+    bounds: typing.ClassVar[dict] = {'robot': ('any', 0.0, 0.0), 'settings': ('any', 0.0, 0.0), 'lights': ('any', 0.0, 0.0), 'obstacles': ('any', 0.0, 0.0), 'duration': ('any', 0.0, 0.0), 'sample_every': ('any', 0.0, 0.0), 'end_when_broken': ('any', 0.0, 1.0), 'max_seconds': ('closed', 0.0, 1.7976931348623157e+308)}
     defaults: typing.ClassVar[dict]
-    fields: typing.ClassVar[tuple] = ('robot', 'settings', 'lights', 'obstacles', 'duration', 'sample_every', 'end_when_broken')
+    fields: typing.ClassVar[tuple] = ('robot', 'settings', 'lights', 'obstacles', 'duration', 'sample_every', 'end_when_broken', 'max_seconds')
     robot: RobotSpec
     settings: PhysicsSettings
     def __init__(self) -> None:
@@ -1207,6 +1207,14 @@ class EpisodeSpec:
         ...
     @lights.setter
     def lights(self, arg0: collections.abc.Sequence[LightSpec]) -> None:
+        ...
+    @property
+    def max_seconds(self) -> float:
+        """
+        wall-clock budget [s] (0: none), status over_budget
+        """
+    @max_seconds.setter
+    def max_seconds(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def obstacles(self) -> list[ObstacleSpec]:
@@ -1348,13 +1356,13 @@ def run_episodes(specs: collections.abc.Sequence[EpisodeSpec], threads: typing.S
 BOUNDS: dict = {'min_dt': 1e-06, 'max_dt': 0.1, 'max_steps': 100000000.0, 'max_samples': 1000000.0, 'max_gain': 1000000.0, 'max_coefficient': 1000000.0, 'max_length': 1000000.0, 'min_side': 0.001, 'max_side': 1000.0, 'min_mass': 1e-06, 'max_mass': 1000000000.0, 'max_speed': 1000.0, 'max_load': 1000000000.0, 'max_setpoint': 1000000.0, 'max_mesh_extent': 1.0, 'max_intensity': 1000000000.0, 'max_feedback_gain': 1000000.0, 'min_mesh_triangles': 4, 'min_mesh_volume': 0.001}
 COMMAND_KINDS: dict = {'thrust': 'jet `jet` (-1: all eight) of `module` fires at `value` [N]', 'polarity': 'the rings of face `face` of `module` become `inner`, `outer`', 'release': 'both rings of that face repel, which undocks it (ch. 6.4)', 'drive': "the base controller's setpoints are multiplied by `value` (0: hold still)"}
 CONTROLLER_KINDS: dict = {'none': 'hold every joint at its placement angle', 'sine': 'a travelling sine wave (ch. 8)', 'cpg': 'coupled neural oscillators (ch. 10), with sensory feedback (ch. 12)', 'rotation': 'continuous rotation (ch. 11.6), a CPG on the joints of direction 0', 'jet': 'constant jet thrusts, joints held', 'schedule': 'time-stamped commands, the joints driven by the controller of kind `base`', 'homing': 'a lone module steering itself on its jets', 'scene': 'one controller per part of a scene'}
-EVENT_KINDS: dict = {'ok': 'the episode ran to its end', 'nan': "a non-finite value appeared: a setpoint, a water force or a module's state", 'unstable': 'a module spun past max_angular_speed (thesis 11.3) or ran away, or a setpoint ran away', 'stacked': 'modules interpenetrate each other (thesis 11.3), an obstacle or the seabed at placement: nothing was simulated', 'ode_error': 'ODE itself reported an error (a last resort: the bounds keep it out of reach)', 'sunk': 'a module fell through the seabed: heavier than its contacts hold (checked every guard_interval)', 'broken': 'a joint broke in an episode set to end there (end_when_broken: a task whose policy fails it)', 'dock': 'two faces docked (ch. 6.4): a new joint', 'undock': "a joint's faces repelled and it was released", 'joint_broken': "a joint's constraint force exceeded joint_force_limit (thesis 6.4)"}
+EVENT_KINDS: dict = {'ok': 'the episode ran to its end', 'nan': "a non-finite value appeared: a setpoint, a water force or a module's state", 'unstable': 'a module spun past max_angular_speed (thesis 11.3) or ran away, or a setpoint ran away', 'stacked': 'modules interpenetrate each other (thesis 11.3), an obstacle or the seabed at placement: nothing was simulated', 'ode_error': 'ODE itself reported an error (a last resort: the bounds keep it out of reach)', 'sunk': 'a module fell through the seabed: heavier than its contacts hold (checked every guard_interval)', 'broken': 'a joint broke in an episode set to end there (end_when_broken: a task whose policy fails it)', 'over_budget': "the episode's wall-clock budget ran out (max_seconds): depends on the machine's speed", 'dock': 'two faces docked (ch. 6.4): a new joint', 'undock': "a joint's faces repelled and it was released", 'joint_broken': "a joint's constraint force exceeded joint_force_limit (thesis 6.4)"}
 HOMING_TARGETS: dict = {'pose': 'to position, its +x axis at yaw', 'face': 'dock its face 0 onto a free face of another module'}
 JETS: tuple = (((-0.5, 0.5, 0.0), (1.0, 0.0, 0.0)), ((-0.5, -0.5, 0.0), (1.0, 0.0, 0.0)), ((0.5, 0.5, 0.0), (-1.0, 0.0, 0.0)), ((0.5, -0.5, 0.0), (-1.0, 0.0, 0.0)), ((0.0, -0.5, 0.0), (0.0, 1.0, 0.0)), ((0.0, 0.5, 0.0), (0.0, -1.0, 0.0)), ((0.0, 0.0, -0.5), (0.0, 0.0, 1.0)), ((0.0, 0.0, 0.5), (0.0, 0.0, -1.0)))
 MOTOR_READINGS: dict = {'literal': 'as printed: K_D multiplies d(theta)/dt [rad/s], K_I the integral of the error [rad s]', 'per_step': 'as step-based code writes it: K_D the angle change per step, K_I the sum of errors per step'}
 ROTATION_DRIVES: dict = {'speed': "the setpoint turns at `speed` and the joint's PID follows it", 'torque': "Table A.4's rot_vel: a constant torque on the hinge, no PID; drag sets the speed"}
 SENSOR_KINDS: dict = {'light': 'sum over the lights of I cos(angle) / d^2', 'proximity': 'distance along the face normal to the nearest thing, at most range'}
-STATUSES: dict = {'ok': 'the episode ran to its end', 'nan': "a non-finite value appeared: a setpoint, a water force or a module's state", 'unstable': 'a module spun past max_angular_speed (thesis 11.3) or ran away, or a setpoint ran away', 'stacked': 'modules interpenetrate each other (thesis 11.3), an obstacle or the seabed at placement: nothing was simulated', 'ode_error': 'ODE itself reported an error (a last resort: the bounds keep it out of reach)', 'sunk': 'a module fell through the seabed: heavier than its contacts hold (checked every guard_interval)', 'broken': 'a joint broke in an episode set to end there (end_when_broken: a task whose policy fails it)'}
+STATUSES: dict = {'ok': 'the episode ran to its end', 'nan': "a non-finite value appeared: a setpoint, a water force or a module's state", 'unstable': 'a module spun past max_angular_speed (thesis 11.3) or ran away, or a setpoint ran away', 'stacked': 'modules interpenetrate each other (thesis 11.3), an obstacle or the seabed at placement: nothing was simulated', 'ode_error': 'ODE itself reported an error (a last resort: the bounds keep it out of reach)', 'sunk': 'a module fell through the seabed: heavier than its contacts hold (checked every guard_interval)', 'broken': 'a joint broke in an episode set to end there (end_when_broken: a task whose policy fails it)', 'over_budget': "the episode's wall-clock budget ran out (max_seconds): depends on the machine's speed"}
 
 
 class _Oscillator8:

@@ -46,10 +46,18 @@ def _controller_spec(controller, n_actuated: int, settings):
 
 
 def episode_spec(
-    robot, settings=None, duration=30.0, sample_every=1.0, lights=(), obstacles=(), end_when_broken: bool = False
+    robot,
+    settings=None,
+    duration=30.0,
+    sample_every=1.0,
+    lights=(),
+    obstacles=(),
+    end_when_broken: bool = False,
+    max_seconds: float | None = None,
 ):
     """The C++ EpisodeSpec for this robot, settings, lights and obstacles (checks what the C++ side would
-    reject); end_when_broken: a joint that breaks ends the episode with status "broken"."""
+    reject); end_when_broken: a joint that breaks ends the episode with status "broken"; max_seconds: a
+    wall-clock budget (None: none), past which it ends with status "over_budget"."""
     settings = settings if settings is not None else Settings()
     settings.validate()
     if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration >= 0):
@@ -58,6 +66,10 @@ def episode_spec(
         raise ValueError(f"sample_every must be a finite number > 0, got {sample_every!r}")
     spec = _core.EpisodeSpec()
     spec.end_when_broken = bool(end_when_broken)
+    if max_seconds is not None:
+        if not (isinstance(max_seconds, (int, float)) and math.isfinite(max_seconds) and max_seconds > 0):
+            raise ValueError(f"max_seconds must be None or a finite number > 0, got {max_seconds!r}")
+        spec.max_seconds = float(max_seconds)
     spec.settings = settings.physics_spec()
     rs = _core.RobotSpec()
     modules: list = []

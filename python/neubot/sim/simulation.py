@@ -66,11 +66,14 @@ def simulate(
     lights=(),
     obstacles=(),
     end_when_broken: bool = False,
+    max_seconds: float | None = None,
 ) -> Trajectory:
     """Simulate `robot` (or a Scene) for `duration` seconds, sampling every `sample_every` seconds (one C++
     call), among `lights` (neubot.Light) and `obstacles` (neubot.Obstacle, fixed boxes), after a Scene's own.
     end_when_broken: the episode ends when a joint breaks, with status "broken" and the samples taken
     until then (what a Task whose policy fails such a robot asks: the rest could not change its score).
+    max_seconds: a wall-clock budget; past it the episode ends with status "over_budget" (checked every 32
+    steps, so within a step's time of it).
 
     The episode runs round(duration / dt) steps, so it ends at the whole step nearest `duration` (5 s at
     the default dt 0.0075 s is 667 steps: traj.t[-1] is 5.0025). Values outside the bounds of
@@ -80,7 +83,7 @@ def simulate(
     lights, obstacles = _environment(robot, lights, obstacles)
     robot = _as_robot(robot)
     _check_robot(robot, settings)
-    spec = episode_spec(robot, settings, duration, sample_every, lights, obstacles, end_when_broken)
+    spec = episode_spec(robot, settings, duration, sample_every, lights, obstacles, end_when_broken, max_seconds)
     return _trajectory(_core.run_episode(spec), robot, settings, lights, obstacles)
 
 

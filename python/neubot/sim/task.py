@@ -91,7 +91,10 @@ class Task:
     settings: the physics (neubot.Settings); duration: the scored seconds of each episode, after `settle`
     seconds that are simulated but not scored; sample_every: seconds between the samples the fitness
     reads; trials: one episode each (nb.Trial(lights, obstacles)); broken: "fail" or "pieces" (see the
-    module's docs). Task.of(lights=..., obstacles=...) builds the one-trial task.
+    module's docs); max_seconds: a wall-clock budget per episode (None: none), for searches that may
+    meet robots too costly to simulate: an episode past it fails with status "over_budget", which depends
+    on the machine's speed (so a run that hits it is no longer reproducible bit for bit elsewhere).
+    Task.of(lights=..., obstacles=...) builds the one-trial task.
     """
 
     settings: Settings = field(default_factory=Settings)
@@ -100,6 +103,7 @@ class Task:
     sample_every: float = 1.0
     trials: tuple = (Trial(),)
     broken: str = "fail"
+    max_seconds: float | None = None
 
     def __post_init__(self):
         if not isinstance(self.settings, Settings):
@@ -115,6 +119,10 @@ class Task:
         object.__setattr__(self, "trials", trials)
         if self.broken not in BROKEN:
             raise ValueError(f"Task.broken must be one of {BROKEN}, got {self.broken!r}")
+        if self.max_seconds is not None:
+            if not (is_finite_real(self.max_seconds) and self.max_seconds > 0):
+                raise ValueError(f"Task.max_seconds must be None or a finite number > 0, got {self.max_seconds!r}")
+            object.__setattr__(self, "max_seconds", float(self.max_seconds))
 
     @classmethod
     def of(cls, lights=(), obstacles=(), **options) -> Task:
@@ -163,6 +171,7 @@ class Task:
                 trial.lights,
                 trial.obstacles,
                 end_when_broken=self.broken == "fail",
+                max_seconds=self.max_seconds,
             )
             ran = traj.robot  # the robot that ran: a Scene runs as its to_robot()
             n = ran.n_modules if ran is not None else robot.n_modules
@@ -184,6 +193,7 @@ class Task:
             "sample_every": self.sample_every,
             "trials": [t.to_dict() for t in self.trials],
             "broken": self.broken,
+            **({} if self.max_seconds is None else {"max_seconds": self.max_seconds}),  # earlier tasks: as they were
         }
 
     @classmethod
