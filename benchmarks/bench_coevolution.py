@@ -48,7 +48,14 @@ def main() -> None:
     p.add_argument("--generations", type=int, default=10, help="GA generations timed")
     p.add_argument("--memory", type=int, default=20000, help="evaluations watched for memory (0: skip)")
     p.add_argument("--store", help="also time the last population of this run store (evolved robots)")
+    p.add_argument(
+        "--motors",
+        default="literal",
+        help="comma-separated Settings.motor readings to time side by side, e.g. literal,per_step (issue 17: "
+        "stiffer joints can cost ODE time)",
+    )
     args = p.parse_args()
+    motors = args.motors.split(",")
 
     genome = nb.TreeGenome(init_modules=15, max_modules=15)
     task = nb.Task(settle=5.0, duration=30.0)  # ch. 11.3 (the tree genome's default task, spelt out)
@@ -62,13 +69,18 @@ def main() -> None:
     outcomes = None
     figures = []
     for threads in (1, 2):
-        t0 = time.perf_counter()
-        outcomes = evaluate(genome, task, trees, threads)
-        wall = time.perf_counter() - t0
-        print(f"  {threads} thread(s): {len(trees) / wall:6.1f} evaluations/s  ({wall:.1f} s)")
-        figures.append((f"random trees, {threads} thread(s)", len(trees) / wall, "evaluations/s"))
-    counts = collections.Counter(o.status for o in outcomes)
-    print("  statuses: " + ", ".join(f"{k} {v} ({100 * v / len(outcomes):.0f}%)" for k, v in counts.most_common()))
+        for motor in motors:  # interleaved, so that load on the machine falls on each reading alike
+            reading = task.replace(settings=task.settings.replace(motor=motor))
+            t0 = time.perf_counter()
+            outcomes = evaluate(genome, reading, trees, threads)
+            wall = time.perf_counter() - t0
+            counts = collections.Counter(o.status for o in outcomes)
+            statuses = ", ".join(f"{k} {100 * v / len(outcomes):.0f}%" for k, v in counts.most_common())
+            print(
+                f"  {threads} thread(s), motor {motor}: {len(trees) / wall:6.1f} evaluations/s "
+                f"({wall:.1f} s; {statuses})"
+            )
+            figures.append((f"random trees, {threads} thread(s), motor {motor}", len(trees) / wall, "evaluations/s"))
 
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(2) as pool:
         ga = nb.GA(
@@ -96,17 +108,25 @@ def main() -> None:
         stored = nb.GA.resume(args.store, read_only=True)
         evolved = [ind.genes for ind in stored.population]
         sizes = [stored.genome.n_modules(g) for g in evolved]
+        print(
+            f"the population of {args.store} at generation {stored.generation} ({len(evolved)} robots of "
+            f"{min(sizes)}-{max(sizes)} modules, mean {np.mean(sizes):.1f}; its own task's motor "
+            f"{stored.task.settings.motor}):"
+        )
         for threads in (1, 2):
-            t0 = time.perf_counter()
-            outcomes = evaluate(stored.genome, stored.task, evolved, threads)
-            wall = time.perf_counter() - t0
-            print(
-                f"the population of {args.store} at generation {stored.generation} ({len(evolved)} robots of "
-                f"{min(sizes)}-{max(sizes)} modules, mean {np.mean(sizes):.1f}; "
-                f"{sum(o.status == 'stacked' for o in outcomes)} stacked), {threads} thread(s): "
-                f"{len(evolved) / wall:6.1f} evaluations/s"
-            )
-            figures.append((f"evolved population, {threads} thread(s)", len(evolved) / wall, "evaluations/s"))
+            for motor in motors:
+                reading = stored.task.replace(settings=stored.task.settings.replace(motor=motor))
+                t0 = time.perf_counter()
+                outcomes = evaluate(stored.genome, reading, evolved, threads)
+                wall = time.perf_counter() - t0
+                print(
+                    f"  {threads} thread(s), motor {motor}: {len(evolved) / wall:6.1f} evaluations/s "
+                    f"({sum(o.status == 'stacked' for o in outcomes)} stacked, "
+                    f"{sum(o.status == 'broken' for o in outcomes)} broken)"
+                )
+                figures.append(
+                    (f"evolved population, {threads} thread(s), motor {motor}", len(evolved) / wall, "evaluations/s")
+                )
     print("target: >= 30 evaluations/s on 2 threads (50,100 evaluations in < 28 min)")
 
     if args.memory:
