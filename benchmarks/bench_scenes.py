@@ -8,13 +8,20 @@ Two scenes per size, best of three runs of 10 s each:
   k joints costs more than k times one) all run.
 - "apart": the same grid 0.5 m apart, all swimming the same way: the broad phase alone (no pair within
   reach), the cost that should grow linearly.
+Then docked clusters (issue 21): lattices of 27 to 400 lone modules face to face (nb.Scene.lattice), which
+dock at the first step into one cluster of up to 1,000 joints, timed over 2 s (the first step, which docks
+them all, left out): ms per step with QuickStep (above Settings.dense_joints, the default) and, up to 64
+modules, with the dense solve, in the same run; the fitted exponent; targets 200 modules at most 10 ms a
+step, growth at most N^1.3.
 Prints a table; asserts nothing.
 Run: .venv/bin/python benchmarks/bench_scenes.py
 """
 
 from __future__ import annotations
 
+import subprocess
 import time
+from importlib.metadata import version
 
 import numpy as np
 import record
@@ -52,6 +59,8 @@ def measure(n: int, meeting: bool) -> tuple[float, int]:
 
 
 def main() -> None:
+    ode = subprocess.run(["pkg-config", "--modversion", "ode"], capture_output=True, text=True).stdout.strip()
+    print(f"neubot {nb.__version__}, ODE {ode or '(no pkg-config)'}, numpy {version('numpy')}; {record.machine()}")
     sizes = (10, 50, 100)
     print(f"{'scene':>8} {'modules':>8} {'steps/s':>10} {'us/step':>9} {'us/step/module':>15} {'docks in 10 s':>14}")
     figures = []
@@ -66,7 +75,54 @@ def main() -> None:
         exponent = np.polyfit(np.log(sizes), np.log(per_step), 1)[0]
         print(f"{name:>8}: time per step ~ N^{exponent:.2f} (fitted over N = {', '.join(map(str, sizes))})")
         figures.append((f"{name}, exponent of time per step in N", exponent, ""))
+    figures += clusters()
     record.write("bench_scenes", figures)
+
+
+CLUSTERS = ((3, 3, 3), (4, 4, 4), (5, 5, 5), (6, 6, 6), (10, 8, 5))
+CLUSTER = nb.Settings(magnets=True, seabed=False)
+
+
+def ms_per_step(scene: nb.Scene, settings: nb.Settings, duration: float = 2.0) -> tuple[float, int]:
+    """Wall ms per step after the first (where every pair docks), and the joints the cluster ends with."""
+    first = nb.simulate(scene, settings, duration=settings.dt, sample_every=settings.dt)
+    t0 = time.perf_counter()
+    traj = nb.simulate(scene, settings, duration=duration, sample_every=duration)
+    wall = time.perf_counter() - t0
+    t1 = time.perf_counter()
+    nb.simulate(scene, settings, duration=settings.dt, sample_every=settings.dt)
+    once = time.perf_counter() - t1  # placing and the docking step, taken out of the total
+    assert traj.ok and first.ok, traj.status
+    steps = round(duration / settings.dt)
+    return 1000 * (wall - once) / (steps - 1), sum(e.kind == "dock" for e in traj.events)
+
+
+def clusters() -> list:
+    print(f"\n{'docked cluster':>15} {'modules':>8} {'joints':>7} {'QuickStep ms/step':>18} {'dense ms/step':>14}")
+    figures, sizes, times = [], [], []
+    for shape in CLUSTERS:
+        n = shape[0] * shape[1] * shape[2]
+        scene = nb.Scene.lattice(*shape)
+        quick, joints = ms_per_step(scene, CLUSTER)
+        dense = ms_per_step(scene, CLUSTER.replace(dense_joints=10**9))[0] if n <= 64 else None
+        sizes.append(n)
+        times.append(quick)
+        shown = f"{dense:14.2f}" if dense is not None else f"{'(not run)':>14}"
+        print(f"{'x'.join(map(str, shape)):>15} {n:>8} {joints:>7} {quick:>18.2f} {shown}")
+        figures.append((f"docked cluster of {n} modules, QuickStep", quick, "ms/step"))
+        if dense is not None:
+            figures.append((f"docked cluster of {n} modules, dense solve", dense, "ms/step"))
+    exponent = np.polyfit(np.log(sizes), np.log(times), 1)[0]
+    at_200 = float(np.exp(np.interp(np.log(200), np.log(sizes), np.log(times))))
+    print(
+        f"docked clusters: time per step ~ N^{exponent:.2f} over N = {sizes[0]}-{sizes[-1]}; "
+        f"about {at_200:.1f} ms a step at 200 modules"
+    )
+    print("targets: at most 10 ms a step at 200 modules, growth at most N^1.3")
+    return figures + [
+        ("docked clusters, exponent of time per step in N", exponent, ""),
+        ("docked cluster of 200 modules (interpolated)", at_200, "ms/step"),
+    ]
 
 
 if __name__ == "__main__":

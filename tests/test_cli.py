@@ -255,8 +255,9 @@ def test_run_file_errors_name_the_file_and_key(tmp_path, capsys):
         cfg.write_text(f"seeds = [1]\n[genome]\n{line}\n")
         assert f"{cfg}: seed 1: {message}" in refused(cfg, capsys=capsys)
     cfg.write_text("seeds = [1]\n[task]\nkeep_intact = true\n")
-    assert f"{cfg}: [task] 'keep_intact' is not known here; known: broken, duration, sample_every, settle" in refused(
-        cfg, capsys=capsys
+    assert (
+        f"{cfg}: [task] 'keep_intact' is not known here; known: broken, duration, max_seconds, sample_every, settle"
+        in refused(cfg, capsys=capsys)
     )
     # a run file's [settings] max_modules did nothing before issue 18: it is refused now
     cfg.write_text("seeds = [1]\n[settings]\nmax_modules = 10\n")

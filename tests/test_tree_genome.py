@@ -378,7 +378,7 @@ def test_each_episode_condition_is_a_field_of_exactly_one_dataclass():
         owners = [cls.__name__ for cls, names in fields.items() if new in names]
         assert len(owners) == 1, (old, new, owners)
     assert fields[nb.Trial] == {"lights", "obstacles"}
-    assert fields[nb.Task] == {"settings", "duration", "settle", "sample_every", "trials", "broken"}
+    assert fields[nb.Task] == {"settings", "duration", "settle", "sample_every", "trials", "broken", "max_seconds"}
     assert not {"light_trials", "keep_intact"} & (fields[nb.Task] | fields[nb.Trial])  # one name each
 
 

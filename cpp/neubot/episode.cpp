@@ -19,7 +19,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr auto kPollPeriod = std::chrono::milliseconds(50);
-constexpr long kStepsPerClockRead = 32;  // reading the clock costs ~20 ns; a step costs ~1-50 us
+// Reading the clock costs ~20 ns and a robot's step ~1-50 us: the clock is read every 32 steps, and every
+// step once steps take over kSlowStep (a big docked cluster's take milliseconds), so that Ctrl-C and the
+// budget act within a step or two whatever the scene.
+constexpr long kStepsPerClockRead = 32;
+constexpr auto kSlowStep = std::chrono::microseconds(500);
 
 void record(const World& w, double surface_z, double max_thrust, EpisodeResult& r) {
     r.t.push_back(w.time());
@@ -73,7 +77,8 @@ EpisodeResult run_in_this_thread(const EpisodeSpec& spec, const KeepGoing& keep_
         };
         long next_sample = 0, k = 0;
         const auto start = Clock::now();
-        auto last_poll = start;
+        auto last_poll = start, last_read = start;
+        long stride = kStepsPerClockRead;
         const bool budget = spec.max_seconds > 0;
         const auto deadline = budget ? start + std::chrono::duration_cast<Clock::duration>(
                                                    std::chrono::duration<double>(std::min(spec.max_seconds, 1e9)))
@@ -84,8 +89,10 @@ EpisodeResult run_in_this_thread(const EpisodeSpec& spec, const KeepGoing& keep_
                 next_sample = sample_step(++k);
             }
             if (world.steps() >= n_steps || world.status() != Status::ok) break;
-            if ((keep_going || budget) && world.steps() % kStepsPerClockRead == 0) {
+            if ((keep_going || budget) && world.steps() % stride == 0) {
                 const auto now = Clock::now();
+                stride = now - last_read > stride * kSlowStep ? 1 : kStepsPerClockRead;
+                last_read = now;
                 if (budget && now > deadline) {
                     world.stop(Status::over_budget,
                                "the wall-clock budget of " + std::to_string(spec.max_seconds) + " s ran out");

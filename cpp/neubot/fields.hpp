@@ -58,7 +58,11 @@
     X(double, jet_max_thrust, 0.05, closed, 0, kMaxLoad / kJets,                                                     \
       "maximum thrust of one of the eight water jets [N] (ch. 3.1)")                                                 \
     X(double, ballast, 0.0, closed, 0, kMaxSide, "centre of mass below the centre [m]: a righting couple (ch. 3.1)") \
-    X(bool, merge_rigid, true, any, 0, 1, "modules joined by rigid joints are one body (unbreakable; rigid_group.hpp)")
+    X(bool, merge_rigid, true, any, 0, 1,                                                                            \
+      "modules joined by rigid joints are one body (unbreakable; rigid_group.hpp)")                                  \
+    X(int, dense_joints, 50, closed, 0, 1000000000,                                                                  \
+      "a world with more joints than this steps with ODE's iterative QuickStep (world.hpp)")                         \
+    X(int, quick_iterations, 40, closed, 1, 100000, "QuickStep's iterations per step")
 
 // One module at placement (Python resolves the mass: neutral buoyancy unless set).
 #define NEUBOT_MODULE_FIELDS(X)                                                                             \

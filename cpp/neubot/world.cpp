@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <mutex>
 #include <stdexcept>
 
 namespace neubot {
@@ -66,6 +67,7 @@ void World::build() {
     dWorldSetGravity(world_, 0, 0, -s.g);
     dWorldSetCFM(world_, s.world_cfm);
     dWorldSetERP(world_, s.world_erp);
+    dWorldSetQuickStepNumIterations(world_, s.quick_iterations);
     // With magnets on, scenes of many lone modules are expected: a hash space keeps collision ~linear in
     // the number of modules. Without, the simple space of Part II (its pair order fixes the reference runs).
     space_ = s.magnets ? dHashSpaceCreate(nullptr) : dSimpleSpaceCreate(nullptr);
@@ -432,7 +434,19 @@ void World::step() {
             const auto lock = trimesh_lock();
             dSpaceCollide(space_, this, &World::near_callback);
         }
-        dWorldStep(world_, dt);
+        if (live_joints() <= s.dense_joints) {
+            dWorldStep(world_, dt);
+        } else {
+            // A big docked cluster: the dense solve's cost grows with the cube of its constraint rows (6 a
+            // joint; a 64-module lattice took 61 ms a step), QuickStep's with the rows. Counting joints, not
+            // contacts, keeps a robot's solver from changing with its pose. QuickStep shuffles the
+            // constraints with ODE's one global random generator: reset per step and held by one world at
+            // a time, its order is the same in every run, whatever the threads (docs/physics.md).
+            static std::mutex quick_step;
+            const std::lock_guard<std::mutex> lock(quick_step);
+            dRandSetSeed(0);
+            dWorldQuickStep(world_, dt);
+        }
         dJointGroupEmpty(contacts_);
     });
     if (!stepped) return;
@@ -444,6 +458,12 @@ void World::step() {
     apply_guards();
     // Read for the next step's controller and for recording; only a finite state may reach a ray test.
     if (status_ == Status::ok && !sensors_.empty()) sensors_.read(t_, modules_, rays_);
+}
+
+int World::live_joints() const {
+    int n = 0;
+    for (const WorldJoint& j : joints_) n += j.id != nullptr;
+    return n;
 }
 
 void World::sense_joints() {

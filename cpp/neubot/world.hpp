@@ -102,6 +102,9 @@ private:
     WaterParams water_;
     dWorldID world_ = nullptr;
     dThreadingImplementationID threading_ = nullptr;
+    // Joints that are ODE joints now (not broken, undocked, or inside a rigid group): what chooses the
+    // step's solver (PhysicsSettings::dense_joints).
+    int live_joints() const;
     dSpaceID space_ = nullptr;
     dJointGroupID contacts_ = nullptr;
     dGeomID seabed_ = nullptr;

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from neubot._types import is_int
 from neubot.model.controllers import SceneControllers
 from neubot.model.environment import Light, Obstacle, check_all
 from neubot.model.parts import Joint, Module
@@ -38,6 +39,24 @@ class Scene:
             self.parts.append(p.copy())
         if not self.parts:
             raise ValueError("a scene needs at least one robot or module")
+
+    @classmethod
+    def lattice(cls, nx: int, ny: int, nz: int, side: float = 0.1, spacing: float | None = None) -> Scene:
+        """nx x ny x nz lone modules (no controller) on a cubic grid, `spacing` apart (default `side`: face to
+        face, so that with Settings(magnets=True) every neighbouring pair docks at the first step into one
+        cluster); module (i, j, k) at (spacing i, spacing j, spacing k), x fastest in the order."""
+        for name, n in (("nx", nx), ("ny", ny), ("nz", nz)):
+            if not (is_int(n) and n >= 1):
+                raise ValueError(f"Scene.lattice: {name} must be a whole number >= 1, got {n!r}")
+        step = side if spacing is None else spacing
+        parts = []
+        for k in range(nz):
+            for j in range(ny):
+                for i in range(nx):
+                    lone = Robot()
+                    lone.add_module(position=(step * i, step * j, step * k), side=side)
+                    parts.append(lone)
+        return cls(parts)
 
     @property
     def first_module(self) -> list[int]:

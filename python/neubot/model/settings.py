@@ -101,6 +101,13 @@ class Settings:
         "modules joined by rigid joints move as one body (fast; those joints never break); "
         "False: ODE fixed joints, which break above joint_force_limit like hinges (ch. 6.4)",
     )
+    dense_joints: int = _physics(
+        "dense_joints",
+        None,
+        "a world with more joints than this steps with ODE's iterative QuickStep instead of the exact dense "
+        "solve, whose cost grows with the cube of the joints: big docked clusters (docs/physics.md)",
+    )
+    quick_iterations: int = _physics("quick_iterations", None, "QuickStep's iterations per step")
     shape: str = _f("", "shape", "Wavefront .obj file for the collision shape; empty: three boxes")
     # Reconfiguration (ch. 3.1, 6.4): magnets, docking, jets, ballast (docs/physics.md, "Magnets")
     magnets: bool = _physics("magnets", None, "magnetic faces and docking during the run; off in Part II")
