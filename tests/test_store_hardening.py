@@ -243,3 +243,14 @@ def test_every_page_overwritten_gives_the_same_best_or_one_line_naming_the_store
             assert len(err.splitlines()) == 1 and err.startswith(f"neubot: error: {store}: "), (page, err)
             outcomes["refused"] += 1
     assert outcomes["refused"] >= len(data) // 4096 - 2, outcomes  # nearly every page matters
+
+
+def test_text_that_is_not_utf8_is_damage_named_with_the_file(tmp_path, capsys):
+    # found by fuzz/long_run.sh (stores through neubot best): 4 bits flipped in the schema's text gave a
+    # bare UnicodeDecodeError message without the store's name
+    intact = stored_run(tmp_path).read_bytes()
+    assert intact.count(b"tablesetupsetup") == 1  # sqlite_master's row: type, name, table name
+    store = tmp_path / "damaged" / "ga.sqlite"
+    store.parent.mkdir()
+    store.write_bytes(intact.replace(b"tablesetupsetup", b"table\xc4etupsetup"))
+    refused(store, capsys, "not a readable run store")  # (its message: 'utf-8' codec can't decode ...)

@@ -237,7 +237,7 @@ class RunStore:
                     db.executescript(_SCHEMA)
             elif not tables:
                 raise StoreError(f"{self.path}: holds no run (an empty file)")
-        except sqlite3.DatabaseError as e:
+        except (sqlite3.DatabaseError, UnicodeDecodeError) as e:  # text that is not UTF-8: damage too
             self.close()
             raise StoreError(f"{self.path}: not a readable run store ({_one_line(e)})") from None
         except BaseException:
@@ -303,7 +303,7 @@ class RunStore:
             self._check_generations([r[0] for r in rows])
             self._check_populations(rows)
             self.load_setup()  # checks the setup's checksum
-        except sqlite3.DatabaseError as e:
+        except (sqlite3.DatabaseError, UnicodeDecodeError) as e:  # text that is not UTF-8: damage too
             raise StoreError(f"{self.path}: damaged SQLite file ({_one_line(e)})") from None
 
     def _check_generations(self, generations: list[int]) -> None:
