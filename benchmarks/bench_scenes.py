@@ -76,7 +76,31 @@ def main() -> None:
         print(f"{name:>8}: time per step ~ N^{exponent:.2f} (fitted over N = {', '.join(map(str, sizes))})")
         figures.append((f"{name}, exponent of time per step in N", exponent, ""))
     figures += clusters()
+    figures += accuracy()
     record.write("bench_scenes", figures)
+
+
+def accuracy() -> list:
+    """How far QuickStep's answers lie from the dense solve's: a 27-module cluster pushed and turned for
+    3 s, and a 6-module sine snake stepped all by QuickStep (dense_joints=0) for 10 s."""
+    print("\nQuickStep against the dense solve (largest difference of a module's position)")
+    scene = nb.Scene.lattice(3, 3, 3)
+    scene.parts[0].modules[0].external_force = (0.5, 0.2, 0.0)
+    scene.parts[-1].modules[0].external_torque = (0.0, 0.0, 0.05)
+    snake = nb.structures.snake(6).with_controller(nb.SineController())
+    figures = []
+    for name, thing, settings, duration in (
+        ("27-module cluster, pushed", scene, CLUSTER, 3.0),
+        ("6-module sine snake", snake, nb.Settings(), 10.0),
+    ):
+        exact = nb.simulate(thing, settings.replace(dense_joints=10**9), duration=duration)
+        moved = 1000 * np.linalg.norm(exact.com[-1] - exact.com[0])
+        for iterations in (20, 40, 100):
+            quick = nb.simulate(thing, settings.replace(dense_joints=0, quick_iterations=iterations), duration=duration)
+            off = 1000 * np.abs(quick.positions - exact.positions).max()
+            print(f"  {name}, {iterations} iterations: {off:.3f} mm after {duration:g} s (it moved {moved:.0f} mm)")
+            figures.append((f"{name}, QuickStep {iterations} iterations, largest offset", off, "mm"))
+    return figures
 
 
 CLUSTERS = ((3, 3, 3), (4, 4, 4), (5, 5, 5), (6, 6, 6), (10, 8, 5))
