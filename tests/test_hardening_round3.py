@@ -119,3 +119,16 @@ def test_a_cpg_mirror_half_off_the_oscillator_is_refused_naming_it(tmp_path, val
         ValueError, match=r"r.toml: seed 1: \[genome\] mirror_half must be None or an integer in \[1, 7\]"
     ):
         load_runs(run_file)
+
+
+def test_a_latch_at_a_small_dt_does_not_break_its_joint_step_after_step():
+    # Found by the long API fuzzing run (call 8448, its robot in tests/data: 13 modules, a violent sine,
+    # magnets, dt 1e-5): the latch of a dock was spared the break check for one step, so at dt 1e-5 its
+    # impulse broke the new joint, which docked again: 19,698 docks in 0.1 s, 0.9 ms a step and growing.
+    # The latch now lasts 0.0075 s (one step at Table A.4's dt, as before).
+    from pathlib import Path
+
+    robot = nb.Robot.load(Path(__file__).parent / "data" / "fuzz_api_8448_robot.json")
+    traj = nb.simulate(robot, nb.Settings(dt=1e-5, magnets=True), duration=0.1, sample_every=0.1)
+    docks = sum(e.kind == "dock" for e in traj.events)
+    assert traj.status == "ok" and 0 < docks < 200, docks  # it docks and breaks still, at a physical pace

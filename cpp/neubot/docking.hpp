@@ -9,6 +9,8 @@
 
 #include <ode/ode.h>
 
+#include <algorithm>
+#include <cmath>
 #include <deque>
 #include <memory>
 #include <utility>
@@ -27,10 +29,16 @@ struct WorldJoint {
 // A deque: ODE keeps pointers to each joint's feedback as joints are added.
 using WorldJoints = std::deque<WorldJoint>;
 
+constexpr double kLatchTime = 0.0075;  // [s]: Table A.4's dt
+// The steps a latch lasts at time step dt: at least one, kLatchTime's worth.
+inline long latch_steps_for(double dt) { return std::max(1L, std::lround(kLatchTime / dt)); }
+
 class Docking {
 public:
     Docking() = default;
-    explicit Docking(int n_modules) : n_modules_(n_modules), docked_(static_cast<std::size_t>(n_modules) * n_modules) {}
+    // latch_steps: how many steps after a dock the latch's impulse lasts (latch_steps_for).
+    Docking(int n_modules, long latch_steps)
+        : n_modules_(n_modules), docked_(static_cast<std::size_t>(n_modules) * n_modules), latch_steps_(latch_steps) {}
     // The controller drives motors 0 .. n_motors - 1 (the spec's joints'), in that order.
     void drive_motors(int n_motors);
 
@@ -51,9 +59,12 @@ public:
     std::vector<int> repelling(const WorldJoints& joints, const std::vector<FacePolarity>& polarity) const;
 
     // The step of a dock latches the pair: it stops their approach (and any misalignment within the
-    // docking tolerance) at once, an impulse through every joint of the structure that is not a load.
+    // docking tolerance) at once, an impulse through every joint of the structure that is not a load. The
+    // impulse is spread over the steps of kLatchTime (one step at Table A.4's dt), so that it does not
+    // break joints at a small dt: at dt 1e-5 a latch over one step broke its joint, which docked again
+    // and broke again, 20,000 times in 0.1 s.
     void docked_at(long step) { last_dock_step_ = step; }
-    bool latching(long step) const { return step == last_dock_step_ + 1; }
+    bool latching(long step) const { return step > last_dock_step_ && step <= last_dock_step_ + latch_steps_; }
 
     // The motors the controller drives, in its order; slot(motor) is a motor's place there, or -1.
     const std::vector<int>& slot_motors() const { return slot_motor_; }
@@ -66,6 +77,7 @@ private:
     int n_modules_ = 0;
     std::vector<char> docked_;  // n_modules x n_modules
     long last_dock_step_ = -2;
+    long latch_steps_ = 1;
     std::vector<int> slot_motor_, slot_;
 };
 

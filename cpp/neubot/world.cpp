@@ -106,7 +106,7 @@ void World::build() {
         dGeomSetData(obstacles_.back(), nullptr);
     }
 
-    docking_ = Docking(m);
+    docking_ = Docking(m, latch_steps_for(s.dt));
     for (const JointSpec& js : spec_.robot.joints) docking_.set_docked(js.parent, js.child, true);
     if (lock) lock.unlock();                 // the probe takes it again
     overlaps_ = find_overlapping_modules();  // before merging: ODE never pairs the geoms of one body

@@ -148,7 +148,9 @@ class Settings:
 
     def mass_for(self, side: float) -> float:
         """Mass of a module of this side that sets none: module_mass, or neutral buoyancy."""
-        return self.module_mass if self.module_mass is not None else self.rho * side**3
+        return (
+            self.module_mass if self.module_mass is not None else self.rho * side * side * side
+        )  # inf, not OverflowError, for a side out of bounds (refused later, naming the module)
 
     def replace(self, **changes) -> Settings:
         return dataclasses.replace(self, **changes)
