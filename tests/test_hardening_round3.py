@@ -132,3 +132,14 @@ def test_a_latch_at_a_small_dt_does_not_break_its_joint_step_after_step():
     traj = nb.simulate(robot, nb.Settings(dt=1e-5, magnets=True), duration=0.1, sample_every=0.1)
     docks = sum(e.kind == "dock" for e in traj.events)
     assert traj.status == "ok" and 0 < docks < 200, docks  # it docks and breaks still, at a physical pace
+
+
+def test_a_module_side_past_its_bound_set_behind_the_checks_is_refused_not_overflowed():
+    # Found by the long API fuzzing run (call 4250): side 1e150 set on a module's fields directly made the
+    # neutral mass rho * side**3 raise OverflowError before the bounds could name the module.
+    robot = nb.Robot()
+    robot.add_module()
+    robot.modules[0].__dict__["side"] = 1e150
+    for settings in (nb.Settings(), nb.Settings(seabed=False)):  # refused by the seabed, or by the bounds
+        with pytest.raises(ValueError, match="module 0"):
+            nb.simulate(robot, settings, duration=0.1)
