@@ -148,9 +148,12 @@ class Settings:
 
     def mass_for(self, side: float) -> float:
         """Mass of a module of this side that sets none: module_mass, or neutral buoyancy."""
-        return (
-            self.module_mass if self.module_mass is not None else self.rho * side * side * side
-        )  # inf, not OverflowError, for a side out of bounds (refused later, naming the module)
+        if self.module_mass is not None:
+            return self.module_mass
+        try:
+            return self.rho * side**3
+        except OverflowError:  # a side far out of bounds, set behind the checks: refused later, by name
+            return math.inf
 
     def replace(self, **changes) -> Settings:
         return dataclasses.replace(self, **changes)
