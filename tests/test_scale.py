@@ -49,6 +49,8 @@ def test_a_lattice_is_a_scene_of_lone_modules_face_to_face():
     assert [p.modules[0].position for p in scene.parts[:4]] == [(0, 0, 0), (0.1, 0, 0), (0.2, 0, 0), (0, 0.1, 0)]
     with pytest.raises(ValueError, match="Scene.lattice: ny must be a whole number >= 1, got 0"):
         nb.Scene.lattice(2, 0, 2)
+    with pytest.raises(ValueError, match="Scene.lattice: 1000 x 1000 x 1000 modules, more than 10,000"):
+        nb.Scene.lattice(1000, 1000, 1000)  # a billion robots would fill the memory first
 
 
 def test_ctrl_c_stops_a_400_module_cluster_within_a_second():

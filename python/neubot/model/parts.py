@@ -16,6 +16,7 @@ from neubot._types import is_real
 from neubot.model import geometry as geo
 
 DEFAULT_SIDE = 0.1  # thesis: a cube module smaller than 1 dm^3
+MAX_MODULES = 10_000  # the most modules a builder makes (a tree genome's robot, Scene.lattice): memory's bound
 _MODULE_VECTORS = ("position", "orientation", "velocity", "angular_velocity", "external_force", "external_torque")
 
 

@@ -15,7 +15,7 @@ from dataclasses import replace
 from neubot._types import is_int
 from neubot.model.controllers import SceneControllers
 from neubot.model.environment import Light, Obstacle, check_all
-from neubot.model.parts import Joint, Module
+from neubot.model.parts import MAX_MODULES, Joint, Module
 from neubot.model.robot import Robot
 
 
@@ -48,6 +48,8 @@ class Scene:
         for name, n in (("nx", nx), ("ny", ny), ("nz", nz)):
             if not (is_int(n) and n >= 1):
                 raise ValueError(f"Scene.lattice: {name} must be a whole number >= 1, got {n!r}")
+        if nx * ny * nz > MAX_MODULES:
+            raise ValueError(f"Scene.lattice: {nx} x {ny} x {nz} modules, more than {MAX_MODULES:,}")
         step = side if spacing is None else spacing
         parts = []
         for k in range(nz):

@@ -72,8 +72,8 @@ def simulate(
     call), among `lights` (neubot.Light) and `obstacles` (neubot.Obstacle, fixed boxes), after a Scene's own.
     end_when_broken: the episode ends when a joint breaks, with status "broken" and the samples taken
     until then (what a Task whose policy fails such a robot asks: the rest could not change its score).
-    max_seconds: a wall-clock budget; past it the episode ends with status "over_budget" (checked every 32
-    steps, so within a step's time of it).
+    max_seconds: a wall-clock budget; past it the episode ends with status "over_budget" (the clock is read
+    every 32 steps, and every step once steps take over half a millisecond).
 
     The episode runs round(duration / dt) steps, so it ends at the whole step nearest `duration` (5 s at
     the default dt 0.0075 s is 667 steps: traj.t[-1] is 5.0025). Values outside the bounds of

@@ -78,8 +78,9 @@ def save_video(
 
 
 def _write_gif(frames, path: str, fps: int) -> None:
-    """One palette for the whole film, taken from its first frame plus a spread of colours: quantizing each
-    frame on its own costs a third of the time and makes the colours flicker between frames."""
+    """One palette for the whole film, the first frame's (median cut, 256 colours), every frame mapped to it
+    without dithering: quantizing each frame on its own cost a third of the time and made the colours
+    flicker between frames."""
     from PIL import Image
 
     first = Image.fromarray(next(frames))

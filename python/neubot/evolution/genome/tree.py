@@ -57,7 +57,7 @@ from neubot.brains.oscillators import network_from_dict, network_to_dict, thesis
 from neubot.brains.spreading import connection_classes, link_distances, spread
 from neubot.evolution.genome.base import Genome, register
 from neubot.model.controllers import CpgController, RotationController
-from neubot.model.parts import DEFAULT_SIDE
+from neubot.model.parts import DEFAULT_SIDE, MAX_MODULES
 from neubot.model.robot import Robot
 from neubot.sim.task import Task
 
@@ -71,7 +71,6 @@ HEAD_SENSOR_FACES = (0, 1, 2, 3)
 # Bounds of the options: JSON nests two levels a node, and Python's JSON reader and writer recurse (their
 # limit is about 1,000 levels), so deeper trees could not be stored; ranges are whole links.
 MAX_DEPTH = 200
-MAX_MODULES = 10_000
 
 
 @dataclass(frozen=True)
