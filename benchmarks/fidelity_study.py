@@ -6,7 +6,13 @@ rotation (rotation.toml, seeds 1-3: INM 5, 5, 7) in run stores under OUT/PROFILE
 Every run resumes where it stopped, so the study can run in the background over several sessions:
 
     python benchmarks/fidelity_study.py run --generations 150 [--profiles literal-fail,...] [--out DIR]
-    python benchmarks/fidelity_study.py table [--out DIR]      # the table, from the stores, any time
+    python benchmarks/fidelity_study.py table [--out DIR] [--at 150]   # from the stores, any time
+
+The chosen profile's long runs (all eight seeds of sets 1 and 4 to 1,000 generations, the six of
+rotation to 300) use the same stores, so its study runs go on where they stopped:
+
+    python benchmarks/fidelity_study.py run --profiles perstep-fail --sets set1,set4 --seeds all --generations 1000
+    python benchmarks/fidelity_study.py run --profiles perstep-fail --sets rotation --seeds all --generations 300
 
 The table gives, per profile and set, the best robot's speeds by every measure (net 3-D, horizontal,
 centre-of-mass path, head path; neubot.Trajectory), its modules and straightness (horizontal net /
@@ -26,7 +32,13 @@ from pathlib import Path
 from neubot.evolution import runfile, runs
 
 RUNS = Path(__file__).resolve().parents[1] / "examples" / "runs"
-SETS = {"set1": ("set1.toml", (1, 2, 3, 4)), "rotation": ("rotation.toml", (1, 2, 3))}
+# Set -> (run file, the study's seeds); `--seeds all` takes every seed of the run file.
+SETS = {
+    "set1": ("set1.toml", (1, 2, 3, 4)),
+    "set4": ("set4.toml", (1, 2, 3, 4)),
+    "rotation": ("rotation.toml", (1, 2, 3)),
+}
+STUDY_SETS = ("set1", "rotation")
 # Profile -> ([settings], [task], [ga], [genome]) changes to the run file. The K_D sweep keeps K_P and
 # scales K_D so that the joint's lag K_D / K_P is 0.7 s (Table A.4 read literally), 0.35 s and 0.175 s.
 # torque-onoff reads ch. 11.6 as Table A.4 writes it: rot_vel a torque, one on/off gene per joint.
@@ -46,12 +58,14 @@ THESIS = {  # ch. 11.4 and 11.6: the best speeds the thesis reports [m/min]
 }
 
 
-def the_runs(profile: str, set_name: str) -> list[runfile.Run]:
+def the_runs(profile: str, set_name: str, all_seeds: bool = False) -> list[runfile.Run]:
     settings, task, ga, genome = PROFILES[profile]
     file, seeds = SETS[set_name]
+    chosen = runfile.load_runs(RUNS / file)
+    if not all_seeds:
+        chosen = [run for run in chosen if run.seed in seeds]
     out = []
-    for seed in seeds:
-        (run,) = runfile.load_runs(RUNS / file, seed=seed)
+    for run in chosen:
         run = replace(
             run,
             name=f"{profile}-{set_name}",
@@ -65,10 +79,10 @@ def the_runs(profile: str, set_name: str) -> list[runfile.Run]:
     return out
 
 
-def run_all(profiles: list[str], generations: int, out: Path, workers: int) -> None:
+def run_all(profiles: list[str], sets: list[str], all_seeds: bool, generations: int, out: Path, workers: int) -> None:
     for profile in profiles:
-        for set_name in ONLY.get(profile, SETS):
-            for run in the_runs(profile, set_name):
+        for set_name in (s for s in sets if s in ONLY.get(profile, SETS)):
+            for run in the_runs(profile, set_name, all_seeds):
                 folder = out / profile / set_name / f"seed{run.seed}"
                 t0 = time.perf_counter()
                 result = runs.evolve(replace(run, workers=workers), folder, generations=generations, views=False)
@@ -78,16 +92,25 @@ def run_all(profiles: list[str], generations: int, out: Path, workers: int) -> N
                 )
 
 
-def _summary(store: Path) -> dict | None:
+def _summary(store: Path, at: int | None) -> dict | None:
+    """The run's best robot and its evaluation shares, up to generation `at` (None: all of the run)."""
+    upto = (1 << 62) if at is None else at
     db = sqlite3.connect(f"file:{store}?mode=ro", uri=True)
     try:
-        gens = db.execute("SELECT MAX(generation) FROM generations").fetchone()[0]
+        gens = db.execute("SELECT MAX(generation) FROM generations WHERE generation <= ?", (upto,)).fetchone()[0]
         best = db.execute(
             "SELECT speed, speed_xy, path_speed, head_speed, modules FROM individuals WHERE fitness IS NOT NULL "
-            "ORDER BY fitness DESC, id LIMIT 1"
+            "AND generation <= ? ORDER BY fitness DESC, id LIMIT 1",
+            (upto,),
         ).fetchone()
-        counts = dict(db.execute("SELECT status, COUNT(*) FROM individuals GROUP BY status").fetchall())
-        broken = db.execute("SELECT COUNT(*) FROM individuals WHERE broken = 1").fetchone()[0]
+        counts = dict(
+            db.execute(
+                "SELECT status, COUNT(*) FROM individuals WHERE generation <= ? GROUP BY status", (upto,)
+            ).fetchall()
+        )
+        broken = db.execute(
+            "SELECT COUNT(*) FROM individuals WHERE broken = 1 AND generation <= ?", (upto,)
+        ).fetchone()[0]
     finally:
         db.close()
     if best is None:
@@ -108,7 +131,7 @@ def _summary(store: Path) -> dict | None:
     }
 
 
-def table(out: Path) -> str:
+def table(out: Path, at: int | None = None) -> str:
     head = (
         "profile",
         "set",
@@ -129,7 +152,7 @@ def table(out: Path) -> str:
         for set_name in ONLY.get(profile, SETS):
             found = [
                 s
-                for s in (_summary(p) for p in sorted((out / profile / set_name).glob("seed*/ga.sqlite")))
+                for s in (_summary(p, at) for p in sorted((out / profile / set_name).glob("seed*/ga.sqlite")))
                 if s is not None
             ]
             if not found:
@@ -158,7 +181,7 @@ def table(out: Path) -> str:
     notes = "\n".join(f"thesis, {k}: {v}" for k, v in THESIS.items())
     return (
         f"{text}\n(speeds [m/min] of the best robot of the fastest run by horizontal speed, over the scored "
-        f"30 s; shares over every evaluation of the runs)\n{notes}"
+        f"30 s; shares over every evaluation of the runs{'' if at is None else f' up to generation {at}'})\n{notes}"
     )
 
 
@@ -168,15 +191,19 @@ def main() -> None:
     p.add_argument("--generations", type=int, default=150, help="generations in all for each run")
     p.add_argument("--profiles", default=",".join(PROFILES), help="comma-separated, from: " + ", ".join(PROFILES))
     p.add_argument("--out", type=Path, default=Path("runs/fidelity"), help="where the run stores are")
+    p.add_argument("--sets", default=",".join(STUDY_SETS), help="comma-separated, from: " + ", ".join(SETS))
+    p.add_argument("--seeds", choices=["study", "all"], default="study", help="the study's seeds or the run file's")
+    p.add_argument("--at", type=int, help="table: the runs as they stood at this generation")
     p.add_argument("--workers", type=int, default=2, help="threads for the evaluations")
     args = p.parse_args()
     if args.command == "run":
-        profiles = args.profiles.split(",")
-        unknown = sorted(set(profiles) - set(PROFILES))
-        if unknown:
-            p.error(f"unknown profile {unknown[0]!r}; known: {', '.join(PROFILES)}")
-        run_all(profiles, args.generations, args.out, args.workers)
-    print(table(args.out))
+        profiles, sets = args.profiles.split(","), args.sets.split(",")
+        for given, known, what in ((profiles, PROFILES, "profile"), (sets, SETS, "set")):
+            unknown = sorted(set(given) - set(known))
+            if unknown:
+                p.error(f"unknown {what} {unknown[0]!r}; known: {', '.join(known)}")
+        run_all(profiles, sets, args.seeds == "all", args.generations, args.out, args.workers)
+    print(table(args.out, args.at))
 
 
 if __name__ == "__main__":
