@@ -35,7 +35,12 @@ try:
 except ImportError:  # neubot alone
     mujoco = None
 
-SINE = {"amplitude": 3.0, "frequency": 1.0, "lag": 2.5}
+# The default sine: under the literal reading's amplitude 3 rad the chains of 15 and more modules lost
+# joints in their first steps (9 of 29 at 30 modules), so neubot timed a robot in pieces against a
+# whole one in MuJoCo (11k against 1.8k steps/s for the same 30 modules). Joints that cannot break, as
+# MuJoCo's, and a check that none did, keep the two on the same robot.
+_DEFAULT = nb.SineController()
+SINE = {"amplitude": _DEFAULT.amplitude, "frequency": _DEFAULT.frequency, "lag": _DEFAULT.phase_lag}
 CHAINS = (1, 6, 10, 15, 30, 50, 100)
 SCENES = (10, 30, 100)
 
@@ -71,7 +76,7 @@ class Neubot:
 
     def run(self) -> int:
         traj = nb.simulate(self.robot, settings=self.settings, duration=self.seconds, sample_every=1.0)
-        assert traj.ok, traj.status
+        assert traj.ok and not traj.events, (traj.status, traj.events[:1])
         return traj.steps
 
 
@@ -111,7 +116,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=5)
     args = ap.parse_args()
-    s = nb.Settings()
+    print(f"{record.versions(('mujoco', 'numpy'))}; {record.machine()}")
+    s = nb.Settings(joint_force_limit=float("inf"))  # MuJoCo's hinges do not break either
     rows = []
 
     def row(case, n, us_neubot, us_mujoco=float("nan"), note=""):
@@ -143,7 +149,7 @@ def main() -> None:
     t = best_us_per_step(
         {
             "one_body": Neubot(r, s, 35.0),
-            "fixed": Neubot(r, nb.Settings(merge_rigid=False), 35.0),
+            "fixed": Neubot(r, s.replace(merge_rigid=False), 35.0),
             **({"mujoco": MuJoCo(r, s, 35.0)} if mujoco else {}),
         },
         args.repeats,
@@ -193,7 +199,7 @@ def main() -> None:
                 (f"mujoco time per step: {what}", x["mujoco_us_per_step"], "us"),
                 (f"mujoco time / neubot time: {what}", x["ratio_mujoco_over_neubot"], "1"),
             ]
-    record.write("bench_physics", figures)
+    record.write("bench_physics", figures, packages=("mujoco",))
 
 
 if __name__ == "__main__":

@@ -19,9 +19,7 @@ Run: .venv/bin/python benchmarks/bench_scenes.py
 
 from __future__ import annotations
 
-import subprocess
 import time
-from importlib.metadata import version
 
 import numpy as np
 import record
@@ -59,8 +57,7 @@ def measure(n: int, meeting: bool) -> tuple[float, int]:
 
 
 def main() -> None:
-    ode = subprocess.run(["pkg-config", "--modversion", "ode"], capture_output=True, text=True).stdout.strip()
-    print(f"neubot {nb.__version__}, ODE {ode or '(no pkg-config)'}, numpy {version('numpy')}; {record.machine()}")
+    print(f"{record.versions(('numpy',))}; {record.machine()}")
     sizes = (10, 50, 100)
     print(f"{'scene':>8} {'modules':>8} {'steps/s':>10} {'us/step':>9} {'us/step/module':>15} {'docks in 10 s':>14}")
     figures = []

@@ -42,14 +42,17 @@ STUDY_SETS = ("set1", "rotation")
 # Profile -> ([settings], [task], [ga], [genome]) changes to the run file. The K_D sweep keeps K_P and
 # scales K_D so that the joint's lag K_D / K_P is 0.7 s (Table A.4 read literally), 0.35 s and 0.175 s.
 # torque-onoff reads ch. 11.6 as Table A.4 writes it: rot_vel a torque, one on/off gene per joint.
+# Every profile names its motor reading, as the default changed (literal until 0.3, per_step since).
+LITERAL, PER_STEP = {"motor": "literal"}, {"motor": "per_step"}
 PROFILES = {
-    "literal-fail": ({}, {}, {}, {}),
-    "literal-pieces": ({}, {"broken": "pieces"}, {}, {}),
-    "perstep-fail": ({"motor": "per_step"}, {}, {}, {}),
-    "perstep-pieces": ({"motor": "per_step"}, {"broken": "pieces"}, {}, {}),
-    "kd0.35-fail": ({"kd": 0.035}, {}, {}, {}),
-    "kd0.175-fail": ({"kd": 0.0175}, {}, {}, {}),
-    "torque-onoff-fail": ({}, {}, {}, {"rot_drive": "torque", "rot_gene": "on_off"}),
+    "literal-fail": (LITERAL, {}, {}, {}),
+    "literal-pieces": (LITERAL, {"broken": "pieces"}, {}, {}),
+    "perstep-fail": (PER_STEP, {}, {}, {}),
+    "perstep-pieces": (PER_STEP, {"broken": "pieces"}, {}, {}),
+    "perstep-unbreakable": (PER_STEP, {"broken": "unbreakable"}, {}, {}),
+    "kd0.35-fail": ({**LITERAL, "kd": 0.035}, {}, {}, {}),
+    "kd0.175-fail": ({**LITERAL, "kd": 0.0175}, {}, {}, {}),
+    "torque-onoff-fail": (LITERAL, {}, {}, {"rot_drive": "torque", "rot_gene": "on_off"}),
 }
 ONLY = {"torque-onoff-fail": ("rotation",)}  # profiles that change nothing in the other sets
 THESIS = {  # ch. 11.4 and 11.6: the best speeds the thesis reports [m/min]

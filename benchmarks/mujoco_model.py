@@ -3,7 +3,8 @@
 What is matched (thesis ch. 6, appendix A defaults): each module a body of the module's mass and inertia
 (m s^2 / 6) with neubot's three collision boxes (box_ratio 0.7); actuated joints hinges about the parent
 face's normal through the docked faces' centre, driven by a position actuator with neubot's PD gains
-(kp = C K_P, kv = C K_D, MuJoCo's implicit-in-velocity integrator, as neubot's implicit PD); rigid joints
+(kp = C K_P, kv = C K_D read as Settings.motor reads it, MuJoCo's implicit-in-velocity integrator, as
+neubot's implicit PD); rigid joints
 welded (no joint); water as MuJoCo's inertia-based fluid model (density 1000: quadratic drag of each
 body's equivalent box, which for a cube is the cube itself) and buoyancy as gravity compensation
 (gravcomp = rho s^3 / m, which that model leaves out: without it the modules sink); gravity, the seabed plane at z = -1,
@@ -52,6 +53,11 @@ def _fmt(v) -> str:
     return " ".join(f"{x:.17g}" for x in v)
 
 
+def damping(s: nb.Settings) -> float:
+    """The joint's damping as neubot's PID applies it (cpp/neubot/motor.cpp): C K_D, times dt per step."""
+    return s.force * s.kd * (s.dt if s.motor == "per_step" else 1.0)
+
+
 def mjcf(robot: nb.Robot, settings: nb.Settings | None = None) -> str:
     """MJCF text of `robot` (a tree of joints, or lone modules) in neubot's water."""
     s = settings or nb.Settings()
@@ -88,7 +94,7 @@ def mjcf(robot: nb.Robot, settings: nb.Settings | None = None) -> str:
                     f'{pad}  <joint name="j{i}" type="hinge" pos="{_fmt(rot[i].T @ (anchor - pos[i]))}" '
                     f'axis="{_fmt(rot[i].T @ n)}"/>'
                 )
-                actuators.append(f'    <position joint="j{i}" kp="{s.force * s.kp:g}" kv="{s.force * s.kd:g}"/>')
+                actuators.append(f'    <position joint="j{i}" kp="{s.force * s.kp:g}" kv="{damping(s):g}"/>')
         inertia = mass * side**2 / 6
         lines = [head, dof, f'{pad}  <inertial pos="0 0 0" mass="{mass:g}" diaginertia="{_fmt([inertia] * 3)}"/>']
         for size in ((side, a, a), (a, side, a), (a, a, side)):

@@ -8,8 +8,10 @@ its speed.
 Each is a run file of examples/runs/ (STRUCTURE_cpg.toml, or sine_snake.toml with the structure changed)
 run by neubot.evolution.runs, as `neubot evolve` runs it, at a smaller budget. The thesis ran 1000
 generations of N = 100, C = 50 (the run files: 300); the default budget here (N = 40, C = 20, 40
-generations) takes minutes on 2 cores. Results go to OUT/<structure>-<controller>-f<fitness>-seed<seed>/
-(OUT: --out, default runs); running the same command again continues a stored run.
+generations) takes minutes on 2 cores. --motor and --broken change the physics and the broken-joint
+policy (docs/predefined.md compares them). Results go to
+OUT/<structure>-<controller>-f<fitness>[-<motor>][-<broken>]-seed<seed>/ (OUT: --out, default runs);
+running the same command again continues a stored run.
 """
 
 from __future__ import annotations
@@ -50,10 +52,14 @@ def main(structure: str | None = None) -> None:
     p.add_argument("--population", type=int, default=40)
     p.add_argument("--children", type=int, default=20)
     p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--motor", choices=["per_step", "literal"], help="Settings.motor (default: the default's)")
+    p.add_argument("--broken", choices=["fail", "pieces", "unbreakable"], help="Task.broken (default: the run file's)")
     p.add_argument("--workers", "--threads", type=int, default=2, help="threads for the evaluations")
     p.add_argument("--out", type=Path, default=Path("runs"), help="the folder of the run folders")
     args = p.parse_args()
     names = sorted(nb.structures.STRUCTURES) if args.structure == "all" else [args.structure]
+    motor = {} if args.motor is None else {"motor": args.motor}
+    broken = {} if args.broken is None else {"broken": args.broken}
     for name in names:
         run = predefined_run(
             name,
@@ -65,9 +71,11 @@ def main(structure: str | None = None) -> None:
             children=args.children,
             workers=args.workers,
         )
-        r = runs.evolve(run, args.out / f"{name}-{args.controller}-f{args.fitness}-seed{args.seed}")
+        run = replace(run, settings={**run.settings, **motor}, task={**run.task, **broken})
+        tag = "".join(f"-{v}" for v in (args.motor, args.broken) if v)
+        r = runs.evolve(run, args.out / f"{name}-{args.controller}-f{args.fitness}{tag}-seed{args.seed}")
         d = r.trajectory.displacement
-        print(r.summary())
+        print(r.summary(), f"[motor {r.ga.task.settings.motor}, broken {r.ga.task.broken}]")
         print(
             f"   status {r.trajectory.status}, displacement {d.round(3)} m over {r.trajectory.duration:g} s, "
             f"{len(r.trajectory.events)} events; written to {r.out}",

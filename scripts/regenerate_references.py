@@ -13,14 +13,15 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from test_reference import CASES, OUT, record
+from test_reference import CASES, MOTORS, OUT, key, record
 
 
 def main() -> None:
     arrays = {}
-    for name in CASES:
-        for key, value in record(name).items():
-            arrays[f"{name}/{key}"] = value
+    for motor in MOTORS:
+        for name in CASES:
+            for array, value in record(name, motor).items():
+                arrays[key(motor, name, array)] = value
     buf = io.BytesIO()
     np.savez_compressed(buf, **arrays)
     OUT.write_bytes(buf.getvalue())

@@ -53,8 +53,11 @@ def test_evolve_writes_what_it_found(tmp_path):
     robot = nb.Robot.load(folder / "best_robot.json")
     traj = nb.Trajectory.load(folder / "best_trajectory.npz")
     assert len(meta["genes"]) == 2 + 9 * 5 and isinstance(robot.controller, nb.CpgController)
-    assert traj.robot == robot and traj.status == meta["status"]
-    assert abs(traj.speed_m_per_min - meta["speed_m_per_min"]) < 1e-12
+    assert traj.robot == robot
+    # best_genes.json says what the run's evaluation of the best saw, as the store does
+    with sqlite3.connect(folder / "ga.sqlite") as db:
+        status, speed = db.execute("SELECT status, speed FROM individuals WHERE id = ?", (meta["id"],)).fetchone()
+    assert meta["status"] == status and (meta["speed_m_per_min"] == speed or speed is None)
     history = (folder / "history.csv").read_text().splitlines()
     assert history[0] == "generation,best,mean" and len(history) == 3
     # the same command with more generations continues the stored run

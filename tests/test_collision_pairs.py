@@ -20,7 +20,8 @@ def hook() -> nb.Robot:
 def test_folding_robot_collides_with_itself():
     robot = hook()
     assert np.allclose(robot.modules[5].position, (0.3, 0, 0)) and np.allclose(robot.modules[1].position, (0.1, 0, 0))
-    traj = nb.simulate(robot, settings=nb.Settings(seabed=False), duration=6.0, sample_every=0.05)
+    # The literal reading's soft joint swings 5 slowly onto 1; per_step would slam it there and break the hinge.
+    traj = nb.simulate(robot, settings=nb.Settings(seabed=False, motor="literal"), duration=6.0, sample_every=0.05)
     assert traj.ok, traj.status
     hinge = traj.joint_angles[:, 2]
     gap = np.linalg.norm(traj.positions[:, 5] - traj.positions[:, 1], axis=1)

@@ -81,7 +81,8 @@ def test_the_task_owns_the_evaluation_step():
     # a robot genome: the fitness reads the scored part (after `settle`) of each trial's episode
     seen.clear()
     light = nb.Light((1.0, 0.0, 0.0))
-    task = nb.Task(duration=1.0, settle=0.5, trials=(nb.Trial(), nb.Trial((light,))))
+    # unbreakable: every trial runs (a robot that fails a trial is not evaluated in the next)
+    task = nb.Task(duration=1.0, settle=0.5, trials=(nb.Trial(), nb.Trial((light,))), broken="unbreakable")
     ga = nb.GA(
         nb.SineRobotGenome(nb.structures.snake(3)), task, fitness, population=4, children=2, seed=0, progress=False
     )

@@ -8,14 +8,16 @@ import neubot as nb
 
 # ODE's fixed joints are soft (world_cfm 1e-3, world_erp 0.2): they give by a fraction of a millimetre
 # under the motors' torques, which a single body does not. Over 10 s this moves the half-rigid snake below
-# by 0.1 mm (it travels 30 mm), and any change of the physics (a 1% change of the drag) by millimetres.
-TOLERANCE = 5e-4  # [m], [rad]
+# by 0.1 mm under the literal reading's soft motors on its fastest sine (it travels 31 mm), by 0.5 mm and
+# 0.003 rad under per_step's quicker ones on the default sine (it travels 49 mm); any change of the
+# physics (a 1% change of the drag) moves it by millimetres.
+TOLERANCE = {"literal": 5e-4, "per_step": 5e-3}  # [m], [rad]
+GAIT = {"literal": nb.SineController(3.0, 1.0, 2.5), "per_step": nb.SineController()}
 
 
-def half_rigid(n: int) -> nb.Robot:
-    """The staircase snake with every other joint rigid, on a sine gait."""
-    sine = nb.SineController(amplitude=3.0, frequency=1.0, phase_lag=2.5)
-    return nb.structures.snake(n, half_rigid=True).with_controller(sine)
+def half_rigid(n: int, motor: str = "per_step") -> nb.Robot:
+    """The staircase snake with every other joint rigid, on a sine gait that swims intact under `motor`."""
+    return nb.structures.snake(n, half_rigid=True).with_controller(GAIT[motor])
 
 
 def test_the_half_rigid_snake_is_the_snake_with_every_other_joint_rigid():
@@ -25,16 +27,17 @@ def test_the_half_rigid_snake_is_the_snake_with_every_other_joint_rigid():
     assert robot.links == [(0, 1), (1, 2)]  # a chain of its three oscillators
 
 
-def test_one_body_follows_the_fixed_joints_within_tolerance():
-    robot = half_rigid(6)
-    merged = nb.simulate(robot, settings=nb.Settings(merge_rigid=True), duration=10.0, sample_every=0.5)
-    fixed = nb.simulate(robot, settings=nb.Settings(merge_rigid=False), duration=10.0, sample_every=0.5)
+@pytest.mark.parametrize("motor", sorted(TOLERANCE))
+def test_one_body_follows_the_fixed_joints_within_tolerance(motor):
+    robot, tolerance = half_rigid(6, motor), TOLERANCE[motor]
+    merged = nb.simulate(robot, settings=nb.Settings(merge_rigid=True, motor=motor), duration=10.0, sample_every=0.5)
+    fixed = nb.simulate(robot, settings=nb.Settings(merge_rigid=False, motor=motor), duration=10.0, sample_every=0.5)
     assert merged.ok and fixed.ok and not merged.events and not fixed.events
-    assert np.linalg.norm(merged.com[-1] - merged.com[0]) > 20 * TOLERANCE  # it swims
+    assert np.linalg.norm(merged.com[-1] - merged.com[0]) > 8 * tolerance  # it swims
     for key in ("positions", "quaternions", "joint_angles"):
         worst = np.max(np.abs(getattr(merged, key) - getattr(fixed, key)))
         print(f"{key}: one body differs from fixed joints by {worst:.3g}")
-        assert worst < TOLERANCE, key
+        assert worst < tolerance, key
 
 
 def test_rigid_modules_stay_docked_face_to_face():

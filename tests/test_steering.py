@@ -94,7 +94,8 @@ def test_feedback_genes_decode_to_gains_and_steer_the_drive():
 
 def test_a_task_of_several_trials_averages_the_fitness_over_them():
     g = nb.CpgRobotGenome(seeing_snake(), feedback=True)
-    task = nb.Task(duration=2.0, trials=(nb.Trial((nb.Light((2, 0, 0)),)), nb.Trial((nb.Light((-2, 0, 0)),))))
+    lights = (nb.Trial((nb.Light((2, 0, 0)),)), nb.Trial((nb.Light((-2, 0, 0)),)))
+    task = nb.Task(duration=2.0, trials=lights, broken="unbreakable")  # a random gait would break joints
     robot = g.decode(g.random(np.random.default_rng(2)))
     each = [fitness.reach_light(task.simulate(robot, trial=k)) for k in range(2)]
     outcome = task.evaluate(robot, fitness.reach_light)
@@ -128,19 +129,19 @@ def test_trials_give_each_episode_its_own_lights_and_obstacles():
     ahead, behind = nb.Light((2, 0, 0)), nb.Light((-2, 0, 0))
     wall = nb.Obstacle((0.6, 0, 0), (0.1, 1.0, 1.0))
     pairs = [([ahead], [wall]), ([behind], [])]
-    task = nb.Task(duration=2.0, trials=tuple(nb.Trial(l, o) for l, o in pairs))
+    task = nb.Task(duration=2.0, trials=tuple(nb.Trial(l, o) for l, o in pairs), broken="unbreakable")
     g = nb.CpgRobotGenome(seeing_snake(), feedback=True)
     robot = g.decode(g.random(np.random.default_rng(2)))
     first, second = task.simulate(robot, trial=0), task.simulate(robot, trial=1)
     assert first.obstacles == (wall,) and first.lights == (ahead,)
     assert second.obstacles == () and second.lights == (behind,)
-    alone = nb.simulate(robot, duration=2.0, lights=[ahead], obstacles=[wall])
+    alone = nb.simulate(robot, task.physics, duration=2.0, lights=[ahead], obstacles=[wall])
     assert np.array_equal(first.com, alone.com)  # the same episode as simulated by hand
     each = [fitness.obstacle_course(t) for t in (first, second)]
     assert task.evaluate(robot, fitness.obstacle_course).fitness == pytest.approx(np.mean(each))
     shared = nb.Task(duration=2.0, trials=(nb.Trial((ahead,)), nb.Trial((behind,))))  # lights only
     assert shared.trials[1].obstacles == () and shared.simulate(robot, trial=1).obstacles == ()
-    one = nb.Task.of(lights=[ahead], obstacles=[wall], duration=2.0)
+    one = nb.Task.of(lights=[ahead], obstacles=[wall], duration=2.0, broken="unbreakable")
     assert one.trials == (nb.Trial((ahead,), (wall,)),) and np.array_equal(one.simulate(robot).com, alone.com)
     with pytest.raises(TypeError, match="multiple values for keyword argument 'trials'"):
         nb.Task.of(lights=[ahead], trials=task.trials)  # one trial or a list of them, not both

@@ -73,7 +73,8 @@ def test_a_coevolution_store_of_neubot_0_1_is_migrated_and_continues_bit_for_bit
     config = ga.genome.to_config()
     assert (config["controller"], config["init_modules"], config["p_mutation"]) == ("cpg", 3, 0.6)
     assert "p_mut" not in config and ga.genome.operators == nb.TreeOperators(p_mutation=0.6)
-    assert ga.task == nb.Task(settings=nb.Settings(module_mu=0.5), duration=4.0, settle=1.0)  # from [genome]
+    # from [genome], and 0.1's motor reading (the default until 0.3)
+    assert ga.task == nb.Task(settings=nb.Settings(module_mu=0.5, motor="literal"), duration=4.0, settle=1.0)
     assert ga.fitness is nb.fitness.generic  # Table 10.1 no. 1
     assert (ga.population_size, ga.children, ga.selection, ga.tournament) == (4, 2, "roulette", 2)
     # rewritten as version 2: no pickle left, every setup value JSON
@@ -86,7 +87,7 @@ def test_a_coevolution_store_of_neubot_0_1_is_migrated_and_continues_bit_for_bit
     run = runfile.Run(**setup["run_config"])
     runfile.check_run(run)
     assert run.genome == {"kind": "tree", "controller": "cpg", "init_modules": 3, "p_mutation": 0.6}
-    assert run.task == {"duration": 4.0, "settle": 1.0} and run.settings == {"module_mu": 0.5}
+    assert run.task == {"duration": 4.0, "settle": 1.0} and run.settings == {"motor": "literal", "module_mu": 0.5}
     assert run.make_genome().to_config() == config and run.make_task(run.make_genome()) == ga.task
     assert run.fitness_function() is ga.fitness
     # it goes on as neubot 0.1 went on from the same store

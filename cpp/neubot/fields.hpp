@@ -37,8 +37,8 @@
     X(double, ki, 0.0001, closed, 0, kMaxGain, "PID integral gain")                                                  \
     X(double, kd, 0.07, closed, 0, kMaxGain, "PID derivative gain")                                                  \
     X(double, force, 5.0, closed, 0, kMaxGain, "C, the PID output multiplier")                                       \
-    X(Named<MotorReading>, motor, MotorReading::literal, any, 0, 0,                                                  \
-      "how the PID of ch. 6.6 reads its gains: literal or per_step (motor.hpp)")                                     \
+    X(Named<MotorReading>, motor, MotorReading::per_step, any, 0, 0,                                                 \
+      "how the PID of ch. 6.6 reads its gains: per_step or literal (motor.hpp)")                                     \
     X(bool, seabed, true, any, 0, 1, "a horizontal plane at z = seabed_z")                                           \
     X(double, seabed_z, -1.0, closed, -kMaxLength, kMaxLength, "height of the seabed [m]")                           \
     X(double, surface_z, 10.0, closed, -kMaxLength, kMaxLength, "water surface, for the depth sensor only [m]")      \

@@ -11,7 +11,7 @@ import json
 import math
 import sqlite3
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 from neubot._io import write_text_atomic
@@ -21,6 +21,7 @@ from neubot.evolution.runfile import Run
 from neubot.evolution.store import RunStore, StoreError
 from neubot.formats.structure_file import dumps_structure
 from neubot.model.robot import Robot
+from neubot.model.settings import Settings
 from neubot.sim.trajectory import Trajectory
 
 FILM_SAMPLE = 0.25  # [s] between the frames of the best robot's view and film (4x real time at 10 fps)
@@ -97,15 +98,47 @@ def run_folder(run: Run, out=None) -> Path:
     return Path(out) if out is not None else Path("runs") / run.name / f"seed{run.seed}"
 
 
+def _with_motor(run: Run, motor: str | None) -> Run:
+    """`run` with its motor reading written out where it leaves it out (`motor`: the reading that means,
+    None for runs of no robot). Run files that leave it out mean the default, "literal" before neubot 0.3
+    and "per_step" since, so a stored run is compared by the reading its stored task ran."""
+    if motor is None or "motor" in run.settings:
+        return run
+    return replace(run, settings={**run.settings, "motor": motor})
+
+
+def _difference(stored: Run, run: Run) -> str:
+    """The first field in which `run` is not the stored run, said as a user reads a run file; '' if none."""
+    a, b = stored.label, run.label
+    for key in a:
+        if a[key] == b[key]:
+            continue
+        if isinstance(a[key], dict) and isinstance(b[key], dict):
+            for k in sorted(set(a[key]) | set(b[key])):
+                if a[key].get(k) != b[key].get(k):
+                    hint = ' (the default since neubot 0.3 is "per_step")' if (key, k) == ("settings", "motor") else ""
+                    return f"[{key}] {k} is {a[key].get(k)!r} there, {b[key].get(k)!r} here{hint}"
+        return f"{key} is {a[key]!r} there, {b[key]!r} here"
+    return ""
+
+
 def start_or_continue(run: Run, store: Path, executor, progress: bool) -> GA:
     """The GA of `run` in `store`: continued (after checking that the store holds this run), or new."""
     if store.exists():
         ga = GA.resume(store, executor=executor, progress=progress)
         assert ga.store is not None  # resumed from it
         stored = ga.store.load_setup().get("run_config")
-        if stored is None or Run(**stored).label != run.label:
+        if stored is None:
+            difference = "it holds no run description"
+        else:
+            robot = ga.task is not None
+            difference = _difference(
+                _with_motor(Run(**stored), ga.task.settings.motor if ga.task is not None else None),
+                _with_motor(run, Settings().motor if robot else None),
+            )
+        if difference:
             ga.store.close()
-            raise ValueError(f"{store} holds another run; choose another output folder")
+            raise ValueError(f"{store} holds another run ({difference}); choose another output folder")
         return ga
     genome = run.make_genome()
     ga = GA(
@@ -168,7 +201,8 @@ def write_best(ga: GA, trajectory, out, views: bool = True, name: str = "") -> l
             shape=shape(best.genes) if isinstance(ga.genome, TreeGenome) else "",
             speed_m_per_min=best.outcome.speed if best.outcome else None,
             horizontal_speed_m_per_min=best.outcome.speed_xy if best.outcome else None,
-            status=trajectory.status,
+            # what the evaluation saw (a robot that broke a joint: "broken"), not the replay's
+            status=best.outcome.status if best.outcome else trajectory.status,
         )
     meta["genes"] = json.loads(ga.genome.to_json(best.genes))
     written.append(write_text_atomic(out / "best_genes.json", json.dumps(meta, indent=1)))

@@ -77,7 +77,8 @@ def _setup_from_run_config(path: Path, version: int, old: dict) -> dict:
         task = {k: genome_options.pop(k) for k in TASK_KEYS if k in genome_options}
         if "keep_intact" in genome_options:
             task["broken"] = "fail" if genome_options.pop("keep_intact") else "pieces"
-        settings = {k: v for k, v in run.get("settings", {}).items() if k not in GA_SETTINGS}
+        # 0.1 knew one motor reading, the literal one: its runs say so, as the default is per_step since 0.3
+        settings = {"motor": "literal", **{k: v for k, v in run.get("settings", {}).items() if k not in GA_SETTINGS}}
         genome = TreeGenome.from_config(genome_options)
         task_obj = Task(settings=Settings(**settings), **{"settle": 5.0, **task})
         fitness = run["fitness"]

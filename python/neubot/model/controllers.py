@@ -75,14 +75,17 @@ class SineController:
     """The sine baseline of thesis ch. 8: a wave travelling along the actuated joints.
 
     setpoint_j(t) = offset + amplitude * sin(2 pi frequency t - j * phase_lag), for the j-th actuated joint
-    in the robot's joint order. Angles in radians, frequency in Hz. The defaults are the fastest of the
-    sweep in examples/sine_snake.py on the 6-module snake (3.3 m/min): the thesis's PID is soft, so a
-    joint reaches only about a fifth of a 1 Hz setpoint's amplitude.
+    in the robot's joint order. Angles in radians, frequency in Hz. The defaults swim the 6-module snake
+    at 3.5 m/min (horizontal) with every joint intact under the default motor reading (per_step: a joint
+    follows its setpoint): the second of the sweep of examples/sine_snake.py, as the first (1 rad, 0.8 Hz,
+    lag 1.2: 3.65) is close to gaits that break joints (1.5 rad at 0.6 Hz; 1 rad at 0.8 Hz with a lag of
+    2.5). Under the literal reading (a joint reaches a fifth of a 1 Hz setpoint's amplitude) the defaults
+    before neubot 0.3, SineController(3.0, 1.0, 2.5), were the fastest (3.3 m/min).
     """
 
-    amplitude: float = 3.0
-    frequency: float = 1.0
-    phase_lag: float = 2.5
+    amplitude: float = 1.0
+    frequency: float = 0.6
+    phase_lag: float = 2.0
     offset: float = 0.0
     ramp: float = 0.0  # [s]: the amplitude grows linearly from 0 over the first `ramp` seconds
     kind = "sine"

@@ -199,6 +199,7 @@ class Task:
     @classmethod
     def from_dict(cls, d: dict) -> Task:
         d = dict(d)
-        d["settings"] = Settings(**d.get("settings", {}))
+        # Tasks stored before Settings.motor existed ran the literal reading, the default until 0.3.
+        d["settings"] = Settings(**{"motor": "literal", **d.get("settings", {})})
         d["trials"] = tuple(Trial.from_dict(t) for t in d.get("trials", [{}]))
         return cls(**d)
