@@ -25,7 +25,7 @@ import numpy as np
 import record
 
 import neubot as nb
-from neubot.evolution.ga import _assess
+from neubot.evolution.learning import assess
 
 
 def rss_mb() -> float:
@@ -38,7 +38,7 @@ def rss_mb() -> float:
 
 def evaluate(genome, task, trees, threads: int):
     with ThreadPoolExecutor(threads) as pool:
-        futures = [pool.submit(_assess, genome, task, g, nb.fitness.generic) for g in trees]
+        futures = [pool.submit(assess, genome, task, g, nb.fitness.generic) for g in trees]
         return [f.result() for f in futures]
 
 

@@ -4,7 +4,8 @@ Steady-state scheme: N individuals; each generation C children are made (two par
 genome's crossover, then its mutation), evaluated, and the C worst of parents + children are dropped.
 Everything random is drawn in this process from one seeded numpy Generator, and evaluations are
 collected in submission order, so a seed gives a bit-identical history whatever the executor and however
-many workers it has.
+many workers it has. With lifetime learning (neubot.Learning) the unit of work is a body's whole learning
+loop, seeded by a seed drawn for each child here (neubot.evolution.learning).
 """
 
 from __future__ import annotations
@@ -22,12 +23,13 @@ import numpy as np
 from neubot._warnings import warn
 from neubot.evolution.genome.base import Genome, genome_from_config
 from neubot.evolution.genome.real import RealGenome
+from neubot.evolution.learning import Learned, Learning, assess, learn
 from neubot.evolution.references import reference, resolve
 from neubot.evolution.selection import SELECTIONS
 from neubot.evolution.selection import weights as selection_weights
 from neubot.evolution.store import RunStore
 from neubot.model.robot import Robot
-from neubot.sim.task import Outcome, Task, fitness_value
+from neubot.sim.task import Outcome, Task
 
 
 class EvaluationError(RuntimeError):
@@ -46,19 +48,11 @@ class SerialExecutor:
         return future
 
 
-def _assess(genome: Genome, task: Task | None, genes: Any, fitness: Callable) -> Outcome:
-    """The unit of work sent to executors (module-level, so that it pickles): decode, then let the task
-    evaluate the robot, or (no task: a phenotype that is not a robot) the fitness read the phenotype."""
-    phenotype = genome.decode(genes)
-    if task is None:
-        return Outcome(fitness_value(fitness(phenotype)))
-    return task.evaluate(phenotype, fitness)
-
-
 @dataclass(eq=False)
 class Individual:
     """One evaluated gene set. id: its number in the run (0, 1, ... in order of creation); parents: the
-    ids it was made from; ops: the operators that made it; outcome: what its evaluation saw."""
+    ids it was made from; ops: the operators that made it; outcome: what its evaluation saw; learning: its
+    body's learning loop (neubot.Learning; None without), whose best trial gave the fitness and outcome."""
 
     genes: Any
     fitness: float
@@ -68,11 +62,18 @@ class Individual:
     parents: tuple = ()
     ops: tuple = ()
     outcome: Outcome | None = field(default=None, repr=False)
+    learning: Learned | None = field(default=None, repr=False)
+
+    @property
+    def scored_genes(self):
+        """The genes whose evaluation gave the fitness: `genes`, or after learning the learned brain on this
+        body (the same as `genes` when Lamarckian; Baldwinian learning keeps the inherited `genes`)."""
+        return self.genes if self.learning is None else self.genome.with_brain(self.genes, self.learning.brain)
 
     @property
     def phenotype(self):
-        """The decoded object (e.g. a LeakyNetwork), built on each access."""
-        return self.genome.decode(self.genes)
+        """The decoded object (e.g. a LeakyNetwork) of scored_genes, built on each access."""
+        return self.genome.decode(self.scored_genes)
 
     @property
     def robot(self) -> Robot:
@@ -120,6 +121,9 @@ class GA:
     They are evaluated and stored like the random ones (generation 0, ops ("initial",)); each is read
     back through the genome's to_json/from_json and decoded first, and a gene set the genome refuses
     (wrong length, outside a real genome's bounds, ...) is a ValueError naming its index.
+    learning: a neubot.Learning: each new body's brain is tuned for learning.budget trials before its
+    fitness is recorded (neubot.evolution.learning); every trial is stored (the store's learning_trials).
+    An individual then costs budget simulations: `evaluations` counts individuals, `simulations` trials.
     """
 
     def __init__(
@@ -136,6 +140,7 @@ class GA:
         store=None,
         selection: str = "tournament",
         initial=(),
+        learning: Learning | None = None,
     ):
         if not isinstance(genome, Genome):
             raise TypeError("genome must be a neubot.evolution.genome.Genome")
@@ -151,8 +156,13 @@ class GA:
             raise ValueError("tournament size must be >= 1")
         if selection not in SELECTIONS:
             raise ValueError(f"selection must be one of {SELECTIONS}, got {selection!r}")
+        if learning is not None and not isinstance(learning, Learning):
+            raise TypeError(f"learning must be a neubot.Learning or None, got {type(learning).__name__}")
+        if learning is not None and type(genome).brain is Genome.brain:
+            raise TypeError(f"{type(genome).__name__} has no brain genes to learn (TreeGenome and RealGenome have)")
         if task is None:
             task = genome.default_task()  # None for genomes whose phenotype is not a robot
+        self.learning = learning
         self.genome, self.task, self.fitness = genome, task, fitness
         self.population_size, self.children = int(population), int(children)
         self.initial = self._accepted(list(initial))
@@ -178,9 +188,13 @@ class GA:
                 "rng": self.rng.bit_generator.state,  # a store stopped before generation 0 starts from it
                 "initial": [genome.to_json(g) for g in self.initial],
             }
+            if learning is not None:  # only then: the setups of other runs stay as they were
+                setup["learning"] = learning.to_dict()
             self.store = RunStore(store)
             if self.store.generations():
                 raise ValueError(f"{store}: holds a run already; continue it with GA.resume({str(store)!r})")
+            if learning is not None:
+                self.store.add_learning()
             self.store.save_setup(setup)
 
     def _accepted(self, initial: list) -> list:
@@ -221,6 +235,7 @@ class GA:
             genome = genome_from_config(setup["genome"])
             task = None if setup["task"] is None else Task.from_dict(setup["task"])
             fitness = resolve(setup["fitness"], "fitness function")
+            learning = Learning.from_dict(setup["learning"]) if "learning" in setup else None
         except (TypeError, ValueError, KeyError) as e:
             saved.close()
             raise ValueError(f"{store}: the stored run cannot be rebuilt here ({type(e).__name__}: {e})") from None
@@ -234,6 +249,7 @@ class GA:
             tournament=setup["tournament"],
             progress=progress,
             selection=setup.get("selection", "tournament"),
+            learning=learning,
         )
         ga.store = saved
         if not saved.generations():  # stopped while making generation 0: run() makes it again
@@ -243,6 +259,10 @@ class GA:
         ga.generation, rng_state, population = saved.last_generation(ga.genome.from_json)
         ga.rng.bit_generator.state = rng_state
         ga.population = [Individual(genome=ga.genome, **fields) for fields in population]
+        if learning is not None:  # the learning loops of the population's bodies (their learned brains)
+            loops = saved.learned([ind.id for ind in ga.population])
+            for ind in ga.population:
+                ind.learning = loops[ind.id]
         ga.evaluations = saved.evaluations()
         best, mean = saved.history()
         ga.history = History(np.array(best, dtype=float), np.array(mean, dtype=float))
@@ -267,28 +287,44 @@ class GA:
         NaN or +inf ranks that individual last (as a failed episode's -inf does), is counted in
         `nonfinite` and warned about once per GA. Futures not yet started are cancelled on any error
         (Ctrl-C included), so that the executor stops soon."""
-        futures = [self.executor.submit(_assess, self.genome, self.task, g, self.fitness) for g, _, _ in made]
+        if self.learning is None:
+            futures = [self.executor.submit(assess, self.genome, self.task, g, self.fitness) for g, _, _ in made]
+        else:  # one seed a body, drawn here: the loops' trials are the same on any executor
+            seeds = self.rng.integers(2**63, size=len(made))
+            futures = [
+                self.executor.submit(learn, self.genome, self.task, g, self.fitness, self.learning, int(seed))
+                for (g, _, _), seed in zip(made, seeds)
+            ]
         out = []
         try:
             for k, ((genes, parents, ops), future) in enumerate(zip(made, futures)):
                 ident = self.evaluations + k
                 try:
-                    outcome = future.result()
+                    result = future.result()
                 except Exception as e:
                     of = f" (child of {parents[0]} and {parents[1]})" if len(parents) == 2 else ""
                     raise EvaluationError(
                         f"generation {self.generation}, individual {ident}{of}: {type(e).__name__}: {e}"
                     ) from e
+                loop = result if isinstance(result, Learned) else None
+                outcome = result if loop is None else loop.outcome
+                if loop is not None and self.learning is not None and self.learning.mode == "lamarckian":
+                    genes = self.genome.with_brain(genes, loop.brain)  # the learned brain is inherited
                 fitness = float(outcome.fitness)
                 if math.isnan(fitness) or fitness == math.inf:
                     self._nonfinite(fitness, ident)
-                out.append(Individual(genes, fitness, self.genome, ident, self.generation, parents, ops, outcome))
+                out.append(Individual(genes, fitness, self.genome, ident, self.generation, parents, ops, outcome, loop))
         except BaseException:
             for f in futures:
                 f.cancel()
             raise
         self.evaluations += len(out)
         return out
+
+    @property
+    def simulations(self) -> int:
+        """The evaluations (trials) made so far: one an individual, or learning.budget with learning."""
+        return self.evaluations * (1 if self.learning is None else self.learning.budget)
 
     def _nonfinite(self, fitness: float, ident: int) -> None:
         if not self.nonfinite:

@@ -17,6 +17,11 @@ Tables:
                [m/min] (speed: net 3-D, the thesis's; speed_xy: net horizontal; path_speed: path of the
                centre of mass; head_speed: path of module 0; neubot.Trajectory says more), and broken
                (1 when a joint broke, whatever the task's policy)
+  learning_trials  only in runs that learn (neubot.Learning): one row per trial of each body's learning
+               loop: individual (its id), k (0: the inherited brain, then CMA-ES's samples in order), brain
+               (JSON list, as the genome's brain() orders it), fitness, status, the speeds as above, broken,
+               and best (1 for the trial whose outcome is the individual's); a generation of C children
+               costs C x budget simulations, all of them here
 e.g. pandas.read_sql("SELECT generation, MAX(speed) FROM individuals GROUP BY generation", sqlite3.connect(p)).
 
 What the store promises, and how:
@@ -29,7 +34,9 @@ What the store promises, and how:
                   run, is refused by name.
   intact history  each generation row carries a SHA-256 of itself and of its individuals, checked when
                   the store is opened to continue it (and SQLite's own quick_check of its pages).
-  its version     PRAGMA user_version: 2 since the setup is JSON (neubot 0.2). Stores of version 1 and
+  its version     PRAGMA user_version: 2 since the setup is JSON (neubot 0.2); 3 for a store with learning
+                  trials (an older neubot, which would continue such a run without learning, refuses it),
+                  and only for those, so that other stores stay as they were. Stores of version 1 and
                   0 (neubot 0.1, pickled setup) are migrated when opened (neubot.evolution.store_migration)
                   if they describe their run as plain data (run files), and refused with what to do if not.
 """
@@ -47,6 +54,7 @@ import weakref
 from collections.abc import Mapping
 from pathlib import Path
 
+from neubot.evolution.learning import Learned, Trial
 from neubot.sim.task import Outcome
 
 _WRITERS: dict[str, weakref.ref] = {}  # realpath -> the RunStore of this process that holds its lock
@@ -55,6 +63,7 @@ BUSY_TIMEOUT = 60.0  # [s] SQLite waits this long for another connection's lock 
 CHUNK = 10_000  # ids per SELECT ... IN (...): SQLite allows 32,766 variables
 SETUP_CHECKSUM = "checksum"  # the setup row that holds a SHA-256 of the others
 VERSION = 2  # PRAGMA user_version of the stores this neubot writes: JSON setup and populations
+LEARNING_VERSION = 3  # ... and of those that hold a learning_trials table (the newest this neubot reads)
 
 _SCHEMA = """
 CREATE TABLE IF NOT EXISTS setup (key TEXT PRIMARY KEY, value TEXT NOT NULL);  -- JSON values
@@ -82,6 +91,20 @@ CREATE TABLE IF NOT EXISTS individuals (
 );
 CREATE INDEX IF NOT EXISTS individuals_generation ON individuals (generation);
 """
+_LEARNING_SCHEMA = """
+CREATE TABLE IF NOT EXISTS learning_trials (
+    individual INTEGER NOT NULL,  -- its id in individuals
+    k INTEGER NOT NULL,           -- 0: the inherited brain, then CMA-ES's samples in order
+    brain TEXT NOT NULL,          -- JSON list of the brain genes (the genome's brain() order)
+    fitness REAL,                 -- NULL for -inf (failed) and NaN
+    status TEXT,
+    speed REAL, speed_xy REAL, path_speed REAL, head_speed REAL,  -- as in individuals [m/min]
+    broken INTEGER,
+    best INTEGER NOT NULL,        -- 1: the trial whose outcome is the individual's
+    PRIMARY KEY (individual, k)
+);
+"""
+_TRIAL_COLUMNS = "individual, k, brain, fitness, status, speed, speed_xy, path_speed, head_speed, broken, best"
 
 
 _COLUMNS = (
@@ -121,12 +144,41 @@ def _individual(row, fitness: float, genes_from_json) -> dict:
     }
 
 
-def _checksum(generation, best, mean, rng: str, population: str | bytes, individuals) -> str:
+def _checksum(generation, best, mean, rng: str, population: str | bytes, individuals, trials=None) -> str:
+    """trials: the learning trials of the generation's individuals, in stores that learn (None otherwise,
+    so that the checksums of other stores are as they were)."""
     h = hashlib.sha256()
     h.update(json.dumps([generation, best, mean, rng], default=_foreign).encode())
     h.update(population.encode() if isinstance(population, str) else population)
     h.update(json.dumps([list(r) for r in individuals], default=_foreign).encode())
+    if trials is not None:
+        h.update(json.dumps([list(r) for r in trials], default=_foreign).encode())
     return h.hexdigest()
+
+
+def _trial_rows(ind) -> list[tuple]:
+    """The learning_trials rows of an Individual's learning loop (none without one)."""
+    if ind.learning is None:
+        return []
+    rows = []
+    for k, t in enumerate(ind.learning.trials):
+        o = t.outcome
+        rows.append(
+            (
+                ind.id,
+                k,
+                json.dumps(list(t.brain)),
+                _real(o.fitness),
+                o.status,
+                _real(o.speed),
+                _real(o.speed_xy),
+                _real(o.path_speed),
+                _real(o.head_speed),
+                int(o.broken),
+                int(k == ind.learning.best),
+            )
+        )
+    return rows
 
 
 def _foreign(value) -> str:
@@ -221,9 +273,10 @@ class RunStore:
             if app != APPLICATION_ID and (app != 0 or tables) and not upgrade:
                 raise StoreError(f"{self.path}: not a neubot run store (a foreign SQLite database)")
             version = db.execute("PRAGMA user_version").fetchone()[0]
-            if version > VERSION:
+            if version > LEARNING_VERSION:
                 raise StoreError(
-                    f"{self.path}: a run store of version {version}, newer than this neubot's ({VERSION}): "
+                    f"{self.path}: a run store of version {version}, newer than this neubot's "
+                    f"({LEARNING_VERSION}): "
                     "upgrade neubot (pip install -U neubot) to read it"
                 )
             if tables and version < VERSION:
@@ -233,16 +286,25 @@ class RunStore:
             if writer:
                 with db:
                     db.execute(f"PRAGMA application_id = {APPLICATION_ID}")
-                    db.execute(f"PRAGMA user_version = {VERSION}")
+                    db.execute(f"PRAGMA user_version = {max(version, VERSION)}")  # a learning store stays 3
                     db.executescript(_SCHEMA)
             elif not tables:
                 raise StoreError(f"{self.path}: holds no run (an empty file)")
+            self.learns = "learning_trials" in tables  # a run that learns (neubot.Learning)
         except (sqlite3.DatabaseError, UnicodeDecodeError) as e:  # text that is not UTF-8: damage too
             self.close()
             raise StoreError(f"{self.path}: not a readable run store ({_one_line(e)})") from None
         except BaseException:
             self.close()
             raise
+
+    def add_learning(self) -> None:
+        """Make this store one of a run that learns: the learning_trials table, store version 3."""
+        db = self._writable()
+        with self._writing(), db:
+            db.execute(f"PRAGMA user_version = {LEARNING_VERSION}")
+            db.executescript(_LEARNING_SCHEMA)
+        self.learns = True
 
     def close(self) -> None:
         db, lock = getattr(self, "_db", None), getattr(self, "_lock", None)
@@ -295,7 +357,18 @@ class RunStore:
                     .execute(f"SELECT {_COLUMNS} FROM individuals WHERE generation = ? ORDER BY id", (generation,))
                     .fetchall()
                 )
-                if checksum != _checksum(generation, best, mean, rng, population, individuals):
+                trials = None
+                if self.learns:
+                    trials = (
+                        self._open()
+                        .execute(
+                            f"SELECT {_TRIAL_COLUMNS} FROM learning_trials WHERE individual IN "
+                            "(SELECT id FROM individuals WHERE generation = ?) ORDER BY individual, k",
+                            (generation,),
+                        )
+                        .fetchall()
+                    )
+                if checksum != _checksum(generation, best, mean, rng, population, individuals, trials):
                     raise StoreError(
                         f"{self.path}: generation {generation} does not match its checksum "
                         "(the file was changed after it was written)"
@@ -321,6 +394,16 @@ class RunStore:
         )
         if orphan is not None:
             raise StoreError(f"{self.path}: generation {orphan} is missing (its individuals are stored)")
+        if self.learns:
+            stray = (
+                self._open()
+                .execute(
+                    "SELECT MIN(individual) FROM learning_trials WHERE individual NOT IN (SELECT id FROM individuals)"
+                )
+                .fetchone()[0]
+            )
+            if stray is not None:
+                raise StoreError(f"{self.path}: learning trials of individual {stray}, which is not stored")
 
     def _check_populations(self, rows) -> None:
         """Every generation's population names individuals that exist, with the fitness they were given
@@ -386,8 +469,9 @@ class RunStore:
         self, generation: int, best: float, mean: float, rng_state: Mapping, population, individuals=()
     ) -> None:
         """One transaction: the generation, its population as (id, fitness) pairs (best first), and the
-        individuals (Individual, genes as JSON) it evaluated."""
-        rows = []
+        individuals (Individual, genes as JSON) it evaluated, with their learning trials in a store that
+        learns."""
+        rows, trials = [], []
         for ind, genes_json in individuals:
             o = ind.outcome
             rows.append(
@@ -407,10 +491,15 @@ class RunStore:
                     int(o.broken) if o else None,
                 )
             )
+            trials += _trial_rows(ind)
+        if trials and not self.learns:
+            raise StoreError(f"{self.path}: learning trials for a store of a run that does not learn")
         kept_best, kept_mean = _kept(best), _kept(mean)  # as SQLite gives them back
         ids, fitness = zip(*population) if population else ((), ())
         rng, blob = json.dumps(rng_state), json.dumps({"ids": list(ids), "fitness": list(fitness)})
-        checksum = _checksum(generation, kept_best, kept_mean, rng, blob, sorted(rows))
+        checksum = _checksum(
+            generation, kept_best, kept_mean, rng, blob, sorted(rows), sorted(trials) if self.learns else None
+        )
         db = self._writable()
         with self._writing(), db:
             db.execute(
@@ -418,6 +507,8 @@ class RunStore:
                 (generation, kept_best, kept_mean, rng, blob, checksum),
             )
             db.executemany(f"INSERT OR REPLACE INTO individuals VALUES ({', '.join('?' * 13)})", rows)
+            if trials:
+                db.executemany(f"INSERT OR REPLACE INTO learning_trials VALUES ({', '.join('?' * 11)})", trials)
 
     def history(self) -> tuple[list[float], list[float]]:
         rows = self._open().execute("SELECT best, mean FROM generations ORDER BY generation").fetchall()
@@ -449,6 +540,65 @@ class RunStore:
             raise StoreError(f"{self.path}: generation {row[0]} names individuals {missing[:5]} that are not stored")
         population = [_individual(rows[i], f, genes_from_json) for i, f in zip(saved["ids"], saved["fitness"])]
         return row[0], json.loads(row[1]), population
+
+    def learned(self, ids) -> dict:
+        """{id: neubot.evolution.learning.Learned} of the individuals `ids`: their learning loops as stored
+        (the trials' brains and what they gave; an outcome's modules are not kept, 0)."""
+
+        def real(x):
+            return math.nan if x is None else x
+
+        trials: dict[int, list] = {}
+        best: dict[int, int] = {}
+        ids = list(ids)
+        for c in range(0, len(ids), CHUNK):
+            chunk = ids[c : c + CHUNK]
+            query = (
+                f"SELECT {_TRIAL_COLUMNS} FROM learning_trials WHERE individual IN ({','.join('?' * len(chunk))}) "
+                "ORDER BY individual, k"
+            )
+            for (
+                i,
+                k,
+                brain,
+                fitness,
+                status,
+                speed,
+                speed_xy,
+                path_speed,
+                head_speed,
+                broken,
+                chosen,
+            ) in self._open().execute(query, chunk):
+                outcome = Outcome(
+                    -math.inf if fitness is None else fitness,
+                    status,
+                    real(speed),
+                    0,
+                    real(speed_xy),
+                    real(path_speed),
+                    real(head_speed),
+                    bool(broken),
+                )
+                trials.setdefault(i, []).append(Trial(tuple(json.loads(brain)), outcome))
+                if chosen:
+                    best[i] = k
+        missing = [i for i in ids if i not in best]
+        if missing:
+            raise StoreError(f"{self.path}: individuals {missing[:5]} have no learning trials stored")
+        return {i: Learned(tuple(trials[i]), best[i]) for i in ids}
+
+    def trials(self) -> list[dict]:
+        """Every learning trial (stores of runs that learn; none otherwise), brains decoded from JSON."""
+        if not self.learns:
+            return []
+        keys = tuple(k.strip() for k in _TRIAL_COLUMNS.split(","))
+        out = []
+        for row in self._open().execute(f"SELECT {_TRIAL_COLUMNS} FROM learning_trials ORDER BY individual, k"):
+            d = dict(zip(keys, row))
+            d["brain"] = json.loads(d["brain"])
+            out.append(d)
+        return out
 
     def individuals(self, generation: int | None = None) -> list[dict]:
         """The recorded evaluations (of one generation, or all), genes decoded from JSON."""

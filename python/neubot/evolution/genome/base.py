@@ -35,6 +35,16 @@ class Genome:
         """The phenotype the genes describe (a network, a robot, ...)."""
         raise NotImplementedError
 
+    def brain(self, genes: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(x, lower, upper): the genes lifetime learning tunes (neubot.Learning), those of the brain on
+        this body, as a real vector within its bounds. with_brain writes such a vector back."""
+        raise TypeError(f"{type(self).__name__} has no brain genes to learn (TreeGenome and RealGenome have)")
+
+    def with_brain(self, genes: Any, x) -> Any:
+        """A copy of genes with the brain genes of `x` (as brain() lists them); with_brain(g, brain(g)[0])
+        equals g. ValueError for a vector of the wrong length or outside the bounds."""
+        raise TypeError(f"{type(self).__name__} has no brain genes to learn (TreeGenome and RealGenome have)")
+
     def default_task(self):
         """The neubot.Task a GA evaluates this genome's robots by when it is given none; None for genomes
         whose phenotype is not a robot (the fitness then reads the phenotype itself)."""

@@ -118,6 +118,16 @@ class RealGenome(Genome):
     def from_json(self, text: str) -> np.ndarray:
         return self.check(super().from_json(text))
 
+    def brain(self, genes) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Every gene is learned: (genes, lower, upper)."""
+        return self.check(genes).copy(), self.lower.copy(), self.upper.copy()
+
+    def with_brain(self, genes, x) -> np.ndarray:
+        g = self.check(x).copy()
+        if not np.all((g >= self.lower) & (g <= self.upper)):
+            raise ValueError("the brain vector is outside the genome's bounds")
+        return g
+
     def decode(self, genes):
         g = self.check(genes)
         return g.copy() if self.decoder is None else self.decoder(g)

@@ -48,6 +48,7 @@ import json
 import math
 from collections import deque
 from dataclasses import asdict, dataclass, fields, replace
+from typing import Any
 
 import numpy as np
 
@@ -416,6 +417,40 @@ class TreeGenome(Genome):
 
     def _probabilities(self, genes) -> tuple[float, float, float]:
         return tuple(genes["p"]) if self.encode_pmut and "p" in genes else self.p
+
+    # --- the brain on a body (lifetime learning: neubot.Learning) --------------------------------------
+    def _brain_slots(self, genes) -> list[tuple[Any, Any, float, float]]:
+        """(holder, key, lower, upper) of each brain gene, holder[key] its value, in the order of brain():
+        the drives BS_l and BS_r; the feedback gains (feedback); then, for each module but the head in
+        preorder, its joint's offset and, when that joint oscillates, its ranges (unless max_range is 0).
+        The head's own offset and ranges are left out: it has no joint and no oscillator, so they do
+        nothing; so are the ranges of solid and rotating joints. The rotation speed is a genome option
+        (rot_speed), the same for every robot of a run, not a gene: it is not learned."""
+        slots: list = [(genes["drive"], k, *DRIVE_RANGE) for k in range(2)]
+        if self.feedback:
+            slots += [(genes["gains"], k, -self.max_gain, self.max_gain) for k in range(len(genes["gains"]))]
+        for path, node, _ in _walk(genes["tree"]):
+            if path == "0":
+                continue
+            slots.append((node, "offset", -math.pi, math.pi))
+            if self.max_range > 0 and "ranges" in node and self._motor(node) == "osc":
+                slots += [(node["ranges"], k, 0.0, float(self.max_range)) for k in range(len(node["ranges"]))]
+        return slots
+
+    def brain(self, genes) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(x, lower, upper): the drives, gains, joint offsets and ranges of this body (see _brain_slots)."""
+        slots = self._brain_slots(self.check(genes))
+        x = np.array([holder[key] for holder, key, _, _ in slots], dtype=float)
+        return x, np.array([s[2] for s in slots]), np.array([s[3] for s in slots])
+
+    def with_brain(self, genes, x) -> dict:
+        g = copy.deepcopy(self.check(genes))
+        slots = self._brain_slots(g)
+        if len(x) != len(slots):
+            raise ValueError(f"this body has {len(slots)} brain genes, got a vector of {len(x)}")
+        for (holder, key, _, _), value in zip(slots, x):
+            holder[key] = float(value)
+        return self.check(g)
 
     # --- operators (Table 11.1) ---------------------------------------------------------------------
     def mutate(self, genes, rng: np.random.Generator, ops: list | None = None) -> dict:
