@@ -109,7 +109,8 @@ def _evolve(args) -> int:
         print(
             f"neubot evolve: {run.name}, seed {run.seed}: genome {run.kind}{_options(run.genome)}, "
             f"N {run.population}, C {run.children}, {total} generation{'s' * (total != 1)} in all, "
-            f"{run.selection} selection, fitness {run.fitness or 'default'}, {run.workers} {run.executor} -> {out}",
+            f"{run.selection} selection, fitness {run.fitness or 'default'}{_learning(run)}, {run.workers} "
+            f"{run.executor} -> {out}",
             flush=True,
         )
         result = runs.evolve(run, out, generations=total, views=not args.no_views)
@@ -128,6 +129,11 @@ def _evolve(args) -> int:
         else f"next: `neubot runs {base}` tabulates the runs; the same command with --generations N continues"
     )
     return 0
+
+
+def _learning(run) -> str:
+    learning = run.make_learning()
+    return "" if learning is None else f", {learning.mode} learning of {learning.budget} trials a body"
 
 
 def _options(genome: dict) -> str:

@@ -29,6 +29,10 @@ One schema for every kind of run (examples/runs/ holds the thesis's)::
     workers = 2                   # threads, processes or local Dask workers
     scheduler = ""                # dask: a scheduler address; empty: a LocalCluster of `workers` workers
 
+    [learning]                    # optional: lifetime learning, nb.Learning's fields (docs/learning.md)
+    budget = 25                   # CMA-ES trials (simulations) per body
+    mode = "lamarckian"           # or "baldwinian"
+
 Every value is checked when the file is read (before any store is made); errors name the file, the table
 and the key.
 """
@@ -45,6 +49,7 @@ from typing import Any
 from neubot._types import is_int
 from neubot.brains import oscillators
 from neubot.evolution.genome import CpgRobotGenome, Genome, SineRobotGenome, TreeGenome
+from neubot.evolution.learning import Learning
 from neubot.evolution.references import resolve
 from neubot.evolution.selection import SELECTIONS
 from neubot.model import structures
@@ -64,14 +69,15 @@ GA_DEFAULTS: dict[str, Any] = {
     "workers": 2,
     "scheduler": "",
 }
-TOP_KEYS = {"name", "description", "seeds", "generations", "fitness", "genome", "task", "settings", "ga"}
+TOP_KEYS = {"name", "description", "seeds", "generations", "fitness", "genome", "task", "settings", "ga", "learning"}
 LIST_OPTIONS = {"drive_range"}  # genome options whose value is a list: per seed only as a list of lists
 
 
 @dataclass
 class Run:
     """One run of a run file (one seed): what `neubot evolve` needs to start it, and to check a stored
-    run against. genome: {"kind": ..., options}; task, settings: the [task] and [settings] tables."""
+    run against. genome: {"kind": ..., options}; task, settings: the [task] and [settings] tables;
+    learning: the [learning] table (None: the run does not learn)."""
 
     name: str
     seed: int
@@ -87,6 +93,7 @@ class Run:
     executor: str = GA_DEFAULTS["executor"]
     workers: int = GA_DEFAULTS["workers"]
     scheduler: str = GA_DEFAULTS["scheduler"]
+    learning: dict | None = None
 
     @property
     def kind(self) -> str:
@@ -95,10 +102,21 @@ class Run:
     @property
     def label(self) -> dict:
         """What identifies the run in its store (generations, executor and workers may change)."""
-        d = asdict(self)
+        d = self.to_dict()
         for k in ("generations", "executor", "workers", "scheduler"):
             d.pop(k)
         return d
+
+    def to_dict(self) -> dict:
+        """As a store keeps it (its run_config); `learning` only for a run that learns, so that the
+        descriptions of other runs stay as they were."""
+        d = asdict(self)
+        if d["learning"] is None:
+            del d["learning"]
+        return d
+
+    def make_learning(self) -> Learning | None:
+        return None if self.learning is None else Learning.from_dict(self.learning)
 
     def make_genome(self) -> Genome:
         options = {k: v for k, v in self.genome.items() if k != "kind"}
@@ -185,6 +203,7 @@ def load_runs(path, seed: int | None = None) -> list[Run]:
     if len(set(seeds)) != len(seeds):
         raise ValueError(f"{path}: seeds must differ (each names a run's folder), got {seeds}")
     genome, task, settings, ga = (_table(path, cfg, k) for k in ("genome", "task", "settings", "ga"))
+    learning = _table(path, cfg, "learning") if "learning" in cfg else None
     genome.setdefault("kind", "tree")
     if genome["kind"] not in KINDS:
         raise ValueError(f"{path}: [genome] kind must be one of {KINDS}, got {genome['kind']!r}")
@@ -211,6 +230,7 @@ def load_runs(path, seed: int | None = None) -> list[Run]:
             genome=options[i],
             task=task,
             settings=settings,
+            learning=learning,
             **{k: cfg[k] for k in ("generations", "fitness") if k in cfg},
             **ga,
         )
@@ -238,6 +258,10 @@ def check_run(run: Run) -> None:
     if not isinstance(run.scheduler, str):
         raise ValueError(f"[ga] scheduler must be a string, got {run.scheduler!r}")
     run.fitness_function()
+    try:
+        run.make_learning()
+    except (TypeError, ValueError) as e:
+        raise ValueError(f"[learning] {e}") from None
     try:
         genome = run.make_genome()
     except TypeError as e:  # an unknown option

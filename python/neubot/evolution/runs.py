@@ -11,7 +11,7 @@ import json
 import math
 import sqlite3
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from pathlib import Path
 
 from neubot._io import write_text_atomic
@@ -120,9 +120,10 @@ def start_or_continue(run: Run, store: Path, executor, progress: bool) -> GA:
         selection=run.selection,
         progress=progress,
         store=store,
+        learning=run.make_learning(),
     )
     assert ga.store is not None
-    ga.store.save_setup({"run_config": asdict(run)})
+    ga.store.save_setup({"run_config": run.to_dict()})
     return ga
 
 
@@ -141,7 +142,7 @@ def evolve(
         if ga.generation > total:
             raise ValueError(f"{store} is at generation {ga.generation}, past the {total} asked for")
         assert ga.store is not None  # every run has one
-        ga.store.save_setup({"run_config": asdict(run)})  # the executor and workers of this session
+        ga.store.save_setup({"run_config": run.to_dict()})  # the executor and workers of this session
         start_generation = ga.generation
         ga.run(total - ga.generation)
     trajectory = ga.simulate() if ga.task is not None else None
@@ -151,7 +152,8 @@ def evolve(
 
 
 def write_best(ga: GA, trajectory, out, views: bool = True, name: str = "") -> list[Path]:
-    """The best individual of a run into `out`: best_genes.json and history.csv, and for robots
+    """The best individual of a run into `out` (after learning, its robot with the learned brain):
+    best_genes.json (with learned_genes after learning) and history.csv, and for robots
     best_robot.json, best_robot.txt (the thesis's structure format, Table A.2), best_trajectory.npz and,
     with views, the 3D page best.html and the film best.gif (these need neubot[viz]), titled with `name`
     (the run), the robot's speeds and its fitness."""
@@ -171,6 +173,8 @@ def write_best(ga: GA, trajectory, out, views: bool = True, name: str = "") -> l
             status=trajectory.status,
         )
     meta["genes"] = json.loads(ga.genome.to_json(best.genes))
+    if best.learning is not None:  # Baldwinian: the genes are inherited, the robot above is the learned one
+        meta["learned_genes"] = json.loads(ga.genome.to_json(best.scored_genes))
     written.append(write_text_atomic(out / "best_genes.json", json.dumps(meta, indent=1)))
     if trajectory is not None:
         written.append(trajectory.save(out / "best_trajectory.npz"))
