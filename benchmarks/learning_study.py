@@ -1,0 +1,168 @@
+"""Issue 22's comparison: the plain GA against the GA with lifetime learning, on set 1 at one budget of
+simulations.
+
+Set 1's seeds 1-4 (INM 5, 5, 5, 3) run as examples/runs/set1.toml (plain GA: N 100, C 50, one simulation
+an individual) and examples/runs/set1_learning.toml (N 20, C 10, each body's brain learned by CMA-ES for
+25 trials), each for as many generations as fit in the budget (--budget, 10,000 simulations by default;
+every learning trial counts). Every run is kept in its store under OUT/METHOD/seedN and resumes where it
+stopped; the table is read from the stores, at the budget, so a store taken further gives the same table:
+
+    python benchmarks/learning_study.py run [--budget 10000] [--out runs/learning_study] [--seeds 1,2,3,4]
+    python benchmarks/learning_study.py table [--budget 10000] [--out runs/learning_study]
+
+Columns, per method and seed (speeds: the recorded individuals' horizontal net speed over the scored
+30 s, Outcome.speed_xy, in m/min; "sims": simulations spent when an individual was recorded, so a
+learning body counts all its trials):
+  best        the run's best speed
+  to 80%      simulations until the run first recorded 80 % of its own best
+  to GA best  simulations until it first matched the plain GA's best of the same seed (the issue's target:
+              learning within 3,000 on at least 3 of the 4 seeds); "-" when it never did
+  shapes      distinct body shapes (neubot.evolution.genome.tree.shape) among the individuals at 50 % or
+              more of the plain GA's best of the same seed
+--population and --children replace both run files' (a smaller budget needs a smaller generation 0);
+--motor sets Settings.motor for both (default: the run files', i.e. neubot's default reading, which the
+table's header names).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from dataclasses import replace
+from pathlib import Path
+
+from neubot.evolution import runfile, runs
+from neubot.evolution.genome.tree import shape
+from neubot.evolution.store import RunStore
+
+RUNS = Path(__file__).resolve().parents[1] / "examples" / "runs"
+METHODS = {"ga": "set1.toml", "learning": "set1_learning.toml"}
+TARGET = 3000  # simulations within which learning should match the plain GA's best (issue 22)
+
+
+def the_runs(method: str, seeds: list[int], options: dict, motor: str | None) -> list[runfile.Run]:
+    chosen = [r for r in runfile.load_runs(RUNS / METHODS[method]) if r.seed in seeds]
+    out = []
+    for run in chosen:
+        run = replace(run, **options)
+        if motor is not None:
+            run = replace(run, settings={**run.settings, "motor": motor})
+        runfile.check_run(run)
+        out.append(run)
+    return out
+
+
+def cost(run: runfile.Run) -> int:
+    """Simulations an individual costs."""
+    learning = run.make_learning()
+    return 1 if learning is None else learning.budget
+
+
+def generations_within(run: runfile.Run, budget: int) -> int:
+    """The most generations whose simulations (N + g C individuals) fit in the budget."""
+    first = run.population * cost(run)
+    if budget < first:
+        raise SystemExit(
+            f"{run.name}: generation 0 alone costs {first} simulations (N {run.population} x {cost(run)}), more "
+            f"than the budget of {budget}: raise --budget or lower --population"
+        )
+    return (budget - first) // (run.children * cost(run))
+
+
+def run_all(methods: list[str], seeds: list[int], budget: int, out: Path, options: dict, motor: str | None) -> None:
+    for method in methods:
+        for run in the_runs(method, seeds, options, motor):
+            generations = generations_within(run, budget)
+            print(f"{method} seed {run.seed}: {generations} generations ({budget} simulations)", flush=True)
+            result = runs.evolve(run, out / method / f"seed{run.seed}", generations=generations, progress=False)
+            assert result.ga.store is not None
+            result.ga.store.close()
+            print("  " + result.summary(), flush=True)
+
+
+def _recorded(store: Path, budget: int) -> tuple[list[tuple[int, float, str]], str]:
+    """(simulations spent, speed_xy, shape) of each individual recorded within the budget, in order; and
+    the motor reading the run's task used."""
+    stored = RunStore(store, writer=False)
+    try:
+        stored.verify()
+        setup = stored.load_setup()
+        per = setup["learning"]["budget"] if "learning" in setup else 1
+        rows = [
+            ((r["id"] + 1) * per, r["speed_xy"], shape(r["genes"]))
+            for r in stored.individuals()
+            if (r["id"] + 1) * per <= budget and r["speed_xy"] is not None
+        ]
+        return rows, setup["task"]["settings"].get("motor", "?")
+    finally:
+        stored.close()
+
+
+def _first(rows, threshold: float) -> int | None:
+    return next((sims for sims, speed, _ in rows if speed >= threshold), None)
+
+
+def table(out: Path, budget: int, seeds: list[int]) -> str:
+    recorded = {}
+    motors = set()
+    for method in METHODS:
+        for seed in seeds:
+            store = out / method / f"seed{seed}" / "ga.sqlite"
+            if store.exists():
+                recorded[method, seed], motor = _recorded(store, budget)
+                motors.add(motor)
+    lines = [f"budget {budget} simulations a run; motor reading {', '.join(sorted(motors)) or '-'}"]
+    head = ("method", "seed", "sims", "best m/min", "to 80%", "to GA best", "shapes >= 50% GA best")
+    table_rows = [head]
+    hits = 0
+    for (method, seed), rows in recorded.items():
+        best = max((speed for _, speed, _ in rows), default=math.nan)
+        plain = recorded.get(("ga", seed))
+        plain_best = max((speed for _, speed, _ in plain), default=math.nan) if plain else math.nan
+        to_plain = _first(rows, plain_best) if math.isfinite(plain_best) else None
+        if method == "learning" and to_plain is not None and to_plain <= TARGET:
+            hits += 1
+        shapes = {s for _, speed, s in rows if speed >= 0.5 * plain_best} if math.isfinite(plain_best) else None
+        table_rows.append(
+            (
+                method,
+                str(seed),
+                str(rows[-1][0] if rows else 0),
+                f"{best:.2f}",
+                str(_first(rows, 0.8 * best)) if math.isfinite(best) else "-",
+                "-" if to_plain is None else str(to_plain),
+                "-" if shapes is None else str(len(shapes)),
+            )
+        )
+    widths = [max(len(r[i]) for r in table_rows) for i in range(len(head))]
+    lines += ["  ".join(v.ljust(w) for v, w in zip(r, widths)).rstrip() for r in table_rows]
+    learning_seeds = sum(1 for m, _ in recorded if m == "learning")
+    lines.append(
+        f"learning matched the plain GA's best within {TARGET} simulations on {hits} of {learning_seeds} seeds "
+        "(target: 3 of 4)"
+    )
+    return "\n".join(lines)
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("command", choices=["run", "table"])
+    p.add_argument("--budget", type=int, default=10_000, help="simulations a run")
+    p.add_argument("--out", type=Path, default=Path("runs/learning_study"), help="where the run stores are")
+    p.add_argument("--seeds", default="1,2,3,4", help="comma-separated seeds of set 1")
+    p.add_argument("--methods", default=",".join(METHODS), help="comma-separated, from: " + ", ".join(METHODS))
+    p.add_argument("--population", type=int, help="N for both methods (default: the run files')")
+    p.add_argument("--children", type=int, help="C for both methods (default: the run files')")
+    p.add_argument("--workers", type=int, default=2, help="threads for the evaluations")
+    p.add_argument("--motor", choices=["literal", "per_step"], help="Settings.motor (default: neubot's)")
+    args = p.parse_args()
+    seeds = [int(s) for s in args.seeds.split(",")]
+    if args.command == "run":
+        options = {"workers": args.workers}
+        options.update({k: getattr(args, k) for k in ("population", "children") if getattr(args, k) is not None})
+        run_all(args.methods.split(","), seeds, args.budget, args.out, options, args.motor)
+    print(table(args.out, args.budget, seeds))
+
+
+if __name__ == "__main__":
+    main()
