@@ -80,20 +80,18 @@ def run_all(methods: list[str], seeds: list[int], budget: int, out: Path, option
             print("  " + result.summary(), flush=True)
 
 
-def _recorded(store: Path, budget: int) -> tuple[list[tuple[int, float, str]], str]:
-    """(simulations spent, speed_xy, shape) of each individual recorded within the budget, in order; and
-    the motor reading the run's task used."""
+def _recorded(store: Path, budget: int) -> tuple[list[tuple[int, float, str]], int, str]:
+    """(simulations spent, speed_xy, shape) of each individual recorded within the budget that has a
+    speed (failed ones have none), in order; the simulations recorded within the budget; and the motor
+    reading the run's task used."""
     stored = RunStore(store, writer=False)
     try:
         stored.verify()
         setup = stored.load_setup()
         per = setup["learning"]["budget"] if "learning" in setup else 1
-        rows = [
-            ((r["id"] + 1) * per, r["speed_xy"], shape(r["genes"]))
-            for r in stored.individuals()
-            if (r["id"] + 1) * per <= budget and r["speed_xy"] is not None
-        ]
-        return rows, setup["task"]["settings"].get("motor", "?")
+        within = [r for r in stored.individuals() if (r["id"] + 1) * per <= budget]
+        rows = [((r["id"] + 1) * per, r["speed_xy"], shape(r["genes"])) for r in within if r["speed_xy"] is not None]
+        return rows, len(within) * per, setup["task"]["settings"].get("motor", "?")
     finally:
         stored.close()
 
@@ -103,13 +101,13 @@ def _first(rows, threshold: float) -> int | None:
 
 
 def table(out: Path, budget: int, seeds: list[int]) -> str:
-    recorded = {}
+    recorded, spent = {}, {}
     motors = set()
     for method in METHODS:
         for seed in seeds:
             store = out / method / f"seed{seed}" / "ga.sqlite"
             if store.exists():
-                recorded[method, seed], motor = _recorded(store, budget)
+                recorded[method, seed], spent[method, seed], motor = _recorded(store, budget)
                 motors.add(motor)
     lines = [f"budget {budget} simulations a run; motor reading {', '.join(sorted(motors)) or '-'}"]
     head = ("method", "seed", "sims", "best m/min", "to 80%", "to GA best", "shapes >= 50% GA best")
@@ -127,7 +125,7 @@ def table(out: Path, budget: int, seeds: list[int]) -> str:
             (
                 method,
                 str(seed),
-                str(rows[-1][0] if rows else 0),
+                str(spent[method, seed]),
                 f"{best:.2f}",
                 str(_first(rows, 0.8 * best)) if math.isfinite(best) else "-",
                 "-" if to_plain is None else str(to_plain),
