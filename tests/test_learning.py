@@ -199,6 +199,7 @@ RUNNER = textwrap.dedent("""
 """)
 
 
+@pytest.mark.slow  # two interpreters and a 30-generation reference, as test_coevolution's
 def test_kill_9_mid_run_then_resume_gives_the_uninterrupted_run(tmp_path):
     script, store, log = tmp_path / "runner.py", tmp_path / "killed.sqlite", tmp_path / "log.txt"
     script.write_text(RUNNER)
