@@ -383,10 +383,12 @@ class RunStore:
         return setup
 
     def save_generation(
-        self, generation: int, best: float, mean: float, rng_state: Mapping, population, individuals=()
+        self, generation: int, best: float, mean: float, rng_state: Mapping, population, individuals=(), extra=None
     ) -> None:
         """One transaction: the generation, its population as (id, fitness) pairs (best first), and the
-        individuals (Individual, genes as JSON) it evaluated."""
+        individuals (Individual, genes as JSON) it evaluated. extra: more plain data (JSON) kept in the
+        population's column beside "ids" and "fitness", under the generation's checksum (a MAP-Elites
+        batch's descriptors and statistics: neubot.evolution.qd_store)."""
         rows = []
         for ind, genes_json in individuals:
             o = ind.outcome
@@ -409,7 +411,7 @@ class RunStore:
             )
         kept_best, kept_mean = _kept(best), _kept(mean)  # as SQLite gives them back
         ids, fitness = zip(*population) if population else ((), ())
-        rng, blob = json.dumps(rng_state), json.dumps({"ids": list(ids), "fitness": list(fitness)})
+        rng, blob = json.dumps(rng_state), json.dumps({"ids": list(ids), "fitness": list(fitness), **(extra or {})})
         checksum = _checksum(generation, kept_best, kept_mean, rng, blob, sorted(rows))
         db = self._writable()
         with self._writing(), db:
