@@ -71,6 +71,7 @@ from neubot.evolution.genome import (
     TreeOperators,
     TreeRotation,
 )
+from neubot.evolution.map_elites import MapElites
 
 __all__ += [
     "GA",
@@ -79,6 +80,7 @@ __all__ += [
     "CpgRobotGenome",
     "Genome",
     "LeakyNetwork",
+    "MapElites",
     "NonlinearOscillators",
     "RealGenome",
     "SineRobotGenome",

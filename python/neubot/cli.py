@@ -90,6 +90,7 @@ def _evolve(args) -> int:
     from dataclasses import replace
 
     from neubot.evolution import runfile, runs
+    from neubot.evolution.map_elites import Options
 
     runs_ = runfile.load_runs(args.run_file, seed=args.seed)
     changes = {
@@ -102,17 +103,29 @@ def _evolve(args) -> int:
                 runfile.check_run(r)
             except (TypeError, ValueError) as e:
                 raise ValueError(f"{args.run_file}: seed {r.seed}: {e}") from None
+    qd = bool(runs_[0].map_elites)
+    if (args.generations if qd else args.evaluations) is not None:
+        raise ValueError(
+            f"{args.run_file}: a {'MAP-Elites' if qd else 'GA'} run counts "
+            f"{'evaluations: give --evaluations' if qd else 'generations: give --generations'}"
+        )
     base = args.out or f"runs/{runs_[0].name}"
     for run in runs_:
         out = f"{base}/seed{run.seed}"
         total = run.generations if args.generations is None else args.generations
+        method = (
+            f"MAP-Elites over {', '.join(Options(**run.map_elites).descriptors)}, up to "
+            f"{run.evaluations if args.evaluations is None else args.evaluations} evaluations"
+            if qd
+            else f"N {run.population}, C {run.children}, {total} generation{'s' * (total != 1)} in all, "
+            f"{run.selection} selection"
+        )
         print(
-            f"neubot evolve: {run.name}, seed {run.seed}: genome {run.kind}{_options(run.genome)}, "
-            f"N {run.population}, C {run.children}, {total} generation{'s' * (total != 1)} in all, "
-            f"{run.selection} selection, fitness {run.fitness or 'default'}, {run.workers} {run.executor} -> {out}",
+            f"neubot evolve: {run.name}, seed {run.seed}: genome {run.kind}{_options(run.genome)}, {method}, "
+            f"fitness {run.fitness or 'default'}, {run.workers} {run.executor} -> {out}",
             flush=True,
         )
-        result = runs.evolve(run, out, generations=total, views=not args.no_views)
+        result = runs.evolve(run, out, generations=total, views=not args.no_views, evaluations=args.evaluations)
         if result.ga.store is not None:
             result.ga.store.close()  # the run is done: its lock goes (nothing is left beside the store)
         print(result.summary())
@@ -121,11 +134,12 @@ def _evolve(args) -> int:
         print(f"wrote {out}: ga.sqlite (every individual), " + ", ".join(_written(result, args.no_views)))
     if len(runs_) > 1:
         print(runs.format_table(runs.runs_table(base)))
+    more = f"--evaluations N (more than {result.ga.evaluations})" if qd else f"--generations N (more than {total})"
     print(
         f"next: open {out}/best.html in a browser (the best robot swimming); `neubot runs {base}` tabulates the "
-        f"runs; the same command with --generations N (more than {total}) takes the run further"
+        f"runs; the same command with {more} takes the run further"
         if not args.no_views and runs_[-1].kind != "oscillator"
-        else f"next: `neubot runs {base}` tabulates the runs; the same command with --generations N continues"
+        else f"next: `neubot runs {base}` tabulates the runs; the same command with {more.split(' (')[0]} continues"
     )
     return 0
 
@@ -140,6 +154,8 @@ def _written(result, no_views: bool) -> list[str]:
     if result.trajectory is not None:
         files[1:1] = ["best_robot.json", "best_robot.txt", "best_trajectory.npz"]
         files += [] if no_views else ["best.html", "best.gif"]
+    if result.run.map_elites:
+        files += ["elites.csv", "curves.csv"] + ([] if no_views else ["elites.html", "elites/"])
     return files
 
 
@@ -152,7 +168,8 @@ def _resume(args) -> int:
         raise ValueError(f"{store}: a run's store is its folder's ga.sqlite; give the folder that holds it")
     folder = store.parent
     total = run.generations if args.generations is None else args.generations
-    print(f"neubot resume: {run.name} seed {run.seed} in {folder}, up to {total} generations in all", flush=True)
+    budget = f"{run.evaluations} evaluations" if run.map_elites else f"{total} generations"
+    print(f"neubot resume: {run.name} seed {run.seed} in {folder}, up to {budget} in all", flush=True)
     result = runs.evolve(run, folder, generations=total, views=not args.no_views)
     if result.ga.store is not None:
         result.ga.store.close()
@@ -165,7 +182,9 @@ def _best(args) -> int:
 
     ga, run = runs.load_result(args.run)
     traj = ga.simulate() if ga.task is not None else None
-    written = runs.write_best(ga, traj, args.out, views=not args.no_views, name=f"{run.name} seed {run.seed}")
+    written = runs.write_best(
+        ga, traj, args.out, views=not args.no_views, name=f"{run.name} seed {run.seed}", top=args.top
+    )
     best = ga.best
     speed = f", {runs.best_speeds(best)}" if traj else ""
     print(f"best of {args.run} at generation {ga.generation}: individual {best.id}, fitness {best.fitness:.3f}{speed}")
@@ -229,6 +248,9 @@ def main(argv=None) -> int:
         "--generations", type=int, help="generations in all (a stored run continues up to this); default: the file's"
     )
     e.add_argument(
+        "--evaluations", type=int, help="MAP-Elites runs: evaluations in all (as --generations); default: the file's"
+    )
+    e.add_argument(
         "--seed", type=int, help="only this seed's run (a seed the file does not list takes its first seed's values)"
     )
     e.add_argument("--out", help="output folder; default: runs/NAME")
@@ -251,6 +273,7 @@ def main(argv=None) -> int:
     b.add_argument("run", help="a run folder (holding ga.sqlite) or its ga.sqlite")
     b.add_argument("--out", required=True, help="folder for best_robot.json, .txt, best.html, best.gif, ...")
     b.add_argument("--no-views", action="store_true", help="skip best.html and best.gif")
+    b.add_argument("--top", type=int, default=12, help="MAP-Elites runs: elites whose 3D page the gallery links")
     b.set_defaults(handler=_best)
 
     t = sub.add_parser("runs", formatter_class=fmt, help="a table of the runs stored under a folder")

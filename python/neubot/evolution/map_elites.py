@@ -156,8 +156,8 @@ class MapElites:
     The options are Options' (see there and the module's docs); genome, task, fitness, seed and executor
     as for neubot.GA (the task: the genome's default_task() when None; its robots must be Robots).
     store: a path; after every batch the run is saved there (neubot.evolution.qd_store) and
-    MapElites.resume(path) continues it exactly. run(evaluations) runs whole batches until that many
-    evaluations are done in all.
+    MapElites.resume(path) continues it exactly. run(evaluations) runs that many more evaluations, in
+    whole batches.
     """
 
     def __init__(
@@ -318,8 +318,8 @@ class MapElites:
         return [str(f) for f in fates]
 
     def stats(self) -> dict:
-        """The archive now: evaluations, elites, coverage, qd_score, best_fitness, mean_fitness (None
-        while empty), best_speed (NaN while no allowed robot swam)."""
+        """The archive now: evaluations, elites, coverage, qd_score, best_fitness, mean_fitness, best_id
+        (None while empty), best_speed (None while no allowed robot swam), forbidden, failed."""
         s = self.archive.stats
         return {
             "evaluations": self.evaluations,
@@ -328,6 +328,7 @@ class MapElites:
             "qd_score": float(s.qd_score),
             "best_fitness": None if s.obj_max is None else float(s.obj_max),
             "mean_fitness": None if s.obj_mean is None else float(s.obj_mean),
+            "best_id": self.best.id if self.elites_by_id else None,
             "best_speed": None if math.isnan(self.best_speed) else self.best_speed,
             "forbidden": self.forbidden,
             "failed": self.failed,
@@ -373,7 +374,8 @@ class MapElites:
         return out
 
     def run(self, evaluations: int) -> Elite:
-        """Run whole batches until `evaluations` evaluations are done in all; returns the best elite. A batch
+        """Run `evaluations` more evaluations, in whole batches (the last one may go past them); returns
+        the best elite. A batch
         that fails while it is evaluated (a fitness raised, Ctrl-C) leaves no trace and is made again by the
         next run(); one that fails while it is saved is not in the store, which MapElites.resume(path)
         continues from."""
@@ -383,11 +385,9 @@ class MapElites:
             raise ValueError(f"{self.store.path}: resumed read-only; MapElites.resume(path) to continue it")
         from tqdm import tqdm
 
-        bar = tqdm(
-            total=max(evaluations - self.evaluations, 0), desc="MAP-Elites", unit="eval", disable=not self.progress
-        )
+        bar = tqdm(total=evaluations, desc="MAP-Elites", unit="eval", disable=not self.progress)
         t0, start = time.perf_counter(), self.evaluations
-        while self.evaluations < evaluations:
+        while self.evaluations < start + evaluations:
             before = (self.rng.bit_generator.state, self.evaluations)
             try:
                 batch = self._evaluate(self._children())
@@ -407,7 +407,9 @@ class MapElites:
                 )
             bar.update(len(batch))
             rate = (self.evaluations - start) / max(time.perf_counter() - t0, 1e-9)
-            bar.set_postfix(elites=len(self.archive), best=f"{self.best_speed:.3g}", evals_per_s=f"{rate:.1f}")
+            bar.set_postfix(
+                elites=len(self.archive), best_m_per_min=f"{self.best_speed:.3g}", evals_per_s=f"{rate:.1f}"
+            )
         bar.close()
         return self.best
 

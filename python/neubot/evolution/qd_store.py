@@ -10,8 +10,9 @@ status, speeds, parents, operators; `generation` is the batch), and each batch i
                NaN], "fates": [...], "stats": {...}}: each evaluation's fate is "new" (it filled an empty
                cell), "improved" (it replaced the cell's elite), "rejected" (its cell holds a better one),
                "forbidden" (a forbid rule kept it out) or "failed" (its episode failed, or a descriptor or
-               the objective was not finite); stats: evaluations, elites, coverage, qd_score,
-               best_fitness and best_speed after the batch (neubot.evolution.map_elites).
+               the objective was not finite); stats: MapElites.stats() after the batch (evaluations,
+               elites, coverage, qd_score, best_fitness, mean_fitness, best_id, best_speed, forbidden,
+               failed).
 The archive itself is not stored: MapElites.resume rebuilds it by adding the stored evaluations again,
 batch by batch, and checks that each gets the fate it was stored with.
 """
@@ -46,6 +47,15 @@ class MapElitesStore(RunStore):
         holds NULL: a failed episode, or NaN)."""
         for row in self._open().execute(f"SELECT {_COLUMNS} FROM individuals ORDER BY id"):
             yield _individual(row, -math.inf if row[3] is None else row[3], genes_from_json)
+
+    def summary(self) -> tuple[dict, dict | None]:
+        """The statistics after the last batch, and the record of the best elite then (None: none yet)."""
+        row = self._open().execute("SELECT population FROM generations ORDER BY generation DESC LIMIT 1").fetchone()
+        if row is None:
+            return {}, None
+        stats = json.loads(row[0])["stats"]
+        best = self._rows("WHERE id = ?", (stats["best_id"],)) if stats["best_id"] is not None else []
+        return stats, best[0] if best else None
 
     def batches(self) -> list[dict]:
         """Every stored batch in order: {"batch", "rng", "descriptors", "fates", "stats"} (descriptors as

@@ -5,7 +5,8 @@ One schema for every kind of run (examples/runs/ holds the thesis's)::
     name = "set1"                 # default: the file's stem
     description = "..."           # free text
     seeds = [1, 2, 3]             # one run per seed (each in its folder OUT/seedN)
-    generations = 1000            # in all, for each run
+    generations = 1000            # in all, for each run (GA runs)
+    evaluations = 20000           # in all, for each run (MAP-Elites runs)
     fitness = 1                   # a Table 10.1 number, or "package.module:function"
 
     [genome]                      # the kind, then its options; a list gives one value per seed
@@ -28,6 +29,14 @@ One schema for every kind of run (examples/runs/ holds the thesis's)::
     executor = "threads"          # "threads" (C++ episodes, GIL released), "processes" or "dask"
     workers = 2                   # threads, processes or local Dask workers
     scheduler = ""                # dask: a scheduler address; empty: a LocalCluster of `workers` workers
+
+    [map_elites]                  # present: a MAP-Elites run instead of the GA (neubot.evolution.map_elites),
+    descriptors = ["modules", "straightness"]   # whose [ga] takes only executor, workers and scheduler
+    bins = [15, 10]               # default: each descriptor's; ranges = [[0.5, 15.5], [0, 1]] likewise
+    batch = 50
+    initial = 100
+    forbid = ["modules == 4 and rotating >= 2"]  # robots kept out of the archive
+    qd_offset = 0.0
 
 Every value is checked when the file is read (before any store is made); errors name the file, the table
 and the key.
@@ -64,7 +73,20 @@ GA_DEFAULTS: dict[str, Any] = {
     "workers": 2,
     "scheduler": "",
 }
-TOP_KEYS = {"name", "description", "seeds", "generations", "fitness", "genome", "task", "settings", "ga"}
+TOP_KEYS = {
+    "name",
+    "description",
+    "seeds",
+    "generations",
+    "evaluations",
+    "fitness",
+    "genome",
+    "task",
+    "settings",
+    "ga",
+    "map_elites",
+}
+GA_ONLY = ("population", "children", "selection", "tournament")  # [ga] keys a MAP-Elites run has no use for
 LIST_OPTIONS = {"drive_range"}  # genome options whose value is a list: per seed only as a list of lists
 
 
@@ -87,6 +109,8 @@ class Run:
     executor: str = GA_DEFAULTS["executor"]
     workers: int = GA_DEFAULTS["workers"]
     scheduler: str = GA_DEFAULTS["scheduler"]
+    evaluations: int = 20_000  # MAP-Elites runs: evaluations in all
+    map_elites: dict = field(default_factory=dict)  # the [map_elites] table: empty for a GA run
 
     @property
     def kind(self) -> str:
@@ -96,7 +120,7 @@ class Run:
     def label(self) -> dict:
         """What identifies the run in its store (generations, executor and workers may change)."""
         d = asdict(self)
-        for k in ("generations", "executor", "workers", "scheduler"):
+        for k in ("generations", "evaluations", "executor", "workers", "scheduler"):
             d.pop(k)
         return d
 
@@ -185,6 +209,12 @@ def load_runs(path, seed: int | None = None) -> list[Run]:
     if len(set(seeds)) != len(seeds):
         raise ValueError(f"{path}: seeds must differ (each names a run's folder), got {seeds}")
     genome, task, settings, ga = (_table(path, cfg, k) for k in ("genome", "task", "settings", "ga"))
+    map_elites = _table(path, cfg, "map_elites")
+    if "map_elites" in cfg and not map_elites:
+        raise ValueError(f"{path}: [map_elites] is empty: give at least its descriptors")
+    useless = sorted(set(ga) & set(GA_ONLY)) if map_elites else []
+    if useless:
+        raise ValueError(f"{path}: [ga] {useless[0]!r} has no use in a MAP-Elites run ([map_elites] batch, initial)")
     genome.setdefault("kind", "tree")
     if genome["kind"] not in KINDS:
         raise ValueError(f"{path}: [genome] kind must be one of {KINDS}, got {genome['kind']!r}")
@@ -211,8 +241,9 @@ def load_runs(path, seed: int | None = None) -> list[Run]:
             genome=options[i],
             task=task,
             settings=settings,
-            **{k: cfg[k] for k in ("generations", "fitness") if k in cfg},
+            **{k: cfg[k] for k in ("generations", "evaluations", "fitness") if k in cfg},
             **ga,
+            map_elites=map_elites,
         )
         try:
             check_run(run)
@@ -224,11 +255,12 @@ def load_runs(path, seed: int | None = None) -> list[Run]:
 
 def check_run(run: Run) -> None:
     """Raise ValueError for anything that would fail later: every value is checked before a store is made."""
-    for k in ("generations", "population", "children", "workers", "tournament"):
+    for k in ("generations", "evaluations", "population", "children", "workers", "tournament"):
         v = getattr(run, k)
-        lo = 0 if k == "generations" else 1
+        lo = 0 if k in ("generations", "evaluations") else 1
         if not (is_int(v) and v >= lo):
-            raise ValueError(f"{'[ga] ' if k != 'generations' else ''}{k} must be a whole number >= {lo}, got {v!r}")
+            table = "" if k in ("generations", "evaluations") else "[ga] "
+            raise ValueError(f"{table}{k} must be a whole number >= {lo}, got {v!r}")
     if run.children > run.population * 100:
         raise ValueError(f"[ga] children ({run.children}) is more than 100 times the population")
     if run.selection not in SELECTIONS:
@@ -245,9 +277,27 @@ def check_run(run: Run) -> None:
     except ValueError as e:
         raise ValueError(f"[genome] {e}") from None
     task = run.make_task(genome)  # its errors name the table
+    if run.map_elites:
+        check_map_elites(run.map_elites, task)
     if task is not None and task.settings.shape:
         check_shape(task.settings.shape)
     if task is not None:
         steps = (task.settle + task.duration) / task.settings.dt
         if not math.isfinite(steps) or (task.settle + task.duration) / task.sample_every > 1e6:
             raise ValueError("[task] more than 10^6 samples an episode: raise sample_every")
+
+
+def check_map_elites(table: dict, task) -> None:
+    """A [map_elites] table's errors, naming the key (neubot.evolution.map_elites.Options)."""
+    from neubot.evolution.map_elites import Options
+
+    known = {f.name for f in dataclasses.fields(Options)}
+    strangers = sorted(set(table) - known)
+    if strangers:
+        raise ValueError(f"[map_elites] {strangers[0]!r} is not known here; known: {', '.join(sorted(known))}")
+    if task is None:
+        raise ValueError("[map_elites] needs a genome of robots: its descriptors read robots")
+    try:
+        Options(**table)
+    except (TypeError, ValueError) as e:
+        raise ValueError(f"[map_elites] {e}") from None

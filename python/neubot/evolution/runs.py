@@ -1,6 +1,7 @@
 """Running run files: start or continue each run in its folder (its store ga.sqlite, then its best
 robot's files), and tables of the runs stored under a folder. The run files themselves are
-neubot.evolution.runfile."""
+neubot.evolution.runfile. A run file with a [map_elites] table makes a MAP-Elites run
+(neubot.evolution.map_elites), kept in the same store format and handled by the same functions."""
 
 from __future__ import annotations
 
@@ -17,6 +18,7 @@ from pathlib import Path
 from neubot._io import write_text_atomic
 from neubot.evolution.ga import GA
 from neubot.evolution.genome.tree import TreeGenome, shape
+from neubot.evolution.map_elites import METHOD, MapElites
 from neubot.evolution.runfile import Run
 from neubot.evolution.store import RunStore, StoreError
 from neubot.formats.structure_file import dumps_structure
@@ -60,9 +62,9 @@ def executor_for(run: Run):
 @dataclass
 class RunResult:
     run: Run
-    ga: GA
+    ga: GA | MapElites
     trajectory: Trajectory | None  # the best robot's whole episode (settling included); None: not a robot
-    generations_run: int  # by this call
+    generations_run: int  # by this call (batches, for MAP-Elites)
     seconds: float  # wall time of this call
     out: Path
 
@@ -78,6 +80,13 @@ class RunResult:
         if self.trajectory is not None:
             body = f" {shape(best.genes)}" if isinstance(self.ga.genome, TreeGenome) else ""
             what = f", {best_speeds(best)}{body}"
+        if isinstance(self.ga, MapElites):
+            s = self.ga.stats()
+            return (
+                f"{self.run.name} seed {self.run.seed}: {s['evaluations']} evaluations, {s['elites']} elites "
+                f"(coverage {s['coverage']:.1%}), best fitness {best.fitness:.3f}{what}; "
+                f"{self.generations_run} batches in {self.seconds:.0f} s"
+            )
         return (
             f"{self.run.name} seed {self.run.seed}: generation {self.ga.generation}, best fitness "
             f"{best.fitness:.3f}{what}; {self.generations_run} generation{'s' * (self.generations_run != 1)} in "
@@ -97,10 +106,11 @@ def run_folder(run: Run, out=None) -> Path:
     return Path(out) if out is not None else Path("runs") / run.name / f"seed{run.seed}"
 
 
-def start_or_continue(run: Run, store: Path, executor, progress: bool) -> GA:
-    """The GA of `run` in `store`: continued (after checking that the store holds this run), or new."""
+def start_or_continue(run: Run, store: Path, executor, progress: bool) -> GA | MapElites:
+    """The GA (or MAP-Elites) of `run` in `store`: continued (after checking that the store holds this run),
+    or new."""
     if store.exists():
-        ga = GA.resume(store, executor=executor, progress=progress)
+        ga = (MapElites if run.map_elites else GA).resume(store, executor=executor, progress=progress)
         assert ga.store is not None  # resumed from it
         stored = ga.store.load_setup().get("run_config")
         if stored is None or Run(**stored).label != run.label:
@@ -108,6 +118,20 @@ def start_or_continue(run: Run, store: Path, executor, progress: bool) -> GA:
             raise ValueError(f"{store} holds another run; choose another output folder")
         return ga
     genome = run.make_genome()
+    if run.map_elites:
+        me = MapElites(
+            genome,
+            run.make_task(genome),
+            run.fitness_function(),
+            seed=run.seed,
+            executor=executor,
+            progress=progress,
+            store=store,
+            **run.map_elites,
+        )
+        assert me.store is not None
+        me.store.save_setup({"run_config": asdict(run)})
+        return me
     ga = GA(
         genome,
         run.make_task(genome),
@@ -127,34 +151,46 @@ def start_or_continue(run: Run, store: Path, executor, progress: bool) -> GA:
 
 
 def evolve(
-    run: Run, out=None, generations: int | None = None, progress: bool = True, executor=None, views: bool = False
+    run: Run,
+    out=None,
+    generations: int | None = None,
+    progress: bool = True,
+    executor=None,
+    views: bool = False,
+    evaluations: int | None = None,
 ) -> RunResult:
-    """Start or continue `run` in its folder up to `generations` in all (default: the run's), then write
-    the best individual (see write_best). executor: one to use instead of the run's own."""
-    total = run.generations if generations is None else int(generations)
+    """Start or continue `run` in its folder up to `generations` in all (default: the run's; a MAP-Elites
+    run: up to `evaluations`), then write the best individual (see write_best). executor: one to use
+    instead of the run's own."""
+    if run.map_elites:  # its budget counts evaluations
+        total, unit = (run.evaluations if evaluations is None else int(evaluations)), "evaluations"
+    else:
+        total, unit = (run.generations if generations is None else int(generations)), "generation"
     out = run_folder(run, out)
     store = out / "ga.sqlite"
     t0 = time.perf_counter()
     with contextlib.ExitStack() as stack:
         pool = executor if executor is not None else stack.enter_context(executor_for(run))
         ga = start_or_continue(run, store, pool, progress)
-        if ga.generation > total:
-            raise ValueError(f"{store} is at generation {ga.generation}, past the {total} asked for")
+        done = ga.evaluations if isinstance(ga, MapElites) else ga.generation
+        if done > total:
+            raise ValueError(f"{store} is at {unit} {done}, past the {total} asked for")
         assert ga.store is not None  # every run has one
         ga.store.save_setup({"run_config": asdict(run)})  # the executor and workers of this session
         start_generation = ga.generation
-        ga.run(total - ga.generation)
+        ga.run(total - done)
     trajectory = ga.simulate() if ga.task is not None else None
     result = RunResult(run, ga, trajectory, ga.generation - start_generation, time.perf_counter() - t0, out)
     write_best(result.ga, result.trajectory, out, views=views, name=f"{run.name} seed {run.seed}")
     return result
 
 
-def write_best(ga: GA, trajectory, out, views: bool = True, name: str = "") -> list[Path]:
+def write_best(ga: GA | MapElites, trajectory, out, views: bool = True, name: str = "", top: int = 12) -> list[Path]:
     """The best individual of a run into `out`: best_genes.json and history.csv, and for robots
     best_robot.json, best_robot.txt (the thesis's structure format, Table A.2), best_trajectory.npz and,
     with views, the 3D page best.html and the film best.gif (these need neubot[viz]), titled with `name`
-    (the run), the robot's speeds and its fitness."""
+    (the run), the robot's speeds and its fitness. A MAP-Elites run's also: elites.csv, curves.csv and,
+    with views, the gallery elites.html of its `top` fittest elites (neubot.evolution.gallery)."""
     out = Path(out)
     best = ga.best
     meta: dict = {"generation": ga.generation, "id": best.id, "fitness": best.fitness}
@@ -182,6 +218,10 @@ def write_best(ga: GA, trajectory, out, views: bool = True, name: str = "") -> l
         title = f"{name + ': ' if name else ''}{best_speeds(best)}, fitness {best.fitness:.3f}"
         written.append(viz.save_html(film, out / "best.html", title=title))
         written.append(viz.save_video(film, out / "best.gif", fps=10, speed=FILM_SAMPLE * 10, title=title))
+    if isinstance(ga, MapElites):
+        from neubot.evolution import gallery
+
+        written += gallery.write(ga, out, top=top if views else 0, name=name, film_sample=FILM_SAMPLE)
     return written
 
 
@@ -210,7 +250,12 @@ def load_result(folder):
     store = store_path(folder)
     if not store.exists():
         raise FileNotFoundError(f"{store}: no run store here")
-    ga = GA.resume(store, progress=False, read_only=True)
+    saved = RunStore(store, writer=False)
+    try:
+        method = saved.load_setup().get("method")
+    finally:
+        saved.close()
+    ga = (MapElites if method == METHOD else GA).resume(store, progress=False, read_only=True)
     assert ga.store is not None
     cfg = ga.store.load_setup().get("run_config")
     if cfg is None:
@@ -227,6 +272,8 @@ def runs_table(folder) -> list[dict]:
             stored = RunStore(store, writer=False)  # refuses foreign files; rolls back a killed writer's journal
             stored.verify()
             generations, best = stored.generations() - 1, stored.best_recorded()
+            quality = _map_elites_stats(stored)
+            best = quality.pop("best", best)
             stored.close()
         except (StoreError, sqlite3.Error) as e:
             rows.append({"run": str(store.parent), "error": str(e)})
@@ -234,6 +281,7 @@ def runs_table(folder) -> list[dict]:
         row: dict[str, object] = {
             "run": str(store.parent.relative_to(folder)) if store.parent != Path(folder) else ".",
             "generations": generations,
+            **quality,
         }
         if best is not None:
             genes = best["genes"]
@@ -248,10 +296,29 @@ def runs_table(folder) -> list[dict]:
     return rows
 
 
+def _map_elites_stats(stored: RunStore) -> dict:
+    """A MAP-Elites run's batches, evaluations, coverage and best elite (not a forbidden robot, which may be
+    fitter) after its last batch; {} for a GA run."""
+    if stored.load_setup().get("method") != METHOD:
+        return {}
+    from neubot.evolution.qd_store import MapElitesStore
+
+    last = MapElitesStore(stored.path, writer=False)
+    try:
+        stats, best = last.summary()
+    finally:
+        last.close()
+    quality = {"generations": stored.generations(), "best": best}
+    return quality | ({"evaluations": stats["evaluations"], "coverage": stats["coverage"]} if stats else {})
+
+
 def format_table(rows: list[dict]) -> str:
-    """The runs table as aligned text."""
-    cols = ("run", "generations", "fitness", "speed_xy", "speed", "modules", "shape")
-    heads = ("run", "gens", "best fitness", "horizontal m/min", "3-D m/min", "modules", "shape")
+    """The runs table as aligned text (with MAP-Elites runs: their evaluations and coverage too; their
+    gens are their batches)."""
+    cols: tuple = ("run", "generations", "fitness", "speed_xy", "speed", "modules", "shape")
+    heads: tuple = ("run", "gens", "best fitness", "horizontal m/min", "3-D m/min", "modules", "shape")
+    if any("coverage" in r for r in rows):
+        cols, heads = cols[:2] + ("evaluations", "coverage") + cols[2:], heads[:2] + ("evals", "coverage") + heads[2:]
 
     def cell(row, c):
         v = row.get(c, row.get("error", "") if c == "shape" else "")
@@ -266,7 +333,8 @@ def table_csv(rows: list[dict]) -> str:
     buf = io.StringIO()
     w = csv.DictWriter(
         buf,
-        fieldnames=["run", "generations", "fitness", "speed_xy", "speed", "modules", "shape", "error"],
+        fieldnames=["run", "generations", "fitness", "speed_xy", "speed", "modules", "shape", "error"]
+        + (["evaluations", "coverage"] if any("coverage" in r for r in rows) else []),
         extrasaction="ignore",
     )
     w.writeheader()
