@@ -491,3 +491,25 @@ def robot_3d(
     drawing.ax.view_init(elev=elev, azim=azim)
     drawing.ax.set_title(title or (f"t = {scene.t[i]:.2f} s" if scene.n_frames > 1 else ""), fontsize=10)
     return fig
+
+
+def map_elites_curves(runs, labels=None, title: str | None = None):
+    """Coverage, QD-score and best horizontal speed against evaluations, one colour per run: runs are
+    MapElites (neubot.evolution.map_elites) or their `curves` dicts (one value a batch)."""
+    runs = [getattr(r, "curves", r) for r in (runs if isinstance(runs, (list, tuple)) else [runs])]
+    if not runs or not all(len(c["evaluations"]) for c in runs):
+        raise ValueError("no batch to plot: run MAP-Elites first")
+    labels = labels or [f"run {k + 1}" for k in range(len(runs))]
+    fig = _figure(figsize=(10, 3.4))
+    axes = fig.subplots(1, 3)
+    for k, (c, label) in enumerate(zip(runs, labels)):
+        x = np.asarray(c["evaluations"], float)
+        for ax, key in zip(axes, ("coverage", "qd_score", "best_speed")):
+            y = np.array([np.nan if v is None else v for v in c[key]], float)
+            ax.plot(x, y, "-", color=f"C{k % 10}", lw=1.4, label=label)
+    for ax, ylabel in zip(axes, ("coverage (elites / cells)", "QD-score", "best horizontal speed [m/min]")):
+        ax.set(xlabel="evaluations", ylabel=ylabel)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.suptitle(title or "MAP-Elites: coverage, QD-score and best speed")
+    return fig
