@@ -138,7 +138,8 @@ def test_evolve_runs_one_generation_of_each_kind_of_run_file(tmp_path, capsys, n
 def test_bare_evolve_prints_its_usage_and_exits():
     done = subprocess.run([sys.executable, "-m", "neubot.cli", "evolve"], capture_output=True, text=True, timeout=5)
     assert done.returncode == 2 and done.stderr == ""
-    assert done.stdout.startswith("usage: neubot evolve [-h] [--generations GENERATIONS] [--seed SEED]")
+    assert done.stdout.startswith("usage: neubot evolve [-h] [--generations GENERATIONS]")
+    assert "[--evaluations EVALUATIONS] [--seed SEED]" in done.stdout
     assert "run_file" in done.stdout and "--no-views" in done.stdout
 
 
@@ -238,8 +239,9 @@ def test_run_file_errors_name_the_file_and_key(tmp_path, capsys):
     cfg = small_run_file(tmp_path, genome=["bogus = 1"])
     assert "neubot: error: " + f"{cfg}: seed 4: [genome] TreeGenome: unknown option 'bogus'" in refused(cfg)
     cfg.write_text("seeds = [1]\ngenerashuns = 3\n")
-    assert f"{cfg}: unknown key 'generashuns'; known: description, fitness, ga, generations, genome," in refused(
-        cfg, capsys=capsys
+    assert (
+        f"{cfg}: unknown key 'generashuns'; known: description, evaluations, fitness, ga, generations, genome,"
+        in refused(cfg, capsys=capsys)
     )
     cfg.write_text('seeds = [1]\n[genome]\ninit_modules = "five"\n')
     assert f"{cfg}: seed 1: [genome] TreeGenome: init_modules must be an integer in [1, 10000], got 'five'" in refused(
@@ -283,5 +285,5 @@ def test_every_option_shows_its_default():
     assert "(default: None)" not in text and "(default: False)" not in text  # none to show
     for option in ("--generations", "--population", "--children", "--workers", "--executor"):
         assert option in text
-    assert text.count("default: the file's") == 5 and "output folder; default: runs/NAME" in text
+    assert text.count("default: the file's") == 6 and "output folder; default: runs/NAME" in text
     assert "--structure" not in text and "--threads" not in text and "--settings" not in text  # gone (issue 18)
