@@ -288,6 +288,10 @@ def test_a_map_elites_run_file_runs_and_runs_and_best_show_it(tmp_path):
     assert "tiny_me seed 1: 12 evaluations" in out
     out = run_cli("evolve", str(cfg), "--out", str(tmp_path / "set"), "--generations", "3", code=2)
     assert "give --evaluations" in out
+    out = run_cli("resume", str(tmp_path / "set" / "seed1"), "--no-views", "--evaluations", "16")
+    assert "up to 16 evaluations in all" in out and "tiny_me seed 1: 16 evaluations" in out and "1 batch in" in out
+    with pytest.raises(ValueError, match="a map_elites run, not a GA's: neubot.MapElites.resume reads it"):
+        nb.GA.resume(tmp_path / "set" / "seed1" / "ga.sqlite", read_only=True)
     # best writes the gallery, its top elites linked to their 3D pages
     out = run_cli("best", str(tmp_path / "set" / "seed2"), "--out", str(tmp_path / "best"), "--top", "1")
     page = (tmp_path / "best" / "elites.html").read_text()

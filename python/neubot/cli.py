@@ -168,9 +168,10 @@ def _resume(args) -> int:
         raise ValueError(f"{store}: a run's store is its folder's ga.sqlite; give the folder that holds it")
     folder = store.parent
     total = run.generations if args.generations is None else args.generations
-    budget = f"{run.evaluations} evaluations" if run.map_elites else f"{total} generations"
+    evaluations = run.evaluations if args.evaluations is None else args.evaluations
+    budget = f"{evaluations} evaluations" if run.map_elites else f"{total} generations"
     print(f"neubot resume: {run.name} seed {run.seed} in {folder}, up to {budget} in all", flush=True)
-    result = runs.evolve(run, folder, generations=total, views=not args.no_views)
+    result = runs.evolve(run, folder, generations=total, views=not args.no_views, evaluations=evaluations)
     if result.ga.store is not None:
         result.ga.store.close()
     print(result.summary())
@@ -266,6 +267,7 @@ def main(argv=None) -> int:
     r = sub.add_parser("resume", formatter_class=fmt, help="continue a stored co-evolution run")
     r.add_argument("run", help="a run folder (holding ga.sqlite) or its ga.sqlite")
     r.add_argument("--generations", type=int, default=None, help="generations in all (default: the run's)")
+    r.add_argument("--evaluations", type=int, help="MAP-Elites runs: evaluations in all (default: the run's)")
     r.add_argument("--no-views", action="store_true", help="skip best.html and best.gif")
     r.set_defaults(handler=_resume)
 

@@ -217,6 +217,9 @@ class GA:
             saved.close()
             raise
         setup = saved.load_setup()
+        if setup.get("method", "ga") != "ga":  # e.g. "map_elites": neubot.MapElites.resume reads it
+            saved.close()
+            raise ValueError(f"{store}: a {setup['method']} run, not a GA's: neubot.MapElites.resume reads it")
         try:
             genome = genome_from_config(setup["genome"])
             task = None if setup["task"] is None else Task.from_dict(setup["task"])

@@ -85,7 +85,7 @@ class RunResult:
             return (
                 f"{self.run.name} seed {self.run.seed}: {s['evaluations']} evaluations, {s['elites']} elites "
                 f"(coverage {s['coverage']:.1%}), best fitness {best.fitness:.3f}{what}; "
-                f"{self.generations_run} batches in {self.seconds:.0f} s"
+                f"{self.generations_run} batch{'es' * (self.generations_run != 1)} in {self.seconds:.0f} s"
             )
         return (
             f"{self.run.name} seed {self.run.seed}: generation {self.ga.generation}, best fitness "
@@ -163,9 +163,9 @@ def evolve(
     run: up to `evaluations`), then write the best individual (see write_best). executor: one to use
     instead of the run's own."""
     if run.map_elites:  # its budget counts evaluations
-        total, unit = (run.evaluations if evaluations is None else int(evaluations)), "evaluations"
+        total = run.evaluations if evaluations is None else int(evaluations)
     else:
-        total, unit = (run.generations if generations is None else int(generations)), "generation"
+        total = run.generations if generations is None else int(generations)
     out = run_folder(run, out)
     store = out / "ga.sqlite"
     t0 = time.perf_counter()
@@ -174,7 +174,8 @@ def evolve(
         ga = start_or_continue(run, store, pool, progress)
         done = ga.evaluations if isinstance(ga, MapElites) else ga.generation
         if done > total:
-            raise ValueError(f"{store} is at {unit} {done}, past the {total} asked for")
+            at = f"{done} evaluations" if run.map_elites else f"generation {done}"
+            raise ValueError(f"{store} is at {at}, past the {total} asked for")
         assert ga.store is not None  # every run has one
         ga.store.save_setup({"run_config": asdict(run)})  # the executor and workers of this session
         start_generation = ga.generation
