@@ -251,17 +251,26 @@ def load_result(folder):
     store = store_path(folder)
     if not store.exists():
         raise FileNotFoundError(f"{store}: no run store here")
-    saved = RunStore(store, writer=False)
-    try:
-        method = saved.load_setup().get("method")
-    finally:
-        saved.close()
-    ga = (MapElites if method == METHOD else GA).resume(store, progress=False, read_only=True)
+    ga = (MapElites if _method(store) == METHOD else GA).resume(store, progress=False, read_only=True)
     assert ga.store is not None
     cfg = ga.store.load_setup().get("run_config")
     if cfg is None:
         raise ValueError(f"{store}: not a run file's run (no run description stored)")
     return ga, Run(**cfg)
+
+
+def _method(store: Path) -> str | None:
+    """The stored run's "method" (None: a GA run, or a setup that cannot be read, which resume then names)."""
+    try:
+        saved = RunStore(store, writer=False)
+    except StoreError:
+        return None
+    try:
+        return saved.load_setup().get("method")
+    except (StoreError, sqlite3.DatabaseError, UnicodeDecodeError):
+        return None
+    finally:
+        saved.close()
 
 
 def runs_table(folder) -> list[dict]:
