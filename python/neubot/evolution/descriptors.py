@@ -36,6 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from neubot.model.controllers import RotationController
+from neubot.model.geometry import quat_to_matrix
 from neubot.model.robot import Robot
 
 
@@ -73,8 +74,6 @@ def branching(robot: Robot) -> float:
 
 
 def _centres_in_head_frame(robot: Robot) -> np.ndarray:
-    from neubot.model.geometry import quat_to_matrix
-
     p = np.array([m.position for m in robot.modules], float)
     head = robot.modules[0]
     return (p - p[0]) @ quat_to_matrix(head.orientation)  # rows: R^T (p - p_head)

@@ -243,7 +243,7 @@ class MapElites:
                 resolve(setup["fitness"], "fitness function"),
                 executor=executor,
                 progress=progress,
-                **{k: v for k, v in setup["map_elites"].items()},
+                **setup["map_elites"],
             )
             me.rng.bit_generator.state = setup["rng"]
             me._replay(saved)
