@@ -72,6 +72,7 @@ from neubot.evolution.genome import (
     TreeRotation,
 )
 from neubot.evolution.learning import Learning
+from neubot.evolution.map_elites import MapElites
 
 __all__ += [
     "GA",
@@ -81,6 +82,7 @@ __all__ += [
     "Genome",
     "LeakyNetwork",
     "Learning",
+    "MapElites",
     "NonlinearOscillators",
     "RealGenome",
     "SineRobotGenome",
