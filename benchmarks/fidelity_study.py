@@ -53,8 +53,10 @@ PROFILES = {
     "kd0.35-fail": ({**LITERAL, "kd": 0.035}, {}, {}, {}),
     "kd0.175-fail": ({**LITERAL, "kd": 0.0175}, {}, {}, {}),
     "torque-onoff-fail": (LITERAL, {}, {}, {"rot_drive": "torque", "rot_gene": "on_off"}),
+    "perstep-torque-onoff-fail": (PER_STEP, {}, {}, {"rot_drive": "torque", "rot_gene": "on_off"}),
 }
-ONLY = {"torque-onoff-fail": ("rotation",)}  # profiles that change nothing in the other sets
+# profiles that change nothing in the other sets
+ONLY = {"torque-onoff-fail": ("rotation",), "perstep-torque-onoff-fail": ("rotation",)}
 THESIS = {  # ch. 11.4 and 11.6: the best speeds the thesis reports [m/min]
     "set1": "9.5, 11, 9 (three of its eight runs); robots of 4-6 modules",
     "rotation": "9.25 (a 4-module propeller, in all six runs)",

@@ -1,11 +1,14 @@
-"""Issue 22's comparison: the plain GA against the GA with lifetime learning, on set 1 at one budget of
-simulations.
+"""Issue 22's comparison on set 1 at one budget of simulations: the plain GA, the GA with lifetime
+learning, and MAP-Elites.
 
 Set 1's seeds 1-4 (INM 5, 5, 5, 3) run as examples/runs/set1.toml (plain GA: N 100, C 50, one simulation
-an individual) and examples/runs/set1_learning.toml (N 20, C 10, each body's brain learned by CMA-ES for
-25 trials), each for as many generations as fit in the budget (--budget, 10,000 simulations by default;
-every learning trial counts). Every run is kept in its store under OUT/METHOD/seedN and resumes where it
-stopped; the table is read from the stores, at the budget, so a store taken further gives the same table:
+an individual), examples/runs/set1_learning.toml (N 20, C 10, each body's brain learned by CMA-ES for 25
+trials) and examples/runs/set1_map_elites.toml (an archive over modules, extent, symmetry and
+straightness, filled in batches of 50 by the tree genome's operators), each for as many simulations as
+fit in the budget (--budget, 10,000 by default; every learning trial counts; MAP-Elites runs to
+--qd-budget, 20,000 by default, the issue's target for it). Every run is kept in its store under
+OUT/METHOD/seedN and resumes where it stopped; the table is read from the stores, at the budget, so a
+store taken further gives the same table:
 
     python benchmarks/learning_study.py run [--budget 10000] [--out runs/learning_study] [--seeds 1,2,3,4]
     python benchmarks/learning_study.py table [--budget 10000] [--out runs/learning_study]
@@ -13,14 +16,17 @@ stopped; the table is read from the stores, at the budget, so a store taken furt
 Columns, per method and seed (speeds: the recorded individuals' horizontal net speed over the scored
 30 s, Outcome.speed_xy, in m/min; "sims": simulations spent when an individual was recorded, so a
 learning body counts all its trials):
-  best        the run's best speed
+  best        the run's best speed within the budget
   to 80%      simulations until the run first recorded 80 % of its own best
   to GA best  simulations until it first matched the plain GA's best of the same seed (the issue's target:
               learning within 3,000 on at least 3 of the 4 seeds); "-" when it never did
-  shapes      distinct body shapes (neubot.evolution.genome.tree.shape) among the individuals at 50 % or
-              more of the plain GA's best of the same seed
---population and --children replace both run files' (a smaller budget needs a smaller generation 0);
---motor sets Settings.motor for both (default: the run files', i.e. neubot's default reading, which the
+  shapes      distinct body shapes (neubot.evolution.genome.tree.shape) among the individuals recorded
+              within the budget at 50 % or more of the plain GA's best of the same seed
+  held        the same count among what the run holds at its end (the GA: its population; MAP-Elites:
+              its archive, after `end` simulations: the issue's target is 100 at 20,000), with
+              MAP-Elites' coverage and QD-score there
+--population and --children replace the GA run files' (a smaller budget needs a smaller generation 0);
+--motor sets Settings.motor for all (default: the run files', i.e. neubot's default reading, which the
 table's header names).
 """
 
@@ -36,15 +42,16 @@ from neubot.evolution.genome.tree import shape
 from neubot.evolution.store import RunStore
 
 RUNS = Path(__file__).resolve().parents[1] / "examples" / "runs"
-METHODS = {"ga": "set1.toml", "learning": "set1_learning.toml"}
+METHODS = {"ga": "set1.toml", "learning": "set1_learning.toml", "map_elites": "set1_map_elites.toml"}
 TARGET = 3000  # simulations within which learning should match the plain GA's best (issue 22)
+QD_TARGET = 100  # distinct shapes at >= 50 % of the plain GA's best that MAP-Elites should hold at 20,000
 
 
 def the_runs(method: str, seeds: list[int], options: dict, motor: str | None) -> list[runfile.Run]:
     chosen = [r for r in runfile.load_runs(RUNS / METHODS[method]) if r.seed in seeds]
     out = []
     for run in chosen:
-        run = replace(run, **options)
+        run = replace(run, **(options if method != "map_elites" else {"workers": options["workers"]}))
         if motor is not None:
             run = replace(run, settings={**run.settings, "motor": motor})
         runfile.check_run(run)
@@ -69,12 +76,19 @@ def generations_within(run: runfile.Run, budget: int) -> int:
     return (budget - first) // (run.children * cost(run))
 
 
-def run_all(methods: list[str], seeds: list[int], budget: int, out: Path, options: dict, motor: str | None) -> None:
+def run_all(methods: list[str], seeds: list[int], budgets: dict, out: Path, options: dict, motor) -> None:
     for method in methods:
         for run in the_runs(method, seeds, options, motor):
-            generations = generations_within(run, budget)
-            print(f"{method} seed {run.seed}: {generations} generations ({budget} simulations)", flush=True)
-            result = runs.evolve(run, out / method / f"seed{run.seed}", generations=generations, progress=False)
+            folder = out / method / f"seed{run.seed}"
+            if method == "map_elites":
+                print(f"{method} seed {run.seed}: {budgets[method]} evaluations", flush=True)
+                result = runs.evolve(run, folder, evaluations=budgets[method], progress=False)
+            else:
+                generations = generations_within(run, budgets[method])
+                print(
+                    f"{method} seed {run.seed}: {generations} generations ({budgets[method]} simulations)", flush=True
+                )
+                result = runs.evolve(run, folder, generations=generations, progress=False)
             assert result.ga.store is not None
             result.ga.store.close()
             print("  " + result.summary(), flush=True)
@@ -96,31 +110,51 @@ def _recorded(store: Path, budget: int) -> tuple[list[tuple[int, float, str]], i
         stored.close()
 
 
+def _held(folder: Path) -> tuple[list, dict, int]:
+    """What a run holds at its end (the GA: its population; MAP-Elites: its elites), MAP-Elites'
+    statistics ({} for the GA) and the simulations spent by then."""
+    source, _ = runs.load_result(folder)
+    try:
+        if hasattr(source, "elites"):
+            stats = source.stats()
+            return source.elites(), stats, stats["evaluations"]
+        return list(source.population), {}, source.simulations
+    finally:
+        assert source.store is not None
+        source.store.close()
+
+
 def _first(rows, threshold: float) -> int | None:
     return next((sims for sims, speed, _ in rows if speed >= threshold), None)
 
 
 def table(out: Path, budget: int, seeds: list[int]) -> str:
-    recorded, spent = {}, {}
+    recorded, spent, ends = {}, {}, {}
     motors = set()
     for method in METHODS:
         for seed in seeds:
-            store = out / method / f"seed{seed}" / "ga.sqlite"
-            if store.exists():
-                recorded[method, seed], spent[method, seed], motor = _recorded(store, budget)
+            folder = out / method / f"seed{seed}"
+            if (folder / "ga.sqlite").exists():
+                recorded[method, seed], spent[method, seed], motor = _recorded(folder / "ga.sqlite", budget)
+                ends[method, seed] = _held(folder)
                 motors.add(motor)
     lines = [f"budget {budget} simulations a run; motor reading {', '.join(sorted(motors)) or '-'}"]
-    head = ("method", "seed", "sims", "best m/min", "to 80%", "to GA best", "shapes >= 50% GA best")
+    head = ("method", "seed", "sims", "best m/min", "to 80%", "to GA best", "shapes", "held (at end)", "coverage", "QD")
     table_rows = [head]
-    hits = 0
+    hits = {"learning": 0, "map_elites": 0}
     for (method, seed), rows in recorded.items():
         best = max((speed for _, speed, _ in rows), default=math.nan)
         plain = recorded.get(("ga", seed))
         plain_best = max((speed for _, speed, _ in plain), default=math.nan) if plain else math.nan
         to_plain = _first(rows, plain_best) if math.isfinite(plain_best) else None
+        individuals, stats, end = ends[method, seed]
+        fast = math.isfinite(plain_best)
+        shapes = {s for _, speed, s in rows if speed >= 0.5 * plain_best} if fast else None
+        held = {shape(i.genes) for i in individuals if i.outcome and i.outcome.speed_xy >= 0.5 * plain_best}
         if method == "learning" and to_plain is not None and to_plain <= TARGET:
-            hits += 1
-        shapes = {s for _, speed, s in rows if speed >= 0.5 * plain_best} if math.isfinite(plain_best) else None
+            hits["learning"] += 1
+        if method == "map_elites" and fast and len(held) >= QD_TARGET:
+            hits["map_elites"] += 1
         table_rows.append(
             (
                 method,
@@ -130,14 +164,18 @@ def table(out: Path, budget: int, seeds: list[int]) -> str:
                 str(_first(rows, 0.8 * best)) if math.isfinite(best) else "-",
                 "-" if to_plain is None else str(to_plain),
                 "-" if shapes is None else str(len(shapes)),
+                f"{len(held) if fast else '-'} ({end})",
+                f"{stats['coverage']:.1%}" if stats else "",
+                f"{stats['qd_score']:.1f}" if stats else "",
             )
         )
     widths = [max(len(r[i]) for r in table_rows) for i in range(len(head))]
     lines += ["  ".join(v.ljust(w) for v, w in zip(r, widths)).rstrip() for r in table_rows]
-    learning_seeds = sum(1 for m, _ in recorded if m == "learning")
+    runs_of = {m: sum(1 for k, _ in recorded if k == m) for m in hits}
     lines.append(
-        f"learning matched the plain GA's best within {TARGET} simulations on {hits} of {learning_seeds} seeds "
-        "(target: 3 of 4)"
+        f"learning matched the plain GA's best within {TARGET} simulations on {hits['learning']} of "
+        f"{runs_of['learning']} seeds (target: 3 of 4); MAP-Elites held {QD_TARGET} or more shapes at 50 % of it "
+        f"on {hits['map_elites']} of {runs_of['map_elites']} (target: at 20,000 evaluations)"
     )
     return "\n".join(lines)
 
@@ -146,19 +184,25 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("command", choices=["run", "table"])
     p.add_argument("--budget", type=int, default=10_000, help="simulations a run")
+    p.add_argument("--qd-budget", type=int, default=20_000, help="evaluations of a MAP-Elites run")
     p.add_argument("--out", type=Path, default=Path("runs/learning_study"), help="where the run stores are")
     p.add_argument("--seeds", default="1,2,3,4", help="comma-separated seeds of set 1")
     p.add_argument("--methods", default=",".join(METHODS), help="comma-separated, from: " + ", ".join(METHODS))
-    p.add_argument("--population", type=int, help="N for both methods (default: the run files')")
-    p.add_argument("--children", type=int, help="C for both methods (default: the run files')")
+    p.add_argument("--population", type=int, help="N for the GA runs (default: the run files')")
+    p.add_argument("--children", type=int, help="C for the GA runs (default: the run files')")
     p.add_argument("--workers", type=int, default=2, help="threads for the evaluations")
     p.add_argument("--motor", choices=["literal", "per_step"], help="Settings.motor (default: neubot's)")
     args = p.parse_args()
     seeds = [int(s) for s in args.seeds.split(",")]
     if args.command == "run":
+        methods = args.methods.split(",")
+        unknown = sorted(set(methods) - set(METHODS))
+        if unknown:
+            p.error(f"--methods: unknown {unknown[0]!r}; known: {', '.join(METHODS)}")
         options = {"workers": args.workers}
         options.update({k: getattr(args, k) for k in ("population", "children") if getattr(args, k) is not None})
-        run_all(args.methods.split(","), seeds, args.budget, args.out, options, args.motor)
+        budgets = {"ga": args.budget, "learning": args.budget, "map_elites": max(args.qd_budget, args.budget)}
+        run_all(methods, seeds, budgets, args.out, options, args.motor)
     print(table(args.out, args.budget, seeds))
 
 
