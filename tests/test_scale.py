@@ -24,7 +24,7 @@ def pushed_lattice(n: int) -> nb.Scene:
 
 
 def test_a_big_cluster_steps_with_quickstep_close_to_the_dense_solve_and_deterministic():
-    scene = pushed_lattice(3)  # 27 lone modules dock into 54 joints, above dense_joints = 50
+    scene = pushed_lattice(3)  # 27 lone modules dock into 54 joints, above dense_joints = 20
     a = nb.simulate(scene, CLUSTER, duration=2.0, sample_every=0.5)
     b = nb.simulate(scene, CLUSTER.replace(dense_joints=10**9), duration=2.0, sample_every=0.5)
     assert a.status == b.status == "ok" and sum(e.kind == "dock" for e in a.events) == 54
@@ -37,7 +37,7 @@ def test_a_big_cluster_steps_with_quickstep_close_to_the_dense_solve_and_determi
 
 
 def test_robots_of_the_thesis_keep_the_dense_solve():
-    robot = nb.structures.snake(15).with_controller(nb.SineController())  # 14 joints, far below 50
+    robot = nb.structures.snake(15).with_controller(nb.SineController())  # 14 joints, below 20
     assert len(robot.joints) < nb.Settings().dense_joints
     a = nb.simulate(robot, duration=2.0)
     b = nb.simulate(robot, nb.Settings(dense_joints=10**9), duration=2.0)

@@ -60,7 +60,7 @@
     X(double, ballast, 0.0, closed, 0, kMaxSide, "centre of mass below the centre [m]: a righting couple (ch. 3.1)") \
     X(bool, merge_rigid, true, any, 0, 1,                                                                            \
       "modules joined by rigid joints are one body (unbreakable; rigid_group.hpp)")                                  \
-    X(int, dense_joints, 50, closed, 0, 1000000000,                                                                  \
+    X(int, dense_joints, 20, closed, 0, 1000000000,                                                                  \
       "a world with more joints than this steps with ODE's iterative QuickStep (world.hpp)")                         \
     X(int, quick_iterations, 40, closed, 1, 100000, "QuickStep's iterations per step")
 
