@@ -61,31 +61,38 @@ TEST(Sine, RampGrowsTheAmplitudeFromZero) {
 }
 
 TEST(Episode, ImplicitPidFollowsBackwardEulerLaw) {
-    EpisodeSpec spec = bar(true);
-    spec.settings.rho = 0;  // no water: the joint alone
-    spec.settings.g = 0;
-    spec.settings.ki = 0;
-    spec.settings.world_cfm = 1e-10;
-    spec.robot.controller.kind = "sine";
-    spec.robot.controller.sine.amplitude = 0;
-    spec.robot.controller.sine.offset = 0.5;  // a constant setpoint of 0.5 rad
-    spec.duration = 3.0;
-    spec.sample_every = spec.settings.dt;
-    const EpisodeResult r = run_episode(spec);
-    ASSERT_EQ(r.status, "ok");
+    // Both readings of the gains (motor.hpp): the same law, with kd = C K_D (literal) or C K_D dt (per step).
+    for (MotorReading reading : {MotorReading::literal, MotorReading::per_step}) {
+        EpisodeSpec spec = bar(true);
+        spec.settings.rho = 0;  // no water: the joint alone
+        spec.settings.g = 0;
+        spec.settings.ki = 0;
+        spec.settings.world_cfm = 1e-10;
+        spec.settings.motor = reading;
+        spec.robot.controller.kind = "sine";
+        spec.robot.controller.sine.amplitude = 0;
+        spec.robot.controller.sine.offset = 0.5;  // a constant setpoint of 0.5 rad
+        spec.duration = 3.0;
+        spec.sample_every = spec.settings.dt;
+        const EpisodeResult r = run_episode(spec);
+        ASSERT_EQ(r.status, "ok");
 
-    const PhysicsSettings& s = spec.settings;
-    const double inertia = 0.5 * (1.0 * 0.01 / 6.0);  // reduced inertia of two cubes about the joint axis
-    const double kp = s.force * s.kp, kd = s.force * s.kd, h = s.dt;
-    double theta = 0, rate = 0, worst = 0;
-    for (std::size_t k = 1; k < r.samples(); ++k) {
-        rate = (inertia * rate / h - kp * (theta - 0.5)) / (inertia / h + kp * h + kd);
-        theta += h * rate;
-        worst = std::max(worst, std::abs(r.joint_angles[k] - theta));
+        const PhysicsSettings& s = spec.settings;
+        const bool literal = reading == MotorReading::literal;
+        const double inertia = 0.5 * (1.0 * 0.01 / 6.0);  // reduced inertia of two cubes about the joint axis
+        const double h = s.dt, kp = s.force * s.kp, kd = s.force * s.kd * (literal ? 1.0 : h);
+        double theta = 0, rate = 0, worst = 0;
+        for (std::size_t k = 1; k < r.samples(); ++k) {
+            rate = (inertia * rate / h - kp * (theta - 0.5)) / (inertia / h + kp * h + kd);
+            theta += h * rate;
+            worst = std::max(worst, std::abs(r.joint_angles[k] - theta));
+        }
+        EXPECT_LT(worst, 1e-4) << "largest gap to the backward-Euler PD law (rad), literal " << literal;
+        if (literal) {  // over-damped: it gets there without overshooting
+            EXPECT_GT(r.joint_angles.back(), 0.45);
+            EXPECT_LT(r.joint_angles.back(), 0.5 + 1e-6);
+        }
     }
-    EXPECT_LT(worst, 1e-4) << "largest gap to the backward-Euler PD law (rad)";
-    EXPECT_GT(r.joint_angles.back(), 0.45);  // it gets there without overshooting into instability
-    EXPECT_LT(r.joint_angles.back(), 0.5 + 1e-6);
 }
 
 TEST(Episode, ThesisGainsStayStableOnAChain) {
