@@ -76,9 +76,10 @@ def main(structure: str | None = None) -> None:
         r = runs.evolve(run, args.out / f"{name}-{args.controller}-f{args.fitness}{tag}-seed{args.seed}")
         d = r.trajectory.displacement
         print(r.summary(), f"[motor {r.ga.task.settings.motor}, broken {r.ga.task.broken}]")
+        outcome = r.ga.best.outcome
         print(
-            f"   status {r.trajectory.status}, displacement {d.round(3)} m over {r.trajectory.duration:g} s, "
-            f"{len(r.trajectory.events)} events; written to {r.out}",
+            f"   the best's evaluation: {outcome.status if outcome else '-'}; its replay: displacement "
+            f"{d.round(3)} m over {r.trajectory.duration:g} s, {len(r.trajectory.events)} events; written to {r.out}",
             flush=True,
         )
 

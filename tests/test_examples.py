@@ -16,7 +16,7 @@ RUNS = {
     "evolve_snake.py": (TINY_GA + ["--threads", "1"], "snake"),
     "evolve_spiral.py": (TINY_GA + ["--threads", "1"], "spiral"),
     "evolve_tetrapod.py": (TINY_GA + ["--threads", "1"], "tetrapod"),
-    "evolve_predefined.py": (["snake", "--controller", "sine", *TINY_GA, "--threads", "1"], "snake"),
+    "evolve_predefined.py": (["snake", "--controller", "sine", *TINY_GA, "--threads", "1"], "the best's evaluation: "),
     "evolve_oscillator.py": (TINY_GA + ["--out", "{tmp}/osc.json"], "generations"),
     "nonlinear_oscillator_ga.py": (["--generations", "1"], "1 generations"),
     "sine_vs_cpg.py": (TINY_GA, "sine"),
