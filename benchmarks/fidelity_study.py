@@ -57,6 +57,7 @@ PROFILES = {
 }
 # profiles that change nothing in the other sets
 ONLY = {"torque-onoff-fail": ("rotation",), "perstep-torque-onoff-fail": ("rotation",)}
+TARGET = 9.0  # [m/min] horizontal: the thesis's slowest figure for set 1 (ch. 11.4)
 THESIS = {  # ch. 11.4 and 11.6: the best speeds the thesis reports [m/min]
     "set1": "9.5, 11, 9 (three of its eight runs); robots of 4-6 modules",
     "rotation": "9.25 (a 4-module propeller, in all six runs)",
@@ -148,6 +149,7 @@ def table(out: Path, at: int | None = None) -> str:
         "head",
         "modules",
         "straight",
+        ">= 9",
         "unstable",
         "broken",
         "stacked",
@@ -176,6 +178,7 @@ def table(out: Path, at: int | None = None) -> str:
                     f"{best['head_speed']:.2f}",
                     str(best["modules"]),
                     f"{best['straightness']:.2f}",
+                    f"{sum(s['speed_xy'] >= TARGET for s in found)} of {len(found)}",
                     f"{mean['unstable']:.1%}",
                     f"{mean['broken']:.1%}",
                     f"{mean['stacked']:.1%}",
@@ -184,9 +187,11 @@ def table(out: Path, at: int | None = None) -> str:
     widths = [max(len(r[i]) for r in rows) for i in range(len(head))]
     text = "\n".join("  ".join(v.ljust(w) for v, w in zip(r, widths)) for r in rows)
     notes = "\n".join(f"thesis, {k}: {v}" for k, v in THESIS.items())
+    upto = "" if at is None else f" up to generation {at}"
     return (
         f"{text}\n(speeds [m/min] of the best robot of the fastest run by horizontal speed, over the scored "
-        f"30 s; shares over every evaluation of the runs{'' if at is None else f' up to generation {at}'})\n{notes}"
+        f"30 s; >= 9: the runs whose best robot swims {TARGET:g} m/min or more horizontally, the issue's target "
+        f"being 6 of 8 on set 1; shares over every evaluation of the runs{upto})\n{notes}"
     )
 
 
