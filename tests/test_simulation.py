@@ -175,3 +175,24 @@ def test_a_wall_clock_budget_ends_an_episode_with_its_own_status():
     assert "max_seconds" not in nb.Task().to_dict()  # the tasks of earlier stores keep their JSON
     with pytest.raises(ValueError, match="Task.max_seconds must be None or a finite number > 0"):
         nb.Task(max_seconds=0)
+
+
+def test_a_joint_breaks_on_its_whole_force_or_only_on_the_part_pulling_its_modules_apart():
+    """Settings.joint_break: two modules pulled apart break their joint under both readings; pressed
+    together with the same force, only under "total" (ch. 6.4 speaks of a force that separates them)."""
+    broke = {}
+    for sign, what in ((1, "apart"), (-1, "together")):
+        robot = nb.Robot()
+        a = robot.add_module(external_force=(-sign * 20.0, 0, 0))
+        b = robot.add_module(position=(0.1, 0, 0), external_force=(sign * 20.0, 0, 0))
+        robot.attach(a, robot.face_towards(a, (1, 0, 0)), b, robot.face_towards(b, (-1, 0, 0)))
+        for reading in ("total", "separating"):
+            traj = nb.simulate(robot, nb.Settings(joint_break=reading, seabed=False), duration=0.5)
+            broke[what, reading] = [e.kind for e in traj.events] == ["joint_broken"]
+    assert nb.Settings().joint_break == "total"
+    assert broke == {
+        ("apart", "total"): True,
+        ("apart", "separating"): True,
+        ("together", "total"): True,
+        ("together", "separating"): False,
+    }

@@ -137,6 +137,7 @@ void bind_physics(py::module_& m) {
     m.attr("COMMAND_KINDS") = names_of<CommandKind>();
     m.attr("SENSOR_KINDS") = names_of<SensorKind>();
     m.attr("MOTOR_READINGS") = names_of<MotorReading>();
+    m.attr("JOINT_BREAKS") = names_of<JointBreak>();
     m.attr("ROTATION_DRIVES") = names_of<RotationDrive>();
     m.attr("HOMING_TARGETS") = names_of<HomingTarget>();
     // The jets of propulsion.hpp: (position in units of the side, thrust direction) per jet, module frame.

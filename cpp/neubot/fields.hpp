@@ -39,6 +39,8 @@
     X(double, force, 5.0, closed, 0, kMaxGain, "C, the PID output multiplier")                                       \
     X(Named<MotorReading>, motor, MotorReading::per_step, any, 0, 0,                                                 \
       "how the PID of ch. 6.6 reads its gains: per_step or literal (motor.hpp)")                                     \
+    X(Named<JointBreak>, joint_break, JointBreak::total, any, 0, 0,                                                  \
+      "which force breaks a joint above joint_force_limit: total or separating (world.cpp)")                         \
     X(bool, seabed, true, any, 0, 1, "a horizontal plane at z = seabed_z")                                           \
     X(double, seabed_z, -1.0, closed, -kMaxLength, kMaxLength, "height of the seabed [m]")                           \
     X(double, surface_z, 10.0, closed, -kMaxLength, kMaxLength, "water surface, for the depth sensor only [m]")      \
@@ -299,6 +301,13 @@
 #define NEUBOT_ROTATION_DRIVES(X)                                            \
     X(speed, "the setpoint turns at `speed` and the joint's PID follows it") \
     X(torque, "Table A.4's rot_vel: a constant torque on the hinge, no PID; drag sets the speed")
+
+// Which force breaks a joint above jointForceLimit (ch. 6.4: "in case of a too strong force which
+// separate the modules, we break the joint"): the whole constraint force, or only the part that pulls
+// the two modules apart along the joint's face normal.
+#define NEUBOT_JOINT_BREAKS(X)                                                                 \
+    X(total, "the magnitude of the whole force the joint applies (shear and compression too)") \
+    X(separating, "the part of it that holds the modules together along the face normal")
 
 #define NEUBOT_MOTOR_READINGS(X)                                                                        \
     X(literal, "as printed: K_D multiplies d(theta)/dt [rad/s], K_I the integral of the error [rad s]") \

@@ -47,6 +47,7 @@ NEUBOT_ENUM(CommandKind, NEUBOT_COMMAND_KINDS, "command kind")
 NEUBOT_ENUM(SensorKind, NEUBOT_SENSOR_KINDS, "sensor kind")
 NEUBOT_ENUM(HomingTarget, NEUBOT_HOMING_TARGETS, "homing target")
 NEUBOT_ENUM(MotorReading, NEUBOT_MOTOR_READINGS, "motor reading")
+NEUBOT_ENUM(JointBreak, NEUBOT_JOINT_BREAKS, "joint break")
 NEUBOT_ENUM(RotationDrive, NEUBOT_ROTATION_DRIVES, "rotation drive")
 
 // How a field's lo and hi bound it (fields.hpp).

@@ -477,8 +477,13 @@ void World::break_overloaded_joints() {
         WorldJoint& joint = joints_[j];
         if (joint.broken || !joint.id) continue;  // no ODE joint: a rigid group's, which cannot break
         if (docking_.latching(steps_)) continue;  // the impulse of a dock is not a load (docking.hpp)
+        // f1: the force the joint applies on its body 1, the parent; pulling it towards the child (along
+        // the parent face's outward normal) is what holds the two modules together.
         const dReal* f = joint.feedback.f1;
-        const double force = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+        const double force = spec_.settings.joint_break == JointBreak::total
+                                 ? std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2])
+                                 : Eigen::Vector3d(f[0], f[1], f[2])
+                                       .dot(modules_[joint.spec.parent]->face_normal_world(joint.spec.parent_face));
         if (!(force > limit)) continue;  // NaN is left to the guards
         // Thesis 6.4: "in case of a too strong force which separates the modules, we break the joint".
         detach(static_cast<int>(j), EventKind::joint_broken, "force " + std::to_string(force) + " N");

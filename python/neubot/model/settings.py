@@ -82,6 +82,12 @@ class Settings:
     motor: str = _physics(
         "motor", None, "how the PID reads K_D and K_I: 'literal' (as printed) or 'per_step' (docs/physics.md)"
     )
+    joint_break: str = _physics(
+        "joint_break",
+        None,
+        "which force breaks a joint above joint_force_limit: 'total' (its magnitude) or 'separating' (the "
+        "part pulling the modules apart, ch. 6.4's words; docs/physics.md)",
+    )
     # What the thesis leaves implicit
     # The side of each module belongs to the robot (as in the thesis's structure files): see Robot.add_module.
     module_mass: float | None = _f(None, None, "mass of modules that set none [kg]; None: neutral, rho * side^3")
