@@ -55,6 +55,7 @@ PROFILES = {
     "torque-onoff-fail": (LITERAL, {}, {}, {"rot_drive": "torque", "rot_gene": "on_off"}),
     "perstep-torque-onoff-fail": (PER_STEP, {}, {}, {"rot_drive": "torque", "rot_gene": "on_off"}),
 }
+ROTATION_READING = ("rot_drive", "rot_torque", "rot_gene")  # the profiles' own, not the run file's
 # profiles that change nothing in the other sets
 ONLY = {"torque-onoff-fail": ("rotation",), "perstep-torque-onoff-fail": ("rotation",)}
 TARGET = 9.0  # [m/min] horizontal: the thesis's slowest figure for set 1 (ch. 11.4)
@@ -77,7 +78,8 @@ def the_runs(profile: str, set_name: str, all_seeds: bool = False) -> list[runfi
             name=f"{profile}-{set_name}",
             settings={**run.settings, **settings},
             task={**run.task, **task},
-            genome={**run.genome, **genome},
+            # the rotation readings only where the profile gives them (rotation.toml's are its choice)
+            genome={**{k: v for k, v in run.genome.items() if k not in ROTATION_READING}, **genome},
             **ga,
         )
         runfile.check_run(run)
