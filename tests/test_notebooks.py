@@ -45,4 +45,5 @@ def test_there_are_notebooks():
         "05_coevolution",
         "06_reconfiguration",
         "07_steering",
+        "08_learning_and_map_elites",
     } <= {p.stem for p in NOTEBOOKS}
