@@ -7,6 +7,8 @@ import this module, so neither imports the other. Face numbering follows thesis 
 
 from __future__ import annotations
 
+import math
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -125,6 +127,9 @@ def check_module(i: int, m: Module) -> None:
 
 
 def _vec(v, n, what):
+    # The common case (a module's own tuples, checked again by every simulate) without numpy's overhead.
+    if type(v) is tuple and len(v) == n and all(type(x) is float and math.isfinite(x) for x in v):
+        return v
     try:
         a = np.asarray(v, dtype=float).reshape(-1)
     except (TypeError, ValueError):
