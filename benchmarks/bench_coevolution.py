@@ -62,6 +62,7 @@ def main() -> None:
     rng = np.random.default_rng(1)
     trees = [genome.random(rng) for _ in range(args.evaluations)]
     sizes = [genome.n_modules(t) for t in trees]
+    print(f"{record.versions()}; {record.machine()}")
     print(
         f"{args.evaluations} random trees of {min(sizes)}-{max(sizes)} modules (mean {np.mean(sizes):.1f}), "
         "35 s episodes"
@@ -127,7 +128,10 @@ def main() -> None:
                 figures.append(
                     (f"evolved population, {threads} thread(s), motor {motor}", len(evolved) / wall, "evaluations/s")
                 )
-    print("target: >= 30 evaluations/s on 2 threads (50,100 evaluations in < 28 min)")
+    print(
+        "targets: >= 30 evaluations/s on 2 threads (issue 8: 50,100 evaluations in < 28 min); an evolved "
+        "population >= 45 on 2 threads (issue 21: the thesis's run in < 20 min)"
+    )
 
     if args.memory:
         print(f"resident memory over {args.memory} evaluations of random trees (2 threads):")
