@@ -37,8 +37,8 @@ def main(argv=None) -> None:
         best = ga.best
         scored = ga.task.scored(ga.simulate(best, sample_every=0.05))
         label = (
-            f"seed {run.seed} (INM {run.genome.get('init_modules', '?')}): "
-            f"{best.outcome.speed:.1f} m/min, {best.robot.n_modules} modules"
+            f"seed {run.seed} (INM {run.genome.get('init_modules', '?')}):\n"
+            f"{best.outcome.speed_xy:.1f} m/min horizontal, {best.robot.n_modules} modules"
         )
         plots.morphology(best.robot, title=label).savefig(out / f"{name}_morphology.png", dpi=110)
         plots.trajectory_views(scored, title=label).savefig(out / f"{name}_trajectory.png", dpi=110)
@@ -60,7 +60,8 @@ def main(argv=None) -> None:
         last = [r["modules"] for r in rows if r["generation"] == ga.generation]
         stacked = np.mean([r["status"] == "stacked" for r in rows])
         print(
-            f"{name}: generation {ga.generation}, {best.outcome.speed:.2f} m/min, {best.robot.n_modules} modules "
+            f"{name}: generation {ga.generation}, {best.outcome.speed_xy:.2f} m/min horizontal, "
+            f"{best.outcome.speed:.2f} net 3-D, {best.robot.n_modules} modules "
             f"{shape(best.genes)}, straightness {straight:.2f} (net / path), modules evaluated: "
             f"{np.mean(first):.1f} at generation 0, {np.mean(last):.1f} at the last; {100 * stacked:.0f}% stacked"
         )

@@ -8,7 +8,6 @@ import this module, so neither imports the other. Face numbering follows thesis 
 from __future__ import annotations
 
 import math
-
 from dataclasses import dataclass
 
 import numpy as np

@@ -193,7 +193,12 @@ def trajectory_views(traj, modules: bool = False, title: str | None = None):
         ax.grid(alpha=0.3)
     axes[1].set_xlabel("x [m]")
     axes[0].legend(fontsize=8, loc="best")
-    fig.suptitle(title or f"{traj.duration:.1f} s, {traj.speed_m_per_min:.2f} m/min", fontsize=11)
+    fig.suptitle(
+        title
+        or f"{traj.duration:.1f} s, {traj.horizontal_speed_m_per_min:.2f} m/min horizontal, "
+        f"{traj.speed_m_per_min:.2f} net 3-D",
+        fontsize=11,
+    )
     return fig
 
 
