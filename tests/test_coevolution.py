@@ -7,12 +7,12 @@ import sqlite3
 import subprocess
 import sys
 import textwrap
-import time
 from pathlib import Path
 
 import cloudpickle
 import numpy as np
 import pytest
+from killing import kill_once_stored
 
 import neubot as nb
 from neubot.evolution.ga import Individual
@@ -140,18 +140,8 @@ def test_kill_9_then_resume_gives_the_uninterrupted_run(tmp_path):
     script.write_text(RUNNER)
     store = tmp_path / "killed.sqlite"
     proc = subprocess.Popen([sys.executable, str(script), str(store), "40"])
-    deadline = time.time() + 120
-    while time.time() < deadline:  # kill it once a few generations are stored
-        if store.exists():
-            try:
-                with sqlite3.connect(store) as db:
-                    if db.execute("SELECT COUNT(*) FROM generations").fetchone()[0] >= 4:
-                        break
-            except sqlite3.Error:
-                pass
-        time.sleep(0.05)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
+    kill_once_stored(proc, store, 4)  # once a few generations are stored
+    assert proc.returncode == -signal.SIGKILL
     stopped_at = nb.GA.resume(store, progress=False, read_only=True).generation
     assert 3 <= stopped_at < 40  # killed mid-run
     done = subprocess.run([sys.executable, str(script), str(store), "40"], capture_output=True, text=True, timeout=300)

@@ -8,11 +8,11 @@ import sqlite3
 import subprocess
 import sys
 import textwrap
-import time
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
+from killing import kill_once_stored
 
 import neubot as nb
 from neubot.evolution import descriptors as d
@@ -204,19 +204,7 @@ def test_kill_9_then_resume_gives_the_uninterrupted_run(tmp_path):
     script.write_text(RUNNER)
     store = tmp_path / "killed.sqlite"
     proc = subprocess.Popen([sys.executable, str(script), str(store), "60"], stdout=subprocess.PIPE, text=True)
-    deadline = time.time() + 120
-    while time.time() < deadline:  # kill it once a few batches are stored
-        if not store.exists():  # (connecting would make the file)
-            time.sleep(0.05)
-            continue
-        try:
-            with sqlite3.connect(store) as db:
-                if db.execute("SELECT COUNT(*) FROM generations").fetchone()[0] >= 3:
-                    break
-        except sqlite3.Error:
-            pass
-        time.sleep(0.05)
-    proc.send_signal(signal.SIGKILL)
+    kill_once_stored(proc, store, 3)  # once a few batches are stored
     printed, _ = proc.communicate()
     assert proc.returncode == -signal.SIGKILL and printed == "from 0 evaluations\n"  # it ran, and was killed
     stopped_at = MapElites.resume(store, progress=False, read_only=True).evaluations
