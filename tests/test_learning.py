@@ -9,6 +9,7 @@ import sys
 import textwrap
 import time
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -19,6 +20,7 @@ from neubot.evolution.genome.tree import shape
 from neubot.evolution.learning import learn
 from neubot.evolution.store import RunStore, StoreError
 
+RUNS = Path(__file__).resolve().parents[1] / "examples" / "runs"
 TASK = nb.Task(settle=0.5, duration=2.0)  # tiny episodes
 LEARNING = nb.Learning(budget=7, popsize=3)  # the inherited brain, then two CMA-ES generations of 3
 
@@ -285,10 +287,10 @@ def test_a_run_file_with_learning_runs_and_the_commands_show_the_learned_robot(t
     assert cli.main(["best", str(out / "seed3"), "--out", str(tmp_path / "best"), "--no-views"]) == 0
     assert nb.Robot.load(tmp_path / "best" / "best_robot.json") == ga.best.robot
     # the example run file: set 1's seeds 1-4 with Lamarckian learning
-    runs = runfile.load_runs("examples/runs/set1_learning.toml")
+    runs = runfile.load_runs(RUNS / "set1_learning.toml")
     assert [r.seed for r in runs] == [1, 2, 3, 4]
     assert all(r.make_learning() == nb.Learning(budget=25, popsize=6) for r in runs)
-    assert "learning" not in runfile.load_runs("examples/runs/set1.toml")[0].to_dict()  # other runs as they were
+    assert "learning" not in runfile.load_runs(RUNS / "set1.toml")[0].to_dict()  # other runs as they were
 
 
 class NoBrain(Genome):
