@@ -385,25 +385,21 @@ class RunStore:
         if generations != list(range(len(generations))):
             missing = next(k for k, g in enumerate(generations) if g != k)
             raise StoreError(f"{self.path}: generation {missing} is missing")
-        orphan = (
-            self._open()
-            .execute(
-                "SELECT MIN(generation) FROM individuals WHERE generation NOT IN (SELECT generation FROM generations)"
-            )
-            .fetchone()[0]
+        orphan = self._scalar(
+            "SELECT MIN(generation) FROM individuals WHERE generation NOT IN (SELECT generation FROM generations)"
         )
         if orphan is not None:
             raise StoreError(f"{self.path}: generation {orphan} is missing (its individuals are stored)")
         if self.learns:
-            stray = (
-                self._open()
-                .execute(
-                    "SELECT MIN(individual) FROM learning_trials WHERE individual NOT IN (SELECT id FROM individuals)"
-                )
-                .fetchone()[0]
+            stray = self._scalar(
+                "SELECT MIN(individual) FROM learning_trials WHERE individual NOT IN (SELECT id FROM individuals)"
             )
             if stray is not None:
                 raise StoreError(f"{self.path}: learning trials of individual {stray}, which is not stored")
+
+    def _scalar(self, sql: str):
+        """The one value a query gives."""
+        return self._open().execute(sql).fetchone()[0]
 
     def _check_populations(self, rows) -> None:
         """Every generation's population names individuals that exist, with the fitness they were given
