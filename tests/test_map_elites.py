@@ -1,6 +1,8 @@
 """MAP-Elites over the tree genome (issue 22, part 2): descriptors, forbid rules, the same run whatever the
 executor, resuming after kill -9, run files, `neubot runs` and `neubot best`, and errors naming the key."""
 
+import csv
+import io
 import json
 import math
 import signal
@@ -16,6 +18,7 @@ from killing import kill_once_stored
 
 import neubot as nb
 from neubot.evolution import descriptors as d
+from neubot.evolution.genome.tree import shape
 from neubot.evolution.map_elites import MapElites, parse_rule
 from neubot.sim.trajectory import Trajectory
 
@@ -265,6 +268,12 @@ def test_a_map_elites_run_file_runs_and_runs_and_best_show_it(tmp_path):
     assert meta["id"] == me.best.id and meta["genes"] == me.best.genes
     lines = (tmp_path / "set" / "seed1" / "elites.csv").read_text().splitlines()
     assert lines[0].startswith("rank,id,batch,fitness") and len(lines) == 1 + len(me.elites())
+    rows = list(csv.DictReader(io.StringIO("\n".join(lines))))  # a shape holds commas: one field still
+    assert [r["shape"] for r in rows] == [shape(e.genes) for e in me.elites()]
+    assert all(None not in r for r in rows)  # no row has more fields than the header
+    from neubot.evolution import gallery  # this run's shapes may have no comma: one that has stays one field
+
+    assert list(csv.reader(io.StringIO(gallery._csv([["H(2(5),3(4))", 1]])))) == [["H(2(5),3(4))", "1"]]
     table = run_cli("runs", str(tmp_path / "set"))
     head, *rows = table.splitlines()
     assert head.split()[:4] == ["run", "gens", "evals", "coverage"]

@@ -5,7 +5,9 @@ descriptors, speeds and shape), each of the `top` fittest linking to its 3D page
 
 from __future__ import annotations
 
+import csv
 import html
+import io
 import math
 from pathlib import Path
 
@@ -30,6 +32,12 @@ def _cell(v) -> str:
     return "" if v is None else repr(v)
 
 
+def _csv(rows: list[list]) -> str:
+    buf = io.StringIO()
+    csv.writer(buf, lineterminator="\n").writerows(rows)
+    return buf.getvalue()
+
+
 def _shape(me: MapElites, genes) -> str:
     return shape(genes) if isinstance(me.genome, TreeGenome) else ""
 
@@ -39,18 +47,18 @@ def write(me: MapElites, out, top: int = 12, name: str = "", film_sample: float 
     out = Path(out)
     elites = me.elites()
     names = list(me.measured)
-    head = ["rank", "id", "batch", "fitness", "speed_xy", "speed", "modules", "shape", *names]
-    lines = [",".join(head)]
+    rows = [["rank", "id", "batch", "fitness", "speed_xy", "speed", "modules", "shape", *names]]
     for rank, e in enumerate(elites, start=1):
         o = e.outcome
         speeds = [repr(o.speed_xy), repr(o.speed)] if o else ["", ""]
         values = [repr(e.descriptors[n]) for n in names]
-        lines.append(",".join([str(rank), str(e.id), str(e.generation), repr(e.fitness), *speeds,
-                               str(o.modules if o else ""), _shape(me, e.genes), *values]))  # fmt: skip
-    written = [write_text_atomic(out / "elites.csv", "\n".join(lines) + "\n")]
-    curves = ["batch," + ",".join(CURVES)]
-    curves += [",".join([str(k), *(_cell(me.curves[c][k]) for c in CURVES)]) for k in range(me.generation)]
-    written.append(write_text_atomic(out / "curves.csv", "\n".join(curves) + "\n"))
+        rows.append(
+            [rank, e.id, e.generation, repr(e.fitness), *speeds, o.modules if o else "", _shape(me, e.genes), *values]
+        )
+    written = [write_text_atomic(out / "elites.csv", _csv(rows))]  # (a shape holds commas: quoted)
+    curves = [["batch", *CURVES]]
+    curves += [[k, *(_cell(me.curves[c][k]) for c in CURVES)] for k in range(me.generation)]
+    written.append(write_text_atomic(out / "curves.csv", _csv(curves)))
     if top <= 0:
         return written
     from neubot import viz  # neubot[viz], only when views are asked for
