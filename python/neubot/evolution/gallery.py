@@ -47,16 +47,16 @@ def write(me: MapElites, out, top: int = 12, name: str = "", film_sample: float 
     out = Path(out)
     elites = me.elites()
     names = list(me.measured)
-    rows = [["rank", "id", "batch", "fitness", "speed_xy", "speed", "modules", "shape", *names]]
+    listed: list[list] = [["rank", "id", "batch", "fitness", "speed_xy", "speed", "modules", "shape", *names]]
     for rank, e in enumerate(elites, start=1):
         o = e.outcome
         speeds = [repr(o.speed_xy), repr(o.speed)] if o else ["", ""]
         values = [repr(e.descriptors[n]) for n in names]
-        rows.append(
+        listed.append(
             [rank, e.id, e.generation, repr(e.fitness), *speeds, o.modules if o else "", _shape(me, e.genes), *values]
         )
-    written = [write_text_atomic(out / "elites.csv", _csv(rows))]  # (a shape holds commas: quoted)
-    curves = [["batch", *CURVES]]
+    written = [write_text_atomic(out / "elites.csv", _csv(listed))]  # (a shape holds commas: quoted)
+    curves: list[list] = [["batch", *CURVES]]
     curves += [[k, *(_cell(me.curves[c][k]) for c in CURVES)] for k in range(me.generation)]
     written.append(write_text_atomic(out / "curves.csv", _csv(curves)))
     if top <= 0:
