@@ -97,6 +97,19 @@ class History:
         self.mean = np.append(self.mean, finite.mean() if finite.size else np.nan)
 
 
+def breed(genome: Genome, rng: np.random.Generator, parents: Callable, n: int) -> list[tuple[Any, tuple, tuple]]:
+    """n children as (genes, parent ids, operator names): two parents from parents(), the genome's
+    crossover, then its mutation of each child (the GA's step, and MAP-Elites' from its archive)."""
+    kids: list = []
+    while len(kids) < n:
+        a, b = parents()
+        ops: list = []
+        for child in genome.crossover(a.genes, b.genes, rng, ops=ops):
+            child_ops = list(ops)
+            kids.append((genome.mutate(child, rng, ops=child_ops), (a.id, b.id), tuple(child_ops)))
+    return kids[:n]
+
+
 def _rank_key(fitness: float) -> float:
     return fitness if math.isfinite(fitness) else -math.inf  # NaN or inf fitness: never selected first
 
@@ -351,14 +364,7 @@ class GA:
     def _offspring(self) -> list[tuple[Any, tuple, tuple]]:
         """The children of this generation: (genes, parent ids, operator names)."""
         weights = self._selection_weights()
-        kids: list = []
-        while len(kids) < self.children:
-            a, b = self._select(weights), self._select(weights)
-            ops: list = []
-            for child in self.genome.crossover(a.genes, b.genes, self.rng, ops=ops):
-                child_ops = list(ops)
-                kids.append((self.genome.mutate(child, self.rng, ops=child_ops), (a.id, b.id), tuple(child_ops)))
-        return kids[: self.children]
+        return breed(self.genome, self.rng, lambda: (self._select(weights), self._select(weights)), self.children)
 
     def _keep_best(self, individuals: list[Individual]) -> None:
         # Stable sort: among equal fitnesses the older individual (listed first) survives.

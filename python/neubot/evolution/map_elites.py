@@ -39,7 +39,7 @@ import numpy as np
 
 from neubot._types import is_int, is_real
 from neubot.evolution.descriptors import DESCRIPTORS, check_names, describe
-from neubot.evolution.ga import EvaluationError, History, Individual, SerialExecutor
+from neubot.evolution.ga import EvaluationError, History, Individual, SerialExecutor, breed
 from neubot.evolution.genome.base import Genome, genome_from_config
 from neubot.evolution.qd_store import MapElitesStore
 from neubot.evolution.references import reference, resolve
@@ -345,14 +345,12 @@ class MapElites:
         if self.evaluations < self.options.initial or not self.elites_by_id:
             return [(self.genome.random(self.rng), (), ("random",)) for _ in range(n)]
         ids = self._elite_ids()
-        kids: list = []
-        while len(kids) < n:
-            a, b = (self.elites_by_id[ids[k]] for k in self.rng.integers(len(ids), size=2))
-            ops: list = []
-            for child in self.genome.crossover(a.genes, b.genes, self.rng, ops=ops):
-                child_ops = list(ops)
-                kids.append((self.genome.mutate(child, self.rng, ops=child_ops), (a.id, b.id), tuple(child_ops)))
-        return kids[:n]
+        return breed(
+            self.genome,
+            self.rng,
+            lambda: tuple(self.elites_by_id[ids[k]] for k in self.rng.integers(len(ids), size=2)),
+            n,
+        )
 
     def _evaluate(self, made: list[tuple]) -> list[Elite]:
         submit = self.executor.submit
