@@ -19,6 +19,7 @@ from neubot._io import write_text_atomic
 from neubot.evolution.ga import GA
 from neubot.evolution.genome.tree import TreeGenome, shape
 from neubot.evolution.map_elites import METHOD, MapElites
+from neubot.evolution.qd_store import MapElitesStore
 from neubot.evolution.runfile import Run
 from neubot.evolution.store import RunStore, StoreError
 from neubot.formats.structure_file import dumps_structure
@@ -318,7 +319,8 @@ def runs_table(folder) -> list[dict]:
     rows: list[dict[str, object]] = []
     for store in sorted(Path(folder).rglob("ga.sqlite")):
         try:
-            stored = RunStore(store, writer=False)  # refuses foreign files; rolls back a killed writer's journal
+            # refuses foreign files; rolls back a killed writer's journal (a RunStore that also reads batches)
+            stored = MapElitesStore(store, writer=False)
             stored.verify()
             generations, best = stored.generations() - 1, stored.best_recorded()
             quality = _map_elites_stats(stored)
@@ -345,18 +347,12 @@ def runs_table(folder) -> list[dict]:
     return rows
 
 
-def _map_elites_stats(stored: RunStore) -> dict:
+def _map_elites_stats(stored: MapElitesStore) -> dict:
     """A MAP-Elites run's batches, evaluations, coverage and best elite (not a forbidden robot, which may be
     fitter) after its last batch; {} for a GA run."""
     if stored.load_setup().get("method") != METHOD:
         return {}
-    from neubot.evolution.qd_store import MapElitesStore
-
-    last = MapElitesStore(stored.path, writer=False)
-    try:
-        stats, best = last.summary()
-    finally:
-        last.close()
+    stats, best = stored.summary()
     quality = {"generations": stored.generations(), "best": best}
     return quality | ({"evaluations": stats["evaluations"], "coverage": stats["coverage"]} if stats else {})
 
