@@ -134,12 +134,13 @@ def _evolve(args) -> int:
         print(f"wrote {out}: ga.sqlite (every individual), " + ", ".join(_written(result, args.no_views)))
     if len(runs_) > 1:
         print(runs.format_table(runs.runs_table(base)))
-    more = f"--evaluations N (more than {result.ga.evaluations})" if qd else f"--generations N (more than {total})"
+    flag = "--evaluations N" if qd else "--generations N"
+    more = f"{flag} (more than {result.ga.evaluations if qd else total})"
     print(
         f"next: open {out}/best.html in a browser (the best robot swimming); `neubot runs {base}` tabulates the "
         f"runs; the same command with {more} takes the run further"
         if not args.no_views and runs_[-1].kind != "oscillator"
-        else f"next: `neubot runs {base}` tabulates the runs; the same command with {more.split(' (')[0]} continues"
+        else f"next: `neubot runs {base}` tabulates the runs; the same command with {flag} continues"
     )
     return 0
 
