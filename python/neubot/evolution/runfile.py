@@ -234,6 +234,8 @@ def load_runs(path, seed: int | None = None) -> list[Run]:
     map_elites = _table(path, cfg, "map_elites")
     if "map_elites" in cfg and not map_elites:
         raise ValueError(f"{path}: [map_elites] is empty: give at least its descriptors")
+    if map_elites and learning is not None:  # MAP-Elites evaluates each body once, as it is
+        raise ValueError(f"{path}: [learning] has no use in a MAP-Elites run: a run file takes one or the other")
     useless = sorted(set(ga) & set(GA_ONLY)) if map_elites else []
     if useless:
         raise ValueError(f"{path}: [ga] {useless[0]!r} has no use in a MAP-Elites run ([map_elites] batch, initial)")
