@@ -307,6 +307,7 @@ def test_a_map_elites_run_file_runs_and_runs_and_best_show_it(tmp_path):
         ("qd_offset = nan", r"\[map_elites\] qd_offset must be a finite number"),
         ('forbid = ["modules > 2 or rotating > 1"]', r"\[map_elites\] forbid: 'modules > 2 or rotating > 1' is not"),
         ("[learning]\nbudget = 3", r"\[learning\] has no use in a MAP-Elites run"),
+        ("bins = [100000, 100000]", r"\[map_elites\] bins \[100000, 100000\] make 10,000,000,000 cells; at most"),
     ],
 )
 def test_bad_run_files_name_the_key(tmp_path, extra, message):

@@ -68,6 +68,9 @@ def parse_rule(rule: str) -> tuple[tuple[str, str, float], ...]:
     return tuple(out)
 
 
+MAX_CELLS = 1_000_000  # an archive's cells: pyribs sizes its arrays for every cell when it makes the archive
+
+
 @dataclass(frozen=True)
 class Options:
     """What a MAP-Elites run's archive and loop are (a run file's [map_elites] table, without `evaluations`).
@@ -97,6 +100,8 @@ class Options:
         ranges = tuple(DESCRIPTORS[n].range for n in names) if self.ranges is None else tuple(self.ranges)
         if len(bins) != len(names) or not all(is_int(b) and b >= 1 for b in bins):
             raise ValueError(f"bins must be one whole number >= 1 per descriptor ({len(names)}), got {self.bins!r}")
+        if math.prod(int(b) for b in bins) > MAX_CELLS:  # the archive holds arrays of every cell at once
+            raise ValueError(f"bins {list(bins)} make {math.prod(int(b) for b in bins):,} cells; at most {MAX_CELLS:,}")
         if len(ranges) != len(names) or not all(
             len(r) == 2 and all(is_real(x) and math.isfinite(x) for x in r) and r[0] < r[1] for r in ranges
         ):
