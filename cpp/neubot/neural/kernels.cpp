@@ -17,20 +17,6 @@ inline void sigmoids(const double* __restrict m, const double* __restrict bias, 
     for (int i = 0; i < n; ++i) x[i] = 1.0 / (1.0 + std::exp(-(m[i] + bias[i])));
 }
 
-inline void derivatives(const double* __restrict m, const double* __restrict x, const double* __restrict w,
-                        const double* __restrict input, const double* __restrict inv_tau, double* __restrict dm,
-                        int n) {
-    for (int i = 0; i < n; ++i) dm[i] = input[i] - m[i];
-    for (int j = 0; j < n; ++j) {
-        const double xj = x[j];
-        const double* col = w + j * n;
-        for (int i = 0; i < n; ++i) dm[i] += col[i] * xj;
-    }
-    for (int i = 0; i < n; ++i) dm[i] *= inv_tau[i];
-}
-
-// The 8 x 8 product written with GCC vector types (two 4-wide accumulators): left to itself GCC
-// vectorises the unrolled loop with transposes and is several times slower.
 typedef double v4 __attribute__((vector_size(32)));
 
 inline v4 load4(const double* p) {
@@ -38,6 +24,47 @@ inline v4 load4(const double* p) {
     std::memcpy(&v, p, sizeof v);
     return v;
 }
+
+// Rows [i0, i0 + 4R) of the dense product, their sums held in R registers across all sources: the plain
+// loop below loads and stores every sum once a source, which bounds it by the stores (a 32-neuron CPG
+// ran 1.5x slower so). Each row still adds its sources in order, so the sums are the plain loop's, bit
+// for bit.
+template <int R>
+inline void derivative_rows(const double* __restrict x, const double* __restrict w, const double* __restrict input,
+                            const double* __restrict m, const double* __restrict inv_tau, double* __restrict dm, int n,
+                            int i0) {
+    v4 acc[R];
+    for (int r = 0; r < R; ++r) acc[r] = load4(input + i0 + 4 * r) - load4(m + i0 + 4 * r);
+    for (int j = 0; j < n; ++j) {
+        const double xj = x[j];
+        const double* col = w + std::size_t(j) * n + i0;
+        for (int r = 0; r < R; ++r) acc[r] += load4(col + 4 * r) * xj;
+    }
+    for (int r = 0; r < R; ++r) {
+        const v4 out = acc[r] * load4(inv_tau + i0 + 4 * r);
+        std::memcpy(dm + i0 + 4 * r, &out, sizeof out);
+    }
+}
+
+inline void derivatives(const double* __restrict m, const double* __restrict x, const double* __restrict w,
+                        const double* __restrict input, const double* __restrict inv_tau, double* __restrict dm,
+                        int n) {
+    int i0 = 0;
+    for (; i0 + 32 <= n; i0 += 32) derivative_rows<8>(x, w, input, m, inv_tau, dm, n, i0);
+    for (; i0 + 16 <= n; i0 += 16) derivative_rows<4>(x, w, input, m, inv_tau, dm, n, i0);
+    for (; i0 + 4 <= n; i0 += 4) derivative_rows<1>(x, w, input, m, inv_tau, dm, n, i0);
+    if (i0 == n) return;
+    for (int i = i0; i < n; ++i) dm[i] = input[i] - m[i];  // the last n % 4 rows
+    for (int j = 0; j < n; ++j) {
+        const double xj = x[j];
+        const double* col = w + std::size_t(j) * n;
+        for (int i = i0; i < n; ++i) dm[i] += col[i] * xj;
+    }
+    for (int i = i0; i < n; ++i) dm[i] *= inv_tau[i];
+}
+
+// The 8 x 8 product written with GCC vector types (two 4-wide accumulators): left to itself GCC
+// vectorises the unrolled loop with transposes and is several times slower.
 
 inline void derivatives8(const double* __restrict m, const double* __restrict x, const double* __restrict w,
                          const double* __restrict input, const double* __restrict inv_tau, double* __restrict dm) {

@@ -9,7 +9,9 @@ namespace neubot::detail {
 void sigmoid_layer(const double* m, const double* bias, double* x, int n);
 
 // dm_i = (input_i - m_i + sum_j w[j * n + i] x_j) * inv_tau_i with the weights stored column by column
-// (w[j * n + i] = w_ij), so that the inner loop runs over targets i and vectorises.
+// (w[j * n + i] = w_ij), so that the inner loop runs over targets i and vectorises. Each row adds its
+// sources in order, multiply then add, as the network's compressed rows do (bit for bit, zeros adding
+// nothing; test_kernels.cpp), except n == 8, whose own kernel splits the sums in two.
 void dense_derivative(const double* m, const double* x, const double* w_by_column, const double* input,
                       const double* inv_tau, double* dm, int n);
 

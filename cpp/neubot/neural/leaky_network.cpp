@@ -93,8 +93,11 @@ void LeakyNetwork::build(const std::vector<Synapse>& synapses) {
         }
         row_start_[i + 1] = int(col_.size());
     }
-    // Small or dense networks (the 8-neuron oscillator) run faster as a vectorised dense product.
-    if (n_ <= kDenseLimit || col_.size() * 4 >= dense.size()) {
+    // Small networks (the 8-neuron oscillator) and those a tenth full run faster as a vectorised dense
+    // product: the compressed rows pay ~6 ns a synapse an RK4 step (short rows, a mispredicted branch at
+    // each end), the dense product ~0.6 ns an entry. A co-evolved robot's coupled CPG (4 oscillators, 32
+    // neurons, ~200 synapses: 20 %) took 1.25 us an RK4 step sparse, 0.88 dense (2026-12-21).
+    if (n_ <= kDenseLimit || col_.size() * 10 >= dense.size()) {
         w_by_column_.assign(dense.size(), 0.0);
         for (int i = 0; i < n_; ++i)
             for (int j = 0; j < n_; ++j) w_by_column_[std::size_t(j) * n_ + i] = dense[std::size_t(i) * n_ + j];
