@@ -139,7 +139,30 @@ def _summary(store: Path, at: int | None) -> dict | None:
     }
 
 
-def table(out: Path, at: int | None = None) -> str:
+def _row(profile: str, set_name: str, runs: str, best: dict, found: list[dict]) -> tuple:
+    """A table row: `best`'s speeds and shape, the target's counts and the mean shares over `found`."""
+    mean = {k: sum(s[k] for s in found) / len(found) for k in ("unstable", "broken", "stacked")}
+    return (
+        profile,
+        set_name,
+        runs,
+        f"{min(s['generations'] for s in found)}",
+        f"{best['speed']:.2f}",
+        f"{best['speed_xy']:.2f}",
+        f"{best['path_speed']:.2f}",
+        f"{best['head_speed']:.2f}",
+        str(best["modules"]),
+        f"{best['straightness']:.2f}",
+        f"{sum(s['speed_xy'] >= TARGET for s in found)} of {len(found)}",
+        f"{sum(s['speed'] >= TARGET for s in found)} of {len(found)}",
+        f"{mean['unstable']:.1%}",
+        f"{mean['broken']:.1%}",
+        f"{mean['stacked']:.1%}",
+    )
+
+
+def table(out: Path, at: int | None = None, each: bool = False) -> str:
+    """The study's table; `each`: a row per run below each profile and set's."""
     head = (
         "profile",
         "set",
@@ -152,6 +175,7 @@ def table(out: Path, at: int | None = None) -> str:
         "modules",
         "straight",
         ">= 9",
+        ">= 9 3-D",
         "unstable",
         "broken",
         "stacked",
@@ -159,33 +183,16 @@ def table(out: Path, at: int | None = None) -> str:
     rows = [head]
     for profile in PROFILES:
         for set_name in ONLY.get(profile, SETS):
-            found = [
-                s
-                for s in (_summary(p, at) for p in sorted((out / profile / set_name).glob("seed*/ga.sqlite")))
-                if s is not None
-            ]
+            stores = sorted((out / profile / set_name).glob("seed*/ga.sqlite"), key=lambda p: int(p.parent.name[4:]))
+            summaries = [(p.parent.name, _summary(p, at)) for p in stores]
+            seeds = [seed for seed, s in summaries if s is not None]
+            found = [s for _, s in summaries if s is not None]
             if not found:
                 continue
             best = max(found, key=lambda s: s["speed_xy"])  # the fastest run by horizontal speed
-            mean = {k: sum(s[k] for s in found) / len(found) for k in ("unstable", "broken", "stacked")}
-            rows.append(
-                (
-                    profile,
-                    set_name,
-                    str(len(found)),
-                    f"{min(s['generations'] for s in found)}",
-                    f"{best['speed']:.2f}",
-                    f"{best['speed_xy']:.2f}",
-                    f"{best['path_speed']:.2f}",
-                    f"{best['head_speed']:.2f}",
-                    str(best["modules"]),
-                    f"{best['straightness']:.2f}",
-                    f"{sum(s['speed_xy'] >= TARGET for s in found)} of {len(found)}",
-                    f"{mean['unstable']:.1%}",
-                    f"{mean['broken']:.1%}",
-                    f"{mean['stacked']:.1%}",
-                )
-            )
+            rows.append(_row(profile, set_name, str(len(found)), best, found))
+            if each:
+                rows += [_row("", "", seed, s, [s]) for seed, s in zip(seeds, found)]
     widths = [max(len(r[i]) for r in rows) for i in range(len(head))]
     text = "\n".join("  ".join(v.ljust(w) for v, w in zip(r, widths)) for r in rows)
     notes = "\n".join(f"thesis, {k}: {v}" for k, v in THESIS.items())
@@ -193,7 +200,8 @@ def table(out: Path, at: int | None = None) -> str:
     return (
         f"{text}\n(speeds [m/min] of the best robot of the fastest run by horizontal speed, over the scored "
         f"30 s; >= 9: the runs whose best robot swims {TARGET:g} m/min or more horizontally, the issue's target "
-        f"being 6 of 8 on set 1; shares over every evaluation of the runs{upto})\n{notes}"
+        f"being 6 of 8 on set 1, and by net 3-D displacement, which counts climbing and sinking; shares over "
+        f"every evaluation of the runs{upto})\n{notes}"
     )
 
 
@@ -207,6 +215,7 @@ def main() -> None:
     p.add_argument("--seeds", choices=["study", "all"], default="study", help="the study's seeds or the run file's")
     p.add_argument("--at", type=int, help="table: the runs as they stood at this generation")
     p.add_argument("--workers", type=int, default=2, help="threads for the evaluations")
+    p.add_argument("--each", action="store_true", help="table: a row for every run too")
     args = p.parse_args()
     if args.command == "run":
         profiles, sets = args.profiles.split(","), args.sets.split(",")
@@ -215,7 +224,7 @@ def main() -> None:
             if unknown:
                 p.error(f"unknown {what} {unknown[0]!r}; known: {', '.join(known)}")
         run_all(profiles, sets, args.seeds == "all", args.generations, args.out, args.workers)
-    print(table(args.out, args.at))
+    print(table(args.out, args.at, args.each))
 
 
 if __name__ == "__main__":
