@@ -1,6 +1,7 @@
 """The 6-module sine snake's steps per second under this neubot and under another build, side by side in
 one run (issue 21: features that are off must cost nothing; the target is within 2 % of the commit of
-2026-12-14 before co-evolution, f2e07be).
+2026-12-14 before co-evolution, f2e07be); with --store, also an evolved population's evaluations per
+second on 1 and 2 threads under both (the target: 45 on 2 threads), and whether both scored it alike.
 
 Each build runs in its own interpreter (PYTHONPATH = its site folder), the two taking turns, each figure
 the best of --repeats; both run the same physics: the literal motor reading and the sine of 3 rad at 1 Hz
@@ -8,7 +9,7 @@ the best of --repeats; both run the same physics: the literal motor reading and 
 
     git worktree add -f /tmp/wt-old f2e07be && cd /tmp/wt-old && \\
         /path/to/.venv/bin/python -m pip install -q --no-build-isolation --no-deps --target /tmp/old-site .
-    .venv/bin/python benchmarks/bench_against.py /tmp/old-site [--repeats 7]
+    .venv/bin/python benchmarks/bench_against.py /tmp/old-site [--repeats 7] [--store runs/set1/seed1/ga.sqlite]
 """
 
 from __future__ import annotations
@@ -37,16 +38,68 @@ assert traj.ok and not traj.events, (traj.status, traj.events)
 print(version("neubot"), round(best))
 """
 
+# Prints the version, then the evaluations per second of a stored run's last population on 1 and 2 threads
+# (the best of `repeats` passes each) and the sum of its fitnesses, to compare the builds' physics.
+POPULATION = """
+import sys, time
+from concurrent.futures import ThreadPoolExecutor
+from importlib.metadata import version
+import neubot as nb
+from neubot.evolution.learning import assess
+stored = nb.GA.resume(sys.argv[2], read_only=True)
+genes = [ind.genes for ind in stored.population]
+rates, total = [], None
+for threads in (1, 2):
+    best = 0.0
+    for _ in range(int(sys.argv[1])):
+        with ThreadPoolExecutor(threads) as pool:
+            t0 = time.perf_counter()
+            futures = [pool.submit(assess, stored.genome, stored.task, g, nb.fitness.generic) for g in genes]
+            fitness = [f.result().fitness for f in futures]
+            best = max(best, len(genes) / (time.perf_counter() - t0))
+        total = repr(sum(fitness))
+    rates.append(round(best, 1))
+print(version("neubot"), *rates, total)
+"""
 
-def steps_per_second(site: str | None, repeats: int) -> tuple[str, float]:
+
+def run_in(site: str | None, script: str, *args: str) -> list[str]:
+    """What `script` prints, run by a fresh interpreter that imports neubot from `site` (None: this one's)."""
     env = dict(os.environ)
     env.pop("PYTHONPATH", None)
     if site:
         env["PYTHONPATH"] = site
-    out = subprocess.run(
-        [sys.executable, "-c", EPISODE, str(repeats)], env=env, capture_output=True, text=True, check=True
+    return subprocess.run(
+        [sys.executable, "-c", script, *args], env=env, capture_output=True, text=True, check=True
     ).stdout.split()
+
+
+def steps_per_second(site: str | None, repeats: int) -> tuple[str, float]:
+    out = run_in(site, EPISODE, str(repeats))
     return out[0], float(out[1])
+
+
+def population(sites: dict, store: str, turns: int, repeats: int) -> list[tuple]:
+    """Both builds on the store's last population, taking turns; the figures for record.write."""
+    best = {who: [0.0, 0.0] for who in sites}
+    sums = {}
+    for _ in range(turns):
+        for who, site in sites.items():
+            name, one, two, sums[who] = run_in(site, POPULATION, str(repeats), store)
+            best[who] = [max(best[who][0], float(one)), max(best[who][1], float(two))]
+            print(
+                f"  {who:5} (neubot {name}): {float(one):.1f} evaluations/s on 1 thread, {float(two):.1f} on 2",
+                flush=True,
+            )
+    alike = "the same fitnesses, bit for bit" if len(set(sums.values())) == 1 else f"different fitnesses: {sums}"
+    print(
+        f"the population of {store}, best of {turns} x {repeats} passes: this {best['this'][0]:.1f} / "
+        f"{best['this'][1]:.1f} evaluations/s on 1 / 2 threads, the other {best['other'][0]:.1f} / "
+        f"{best['other'][1]:.1f} ({best['this'][1] / best['other'][1]:.3f} on 2 threads); {alike}"
+    )
+    return [
+        (f"evolved population, this neubot, {k + 1} thread(s)", best["this"][k], "evaluations/s") for k in (0, 1)
+    ] + [(f"evolved population, the other build, {k + 1} thread(s)", best["other"][k], "evaluations/s") for k in (0, 1)]
 
 
 def main() -> None:
@@ -54,6 +107,8 @@ def main() -> None:
     p.add_argument("other", help="the site folder of the other build (pip install --target)")
     p.add_argument("--repeats", type=int, default=7, help="episodes per turn, the best one counts")
     p.add_argument("--turns", type=int, default=3, help="turns each build takes, alternating")
+    p.add_argument("--store", help="also time this GA run store's last population under both builds")
+    p.add_argument("--passes", type=int, default=2, help="passes over the population a turn, the best counts")
     args = p.parse_args()
     print(f"{record.versions()}; {record.machine()}")
     here = str(Path(__file__).resolve().parents[1] / "python") if os.environ.get("PYTHONPATH") else None
@@ -71,14 +126,14 @@ def main() -> None:
         f"{best['this']:,.0f} steps/s, the other ({names['other']}, {args.other}) {best['other']:,.0f}: "
         f"{ratio:.3f} ({(ratio - 1) * 100:+.1f} %)"
     )
-    record.write(
-        "bench_against",
-        [
-            ("this neubot", best["this"], "steps/s"),
-            ("the other build", best["other"], "steps/s"),
-            ("ratio", ratio, "1"),
-        ],
-    )
+    figures = [
+        ("this neubot", best["this"], "steps/s"),
+        ("the other build", best["other"], "steps/s"),
+        ("ratio", ratio, "1"),
+    ]
+    if args.store:
+        figures += population({"this": here, "other": args.other}, args.store, args.turns, args.passes)
+    record.write("bench_against", figures)
 
 
 if __name__ == "__main__":
