@@ -386,7 +386,9 @@ void World::step() {
     in.sensors = &sensors_.values();
     controller_->setpoints(in, setpoints_);
     controller_->actuate(in, actuators_);
-    for (int j : docking_.repelling(joints_, actuators_.polarity)) detach(j, EventKind::undock, "repelling polarity");
+    if (steps_ == 0 || controller_->actuates())
+        for (int j : docking_.repelling(joints_, actuators_.polarity))
+            detach(j, EventKind::undock, "repelling polarity");
     for (std::size_t k = 0; k < motors_.size(); ++k) {
         if (joints_[motor_joint_[k]].broken) continue;
         const int slot = docking_.slot(static_cast<int>(k));

@@ -31,6 +31,7 @@ public:
     explicit HomingController(const HomingSpec& spec);
     void setpoints(const ControllerInput&, std::vector<double>& out) override;
     void actuate(const ControllerInput& in, Actuators& out) override;
+    bool actuates() const override { return true; }
 
 private:
     HomingSpec spec_;

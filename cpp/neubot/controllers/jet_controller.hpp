@@ -12,6 +12,7 @@ public:
     explicit JetController(const std::vector<double>& thrust);
     void setpoints(const ControllerInput&, std::vector<double>& out) override;
     void actuate(const ControllerInput&, Actuators& out) override;
+    bool actuates() const override { return true; }
 
 private:
     std::array<double, kJets> thrust_{};

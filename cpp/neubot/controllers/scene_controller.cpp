@@ -86,6 +86,10 @@ void SceneController::actuate(const ControllerInput& in, Actuators& out) {
     }
 }
 
+bool SceneController::actuates() const {
+    return std::any_of(parts_.begin(), parts_.end(), [](const Part& p) { return p.controller->actuates(); });
+}
+
 int SceneController::signal_count() const {
     int n = 0;
     for (const Part& p : parts_) n += p.controller->signal_count();

@@ -19,6 +19,7 @@ public:
     SceneController(const ControllerSpec& spec, int n_actuated, const std::vector<SensorSpec>& sensors = {});
     void setpoints(const ControllerInput& in, std::vector<double>& out) override;
     void actuate(const ControllerInput& in, Actuators& out) override;
+    bool actuates() const override;
     double torque(std::size_t k) const override;
     bool adopt_joint(int parent, int child) override;
     int signal_count() const override;

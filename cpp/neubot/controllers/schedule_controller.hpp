@@ -15,6 +15,7 @@ public:
     ScheduleController(const ControllerSpec& spec, int n_actuated, const std::vector<SensorSpec>& sensors = {});
     void setpoints(const ControllerInput& in, std::vector<double>& out) override;
     void actuate(const ControllerInput& in, Actuators& out) override;
+    bool actuates() const override { return true; }
     double torque(std::size_t k) const override { return base_->torque(k) * drive_; }  // drive 0: none
     bool adopt_joint(int parent, int child) override { return base_->adopt_joint(parent, child); }
     int signal_count() const override { return base_->signal_count(); }
