@@ -4,7 +4,9 @@ learning, and MAP-Elites.
 Set 1's seeds 1-4 (INM 5, 5, 5, 3) run as examples/runs/set1.toml (plain GA: N 100, C 50, one simulation
 an individual), examples/runs/set1_learning.toml (N 20, C 10, each body's brain learned by CMA-ES for 25
 trials) and examples/runs/set1_map_elites.toml (an archive over modules, extent, symmetry and
-straightness, filled in batches of 50 by the tree genome's operators), each for as many simulations as
+straightness, filled in batches of 50 by the tree genome's operators), and their variants (METHODS:
+learning_7, 7 trials a body instead of 25; map_elites_curiosity, parents drawn by curiosity), each for
+as many simulations as
 fit in the budget (--budget, 10,000 by default; every learning trial counts; MAP-Elites runs to
 --qd-budget, 20,000 by default, the issue's target for it). Every run is kept in its store under
 OUT/METHOD/seedN and resumes where it stopped; the table is read from the stores, at the budget, so a
@@ -42,16 +44,25 @@ from neubot.evolution.genome.tree import shape
 from neubot.evolution.store import RunStore
 
 RUNS = Path(__file__).resolve().parents[1] / "examples" / "runs"
-METHODS = {"ga": "set1.toml", "learning": "set1_learning.toml", "map_elites": "set1_map_elites.toml"}
+# method: (its run file, what it changes in the file's [learning] or [map_elites] table)
+METHODS = {
+    "ga": ("set1.toml", {}),
+    "learning": ("set1_learning.toml", {}),
+    "learning_7": ("set1_learning.toml", {"learning": {"budget": 7, "popsize": 3}}),  # 3.6x the bodies
+    "map_elites": ("set1_map_elites.toml", {}),
+    "map_elites_curiosity": ("set1_map_elites.toml", {"map_elites": {"selection": "curiosity"}}),
+}
 TARGET = 3000  # simulations within which learning should match the plain GA's best (issue 22)
 QD_TARGET = 100  # distinct shapes at >= 50 % of the plain GA's best that MAP-Elites should hold at 20,000
 
 
 def the_runs(method: str, seeds: list[int], options: dict, motor: str | None) -> list[runfile.Run]:
-    chosen = [r for r in runfile.load_runs(RUNS / METHODS[method]) if r.seed in seeds]
+    file, changes = METHODS[method]
+    chosen = [r for r in runfile.load_runs(RUNS / file) if r.seed in seeds]
     out = []
     for run in chosen:
-        run = replace(run, **(options if method != "map_elites" else {"workers": options["workers"]}))
+        run = replace(run, **{table: {**getattr(run, table), **values} for table, values in changes.items()})
+        run = replace(run, **(options if not run.map_elites else {"workers": options["workers"]}))
         if motor is not None:
             run = replace(run, settings={**run.settings, "motor": motor})
         runfile.check_run(run)
@@ -80,7 +91,7 @@ def run_all(methods: list[str], seeds: list[int], budgets: dict, out: Path, opti
     for method in methods:
         for run in the_runs(method, seeds, options, motor):
             folder = out / method / f"seed{run.seed}"
-            if method == "map_elites":
+            if run.map_elites:
                 print(f"{method} seed {run.seed}: {budgets[method]} evaluations", flush=True)
                 result = runs.evolve(run, folder, evaluations=budgets[method], progress=False)
             else:
@@ -141,7 +152,7 @@ def table(out: Path, budget: int, seeds: list[int]) -> str:
     lines = [f"budget {budget} simulations a run; motor reading {', '.join(sorted(motors)) or '-'}"]
     head = ("method", "seed", "sims", "best m/min", "to 80%", "to GA best", "shapes", "held (at end)", "coverage", "QD")
     table_rows = [head]
-    hits = {"learning": 0, "map_elites": 0}
+    hits = {method: 0 for method in METHODS if method != "ga"}
     for (method, seed), rows in recorded.items():
         best = max((speed for _, speed, _ in rows), default=math.nan)
         plain = recorded.get(("ga", seed))
@@ -151,10 +162,10 @@ def table(out: Path, budget: int, seeds: list[int]) -> str:
         fast = math.isfinite(plain_best)
         shapes = {s for _, speed, s in rows if speed >= 0.5 * plain_best} if fast else None
         held = {shape(i.genes) for i in individuals if i.outcome and i.outcome.speed_xy >= 0.5 * plain_best}
-        if method == "learning" and to_plain is not None and to_plain <= TARGET:
-            hits["learning"] += 1
-        if method == "map_elites" and fast and len(held) >= QD_TARGET:
-            hits["map_elites"] += 1
+        if method.startswith("learning") and to_plain is not None and to_plain <= TARGET:
+            hits[method] += 1
+        if method.startswith("map_elites") and fast and len(held) >= QD_TARGET:
+            hits[method] += 1
         table_rows.append(
             (
                 method,
@@ -171,12 +182,18 @@ def table(out: Path, budget: int, seeds: list[int]) -> str:
         )
     widths = [max(len(r[i]) for r in table_rows) for i in range(len(head))]
     lines += ["  ".join(v.ljust(w) for v, w in zip(r, widths)).rstrip() for r in table_rows]
-    runs_of = {m: sum(1 for k, _ in recorded if k == m) for m in hits}
-    lines.append(
-        f"learning matched the plain GA's best within {TARGET} simulations on {hits['learning']} of "
-        f"{runs_of['learning']} seeds (target: 3 of 4); MAP-Elites held {QD_TARGET} or more shapes at 50 % of it "
-        f"on {hits['map_elites']} of {runs_of['map_elites']} (target: at 20,000 evaluations)"
-    )
+    for method, hit in hits.items():
+        done = sum(1 for k, _ in recorded if k == method)
+        if done and method.startswith("learning"):
+            lines.append(
+                f"{method} matched the plain GA's best within {TARGET} simulations on {hit} of {done} seeds "
+                "(target: 3 of 4)"
+            )
+        elif done:
+            lines.append(
+                f"{method} held {QD_TARGET} or more shapes at 50 % of the plain GA's best on {hit} of {done} seeds "
+                "(target: at 20,000 evaluations)"
+            )
     return "\n".join(lines)
 
 
@@ -201,7 +218,7 @@ def main() -> None:
             p.error(f"--methods: unknown {unknown[0]!r}; known: {', '.join(METHODS)}")
         options = {"workers": args.workers}
         options.update({k: getattr(args, k) for k in ("population", "children") if getattr(args, k) is not None})
-        budgets = {"ga": args.budget, "learning": args.budget, "map_elites": max(args.qd_budget, args.budget)}
+        budgets = {m: max(args.qd_budget, args.budget) if m.startswith("map_elites") else args.budget for m in METHODS}
         run_all(methods, seeds, budgets, args.out, options, args.motor)
     print(table(args.out, args.budget, seeds))
 

@@ -137,6 +137,7 @@ def test_a_forbidden_form_stays_out_of_the_archive(tmp_path):
         ({"bins": (3,)}, "bins must be one whole number"),
         ({"ranges": ((0, 1), (1, 0))}, "ranges must be one"),
         ({"batch": 0}, "batch must be a whole number >= 1"),
+        ({"selection": "roulette"}, "selection must be one of 'uniform', 'curiosity', got 'roulette'"),
     ],
 )
 def test_bad_options_are_refused_by_name(options, message):
@@ -171,6 +172,36 @@ def test_resume_rebuilds_the_archive_and_continues_the_run(tmp_path):
     resumed.run(12)
     assert elites(resumed) == elites(whole) and resumed.curves == whole.curves
     assert resumed.rng.bit_generator.state == whole.rng.bit_generator.state
+
+
+def test_curiosity_scores_follow_the_fates_and_resume(tmp_path):
+    whole = tiny(selection="curiosity", initial=4)
+    whole.run(40)
+    # Rebuilt by hand from the stored fates: +1 for a child that entered the archive, -0.5 otherwise.
+    part = tiny(selection="curiosity", initial=4, store=tmp_path / "c.sqlite")
+    part.run(40)
+    with sqlite3.connect(tmp_path / "c.sqlite") as db:
+        rows = db.execute("SELECT parents FROM individuals ORDER BY id").fetchall()
+    fates = [f for batch in part.store.batches() for f in batch["fates"]]
+    assert len(fates) == len(rows) == 40
+    expected: dict = {}
+    for (parents,), fate in zip(rows, fates):
+        for p in set(json.loads(parents)):
+            expected[p] = expected.get(p, 0.0) + (1.0 if fate in ("new", "improved") else -0.5)
+    held = {e.id for e in part.elites()}
+    assert part.curiosity == {i: c for i, c in expected.items() if i in held} and part.curiosity
+    assert any(c > 0 for c in part.curiosity.values()) and any(c < 0 for c in part.curiosity.values())
+    assert elites(part) == elites(whole)
+    # resumed halfway, the scores and the run go on as if it had not stopped; and the draw is not uniform's
+    half = tiny(selection="curiosity", initial=4, store=tmp_path / "h.sqlite")
+    half.run(20)
+    half.store.close()
+    resumed = MapElites.resume(tmp_path / "h.sqlite", progress=False)
+    resumed.run(20)
+    assert resumed.curiosity == whole.curiosity and elites(resumed) == elites(whole)
+    uniform = tiny(initial=4)
+    uniform.run(40)
+    assert elites(uniform) != elites(whole)
 
 
 def test_a_changed_store_is_refused(tmp_path):

@@ -7,6 +7,13 @@ operators: each batch picks parents uniformly among the elites, with the run's o
 archive's generator is never used, so that a run resumes), then the genome's crossover and mutation make
 the children, as in the GA. The first batches (until `initial` evaluations) are random gene sets.
 
+selection="curiosity" draws the parents by curiosity instead (Cully and Demiris 2018, "Quality and
+diversity optimization: a unifying modular framework"): an elite's score starts at 0, rises by 1 each time
+a child it parented enters the archive (a new cell or a better elite) and falls by 0.5 each time one does
+not (rejected, failed or forbidden); each parent is the higher scored of two elites drawn uniformly (the
+first of equals). Effort goes to the elites whose children still find room, rather than evenly over
+thousands of cells; the scores are rebuilt on resume from the stored fates.
+
 Tree genes are not fixed-length vectors, so the archive's solution is the individual's id (one float;
 exact below 2**53), and the genes live in the run (MapElites.elites) and its store.
 
@@ -68,6 +75,8 @@ def parse_rule(rule: str) -> tuple[tuple[str, str, float], ...]:
     return tuple(out)
 
 
+SELECTIONS = ("uniform", "curiosity")  # how parents are drawn among the elites
+CURIOSITY = {"new": 1.0, "improved": 1.0}  # a parent's score change by its child's fate; any other: -0.5
 MAX_CELLS = 1_000_000  # an archive's cells: pyribs sizes its arrays for every cell when it makes the archive
 
 
@@ -82,6 +91,7 @@ class Options:
     initial      random gene sets evaluated first (rounded up to whole batches)
     forbid       rules keeping robots out of the archive (see the module's docs)
     qd_offset    subtracted from each elite's objective in the QD-score
+    selection    how parents are drawn among the elites: "uniform" or "curiosity" (see the module's docs)
     """
 
     descriptors: tuple = ("modules", "straightness")
@@ -91,6 +101,7 @@ class Options:
     initial: int = 100
     forbid: tuple = ()
     qd_offset: float = 0.0
+    selection: str = "uniform"
 
     def __post_init__(self):
         names = check_names(self.descriptors)
@@ -115,6 +126,8 @@ class Options:
             parse_rule(rule)
         if not (is_real(self.qd_offset) and math.isfinite(self.qd_offset)):
             raise ValueError(f"qd_offset must be a finite number, got {self.qd_offset!r}")
+        if self.selection not in SELECTIONS:
+            raise ValueError(f"selection must be one of {', '.join(map(repr, SELECTIONS))}, got {self.selection!r}")
         object.__setattr__(self, "descriptors", names)
         object.__setattr__(self, "bins", tuple(int(b) for b in bins))
         object.__setattr__(self, "ranges", tuple((float(r[0]), float(r[1])) for r in ranges))
@@ -155,8 +168,8 @@ class Elite(Individual):
 
 class MapElites:
     """MapElites(genome, task=None, fitness=..., descriptors=("modules", "straightness"), bins=None,
-    ranges=None, batch=50, initial=100, forbid=(), qd_offset=0.0, seed=None, executor=None, store=None,
-    progress=True)
+    ranges=None, batch=50, initial=100, forbid=(), qd_offset=0.0, selection="uniform", seed=None,
+    executor=None, store=None, progress=True)
 
     The options are Options' (see there and the module's docs); genome, task, fitness, seed and executor
     as for neubot.GA (the task: the genome's default_task() when None; its robots must be Robots).
@@ -177,6 +190,7 @@ class MapElites:
         initial: int = Options.initial,
         forbid=(),
         qd_offset: float = 0.0,
+        selection: str = "uniform",
         seed: int | None = None,
         executor=None,
         store=None,
@@ -189,7 +203,7 @@ class MapElites:
             raise TypeError("MAP-Elites needs a neubot.Task and a genome of robots (its descriptors read robots)")
         if not callable(fitness):
             raise TypeError("fitness must be callable")
-        self.options = Options(descriptors, bins, ranges, batch, initial, forbid, qd_offset)
+        self.options = Options(descriptors, bins, ranges, batch, initial, forbid, qd_offset, selection)
         self.genome, self.task, self.fitness = genome, task, fitness
         self.executor = executor if executor is not None else SerialExecutor()
         self.progress = progress
@@ -198,6 +212,7 @@ class MapElites:
         self._rules = [parse_rule(r) for r in self.options.forbid]
         self.archive = self._new_archive()
         self.elites_by_id: dict[int, Elite] = {}  # the archive's elites, by id (the archive's solution)
+        self.curiosity: dict[int, float] = {}  # selection "curiosity": the elites' scores, by id
         self.generation = 0  # batches done (the name GA runs use, for the tools that read both)
         self.evaluations = 0
         self.forbidden = self.failed = 0
@@ -313,6 +328,8 @@ class MapElites:
             self.elites_by_id.update((ind.id, ind) for ind in offered)
             kept = set(self.archive.data("solution")[:, 0].astype(int).tolist())
             self.elites_by_id = {i: e for i, e in self.elites_by_id.items() if i in kept}
+        if self.options.selection == "curiosity":
+            self._credit(batch, fates)
         self.failed += fates.count("failed")
         self.forbidden += fates.count("forbidden")
         self.generation += 1
@@ -321,6 +338,27 @@ class MapElites:
             self.curves[k].append(stats[k])
         self.history.append(np.array([e.fitness for e in self.elites_by_id.values()]))
         return [str(f) for f in fates]
+
+    def _credit(self, batch: list[Elite], fates: list) -> None:
+        """Curiosity: each parent's score moves by what became of its child; only elites keep one."""
+        for ind, fate in zip(batch, fates):
+            for parent in set(ind.parents):
+                self.curiosity[parent] = self.curiosity.get(parent, 0.0) + CURIOSITY.get(str(fate), -0.5)
+        self.curiosity = {i: c for i, c in self.curiosity.items() if i in self.elites_by_id}
+
+    def _parents(self, ids: list[int]) -> tuple[Elite, Elite]:
+        """Two parents drawn among the elites `ids`, as the selection says."""
+        if self.options.selection == "uniform":
+            a, b = self.rng.integers(len(ids), size=2)
+            return self.elites_by_id[ids[a]], self.elites_by_id[ids[b]]
+
+        def curious(pair) -> Elite:
+            first, second = (ids[k] for k in pair)
+            better = self.curiosity.get(second, 0.0) > self.curiosity.get(first, 0.0)
+            return self.elites_by_id[second if better else first]
+
+        pairs = self.rng.integers(len(ids), size=(2, 2))
+        return curious(pairs[0]), curious(pairs[1])
 
     def stats(self) -> dict:
         """The archive now: evaluations, elites, coverage, qd_score, best_fitness, mean_fitness, best_id
@@ -350,12 +388,7 @@ class MapElites:
         if self.evaluations < self.options.initial or not self.elites_by_id:
             return [(self.genome.random(self.rng), (), ("random",)) for _ in range(n)]
         ids = self._elite_ids()
-        return breed(
-            self.genome,
-            self.rng,
-            lambda: tuple(self.elites_by_id[ids[k]] for k in self.rng.integers(len(ids), size=2)),
-            n,
-        )
+        return breed(self.genome, self.rng, lambda: self._parents(ids), n)
 
     def _evaluate(self, made: list[tuple]) -> list[Elite]:
         submit = self.executor.submit
