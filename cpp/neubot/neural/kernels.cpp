@@ -5,6 +5,7 @@
 // unroll it completely.
 #include "neubot/neural/kernels.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -100,6 +101,46 @@ __attribute__((target_clones("avx2", "default"))) void dense_derivative(const do
         derivatives8(m, x, w, input, inv_tau, dm);
     else
         derivatives(m, x, w, input, inv_tau, dm, n);
+}
+
+SlicedRows SlicedRows::from_rows(const std::vector<int>& row_start, const std::vector<int>& col,
+                                 const std::vector<double>& val, int n) {
+    SlicedRows out;
+    for (int r0 = 0; r0 < n; r0 += 4) {
+        int longest = 0;
+        for (int r = r0; r < r0 + 4 && r < n; ++r) longest = std::max(longest, row_start[r + 1] - row_start[r]);
+        out.start.push_back(static_cast<int>(out.col.size() / 4));
+        out.length.push_back(longest);
+        for (int k = 0; k < longest; ++k)
+            for (int r = r0; r < r0 + 4; ++r) {
+                const bool real = r < n && row_start[r] + k < row_start[r + 1];
+                out.col.push_back(real ? col[row_start[r] + k] : 0);  // padding: 0 x a rate adds nothing
+                out.val.push_back(real ? val[row_start[r] + k] : 0.0);
+            }
+    }
+    return out;
+}
+
+__attribute__((target_clones("avx2", "default"))) void sliced_derivative(
+    const double* __restrict m, const double* __restrict x, const SlicedRows& rows, const double* __restrict input,
+    const double* __restrict inv_tau, double* __restrict dm, int n) {
+    const int* col = rows.col.data();
+    const double* val = rows.val.data();
+    for (std::size_t s = 0; s < rows.start.size(); ++s) {
+        const int r0 = static_cast<int>(s) * 4;
+        const int rows_here = std::min(4, n - r0);  // the last slice may hold fewer: its padding rows add zeros
+        double start[4] = {0.0, 0.0, 0.0, 0.0}, scale[4] = {0.0, 0.0, 0.0, 0.0};
+        for (int l = 0; l < rows_here; ++l) start[l] = input[r0 + l] - m[r0 + l], scale[l] = inv_tau[r0 + l];
+        // A vector sum for every slice, the last too: -ffast-math may reorder a scalar loop's sum.
+        v4 acc = load4(start);
+        for (int k = 0; k < rows.length[s]; ++k) {
+            const std::size_t e = 4 * std::size_t(rows.start[s] + k);
+            const v4 xs = {x[col[e]], x[col[e + 1]], x[col[e + 2]], x[col[e + 3]]};
+            acc += load4(val + e) * xs;
+        }
+        const v4 out = acc * load4(scale);
+        std::memcpy(dm + r0, &out, sizeof(double) * rows_here);
+    }
 }
 
 __attribute__((target_clones("avx2", "default"))) void lanes_derivative(

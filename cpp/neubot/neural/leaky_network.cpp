@@ -93,16 +93,19 @@ void LeakyNetwork::build(const std::vector<Synapse>& synapses) {
         }
         row_start_[i + 1] = int(col_.size());
     }
-    // Small networks (the 8-neuron oscillator) and those a tenth full run faster as a vectorised dense
-    // product: the compressed rows pay ~6 ns a synapse an RK4 step (short rows, a mispredicted branch at
-    // each end), the dense product ~0.6 ns an entry. A co-evolved robot's coupled CPG (4 oscillators, 32
-    // neurons, ~200 synapses: 20 %) took 1.25 us an RK4 step sparse, 0.88 dense (2026-12-21).
-    if (n_ <= kDenseLimit || col_.size() * 10 >= dense.size()) {
+    // The dense product or the sliced rows, whichever costs less by what they cost an RK4 step (2026-12-21,
+    // AVX2): ~0.5 ns an entry of the n x n matrix against ~20 ns a neuron plus ~1.9 ns a synapse. So every
+    // network of up to 40 neurons is dense (the 8-neuron oscillator; a co-evolved robot's coupled CPG of 4
+    // oscillators, ~200 synapses, whose step took 1.25 us by the compressed rows, 0.53 us dense, 1.04 us
+    // sliced), and a bigger one when about a sixth full (at 112 neurons: 3.4 us sliced at 5 %, 6.2 dense).
+    if (std::size_t(n_) * n_ <= 40 * std::size_t(n_) + 4 * col_.size()) {
         w_by_column_.assign(dense.size(), 0.0);
         for (int i = 0; i < n_; ++i)
             for (int j = 0; j < n_; ++j) w_by_column_[std::size_t(j) * n_ + i] = dense[std::size_t(i) * n_ + j];
+        sliced_ = {};
     } else {
         w_by_column_.clear();
+        sliced_ = detail::SlicedRows::from_rows(row_start_, col_, val_, n_);
     }
 }
 
@@ -182,14 +185,7 @@ void LeakyNetwork::derivative(const double* m, double* dm) const {
         detail::dense_derivative(m, x, w_by_column_.data(), input_.data(), inv_tau_.data(), dm, n_);
         return;
     }
-    const int* rs = row_start_.data();
-    const int* col = col_.data();
-    const double* val = val_.data();
-    for (int i = 0; i < n_; ++i) {
-        double sum = input_[i] - m[i];
-        for (int k = rs[i]; k < rs[i + 1]; ++k) sum += val[k] * x[col[k]];
-        dm[i] = sum * inv_tau_[i];
-    }
+    detail::sliced_derivative(m, x, sliced_, input_.data(), inv_tau_.data(), dm, n_);
 }
 
 void LeakyNetwork::step(double h) {

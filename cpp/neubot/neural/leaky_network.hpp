@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "neubot/neural/kernels.hpp"
+
 namespace neubot {
 
 // One synapse: target neuron <- source neuron with a signed weight.
@@ -88,8 +90,8 @@ private:
     std::vector<double> drive_val_;
     std::vector<int> row_start_, col_;  // compressed rows: synapses into i are [row_start_[i], row_start_[i+1])
     std::vector<double> val_;
-    static constexpr int kDenseLimit = 16;         // up to this size the weights are also kept dense
     std::vector<double> w_by_column_;              // dense copy, column-major; empty for large sparse networks
+    detail::SlicedRows sliced_;                    // the rows in slices of 4, for the others (kernels.hpp)
     std::vector<double> m_, input_;                // state and tonic input sum_k d_ik s_k
     mutable std::vector<double> x_;                // scratch: firing rates of the stage being evaluated
     std::vector<double> k1_, k2_, k3_, k4_, tmp_;  // RK4 scratch

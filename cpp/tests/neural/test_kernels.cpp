@@ -43,3 +43,30 @@ TEST(DenseDerivative, AddsEachRowsSourcesInOrderAsTheCompressedRowsDo) {
         for (int i = 0; i < n; ++i) EXPECT_EQ(dm[i], expected[i]) << "n " << n << ", row " << i;
     }
 }
+
+TEST(SlicedDerivative, GivesTheCompressedRowsBitsWhateverTheRowLengths) {
+    std::mt19937_64 gen(11);
+    std::uniform_real_distribution<double> u(-2.0, 2.0);
+    for (int n : {1, 4, 7, 17, 40, 113}) {
+        for (double density : {0.02, 0.06, 0.3}) {
+            std::vector<double> m(n), x(n), input(n), inv_tau(n), w(std::size_t(n) * n, 0.0), dm(n);
+            for (int i = 0; i < n; ++i)
+                m[i] = u(gen), x[i] = 0.5 + 0.25 * u(gen), input[i] = u(gen), inv_tau[i] = 10 + u(gen);
+            std::vector<int> row_start{0}, col;
+            std::vector<double> val;
+            for (int i = 0; i < n; ++i) {  // rows by target, sources in order, as LeakyNetwork::build makes them
+                for (int j = 0; j < n; ++j)
+                    if ((u(gen) + 2.0) / 4.0 < density) {
+                        w[std::size_t(j) * n + i] = u(gen);
+                        col.push_back(j), val.push_back(w[std::size_t(j) * n + i]);
+                    }
+                row_start.push_back(int(col.size()));
+            }
+            const auto sliced = neubot::detail::SlicedRows::from_rows(row_start, col, val, n);
+            neubot::detail::sliced_derivative(m.data(), x.data(), sliced, input.data(), inv_tau.data(), dm.data(), n);
+            const std::vector<double> expected = by_rows(m, x, w, input, inv_tau, n);
+            for (int i = 0; i < n; ++i)
+                EXPECT_EQ(dm[i], expected[i]) << "n " << n << ", density " << density << ", row " << i;
+        }
+    }
+}
