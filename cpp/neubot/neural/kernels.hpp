@@ -1,6 +1,7 @@
 // The inner loops of the leaky-integrator network (ch. 9.2.1), evaluated four times per RK4 step.
 // They live in their own translation unit compiled with -ffast-math (which lets GCC call glibc's
-// vectorised exp and reorder the sums) and are cloned for AVX2; see kernels.cpp.
+// vectorised exp) and are cloned for AVX2; see kernels.cpp. The sums are written as vector operations,
+// which -ffast-math leaves in their order: each row adds its synapses as the compressed rows list them.
 #pragma once
 
 #include <vector>
