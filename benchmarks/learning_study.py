@@ -5,7 +5,8 @@ Set 1's seeds 1-4 (INM 5, 5, 5, 3) run as examples/runs/set1.toml (plain GA: N 1
 an individual), examples/runs/set1_learning.toml (N 20, C 10, each body's brain learned by CMA-ES for 25
 trials) and examples/runs/set1_map_elites.toml (an archive over modules, extent, symmetry and
 straightness, filled in batches of 50 by the tree genome's operators), and their variants (METHODS:
-learning_7, 7 trials a body instead of 25; map_elites_curiosity, parents drawn by curiosity), each for
+learning_7, 7 trials a body instead of 25; map_elites_curiosity, parents drawn by curiosity;
+map_elites_bodies, an archive over body descriptors only, fine enough to give most bodies a cell), each for
 as many simulations as
 fit in the budget (--budget, 10,000 by default; every learning trial counts; MAP-Elites runs to
 --qd-budget, 20,000 by default, the issue's target for it). Every run is kept in its store under
@@ -51,6 +52,17 @@ METHODS = {
     "learning_7": ("set1_learning.toml", {"learning": {"budget": 7, "popsize": 3}}),  # 3.6x the bodies
     "map_elites": ("set1_map_elites.toml", {}),
     "map_elites_curiosity": ("set1_map_elites.toml", {"map_elites": {"selection": "curiosity"}}),
+    # a cell for nearly every body (441,000 cells over body descriptors alone), parents by curiosity
+    "map_elites_bodies": (
+        "set1_map_elites.toml",
+        {
+            "map_elites": {
+                "descriptors": ["modules", "actuated", "branching", "extent", "symmetry"],
+                "bins": [15, 15, 7, 28, 10],
+                "selection": "curiosity",
+            }
+        },
+    ),
 }
 TARGET = 3000  # simulations within which learning should match the plain GA's best (issue 22)
 QD_TARGET = 100  # distinct shapes at >= 50 % of the plain GA's best that MAP-Elites should hold at 20,000
