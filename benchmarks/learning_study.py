@@ -5,7 +5,8 @@ Set 1's seeds 1-4 (INM 5, 5, 5, 3) run as examples/runs/set1.toml (plain GA: N 1
 an individual), examples/runs/set1_learning.toml (N 20, C 10, each body's brain learned by CMA-ES for 25
 trials) and examples/runs/set1_map_elites.toml (an archive over modules, extent, symmetry and
 straightness, filled in batches of 50 by the tree genome's operators), and their variants (METHODS:
-learning_7, 7 trials a body instead of 25; map_elites_curiosity, parents drawn by curiosity;
+learning_7, 7 trials a body instead of 25; learning_7_local, the same with a step of a twentieth of each
+gene's range; map_elites_curiosity, parents drawn by curiosity;
 map_elites_bodies, an archive over body descriptors only, fine enough to give most bodies a cell), each for
 as many simulations as
 fit in the budget (--budget, 10,000 by default; every learning trial counts; MAP-Elites runs to
@@ -50,6 +51,9 @@ METHODS = {
     "ga": ("set1.toml", {}),
     "learning": ("set1_learning.toml", {}),
     "learning_7": ("set1_learning.toml", {"learning": {"budget": 7, "popsize": 3}}),  # 3.6x the bodies
+    # CMA-ES's first step a twentieth of each gene's range: at a fifth, its samples averaged half the
+    # inherited brain's fitness and 12 % of them stacked the body (new joint offsets), in seed 1's run
+    "learning_7_local": ("set1_learning.toml", {"learning": {"budget": 7, "popsize": 3, "sigma0": 0.05}}),
     "map_elites": ("set1_map_elites.toml", {}),
     "map_elites_curiosity": ("set1_map_elites.toml", {"map_elites": {"selection": "curiosity"}}),
     # a cell for nearly every body (441,000 cells over body descriptors alone), parents by curiosity
