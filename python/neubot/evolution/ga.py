@@ -110,6 +110,24 @@ def breed(genome: Genome, rng: np.random.Generator, parents: Callable, n: int) -
     return kids[:n]
 
 
+def collect(futures: list, describe: Callable[[int], str]) -> list:
+    """Every future's result, in submission order (GA generations and MAP-Elites batches). One that raised
+    becomes an EvaluationError that begins with describe(k); on any error (Ctrl-C included) the futures not
+    yet started are cancelled, so that the executor stops soon."""
+    out = []
+    try:
+        for k, future in enumerate(futures):
+            try:
+                out.append(future.result())
+            except Exception as e:
+                raise EvaluationError(f"{describe(k)}: {type(e).__name__}: {e}") from e
+    except BaseException:
+        for f in futures:
+            f.cancel()
+        raise
+    return out
+
+
 def _rank_key(fitness: float) -> float:
     return fitness if math.isfinite(fitness) else -math.inf  # NaN or inf fitness: never selected first
 
@@ -311,29 +329,23 @@ class GA:
                 self.executor.submit(learn, self.genome, self.task, g, self.fitness, self.learning, int(seed))
                 for (g, _, _), seed in zip(made, seeds)
             ]
+
+        def describe(k: int) -> str:
+            parents = made[k][1]
+            of = f" (child of {parents[0]} and {parents[1]})" if len(parents) == 2 else ""
+            return f"generation {self.generation}, individual {self.evaluations + k}{of}"
+
         out = []
-        try:
-            for k, ((genes, parents, ops), future) in enumerate(zip(made, futures)):
-                ident = self.evaluations + k
-                try:
-                    result = future.result()
-                except Exception as e:
-                    of = f" (child of {parents[0]} and {parents[1]})" if len(parents) == 2 else ""
-                    raise EvaluationError(
-                        f"generation {self.generation}, individual {ident}{of}: {type(e).__name__}: {e}"
-                    ) from e
-                loop = result if isinstance(result, Learned) else None
-                outcome = result if loop is None else loop.outcome
-                if loop is not None and self.learning is not None and self.learning.mode == "lamarckian":
-                    genes = self.genome.with_brain(genes, loop.brain)  # the learned brain is inherited
-                fitness = float(outcome.fitness)
-                if math.isnan(fitness) or fitness == math.inf:
-                    self._nonfinite(fitness, ident)
-                out.append(Individual(genes, fitness, self.genome, ident, self.generation, parents, ops, outcome, loop))
-        except BaseException:
-            for f in futures:
-                f.cancel()
-            raise
+        for k, ((genes, parents, ops), result) in enumerate(zip(made, collect(futures, describe))):
+            ident = self.evaluations + k
+            loop = result if isinstance(result, Learned) else None
+            outcome = result if loop is None else loop.outcome
+            if loop is not None and self.learning is not None and self.learning.mode == "lamarckian":
+                genes = self.genome.with_brain(genes, loop.brain)  # the learned brain is inherited
+            fitness = float(outcome.fitness)
+            if math.isnan(fitness) or fitness == math.inf:
+                self._nonfinite(fitness, ident)
+            out.append(Individual(genes, fitness, self.genome, ident, self.generation, parents, ops, outcome, loop))
         self.evaluations += len(out)
         return out
 

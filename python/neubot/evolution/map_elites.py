@@ -46,7 +46,7 @@ import numpy as np
 
 from neubot._types import is_int, is_real
 from neubot.evolution.descriptors import DESCRIPTORS, check_names, describe
-from neubot.evolution.ga import EvaluationError, History, Individual, SerialExecutor, breed
+from neubot.evolution.ga import History, Individual, SerialExecutor, breed, collect
 from neubot.evolution.genome.base import Genome, genome_from_config
 from neubot.evolution.qd_store import MapElitesStore
 from neubot.evolution.references import reference, resolve
@@ -393,21 +393,11 @@ class MapElites:
     def _evaluate(self, made: list[tuple]) -> list[Elite]:
         submit = self.executor.submit
         futures = [submit(_assess, self.genome, self.task, g, self.fitness, self.measured) for g, _, _ in made]
-        out = []
-        try:
-            for (genes, parents, ops), future in zip(made, futures):
-                try:
-                    outcome, values = future.result()
-                except Exception as e:
-                    raise EvaluationError(
-                        f"batch {self.generation}, individual {self.evaluations}: {type(e).__name__}: {e}"
-                    ) from e
-                out.append(self._individual(genes, parents, ops, outcome, values))
-        except BaseException:
-            for f in futures:
-                f.cancel()
-            raise
-        return out
+        results = collect(futures, lambda k: f"batch {self.generation}, individual {self.evaluations + k}")
+        return [
+            self._individual(genes, parents, ops, outcome, values)
+            for (genes, parents, ops), (outcome, values) in zip(made, results)
+        ]
 
     def run(self, evaluations: int) -> Elite:
         """Run `evaluations` more evaluations, in whole batches (the last one may go past them); returns
