@@ -34,21 +34,37 @@ def lockstep(net, lanes=16, duration=100.0):
     return net.size * lanes * round(duration / DT) / seconds
 
 
+def coevolved_brain(oscillators: int, seed: int = 0):
+    """The flat network of a random tree robot's CPG with this many oscillators, coupled by ch. 11.3's
+    links as co-evolution makes them (a 5-module robot's: 4 oscillators, 32 neurons, ~140 couplings)."""
+    genome = nb.TreeGenome(init_modules=oscillators + 1, max_modules=15)
+    rng = np.random.default_rng(seed)
+    for _ in range(10_000):
+        c = genome.decode(genome.random(rng)).controller
+        if isinstance(c, nb.CpgController) and len(c.offsets) == oscillators:
+            return nb.Cpg(osc.thesis_best(), oscillators, [nb.CpgCoupling(*cp) for cp in c.couplings]).network
+    raise RuntimeError(f"no random tree with {oscillators} oscillators")
+
+
 def main():
     rng = np.random.default_rng(0)
     dense = osc.decode(osc.genome().random(rng))  # all 24 internal weights non-zero
     cpg = nb.Cpg(osc.thesis_best(), 12).network  # 96 neurons, the arrow robot of ch. 10
+    small, large = coevolved_brain(4), coevolved_brain(14)  # dense product; rows in slices of four
+    print(f"{record.versions()}; {record.machine()}")
     print(f"RK4 step dt = {DT * 1e3:g} ms; million neuron updates per second of CPU:")
     rows = [
         ("thesis_best, one run", single(osc.thesis_best())),
         (f"random genome ({dense.connection_count} synapses), one run", single(dense)),
         (f"12 oscillators in one network ({cpg.size} neurons), one run", single(cpg)),
+        (f"co-evolved brain, 4 oscillators ({small.connection_count} synapses), one run", single(small)),
+        (f"co-evolved brain, 14 oscillators ({large.connection_count} synapses), one run", single(large)),
         ("thesis_best, 16 runs in lockstep", lockstep(osc.thesis_best())),
         ("random genome, 16 runs in lockstep", lockstep(dense)),
     ]
     figures = []
     for name, rate in rows:
-        print(f"  {name:52s} {rate / 1e6:7.1f}")
+        print(f"  {name:60s} {rate / 1e6:7.1f}")
         figures.append((f"neuron updates/s: {name}", rate, "1/s"))
     for name, net in (("thesis_best", osc.thesis_best()), ("random genome", dense)):
         seconds = best_of(lambda net=net: osc.fitness(net))
