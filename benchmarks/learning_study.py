@@ -68,6 +68,8 @@ METHODS = {
         },
     ),
 }
+# A method's kind, read off its run file: "ga", "learning" or "map_elites" (the methods that change nothing)
+KIND = {file: method for method, (file, changes) in METHODS.items() if not changes}
 TARGET = 3000  # simulations within which learning should match the plain GA's best (issue 22)
 QD_TARGET = 100  # distinct shapes at >= 50 % of the plain GA's best that MAP-Elites should hold at 20,000
 
@@ -178,9 +180,10 @@ def table(out: Path, budget: int, seeds: list[int]) -> str:
         fast = math.isfinite(plain_best)
         shapes = {s for _, speed, s in rows if speed >= 0.5 * plain_best} if fast else None
         held = {shape(i.genes) for i in individuals if i.outcome and i.outcome.speed_xy >= 0.5 * plain_best}
-        if method.startswith("learning") and to_plain is not None and to_plain <= TARGET:
+        kind = KIND[METHODS[method][0]]
+        if kind == "learning" and to_plain is not None and to_plain <= TARGET:
             hits[method] += 1
-        if method.startswith("map_elites") and fast and len(held) >= QD_TARGET:
+        if kind == "map_elites" and fast and len(held) >= QD_TARGET:
             hits[method] += 1
         table_rows.append(
             (
@@ -200,7 +203,7 @@ def table(out: Path, budget: int, seeds: list[int]) -> str:
     lines += ["  ".join(v.ljust(w) for v, w in zip(r, widths)).rstrip() for r in table_rows]
     for method, hit in hits.items():
         done = sum(1 for k, _ in recorded if k == method)
-        if done and method.startswith("learning"):
+        if done and KIND[METHODS[method][0]] == "learning":
             lines.append(
                 f"{method} matched the plain GA's best within {TARGET} simulations on {hit} of {done} seeds "
                 "(target: 3 of 4)"
@@ -234,7 +237,9 @@ def main() -> None:
             p.error(f"--methods: unknown {unknown[0]!r}; known: {', '.join(METHODS)}")
         options = {"workers": args.workers}
         options.update({k: getattr(args, k) for k in ("population", "children") if getattr(args, k) is not None})
-        budgets = {m: max(args.qd_budget, args.budget) if m.startswith("map_elites") else args.budget for m in METHODS}
+        budgets = {
+            m: max(args.qd_budget, args.budget) if KIND[METHODS[m][0]] == "map_elites" else args.budget for m in METHODS
+        }
         run_all(methods, seeds, budgets, args.out, options, args.motor)
     print(table(args.out, args.budget, seeds))
 

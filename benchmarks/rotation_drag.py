@@ -38,9 +38,9 @@ def main() -> None:
         if not traj.ok:  # the guard: the joints spun up past Settings.max_angular_speed
             print(f"  c_t {c_t:7g}: the episode ended at {traj.t[-1]:.2f} s, status {traj.status}")
             continue
-        scored = traj.after(traj.t[-1] - task.duration)
+        scored = task.scored(traj)  # the window the fitness reads
         angles = np.asarray(scored.joint_angles)
-        spin = np.abs(angles[-1] - angles[0]).max() / task.duration if angles.size else 0.0
+        spin = np.abs(angles[-1] - angles[0]).max() / scored.duration if angles.size else 0.0
         print(
             f"  c_t {c_t:7g}: joints spin {spin:6.2f} rad/s; {scored.horizontal_speed_m_per_min:6.2f} m/min "
             f"horizontal, {scored.speed_m_per_min:6.2f} net 3-D"
