@@ -13,15 +13,15 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from test_reference import CASES, MOTORS, OUT, key, record
+from test_reference import CASES, OUT, PROFILES, key, record
 
 
 def main() -> None:
     arrays = {}
-    for motor in MOTORS:
+    for profile in PROFILES:
         for name in CASES:
-            for array, value in record(name, motor).items():
-                arrays[key(motor, name, array)] = value
+            for array, value in record(name, profile).items():
+                arrays[key(profile, name, array)] = value
     buf = io.BytesIO()
     np.savez_compressed(buf, **arrays)
     OUT.write_bytes(buf.getvalue())

@@ -28,7 +28,7 @@ def test_simulating_a_runs_best_robot_from_its_files_gives_the_runs_speed(run_fo
     assert main(["simulate", str(run_folder / "best_robot.json")]) == 0
     printed = capsys.readouterr().out
     stored = json.loads((run_folder / "best_genes.json").read_text())["speed_m_per_min"]
-    assert "5 s of settling, then 30 s scored (the run's" in printed
+    assert "5 s of settling, then 30 s scored (the run's" in printed and "joints do not break" in printed
     line = next(x for x in printed.splitlines() if x.startswith("speed (m/min)"))
     assert f"{stored:.2f} net 3-D" in line and "from t = 5.0025 s to 35.0025 s" in line
 

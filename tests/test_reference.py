@@ -44,9 +44,14 @@ def _rotating_tree():
     return nb.TreeGenome(controller="rotation").decode({"drive": [1.0, 1.0], "tree": tree})
 
 
-# Both motor readings keep references (issue 17): per_step, the default since 0.3, and literal, the
-# default before, so that neither moves unnoticed.
-MOTORS = ("per_step", "literal")
+# Every profile of issue 17 keeps references, so that none moves unnoticed: the PID read per step with
+# joints that do not break (the default since 0.4), per step with joints that break at jointForceLimit
+# (the default of 0.3), and read literally (the default before), its joints breaking too.
+PROFILES = {
+    "per_step_unbreakable": nb.Task(settings=nb.Settings(motor="per_step"), broken="unbreakable"),
+    "per_step": nb.Task(settings=nb.Settings(motor="per_step"), broken="fail"),
+    "literal": nb.Task(settings=nb.Settings(motor="literal"), broken="fail"),
+}
 CASES = {
     "sinking_module": _sinking_module,
     # 0.2's default sine, which breaks joints under per_step (NaN angles from the break on), and 0.3's
@@ -57,8 +62,8 @@ CASES = {
 }
 
 
-def record(name: str, motor: str, **changes) -> dict:
-    settings = nb.Settings(motor=motor, **changes)
+def record(name: str, profile: str, **changes) -> dict:
+    settings = PROFILES[profile].physics.replace(**changes)  # the settings the profile's episodes run with
     traj = nb.simulate(CASES[name](), settings=settings, duration=DURATION, sample_every=SAMPLE)
     assert traj.ok, f"{name}: {traj.status}"
     return {"com": traj.com, "positions": traj.positions, "joint_angles": traj.joint_angles, "neural": traj.neural}
@@ -70,21 +75,21 @@ def reference():
         return {k: data[k] for k in data.files}
 
 
-def key(motor: str, name: str, array: str) -> str:
+def key(profile: str, name: str, array: str) -> str:
     """The reference's array name; the literal reading's keep the names they had before 0.3."""
-    return f"{name}/{array}" if motor == "literal" else f"{motor}/{name}/{array}"
+    return f"{name}/{array}" if profile == "literal" else f"{profile}/{name}/{array}"
 
 
-@pytest.mark.parametrize("motor", MOTORS)
+@pytest.mark.parametrize("profile", PROFILES)
 @pytest.mark.parametrize("name", sorted(CASES))
-def test_episode_matches_its_reference(name, motor, reference):
-    now = record(name, motor)
+def test_episode_matches_its_reference(name, profile, reference):
+    now = record(name, profile)
     for array, value in now.items():
-        ref = reference[key(motor, name, array)]
-        assert value.shape == ref.shape, f"{motor} {name}/{array}: shape {value.shape}, reference {ref.shape}"
-        assert np.array_equal(np.isnan(value), np.isnan(ref)), f"{motor} {name}/{array}: NaN elsewhere than in it"
+        ref = reference[key(profile, name, array)]
+        assert value.shape == ref.shape, f"{profile} {name}/{array}: shape {value.shape}, reference {ref.shape}"
+        assert np.array_equal(np.isnan(value), np.isnan(ref)), f"{profile} {name}/{array}: NaN elsewhere than in it"
         worst = float(np.nanmax(np.abs(value - ref))) if value.size and not np.isnan(ref).all() else 0.0
-        assert worst <= ATOL, f"{motor} {name}/{array} differs from its reference by {worst:.3g}"
+        assert worst <= ATOL, f"{profile} {name}/{array} differs from its reference by {worst:.3g}"
 
 
 def test_the_two_readings_differ_where_joints_move(reference):
@@ -96,17 +101,28 @@ def test_the_two_readings_differ_where_joints_move(reference):
     assert float(np.max(np.abs(a - b))) > 0.1  # [rad]
 
 
-@pytest.mark.parametrize("motor", MOTORS)
+def test_the_policies_differ_only_where_a_joint_breaks(reference):
+    """0.2's sine breaks the snake's joints under per_step (NaN angles from the break on); unbreakable, the
+    same snake swims on. Where no joint breaks (0.3's sine) the two policies give the same episode."""
+    broken, whole = (reference[key(p, "sine_snake", "joint_angles")] for p in ("per_step", "per_step_unbreakable"))
+    assert np.isnan(broken).any() and not np.isnan(whole).any()
+    for array in ("com", "joint_angles"):
+        a, b = (reference[key(p, "sine_snake_0_3", array)] for p in ("per_step", "per_step_unbreakable"))
+        assert np.array_equal(a, b)
+
+
+@pytest.mark.parametrize("profile", PROFILES)
 @pytest.mark.parametrize("name", ["sinking_module", "sine_snake_0_3", "cpg_snake"])
-def test_a_one_percent_change_of_the_drag_would_fail(name, motor, reference):
+def test_a_one_percent_change_of_the_drag_would_fail(name, profile, reference):
     """c_d enters water.cpp's drag linearly, so this is what a 1% edit of the drag there does."""
-    changed = record(name, motor, c_d=1.01)
+    changed = record(name, profile, c_d=1.01)
     worst = max(
-        float(np.nanmax(np.abs(changed[k] - reference[key(motor, name, k)])))
+        float(np.nanmax(np.abs(changed[k] - reference[key(profile, name, k)])))
         for k in ("com", "joint_angles")
         if changed[k].size
     )
     print(
-        f"{motor} {name}: c_d + 1% moves the centre of mass or a joint angle by {worst:.3g} (m, rad) in {DURATION:g} s"
+        f"{profile} {name}: c_d + 1% moves the centre of mass or a joint angle by {worst:.3g} (m, rad) "
+        f"in {DURATION:g} s"
     )
     assert worst > 100 * ATOL

@@ -15,12 +15,13 @@ import neubot as nb
 EXPECTED = json.loads((Path(__file__).parent / "data" / "v1_runs.json").read_text())
 L1, L2 = nb.Light((1.0, 0.0, 0.0)), nb.Light((-1.0, 0.5, 0.0))
 LITERAL = nb.Settings(motor="literal")  # 0.1's motor reading (the default is per_step since 0.3)
+FAIL = "fail"  # 0.1's broken-joint policy (keep_intact=True; the default is "unbreakable" since 0.4)
 O1, O2 = nb.Obstacle((0.6, 0.0, 0.0), (0.1, 0.4, 0.4)), nb.Obstacle((0.0, -0.5, 0.0), (0.3, 0.1, 0.3))
 RUNS = {  # name: (genome, task, fitness under 0.2's API, GA options, generations)
     "tree": (
         lambda: (
             nb.TreeGenome(init_modules=4, max_modules=6),
-            nb.Task(settings=LITERAL, settle=1.0, duration=3.0),
+            nb.Task(settings=LITERAL, broken=FAIL, settle=1.0, duration=3.0),
             nb.fitness.generic,
         ),
         dict(population=6, children=3, seed=5, selection="roulette"),
@@ -47,7 +48,7 @@ RUNS = {  # name: (genome, task, fitness under 0.2's API, GA options, generation
     "tree_light_trials": (
         lambda: (
             nb.TreeGenome(init_modules=4, feedback=True),
-            nb.Task(settings=LITERAL, duration=2.0, settle=0.5, trials=(nb.Trial((L1,)), nb.Trial((L2,)))),
+            nb.Task(settings=LITERAL, broken=FAIL, duration=2.0, settle=0.5, trials=(nb.Trial((L1,)), nb.Trial((L2,)))),
             nb.fitness.reach_light,
         ),
         dict(population=4, children=2, seed=1),
@@ -56,21 +57,31 @@ RUNS = {  # name: (genome, task, fitness under 0.2's API, GA options, generation
     "tree_obstacle_trials": (
         lambda: (
             nb.TreeGenome(init_modules=3),
-            nb.Task(settings=LITERAL, duration=2.0, settle=0.5, trials=(nb.Trial((L1,), (O1,)), nb.Trial((), (O2,)))),
+            nb.Task(
+                settings=LITERAL,
+                broken=FAIL,
+                duration=2.0,
+                settle=0.5,
+                trials=(nb.Trial((L1,), (O1,)), nb.Trial((), (O2,))),
+            ),
             nb.fitness.generic,
         ),
         dict(population=4, children=2, seed=6),
         2,
     ),
     "cpg": (
-        lambda: (nb.CpgRobotGenome(nb.structures.snake()), nb.Task(settings=LITERAL, duration=5.0), nb.fitness.generic),
+        lambda: (
+            nb.CpgRobotGenome(nb.structures.snake()),
+            nb.Task(settings=LITERAL, broken=FAIL, duration=5.0),
+            nb.fitness.generic,
+        ),
         dict(population=4, children=2, seed=3),
         2,
     ),
     "sine": (
         lambda: (
             nb.SineRobotGenome(nb.structures.snake()),
-            nb.Task.of(lights=[L1], settings=LITERAL, duration=5.0),
+            nb.Task.of(lights=[L1], settings=LITERAL, broken=FAIL, duration=5.0),
             nb.fitness.TABLE_10_1[2],
         ),
         dict(population=4, children=2, seed=4, tournament=3),

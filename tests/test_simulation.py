@@ -146,7 +146,7 @@ def test_an_outcome_fixed_by_a_break_ends_the_episode_there():
     pulled = nb.structures.snake(2)
     pulled.modules[0].external_force = (-30.0, 0.0, 0.0)
     pulled.modules[1].external_force = (30.0, 0.0, 0.0)
-    fail = nb.Task(duration=5.0, sample_every=0.1)
+    fail = nb.Task(duration=5.0, sample_every=0.1, broken="fail")
     ended = nb.simulate(pulled, duration=5.0, sample_every=0.1, end_when_broken=True)
     assert ended.status == "broken" and [e.kind for e in ended.events] == ["joint_broken", "broken"]
     assert ended.t[-1] < 0.2 and not ended.ok
@@ -158,6 +158,23 @@ def test_an_outcome_fixed_by_a_break_ends_the_episode_there():
     a = nb.simulate(swimmer, duration=5.0, end_when_broken=True)
     b = nb.simulate(swimmer, duration=5.0)
     assert a.status == "ok" and np.array_equal(a.positions, b.positions) and np.array_equal(a.com, b.com)
+
+
+def test_joints_hold_until_joint_break_after():
+    # issue 17: joint_strength.py measures the loads of the swimming apart from the gait's start-up
+    pulled = nb.structures.snake(2)
+    pulled.modules[0].external_force = (-30.0, 0.0, 0.0)
+    pulled.modules[1].external_force = (30.0, 0.0, 0.0)
+    at_once = nb.simulate(pulled, duration=2.0, sample_every=0.1)
+    later = nb.simulate(pulled, settings=nb.Settings(joint_break_after=1.0), duration=2.0, sample_every=0.1)
+    (first,), (second,) = ([e.t for e in t.events if e.kind == "joint_broken"] for t in (at_once, later))
+    assert first < 0.1 and 1.0 <= second < 1.01
+    i = int(np.searchsorted(at_once.t, 0.5))  # held until 1 s, where the first had already broken
+    assert (
+        np.linalg.norm(later.positions[i, 0] - later.positions[i, 1])
+        < 0.2
+        < np.linalg.norm(at_once.positions[i, 0] - at_once.positions[i, 1])
+    )
 
 
 def test_a_wall_clock_budget_ends_an_episode_with_its_own_status():

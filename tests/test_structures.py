@@ -118,12 +118,16 @@ def test_failed_episode_ranks_last_whatever_the_fitness():
 def test_a_robot_that_breaks_apart_ranks_last_unless_allowed():
     genome = nb.CpgRobotGenome(nb.structures.snake(3))
     robot = genome.decode(genome.random(np.random.default_rng(0)))
-    weak = nb.Settings(joint_force_limit=1e-3)  # every joint breaks at once
-    task = nb.Task(settings=weak, duration=3.0)
-    assert task.broken == "fail"  # the default
+    weak = nb.Settings(joint_force_limit=1e-3)  # every joint breaks at once, where joints break
+    task = nb.Task(settings=weak, duration=3.0, broken="fail")
     assert any(e.kind == "joint_broken" for e in task.simulate(robot).events)
     outcome = task.evaluate(robot, lambda traj: 42.0)
     assert outcome.fitness == -np.inf and outcome.status == "broken"
     assert task.replace(broken="pieces").evaluate(robot, lambda traj: 42.0).fitness == 42.0
+    whole = task.replace(broken="unbreakable")  # the default
+    assert whole == nb.Task(settings=weak, duration=3.0)
+    assert not any(e.kind == "joint_broken" for e in whole.simulate(robot).events)
+    outcome = whole.evaluate(robot, lambda traj: 42.0)
+    assert (outcome.fitness, outcome.status, outcome.broken) == (42.0, "ok", False)
     with pytest.raises(ValueError, match="Task.broken must be one of"):
         task.replace(broken=False)

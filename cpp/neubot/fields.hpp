@@ -41,6 +41,7 @@
       "how the PID of ch. 6.6 reads its gains: per_step or literal (motor.hpp)")                                     \
     X(Named<JointBreak>, joint_break, JointBreak::total, any, 0, 0,                                                  \
       "which force breaks a joint above joint_force_limit: total or separating (world.cpp)")                         \
+    X(double, joint_break_after, 0.0, closed, 0, kInf, "joints cannot break before this time [s] (world.cpp)")       \
     X(bool, seabed, true, any, 0, 1, "a horizontal plane at z = seabed_z")                                           \
     X(double, seabed_z, -1.0, closed, -kMaxLength, kMaxLength, "height of the seabed [m]")                           \
     X(double, surface_z, 10.0, closed, -kMaxLength, kMaxLength, "water surface, for the depth sensor only [m]")      \

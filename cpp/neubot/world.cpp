@@ -474,6 +474,9 @@ void World::sense_joints() {
 }
 
 void World::break_overloaded_joints() {
+    // Joints hold until joint_break_after: a task may let a gait start up unchecked (issue 17 measures
+    // the start-up's loads apart from the swimming's).
+    if (t_ < spec_.settings.joint_break_after) return;
     const double limit = spec_.settings.joint_force_limit;
     for (std::size_t j = 0; j < joints_.size(); ++j) {
         WorldJoint& joint = joints_[j];

@@ -79,7 +79,15 @@ def _simulate(args) -> int:
             "joints hold still; a run's best_robot.json holds the evolved controller",
             file=sys.stderr,
         )
-    print(f"task              {task.settle:g} s of settling, then {task.duration:g} s scored ({source})")
+    joints = {
+        "unbreakable": "do not break",
+        "fail": "break (the robot fails)",
+        "pieces": "break (it goes on in pieces)",
+    }
+    print(
+        f"task              {task.settle:g} s of settling, then {task.duration:g} s scored ({source}); "
+        f"joints {joints[task.broken]}"
+    )
     t0 = time.perf_counter()
     traj = task.simulate(robot)
     _report(traj, time.perf_counter() - t0, task.settle)

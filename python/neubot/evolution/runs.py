@@ -24,7 +24,7 @@ from neubot.evolution.runfile import Run
 from neubot.evolution.store import RunStore, StoreError
 from neubot.formats.structure_file import dumps_structure
 from neubot.model.robot import Robot
-from neubot.model.settings import Settings
+from neubot.sim.task import Task
 from neubot.sim.trajectory import Trajectory
 
 FILM_SAMPLE = 0.25  # [s] between the frames of the best robot's view and film (4x real time at 10 fps)
@@ -108,13 +108,21 @@ def run_folder(run: Run, out=None) -> Path:
     return Path(out) if out is not None else Path("runs") / run.name / f"seed{run.seed}"
 
 
-def _with_motor(run: Run, motor: str | None) -> Run:
-    """`run` with its motor reading written out where it leaves it out (`motor`: the reading that means,
-    None for runs of no robot). Run files that leave it out mean the default, "literal" before neubot 0.3
-    and "per_step" since, so a stored run is compared by the reading its stored task ran."""
-    if motor is None or "motor" in run.settings:
+def _with_profile(run: Run, task: Task | None) -> Run:
+    """`run` with its motor reading and broken-joint policy written out where it leaves them out (`task`:
+    the task that means, None for runs of no robot). Run files that leave them out mean the defaults
+    ("literal" before neubot 0.3 and "per_step" since; "fail" before 0.4 and "unbreakable" since), so a
+    stored run is compared by the profile its stored task ran."""
+    if task is None:
         return run
-    return replace(run, settings={**run.settings, "motor": motor})
+    return replace(
+        run,
+        settings={"motor": task.settings.motor, **run.settings},
+        task={"broken": task.broken, **run.task},
+    )
+
+
+DEFAULT_SINCE = {("settings", "motor"): ("0.3", "per_step"), ("task", "broken"): ("0.4", "unbreakable")}
 
 
 def _difference(stored: Run, run: Run) -> str:
@@ -127,7 +135,8 @@ def _difference(stored: Run, run: Run) -> str:
         if isinstance(there, dict) and isinstance(here, dict):
             for k in sorted(set(there) | set(here)):
                 if there.get(k) != here.get(k):
-                    hint = ' (the default since neubot 0.3 is "per_step")' if (key, k) == ("settings", "motor") else ""
+                    since = DEFAULT_SINCE.get((key, k))
+                    hint = f' (the default since neubot {since[0]} is "{since[1]}")' if since else ""
                     return f"[{key}] {k} is {there.get(k)!r} there, {here.get(k)!r} here{hint}"
         return f"{key} is {there!r} there, {here!r} here"
     return ""
@@ -145,8 +154,8 @@ def start_or_continue(run: Run, store: Path, executor, progress: bool) -> GA | M
         else:
             robot = ga.task is not None
             difference = _difference(
-                _with_motor(Run(**stored), ga.task.settings.motor if ga.task is not None else None),
-                _with_motor(run, Settings().motor if robot else None),
+                _with_profile(Run(**stored), ga.task),
+                _with_profile(run, Task() if robot else None),
             )
         if difference:
             ga.store.close()

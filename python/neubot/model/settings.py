@@ -88,6 +88,9 @@ class Settings:
         "which force breaks a joint above joint_force_limit: 'total' (its magnitude) or 'separating' (the "
         "part pulling the modules apart, ch. 6.4's words; docs/physics.md)",
     )
+    joint_break_after: float = _physics(
+        "joint_break_after", None, "joints cannot break before this time [s] (0: from the start; docs/physics.md)"
+    )
     # What the thesis leaves implicit
     # The side of each module belongs to the robot (as in the thesis's structure files): see Robot.add_module.
     module_mass: float | None = _f(None, None, "mass of modules that set none [kg]; None: neutral, rho * side^3")
@@ -204,7 +207,8 @@ class Settings:
                 continue
             if is_str:
                 raise ValueError(f"{where}: '{key}' is a string: write it as ${key}=value")
-            num = re.match(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?", raw)
+            # a number, or inf (what dumps() writes for an unbreakable task's joint_force_limit)
+            num = re.match(r"[-+]?((\d+\.?\d*|\.\d+)([eE][-+]?\d+)?|inf\b)", raw)
             if not num:
                 raise ValueError(f"{where}: '{key}' needs a real number, got '{raw}'")
             values[fname] = _convert(fields[fname], float(num.group(0)), where, key)

@@ -16,13 +16,14 @@ negative for most robots. With several trials the fitness is the mean over them,
 in one fails.
 
 Broken joints (a joint whose constraint force passed jointForceLimit), `broken` (the thesis never says
-what it did; each reading is measured in docs/coevolution.md):
-  "fail"         the robot fails, status "broken" (the default): otherwise the GA learns to shed modules;
-                 its episode ends when the joint breaks (simulate's end_when_broken), as the rest could
-                 not change its score
+what it did; each reading is measured in docs/coevolution.md, which says why the default is what it is):
+  "unbreakable"  joints do not break (the episodes run with joint_force_limit = inf): the default since
+                 neubot 0.4, the only policy under which co-evolution reaches ch. 11's 9-11 m/min
+  "fail"         the robot fails, status "broken" (the default before 0.4; tasks stored without a policy
+                 read it): otherwise the GA learns to shed modules; its episode ends when the joint
+                 breaks (simulate's end_when_broken), as the rest could not change its score
   "pieces"       the robot goes on in pieces and the fitness scores what it does
-  "unbreakable"  joints do not break (the episodes run with joint_force_limit = inf)
-Whatever the policy, Outcome.broken (and the run store) says whether a joint broke.
+Whatever the policy, Outcome.broken (and the run store) says whether a joint broke (never, unbreakable).
 """
 
 from __future__ import annotations
@@ -39,7 +40,7 @@ from neubot.model.settings import Settings
 from neubot.sim.simulation import simulate
 from neubot.sim.trajectory import Trajectory
 
-BROKEN = ("fail", "pieces", "unbreakable")
+BROKEN = ("unbreakable", "fail", "pieces")
 FAILED = -math.inf  # the fitness of an episode that failed (see the module's docs)
 
 
@@ -86,12 +87,12 @@ class Trial:
 
 @dataclass(frozen=True)
 class Task:
-    """Task(settings=Settings(), duration=30.0, settle=0.0, sample_every=1.0, trials=(Trial(),), broken="fail")
+    """Task(settings=Settings(), duration=30.0, settle=0.0, sample_every=1.0, trials=(Trial(),), broken="unbreakable")
 
     settings: the physics (neubot.Settings); duration: the scored seconds of each episode, after `settle`
     seconds that are simulated but not scored; sample_every: seconds between the samples the fitness
-    reads; trials: one episode each (nb.Trial(lights, obstacles)); broken: "fail" or "pieces" (see the
-    module's docs); max_seconds: a wall-clock budget per episode (None: none), for searches that may
+    reads; trials: one episode each (nb.Trial(lights, obstacles)); broken: "unbreakable", "fail" or
+    "pieces" (see the module's docs); max_seconds: a wall-clock budget per episode (None: none), for searches that may
     meet robots too costly to simulate: an episode past it fails with status "over_budget", which depends
     on the machine's speed (so a run that hits it is no longer reproducible bit for bit elsewhere).
     Task.of(lights=..., obstacles=...) builds the one-trial task.
@@ -102,7 +103,7 @@ class Task:
     settle: float = 0.0
     sample_every: float = 1.0
     trials: tuple = (Trial(),)
-    broken: str = "fail"
+    broken: str = "unbreakable"
     max_seconds: float | None = None
 
     def __post_init__(self):
@@ -199,7 +200,9 @@ class Task:
     @classmethod
     def from_dict(cls, d: dict) -> Task:
         d = dict(d)
-        # Tasks stored before Settings.motor existed ran the literal reading, the default until 0.3.
+        # Tasks stored before Settings.motor existed ran the literal reading, the default until 0.3; a task
+        # stored without a broken-joint policy ran "fail", the default until 0.4.
         d["settings"] = Settings(**{"motor": "literal", **d.get("settings", {})})
+        d.setdefault("broken", "fail")
         d["trials"] = tuple(Trial.from_dict(t) for t in d.get("trials", [{}]))
         return cls(**d)

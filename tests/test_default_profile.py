@@ -1,5 +1,6 @@
-"""The motor reading's default moved from "literal" to "per_step" in neubot 0.3 (issue 17): what ran
-before keeps running as it ran, and a run that would change reading on the way is refused by name."""
+"""Issue 17 moved two defaults: the motor reading from "literal" to "per_step" in neubot 0.3, the
+broken-joint policy from "fail" to "unbreakable" in 0.4. What ran before keeps running as it ran, and a
+run that would change reading or policy on the way is refused by name."""
 
 from dataclasses import asdict, replace
 from pathlib import Path
@@ -42,3 +43,31 @@ def test_a_run_stored_under_the_old_default_continues_only_under_its_reading(tmp
     runs.evolve(small_run(), again, generations=1, progress=False, views=False)
     result = runs.evolve(small_run(), again, generations=2, progress=False, views=False)
     assert result.ga.generation == 2 and result.ga.task.settings.motor == "per_step"
+
+
+def test_the_default_policy_is_unbreakable_and_tasks_stored_without_one_read_fail():
+    assert nb.Task().broken == "unbreakable" and nb.TreeGenome().default_task().broken == "unbreakable"
+    (main_job,) = runfile.load_runs(ROOT / "examples" / "runs" / "main.toml")
+    assert main_job.make_task(main_job.make_genome()).broken == "unbreakable"
+    assert nb.Task().physics.joint_force_limit == float("inf") and nb.Settings().joint_force_limit == 11.0
+    stored = nb.Task(duration=2.0).to_dict()
+    del stored["broken"]  # as a task without a policy would have been stored
+    assert nb.Task.from_dict(stored).broken == "fail"
+    assert nb.Task.from_dict(nb.Task().to_dict()).broken == "unbreakable"
+
+
+def test_a_run_stored_under_the_old_policy_continues_only_under_it(tmp_path):
+    folder = tmp_path / "run"
+    old = small_run()
+    runs.evolve(replace(old, task={**old.task, "broken": "fail"}), folder, generations=1, progress=False, views=False)
+    store = RunStore(folder / "ga.sqlite")
+    store.save_setup({"run_config": asdict(old)})  # as a run file before 0.4 described it: no policy
+    store.close()
+    with pytest.raises(
+        ValueError, match=r"\(\[task\] broken is 'fail' there, 'unbreakable' here \(the default since neubot 0.4"
+    ):
+        runs.evolve(old, folder, generations=2, progress=False, views=False)
+    result = runs.evolve(
+        replace(old, task={**old.task, "broken": "fail"}), folder, generations=2, progress=False, views=False
+    )
+    assert result.ga.generation == 2 and result.ga.task.broken == "fail"
