@@ -36,6 +36,11 @@ def rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
+def under(task: nb.Task, motor: str, broken: str) -> nb.Task:
+    """`task` with the motor reading and broken-joint policy of a profile (--profiles)."""
+    return task.replace(settings=task.settings.replace(motor=motor), broken=broken)
+
+
 def evaluate(genome, task, trees, threads: int):
     with ThreadPoolExecutor(threads) as pool:
         futures = [pool.submit(assess, genome, task, g, nb.fitness.generic) for g in trees]
@@ -49,13 +54,15 @@ def main() -> None:
     p.add_argument("--memory", type=int, default=20000, help="evaluations watched for memory (0: skip)")
     p.add_argument("--store", help="also time the last population of this run store (evolved robots)")
     p.add_argument(
-        "--motors",
-        default="literal",
-        help="comma-separated Settings.motor readings to time side by side, e.g. literal,per_step (issue 17: "
-        "stiffer joints can cost ODE time)",
+        "--profiles",
+        default="per_step:unbreakable,per_step:fail",
+        help="comma-separated MOTOR:BROKEN profiles (Settings.motor, Task.broken) timed side by side, the "
+        "default first (issue 17: stiffer or unbreakable joints can cost ODE time)",
     )
     args = p.parse_args()
-    motors = args.motors.split(",")
+    profiles = [tuple(x.split(":")) for x in args.profiles.split(",")]
+    if any(len(x) != 2 for x in profiles):
+        p.error(f"--profiles: MOTOR:BROKEN pairs such as per_step:fail, got {args.profiles!r}")
 
     genome = nb.TreeGenome(init_modules=15, max_modules=15)
     task = nb.Task(settle=5.0, duration=30.0)  # ch. 11.3 (the tree genome's default task, spelt out)
@@ -70,23 +77,24 @@ def main() -> None:
     outcomes = None
     figures = []
     for threads in (1, 2):
-        for motor in motors:  # interleaved, so that load on the machine falls on each reading alike
-            reading = task.replace(settings=task.settings.replace(motor=motor))
+        for motor, broken in profiles:  # interleaved, so that load on the machine falls on each alike
+            reading = under(task, motor, broken)
             t0 = time.perf_counter()
             outcomes = evaluate(genome, reading, trees, threads)
             wall = time.perf_counter() - t0
             counts = collections.Counter(o.status for o in outcomes)
             statuses = ", ".join(f"{k} {100 * v / len(outcomes):.0f}%" for k, v in counts.most_common())
             print(
-                f"  {threads} thread(s), motor {motor}: {len(trees) / wall:6.1f} evaluations/s "
+                f"  {threads} thread(s), {motor}:{broken}: {len(trees) / wall:6.1f} evaluations/s "
                 f"({wall:.1f} s; {statuses})"
             )
-            figures.append((f"random trees, {threads} thread(s), motor {motor}", len(trees) / wall, "evaluations/s"))
+            figures.append((f"random trees, {threads} thread(s), {motor}:{broken}", len(trees) / wall, "evaluations/s"))
 
+    motor, broken = profiles[0]  # the GA runs under the first profile
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(2) as pool:
         ga = nb.GA(
             genome,
-            task,
+            under(task, motor, broken),
             nb.fitness.generic,
             population=100,
             children=50,
@@ -101,32 +109,34 @@ def main() -> None:
         ga.run(args.generations)
         wall = time.perf_counter() - t0
         print(
-            f"GA (N 100, C 50, store on), 2 threads: {args.generations * 50 / wall:6.1f} evaluations/s over "
-            f"{args.generations} generations ({wall / args.generations:.2f} s/generation)"
+            f"GA (N 100, C 50, store on), 2 threads, {motor}:{broken}: {args.generations * 50 / wall:6.1f} "
+            f"evaluations/s over {args.generations} generations ({wall / args.generations:.2f} s/generation)"
         )
-        figures.append(("GA (N 100, C 50, store on), 2 threads", args.generations * 50 / wall, "evaluations/s"))
+        figures.append(
+            (f"GA (N 100, C 50, store on), 2 threads, {motor}:{broken}", args.generations * 50 / wall, "evaluations/s")
+        )
     if args.store:
         stored = nb.GA.resume(args.store, read_only=True)
         evolved = [ind.genes for ind in stored.population]
         sizes = [stored.genome.n_modules(g) for g in evolved]
         print(
             f"the population of {args.store} at generation {stored.generation} ({len(evolved)} robots of "
-            f"{min(sizes)}-{max(sizes)} modules, mean {np.mean(sizes):.1f}; its own task's motor "
-            f"{stored.task.settings.motor}):"
+            f"{min(sizes)}-{max(sizes)} modules, mean {np.mean(sizes):.1f}; its own task's profile "
+            f"{stored.task.settings.motor}:{stored.task.broken}):"
         )
         for threads in (1, 2):
-            for motor in motors:
-                reading = stored.task.replace(settings=stored.task.settings.replace(motor=motor))
+            for motor, broken in profiles:
+                reading = under(stored.task, motor, broken)
                 t0 = time.perf_counter()
                 outcomes = evaluate(stored.genome, reading, evolved, threads)
                 wall = time.perf_counter() - t0
                 print(
-                    f"  {threads} thread(s), motor {motor}: {len(evolved) / wall:6.1f} evaluations/s "
+                    f"  {threads} thread(s), {motor}:{broken}: {len(evolved) / wall:6.1f} evaluations/s "
                     f"({sum(o.status == 'stacked' for o in outcomes)} stacked, "
                     f"{sum(o.status == 'broken' for o in outcomes)} broken)"
                 )
                 figures.append(
-                    (f"evolved population, {threads} thread(s), motor {motor}", len(evolved) / wall, "evaluations/s")
+                    (f"evolved population, {threads} thread(s), {motor}:{broken}", len(evolved) / wall, "evaluations/s")
                 )
     print(
         "targets: >= 30 evaluations/s on 2 threads (issue 8: 50,100 evaluations in < 28 min); an evolved "

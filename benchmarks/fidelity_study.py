@@ -8,11 +8,13 @@ Every run resumes where it stopped, so the study can run in the background over 
     python benchmarks/fidelity_study.py run --generations 150 [--profiles literal-fail,...] [--out DIR]
     python benchmarks/fidelity_study.py table [--out DIR] [--at 150]   # from the stores, any time
 
-The chosen profile's long runs (all eight seeds of sets 1 and 4 to 1,000 generations, the six of
-rotation to 300) use the same stores, so its study runs go on where they stopped:
+The long runs (all eight seeds of sets 1 and 4 to 1,000 generations, the six of rotation to 300) use the
+same stores, so they go on where they stopped; `--seeds 5,6` takes some of the run file's seeds:
 
-    python benchmarks/fidelity_study.py run --profiles perstep-fail --sets set1,set4 --seeds all --generations 1000
-    python benchmarks/fidelity_study.py run --profiles perstep-fail --sets rotation --seeds all --generations 300
+    python benchmarks/fidelity_study.py run --profiles perstep-unbreakable --sets set1,set4 --seeds all \
+        --generations 1000
+    python benchmarks/fidelity_study.py run --profiles perstep-torque-onoff-unbreakable --sets rotation \
+        --seeds all --generations 300
 
 The table gives, per profile and set, the best robot's speeds by every measure (net 3-D, horizontal,
 centre-of-mass path, head path; neubot.Trajectory), its modules and straightness (horizontal net /
@@ -42,22 +44,26 @@ STUDY_SETS = ("set1", "rotation")
 # Profile -> ([settings], [task], [ga], [genome]) changes to the run file. The K_D sweep keeps K_P and
 # scales K_D so that the joint's lag K_D / K_P is 0.7 s (Table A.4 read literally), 0.35 s and 0.175 s.
 # torque-onoff reads ch. 11.6 as Table A.4 writes it: rot_vel a torque, one on/off gene per joint.
-# Every profile names its motor reading, as the default changed (literal until 0.3, per_step since).
+# Every profile names its motor reading and its broken-joint policy, as the defaults changed (motor:
+# literal until 0.3, per_step since; broken: fail until 0.4, unbreakable since).
 LITERAL, PER_STEP = {"motor": "literal"}, {"motor": "per_step"}
+FAIL, PIECES, UNBREAKABLE = {"broken": "fail"}, {"broken": "pieces"}, {"broken": "unbreakable"}
+TORQUE_ONOFF = {"rot_drive": "torque", "rot_gene": "on_off"}
 PROFILES = {
-    "literal-fail": (LITERAL, {}, {}, {}),
-    "literal-pieces": (LITERAL, {"broken": "pieces"}, {}, {}),
-    "perstep-fail": (PER_STEP, {}, {}, {}),
-    "perstep-pieces": (PER_STEP, {"broken": "pieces"}, {}, {}),
-    "perstep-unbreakable": (PER_STEP, {"broken": "unbreakable"}, {}, {}),
-    "kd0.35-fail": ({**LITERAL, "kd": 0.035}, {}, {}, {}),
-    "kd0.175-fail": ({**LITERAL, "kd": 0.0175}, {}, {}, {}),
-    "torque-onoff-fail": (LITERAL, {}, {}, {"rot_drive": "torque", "rot_gene": "on_off"}),
-    "perstep-torque-onoff-fail": (PER_STEP, {}, {}, {"rot_drive": "torque", "rot_gene": "on_off"}),
+    "literal-fail": (LITERAL, FAIL, {}, {}),
+    "literal-pieces": (LITERAL, PIECES, {}, {}),
+    "perstep-fail": (PER_STEP, FAIL, {}, {}),
+    "perstep-pieces": (PER_STEP, PIECES, {}, {}),
+    "perstep-unbreakable": (PER_STEP, UNBREAKABLE, {}, {}),
+    "kd0.35-fail": ({**LITERAL, "kd": 0.035}, FAIL, {}, {}),
+    "kd0.175-fail": ({**LITERAL, "kd": 0.0175}, FAIL, {}, {}),
+    "torque-onoff-fail": (LITERAL, FAIL, {}, TORQUE_ONOFF),
+    "perstep-torque-onoff-fail": (PER_STEP, FAIL, {}, TORQUE_ONOFF),
+    "perstep-torque-onoff-unbreakable": (PER_STEP, UNBREAKABLE, {}, TORQUE_ONOFF),
 }
 ROTATION_READING = ("rot_drive", "rot_torque", "rot_gene")  # the profiles' own, not the run file's
 # profiles that change nothing in the other sets
-ONLY = {"torque-onoff-fail": ("rotation",), "perstep-torque-onoff-fail": ("rotation",)}
+ONLY = {name: ("rotation",) for name, profile in PROFILES.items() if profile[3]}
 TARGET = 9.0  # [m/min] horizontal: the thesis's slowest figure for set 1 (ch. 11.4)
 THESIS = {  # ch. 11.4 and 11.6: the best speeds the thesis reports [m/min]
     "set1": "9.5, 11, 9 (three of its eight runs); robots of 4-6 modules",
@@ -65,12 +71,14 @@ THESIS = {  # ch. 11.4 and 11.6: the best speeds the thesis reports [m/min]
 }
 
 
-def the_runs(profile: str, set_name: str, all_seeds: bool = False) -> list[runfile.Run]:
+def the_runs(profile: str, set_name: str, seeds: str = "study") -> list[runfile.Run]:
+    """The set's runs under the profile; `seeds`: "study" (the study's), "all" (the run file's) or "5,6"."""
     settings, task, ga, genome = PROFILES[profile]
-    file, seeds = SETS[set_name]
+    file, study = SETS[set_name]
     chosen = runfile.load_runs(RUNS / file)
-    if not all_seeds:
-        chosen = [run for run in chosen if run.seed in seeds]
+    if seeds != "all":
+        wanted = study if seeds == "study" else {int(s) for s in seeds.split(",")}
+        chosen = [run for run in chosen if run.seed in wanted]
     out = []
     for run in chosen:
         run = replace(
@@ -87,10 +95,10 @@ def the_runs(profile: str, set_name: str, all_seeds: bool = False) -> list[runfi
     return out
 
 
-def run_all(profiles: list[str], sets: list[str], all_seeds: bool, generations: int, out: Path, workers: int) -> None:
+def run_all(profiles: list[str], sets: list[str], seeds: str, generations: int, out: Path, workers: int) -> None:
     for profile in profiles:
         for set_name in (s for s in sets if s in ONLY.get(profile, SETS)):
-            for run in the_runs(profile, set_name, all_seeds):
+            for run in the_runs(profile, set_name, seeds):
                 folder = out / profile / set_name / f"seed{run.seed}"
                 t0 = time.perf_counter()
                 result = runs.evolve(replace(run, workers=workers), folder, generations=generations, views=False)
@@ -212,7 +220,11 @@ def main() -> None:
     p.add_argument("--profiles", default=",".join(PROFILES), help="comma-separated, from: " + ", ".join(PROFILES))
     p.add_argument("--out", type=Path, default=Path("runs/fidelity"), help="where the run stores are")
     p.add_argument("--sets", default=",".join(STUDY_SETS), help="comma-separated, from: " + ", ".join(SETS))
-    p.add_argument("--seeds", choices=["study", "all"], default="study", help="the study's seeds or the run file's")
+    p.add_argument(
+        "--seeds",
+        default="study",
+        help="the study's seeds (study), the run file's (all), or a comma-separated list of the run file's seeds",
+    )
     p.add_argument("--at", type=int, help="table: the runs as they stood at this generation")
     p.add_argument("--workers", type=int, default=2, help="threads for the evaluations")
     p.add_argument("--each", action="store_true", help="table: a row for every run too")
@@ -223,7 +235,9 @@ def main() -> None:
             unknown = sorted(set(given) - set(known))
             if unknown:
                 p.error(f"unknown {what} {unknown[0]!r}; known: {', '.join(known)}")
-        run_all(profiles, sets, args.seeds == "all", args.generations, args.out, args.workers)
+        if args.seeds not in ("study", "all") and not all(s.strip().isdigit() for s in args.seeds.split(",")):
+            p.error(f"--seeds: 'study', 'all' or seeds such as 5,6; got {args.seeds!r}")
+        run_all(profiles, sets, args.seeds, args.generations, args.out, args.workers)
     print(table(args.out, args.at, args.each))
 
 
