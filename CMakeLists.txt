@@ -2,7 +2,8 @@ cmake_minimum_required(VERSION 3.18)
 project(neubot LANGUAGES CXX)
 
 # Two ways in: scikit-build-core builds the Python extension (NEUBOT_PYTHON=ON),
-# scripts/test.sh configures the C++ library alone with its GoogleTest suite (NEUBOT_TESTS=ON).
+# NEUBOT_TESTS=ON adds the GoogleTest suite (scripts/test.sh: in the extension's build; alone, with
+# NEUBOT_PYTHON off, for the sanitizers).
 option(NEUBOT_PYTHON "Build the Python extension neubot._core" OFF)
 option(NEUBOT_TESTS "Build the GoogleTest suite" OFF)
 # AddressSanitizer and UndefinedBehaviorSanitizer over neubot's own code (ODE and GoogleTest come from

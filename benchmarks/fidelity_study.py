@@ -25,6 +25,7 @@ joint, or were stacked at placement, beside the thesis's figures.
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import sqlite3
 import time
@@ -67,6 +68,7 @@ ONLY = {name: ("rotation",) for name, profile in PROFILES.items() if profile[3]}
 TARGET = 9.0  # [m/min] horizontal: the thesis's slowest figure for set 1 (ch. 11.4)
 THESIS = {  # ch. 11.4 and 11.6: the best speeds the thesis reports [m/min]
     "set1": "9.5, 11, 9 (three of its eight runs); robots of 4-6 modules",
+    "set4": "10.3 (6 modules) and 10 (7 modules, 4 joints actuated) of eight runs; most best robots use no solid joint",
     "rotation": "9.25 (a 4-module propeller, in all six runs)",
 }
 
@@ -115,7 +117,7 @@ def _summary(store: Path, at: int | None) -> dict | None:
     try:
         gens = db.execute("SELECT MAX(generation) FROM generations WHERE generation <= ?", (upto,)).fetchone()[0]
         best = db.execute(
-            "SELECT speed, speed_xy, path_speed, head_speed, modules FROM individuals WHERE fitness IS NOT NULL "
+            "SELECT speed, speed_xy, path_speed, head_speed, modules, genes FROM individuals WHERE fitness IS NOT NULL "
             "AND generation <= ? ORDER BY fitness DESC, id LIMIT 1",
             (upto,),
         ).fetchone()
@@ -132,7 +134,7 @@ def _summary(store: Path, at: int | None) -> dict | None:
     if best is None:
         return None
     n = sum(counts.values())
-    speed, speed_xy, path_speed, head_speed, modules = best
+    speed, speed_xy, path_speed, head_speed, modules, genes = best
     return {
         "generations": gens,
         "speed": speed,
@@ -140,11 +142,25 @@ def _summary(store: Path, at: int | None) -> dict | None:
         "path_speed": path_speed,
         "head_speed": head_speed,
         "modules": modules,
+        "actuated": _actuated(json.loads(genes)),
         "straightness": speed_xy / path_speed if path_speed else math.nan,
         "unstable": counts.get("unstable", 0) / n,
         "broken": broken / n,
         "stacked": counts.get("stacked", 0) / n,
     }
+
+
+def _actuated(genes: dict) -> int | None:
+    """The joints with a motor of a tree genome's robot: every node below the root but the solid ones
+    (set 4's gene); None for other genomes."""
+    if "tree" not in genes:
+        return None
+
+    def below(node: dict) -> int:
+        children = [c for c in node.get("children", []) if c is not None]  # a slot per face, None: empty
+        return sum((not child.get("solid", False)) + below(child) for child in children)
+
+    return below(genes["tree"])
 
 
 def _row(profile: str, set_name: str, runs: str, best: dict, found: list[dict]) -> tuple:
@@ -160,6 +176,7 @@ def _row(profile: str, set_name: str, runs: str, best: dict, found: list[dict]) 
         f"{best['path_speed']:.2f}",
         f"{best['head_speed']:.2f}",
         str(best["modules"]),
+        "-" if best["actuated"] is None else str(best["actuated"]),
         f"{best['straightness']:.2f}",
         f"{sum(s['speed_xy'] >= TARGET for s in found)} of {len(found)}",
         f"{sum(s['speed'] >= TARGET for s in found)} of {len(found)}",
@@ -181,6 +198,7 @@ def table(out: Path, at: int | None = None, each: bool = False) -> str:
         "path",
         "head",
         "modules",
+        "actuated",
         "straight",
         ">= 9",
         ">= 9 3-D",

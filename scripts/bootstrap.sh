@@ -32,7 +32,11 @@ mkdir -p build
 echo "[bootstrap] building and installing neubot into .venv: the first build compiles the C++ core, about" \
      "3 minutes on 2 cores; later runs rebuild only what changed (log: $LOG)"
 set +e
-$VPY -m pip install -v --no-build-isolation ".[${NEUBOT_EXTRAS:-test,notebooks}]" 2>&1 | tee "$LOG" \
+# NEUBOT_CPP_TESTS=1 (scripts/test.sh) builds the GoogleTest suite in the same build, beside the extension,
+# so that the core is compiled once.
+CONFIG=()
+[ "${NEUBOT_CPP_TESTS:-0}" = 1 ] && CONFIG=(-C cmake.define.NEUBOT_TESTS=ON)
+$VPY -m pip install -v --no-build-isolation "${CONFIG[@]}" ".[${NEUBOT_EXTRAS:-test,notebooks}]" 2>&1 | tee "$LOG" \
   | grep --line-buffered -E '^ *\[[0-9]+/[0-9]+\] ' \
   | sed -u -E 's|^ *\[([0-9]+)/([0-9]+)\] .*[ /]([^ /]+)$|[bootstrap] build step \1 of \2: \3|'
 status=${PIPESTATUS[0]}
