@@ -63,6 +63,11 @@ def test_unstable_and_nan_are_statuses_not_crashes():
     assert traj.t[-1] < 30.0
     bad = nb.structures.snake(3).with_controller(nb.SineController(amplitude=float("nan")))
     assert nb.simulate(bad, duration=2.0).status == "nan"
+    # An episode that ends while settling leaves its scored part empty: its speeds are 0, not an IndexError.
+    task = nb.Task(duration=5.0, settle=10.0)
+    scored = task.scored(task.simulate(spin))
+    assert scored.status == "unstable" and len(scored.t) == 0
+    assert scored.speeds() == dict.fromkeys(scored.speeds(), 0.0) and len(scored.speeds()) == 4
 
 
 def test_joint_break_is_an_event():

@@ -96,8 +96,9 @@ class Trajectory:
 
     @property
     def displacement(self) -> np.ndarray:
-        """Net displacement of the centre of mass from the first to the last sample [m]."""
-        return self.com[-1] - self.com[0]
+        """Net displacement of the centre of mass from the first to the last sample [m]; zero without samples
+        (the scored part of an episode that ended while settling)."""
+        return self.com[-1] - self.com[0] if len(self.com) else np.zeros(3)
 
     @property
     def speed_m_per_min(self) -> float:
