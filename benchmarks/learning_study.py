@@ -125,8 +125,8 @@ def run_all(methods: list[str], seeds: list[int], budgets: dict, out: Path, opti
 
 def _recorded(store: Path, budget: int) -> tuple[list[tuple[int, float, str]], int, str]:
     """(simulations spent, speed_xy, shape) of each individual recorded within the budget that has a
-    speed (failed ones have none), in order; the simulations recorded within the budget; and the motor
-    reading the run's task used."""
+    speed (failed ones have none), in order; the simulations recorded within the budget; and the profile
+    the run's task used: its motor reading and broken-joint policy (a task stored without one: "fail")."""
     stored = RunStore(store, writer=False)
     try:
         stored.verify()
@@ -134,7 +134,8 @@ def _recorded(store: Path, budget: int) -> tuple[list[tuple[int, float, str]], i
         per = setup["learning"]["budget"] if "learning" in setup else 1
         within = [r for r in stored.individuals() if (r["id"] + 1) * per <= budget]
         rows = [((r["id"] + 1) * per, r["speed_xy"], shape(r["genes"])) for r in within if r["speed_xy"] is not None]
-        return rows, len(within) * per, setup["task"]["settings"].get("motor", "?")
+        task = setup["task"]
+        return rows, len(within) * per, f"{task['settings'].get('motor', '?')}, {task.get('broken', 'fail')}"
     finally:
         stored.close()
 
@@ -159,15 +160,17 @@ def _first(rows, threshold: float) -> int | None:
 
 def table(out: Path, budget: int, seeds: list[int]) -> str:
     recorded, spent, ends = {}, {}, {}
-    motors = set()
+    profiles = set()
     for method in METHODS:
         for seed in seeds:
             folder = out / method / f"seed{seed}"
             if (folder / "ga.sqlite").exists():
-                recorded[method, seed], spent[method, seed], motor = _recorded(folder / "ga.sqlite", budget)
+                recorded[method, seed], spent[method, seed], profile = _recorded(folder / "ga.sqlite", budget)
                 ends[method, seed] = _held(folder)
-                motors.add(motor)
-    lines = [f"budget {budget} simulations a run; motor reading {', '.join(sorted(motors)) or '-'}"]
+                profiles.add(profile)
+    lines = [
+        f"budget {budget} simulations a run; motor reading, broken-joint policy: {'; '.join(sorted(profiles)) or '-'}"
+    ]
     head = ("method", "seed", "sims", "best m/min", "to 80%", "to GA best", "shapes", "held (at end)", "coverage", "QD")
     table_rows = [head]
     hits = {method: 0 for method in METHODS if method != "ga"}
