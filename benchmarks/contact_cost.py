@@ -8,9 +8,11 @@ evolved and under each variant below, and its speed is compared with the one it 
 
 - `frictionless`: module contacts without friction (Settings.module_mu = 0): one row a contact, not three;
 - `quickstep`: ODE's iterative QuickStep for every robot (Settings.dense_joints = 0, 40 iterations), whose
-  cost grows with the rows instead of their cube.
+  cost grows with the rows instead of their cube;
+- `past 100 contacts`: QuickStep for the steps with more than 100 contact points (Settings.dense_contacts,
+  made for heaps of lone modules): whether evolved robots ever reach that bound.
 
-Both change results, so neither is a default; the figures say whether one would be worth a profile.
+Each changes results, so none is a default; the figures say whether one would be worth a profile.
 Asserts nothing; prints the versions it ran.
 
 Run: .venv/bin/python benchmarks/contact_cost.py runs/fidelity/perstep-unbreakable/set1/seed* [--robots 20]
@@ -31,6 +33,7 @@ VARIANTS = {
     "as evolved": {},
     "frictionless": {"module_mu": 0.0},
     "quickstep": {"dense_joints": 0},
+    "past 100 contacts": {"dense_contacts": 100},
 }
 
 
@@ -64,7 +67,7 @@ def main() -> None:
             reference = speeds if reference is None else reference
             delta = np.abs(speeds - reference)
             print(
-                f"  {name:12s} {len(robots) / sum(times):6.1f} evaluations/s; fittest {speeds[0]:5.2f}; "
+                f"  {name:17s} {len(robots) / sum(times):6.1f} evaluations/s; fittest {speeds[0]:5.2f}; "
                 f"speed change mean {delta.mean():.2f}, largest {delta.max():.2f}; "
                 f"{sum(s != 'ok' for s in statuses)} not ok",
                 flush=True,

@@ -1,5 +1,6 @@
-"""Issue 21: big docked clusters in bounded time (QuickStep above Settings.dense_joints), deterministic
-and close to the dense solve; Ctrl-C acts within a second even at 400 modules."""
+"""Issue 21: big docked clusters and heaps in bounded time (QuickStep above Settings.dense_joints or
+Settings.dense_contacts), deterministic and close to the dense solve; Ctrl-C acts within a second even at
+400 modules."""
 
 import signal
 import subprocess
@@ -9,6 +10,7 @@ import time
 
 import numpy as np
 import pytest
+from test_collision_pairs import hook
 
 import neubot as nb
 
@@ -42,6 +44,40 @@ def test_robots_of_the_thesis_keep_the_dense_solve():
     a = nb.simulate(robot, duration=2.0)
     b = nb.simulate(robot, nb.Settings(dense_joints=10**9), duration=2.0)
     assert np.array_equal(a.positions, b.positions)
+
+
+def sinking_heap(n: int) -> nb.Scene:
+    """n heavy lone modules, 0.18 m apart in rows of three, turned at random (seed 1): they pile on the seabed."""
+    rng = np.random.default_rng(1)
+    parts = [nb.Robot() for _ in range(n)]
+    for k, lone in enumerate(parts):
+        q = rng.normal(size=4)
+        position = (0.18 * (k % 3), 0.18 * (k // 3 % 3), -0.82 + 0.18 * (k // 9))
+        lone.add_module(position=position, mass=1.3, orientation=tuple(q / np.linalg.norm(q)))
+    return nb.Scene(parts)
+
+
+def test_a_heap_steps_with_quickstep_past_dense_contacts_and_a_folding_robot_does_not():
+    """Lone modules have no joints: their contacts choose QuickStep past Settings.dense_contacts."""
+    heap = sinking_heap(18)  # two layers: the upper one lands on the lower, past 100 contact points
+    dense = nb.simulate(heap, duration=2.0, sample_every=0.5)  # the default: contacts do not choose
+    piles = nb.Settings(dense_contacts=100)
+    quick = nb.simulate(heap, piles, duration=2.0, sample_every=0.5)
+    assert dense.status == quick.status == "ok"
+    assert not np.array_equal(quick.positions, dense.positions)  # QuickStep ran
+    height = np.abs(quick.positions[-1, :, 2].mean() - dense.positions[-1, :, 2].mean())
+    print(f"the heap's mean height {1e3 * height:.2f} mm from the dense solve's")
+    assert height < 2e-3
+    unbounded = nb.simulate(heap, nb.Settings(dense_contacts=10**9), duration=2.0, sample_every=0.5)
+    assert np.array_equal(unbounded.positions, dense.positions)  # counting contacts alone changes nothing
+    for t in nb.simulate_many([heap] * 3, piles, duration=2.0, sample_every=0.5, threads=2):
+        assert np.array_equal(t.positions, quick.positions)
+    # A robot folded on itself (tests/test_collision_pairs.py) stays under the bound, in the dense solve.
+    folding = hook()
+    settings = nb.Settings(seabed=False, motor="literal")
+    a = nb.simulate(folding, settings, duration=6.0, sample_every=0.05)
+    b = nb.simulate(folding, settings.replace(dense_contacts=100), duration=6.0, sample_every=0.05)
+    assert np.array_equal(a.positions, b.positions) and np.max(np.abs(a.joint_angles[:, 2])) > np.pi / 2
 
 
 def test_a_lattice_is_a_scene_of_lone_modules_face_to_face():

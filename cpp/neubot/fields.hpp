@@ -65,6 +65,8 @@
       "modules joined by rigid joints are one body (unbreakable; rigid_group.hpp)")                                  \
     X(int, dense_joints, 20, closed, 0, 1000000000,                                                                  \
       "a world with more joints than this steps with ODE's iterative QuickStep (world.hpp)")                         \
+    X(int, dense_contacts, 0, closed, 0, 1000000000,                                                                 \
+      "a step with more contact points than this steps with QuickStep too (world.hpp); 0: contacts do not count")    \
     X(int, quick_iterations, 40, closed, 1, 100000, "QuickStep's iterations per step")
 
 // One module at placement (Python resolves the mass: neutral buoyancy unless set).

@@ -322,6 +322,7 @@ void World::collide(dGeomID a, dGeomID b) {
         }
         dJointID c = dJointCreateContact(world_, contacts_, &contact[k]);
         dJointAttach(c, dGeomGetBody(a), dGeomGetBody(b));
+        ++step_contacts_;
     }
 }
 
@@ -434,16 +435,20 @@ void World::step() {
     const bool stepped = ode_call([&] {
         {
             const auto lock = trimesh_lock();
+            step_contacts_ = 0;
             dSpaceCollide(space_, this, &World::near_callback);
         }
-        if (live_joints() <= s.dense_joints) {
+        const bool few_contacts = s.dense_contacts == 0 || step_contacts_ <= s.dense_contacts;
+        if (live_joints() <= s.dense_joints && few_contacts) {
             dWorldStep(world_, dt);
         } else {
-            // A big docked cluster: the dense solve's cost grows with the cube of its constraint rows (6 a
-            // joint; a 64-module lattice took 61 ms a step), QuickStep's with the rows. Counting joints, not
-            // contacts, keeps a robot's solver from changing with its pose. QuickStep shuffles the
-            // constraints with ODE's one global random generator: reset per step and held by one world at
-            // a time, its order is the same in every run, whatever the threads (docs/physics.md).
+            // A big docked cluster or a heap: the dense solve's cost grows with the cube of its constraint
+            // rows (6 a joint, 3 a contact; a 64-module lattice took 61 ms a step, a heap of 64 lone
+            // modules 288), QuickStep's with the rows. The joints choose for a robot, whose solver should
+            // not change with its pose; contacts only when a scene asks (dense_contacts, for heaps).
+            // QuickStep shuffles the constraints with ODE's one global random generator: reset per step
+            // and held by one world at a time, its order is the same in every run, whatever the threads
+            // (docs/physics.md).
             static std::mutex quick_step;
             const std::lock_guard<std::mutex> lock(quick_step);
             dRandSetSeed(0);

@@ -131,6 +131,7 @@ private:
     std::vector<std::pair<int, int>> overlaps_;  // found at build time
     std::vector<int> in_environment_;            // found at build time too
 
+    int step_contacts_ = 0;  // contact joints made in this step (PhysicsSettings::dense_contacts)
     double t_ = 0.0;
     long steps_ = 0;
     long guard_every_steps_ = 1;

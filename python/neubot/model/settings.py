@@ -116,6 +116,12 @@ class Settings:
         "a world with more joints than this steps with ODE's iterative QuickStep instead of the exact dense "
         "solve, whose cost grows with the cube of the joints: big docked clusters (docs/physics.md)",
     )
+    dense_contacts: int = _physics(
+        "dense_contacts",
+        None,
+        "a step with more contact points than this steps with QuickStep too: for heaps of lone modules, "
+        "where 100 serves (docs/physics.md); 0 (the default): contacts do not choose the solver",
+    )
     quick_iterations: int = _physics("quick_iterations", None, "QuickStep's iterations per step")
     shape: str = _f("", "shape", "Wavefront .obj file for the collision shape; empty: three boxes")
     # Reconfiguration (ch. 3.1, 6.4): magnets, docking, jets, ballast (docs/physics.md, "Magnets")
