@@ -444,7 +444,7 @@ void World::step() {
         } else {
             // A big docked cluster or a heap: the dense solve's cost grows with the cube of its constraint
             // rows (6 a joint, 3 a contact; a 64-module lattice took 61 ms a step, a heap of 64 lone
-            // modules 288), QuickStep's with the rows. The joints choose for a robot, whose solver should
+            // modules 270-560), QuickStep's with the rows. The joints choose for a robot, whose solver should
             // not change with its pose; contacts only when a scene asks (dense_contacts, for heaps).
             // QuickStep shuffles the constraints with ODE's one global random generator: reset per step
             // and held by one world at a time, its order is the same in every run, whatever the threads
