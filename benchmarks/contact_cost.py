@@ -12,7 +12,8 @@ evolved and under each variant below, and its speed is compared with the one it 
 - `past 100 contacts`: QuickStep for the steps with more than 100 contact points (Settings.dense_contacts,
   made for heaps of lone modules): whether evolved robots ever reach that bound.
 
-Each changes results, so none is a default; the figures say whether one would be worth a profile.
+The first two change results, so neither is a default; the figures say whether one would be worth a
+profile. The third should change none.
 Asserts nothing; prints the versions it ran.
 
 Run: .venv/bin/python benchmarks/contact_cost.py runs/fidelity/perstep-unbreakable/set1/seed* [--robots 20]
