@@ -71,6 +71,13 @@ REPRODUCERS = {  # each: (code that once crashed or said "ok" for nothing, what 
         "sample_every must be finite and at least dt",
     ),
     "bounce>1": (lambda: nb.Settings(module_bounce=1.5), "Settings.module_bounce must be in [0, 1]"),
+    # integers beyond C's int: the binding's TypeError named no field
+    "dense_joints=1e12": (lambda: nb.Settings(dense_joints=10**12), "Settings.dense_joints must be in [0, 1e+09]"),
+    "dense_contacts=-1": (lambda: nb.Settings(dense_contacts=-1), "Settings.dense_contacts must be in [0, 1e+09]"),
+    "quick_iterations=1e30": (
+        lambda: nb.Settings(quick_iterations=10**30),
+        "Settings.quick_iterations must be in [1, 100000]",
+    ),
     # Table A.4's GA variables: the tree genome's options since issue 18 (type_osc is its controller)
     "type_osc=7": (lambda: nb.TreeGenome(controller=7), "TreeGenome: controller must be one of"),
     "max_modules=-3": (

@@ -152,6 +152,12 @@ class Settings:
                 f"Settings.module_mass must be None or in [{b['min_mass']:g}, {b['max_mass']:g}] kg, "
                 f"got {self.module_mass!r}"
             )
+        # An integer beyond C's int cannot reach check_physics (the binding refuses it with a TypeError that
+        # names no field): its bound is said here, in the words check_physics uses.
+        for name, (kind, low, high) in _core.PhysicsSettings.bounds.items():
+            value = getattr(self, name)
+            if kind == "closed" and is_int(value) and not low <= value <= high:
+                raise ValueError(f"Settings.{name} must be in [{low:g}, {high:g}], got {value!r}")
         _core.check_physics(self.physics_spec())
 
     def physics_spec(self):
