@@ -10,10 +10,16 @@ evolved and under each variant below, and its speed is compared with the one it 
 - `quickstep`: ODE's iterative QuickStep for every robot (Settings.dense_joints = 0, 40 iterations), whose
   cost grows with the rows instead of their cube;
 - `past 100 contacts`: QuickStep for the steps with more than 100 contact points (Settings.dense_contacts,
-  made for heaps of lone modules): whether evolved robots ever reach that bound.
+  made for heaps of lone modules): whether evolved robots ever reach that bound;
+- `8 points a pair`, `4 points a pair`: at most that many contact points between two modules
+  (Settings.module_contacts, contact_patch.hpp; up to 36 otherwise), the deepest and the most spread, each
+  stiffer so that the patch holds as before;
+- `cfm + 1e-6`: the module contacts' CFM a millionth larger, a change no one could measure in water: how
+  far these robots' speeds move under any change at all (evolved gaits are chaotic), the yardstick for
+  the changes above.
 
-The first two change results, so neither is a default; the figures say whether one would be worth a
-profile. The third should change none.
+All but `past 100 contacts` change results, so none is a default; the figures say whether one is worth a
+profile.
 Asserts nothing; prints the versions it ran.
 
 Run: .venv/bin/python benchmarks/contact_cost.py runs/fidelity/perstep-unbreakable/set1/seed* [--robots 20]
@@ -30,11 +36,14 @@ import record
 
 import neubot as nb
 
-VARIANTS = {
-    "as evolved": {},
-    "frictionless": {"module_mu": 0.0},
-    "quickstep": {"dense_joints": 0},
-    "past 100 contacts": {"dense_contacts": 100},
+VARIANTS = {  # name: the settings' change
+    "as evolved": lambda s: s,
+    "frictionless": lambda s: s.replace(module_mu=0.0),
+    "quickstep": lambda s: s.replace(dense_joints=0),
+    "past 100 contacts": lambda s: s.replace(dense_contacts=100),
+    "8 points a pair": lambda s: s.replace(module_contacts=8),
+    "4 points a pair": lambda s: s.replace(module_contacts=4),
+    "cfm + 1e-6": lambda s: s.replace(module_cfm=s.module_cfm * (1 + 1e-6)),
 }
 
 
@@ -62,7 +71,7 @@ def main() -> None:
         print(f"{folder}: generation {ga.generation}, {len(robots)} robots of {min(sizes)}-{max(sizes)} modules")
         reference = None
         for name, change in VARIANTS.items():
-            task = ga.task.replace(settings=ga.task.settings.replace(**change))
+            task = ga.task.replace(settings=change(ga.task.settings))
             times, speeds, statuses = zip(*(timed(task, r) for r in robots))
             speeds = np.array(speeds)
             reference = speeds if reference is None else reference

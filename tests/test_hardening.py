@@ -74,6 +74,10 @@ REPRODUCERS = {  # each: (code that once crashed or said "ok" for nothing, what 
     # integers beyond C's int: the binding's TypeError named no field
     "dense_joints=1e12": (lambda: nb.Settings(dense_joints=10**12), "Settings.dense_joints must be in [0, 1e+09]"),
     "dense_contacts=-1": (lambda: nb.Settings(dense_contacts=-1), "Settings.dense_contacts must be in [0, 1e+09]"),
+    "module_contacts=1e12": (
+        lambda: nb.Settings(module_contacts=10**12),
+        "Settings.module_contacts must be in [0, 1e+06]",
+    ),
     "quick_iterations=1e30": (
         lambda: nb.Settings(quick_iterations=10**30),
         "Settings.quick_iterations must be in [1, 100000]",

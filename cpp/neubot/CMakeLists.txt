@@ -24,6 +24,7 @@ add_library(neubot_core STATIC
   ray_cast.cpp
   sensors.cpp
   docking.cpp
+  contact_patch.cpp
   world.cpp
   episode.cpp
 )

@@ -30,6 +30,8 @@
     X(double, module_bounce, 0.0, closed, 0, 1, "contact restitution")                                               \
     X(double, module_cfm, 0.15, closed, 0, kMaxCoefficient, "contact constraint force mixing")                       \
     X(double, module_erp, 0.2, closed, 0, 1, "contact error reduction")                                              \
+    X(int, module_contacts, 0, closed, 0, 1000000,                                                                   \
+      "most contact points between two modules, their patch's stiffness kept (contact_patch.hpp); 0: all")           \
     X(double, joint_force_limit, 11.0, closed, 0, kInf, "a joint whose constraint force exceeds this breaks [N]")    \
     X(double, world_cfm, 0.001, closed, 0, kMaxCoefficient, "global constraint force mixing")                        \
     X(double, world_erp, 0.2, closed, 0, 1, "global error reduction")                                                \

@@ -1,6 +1,7 @@
 #include "neubot/world.hpp"
 
 #include "neubot/check_spec.hpp"
+#include "neubot/contact_patch.hpp"
 #include "neubot/cube_module.hpp"
 #include "neubot/geom_tag.hpp"
 #include "neubot/mesh_overlap.hpp"
@@ -287,7 +288,24 @@ void World::collide(dGeomID a, dGeomID b) {
                 return;
             }
         }
+        const int keep = spec_.settings.module_contacts;
+        if (ia < 0 || ib < 0 || probing_ || keep == 0) {
+            dSpaceCollide2(a, b, this, &World::near_callback);
+            return;
+        }
+        pair_contacts_.clear();  // gathered by the calls below, then thinned to `keep` (contact_patch.hpp)
+        gathering_ = true;
         dSpaceCollide2(a, b, this, &World::near_callback);
+        gathering_ = false;
+        const int found = static_cast<int>(pair_contacts_.size());
+        const int kept = spread_contacts(pair_contacts_, keep);
+        for (int k = 0; k < kept; ++k) {
+            dContact& c = pair_contacts_[k];
+            c.surface.soft_cfm *= static_cast<double>(kept) / found;
+            dJointID j = dJointCreateContact(world_, contacts_, &c);
+            dJointAttach(j, dGeomGetBody(c.geom.g1), dGeomGetBody(c.geom.g2));
+            ++step_contacts_;
+        }
         return;
     }
     dContact contact[kMaxContacts];
@@ -319,6 +337,10 @@ void World::collide(dGeomID a, dGeomID b) {
             sp.mode |= dContactBounce;
             sp.bounce = s.module_bounce;
             sp.bounce_vel = 0.01;
+        }
+        if (gathering_) {
+            pair_contacts_.push_back(contact[k]);
+            continue;
         }
         dJointID c = dJointCreateContact(world_, contacts_, &contact[k]);
         dJointAttach(c, dGeomGetBody(a), dGeomGetBody(b));

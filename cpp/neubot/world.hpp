@@ -130,6 +130,9 @@ private:
     std::vector<std::pair<int, int>> probe_pairs_;
     std::vector<std::pair<int, int>> overlaps_;  // found at build time
     std::vector<int> in_environment_;            // found at build time too
+    // Gather mode (PhysicsSettings::module_contacts): collide() collects one module pair's contacts.
+    bool gathering_ = false;
+    std::vector<dContact> pair_contacts_;
 
     int step_contacts_ = 0;  // contact joints made in this step (PhysicsSettings::dense_contacts)
     double t_ = 0.0;

@@ -143,8 +143,8 @@ class NonlinearOscillators:
         ...
 class PhysicsSettings:
     bounds: typing.ClassVar[dict]
-    defaults: typing.ClassVar[dict] = {'dt': 0.0075, 'g': 9.81, 'rho': 1000.0, 'c_d': 1.0, 'c_t': 1.0, 'module_mu': 0.4, 'module_bounce': 0.0, 'module_cfm': 0.15, 'module_erp': 0.2, 'joint_force_limit': 11.0, 'world_cfm': 0.001, 'world_erp': 0.2, 'kp': 0.1, 'ki': 0.0001, 'kd': 0.07, 'force': 5.0, 'motor': 'per_step', 'joint_break': 'total', 'joint_break_after': 0.0, 'seabed': True, 'seabed_z': -1.0, 'surface_z': 10.0, 'max_angular_speed': 30.0, 'guard_interval': 1.0, 'box_ratio': 0.7, 'magnets': False, 'p_magnet': 9.0, 'magnet_depth': 0.005, 'magnet_range': 0.05, 'dock_distance': 0.005, 'dock_angle': 0.1, 'jet_max_thrust': 0.05, 'ballast': 0.0, 'merge_rigid': True, 'dense_joints': 20, 'dense_contacts': 0, 'quick_iterations': 40}
-    fields: typing.ClassVar[tuple] = ('dt', 'g', 'rho', 'c_d', 'c_t', 'module_mu', 'module_bounce', 'module_cfm', 'module_erp', 'joint_force_limit', 'world_cfm', 'world_erp', 'kp', 'ki', 'kd', 'force', 'motor', 'joint_break', 'joint_break_after', 'seabed', 'seabed_z', 'surface_z', 'max_angular_speed', 'guard_interval', 'box_ratio', 'magnets', 'p_magnet', 'magnet_depth', 'magnet_range', 'dock_distance', 'dock_angle', 'jet_max_thrust', 'ballast', 'merge_rigid', 'dense_joints', 'dense_contacts', 'quick_iterations')
+    defaults: typing.ClassVar[dict] = {'dt': 0.0075, 'g': 9.81, 'rho': 1000.0, 'c_d': 1.0, 'c_t': 1.0, 'module_mu': 0.4, 'module_bounce': 0.0, 'module_cfm': 0.15, 'module_erp': 0.2, 'module_contacts': 0, 'joint_force_limit': 11.0, 'world_cfm': 0.001, 'world_erp': 0.2, 'kp': 0.1, 'ki': 0.0001, 'kd': 0.07, 'force': 5.0, 'motor': 'per_step', 'joint_break': 'total', 'joint_break_after': 0.0, 'seabed': True, 'seabed_z': -1.0, 'surface_z': 10.0, 'max_angular_speed': 30.0, 'guard_interval': 1.0, 'box_ratio': 0.7, 'magnets': False, 'p_magnet': 9.0, 'magnet_depth': 0.005, 'magnet_range': 0.05, 'dock_distance': 0.005, 'dock_angle': 0.1, 'jet_max_thrust': 0.05, 'ballast': 0.0, 'merge_rigid': True, 'dense_joints': 20, 'dense_contacts': 0, 'quick_iterations': 40}
+    fields: typing.ClassVar[tuple] = ('dt', 'g', 'rho', 'c_d', 'c_t', 'module_mu', 'module_bounce', 'module_cfm', 'module_erp', 'module_contacts', 'joint_force_limit', 'world_cfm', 'world_erp', 'kp', 'ki', 'kd', 'force', 'motor', 'joint_break', 'joint_break_after', 'seabed', 'seabed_z', 'surface_z', 'max_angular_speed', 'guard_interval', 'box_ratio', 'magnets', 'p_magnet', 'magnet_depth', 'magnet_range', 'dock_distance', 'dock_angle', 'jet_max_thrust', 'ballast', 'merge_rigid', 'dense_joints', 'dense_contacts', 'quick_iterations')
     def __init__(self) -> None:
         ...
     @property
@@ -354,6 +354,14 @@ class PhysicsSettings:
         """
     @module_cfm.setter
     def module_cfm(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def module_contacts(self) -> int:
+        """
+        most contact points between two modules, their patch's stiffness kept (contact_patch.hpp); 0: all
+        """
+    @module_contacts.setter
+    def module_contacts(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def module_erp(self) -> float:

@@ -69,6 +69,12 @@ class Settings:
     module_bounce: float = _physics("module_bounce", "Neubot_EPSN", "bounce constant")
     module_cfm: float = _physics("module_cfm", "Neubot_CFM", "CFM of module contacts")
     module_erp: float = _physics("module_erp", "Neubot_ERP", "ERP of module contacts")
+    module_contacts: int = _physics(
+        "module_contacts",
+        None,
+        "most contact points kept between two modules (the deepest, then the most spread), each point's CFM "
+        "scaled so the patch keeps its stiffness; 0: all of ODE's, up to 36 (docs/physics.md)",
+    )
     joint_force_limit: float = _physics(
         "joint_force_limit", "jointForceLimit", "a joint breaks above this constraint force [N]"
     )
