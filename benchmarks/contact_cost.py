@@ -47,11 +47,14 @@ VARIANTS = {  # name: the settings' change
 }
 
 
-def timed(task: nb.Task, robot) -> tuple[float, float, str]:
-    """One episode's wall time [s] on this thread, its scored horizontal speed [m/min] and its status."""
+def timed(task: nb.Task, robot) -> tuple[float, float, str, float]:
+    """One episode's wall time [s] on this thread, its scored horizontal speed [m/min], its status and its
+    contact points a step (Trajectory.contacts: the mean over the samples after the first)."""
     t0 = time.perf_counter()
     trajectory = task.simulate(robot)
-    return time.perf_counter() - t0, task.scored(trajectory).horizontal_speed_m_per_min, trajectory.status
+    wall = time.perf_counter() - t0
+    contacts = float(np.mean(trajectory.contacts[1:])) if len(trajectory.t) > 1 else 0.0
+    return wall, task.scored(trajectory).horizontal_speed_m_per_min, trajectory.status, contacts
 
 
 def main() -> None:
@@ -62,7 +65,8 @@ def main() -> None:
     print(f"{record.versions()}; {record.machine()}")
     print("per variant: evaluations/s on 1 thread over the robots timed; the speed [m/min horizontal] of the")
     print("population's fittest robot; the mean and largest change of speed over the robots, against as")
-    print("evolved (an episode that ends early swims 0); how many episodes end early (not ok: the guards)")
+    print("evolved (an episode that ends early swims 0); how many episodes end early (not ok: the guards);")
+    print("the contact points a step over the robots' episodes")
     for folder in args.runs:
         ga = nb.GA.resume(folder / "ga.sqlite", read_only=True, progress=False)
         ranked = sorted(ga.population, key=lambda ind: -ind.fitness if np.isfinite(ind.fitness) else np.inf)
@@ -72,14 +76,14 @@ def main() -> None:
         reference = None
         for name, change in VARIANTS.items():
             task = ga.task.replace(settings=change(ga.task.settings))
-            times, speeds, statuses = zip(*(timed(task, r) for r in robots))
+            times, speeds, statuses, contacts = zip(*(timed(task, r) for r in robots))
             speeds = np.array(speeds)
             reference = speeds if reference is None else reference
             delta = np.abs(speeds - reference)
             print(
                 f"  {name:17s} {len(robots) / sum(times):6.1f} evaluations/s; fittest {speeds[0]:5.2f}; "
                 f"speed change mean {delta.mean():.2f}, largest {delta.max():.2f}; "
-                f"{sum(s != 'ok' for s in statuses)} not ok",
+                f"{sum(s != 'ok' for s in statuses)} not ok; {np.mean(contacts):4.1f} contact points a step",
                 flush=True,
             )
 

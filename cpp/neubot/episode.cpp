@@ -25,8 +25,17 @@ constexpr auto kPollPeriod = std::chrono::milliseconds(50);
 constexpr long kStepsPerClockRead = 32;
 constexpr auto kSlowStep = std::chrono::microseconds(500);
 
-void record(const World& w, double surface_z, double max_thrust, EpisodeResult& r) {
+// Where the previous sample was taken: the contacts' mean is over the steps since.
+struct LastSample {
+    long steps = 0;
+    long contacts = 0;
+};
+
+void record(const World& w, double surface_z, double max_thrust, LastSample& last, EpisodeResult& r) {
     r.t.push_back(w.time());
+    const long steps = w.steps() - last.steps;
+    r.contacts.push_back(steps > 0 ? static_cast<double>(w.contacts_made() - last.contacts) / steps : 0.0);
+    last = LastSample{w.steps(), w.contacts_made()};
     double total = 0.0, com[3] = {0, 0, 0};
     for (int i = 0; i < w.n_modules(); ++i) {
         const Module& m = w.module(i);
@@ -63,10 +72,11 @@ EpisodeResult run_in_this_thread(const EpisodeSpec& spec, const KeepGoing& keep_
     r.n_signals = world.n_signals();
     r.n_sensors = world.n_sensors();
     const double surface = spec.settings.surface_z;
+    LastSample last;
 
     if (!world.overlapping_modules().empty() || !world.modules_in_environment().empty()) {
         r.status = Status::stacked;
-        record(world, surface, spec.settings.jet_max_thrust, r);
+        record(world, surface, spec.settings.jet_max_thrust, last, r);
     } else {
         const double dt = spec.settings.dt;
         const long n_steps = episode_steps(spec);
@@ -85,7 +95,7 @@ EpisodeResult run_in_this_thread(const EpisodeSpec& spec, const KeepGoing& keep_
                                      : start;
         while (true) {
             if (world.steps() == next_sample) {
-                record(world, surface, spec.settings.jet_max_thrust, r);
+                record(world, surface, spec.settings.jet_max_thrust, last, r);
                 next_sample = sample_step(++k);
             }
             if (world.steps() >= n_steps || world.status() != Status::ok) break;

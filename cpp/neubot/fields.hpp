@@ -227,19 +227,20 @@
 
 // EpisodeResult's recorded arrays, row-major, one row per sample: X(name, (shape of one sample), doc).
 // The shape is written in terms of `r`, the EpisodeResult; () is a scalar per sample.
-#define NEUBOT_RECORDED_ARRAYS(X)                                                                        \
-    X(t, (), "[S] time of each sample [s]")                                                              \
-    X(com, (3), "[S x 3] mass-weighted centre")                                                          \
-    X(positions, (r.n_modules, 3), "[S x M x 3]")                                                        \
-    X(quaternions, (r.n_modules, 4), "[S x M x 4] (w, x, y, z)")                                         \
-    X(joint_angles, (r.n_joints),                                                                        \
-      "[S x J] the spec's joints: hinge angle since placement; NaN once broken or undocked")             \
-    X(setpoints, (r.n_joints), "[S x J] controller setpoint per joint (0 for rigid ones)")               \
-    X(depth, (r.n_modules), "[S x M] pressure sensor: depth below the surface [m]")                      \
-    X(neural, (r.n_signals), "[S x n_signals] the controller's signals (CPG: each oscillator's output)") \
-    X(thrust, (r.n_modules, kJets), "[S x M x 8] thrust of each jet [N] (propulsion.hpp)")               \
-    X(polarity, (r.n_modules, 6 * kRings), "[S x M x 12] ring polarities, [face * 2 + ring]: 1, 0, -1")  \
-    X(sensor_values, (r.n_sensors), "[S x n_sensors] the robot's face sensors, in RobotSpec::sensors order")
+#define NEUBOT_RECORDED_ARRAYS(X)                                                                            \
+    X(t, (), "[S] time of each sample [s]")                                                                  \
+    X(com, (3), "[S x 3] mass-weighted centre")                                                              \
+    X(positions, (r.n_modules, 3), "[S x M x 3]")                                                            \
+    X(quaternions, (r.n_modules, 4), "[S x M x 4] (w, x, y, z)")                                             \
+    X(joint_angles, (r.n_joints),                                                                            \
+      "[S x J] the spec's joints: hinge angle since placement; NaN once broken or undocked")                 \
+    X(setpoints, (r.n_joints), "[S x J] controller setpoint per joint (0 for rigid ones)")                   \
+    X(depth, (r.n_modules), "[S x M] pressure sensor: depth below the surface [m]")                          \
+    X(neural, (r.n_signals), "[S x n_signals] the controller's signals (CPG: each oscillator's output)")     \
+    X(thrust, (r.n_modules, kJets), "[S x M x 8] thrust of each jet [N] (propulsion.hpp)")                   \
+    X(polarity, (r.n_modules, 6 * kRings), "[S x M x 12] ring polarities, [face * 2 + ring]: 1, 0, -1")      \
+    X(sensor_values, (r.n_sensors), "[S x n_sensors] the robot's face sensors, in RobotSpec::sensors order") \
+    X(contacts, (), "[S] contact points a step: the mean since the previous sample (0 at the first)")
 
 // The bounds every spec keeps (check_spec.hpp says why): X(type, constant, Python name, value, doc).
 // check_spec.hpp defines the constants from it, and Python reads them as neubot._core.BOUNDS.

@@ -480,6 +480,7 @@ void World::step() {
     });
     if (!stepped) return;
     t_ = static_cast<double>(++steps_) * dt;
+    contacts_made_ += step_contacts_;
 
     break_overloaded_joints();
     if (status_ != Status::ok) return;

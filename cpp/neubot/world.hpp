@@ -51,6 +51,8 @@ public:
 
     double time() const { return t_; }
     long steps() const { return steps_; }
+    // Contact points made over all steps so far (each a contact joint: 3 rows of the solve).
+    long contacts_made() const { return contacts_made_; }
     Named<Status> status() const { return status_; }
     const std::vector<Event>& events() const { return events_; }
 
@@ -135,6 +137,7 @@ private:
     std::vector<dContact> pair_contacts_;
 
     int step_contacts_ = 0;  // contact joints made in this step (PhysicsSettings::dense_contacts)
+    long contacts_made_ = 0;
     double t_ = 0.0;
     long steps_ = 0;
     long guard_every_steps_ = 1;

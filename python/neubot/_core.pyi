@@ -1316,11 +1316,16 @@ class Event:
         [s]
         """
 class EpisodeResult:
-    arrays: typing.ClassVar[tuple] = ('t', 'com', 'positions', 'quaternions', 'joint_angles', 'setpoints', 'depth', 'neural', 'thrust', 'polarity', 'sensor_values')
+    arrays: typing.ClassVar[tuple] = ('t', 'com', 'positions', 'quaternions', 'joint_angles', 'setpoints', 'depth', 'neural', 'thrust', 'polarity', 'sensor_values', 'contacts')
     @property
     def com(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [S x 3] mass-weighted centre
+        """
+    @property
+    def contacts(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [S] contact points a step: the mean since the previous sample (0 at the first)
         """
     @property
     def depth(self) -> numpy.typing.NDArray[numpy.float64]:

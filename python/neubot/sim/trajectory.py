@@ -54,8 +54,10 @@ class Trajectory:
     one (S,) array per face sensor of the robot, named by Sensor.name ("light_m0_f2": module 0, face 2),
     neural (S, K) the controller's signals: for a CPG, each oscillator's output x(M_l) - x(M_r);
     thrust (S, M, 8) each jet's thrust [N], polarity (S, M, 12) each face's ring polarities
-    [face * 2 + ring] (1 attract, 0 neutral, -1 repel). J counts the robot's joints; joints made by
-    docking are in `events` (see Event).
+    [face * 2 + ring] (1 attract, 0 neutral, -1 repel), contacts (S,) contact points a step, the mean
+    over the steps since the previous sample (0 at the first; NaN when unknown: files written before it
+    existed, hand-made trajectories). J counts the robot's joints; joints made by docking are in `events`
+    (see Event).
     status: "ok", or why the episode ended early: "nan", "unstable" (thesis 11.3), "stacked" (modules
     overlapping at placement, nothing simulated), "ode_error" (ODE itself reported an error: a last
     resort, see docs/physics.md). Fitness functions give such episodes 0, and robot genomes rank them last.
@@ -78,6 +80,12 @@ class Trajectory:
     settings: Settings | None = field(default=None, repr=False)
     lights: tuple = ()  # the neubot.Light and neubot.Obstacle of the episode
     obstacles: tuple = ()
+    # Contact points a step: what robots that press on themselves pay for (docs/physics.md, "Speed").
+    contacts: np.ndarray | None = None
+
+    def __post_init__(self):
+        if self.contacts is None:
+            self.contacts = np.full(len(self.t), np.nan)
 
     def after(self, start: float) -> Trajectory:
         """The samples from time `start` on (e.g. to leave out the thesis's 5 s of stabilisation, ch. 11.3)."""
@@ -187,7 +195,10 @@ def _event(d: dict) -> Event:
 
 
 def _missing(name: str, z) -> np.ndarray:
-    """An array that files written before it existed lack (jets and polarity): none fired, all attract."""
+    """An array that files written before it existed lack: no jet fired, every ring attracts, contacts
+    unknown (NaN)."""
     samples, modules = z["positions"].shape[:2]
+    if name == "contacts":
+        return np.full(samples, np.nan)
     width = {"thrust": 8, "polarity": 12}[name]
     return np.full((samples, modules, width), 0.0 if name == "thrust" else 1.0)
