@@ -51,7 +51,7 @@ public:
 
     double time() const { return t_; }
     long steps() const { return steps_; }
-    // Contact points made over all steps so far (each a contact joint: 3 rows of the solve).
+    // Contact points made over all steps so far (each a contact joint: 3 rows of the solve with friction).
     long contacts_made() const { return contacts_made_; }
     Named<Status> status() const { return status_; }
     const std::vector<Event>& events() const { return events_; }
