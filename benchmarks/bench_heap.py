@@ -35,18 +35,6 @@ VARIANTS = {  # name: the settings of the run
 }
 
 
-def heap(n: int, seed: int = 1) -> nb.Scene:
-    rng = np.random.default_rng(seed)
-    parts = []
-    for k in range(n):
-        lone = nb.Robot()
-        q = rng.normal(size=4)
-        position = (0.18 * (k % 3), 0.18 * ((k // 3) % 3), -0.82 + 0.18 * (k // 9))
-        lone.add_module(position=position, mass=1.3, orientation=tuple(q / np.linalg.norm(q)))
-        parts.append(lone)
-    return nb.Scene(parts)
-
-
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--sizes", type=int, nargs="+", default=[9, 27, 64])
@@ -60,7 +48,7 @@ def main() -> None:
         for seed in range(1, args.seeds + 1):
             reference = None
             for name, settings in VARIANTS.items():
-                ms, final, status = settle(heap(n, seed), settings)
+                ms, final, status = settle(nb.Scene.heap(n, seed=seed), settings)
                 reference = final if reference is None else reference
                 height = 1e3 * abs(final[:, 2].mean() - reference[:, 2].mean())
                 shift = 1e3 * np.linalg.norm(final[:, :2].mean(axis=0) - reference[:, :2].mean(axis=0))

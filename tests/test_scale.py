@@ -46,20 +46,9 @@ def test_robots_of_the_thesis_keep_the_dense_solve():
     assert np.array_equal(a.positions, b.positions)
 
 
-def sinking_heap(n: int) -> nb.Scene:
-    """n heavy lone modules, 0.18 m apart in rows of three, turned at random (seed 1): they pile on the seabed."""
-    rng = np.random.default_rng(1)
-    parts = [nb.Robot() for _ in range(n)]
-    for k, lone in enumerate(parts):
-        q = rng.normal(size=4)
-        position = (0.18 * (k % 3), 0.18 * (k // 3 % 3), -0.82 + 0.18 * (k // 9))
-        lone.add_module(position=position, mass=1.3, orientation=tuple(q / np.linalg.norm(q)))
-    return nb.Scene(parts)
-
-
 def test_a_heap_steps_with_quickstep_past_dense_contacts_and_a_folding_robot_does_not():
     """Lone modules have no joints: their contacts choose QuickStep past Settings.dense_contacts."""
-    heap = sinking_heap(18)  # two layers: the upper one lands on the lower, past 100 contact points
+    heap = nb.Scene.heap(18)  # two layers: the upper one lands on the lower, past 100 contact points
     dense = nb.simulate(heap, duration=2.0, sample_every=0.5)  # the default: contacts do not choose
     piles = nb.Settings(dense_contacts=100)
     quick = nb.simulate(heap, piles, duration=2.0, sample_every=0.5)
@@ -87,6 +76,18 @@ def test_a_lattice_is_a_scene_of_lone_modules_face_to_face():
         nb.Scene.lattice(2, 0, 2)
     with pytest.raises(ValueError, match="Scene.lattice: 1000 x 1000 x 1000 modules, more than 10,000"):
         nb.Scene.lattice(1000, 1000, 1000)  # a billion robots would fill the memory first
+
+
+def test_a_heap_is_a_scene_of_turned_heavy_modules_in_layers_of_nine():
+    heap = nb.Scene.heap(10, seed=3)
+    first, last = heap.parts[0].modules[0], heap.parts[9].modules[0]
+    assert first.position == (0, 0, -0.82) and np.allclose(last.position, (0, 0, -0.64))  # the tenth: layer two
+    assert all(p.modules[0].mass == 1.3 for p in heap.parts)
+    again, other = nb.Scene.heap(10, seed=3), nb.Scene.heap(10, seed=4)
+    assert [p.modules[0].orientation for p in again.parts] == [p.modules[0].orientation for p in heap.parts]
+    assert [p.modules[0].orientation for p in other.parts] != [p.modules[0].orientation for p in heap.parts]
+    with pytest.raises(ValueError, match="Scene.heap: n must be a whole number from 1 to 10,000, got 0"):
+        nb.Scene.heap(0)
 
 
 def test_ctrl_c_stops_a_400_module_cluster_within_a_second():

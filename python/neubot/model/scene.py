@@ -12,6 +12,8 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+import numpy as np
+
 from neubot._types import is_int
 from neubot.model.controllers import SceneControllers
 from neubot.model.environment import Light, Obstacle, check_all
@@ -58,6 +60,24 @@ class Scene:
                     lone = Robot()
                     lone.add_module(position=(step * i, step * j, step * k), side=side)
                     parts.append(lone)
+        return cls(parts)
+
+    @classmethod
+    def heap(cls, n: int, mass: float = 1.3, spacing: float = 0.18, bottom: float = -0.82, seed: int = 1) -> Scene:
+        """n lone modules `spacing` apart in rows of three and layers of nine, the lowest layer at height
+        `bottom` (0.18 m above the default seabed), each turned at random (`seed`). Heavier than the
+        water they displace (1 kg for the default side), they sink and pile on the seabed: the scene whose
+        contacts Settings.dense_contacts is for (docs/physics.md, "Heaps")."""
+        if not (is_int(n) and 1 <= n <= MAX_MODULES):
+            raise ValueError(f"Scene.heap: n must be a whole number from 1 to {MAX_MODULES:,}, got {n!r}")
+        rng = np.random.default_rng(seed)
+        parts = []
+        for k in range(n):
+            lone = Robot()
+            q = rng.normal(size=4)
+            position = (spacing * (k % 3), spacing * (k // 3 % 3), bottom + spacing * (k // 9))
+            lone.add_module(position=position, mass=mass, orientation=tuple(q / np.linalg.norm(q)))
+            parts.append(lone)
         return cls(parts)
 
     @property
