@@ -124,6 +124,7 @@ void World::build() {
     sense_joints();
 
     controller_ = make_controller(spec_.robot.controller, static_cast<int>(motors_.size()), spec_.robot.sensors);
+    actuates_ = controller_->actuates();
     angles_.assign(motors_.size(), 0.0);
     setpoints_.assign(motors_.size(), 0.0);
     magnets_ = MagnetParams(s);
@@ -409,7 +410,7 @@ void World::step() {
     in.sensors = &sensors_.values();
     controller_->setpoints(in, setpoints_);
     controller_->actuate(in, actuators_);
-    if (steps_ == 0 || controller_->actuates())
+    if (steps_ == 0 || actuates_)
         for (int j : docking_.repelling(joints_, actuators_.polarity))
             detach(j, EventKind::undock, "repelling polarity");
     for (std::size_t k = 0; k < motors_.size(); ++k) {
@@ -435,7 +436,8 @@ void World::step() {
         const Module& m = *modules_[i];
         Wrench w = m.environment_wrench(water_);
         const JetThrust& thrust = actuators_.thrust[i];
-        const bool jets = std::any_of(thrust.begin(), thrust.end(), [](double t) { return t != 0.0; });
+        // Thrust starts at 0 and only a controller that actuates sets it.
+        const bool jets = actuates_ && std::any_of(thrust.begin(), thrust.end(), [](double t) { return t != 0.0; });
         if (jets || s.ballast > 0) {  // nothing is added otherwise: Part II runs stay bit for bit
             const BodyState state = m.state();
             if (s.ballast > 0) w.torque += ballast_torque(state, m.mass(), s.g, s.ballast);
@@ -504,12 +506,12 @@ void World::sense_joints() {
 void World::break_overloaded_joints() {
     // Joints hold until joint_break_after: a task may let a gait start up unchecked (issue 17 measures
     // the start-up's loads apart from the swimming's).
-    if (t_ < spec_.settings.joint_break_after) return;
     const double limit = spec_.settings.joint_force_limit;
+    if (t_ < spec_.settings.joint_break_after || std::isinf(limit)) return;  // inf: joints that do not break
+    if (docking_.latching(steps_)) return;  // the impulse of a dock is not a load (docking.hpp)
     for (std::size_t j = 0; j < joints_.size(); ++j) {
         WorldJoint& joint = joints_[j];
         if (joint.broken || !joint.id) continue;  // no ODE joint: a rigid group's, which cannot break
-        if (docking_.latching(steps_)) continue;  // the impulse of a dock is not a load (docking.hpp)
         // f1: the force the joint applies on its body 1, the parent; pulling it towards the child (along
         // the parent face's outward normal) is what holds the two modules together.
         const dReal* f = joint.feedback.f1;

@@ -122,6 +122,7 @@ private:
     Docking docking_;                // docked pairs, the controller's motors (docking.hpp)
     std::vector<int> out_of_reach_;  // M x M: 1 + the joint whose hinge keeps the pair apart, or 0
     std::unique_ptr<Controller> controller_;
+    bool actuates_ = false;                   // controller_->actuates(), asked once
     std::vector<double> angles_, setpoints_;  // per motor the controller drives (docking_.slot_motors())
     Actuators actuators_;
     MagnetParams magnets_;

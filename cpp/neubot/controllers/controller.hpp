@@ -43,8 +43,9 @@ public:
     virtual double torque(std::size_t /*k*/) const { return std::numeric_limits<double>::quiet_NaN(); }
     // Sets jets and polarities for the coming step (after setpoints()); most controllers leave them.
     virtual void actuate(const ControllerInput& /*in*/, Actuators& /*out*/) {}
-    // Whether actuate() may change a polarity: if not, the World looks for docks that repel only once,
-    // at the first step, so that a robot without magnets pays nothing for them afterwards.
+    // Whether actuate() may change a polarity or a jet's thrust: if not, the World looks for docks that
+    // repel only once, at the first step, and never at the jets, so that a robot without magnets or jets
+    // pays nothing for them.
     virtual bool actuates() const { return false; }
     // A dock joined modules `parent` and `child` (World indices) by a new actuated joint: true if this
     // controller drives it from now on, as its last joint (setpoints() then gets one more); false, and
