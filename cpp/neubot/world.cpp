@@ -303,9 +303,7 @@ void World::collide(dGeomID a, dGeomID b) {
         for (int k = 0; k < kept; ++k) {
             dContact& c = pair_contacts_[k];
             c.surface.soft_cfm *= static_cast<double>(kept) / found;
-            dJointID j = dJointCreateContact(world_, contacts_, &c);
-            dJointAttach(j, dGeomGetBody(c.geom.g1), dGeomGetBody(c.geom.g2));
-            ++step_contacts_;
+            make_contact(c);
         }
         return;
     }
@@ -339,14 +337,16 @@ void World::collide(dGeomID a, dGeomID b) {
             sp.bounce = s.module_bounce;
             sp.bounce_vel = 0.01;
         }
-        if (gathering_) {
+        if (gathering_)
             pair_contacts_.push_back(contact[k]);
-            continue;
-        }
-        dJointID c = dJointCreateContact(world_, contacts_, &contact[k]);
-        dJointAttach(c, dGeomGetBody(a), dGeomGetBody(b));
-        ++step_contacts_;
+        else
+            make_contact(contact[k]);
     }
+}
+
+void World::make_contact(const dContact& c) {
+    dJointAttach(dJointCreateContact(world_, contacts_, &c), dGeomGetBody(c.geom.g1), dGeomGetBody(c.geom.g2));
+    ++step_contacts_;
 }
 
 std::vector<std::pair<int, int>> World::find_overlapping_modules() {

@@ -82,6 +82,8 @@ private:
     void release();
     static void near_callback(void* data, dGeomID a, dGeomID b);
     void collide(dGeomID a, dGeomID b);
+    // A contact joint between the bodies of c's two geoms, counted in step_contacts_.
+    void make_contact(const dContact& c);
     bool docked(int a, int b) const { return docking_.docked(a, b); }
     void mark_out_of_reach(int joint);
     void unmark_out_of_reach(int joint);
