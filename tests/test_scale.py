@@ -88,6 +88,8 @@ def test_a_heap_is_a_scene_of_turned_heavy_modules_in_layers_of_nine():
     assert [p.modules[0].orientation for p in other.parts] != [p.modules[0].orientation for p in heap.parts]
     with pytest.raises(ValueError, match="Scene.heap: n must be a whole number from 1 to 10,000, got 0"):
         nb.Scene.heap(0)
+    with pytest.raises(ValueError, match="Scene.heap: seed must be a whole number >= 0, got 'x'"):
+        nb.Scene.heap(2, seed="x")
 
 
 def test_ctrl_c_stops_a_400_module_cluster_within_a_second():

@@ -70,6 +70,8 @@ class Scene:
         contacts Settings.dense_contacts is for (docs/physics.md, "Heaps")."""
         if not (is_int(n) and 1 <= n <= MAX_MODULES):
             raise ValueError(f"Scene.heap: n must be a whole number from 1 to {MAX_MODULES:,}, got {n!r}")
+        if not (is_int(seed) and seed >= 0):
+            raise ValueError(f"Scene.heap: seed must be a whole number >= 0, got {seed!r}")
         rng = np.random.default_rng(seed)
         parts = []
         for k in range(n):
