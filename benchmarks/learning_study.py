@@ -15,7 +15,7 @@ OUT/METHOD/seedN and resumes where it stopped; the table is read from the stores
 store taken further gives the same table:
 
     python benchmarks/learning_study.py run [--budget 10000] [--out runs/learning_study] [--seeds 1,2,3,4]
-    python benchmarks/learning_study.py table [--budget 10000] [--out runs/learning_study]
+    python benchmarks/learning_study.py table [--budget 10000] [--out runs/learning_study] [--png curves.png]
 
 Columns, per method and seed (speeds: the recorded individuals' horizontal net speed over the scored
 30 s, Outcome.speed_xy, in m/min; "sims": simulations spent when an individual was recorded, so a
@@ -219,6 +219,29 @@ def table(out: Path, budget: int, seeds: list[int]) -> str:
     return "\n".join(lines)
 
 
+def curves(out: Path, budget: int, seeds: list[int], png: Path) -> None:
+    """The best speed so far against simulations of every stored run within the budget, one colour a
+    method, written to png (docs/learning.md's figure)."""
+    from neubot.viz import plots
+
+    series, labels, colours = [], [], []
+    for k, method in enumerate(METHODS):
+        for seed in seeds:
+            store = out / method / f"seed{seed}" / "ga.sqlite"
+            if store.exists():
+                rows, _, _ = _recorded(store, budget)
+                series.append(([sims for sims, _, _ in rows], [speed for _, speed, _ in rows]))
+                labels.append(f"{method} seed {seed}")
+                colours.append(f"C{k % 10}")
+    if not series:
+        raise SystemExit(f"no run stored under {out}")
+    fig = plots.best_speed_curves(
+        series, labels, colours, mark=TARGET, title=f"set 1, best speed within {budget} simulations (dotted: {TARGET})"
+    )
+    fig.savefig(png, dpi=110)
+    print(f"wrote {png}")
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("command", choices=["run", "table"])
@@ -231,6 +254,7 @@ def main() -> None:
     p.add_argument("--children", type=int, help="C for the GA runs (default: the run files')")
     p.add_argument("--workers", type=int, default=2, help="threads for the evaluations")
     p.add_argument("--motor", choices=["literal", "per_step"], help="Settings.motor (default: neubot's)")
+    p.add_argument("--png", type=Path, help="also draw the best speed so far of every run to this file")
     args = p.parse_args()
     seeds = [int(s) for s in args.seeds.split(",")]
     if args.command == "run":
@@ -245,6 +269,8 @@ def main() -> None:
         }
         run_all(methods, seeds, budgets, args.out, options, args.motor)
     print(table(args.out, args.budget, seeds))
+    if args.png:
+        curves(args.out, args.budget, seeds, args.png)
 
 
 if __name__ == "__main__":

@@ -343,3 +343,21 @@ def test_show_in_a_script_says_to_save_the_page(tmp_path):
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "returned View"  # it ran, and show still returns the view
     assert "draws inline in Jupyter only" in out.stderr and "save_html" in out.stderr
+
+
+def test_best_speed_curves_draw_the_best_so_far_in_simulation_order():
+    # recorded out of order (a learning body's simulations are counted when it is recorded)
+    fig = plots.best_speed_curves(
+        [([50, 25, 75, 100], [2.0, 1.0, 1.5, 3.0]), ([], [])], labels=["ga", "empty"], colours=["C0", "C1"], mark=60
+    )
+    ax = fig.axes[0]
+    best = ax.lines[0]
+    assert list(best.get_xdata()) == [25, 50, 75, 100]
+    assert list(best.get_ydata()) == [1.0, 2.0, 2.0, 3.0]
+    assert best.get_drawstyle() == "steps-post"
+    assert list(ax.lines[1].get_xdata()) == [60, 60]  # the mark; the empty run draws nothing
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["ga"]
+    with pytest.raises(ValueError, match="ga: simulations and speeds"):
+        plots.best_speed_curves([([1, 2], [1.0])], labels=["ga"])
+    with pytest.raises(ValueError, match="no run"):
+        plots.best_speed_curves([])

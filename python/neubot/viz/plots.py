@@ -518,3 +518,36 @@ def map_elites_curves(runs, labels=None, title: str | None = None):
     axes[0].legend(fontsize=8)
     fig.suptitle(title or "MAP-Elites: coverage, QD-score and best speed")
     return fig
+
+
+def best_speed_curves(runs, labels=None, colours=None, mark: float | None = None, title: str | None = None):
+    """Best horizontal speed so far against simulations spent, one step line a run (issue 22's
+    comparison of methods at one budget): runs are (simulations, speed_xy) pairs of arrays, one entry an
+    individual in the order recorded (a learning body counts all its trials). colours groups runs (one
+    colour a method, say: "C0" or any matplotlib colour); mark draws a vertical line at that many
+    simulations (a target's budget)."""
+    runs = list(runs)
+    if not runs:
+        raise ValueError("no run to plot")
+    labels = labels or [f"run {k + 1}" for k in range(len(runs))]
+    colours = colours or [f"C{k % 10}" for k in range(len(runs))]
+    fig = _figure(figsize=(7, 4.2))
+    ax = fig.subplots()
+    for (sims, speed), label, colour in zip(runs, labels, colours):
+        sims, speed = np.asarray(sims, float), np.asarray(speed, float)
+        if sims.shape != speed.shape or sims.ndim != 1:
+            raise ValueError(f"{label}: simulations and speeds must be two 1-D arrays of one length")
+        if len(sims) == 0:
+            continue
+        order = np.argsort(sims, kind="stable")
+        ax.step(sims[order], np.fmax.accumulate(speed[order]), where="post", color=colour, lw=1.3, label=label)
+    if mark is not None:
+        ax.axvline(mark, color="0.4", lw=0.8, ls=":")
+    ax.set(
+        xlabel="simulations",
+        ylabel="best horizontal speed so far [m/min]",
+        title=title or "best speed against simulations",
+    )
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, ncol=2)
+    return fig
