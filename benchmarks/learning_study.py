@@ -6,10 +6,9 @@ an individual), examples/runs/set1_learning.toml (N 20, C 10, each body's brain 
 trials) and examples/runs/set1_map_elites.toml (an archive over modules, extent, symmetry and
 straightness, filled in batches of 50 by the tree genome's operators), and their variants (METHODS:
 learning_7, 7 trials a body instead of 25; learning_7_local, the same with a step of a twentieth of each
-gene's range; map_elites_curiosity, parents drawn by curiosity;
-map_elites_bodies, an archive over body descriptors only, fine enough to give most bodies a cell), each for
-as many simulations as
-fit in the budget (--budget, 10,000 by default; every learning trial counts; MAP-Elites runs to
+gene's range; map_elites_curiosity, parents drawn by curiosity; map_elites_brains, half of each batch
+made by tuning an elite's brain on its own body; map_elites_bodies, an archive over body descriptors
+only, fine enough to give most bodies a cell), each for as many simulations as fit in the budget (--budget, 10,000 by default; every learning trial counts; MAP-Elites runs to
 --qd-budget, 20,000 by default, the issue's target for it). Every run is kept in its store under
 OUT/METHOD/seedN and resumes where it stopped; the table is read from the stores, at the budget, so a
 store taken further gives the same table:
@@ -56,6 +55,8 @@ METHODS = {
     "learning_7_local": ("set1_learning.toml", {"learning": {"budget": 7, "popsize": 3, "sigma0": 0.05}}),
     "map_elites": ("set1_map_elites.toml", {}),
     "map_elites_curiosity": ("set1_map_elites.toml", {"map_elites": {"selection": "curiosity"}}),
+    # half of each batch tunes one elite's brain (its body kept) by a step of a twentieth of each range
+    "map_elites_brains": ("set1_map_elites.toml", {"map_elites": {"brain_share": 0.5, "brain_step": 0.05}}),
     # a cell for nearly every body (441,000 cells over body descriptors alone), parents by curiosity
     "map_elites_bodies": (
         "set1_map_elites.toml",

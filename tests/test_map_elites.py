@@ -138,6 +138,8 @@ def test_a_forbidden_form_stays_out_of_the_archive(tmp_path):
         ({"ranges": ((0, 1), (1, 0))}, "ranges must be one"),
         ({"batch": 0}, "batch must be a whole number >= 1"),
         ({"selection": "roulette"}, "selection must be one of 'uniform', 'curiosity', got 'roulette'"),
+        ({"brain_share": 1.5}, r"brain_share must be a number in \[0, 1\], got 1.5"),
+        ({"brain_step": 0.0}, r"brain_step must be a number in \(0, 1\], got 0.0"),
     ],
 )
 def test_bad_options_are_refused_by_name(options, message):
@@ -336,6 +338,7 @@ def test_a_map_elites_run_file_runs_and_runs_and_best_show_it(tmp_path):
         ("colour = 1", r"\[map_elites\] 'colour' is not known here"),
         ('forbid = ["wings > 1"]', r"\[map_elites\] forbid: unknown descriptor 'wings'"),
         ("qd_offset = nan", r"\[map_elites\] qd_offset must be a finite number"),
+        ("brain_share = -0.1", r"\[map_elites\] brain_share must be a number in \[0, 1\], got -0.1"),
         ('forbid = ["modules > 2 or rotating > 1"]', r"\[map_elites\] forbid: 'modules > 2 or rotating > 1' is not"),
         ("[learning]\nbudget = 3", r"\[learning\] has no use in a MAP-Elites run"),
         ("bins = [100000, 100000]", r"\[map_elites\] bins \[100000, 100000\] make 10,000,000,000 cells; at most"),
@@ -378,3 +381,41 @@ def test_curves_plot():
     fig = plots.map_elites_curves([me, me.curves], labels=["a", "b"])
     assert len(fig.axes) == 3 and len(fig.axes[0].lines) == 2
     assert list(fig.axes[0].lines[0].get_xdata()) == [4, 8]  # one point a batch, against evaluations
+
+
+def test_brain_children_keep_their_parent_body_and_move_its_brain_only(tmp_path):
+    me = tiny(brain_share=0.5, brain_step=0.1, initial=8, store=tmp_path / "b.sqlite")
+    me.run(40)
+    by_id = {ind["id"]: ind for ind in me.store.individuals()}
+    tuned = [ind for ind in by_id.values() if ind["ops"] == ["brain"]]
+    bred = [ind for ind in by_id.values() if ind["id"] >= 8 and ind["ops"] != ["brain"]]
+    assert tuned and bred  # a binomial share of each batch, so both kinds
+    genome = me.genome
+    for child in tuned:
+        (parent_id,) = child["parents"]
+        parent = by_id[parent_id]["genes"]
+        assert shape(child["genes"]) == shape(parent)  # the body is the parent's
+        x_child, lower, upper = genome.brain(child["genes"])
+        x_parent, _, _ = genome.brain(parent)
+        assert np.all((lower <= x_child) & (x_child <= upper)) and not np.array_equal(x_child, x_parent)
+        # nothing else than the brain genes moved
+        assert genome.with_brain(child["genes"], x_parent) == genome.with_brain(parent, x_parent)
+    # the option resumes like the rest, and 0 draws nothing more: the run of before
+    me.store.close()
+    resumed = MapElites.resume(tmp_path / "b.sqlite", progress=False)
+    resumed.run(8)
+    whole = tiny(brain_share=0.5, brain_step=0.1, initial=8)
+    whole.run(48)
+    assert elites(resumed) == elites(whole)
+    off, before = tiny(brain_share=0.0, brain_step=0.3), tiny()
+    off.run(24)
+    before.run(24)
+    assert elites(off) == elites(before) and elites(whole) != elites(before)
+
+
+def test_brain_share_needs_brain_genes():
+    class Bodies(nb.TreeGenome):
+        brain = nb.evolution.genome.base.Genome.brain
+
+    with pytest.raises(TypeError, match="brain_share needs brain genes to move; Bodies has none"):
+        tiny(genome=Bodies(init_modules=3, max_modules=5), brain_share=0.5)

@@ -14,6 +14,13 @@ not (rejected, failed or forbidden); each parent is the higher scored of two eli
 first of equals). Effort goes to the elites whose children still find room, rather than evenly over
 thousands of cells; the scores are rebuilt on resume from the stored fates.
 
+brain_share > 0 makes that share of each later batch (a binomial draw) by tuning a brain instead: one
+elite, drawn as the selection says, keeps its body and gets its brain genes (Genome.brain: drives,
+ranges, offsets, as lifetime learning tunes them) moved by a Gaussian step of brain_step times each
+gene's range, clipped to it (operator "brain"). A fast body then improves its own cell over the run, as
+lifetime learning would improve it within its life, where crossover and mutation would mostly make
+another body. 0, the default, draws nothing more: runs are those of before.
+
 Tree genes are not fixed-length vectors, so the archive's solution is the individual's id (one float;
 exact below 2**53), and the genes live in the run (MapElites.elites) and its store.
 
@@ -92,6 +99,8 @@ class Options:
     forbid       rules keeping robots out of the archive (see the module's docs)
     qd_offset    subtracted from each elite's objective in the QD-score
     selection    how parents are drawn among the elites: "uniform" or "curiosity" (see the module's docs)
+    brain_share  share of each batch after `initial` made by moving one elite's brain genes only, in [0, 1]
+    brain_step   that move's standard deviation, as a fraction of each brain gene's range, in (0, 1]
     """
 
     descriptors: tuple = ("modules", "straightness")
@@ -102,6 +111,8 @@ class Options:
     forbid: tuple = ()
     qd_offset: float = 0.0
     selection: str = "uniform"
+    brain_share: float = 0.0
+    brain_step: float = 0.05
 
     def __post_init__(self):
         names = check_names(self.descriptors)
@@ -128,11 +139,17 @@ class Options:
             raise ValueError(f"qd_offset must be a finite number, got {self.qd_offset!r}")
         if self.selection not in SELECTIONS:
             raise ValueError(f"selection must be one of {', '.join(map(repr, SELECTIONS))}, got {self.selection!r}")
+        if not (is_real(self.brain_share) and 0.0 <= self.brain_share <= 1.0):
+            raise ValueError(f"brain_share must be a number in [0, 1], got {self.brain_share!r}")
+        if not (is_real(self.brain_step) and 0.0 < self.brain_step <= 1.0):
+            raise ValueError(f"brain_step must be a number in (0, 1], got {self.brain_step!r}")
         object.__setattr__(self, "descriptors", names)
         object.__setattr__(self, "bins", tuple(int(b) for b in bins))
         object.__setattr__(self, "ranges", tuple((float(r[0]), float(r[1])) for r in ranges))
         object.__setattr__(self, "forbid", tuple(self.forbid))
         object.__setattr__(self, "qd_offset", float(self.qd_offset))
+        object.__setattr__(self, "brain_share", float(self.brain_share))
+        object.__setattr__(self, "brain_step", float(self.brain_step))
 
     @property
     def measured(self) -> tuple[str, ...]:
@@ -168,8 +185,8 @@ class Elite(Individual):
 
 class MapElites:
     """MapElites(genome, task=None, fitness=..., descriptors=("modules", "straightness"), bins=None,
-    ranges=None, batch=50, initial=100, forbid=(), qd_offset=0.0, selection="uniform", seed=None,
-    executor=None, store=None, progress=True)
+    ranges=None, batch=50, initial=100, forbid=(), qd_offset=0.0, selection="uniform", brain_share=0.0,
+    brain_step=0.05, seed=None, executor=None, store=None, progress=True)
 
     The options are Options' (see there and the module's docs); genome, task, fitness, seed and executor
     as for neubot.GA (the task: the genome's default_task() when None; its robots must be Robots).
@@ -191,6 +208,8 @@ class MapElites:
         forbid=(),
         qd_offset: float = 0.0,
         selection: str = "uniform",
+        brain_share: float = Options.brain_share,
+        brain_step: float = Options.brain_step,
         seed: int | None = None,
         executor=None,
         store=None,
@@ -203,7 +222,11 @@ class MapElites:
             raise TypeError("MAP-Elites needs a neubot.Task and a genome of robots (its descriptors read robots)")
         if not callable(fitness):
             raise TypeError("fitness must be callable")
-        self.options = Options(descriptors, bins, ranges, batch, initial, forbid, qd_offset, selection)
+        self.options = Options(
+            descriptors, bins, ranges, batch, initial, forbid, qd_offset, selection, brain_share, brain_step
+        )
+        if self.options.brain_share and type(genome).brain is Genome.brain:
+            raise TypeError(f"brain_share needs brain genes to move; {type(genome).__name__} has none")
         self.genome, self.task, self.fitness = genome, task, fitness
         self.executor = executor if executor is not None else SerialExecutor()
         self.progress = progress
@@ -346,19 +369,29 @@ class MapElites:
                 self.curiosity[parent] = self.curiosity.get(parent, 0.0) + CURIOSITY.get(str(fate), -0.5)
         self.curiosity = {i: c for i, c in self.curiosity.items() if i in self.elites_by_id}
 
+    def _curious(self, ids: list[int], pair) -> Elite:
+        """Of the elites ids[pair[0]] and ids[pair[1]], the one of higher curiosity (the first of equals)."""
+        first, second = (ids[k] for k in pair)
+        better = self.curiosity.get(second, 0.0) > self.curiosity.get(first, 0.0)
+        return self.elites_by_id[second if better else first]
+
     def _parents(self, ids: list[int]) -> tuple[Elite, Elite]:
         """Two parents drawn among the elites `ids`, as the selection says."""
         if self.options.selection == "uniform":
             a, b = self.rng.integers(len(ids), size=2)
             return self.elites_by_id[ids[a]], self.elites_by_id[ids[b]]
-
-        def curious(pair) -> Elite:
-            first, second = (ids[k] for k in pair)
-            better = self.curiosity.get(second, 0.0) > self.curiosity.get(first, 0.0)
-            return self.elites_by_id[second if better else first]
-
         pairs = self.rng.integers(len(ids), size=(2, 2))
-        return curious(pairs[0]), curious(pairs[1])
+        return self._curious(ids, pairs[0]), self._curious(ids, pairs[1])
+
+    def _brain_child(self, ids: list[int]) -> tuple:
+        """One elite (drawn as the selection says) with its brain genes moved, its body kept."""
+        if self.options.selection == "uniform":
+            parent = self.elites_by_id[ids[self.rng.integers(len(ids))]]
+        else:
+            parent = self._curious(ids, self.rng.integers(len(ids), size=2))
+        x, lower, upper = self.genome.brain(parent.genes)
+        step = self.rng.normal(0.0, self.options.brain_step, size=len(x)) * (upper - lower)
+        return self.genome.with_brain(parent.genes, np.clip(x + step, lower, upper)), (parent.id,), ("brain",)
 
     def stats(self) -> dict:
         """The archive now: evaluations, elites, coverage, qd_score, best_fitness, mean_fitness, best_id
@@ -388,7 +421,9 @@ class MapElites:
         if self.evaluations < self.options.initial or not self.elites_by_id:
             return [(self.genome.random(self.rng), (), ("random",)) for _ in range(n)]
         ids = self._elite_ids()
-        return breed(self.genome, self.rng, lambda: self._parents(ids), n)
+        tuned = int(self.rng.binomial(n, self.options.brain_share)) if self.options.brain_share else 0
+        kids = [self._brain_child(ids) for _ in range(tuned)]
+        return kids + breed(self.genome, self.rng, lambda: self._parents(ids), n - tuned)
 
     def _evaluate(self, made: list[tuple]) -> list[Elite]:
         submit = self.executor.submit
