@@ -8,8 +8,9 @@ straightness, filled in batches of 50 by the tree genome's operators), and their
 learning_7, 7 trials a body instead of 25; learning_7_local, the same with a step of a twentieth of each
 gene's range; map_elites_curiosity, parents drawn by curiosity; map_elites_brains, half of each batch
 made by tuning an elite's brain on its own body; map_elites_bodies, an archive over body descriptors
-only, fine enough to give most bodies a cell), each for as many simulations as fit in the budget (--budget, 10,000 by default; every learning trial counts; MAP-Elites runs to
---qd-budget, 20,000 by default, the issue's target for it). Every run is kept in its store under
+only, fine enough to give most bodies a cell), each for as many simulations as fit in the budget
+(--budget, 10,000 by default; every learning trial counts; MAP-Elites runs to --qd-budget, 20,000 by
+default, the issue's target for it). Every run is kept in its store under
 OUT/METHOD/seedN and resumes where it stopped; the table is read from the stores, at the budget, so a
 store taken further gives the same table:
 
