@@ -40,6 +40,12 @@ void abandon(void* p) {
     kept->push_back(p);
 }
 
+// Whether two bounding spheres (centres ca, cb; radii ra, rb) are apart: no contact is looked for then.
+bool spheres_apart(const Eigen::Vector3d& ca, double ra, const Eigen::Vector3d& cb, double rb) {
+    const double r = ra + rb;
+    return (ca - cb).squaredNorm() > r * r;
+}
+
 }  // namespace
 
 World::World(const EpisodeSpec& spec) : spec_(spec) {
@@ -256,6 +262,27 @@ bool World::may_touch(int a, int b) const {
            modules_[a]->body() != modules_[b]->body();
 }
 
+bool World::contacts_possible() {
+    if (!obstacles_.empty()) return true;
+    const int m = n_modules();
+    centres_.resize(m);
+    for (int a = 0; a < m; ++a) centres_[a] = modules_[a]->centre();
+    if (seabed_) {
+        // A box or mesh vertex lies within its module's bounding sphere; the margin (a millionth of a side)
+        // covers the rounding of ODE's own vertex positions.
+        const double z = spec_.settings.seabed_z;
+        for (int a = 0; a < m; ++a)
+            if (centres_[a].z() - modules_[a]->bounding_radius() <= z + 1e-6 * modules_[a]->side()) return true;
+    }
+    for (int a = 0; a < m; ++a)  // collide()'s own tests of each pair of modules
+        for (int b = a + 1; b < m; ++b)
+            if (!spheres_apart(centres_[a], modules_[a]->bounding_radius(), centres_[b],
+                               modules_[b]->bounding_radius()) &&
+                may_touch(a, b))
+                return true;
+    return false;
+}
+
 double World::joint_angle(int j) const {
     const WorldJoint& joint = joints_[j];
     if (joint.broken) return std::nan("");
@@ -280,9 +307,9 @@ void World::collide(dGeomID a, dGeomID b) {
     if (ia >= 0 && ib >= 0 && !probing_ && !may_touch(ia, ib)) return;
     if (dGeomIsSpace(a) || dGeomIsSpace(b)) {  // a module's space: look at its geoms
         if (ia >= 0 && ib >= 0) {              // unless their bounding spheres are apart
-            const Eigen::Vector3d d = modules_[ia]->centre() - modules_[ib]->centre();
-            const double r = modules_[ia]->bounding_radius() + modules_[ib]->bounding_radius();
-            if (d.squaredNorm() > r * r) return;
+            if (spheres_apart(modules_[ia]->centre(), modules_[ia]->bounding_radius(), modules_[ib]->centre(),
+                              modules_[ib]->bounding_radius()))
+                return;
             if (probing_ && !spec_.robot.mesh.empty()) {  // OPCODE cannot tell (mesh_overlap.hpp)
                 if (meshes_overlap(spec_.robot.mesh, placement(ia), placement(ib)))
                     probe_pairs_.emplace_back(std::min(ia, ib), std::max(ia, ib));
@@ -459,8 +486,16 @@ void World::step() {
     const bool stepped = ode_call([&] {
         {
             const auto lock = trimesh_lock();
+            // After a step without contacts, ask first whether any can be made: when collide() would
+            // refuse every pair, ODE's pair loop and its calls are skipped (net, 1.4 % of a swimming
+            // 6-module snake's step) and only its bookkeeping is done (dSpaceClean: the geoms' boxes and
+            // their order in the space, as a collide leaves them), so that nothing else changes.
+            const bool touched = step_contacts_ > 0;
             step_contacts_ = 0;
-            dSpaceCollide(space_, this, &World::near_callback);
+            if (touched || contacts_possible())
+                dSpaceCollide(space_, this, &World::near_callback);
+            else
+                dSpaceClean(space_);
         }
         const bool few_contacts = s.dense_contacts == 0 || step_contacts_ <= s.dense_contacts;
         if (live_joints() <= s.dense_joints && few_contacts) {

@@ -82,6 +82,9 @@ private:
     void release();
     static void near_callback(void* data, dGeomID a, dGeomID b);
     void collide(dGeomID a, dGeomID b);
+    // False when no contact can be made in the current pose: no obstacle, every module's bounding sphere
+    // above the seabed, and every pair that may_touch with its spheres apart (centres_ is its scratch).
+    bool contacts_possible();
     // A contact joint between the bodies of c's two geoms, counted in step_contacts_.
     void make_contact(const dContact& c);
     bool docked(int a, int b) const { return docking_.docked(a, b); }
@@ -139,7 +142,8 @@ private:
     bool gathering_ = false;
     std::vector<dContact> pair_contacts_;
 
-    int step_contacts_ = 0;  // contact joints made in this step (PhysicsSettings::dense_contacts)
+    std::vector<Eigen::Vector3d> centres_;  // the modules' centres, for contacts_possible
+    int step_contacts_ = 0;                 // contact joints made in this step (PhysicsSettings::dense_contacts)
     long contacts_made_ = 0;
     double t_ = 0.0;
     long steps_ = 0;
