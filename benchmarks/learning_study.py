@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 from dataclasses import replace
 from pathlib import Path
 
@@ -240,7 +241,9 @@ def curves(out: Path, budget: int, seeds: list[int], png: Path) -> None:
     fig = plots.best_speed_curves(
         series, labels, colours, mark=TARGET, title=f"set 1, best speed within {budget} simulations (dotted: {TARGET})"
     )
-    fig.savefig(png, dpi=110)
+    part = png.with_name(png.name + ".part.png")  # written whole, then put in place
+    fig.savefig(part, dpi=110)
+    os.replace(part, png)
     print(f"wrote {png}")
 
 
