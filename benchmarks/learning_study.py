@@ -6,9 +6,11 @@ an individual), examples/runs/set1_learning.toml (N 20, C 10, each body's brain 
 trials) and examples/runs/set1_map_elites.toml (an archive over modules, extent, symmetry and
 straightness, filled in batches of 50 by the tree genome's operators), and their variants (METHODS:
 learning_7, 7 trials a body instead of 25; learning_7_local, the same with a step of a twentieth of each
-gene's range; map_elites_curiosity, parents drawn by curiosity; map_elites_brains, half of each batch
-made by tuning an elite's brain on its own body; map_elites_bodies, an archive over body descriptors
-only, fine enough to give most bodies a cell), each for as many simulations as fit in the budget
+gene's range; learning_best, only the best fifth of each generation's bodies by their inherited brain
+learn (Learning.share 0.2), the others cost one simulation; map_elites_curiosity, parents drawn by
+curiosity; map_elites_brains, half of each batch made by tuning an elite's brain on its own body;
+map_elites_bodies, an archive over body descriptors only, fine enough to give most bodies a cell), each
+for as many simulations as fit in the budget
 (--budget, 10,000 by default; every learning trial counts; MAP-Elites runs to --qd-budget, 20,000 by
 default, the issue's target for it). Every run is kept in its store under
 OUT/METHOD/seedN and resumes where it stopped; the table is read from the stores, at the budget, so a
@@ -39,6 +41,7 @@ from __future__ import annotations
 import argparse
 import math
 import os
+from collections import Counter
 from dataclasses import replace
 from pathlib import Path
 
@@ -55,6 +58,8 @@ METHODS = {
     # CMA-ES's first step a twentieth of each gene's range: at a fifth, its samples averaged half the
     # inherited brain's fitness and 12 % of them stacked the body (new joint offsets), in seed 1's run
     "learning_7_local": ("set1_learning.toml", {"learning": {"budget": 7, "popsize": 3, "sigma0": 0.05}}),
+    # 2 of each generation's 10 bodies learn (4 of generation 0's 20): 1,720 bodies in 10,000 simulations
+    "learning_best": ("set1_learning.toml", {"learning": {"share": 0.2}}),
     "map_elites": ("set1_map_elites.toml", {}),
     "map_elites_curiosity": ("set1_map_elites.toml", {"map_elites": {"selection": "curiosity"}}),
     # half of each batch tunes one elite's brain (its body kept) by a step of a twentieth of each range
@@ -91,21 +96,22 @@ def the_runs(method: str, seeds: list[int], options: dict, motor: str | None) ->
     return out
 
 
-def cost(run: runfile.Run) -> int:
-    """Simulations an individual costs."""
+def cost(run: runfile.Run, n: int) -> int:
+    """Simulations a generation of n new individuals costs: one each, and budget - 1 more for each that
+    learns (all of them, or the best ceil(share n): Learning.share)."""
     learning = run.make_learning()
-    return 1 if learning is None else learning.budget
+    return n if learning is None else n + math.ceil(learning.share * n) * (learning.budget - 1)
 
 
 def generations_within(run: runfile.Run, budget: int) -> int:
-    """The most generations whose simulations (N + g C individuals) fit in the budget."""
-    first = run.population * cost(run)
+    """The most generations (after generation 0's N individuals, C each) whose simulations fit in the budget."""
+    first = cost(run, run.population)
     if budget < first:
         raise SystemExit(
-            f"{run.name}: generation 0 alone costs {first} simulations (N {run.population} x {cost(run)}), more "
+            f"{run.name}: generation 0 alone costs {first} simulations (N {run.population}), more "
             f"than the budget of {budget}: raise --budget or lower --population"
         )
-    return (budget - first) // (run.children * cost(run))
+    return (budget - first) // cost(run, run.children)
 
 
 def run_all(methods: list[str], seeds: list[int], budgets: dict, out: Path, options: dict, motor) -> None:
@@ -134,11 +140,17 @@ def _recorded(store: Path, budget: int) -> tuple[list[tuple[int, float, str]], i
     try:
         stored.verify()
         setup = stored.load_setup()
-        per = setup["learning"]["budget"] if "learning" in setup else 1
-        within = [r for r in stored.individuals() if (r["id"] + 1) * per <= budget]
-        rows = [((r["id"] + 1) * per, r["speed_xy"], shape(r["genes"])) for r in within if r["speed_xy"] is not None]
+        trials = Counter(t["individual"] for t in stored.trials())  # empty for a run that does not learn
+        spent, rows, within = 0, [], 0
+        for r in stored.individuals():
+            spent += trials.get(r["id"], 1)
+            if spent > budget:
+                break
+            within = spent
+            if r["speed_xy"] is not None:
+                rows.append((spent, r["speed_xy"], shape(r["genes"])))
         task = setup["task"]
-        return rows, len(within) * per, f"{task['settings'].get('motor', '?')}, {task.get('broken', 'fail')}"
+        return rows, within, f"{task['settings'].get('motor', '?')}, {task.get('broken', 'fail')}"
     finally:
         stored.close()
 

@@ -164,6 +164,41 @@ def test_the_same_run_with_one_or_two_workers_threads_or_processes(tmp_path):
         assert [(i.id, i.fitness) for i in ga.population] == [(i.id, i.fitness) for i in serial.population]
 
 
+def test_with_a_share_only_the_best_bodies_by_their_inherited_brain_learn(tmp_path):
+    half = nb.Learning(budget=7, popsize=3, share=0.5)
+    ga = small_ga(store=tmp_path / "half.sqlite", learning=half, population=6, children=3)
+    ga.run(2)
+    every = small_ga(store=tmp_path / "every.sqlite", population=6, children=3)  # share 1, the same seed
+    every.run(0)
+    loops = ga.store.learned([r["id"] for r in ga.store.individuals()])
+    every_loops = every.store.learned([r["id"] for r in every.store.individuals(0)])
+    for generation, n in ((0, 6), (1, 3), (2, 3)):
+        ids = [r["id"] for r in ga.store.individuals(generation)]
+        firsts = [loops[i].trials[0].outcome.fitness for i in ids]
+        learners = [i for i in ids if len(loops[i].trials) == 7]
+        assert len(learners) == -(-n // 2)  # ceil(share n) of them learn, the others keep one trial
+        assert all(len(loops[i].trials) == 1 and loops[i].best == 0 for i in set(ids) - set(learners))
+        ranked = sorted(ids, key=lambda i: -firsts[ids.index(i)] if np.isfinite(firsts[ids.index(i)]) else np.inf)
+        assert set(learners) == set(ranked[: len(learners)])  # the best by their inherited brain
+        if generation == 0:  # a body that learns makes the trials it would make if every body learned
+            for i in learners:
+                assert loops[i].trials == every_loops[i].trials
+    assert ga.simulations == len(ga.store.trials()) == 6 + 3 + 3 + 6 * (3 + 2 + 2) < 7 * ga.evaluations
+    resumed = nb.GA.resume(tmp_path / "half.sqlite", progress=False, read_only=True)
+    assert (resumed.simulations, resumed.evaluations) == (ga.simulations, ga.evaluations)
+    # stopped and resumed, or on two threads: the same run
+    ga.run(1)
+    ga.store.close()
+    again = small_ga(store=tmp_path / "again.sqlite", learning=half, population=6, children=3)
+    again.run(2)
+    again.store.close()
+    with ThreadPoolExecutor(2) as pool:
+        resumed = nb.GA.resume(tmp_path / "again.sqlite", executor=pool, progress=False)
+        resumed.run(1)
+    assert contents(resumed.store) == contents(RunStore(tmp_path / "half.sqlite", writer=False))
+    assert resumed.simulations == ga.simulations
+
+
 def test_a_plain_store_stays_as_it_was_and_a_damaged_trial_is_found(tmp_path):
     plain = small_ga(learning=None, store=tmp_path / "plain.sqlite")
     plain.run(1)
@@ -306,12 +341,16 @@ def test_bad_options_give_clear_errors(tmp_path):
         ({"sigma0": 0.0}, r"sigma0 must be in \(0, 1\]"),
         ({"sigma0": 2.0}, r"sigma0 must be in \(0, 1\]"),
         ({"popsize": 1}, "popsize must be None or a whole number >= 2"),
+        ({"share": 0.0}, r"share must be in \(0, 1\]"),
+        ({"share": 1.5}, r"share must be in \(0, 1\]"),
     ):
         with pytest.raises(ValueError, match=message):
             nb.Learning(**options)
-    with pytest.raises(ValueError, match="unknown option 'budjet'; known: budget, mode, sigma0, popsize"):
+    with pytest.raises(ValueError, match="unknown option 'budjet'; known: budget, mode, sigma0, popsize, share"):
         nb.Learning.from_dict({"budjet": 3})
     assert nb.Learning.from_dict(nb.Learning(popsize=4).to_dict()) == nb.Learning(popsize=4)
+    assert "share" not in nb.Learning().to_dict()  # every body learns: the setup of the stores of before
+    assert nb.Learning.from_dict(nb.Learning(share=0.3).to_dict()) == nb.Learning(share=0.3)
     with pytest.raises(TypeError, match="learning must be a neubot.Learning"):
         small_ga(learning={"budget": 3})
     with pytest.raises(TypeError, match="NoBrain has no brain genes to learn"):

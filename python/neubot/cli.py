@@ -155,7 +155,10 @@ def _evolve(args) -> int:
 
 def _learning(run) -> str:
     learning = run.make_learning()
-    return "" if learning is None else f", {learning.mode} learning of {learning.budget} trials a body"
+    if learning is None:
+        return ""
+    who = "a body" if learning.share == 1 else f"for the best {learning.share:.0%} of the new bodies"
+    return f", {learning.mode} learning of {learning.budget} trials {who}"
 
 
 def _options(genome: dict) -> str:

@@ -23,7 +23,7 @@ import numpy as np
 from neubot._warnings import warn
 from neubot.evolution.genome.base import Genome, genome_from_config
 from neubot.evolution.genome.real import RealGenome
-from neubot.evolution.learning import Learned, Learning, assess, learn
+from neubot.evolution.learning import Learned, Learning, assess, chosen, learn, unlearned
 from neubot.evolution.references import reference, resolve
 from neubot.evolution.selection import SELECTIONS
 from neubot.evolution.selection import weights as selection_weights
@@ -154,7 +154,8 @@ class GA:
     (wrong length, outside a real genome's bounds, ...) is a ValueError naming its index.
     learning: a neubot.Learning: each new body's brain is tuned for learning.budget trials before its
     fitness is recorded (neubot.evolution.learning); every trial is stored (the store's learning_trials).
-    An individual then costs budget simulations: `evaluations` counts individuals, `simulations` trials.
+    An individual that learns costs budget simulations: `evaluations` counts individuals, `simulations`
+    episodes (trials).
     """
 
     def __init__(
@@ -204,6 +205,7 @@ class GA:
         self.history = History()
         self.generation = 0
         self.evaluations = 0  # individuals evaluated so far; the next one gets this id
+        self.simulations = 0  # episodes run for them: one an individual, or its learning loop's trials
         self.nonfinite = 0  # fitness values that were NaN or +inf (ranked last)
         self._unrecorded: list[Individual] = []  # members not yet in the store's individuals table
         self.store: RunStore | None = None
@@ -297,7 +299,7 @@ class GA:
             loops = saved.learned([ind.id for ind in ga.population])
             for ind in ga.population:
                 ind.learning = loops[ind.id]
-        ga.evaluations = saved.evaluations()
+        ga.evaluations, ga.simulations = saved.evaluations(), saved.simulations()
         best, mean = saved.history()
         ga.history = History(np.array(best, dtype=float), np.array(mean, dtype=float))
         return ga
@@ -321,22 +323,38 @@ class GA:
         NaN or +inf ranks that individual last (as a failed episode's -inf does), is counted in
         `nonfinite` and warned about once per GA. Futures not yet started are cancelled on any error
         (Ctrl-C included), so that the executor stops soon."""
-        if self.learning is None:
-            futures = [self.executor.submit(assess, self.genome, self.task, g, self.fitness) for g, _, _ in made]
-        else:  # one seed a body, drawn here: the loops' trials are the same on any executor
-            seeds = self.rng.integers(2**63, size=len(made))
-            futures = [
-                self.executor.submit(learn, self.genome, self.task, g, self.fitness, self.learning, int(seed))
-                for (g, _, _), seed in zip(made, seeds)
-            ]
 
         def describe(k: int) -> str:
             parents = made[k][1]
             of = f" (child of {parents[0]} and {parents[1]})" if len(parents) == 2 else ""
             return f"generation {self.generation}, individual {self.evaluations + k}{of}"
 
+        def assessed() -> list:
+            futures = [self.executor.submit(assess, self.genome, self.task, g, self.fitness) for g, _, _ in made]
+            return collect(futures, describe)
+
+        if self.learning is None:
+            results = assessed()
+        else:  # one seed a body, drawn here: the loops' trials are the same on any executor
+            seeds = [int(seed) for seed in self.rng.integers(2**63, size=len(made))]
+            share = self.learning.share
+
+            def loop_of(k: int, first: Outcome | None = None) -> Future:
+                args = (self.genome, self.task, made[k][0], self.fitness, self.learning, seeds[k], first)
+                return self.executor.submit(learn, *args)
+
+            if share == 1:
+                results = collect([loop_of(k) for k in range(len(made))], describe)
+            else:  # every body's inherited brain first, then the loops of the best (Learning.share)
+                firsts = assessed()
+                results = [unlearned(self.genome, g, first) for (g, _, _), first in zip(made, firsts)]
+                learners = chosen(firsts, share)
+                loops = collect([loop_of(k, firsts[k]) for k in learners], lambda i: describe(learners[i]))
+                for k, loop in zip(learners, loops):
+                    results[k] = loop
+
         out = []
-        for k, ((genes, parents, ops), result) in enumerate(zip(made, collect(futures, describe))):
+        for k, ((genes, parents, ops), result) in enumerate(zip(made, results)):
             ident = self.evaluations + k
             loop = result if isinstance(result, Learned) else None
             outcome = result if loop is None else loop.outcome
@@ -346,13 +364,9 @@ class GA:
             if math.isnan(fitness) or fitness == math.inf:
                 self._nonfinite(fitness, ident)
             out.append(Individual(genes, fitness, self.genome, ident, self.generation, parents, ops, outcome, loop))
+            self.simulations += 1 if loop is None else len(loop.trials)
         self.evaluations += len(out)
         return out
-
-    @property
-    def simulations(self) -> int:
-        """The evaluations (trials) made so far: one an individual, or learning.budget with learning."""
-        return self.evaluations * (1 if self.learning is None else self.learning.budget)
 
     def _nonfinite(self, fitness: float, ident: int) -> None:
         if not self.nonfinite:
@@ -399,7 +413,7 @@ class GA:
         except BaseException:
             if not self._committed():
                 self.rng.bit_generator.state, self.population, self.history = state, [], History()
-                self.evaluations = 0
+                self.evaluations = self.simulations = 0
             raise
 
     def _committed(self) -> bool:
@@ -423,7 +437,13 @@ class GA:
         bar = tqdm(range(generations), desc="GA", unit="gen", disable=not self.progress)
         t0 = time.perf_counter()
         for done, _ in enumerate(bar, start=1):
-            before = (self.generation, self.evaluations, self.rng.bit_generator.state, self.population)
+            before = (
+                self.generation,
+                self.evaluations,
+                self.simulations,
+                self.rng.bit_generator.state,
+                self.population,
+            )
             try:
                 self.generation += 1
                 new = self._evaluate_all(self._offspring())
@@ -434,7 +454,9 @@ class GA:
                     raise
                 # A generation that did not finish (a fitness raised, Ctrl-C, a lost executor) leaves no
                 # trace: run() again repeats it from the same random state, as a resume from the store would.
-                self.generation, self.evaluations, self.rng.bit_generator.state, self.population = before
+                self.generation, self.evaluations, self.simulations, self.rng.bit_generator.state, self.population = (
+                    before
+                )
                 if len(self.history.best) > self.generation + 1:
                     self.history.best, self.history.mean = (self.history.best[:-1], self.history.mean[:-1])
                 raise

@@ -11,8 +11,15 @@ The loop, per body: trial 0 evaluates the inherited brain as it is (so learning 
 the body without it, and budget 1 is the plain GA's evaluation); then CMA-ES, started at the inherited
 brain, proposes the others, `popsize` at a time, until `budget` trials are made (the last generation is
 cut to the budget and not told). CMA-ES runs on the brain scaled to [0, 1] per gene (each gene's bounds),
-so sigma0 is a fraction of every gene's range whatever its unit. A body costs exactly `budget`
-simulations (trials) whatever happens in them.
+so sigma0 is a fraction of every gene's range whatever its unit. A body that learns costs exactly
+`budget` simulations (trials) whatever happens in them.
+
+`share` below 1 learns only the most promising bodies: every new body of a generation is first evaluated
+with its inherited brain, and only the best ceil(share x n) of them by that fitness (`chosen`) go on to
+learn; the others keep their single trial. Why: in set 1's runs (2026-12-24, 25 trials a body) the
+inherited brain's fitness ranks the bodies as their learned fitness does (Spearman 0.74-0.80), and 83-92 %
+of the best tenth after learning were in the better half before it, so most of the budget that every
+body's learning spends goes to bodies that end where they began, below the population.
 """
 
 from __future__ import annotations
@@ -41,18 +48,22 @@ def assess(genome, task: Task | None, genes: Any, fitness: Callable) -> Outcome:
 
 @dataclass(frozen=True)
 class Learning:
-    """Learning(budget=25, mode="lamarckian", sigma0=0.2, popsize=None): lifetime learning for nb.GA.
+    """Learning(budget=25, mode="lamarckian", sigma0=0.2, popsize=None, share=1.0): lifetime learning for
+    nb.GA.
 
-    budget: trials (simulations) per body, the inherited brain's among them (1: no learning);
+    budget: trials (simulations) per body that learns, the inherited brain's among them (1: no learning);
     mode: "lamarckian" (learned brain written back into the genes) or "baldwinian" (only the fitness);
     sigma0: CMA-ES's initial step, as a fraction of each brain gene's range (0, 1];
     popsize: CMA-ES's samples per generation (None: cma's default, 4 + 3 ln n for n brain genes; for
-      CMA-ES to adapt at all the budget should hold a few generations: budget >= 1 + 2 popsize)."""
+      CMA-ES to adapt at all the budget should hold a few generations: budget >= 1 + 2 popsize);
+    share: the part of each generation's new bodies that learn, the best by their inherited brain's
+      fitness, at least one (0, 1]; the others cost one simulation (1: every body, as before)."""
 
     budget: int = 25
     mode: str = "lamarckian"
     sigma0: float = 0.2
     popsize: int | None = None
+    share: float = 1.0
 
     def __post_init__(self):
         if not (is_int(self.budget) and self.budget >= 1):
@@ -65,9 +76,16 @@ class Learning:
             )
         if self.popsize is not None and not (is_int(self.popsize) and self.popsize >= 2):
             raise ValueError(f"Learning: popsize must be None or a whole number >= 2, got {self.popsize!r}")
+        if not (is_finite_real(self.share) and 0 < self.share <= 1):
+            raise ValueError(
+                f"Learning: share must be in (0, 1] (the part of the bodies that learn), got {self.share!r}"
+            )
 
     def to_dict(self) -> dict:
-        return asdict(self)
+        d = asdict(self)
+        if self.share == 1:  # every body learns: kept as the stores of before had it
+            del d["share"]
+        return d
 
     @classmethod
     def from_dict(cls, d: dict) -> Learning:
@@ -112,12 +130,37 @@ def _cost(fitness: float) -> float:
     return -fitness if math.isfinite(fitness) else math.inf
 
 
-def learn(genome, task: Task | None, genes: Any, fitness: Callable, learning: Learning, seed: int) -> Learned:
-    """The learning loop of one body (see the module's docs), its randomness all from `seed`."""
+def chosen(outcomes: list[Outcome], share: float) -> list[int]:
+    """The indices of the bodies that learn (Learning.share): the best ceil(share x n) by their inherited
+    brain's fitness, in order; failed and non-finite fitnesses rank last, ties go to the earlier body."""
+    n = len(outcomes)
+    ranked = sorted(range(n), key=lambda k: _cost(float(outcomes[k].fitness)))  # stable: ties keep their order
+    return sorted(ranked[: math.ceil(share * n)])
+
+
+def unlearned(genome, genes: Any, outcome: Outcome) -> Learned:
+    """The loop of a body that did not learn: its inherited brain's one trial."""
+    x0, _, _ = genome.brain(genes)
+    return Learned((Trial(tuple(float(v) for v in x0), outcome),), 0)
+
+
+def learn(
+    genome,
+    task: Task | None,
+    genes: Any,
+    fitness: Callable,
+    learning: Learning,
+    seed: int,
+    first: Outcome | None = None,
+) -> Learned:
+    """The learning loop of one body (see the module's docs), its randomness all from `seed`; first: the
+    inherited brain's outcome when it was evaluated already (Learning.share), else trial 0 evaluates it."""
     import cma  # the optional extra neubot[learning]: `import neubot` does not need it
 
     x0, lower, upper = genome.brain(genes)
-    trials = [Trial(tuple(float(v) for v in x0), assess(genome, task, genes, fitness))]
+    if first is None:
+        first = assess(genome, task, genes, fitness)
+    trials = [Trial(tuple(float(v) for v in x0), first)]
     if learning.budget > 1:
         width = np.where(upper > lower, upper - lower, 1.0)  # a gene with equal bounds is clipped back: fixed
         # cma draws its samples from options["randn"], by default numpy's global np.random.randn, which its

@@ -21,7 +21,8 @@ Tables:
                loop: individual (its id), k (0: the inherited brain, then CMA-ES's samples in order), brain
                (JSON list, as the genome's brain() orders it), fitness, status, the speeds as above, broken,
                and best (1 for the trial whose outcome is the individual's); a generation of C children
-               costs C x budget simulations, all of them here
+               costs C x budget simulations (with Learning.share, one for each body that did not learn),
+               all of them here
 e.g. pandas.read_sql("SELECT generation, MAX(speed) FROM individuals GROUP BY generation", sqlite3.connect(p)).
 
 What the store promises, and how:
@@ -429,6 +430,13 @@ class RunStore:
         """How many individuals were evaluated (the next id)."""
         last = self._open().execute("SELECT MAX(id) FROM individuals").fetchone()[0]
         return 0 if last is None else last + 1
+
+    def simulations(self) -> int:
+        """How many episodes the run's evaluations took: one an individual, or in a store that learns the
+        learning trials (one for a body that did not learn: Learning.share)."""
+        if not self.learns:
+            return self.evaluations()
+        return self._open().execute("SELECT COUNT(*) FROM learning_trials").fetchone()[0]
 
     def save_setup(self, setup: dict) -> None:
         """Keys and plain-data (JSON) values describing the run; with them, a checksum of the whole setup."""
