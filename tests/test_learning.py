@@ -310,7 +310,9 @@ def test_a_run_file_with_learning_runs_and_the_commands_show_the_learned_robot(t
     path.write_text(RUN_FILE)
     out = tmp_path / "out"
     assert cli.main(["evolve", str(path), "--out", str(out), "--no-views"]) == 0
-    assert "baldwinian learning of 5 trials a body" in capsys.readouterr().out
+    printed = capsys.readouterr().out
+    assert "baldwinian learning of 5 trials a body" in printed
+    assert "seed 3: generation 1 (25 simulations), best fitness" in printed
     ga = nb.GA.resume(out / "seed3" / "ga.sqlite", progress=False, read_only=True)
     assert ga.learning == nb.Learning(budget=5, mode="baldwinian", popsize=2)
     assert len(ga.store.trials()) == 5 * (3 + 2)

@@ -89,8 +89,9 @@ class RunResult:
                 f"(coverage {s['coverage']:.1%}), best fitness {best.fitness:.3f}{what}; "
                 f"{self.generations_run} batch{'es' * (self.generations_run != 1)} in {self.seconds:.0f} s"
             )
+        spent = f" ({self.ga.simulations} simulations)" if self.ga.learning is not None else ""
         return (
-            f"{self.run.name} seed {self.run.seed}: generation {self.ga.generation}, best fitness "
+            f"{self.run.name} seed {self.run.seed}: generation {self.ga.generation}{spent}, best fitness "
             f"{best.fitness:.3f}{what}; {self.generations_run} generation{'s' * (self.generations_run != 1)} in "
             f"{self.seconds:.0f} s{per}"
         )
