@@ -18,6 +18,9 @@ evolved and under each variant below, and its speed is compared with the one it 
   far these robots' speeds move under any change at all (evolved gaits are chaotic), the yardstick for
   the changes above.
 
+First, staircase snakes of the same sizes under the same task (neubot.structures.snake, which swim
+without touching themselves): what the same number of joints costs without contacts.
+
 All but `past 100 contacts` change results, so none is a default; the figures say whether one is worth a
 profile.
 Asserts nothing; prints the versions it ran.
@@ -73,6 +76,14 @@ def main() -> None:
         robots = [ind.robot for ind in ranked[: args.robots]]
         sizes = [r.n_modules for r in robots]
         print(f"{folder}: generation {ga.generation}, {len(robots)} robots of {min(sizes)}-{max(sizes)} modules")
+        # the yardstick: staircase snakes of the same sizes under the same task, which swim without contacts
+        snakes = [nb.structures.snake(n) for n in sizes]
+        times, _, _, contacts = zip(*(timed(ga.task, s) for s in snakes))
+        print(
+            f"  {'snakes':17s} {len(snakes) / sum(times):6.1f} evaluations/s (staircase snakes of the same sizes); "
+            f"{np.mean(contacts):4.1f} contact points a step",
+            flush=True,
+        )
         reference = None
         for name, change in VARIANTS.items():
             task = ga.task.replace(settings=change(ga.task.settings))
