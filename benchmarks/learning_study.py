@@ -98,9 +98,9 @@ def the_runs(method: str, seeds: list[int], options: dict, motor: str | None) ->
 
 def cost(run: runfile.Run, n: int) -> int:
     """Simulations a generation of n new individuals costs: one each, and budget - 1 more for each that
-    learns (all of them, or the best ceil(share n): Learning.share)."""
+    learns (all of them, or Learning.learners(n) of them)."""
     learning = run.make_learning()
-    return n if learning is None else n + math.ceil(learning.share * n) * (learning.budget - 1)
+    return n if learning is None else n + learning.learners(n) * (learning.budget - 1)
 
 
 def generations_within(run: runfile.Run, budget: int) -> int:

@@ -353,6 +353,8 @@ def test_bad_options_give_clear_errors(tmp_path):
     assert nb.Learning.from_dict(nb.Learning(popsize=4).to_dict()) == nb.Learning(popsize=4)
     assert "share" not in nb.Learning().to_dict()  # every body learns: the setup of the stores of before
     assert nb.Learning.from_dict(nb.Learning(share=0.3).to_dict()) == nb.Learning(share=0.3)
+    # ceil(share n), at least one, without floating point's 0.3 x 10 = 3.0000000000000004
+    assert [nb.Learning(share=q).learners(10) for q in (0.3, 0.7, 0.25, 0.01, 1.0)] == [3, 7, 3, 1, 10]
     with pytest.raises(TypeError, match="learning must be a neubot.Learning"):
         small_ga(learning={"budget": 3})
     with pytest.raises(TypeError, match="NoBrain has no brain genes to learn"):

@@ -337,18 +337,18 @@ class GA:
             results = assessed()
         else:  # one seed a body, drawn here: the loops' trials are the same on any executor
             seeds = [int(seed) for seed in self.rng.integers(2**63, size=len(made))]
-            share = self.learning.share
+            learning = self.learning
 
             def loop_of(k: int, first: Outcome | None = None) -> Future:
-                args = (self.genome, self.task, made[k][0], self.fitness, self.learning, seeds[k], first)
+                args = (self.genome, self.task, made[k][0], self.fitness, learning, seeds[k], first)
                 return self.executor.submit(learn, *args)
 
-            if share == 1:
+            if learning.share == 1:
                 results = collect([loop_of(k) for k in range(len(made))], describe)
             else:  # every body's inherited brain first, then the loops of the best (Learning.share)
                 firsts = assessed()
                 results = [unlearned(self.genome, g, first) for (g, _, _), first in zip(made, firsts)]
-                learners = chosen(firsts, share)
+                learners = chosen(firsts, learning)
                 loops = collect([loop_of(k, firsts[k]) for k in learners], lambda i: describe(learners[i]))
                 for k, loop in zip(learners, loops):
                     results[k] = loop

@@ -81,6 +81,11 @@ class Learning:
                 f"Learning: share must be in (0, 1] (the part of the bodies that learn), got {self.share!r}"
             )
 
+    def learners(self, n: int) -> int:
+        """How many of n new bodies learn: ceil(share x n), at least one. (The product is rounded to 9
+        places first: 0.3 x 10 is 3.0000000000000004 in floating point, and 3 bodies are meant.)"""
+        return max(1, math.ceil(round(self.share * n, 9)))
+
     def to_dict(self) -> dict:
         d = asdict(self)
         if self.share == 1:  # every body learns: kept as the stores of before had it
@@ -130,12 +135,12 @@ def _cost(fitness: float) -> float:
     return -fitness if math.isfinite(fitness) else math.inf
 
 
-def chosen(outcomes: list[Outcome], share: float) -> list[int]:
-    """The indices of the bodies that learn (Learning.share): the best ceil(share x n) by their inherited
-    brain's fitness, in order; failed and non-finite fitnesses rank last, ties go to the earlier body."""
-    n = len(outcomes)
-    ranked = sorted(range(n), key=lambda k: _cost(float(outcomes[k].fitness)))  # stable: ties keep their order
-    return sorted(ranked[: math.ceil(share * n)])
+def chosen(outcomes: list[Outcome], learning: Learning) -> list[int]:
+    """The indices of the bodies that learn (Learning.share): the best learning.learners(n) by their
+    inherited brain's fitness, in order; failed and non-finite fitnesses rank last, ties go to the earlier
+    body."""
+    ranked = sorted(range(len(outcomes)), key=lambda k: _cost(float(outcomes[k].fitness)))  # stable sort
+    return sorted(ranked[: learning.learners(len(outcomes))])
 
 
 def unlearned(genome, genes: Any, outcome: Outcome) -> Learned:
