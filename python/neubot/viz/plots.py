@@ -255,7 +255,7 @@ def runs_fitness(histories, labels=None, title: str | None = None):
     )
     _integer_ticks(ax)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, ncol=2)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)  # beside: off the curves
     return fig
 
 
@@ -531,7 +531,7 @@ def best_speed_curves(runs, labels=None, colours=None, mark: float | None = None
         raise ValueError("no run to plot")
     labels = labels or [f"run {k + 1}" for k in range(len(runs))]
     colours = colours or [f"C{k % 10}" for k in range(len(runs))]
-    fig = _figure(figsize=(7, 4.2))
+    fig = _figure(figsize=(8.5, 4.2))
     ax = fig.subplots()
     for (sims, speed), label, colour in zip(runs, labels, colours):
         sims, speed = np.asarray(sims, float), np.asarray(speed, float)
@@ -549,5 +549,5 @@ def best_speed_curves(runs, labels=None, colours=None, mark: float | None = None
         title=title or "best speed against simulations",
     )
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, ncol=2)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)  # beside: off the curves
     return fig
