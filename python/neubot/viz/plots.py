@@ -255,7 +255,7 @@ def runs_fitness(histories, labels=None, title: str | None = None):
     )
     _integer_ticks(ax)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)  # beside: off the curves
+    ax.legend(fontsize=8, ncol=2)
     return fig
 
 
