@@ -139,6 +139,7 @@ void bind_physics(py::module_& m) {
     m.attr("MOTOR_READINGS") = names_of<MotorReading>();
     m.attr("JOINT_BREAKS") = names_of<JointBreak>();
     m.attr("ROTATION_DRIVES") = names_of<RotationDrive>();
+    m.attr("SOLVERS") = names_of<Solver>();
     m.attr("HOMING_TARGETS") = names_of<HomingTarget>();
     // The jets of propulsion.hpp: (position in units of the side, thrust direction) per jet, module frame.
     py::list jets;

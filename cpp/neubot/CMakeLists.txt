@@ -25,6 +25,8 @@ add_library(neubot_core STATIC
   sensors.cpp
   docking.cpp
   contact_patch.cpp
+  box_lcp.cpp
+  tree_step.cpp
   world.cpp
   episode.cpp
 )

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "neubot/controllers/controller.hpp"
+#include "neubot/joint_frames.hpp"
 #include "neubot/magnets.hpp"
 #include "neubot/spec.hpp"
 
@@ -25,6 +26,7 @@ struct WorldJoint {
     dJointFeedback feedback{};
     int motor = -1;       // index into the World's motors, or -1 for a rigid joint
     bool broken = false;  // broken or undocked: the ODE joint is gone
+    JointFrames frames;   // where it holds its bodies, for the tree step
 };
 // A deque: ODE keeps pointers to each joint's feedback as joints are added.
 using WorldJoints = std::deque<WorldJoint>;

@@ -69,7 +69,8 @@
       "a world with more joints than this steps with ODE's iterative QuickStep (world.hpp)")                         \
     X(int, dense_contacts, 0, closed, 0, 1000000000,                                                                 \
       "a step with more contact points than this steps with QuickStep too (world.hpp); 0: contacts do not count")    \
-    X(int, quick_iterations, 40, closed, 1, 100000, "QuickStep's iterations per step")
+    X(int, quick_iterations, 40, closed, 1, 100000, "QuickStep's iterations per step")                               \
+    X(Named<Solver>, solver, Solver::ode, any, 0, 0, "which step solves the constraints: ode or tree (tree_step.hpp)")
 
 // One module at placement (Python resolves the mass: neutral buoyancy unless set).
 #define NEUBOT_MODULE_FIELDS(X)                                                                             \
@@ -301,6 +302,11 @@
     X(polarity, "the rings of face `face` of `module` become `inner`, `outer`") \
     X(release, "both rings of that face repel, which undocks it (ch. 6.4)")     \
     X(drive, "the base controller's setpoints are multiplied by `value` (0: hold still)")
+
+// Which step solves a world's constraints (world.cpp, tree_step.hpp).
+#define NEUBOT_SOLVERS(X)                                                                           \
+    X(ode, "ODE's dWorldStep, a dense exact solve (QuickStep past dense_joints or dense_contacts)") \
+    X(tree, "along the joint tree in linear time, contacts in a small LCP; ODE's step where joints close a loop")
 
 // How the PID of ch. 6.6 reads K_D and K_I (motor.hpp): the thesis's formula does not say whether its
 // code differenced the angle per second or per step.

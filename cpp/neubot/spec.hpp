@@ -49,6 +49,7 @@ NEUBOT_ENUM(HomingTarget, NEUBOT_HOMING_TARGETS, "homing target")
 NEUBOT_ENUM(MotorReading, NEUBOT_MOTOR_READINGS, "motor reading")
 NEUBOT_ENUM(JointBreak, NEUBOT_JOINT_BREAKS, "joint break")
 NEUBOT_ENUM(RotationDrive, NEUBOT_ROTATION_DRIVES, "rotation drive")
+NEUBOT_ENUM(Solver, NEUBOT_SOLVERS, "solver")
 
 // How a field's lo and hi bound it (fields.hpp).
 enum class Check { closed, above, norm, unit, any };

@@ -124,6 +124,12 @@ void World::build() {
     }
     joints_.resize(spec_.robot.joints.size());
     for (std::size_t j = 0; j < spec_.robot.joints.size(); ++j) build_joint(static_cast<int>(j), spec_.robot.joints[j]);
+    if (s.solver == Solver::tree) {
+        std::vector<dBodyID> bodies;  // each body once: a rigid group's modules share theirs
+        for (const auto& m : modules_)
+            if (std::find(bodies.begin(), bodies.end(), m->body()) == bodies.end()) bodies.push_back(m->body());
+        tree_ = std::make_unique<TreeStep>(std::move(bodies));
+    }
     out_of_reach_.assign(static_cast<std::size_t>(m) * m, 0);
     for (std::size_t j = 0; j < joints_.size(); ++j) mark_out_of_reach(static_cast<int>(j));
     docking_.drive_motors(static_cast<int>(motors_.size()));
@@ -209,6 +215,7 @@ void World::build_joint(int index, const JointSpec& js) {
         const Eigen::Vector3d axis = parent.face_normal_world(js.parent_face);
         dJointSetHingeAnchor(joint.id, anchor.x(), anchor.y(), anchor.z());
         dJointSetHingeAxis(joint.id, axis.x(), axis.y(), axis.z());
+        joint.frames = hinge_frames(parent.body(), child.body(), anchor, axis);
         joint.motor = static_cast<int>(motors_.size());
         motors_.emplace_back(joint.id, spec_.settings);
         motor_joint_.push_back(index);
@@ -216,6 +223,7 @@ void World::build_joint(int index, const JointSpec& js) {
         joint.id = dJointCreateFixed(world_, nullptr);
         dJointAttach(joint.id, parent.body(), child.body());
         dJointSetFixed(joint.id);
+        joint.frames = fixed_frames(parent.body(), child.body());
     }
     if (joint.id) dJointSetFeedback(joint.id, &joint.feedback);
     parent.set_covered(js.parent_face, true);
@@ -372,8 +380,27 @@ void World::collide(dGeomID a, dGeomID b) {
 }
 
 void World::make_contact(const dContact& c) {
-    dJointAttach(dJointCreateContact(world_, contacts_, &c), dGeomGetBody(c.geom.g1), dGeomGetBody(c.geom.g2));
+    if (tree_)
+        tree_contacts_.push_back(c);  // an ODE joint only if the tree step declines (step_with_ode)
+    else
+        attach_contact(c);
     ++step_contacts_;
+}
+
+void World::attach_contact(const dContact& c) {
+    dJointAttach(dJointCreateContact(world_, contacts_, &c), dGeomGetBody(c.geom.g1), dGeomGetBody(c.geom.g2));
+}
+
+bool World::step_with_tree(bool few_contacts) {
+    tree_joints_.clear();
+    for (WorldJoint& j : joints_)
+        if (j.id) tree_joints_.push_back(TreeJoint{j.id, &j.frames, &j.feedback});
+    // A heap past dense_contacts goes to QuickStep, as it would without the tree.
+    const bool stepped = few_contacts && tree_->step(world_, tree_joints_, tree_contacts_, spec_.settings.dt);
+    if (!stepped)
+        for (const dContact& c : tree_contacts_) attach_contact(c);
+    tree_contacts_.clear();
+    return stepped;
 }
 
 std::vector<std::pair<int, int>> World::find_overlapping_modules() {
@@ -498,7 +525,9 @@ void World::step() {
                 dSpaceClean(space_);
         }
         const bool few_contacts = s.dense_contacts == 0 || step_contacts_ <= s.dense_contacts;
-        if (live_joints() <= s.dense_joints && few_contacts) {
+        if (tree_ && step_with_tree(few_contacts)) {
+            // stepped along the joint tree (tree_step.hpp), in time linear in the joints
+        } else if (live_joints() <= s.dense_joints && few_contacts) {
             dWorldStep(world_, dt);
         } else {
             // A big docked cluster or a heap: the dense solve's cost grows with the cube of its constraint

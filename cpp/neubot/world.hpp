@@ -18,6 +18,7 @@
 #include "neubot/ray_cast.hpp"
 #include "neubot/sensors.hpp"
 #include "neubot/spec.hpp"
+#include "neubot/tree_step.hpp"
 
 #include <ode/ode.h>
 
@@ -85,8 +86,13 @@ private:
     // False when no contact can be made in the current pose: no obstacle, every module's bounding sphere
     // above the seabed, and every pair that may_touch with its spheres apart (centres_ is its scratch).
     bool contacts_possible();
-    // A contact joint between the bodies of c's two geoms, counted in step_contacts_.
+    // A contact between the bodies of c's two geoms, counted in step_contacts_: an ODE contact joint, or
+    // with the tree step one of tree_contacts_.
     void make_contact(const dContact& c);
+    void attach_contact(const dContact& c);
+    // Steps with the tree step when it applies (and few_contacts); false, with the contacts made ODE
+    // joints, when ODE must step instead.
+    bool step_with_tree(bool few_contacts);
     bool docked(int a, int b) const { return docking_.docked(a, b); }
     void mark_out_of_reach(int joint);
     void unmark_out_of_reach(int joint);
@@ -141,6 +147,10 @@ private:
     // Gather mode (PhysicsSettings::module_contacts): collide() collects one module pair's contacts.
     bool gathering_ = false;
     std::vector<dContact> pair_contacts_;
+
+    std::unique_ptr<TreeStep> tree_;  // with Settings.solver = tree
+    std::vector<TreeJoint> tree_joints_;
+    std::vector<dContact> tree_contacts_;
 
     std::vector<Eigen::Vector3d> centres_;  // the modules' centres, for contacts_possible
     int step_contacts_ = 0;                 // contact joints made in this step (PhysicsSettings::dense_contacts)

@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BOUNDS', 'COMMAND_KINDS', 'CONTROLLER_KINDS', 'Command', 'ControllerSpec', 'Cpg', 'CpgCoupling', 'CpgSpec', 'EVENT_KINDS', 'EpisodeResult', 'EpisodeSpec', 'Event', 'HOMING_TARGETS', 'HomingSpec', 'JETS', 'JOINT_BREAKS', 'JointSpec', 'LeakyNetwork', 'LightSpec', 'MOTOR_READINGS', 'MeshSpec', 'ModuleSpec', 'NonlinearOscillators', 'ObstacleSpec', 'PhysicsSettings', 'ROTATION_DRIVES', 'RobotSpec', 'RotationSpec', 'SENSOR_KINDS', 'STATUSES', 'SensorSpec', 'SineSpec', 'check_physics', 'find_overlaps', 'oscillator8', 'read_obj', 'run_episode', 'run_episodes']
+__all__: list[str] = ['BOUNDS', 'COMMAND_KINDS', 'CONTROLLER_KINDS', 'Command', 'ControllerSpec', 'Cpg', 'CpgCoupling', 'CpgSpec', 'EVENT_KINDS', 'EpisodeResult', 'EpisodeSpec', 'Event', 'HOMING_TARGETS', 'HomingSpec', 'JETS', 'JOINT_BREAKS', 'JointSpec', 'LeakyNetwork', 'LightSpec', 'MOTOR_READINGS', 'MeshSpec', 'ModuleSpec', 'NonlinearOscillators', 'ObstacleSpec', 'PhysicsSettings', 'ROTATION_DRIVES', 'RobotSpec', 'RotationSpec', 'SENSOR_KINDS', 'SOLVERS', 'STATUSES', 'SensorSpec', 'SineSpec', 'check_physics', 'find_overlaps', 'oscillator8', 'read_obj', 'run_episode', 'run_episodes']
 class LeakyNetwork:
     """
     Leaky-integrator neural network (thesis ch. 9.2.1), integrated in C++ with fixed-step RK4:
@@ -143,8 +143,8 @@ class NonlinearOscillators:
         ...
 class PhysicsSettings:
     bounds: typing.ClassVar[dict]
-    defaults: typing.ClassVar[dict] = {'dt': 0.0075, 'g': 9.81, 'rho': 1000.0, 'c_d': 1.0, 'c_t': 1.0, 'module_mu': 0.4, 'module_bounce': 0.0, 'module_cfm': 0.15, 'module_erp': 0.2, 'module_contacts': 0, 'joint_force_limit': 11.0, 'world_cfm': 0.001, 'world_erp': 0.2, 'kp': 0.1, 'ki': 0.0001, 'kd': 0.07, 'force': 5.0, 'motor': 'per_step', 'joint_break': 'total', 'joint_break_after': 0.0, 'seabed': True, 'seabed_z': -1.0, 'surface_z': 10.0, 'max_angular_speed': 30.0, 'guard_interval': 1.0, 'box_ratio': 0.7, 'magnets': False, 'p_magnet': 9.0, 'magnet_depth': 0.005, 'magnet_range': 0.05, 'dock_distance': 0.005, 'dock_angle': 0.1, 'jet_max_thrust': 0.05, 'ballast': 0.0, 'merge_rigid': True, 'dense_joints': 20, 'dense_contacts': 0, 'quick_iterations': 40}
-    fields: typing.ClassVar[tuple] = ('dt', 'g', 'rho', 'c_d', 'c_t', 'module_mu', 'module_bounce', 'module_cfm', 'module_erp', 'module_contacts', 'joint_force_limit', 'world_cfm', 'world_erp', 'kp', 'ki', 'kd', 'force', 'motor', 'joint_break', 'joint_break_after', 'seabed', 'seabed_z', 'surface_z', 'max_angular_speed', 'guard_interval', 'box_ratio', 'magnets', 'p_magnet', 'magnet_depth', 'magnet_range', 'dock_distance', 'dock_angle', 'jet_max_thrust', 'ballast', 'merge_rigid', 'dense_joints', 'dense_contacts', 'quick_iterations')
+    defaults: typing.ClassVar[dict] = {'dt': 0.0075, 'g': 9.81, 'rho': 1000.0, 'c_d': 1.0, 'c_t': 1.0, 'module_mu': 0.4, 'module_bounce': 0.0, 'module_cfm': 0.15, 'module_erp': 0.2, 'module_contacts': 0, 'joint_force_limit': 11.0, 'world_cfm': 0.001, 'world_erp': 0.2, 'kp': 0.1, 'ki': 0.0001, 'kd': 0.07, 'force': 5.0, 'motor': 'per_step', 'joint_break': 'total', 'joint_break_after': 0.0, 'seabed': True, 'seabed_z': -1.0, 'surface_z': 10.0, 'max_angular_speed': 30.0, 'guard_interval': 1.0, 'box_ratio': 0.7, 'magnets': False, 'p_magnet': 9.0, 'magnet_depth': 0.005, 'magnet_range': 0.05, 'dock_distance': 0.005, 'dock_angle': 0.1, 'jet_max_thrust': 0.05, 'ballast': 0.0, 'merge_rigid': True, 'dense_joints': 20, 'dense_contacts': 0, 'quick_iterations': 40, 'solver': 'ode'}
+    fields: typing.ClassVar[tuple] = ('dt', 'g', 'rho', 'c_d', 'c_t', 'module_mu', 'module_bounce', 'module_cfm', 'module_erp', 'module_contacts', 'joint_force_limit', 'world_cfm', 'world_erp', 'kp', 'ki', 'kd', 'force', 'motor', 'joint_break', 'joint_break_after', 'seabed', 'seabed_z', 'surface_z', 'max_angular_speed', 'guard_interval', 'box_ratio', 'magnets', 'p_magnet', 'magnet_depth', 'magnet_range', 'dock_distance', 'dock_angle', 'jet_max_thrust', 'ballast', 'merge_rigid', 'dense_joints', 'dense_contacts', 'quick_iterations', 'solver')
     def __init__(self) -> None:
         ...
     @property
@@ -426,6 +426,14 @@ class PhysicsSettings:
         """
     @seabed_z.setter
     def seabed_z(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def solver(self) -> str:
+        """
+        which step solves the constraints: ode or tree (tree_step.hpp)
+        """
+    @solver.setter
+    def solver(self, arg0: str) -> None:
         ...
     @property
     def surface_z(self) -> float:
@@ -1416,6 +1424,7 @@ JOINT_BREAKS: dict = {'total': 'the magnitude of the whole force the joint appli
 MOTOR_READINGS: dict = {'literal': 'as printed: K_D multiplies d(theta)/dt [rad/s], K_I the integral of the error [rad s]', 'per_step': 'as step-based code writes it: K_D the angle change per step, K_I the sum of errors per step'}
 ROTATION_DRIVES: dict = {'speed': "the setpoint turns at `speed` and the joint's PID follows it", 'torque': "Table A.4's rot_vel: a constant torque on the hinge, no PID; drag sets the speed"}
 SENSOR_KINDS: dict = {'light': 'sum over the lights of I cos(angle) / d^2', 'proximity': 'distance along the face normal to the nearest thing, at most range'}
+SOLVERS: dict = {'ode': "ODE's dWorldStep, a dense exact solve (QuickStep past dense_joints or dense_contacts)", 'tree': "along the joint tree in linear time, contacts in a small LCP; ODE's step where joints close a loop"}
 STATUSES: dict = {'ok': 'the episode ran to its end', 'nan': "a non-finite value appeared: a setpoint, a water force or a module's state", 'unstable': 'a module spun past max_angular_speed (thesis 11.3) or ran away, or a setpoint ran away', 'stacked': 'modules interpenetrate each other (thesis 11.3), an obstacle or the seabed at placement: nothing was simulated', 'ode_error': 'ODE itself reported an error (a last resort: the bounds keep it out of reach)', 'sunk': 'a module fell through the seabed: heavier than its contacts hold (checked every guard_interval)', 'broken': 'a joint broke in an episode set to end there (end_when_broken: a task whose policy fails it)', 'over_budget': "the episode's wall-clock budget ran out (max_seconds): depends on the machine's speed"}
 
 

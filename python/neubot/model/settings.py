@@ -129,6 +129,13 @@ class Settings:
         "where 100 serves (docs/physics.md); 0 (the default): contacts do not choose the solver",
     )
     quick_iterations: int = _physics("quick_iterations", None, "QuickStep's iterations per step")
+    solver: str = _physics(
+        "solver",
+        None,
+        "which step solves the constraints: 'ode' (ODE's exact dense solve, the default) or 'tree' (along "
+        "the joint tree in linear time, contacts in a small LCP; results differ from 'ode' at the solvers' "
+        "tolerance; docs/physics.md)",
+    )
     shape: str = _f("", "shape", "Wavefront .obj file for the collision shape; empty: three boxes")
     # Reconfiguration (ch. 3.1, 6.4): magnets, docking, jets, ballast (docs/physics.md, "Magnets")
     magnets: bool = _physics("magnets", None, "magnetic faces and docking during the run; off in Part II")

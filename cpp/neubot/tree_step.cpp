@@ -1,0 +1,498 @@
+#include "neubot/tree_step.hpp"
+
+#include "neubot/box_lcp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace neubot {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+using Vec6 = TreeStep::Vec6;
+using Mat6 = TreeStep::Mat6;
+using Rows = TreeStep::Rows;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Vec3 vec(const dReal* p) { return Vec3(p[0], p[1], p[2]); }
+
+Mat3 rotation(dBodyID b) {  // ODE's 3x4 row-major, padded
+    const dReal* R = dBodyGetRotation(b);
+    Mat3 m;
+    m << R[0], R[1], R[2], R[4], R[5], R[6], R[8], R[9], R[10];
+    return m;
+}
+
+Eigen::Quaterniond quaternion(dBodyID b) {
+    const dReal* q = dBodyGetQuaternion(b);
+    return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+}
+
+// The cross-product matrix: cross(a) x = a x x.
+Mat3 cross(const Vec3& a) {
+    Mat3 m;
+    m << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+    return m;
+}
+
+// Row r of a block on one body: linear part l, angular part w.
+void set_row(Mat6& J, int r, const Vec3& l, const Vec3& w) {
+    J.block<1, 3>(r, 0) = l.transpose();
+    J.block<1, 3>(r, 3) = w.transpose();
+}
+
+// ODE's dPlaneSpace: two unit vectors that make a right-handed frame with n.
+void plane_space(const Vec3& n, Vec3& p, Vec3& q) {
+    dVector3 nn{n.x(), n.y(), n.z(), 0}, pp, qq;
+    dPlaneSpace(nn, pp, qq);
+    p = vec(pp);
+    q = vec(qq);
+}
+
+// The three rows that keep anchor a1 (on body 1, world-frame lever) at a2 (on body 2): ODE's setBall.
+void ball_rows(Rows& r, const Vec3& x1, const Vec3& a1, const Vec3& x2, const Vec3& a2, double k) {
+    const Vec3 error = x2 + a2 - x1 - a1;
+    for (int i = 0; i < 3; ++i) {
+        const Vec3 e = Vec3::Unit(i);
+        set_row(r.Ja, i, e, a1.cross(e));
+        set_row(r.Jb, i, -e, -a2.cross(e));
+        r.c[i] = k * error[i];
+    }
+}
+
+// A hinge (ODE's joints/hinge.cpp): three ball rows, two that keep the axes together and, when powered,
+// the motor's velocity row with its own CFM (dParamVel, dParamCFM; joint limits are not used here).
+// False for a motor with a finite force bound: a bounded row, which the tree does not take.
+bool hinge_rows(Rows& r, dJointID id, const JointFrames& fr, dBodyID b1, dBodyID b2, double fps, double erp) {
+    const Mat3 R1 = rotation(b1), R2 = rotation(b2);
+    const double k = fps * erp;
+    ball_rows(r, vec(dBodyGetPosition(b1)), R1 * fr.anchor1, vec(dBodyGetPosition(b2)), R2 * fr.anchor2, k);
+    const Vec3 ax1 = R1 * fr.axis1, ax2 = R2 * fr.axis2;
+    Vec3 p, q;
+    plane_space(ax1, p, q);
+    const Vec3 b = ax1.cross(ax2);
+    set_row(r.Ja, 3, Vec3::Zero(), p);
+    set_row(r.Jb, 3, Vec3::Zero(), -p);
+    r.c[3] = k * b.dot(p);
+    set_row(r.Ja, 4, Vec3::Zero(), q);
+    set_row(r.Jb, 4, Vec3::Zero(), -q);
+    r.c[4] = k * b.dot(q);
+    r.n = 5;
+    const double fmax = dJointGetHingeParam(id, dParamFMax);
+    if (fmax > 0) {
+        if (fmax != kInf) return false;
+        set_row(r.Ja, 5, Vec3::Zero(), ax1);
+        set_row(r.Jb, 5, Vec3::Zero(), -ax1);
+        r.c[5] = dJointGetHingeParam(id, dParamVel);
+        r.cfm[5] = dJointGetHingeParam(id, dParamCFM);
+        r.n = 6;
+    }
+    return true;
+}
+
+// A fixed joint (ODE's joints/fixed.cpp and setFixedOrientation in joint.cpp).
+void fixed_rows(Rows& r, const JointFrames& fr, dBodyID b1, dBodyID b2, double fps, double erp) {
+    const Mat3 R1 = rotation(b1);
+    const Vec3 x1 = vec(dBodyGetPosition(b1)), x2 = vec(dBodyGetPosition(b2));
+    const Vec3 ofs = R1 * fr.offset;
+    const double k = fps * erp;
+    for (int i = 0; i < 3; ++i) {
+        const Vec3 e = Vec3::Unit(i);
+        set_row(r.Ja, i, e, e.cross(ofs));
+        set_row(r.Jb, i, -e, Vec3::Zero());
+        r.c[i] = k * (x2[i] - x1[i] + ofs[i]);
+    }
+    // The rotation error: body 2's rotation relative to body 1's, against the one recorded.
+    Eigen::Quaterniond err = (quaternion(b1).conjugate() * quaternion(b2)) * fr.relative.conjugate();
+    if (err.w() < 0) err.vec() = -err.vec();  // the short way round
+    const Vec3 e = R1 * err.vec();
+    for (int i = 0; i < 3; ++i) {
+        set_row(r.Ja, 3 + i, Vec3::Zero(), Vec3::Unit(i));
+        set_row(r.Jb, 3 + i, Vec3::Zero(), -Vec3::Unit(i));
+        r.c[3 + i] = 2 * k * e[i];
+    }
+    r.n = 6;
+}
+
+// A contact point (ODE's joints/contact.cpp, for the surface modes the World uses: soft ERP and CFM,
+// Approx1 friction, bounce). b1, b2: the geoms' bodies, either may be the world (null).
+void contact_rows(Rows& r, const dContact& c, dBodyID b1, dBodyID b2, double fps, double world_cfm) {
+    const dSurfaceParameters& s = c.surface;
+    const Vec3 n = vec(c.geom.normal), at = vec(c.geom.pos);
+    const Vec3 c1 = b1 ? Vec3(at - vec(dBodyGetPosition(b1))) : Vec3::Zero();
+    const Vec3 c2 = b2 ? Vec3(at - vec(dBodyGetPosition(b2))) : Vec3::Zero();
+    auto row = [&](int i, const Vec3& d) {
+        set_row(r.Ja, i, d, c1.cross(d));
+        set_row(r.Jb, i, -d, -c2.cross(d));
+    };
+    row(0, n);
+    double rhs = fps * s.soft_erp * std::max(0.0, c.geom.depth);
+    if ((s.mode & dContactBounce) && s.bounce_vel >= 0) {
+        double outgoing = 0;  // the normal velocity of 1 from 2, negative when they close
+        if (b1) outgoing += n.dot(vec(dBodyGetLinearVel(b1))) + c1.cross(n).dot(vec(dBodyGetAngularVel(b1)));
+        if (b2) outgoing -= n.dot(vec(dBodyGetLinearVel(b2))) + c2.cross(n).dot(vec(dBodyGetAngularVel(b2)));
+        if (-outgoing > s.bounce_vel) rhs = std::max(rhs, -s.bounce * outgoing);
+    }
+    r.c[0] = rhs;
+    r.cfm[0] = s.soft_cfm;
+    r.lo[0] = 0;
+    r.hi[0] = kInf;
+    r.n = 1;
+    if (!(s.mu > 0)) return;
+    Vec3 t1, t2;
+    plane_space(n, t1, t2);
+    for (const Vec3& t : {t1, t2}) {
+        const int i = r.n++;
+        row(i, t);
+        r.cfm[i] = world_cfm;
+        const bool unbounded = s.mu == kInf;  // no bound to scale (ODE's "nub" rows)
+        r.lo[i] = unbounded ? -kInf : -s.mu;
+        r.hi[i] = unbounded ? kInf : s.mu;
+        r.findex[i] = unbounded ? -1 : 0;
+    }
+}
+
+// The inverse of a symmetric positive definite 6x6 matrix by Gauss-Jordan elimination, which needs no
+// pivoting for such a matrix (every pivot is a Schur complement's diagonal, positive), each elimination
+// a rank-one update (Eigen's solvers take their general, blocked path at this size: 5x the
+// instructions). False where a pivot is not positive: not positive definite, to rounding.
+bool spd_inverse(const Mat6& A, Mat6& M) {
+    M = A;
+    for (int k = 0; k < 6; ++k) {
+        const double pivot = M(k, k);
+        if (!(pivot > 0)) return false;
+        Vec6 column = M.col(k);
+        column[k] = 0;
+        M.col(k).setZero();
+        M(k, k) = 1;
+        M.row(k) /= pivot;
+        const Eigen::Matrix<double, 1, 6> row = M.row(k);
+        M.noalias() -= column * row;
+    }
+    return true;
+}
+
+// Lacoursière's implicit gyroscopic torque (2006), as dWorldStep adds it: the torque that, applied
+// explicitly with the old inertia, gives the semi-implicit update of the angular momentum.
+Vec3 gyroscopic(const Mat3& I, const Vec3& w, double h) {
+    const Vec3 L = I * w;
+    const Mat3 tilde = I - h * cross(L);
+    if (tilde.determinant() == 0) return Vec3::Zero();
+    return (I * tilde.inverse() - Mat3::Identity()) * (L / h);
+}
+
+}  // namespace
+
+JointFrames hinge_frames(dBodyID b1, dBodyID b2, const Eigen::Vector3d& anchor, const Eigen::Vector3d& axis) {
+    JointFrames f;
+    f.hinge = true;
+    const Mat3 R1 = rotation(b1), R2 = rotation(b2);
+    f.anchor1 = R1.transpose() * (anchor - vec(dBodyGetPosition(b1)));
+    f.anchor2 = R2.transpose() * (anchor - vec(dBodyGetPosition(b2)));
+    const Vec3 unit = axis.normalized();
+    f.axis1 = R1.transpose() * unit;
+    f.axis2 = R2.transpose() * unit;
+    return f;
+}
+
+JointFrames fixed_frames(dBodyID b1, dBodyID b2) {
+    JointFrames f;
+    f.offset = rotation(b1).transpose() * (vec(dBodyGetPosition(b1)) - vec(dBodyGetPosition(b2)));
+    f.relative = quaternion(b1).conjugate() * quaternion(b2);
+    return f;
+}
+
+TreeStep::TreeStep(std::vector<dBodyID> bodies) : ids_(std::move(bodies)), bodies_(ids_.size()) {
+    for (std::size_t i = 0; i < ids_.size(); ++i) index_[ids_[i]] = static_cast<int>(i);
+}
+
+bool TreeStep::step(dWorldID world, const std::vector<TreeJoint>& joints, const std::vector<dContact>& contacts,
+                    double h) {
+    const int nb = static_cast<int>(ids_.size());
+    h_ = h;
+    const double fps = 1.0 / h, erp = dWorldGetERP(world), world_cfm = dWorldGetCFM(world);
+    auto index = [&](dBodyID b) { return b ? index_.at(b) : -1; };
+
+    joint_rows_.resize(joints.size());
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+        const TreeJoint& tj = joints[j];
+        const dBodyID b1 = dJointGetBody(tj.id, 0), b2 = dJointGetBody(tj.id, 1);
+        if (!b1 || !b2) return false;
+        Rows& r = joint_rows_[j];
+        r = Rows{};
+        r.a = index(b1);
+        r.b = index(b2);
+        r.cfm.setConstant(world_cfm);
+        if (tj.frames->hinge) {
+            if (!hinge_rows(r, tj.id, *tj.frames, b1, b2, fps, erp)) return false;
+        } else {
+            fixed_rows(r, *tj.frames, b1, b2, fps, erp);
+        }
+    }
+    if (!order_tree()) return false;
+
+    dVector3 gravity;
+    dWorldGetGravity(world, gravity);
+    for (int i = 0; i < nb; ++i) {
+        const dBodyID id = ids_[i];
+        Body& b = bodies_[i];
+        dMass m;
+        dBodyGetMass(id, &m);
+        Mat3 I_body;
+        I_body << m.I[0], m.I[1], m.I[2], m.I[4], m.I[5], m.I[6], m.I[8], m.I[9], m.I[10];
+        const Mat3 R = rotation(id);
+        b.mass = m.mass;
+        b.I = R * I_body * R.transpose();
+        b.inv_I = R * I_body.inverse() * R.transpose();
+        b.v << vec(dBodyGetLinearVel(id)), vec(dBodyGetAngularVel(id));
+        Vec3 force = vec(dBodyGetForce(id)), torque = vec(dBodyGetTorque(id));
+        if (dBodyGetGravityMode(id)) force += m.mass * vec(gravity);
+        if (dBodyGetGyroscopicMode(id)) torque += gyroscopic(b.I, b.v.tail<3>(), h);
+        b.f << force, torque;
+    }
+
+    contact_rows_.resize(contacts.size());
+    for (std::size_t k = 0; k < contacts.size(); ++k) {
+        const dBodyID b1 = dGeomGetBody(contacts[k].geom.g1), b2 = dGeomGetBody(contacts[k].geom.g2);
+        Rows& r = contact_rows_[k];
+        r = Rows{};
+        r.a = index(b1);
+        r.b = index(b2);
+        contact_rows(r, contacts[k], b1, b2, fps, world_cfm);
+    }
+
+    if (!factor()) return false;  // rounding has made a block singular: ODE's pivoting copes
+    // The step without contacts: the external forces as the bodies' right-hand side, the joints' drift
+    // and velocities as theirs.
+    std::vector<Vec6>& x = x_;
+    x.resize(nodes_.size());
+    for (int i = 0; i < nb; ++i) x[i] = bodies_[i].f;
+    for (std::size_t j = 0; j < joint_rows_.size(); ++j) {
+        const Rows& r = joint_rows_[j];
+        Vec6 d = Vec6::Zero();
+        for (int k = 0; k < r.n; ++k) d[k] = (r.c[k] - row_velocity(r, k)) * fps;
+        x[nb + j] = d;
+    }
+    solve(x);
+    solve_contacts(x);
+
+    for (int i = 0; i < nb; ++i) {
+        const dBodyID id = ids_[i];
+        const Vec6 v = bodies_[i].v + h * x[i];
+        dBodySetLinearVel(id, v[0], v[1], v[2]);
+        dBodySetAngularVel(id, v[3], v[4], v[5]);
+        const dReal* p = dBodyGetPosition(id);
+        dBodySetPosition(id, p[0] + h * v[0], p[1] + h * v[1], p[2] + h * v[2]);
+        // ODE's infinitesimal rotation: q += h/2 (0, w) q, then normalised (dBodySetQuaternion does).
+        const Eigen::Quaterniond q = quaternion(id);
+        const Eigen::Quaterniond dq = Eigen::Quaterniond(0, v[3], v[4], v[5]) * q;
+        const dQuaternion next{q.w() + 0.5 * h * dq.w(), q.x() + 0.5 * h * dq.x(), q.y() + 0.5 * h * dq.y(),
+                               q.z() + 0.5 * h * dq.z()};
+        dBodySetQuaternion(id, next);
+        dBodySetForce(id, 0, 0, 0);
+        dBodySetTorque(id, 0, 0, 0);
+    }
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+        dJointFeedback* fb = joints[j].feedback;
+        if (!fb) continue;
+        const Rows& r = joint_rows_[j];
+        const Vec6 force = -x[nb + j];  // the solve's unknown is minus the joint's forces
+        const Vec6 on1 = r.Ja.transpose() * force, on2 = r.Jb.transpose() * force;
+        for (int k = 0; k < 3; ++k) {
+            fb->f1[k] = on1[k];
+            fb->t1[k] = on1[3 + k];
+            fb->f2[k] = on2[k];
+            fb->t2[k] = on2[3 + k];
+        }
+    }
+    return true;
+}
+
+double TreeStep::row_times(const Rows& r, int row, const std::vector<Vec6>& x) const {
+    double s = 0;
+    if (r.a >= 0) s += r.Ja.row(row).dot(x[r.a]);
+    if (r.b >= 0) s += r.Jb.row(row).dot(x[r.b]);
+    return s;
+}
+
+double TreeStep::row_velocity(const Rows& r, int row) const {
+    double s = 0;
+    if (r.a >= 0) s += r.Ja.row(row).dot(bodies_[r.a].v);
+    if (r.b >= 0) s += r.Jb.row(row).dot(bodies_[r.b].v);
+    return s;
+}
+
+bool TreeStep::order_tree() {
+    const int nb = static_cast<int>(ids_.size());
+    const int nj = static_cast<int>(joint_rows_.size());
+    bool same = static_cast<int>(links_.size()) == nj;  // the joints of the last step: its tree serves
+    for (int j = 0; same && j < nj; ++j) same = links_[j] == std::make_pair(joint_rows_[j].a, joint_rows_[j].b);
+    if (!same) {
+        links_.resize(nj);
+        for (int j = 0; j < nj; ++j) links_[j] = {joint_rows_[j].a, joint_rows_[j].b};
+        tree_ok_ = build_tree();
+    }
+    if (!tree_ok_) return false;
+    // Each node's block with its parent: a joint's rows on its parent body, or a body's on its parent
+    // joint, transposed.
+    for (int i = 0; i < nb + nj; ++i) {
+        Node& node = nodes_[i];
+        if (node.parent < 0) continue;
+        if (i >= nb)
+            node.H_up = node.on_a ? joint_rows_[i - nb].Ja : joint_rows_[i - nb].Jb;
+        else
+            node.H_up = (node.on_a ? joint_rows_[node.parent - nb].Ja : joint_rows_[node.parent - nb].Jb).transpose();
+    }
+    return true;
+}
+
+bool TreeStep::build_tree() {
+    const int nb = static_cast<int>(ids_.size());
+    const int nj = static_cast<int>(links_.size());
+    nodes_.assign(nb + nj, Node{});
+    std::vector<std::vector<int>> at_body(nb);  // the joints on each body
+    for (int j = 0; j < nj; ++j) {
+        at_body[links_[j].first].push_back(j);
+        at_body[links_[j].second].push_back(j);
+    }
+    std::vector<char> seen(nb + nj, 0);
+    order_.clear();
+    for (int root = 0; root < nb; ++root) {  // breadth first from each body not yet reached
+        if (seen[root]) continue;
+        seen[root] = 1;
+        const std::size_t start = order_.size();
+        order_.push_back(root);
+        for (std::size_t k = start; k < order_.size(); ++k) {
+            const int body = order_[k];
+            if (body >= nb) continue;
+            for (int j : at_body[body]) {
+                const int node = nb + j;
+                if (seen[node]) continue;
+                const bool from_a = links_[j].first == body;
+                const int other = from_a ? links_[j].second : links_[j].first;
+                if (seen[other]) return false;  // a second way to it: a loop
+                seen[node] = seen[other] = 1;
+                nodes_[node].parent = body;
+                nodes_[node].on_a = from_a;
+                nodes_[other].parent = node;
+                nodes_[other].on_a = !from_a;
+                order_.push_back(node);
+                order_.push_back(other);
+            }
+        }
+    }
+    std::reverse(order_.begin(), order_.end());  // breadth-first reversed: children before parents
+    return true;
+}
+
+bool TreeStep::factor() {
+    const int nb = static_cast<int>(ids_.size());
+    for (int i = 0; i < nb; ++i) {
+        Mat6& D = nodes_[i].D;
+        D.setZero();
+        D.topLeftCorner<3, 3>().diagonal().setConstant(bodies_[i].mass);
+        D.bottomRightCorner<3, 3>() = bodies_[i].I;
+    }
+    for (std::size_t j = 0; j < joint_rows_.size(); ++j) {
+        const Rows& r = joint_rows_[j];
+        Mat6& D = nodes_[nb + j].D;
+        D.setZero();
+        // CFM / h on each row; an unused row gets -1, which leaves its force at 0.
+        for (int k = 0; k < 6; ++k) D(k, k) = k < r.n ? -r.cfm[k] / h_ : -1.0;
+    }
+    for (int i : order_) {  // a body's block is positive definite, a joint's negative definite
+        Node& node = nodes_[i];
+        if (i < nb) {
+            if (!spd_inverse(node.D, node.D_inv)) return false;
+        } else {
+            if (!spd_inverse(-node.D, node.D_inv)) return false;
+            node.D_inv = -node.D_inv;
+        }
+        if (node.parent < 0) continue;
+        node.E.noalias() = node.D_inv * node.H_up;
+        nodes_[node.parent].D.noalias() -= node.H_up.transpose() * node.E;
+    }
+    return true;
+}
+
+void TreeStep::solve(std::vector<Vec6>& x) const {
+    const int nb = static_cast<int>(ids_.size());
+    for (int i : order_)  // forward: each node's right-hand side reduced by its children's
+        if (nodes_[i].parent >= 0) x[nodes_[i].parent] -= nodes_[i].E.transpose() * x[i];
+    for (int i : order_) {
+        x[i] = nodes_[i].D_inv * x[i];
+    }
+    for (auto it = order_.rbegin(); it != order_.rend(); ++it)  // back: roots first
+        if (nodes_[*it].parent >= 0) x[*it] -= nodes_[*it].E * x[nodes_[*it].parent];
+}
+
+void TreeStep::solve_contacts(std::vector<Vec6>& x) {
+    row_block_.clear();
+    row_in_block_.clear();
+    for (std::size_t k = 0; k < contact_rows_.size(); ++k)
+        for (int i = 0; i < contact_rows_[k].n; ++i) {
+            row_block_.push_back(static_cast<int>(k));
+            row_in_block_.push_back(i);
+        }
+    const int m = static_cast<int>(row_block_.size());
+    if (m == 0) return;
+    // Each row's response: the velocity change (per unit force, over h) that its force makes through
+    // the joints; A_c's columns are the rows' readings of it.
+    responses_.resize(m);
+    Eigen::MatrixXd A(m, m);
+    Eigen::VectorXd b(m);
+    for (int r = 0; r < m; ++r) {
+        const Rows& rows = contact_rows_[row_block_[r]];
+        const int i = row_in_block_[r];
+        std::vector<Vec6>& y = responses_[r];
+        y.assign(nodes_.size(), Vec6::Zero());
+        if (rows.a >= 0) y[rows.a] += rows.Ja.row(i).transpose();
+        if (rows.b >= 0) y[rows.b] += rows.Jb.row(i).transpose();
+        solve(y);
+    }
+    for (int s = 0; s < m; ++s) {
+        const Rows& rows = contact_rows_[row_block_[s]];
+        const int i = row_in_block_[s];
+        for (int r = 0; r < m; ++r) A(s, r) = row_times(rows, i, responses_[r]);
+        A(s, s) += rows.cfm[i] / h_;
+        b[s] = (rows.c[i] - row_velocity(rows, i)) / h_ - row_times(rows, i, x);
+    }
+    // As ODE's Dantzig solver does: the normal rows first, with no friction; their forces bound the
+    // friction rows (mu times the normal force: dContactApprox1); then all rows within those bounds.
+    Eigen::VectorXd lo(m), hi(m);
+    std::vector<int> normal;
+    for (int s = 0; s < m; ++s) {
+        const Rows& rows = contact_rows_[row_block_[s]];
+        lo[s] = rows.lo[row_in_block_[s]];
+        hi[s] = rows.hi[row_in_block_[s]];
+        if (rows.findex[row_in_block_[s]] < 0) normal.push_back(s);
+    }
+    if (static_cast<int>(normal.size()) < m) {
+        const int nn = static_cast<int>(normal.size());
+        Eigen::MatrixXd An(nn, nn);
+        Eigen::VectorXd bn(nn), lon(nn), hin(nn), xn;
+        for (int r = 0; r < nn; ++r) {
+            bn[r] = b[normal[r]];
+            lon[r] = lo[normal[r]];
+            hin[r] = hi[normal[r]];
+            for (int c = 0; c < nn; ++c) An(r, c) = A(normal[r], normal[c]);
+        }
+        solve_box_lcp(An, bn, lon, hin, xn);
+        Eigen::VectorXd first = Eigen::VectorXd::Zero(m);
+        for (int r = 0; r < nn; ++r) first[normal[r]] = xn[r];
+        for (int s = 0; s < m; ++s) {
+            const Rows& rows = contact_rows_[row_block_[s]];
+            const int i = row_in_block_[s];
+            if (rows.findex[i] < 0) continue;
+            hi[s] = std::abs(hi[s] * first[s - i + rows.findex[i]]);  // 0 with no normal force
+            lo[s] = -hi[s];
+        }
+    }
+    solve_box_lcp(A, b, lo, hi, lambda_);
+    for (int r = 0; r < m; ++r)
+        for (std::size_t n = 0; n < x.size(); ++n) x[n] += lambda_[r] * responses_[r][n];
+}
+
+}  // namespace neubot

@@ -1,0 +1,107 @@
+// The tree step (PhysicsSettings::solver = tree): one time step of ODE's model, solved along the joint tree.
+//
+// dWorldStep writes every constraint row of an island into one dense matrix A = J M^-1 J^T + CFM/h and
+// factorises it: cubic in the rows (6 a hinge, 3 a contact point), 55 % of a 15-module chain's step. A
+// robot of the thesis is a tree of bodies and joints, and the same system written with the bodies'
+// velocities kept as unknowns,
+//
+//     [ M   J^T ] [ u  ]   [ f                ]
+//     [ J  -S   ] [ -l ] = [ (c - J v) / h    ]     S = CFM / h,  v' = v + h u,  l the joint forces,
+//
+// has the tree's shape: eliminated leaves first, it factorises block by block with no fill-in, in time
+// linear in the bodies (Baraff, "Linear-time dynamics using Lagrange multipliers", SIGGRAPH 1996). Each
+// joint is one 6-row block (a hinge's five rows and its motor row; a sixth row of zeros when the motor
+// is off), each body one 6x6 mass block.
+//
+// Contacts, whose rows are bounded, stay out of the tree: with the factorisation, each contact row's
+// response through the joints is one more linear solve, and the few contact rows (3 a point) make a
+// small dense LCP, A_c = J_c P J_c^T + S_c (P: the inverse mass under the joints), solved exactly as
+// ODE's Dantzig solver solves it (box_lcp.hpp): the normal rows first, without friction, whose forces
+// bound the friction rows; then all rows. The two steps solve the same equations and agree to rounding
+// (1e-15 m over a 35 s episode, tests/test_tree_step.py), not bit for bit.
+//
+// Everything else is ODE's dWorldStep as written in ODE 0.16 (step.cpp, joints/*.cpp): the rows, their
+// ERP and CFM, the implicit gyroscopic torque, gravity, friction bounded by mu times the normal force
+// (dContactApprox1), the bounce rule, the feedback and the integration of positions and quaternions.
+#pragma once
+
+#include "neubot/joint_frames.hpp"
+
+#include <ode/ode.h>
+#include <Eigen/Dense>
+
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace neubot {
+
+// A joint as the tree step reads it.
+struct TreeJoint {
+    dJointID id;
+    const JointFrames* frames;
+    dJointFeedback* feedback;  // written after the step, as ODE would
+};
+
+class TreeStep {
+public:
+    // The bodies the step moves: every body of the world, in a fixed order.
+    explicit TreeStep(std::vector<dBodyID> bodies);
+
+    // One step of dt. False, with nothing changed, where the tree step does not apply and dWorldStep
+    // must: the joints close a loop, a joint holds the world, or a motor has a finite force bound.
+    bool step(dWorldID world, const std::vector<TreeJoint>& joints, const std::vector<dContact>& contacts, double dt);
+
+    using Vec6 = Eigen::Matrix<double, 6, 1>;
+    using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+    // Up to six constraint rows on bodies a and b (-1: the world), in ODE's form: row r asks
+    // Ja.row(r) (v_a, w_a) + Jb.row(r) (v_b, w_b) = c[r] - cfm[r] l[r], l[r] in [lo[r], hi[r]]; a
+    // friction row (findex[r] >= 0) scales its bounds by the force of row findex[r].
+    struct Rows {
+        int a = -1, b = -1, n = 0;
+        Mat6 Ja = Mat6::Zero(), Jb = Mat6::Zero();
+        Vec6 c = Vec6::Zero(), cfm = Vec6::Zero(), lo = Vec6::Zero(), hi = Vec6::Zero();
+        int findex[6] = {-1, -1, -1, -1, -1, -1};
+    };
+
+private:
+    struct Body {
+        double mass;
+        Eigen::Matrix3d I, inv_I;  // world frame
+        Vec6 v, f;                 // (linear, angular) velocity; force and torque with gravity and gyroscopic
+    };
+    // A node of the tree: a body (index < bodies) or a joint. D is its block of the factorisation, E =
+    // D^-1 times its block with its parent.
+    struct Node {
+        int parent = -1;
+        bool on_a = false;  // a joint's parent is its body a; a body is its parent joint's a
+        Mat6 H_up;          // the system's block between this node (rows) and its parent (columns)
+        Mat6 D, D_inv, E;
+    };
+
+    bool order_tree();  // the elimination order, kept while the joints stay; false: a loop
+    bool build_tree();
+    bool factor();                           // false: a block is not definite
+    void solve(std::vector<Vec6>& x) const;  // x: per node, right-hand side in, solution out
+    // Adds to x (the solve without contacts) the contact forces' effect, from their LCP.
+    void solve_contacts(std::vector<Vec6>& x);
+    double row_times(const Rows& r, int row, const std::vector<Vec6>& x) const;  // J_row . x (bodies)
+    double row_velocity(const Rows& r, int row) const;                           // J_row . v before the step
+
+    std::vector<dBodyID> ids_;
+    std::unordered_map<dBodyID, int> index_;
+    double h_ = 0;
+    std::vector<Body> bodies_;
+    std::vector<Rows> joint_rows_, contact_rows_;
+    std::vector<Node> nodes_;
+    std::vector<std::pair<int, int>> links_;  // the bodies of each joint when the tree was built
+    bool tree_ok_ = false;
+    std::vector<Vec6> x_;
+    std::vector<int> order_;                    // every node after its children
+    std::vector<std::vector<Vec6>> responses_;  // per contact row: the solve with that row's J^T as force
+    Eigen::VectorXd lambda_;                    // the contact rows' forces
+    std::vector<int> row_block_, row_in_block_;
+};
+
+}  // namespace neubot
