@@ -118,6 +118,7 @@ EpisodeResult run_in_this_thread(const EpisodeSpec& spec, const KeepGoing& keep_
         r.status = world.status();
     }
     r.steps = world.steps();
+    r.tree_steps = world.tree_steps();
     r.events = world.events();
     return r;
 }

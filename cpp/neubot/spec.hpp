@@ -159,7 +159,8 @@ struct EpisodeResult {
     Named<Status> status = Status::ok;
     int n_modules = 0;
     int n_joints = 0;
-    long steps = 0;  // physics steps taken
+    long steps = 0;       // physics steps taken
+    long tree_steps = 0;  // of which the tree step took (PhysicsSettings::solver); ODE the others
     int n_signals = 0;
     int n_sensors = 0;
 #define NEUBOT_ARRAY(name, shape, doc) std::vector<double> name;

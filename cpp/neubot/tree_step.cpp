@@ -327,12 +327,13 @@ double TreeStep::row_velocity(const Rows& r, int row) const {
 bool TreeStep::order_tree() {
     const int nb = static_cast<int>(ids_.size());
     const int nj = static_cast<int>(joint_rows_.size());
-    bool same = static_cast<int>(links_.size()) == nj;  // the joints of the last step: its tree serves
+    bool same = built_ && static_cast<int>(links_.size()) == nj;  // the last step's joints: its tree serves
     for (int j = 0; same && j < nj; ++j) same = links_[j] == std::make_pair(joint_rows_[j].a, joint_rows_[j].b);
     if (!same) {
         links_.resize(nj);
         for (int j = 0; j < nj; ++j) links_[j] = {joint_rows_[j].a, joint_rows_[j].b};
         tree_ok_ = build_tree();
+        built_ = true;
     }
     if (!tree_ok_) return false;
     // Each node's block with its parent: a joint's rows on its parent body, or a body's on its parent

@@ -96,7 +96,7 @@ private:
     std::vector<Rows> joint_rows_, contact_rows_;
     std::vector<Node> nodes_;
     std::vector<std::pair<int, int>> links_;  // the bodies of each joint when the tree was built
-    bool tree_ok_ = false;
+    bool built_ = false, tree_ok_ = false;
     std::vector<Vec6> x_;
     std::vector<int> order_;                    // every node after its children
     std::vector<std::vector<Vec6>> responses_;  // per contact row: the solve with that row's J^T as force

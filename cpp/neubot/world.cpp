@@ -397,7 +397,9 @@ bool World::step_with_tree(bool few_contacts) {
         if (j.id) tree_joints_.push_back(TreeJoint{j.id, &j.frames, &j.feedback});
     // A heap past dense_contacts goes to QuickStep, as it would without the tree.
     const bool stepped = few_contacts && tree_->step(world_, tree_joints_, tree_contacts_, spec_.settings.dt);
-    if (!stepped)
+    if (stepped)
+        ++tree_steps_;
+    else
         for (const dContact& c : tree_contacts_) attach_contact(c);
     tree_contacts_.clear();
     return stepped;

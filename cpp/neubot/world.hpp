@@ -54,6 +54,8 @@ public:
     long steps() const { return steps_; }
     // Contact points made over all steps so far (each a contact joint: 3 rows of the solve with friction).
     long contacts_made() const { return contacts_made_; }
+    // Steps the tree step took (Settings.solver = tree); ODE took the others.
+    long tree_steps() const { return tree_steps_; }
     Named<Status> status() const { return status_; }
     const std::vector<Event>& events() const { return events_; }
 
@@ -151,6 +153,7 @@ private:
     std::unique_ptr<TreeStep> tree_;  // with Settings.solver = tree
     std::vector<TreeJoint> tree_joints_;
     std::vector<dContact> tree_contacts_;
+    long tree_steps_ = 0;
 
     std::vector<Eigen::Vector3d> centres_;  // the modules' centres, for contacts_possible
     int step_contacts_ = 0;                 // contact joints made in this step (PhysicsSettings::dense_contacts)

@@ -51,6 +51,7 @@ def _trajectory(result, robot, settings, lights, obstacles) -> Trajectory:
         ),
         status=result.status,
         steps=result.steps,
+        tree_steps=result.tree_steps,
         robot=robot,
         settings=settings,
         lights=tuple(lights or ()),

@@ -61,6 +61,8 @@ class Trajectory:
     status: "ok", or why the episode ended early: "nan", "unstable" (thesis 11.3), "stacked" (modules
     overlapping at placement, nothing simulated), "ode_error" (ODE itself reported an error: a last
     resort, see docs/physics.md). Fitness functions give such episodes 0, and robot genomes rank them last.
+    steps: the physics steps taken; tree_steps: of them, those the tree solver took (Settings.solver =
+    "tree"; ODE steps the others, where the joints close a loop: docs/physics.md).
     """
 
     t: np.ndarray
@@ -76,6 +78,7 @@ class Trajectory:
     events: tuple
     status: str
     steps: int = 0
+    tree_steps: int = 0
     robot: Robot | None = field(default=None, repr=False)
     settings: Settings | None = field(default=None, repr=False)
     lights: tuple = ()  # the neubot.Light and neubot.Obstacle of the episode
@@ -151,6 +154,7 @@ class Trajectory:
                 {
                     "status": self.status,
                     "steps": self.steps,
+                    "tree_steps": self.tree_steps,
                     "robot": None if self.robot is None else self.robot.to_dict(),
                     "settings": None if self.settings is None else self.settings.dumps(),
                     "lights": [x.to_dict() for x in self.lights],
@@ -174,6 +178,7 @@ class Trajectory:
                 events=tuple(_event(json.loads(e)) for e in z["events"]),
                 status=meta["status"],
                 steps=meta["steps"],
+                tree_steps=meta.get("tree_steps", 0),
                 robot=None if meta["robot"] is None else Robot.from_dict(meta["robot"], str(path)),
                 settings=None if meta["settings"] is None else Settings.parse(meta["settings"], str(path)),
                 lights=tuple(Light(**x) for x in meta.get("lights", [])),

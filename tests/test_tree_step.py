@@ -1,0 +1,98 @@
+"""Settings.solver = "tree" (cpp/neubot/tree_step.hpp): ODE's model of a step solved along the joint tree.
+
+It solves the same equations as dWorldStep, so each test runs both solvers on one episode and asserts
+that the tree step took every step it should (Trajectory.tree_steps) and that the two agree to rounding.
+"""
+
+import numpy as np
+import pytest
+
+import neubot as nb
+
+EXACT = 1e-9  # [m], [rad]: rounding, over thousands of steps
+UNBREAKABLE = nb.Settings(joint_force_limit=float("inf"))
+
+
+def both(robot, settings, duration, **kw):
+    a = nb.simulate(robot, settings, duration=duration, **kw)
+    b = nb.simulate(robot, settings.replace(solver="tree"), duration=duration, **kw)
+    assert a.tree_steps == 0 and a.steps > 0
+    return a, b
+
+
+def assert_close(a, b):
+    assert a.status == b.status and a.steps == b.steps
+    assert np.abs(a.positions - b.positions).max() < EXACT
+    assert np.abs(a.quaternions - b.quaternions).max() < EXACT
+    assert np.nanmax(np.abs(a.joint_angles - b.joint_angles), initial=0.0) < EXACT
+
+
+def test_a_swimming_snake_moves_as_under_the_dense_solve_for_a_whole_episode():
+    robot = nb.structures.snake(6).with_controller(nb.SineController())
+    a, b = both(robot, UNBREAKABLE, 35.0, sample_every=0.5)
+    assert b.tree_steps == b.steps == 4667  # every step solved along the tree
+    assert np.linalg.norm(a.com[-1] - a.com[0]) > 0.3  # it swam
+    assert_close(a, b)
+
+
+def test_contacts_on_the_seabed_are_solved_as_odes_dantzig_solver_solves_them():
+    # Heavy modules that sink onto the seabed and crawl: 3-4 contact points a module, friction at its
+    # bounds and within them.
+    robot = nb.structures.snake(5).with_controller(nb.SineController())
+    s = UNBREAKABLE.replace(seabed_z=-0.087, module_mass=1.3)
+    a, b = both(robot, s, 10.0, sample_every=0.1)
+    assert b.tree_steps == b.steps
+    assert np.mean(b.contacts[1:]) > 8  # on the seabed nearly all the time
+    assert_close(a, b)
+
+
+def test_joints_break_at_the_same_step_from_the_same_forces():
+    robot = nb.structures.snake(6).with_controller(nb.SineController())
+    a, b = both(robot, nb.Settings(joint_force_limit=1.5, joint_break_after=1.0), 10.0, sample_every=0.5)
+    broken = [(e.t, e.joint) for e in a.events if e.kind == "joint_broken"]
+    assert len({t for t, _ in broken}) == 2  # four joints, over two steps
+    assert broken == [(e.t, e.joint) for e in b.events if e.kind == "joint_broken"]
+    assert b.tree_steps == b.steps
+    assert_close(a, b)
+
+
+def test_ode_fixed_joints_hold_as_under_the_dense_solve():
+    robot = nb.structures.snake(8, half_rigid=True).with_controller(nb.SineController())
+    a, b = both(robot, UNBREAKABLE.replace(merge_rigid=False), 10.0, sample_every=0.5)
+    assert b.tree_steps == b.steps
+    assert_close(a, b)
+
+
+def test_docking_into_a_line_stays_on_the_tree_and_a_ring_goes_back_to_ode():
+    settings = nb.Settings(magnets=True, seabed=False)
+    # 8 mm apart: the magnets pull the modules together, and they dock during the run.
+    line = nb.Scene.lattice(3, 1, 1, spacing=0.108)  # two docks: a chain
+    a, b = both(line, settings, 1.0, sample_every=0.1)
+    assert sum(e.kind == "dock" for e in b.events) == 2 and b.tree_steps == b.steps
+    assert_close(a, b)
+    ring = nb.Scene.lattice(2, 2, 1, spacing=0.108)  # four docks: the last closes a loop, which only ODE's step takes
+    a, b = both(ring, settings, 1.0, sample_every=0.1)
+    docks = [e.t for e in b.events if e.kind == "dock"]
+    assert len(docks) == 4
+    assert 0 < b.tree_steps < b.steps
+    assert b.tree_steps == round(docks[-1] / settings.dt)  # up to the step that closed the ring
+    assert_close(a, b)
+
+
+def test_the_tree_step_is_deterministic_across_threads():
+    robots = [nb.structures.snake(n).with_controller(nb.SineController()) for n in (4, 6, 9)]
+    s = UNBREAKABLE.replace(solver="tree")
+    one = [nb.simulate(r, s, duration=3.0) for r in robots]
+    many = nb.simulate_many(robots, s, duration=3.0, threads=2)
+    for x, y in zip(one, many):
+        assert x.tree_steps == x.steps and np.array_equal(x.positions, y.positions)
+
+
+def test_a_trajectory_file_keeps_its_tree_steps(tmp_path):
+    t = nb.simulate(nb.structures.snake(3), nb.Settings(solver="tree"), duration=0.5)
+    assert nb.Trajectory.load(t.save(tmp_path / "t.npz")).tree_steps == t.tree_steps == t.steps
+
+
+def test_an_unknown_solver_is_refused_by_name():
+    with pytest.raises(ValueError, match="Settings.solver must be ode or tree"):
+        nb.simulate(nb.structures.snake(3), nb.Settings(solver="dense"), duration=0.1)
