@@ -36,9 +36,13 @@ def rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
-def under(task: nb.Task, motor: str, broken: str) -> nb.Task:
-    """`task` with the motor reading and broken-joint policy of a profile (--profiles)."""
-    return task.replace(settings=task.settings.replace(motor=motor), broken=broken)
+def under(task: nb.Task, motor: str, broken: str, solver: str = "ode") -> nb.Task:
+    """`task` with the motor reading, broken-joint policy and solver of a profile (--profiles)."""
+    return task.replace(settings=task.settings.replace(motor=motor, solver=solver), broken=broken)
+
+
+def name(profile: tuple) -> str:
+    return ":".join(profile)
 
 
 def evaluate(genome, task, trees, threads: int):
@@ -56,13 +60,14 @@ def main() -> None:
     p.add_argument(
         "--profiles",
         default="per_step:unbreakable,per_step:fail",
-        help="comma-separated MOTOR:BROKEN profiles (Settings.motor, Task.broken) timed side by side, the "
-        "default first (issue 17: stiffer or unbreakable joints can cost ODE time)",
+        help="comma-separated MOTOR:BROKEN[:SOLVER] profiles (Settings.motor, Task.broken, Settings.solver, "
+        "ode by default) timed side by side, the default first (issue 17: stiffer or unbreakable joints can "
+        "cost ODE time; issue 21: per_step:unbreakable:tree)",
     )
     args = p.parse_args()
     profiles = [tuple(x.split(":")) for x in args.profiles.split(",")]
-    if any(len(x) != 2 for x in profiles):
-        p.error(f"--profiles: MOTOR:BROKEN pairs such as per_step:fail, got {args.profiles!r}")
+    if any(len(x) not in (2, 3) for x in profiles):
+        p.error(f"--profiles: MOTOR:BROKEN[:SOLVER] such as per_step:fail or per_step:fail:tree, got {args.profiles!r}")
 
     genome = nb.TreeGenome(init_modules=15, max_modules=15)
     task = nb.Task(settle=5.0, duration=30.0)  # ch. 11.3 (the tree genome's default task, spelt out)
@@ -77,24 +82,24 @@ def main() -> None:
     outcomes = None
     figures = []
     for threads in (1, 2):
-        for motor, broken in profiles:  # interleaved, so that load on the machine falls on each alike
-            reading = under(task, motor, broken)
+        for profile in profiles:  # interleaved, so that load on the machine falls on each alike
+            reading = under(task, *profile)
             t0 = time.perf_counter()
             outcomes = evaluate(genome, reading, trees, threads)
             wall = time.perf_counter() - t0
             counts = collections.Counter(o.status for o in outcomes)
             statuses = ", ".join(f"{k} {100 * v / len(outcomes):.0f}%" for k, v in counts.most_common())
             print(
-                f"  {threads} thread(s), {motor}:{broken}: {len(trees) / wall:6.1f} evaluations/s "
+                f"  {threads} thread(s), {name(profile)}: {len(trees) / wall:6.1f} evaluations/s "
                 f"({wall:.1f} s; {statuses})"
             )
-            figures.append((f"random trees, {threads} thread(s), {motor}:{broken}", len(trees) / wall, "evaluations/s"))
+            figures.append((f"random trees, {threads} thread(s), {name(profile)}", len(trees) / wall, "evaluations/s"))
 
-    motor, broken = profiles[0]  # the GA runs under the first profile
+    first = profiles[0]  # the GA runs under the first profile
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(2) as pool:
         ga = nb.GA(
             genome,
-            under(task, motor, broken),
+            under(task, *first),
             nb.fitness.generic,
             population=100,
             children=50,
@@ -109,11 +114,11 @@ def main() -> None:
         ga.run(args.generations)
         wall = time.perf_counter() - t0
         print(
-            f"GA (N 100, C 50, store on), 2 threads, {motor}:{broken}: {args.generations * 50 / wall:6.1f} "
+            f"GA (N 100, C 50, store on), 2 threads, {name(first)}: {args.generations * 50 / wall:6.1f} "
             f"evaluations/s over {args.generations} generations ({wall / args.generations:.2f} s/generation)"
         )
         figures.append(
-            (f"GA (N 100, C 50, store on), 2 threads, {motor}:{broken}", args.generations * 50 / wall, "evaluations/s")
+            (f"GA (N 100, C 50, store on), 2 threads, {name(first)}", args.generations * 50 / wall, "evaluations/s")
         )
     if args.store:
         stored = nb.GA.resume(args.store, read_only=True)
@@ -125,18 +130,18 @@ def main() -> None:
             f"{stored.task.settings.motor}:{stored.task.broken}):"
         )
         for threads in (1, 2):
-            for motor, broken in profiles:
-                reading = under(stored.task, motor, broken)
+            for profile in profiles:
+                reading = under(stored.task, *profile)
                 t0 = time.perf_counter()
                 outcomes = evaluate(stored.genome, reading, evolved, threads)
                 wall = time.perf_counter() - t0
                 print(
-                    f"  {threads} thread(s), {motor}:{broken}: {len(evolved) / wall:6.1f} evaluations/s "
+                    f"  {threads} thread(s), {name(profile)}: {len(evolved) / wall:6.1f} evaluations/s "
                     f"({sum(o.status == 'stacked' for o in outcomes)} stacked, "
                     f"{sum(o.status == 'broken' for o in outcomes)} broken)"
                 )
                 figures.append(
-                    (f"evolved population, {threads} thread(s), {motor}:{broken}", len(evolved) / wall, "evaluations/s")
+                    (f"evolved population, {threads} thread(s), {name(profile)}", len(evolved) / wall, "evaluations/s")
                 )
     print(
         "targets: >= 30 evaluations/s on 2 threads (issue 8: 50,100 evaluations in < 28 min); an evolved "

@@ -1,6 +1,7 @@
 """Physics steps per second on one core, neubot against MuJoCo on the same robots in the same run.
 
-Robots: staircase snakes (all joints actuated) of 1 to 100 modules under a sine controller, the same
+Robots: staircase snakes (all joints actuated) of 1 to 100 modules under a sine controller, each under
+ODE's dense step (the default) and under Settings(solver="tree") (cpp/neubot/tree_step.hpp), the same
 snake of 15 modules with every other joint rigid (neubot with rigid groups as one body, and with the ODE
 fixed joints of before, Settings(merge_rigid=False)), and scenes of 10 to 100 lone modules. MuJoCo runs
 the same chains (benchmarks/mujoco_model.py: bodies, boxes, hinges, PD actuators, water drag and
@@ -77,6 +78,7 @@ class Neubot:
     def run(self) -> int:
         traj = nb.simulate(self.robot, settings=self.settings, duration=self.seconds, sample_every=1.0)
         assert traj.ok and not traj.events, (traj.status, traj.events[:1])
+        assert traj.tree_steps == (traj.steps if self.settings.solver == "tree" else 0)  # the solver timed
         return traj.steps
 
 
@@ -140,11 +142,12 @@ def main() -> None:
     )
     for n in CHAINS:
         r = chain(n)
-        sims = {"neubot": Neubot(r, s, duration(n))}
+        sims = {"neubot": Neubot(r, s, duration(n)), "tree": Neubot(r, s.replace(solver="tree"), duration(n))}
         if mujoco:
             sims["mujoco"] = MuJoCo(r, s, duration(n))
         t = best_us_per_step(sims, args.repeats)
         row("chain", n, t["neubot"], t.get("mujoco", float("nan")))
+        row("chain_tree", n, t["tree"], t.get("mujoco", float("nan")), "solver='tree'")
     r = nb.structures.snake(15, half_rigid=True)
     t = best_us_per_step(
         {
@@ -175,7 +178,8 @@ def main() -> None:
         return exponent(*zip(*pts)) if len(pts) > 1 and np.isfinite([p[1] for p in pts]).all() else float("nan")
 
     print("fitted exponents b of time per step ~ modules^b:")
-    for case, lo, hi in (("chain", 6, 15), ("chain", 10, 100), ("chain", 30, 100), ("lone_modules", 10, 100)):
+    cases = [(c, lo, hi) for c in ("chain", "chain_tree") for lo, hi in ((6, 15), (10, 100), (30, 100))]
+    for case, lo, hi in (*cases, ("lone_modules", 10, 100)):
         b_n, b_m = fit(case, lo, hi, "neubot_us_per_step"), fit(case, lo, hi, "mujoco_us_per_step")
         print(f"  {case} {lo}-{hi} modules: neubot {b_n:.2f}, MuJoCo {b_m:.2f}")
         rows.append(
