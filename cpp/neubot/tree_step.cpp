@@ -167,7 +167,7 @@ bool spd_inverse(const Mat6& A, Mat6& M) {
         column[k] = 0;
         M.col(k).setZero();
         M(k, k) = 1;
-        M.row(k) /= pivot;
+        M.row(k) *= 1.0 / pivot;
         const Eigen::Matrix<double, 1, 6> row = M.row(k);
         M.noalias() -= column * row;
     }
@@ -439,24 +439,51 @@ void TreeStep::solve_contacts(std::vector<Vec6>& x) {
         }
     const int m = static_cast<int>(row_block_.size());
     if (m == 0) return;
-    // Each row's response: the velocity change (per unit force, over h) that its force makes through
-    // the joints; A_c's columns are the rows' readings of it.
-    responses_.resize(m);
-    Eigen::MatrixXd A(m, m);
-    Eigen::VectorXd b(m);
+    // P, the bodies' response to forces through the joints (velocity change over h per unit force),
+    // between the bodies the contacts touch: six solves for each, a unit force along each of its axes.
+    // Two modules pressed together give up to 108 contact rows on two bodies: 12 solves, not 108.
+    const int nb = static_cast<int>(ids_.size());
+    touched_.clear();
+    slot_.assign(nb, -1);
+    for (const Rows& rows : contact_rows_)
+        for (int body : {rows.a, rows.b})
+            if (body >= 0 && slot_[body] < 0) {
+                slot_[body] = static_cast<int>(touched_.size());
+                touched_.push_back(body);
+            }
+    const int nt = static_cast<int>(touched_.size());
+    P_.resize(static_cast<std::size_t>(nt) * nt);
+    std::vector<Vec6>& y = y_;
+    for (int beta = 0; beta < nt; ++beta)
+        for (int d = 0; d < 6; ++d) {
+            y.assign(nodes_.size(), Vec6::Zero());
+            y[touched_[beta]][d] = 1;
+            solve(y);
+            for (int alpha = 0; alpha < nt; ++alpha) P_[alpha * nt + beta].col(d) = y[touched_[alpha]];
+        }
+    // Each row's response at each touched body, then A_c: each row's reading of each response.
+    response_.resize(static_cast<std::size_t>(m) * nt);
     for (int r = 0; r < m; ++r) {
         const Rows& rows = contact_rows_[row_block_[r]];
         const int i = row_in_block_[r];
-        std::vector<Vec6>& y = responses_[r];
-        y.assign(nodes_.size(), Vec6::Zero());
-        if (rows.a >= 0) y[rows.a] += rows.Ja.row(i).transpose();
-        if (rows.b >= 0) y[rows.b] += rows.Jb.row(i).transpose();
-        solve(y);
+        for (int alpha = 0; alpha < nt; ++alpha) {
+            Vec6 u = Vec6::Zero();
+            if (rows.a >= 0) u += P_[alpha * nt + slot_[rows.a]] * rows.Ja.row(i).transpose();
+            if (rows.b >= 0) u += P_[alpha * nt + slot_[rows.b]] * rows.Jb.row(i).transpose();
+            response_[r * nt + alpha] = u;
+        }
     }
+    Eigen::MatrixXd A(m, m);
+    Eigen::VectorXd b(m);
     for (int s = 0; s < m; ++s) {
         const Rows& rows = contact_rows_[row_block_[s]];
         const int i = row_in_block_[s];
-        for (int r = 0; r < m; ++r) A(s, r) = row_times(rows, i, responses_[r]);
+        for (int r = 0; r < m; ++r) {
+            double v = 0;
+            if (rows.a >= 0) v += rows.Ja.row(i).dot(response_[r * nt + slot_[rows.a]]);
+            if (rows.b >= 0) v += rows.Jb.row(i).dot(response_[r * nt + slot_[rows.b]]);
+            A(s, r) = v;
+        }
         A(s, s) += rows.cfm[i] / h_;
         b[s] = (rows.c[i] - row_velocity(rows, i)) / h_ - row_times(rows, i, x);
     }
@@ -492,8 +519,16 @@ void TreeStep::solve_contacts(std::vector<Vec6>& x) {
         }
     }
     solve_box_lcp(A, b, lo, hi, lambda_);
-    for (int r = 0; r < m; ++r)
-        for (std::size_t n = 0; n < x.size(); ++n) x[n] += lambda_[r] * responses_[r][n];
+    // The contact forces' effect through the joints: one more solve, as the system is linear.
+    y.assign(nodes_.size(), Vec6::Zero());
+    for (int r = 0; r < m; ++r) {
+        const Rows& rows = contact_rows_[row_block_[r]];
+        const int i = row_in_block_[r];
+        if (rows.a >= 0) y[rows.a] += lambda_[r] * rows.Ja.row(i).transpose();
+        if (rows.b >= 0) y[rows.b] += lambda_[r] * rows.Jb.row(i).transpose();
+    }
+    solve(y);
+    for (std::size_t n = 0; n < x.size(); ++n) x[n] += y[n];
 }
 
 }  // namespace neubot

@@ -13,10 +13,10 @@
 // joint is one 6-row block (a hinge's five rows and its motor row; a sixth row of zeros when the motor
 // is off), each body one 6x6 mass block.
 //
-// Contacts, whose rows are bounded, stay out of the tree: with the factorisation, each contact row's
-// response through the joints is one more linear solve, and the few contact rows (3 a point) make a
-// small dense LCP, A_c = J_c P J_c^T + S_c (P: the inverse mass under the joints), solved exactly as
-// ODE's Dantzig solver solves it (box_lcp.hpp): the normal rows first, without friction, whose forces
+// Contacts, whose rows are bounded, stay out of the tree: with the factorisation, six linear solves for
+// each body that contacts touch give the bodies' response to the contact forces through the joints, and
+// the contact rows (3 a point) make a small dense LCP, A_c = J_c P J_c^T + S_c (P: the inverse mass under the joints),
+// solved exactly as ODE's Dantzig solver solves it (box_lcp.hpp): the normal rows first, without friction, whose forces
 // bound the friction rows; then all rows. The two steps solve the same equations and agree to rounding
 // (1e-15 m over a 35 s episode, tests/test_tree_step.py), not bit for bit.
 //
@@ -98,9 +98,12 @@ private:
     std::vector<std::pair<int, int>> links_;  // the bodies of each joint when the tree was built
     bool built_ = false, tree_ok_ = false;
     std::vector<Vec6> x_;
-    std::vector<int> order_;                    // every node after its children
-    std::vector<std::vector<Vec6>> responses_;  // per contact row: the solve with that row's J^T as force
-    Eigen::VectorXd lambda_;                    // the contact rows' forces
+    std::vector<int> order_;           // every node after its children
+    std::vector<int> touched_, slot_;  // the bodies contacts touch; each body's place among them, or -1
+    std::vector<Mat6> P_;              // the response between touched bodies alpha, beta at alpha * nt + beta
+    std::vector<Vec6> response_;       // each contact row's response at each touched body
+    std::vector<Vec6> y_;              // a solve's scratch
+    Eigen::VectorXd lambda_;           // the contact rows' forces
     std::vector<int> row_block_, row_in_block_;
 };
 
