@@ -1394,6 +1394,9 @@ class EpisodeResult:
         """
         [S x M x 8] thrust of each jet [N] (propulsion.hpp)
         """
+    @property
+    def tree_steps(self) -> int:
+        ...
 def check_physics(settings: PhysicsSettings) -> None:
     """
     Raise ValueError naming the field if the settings are outside the bounds ODE can take.
