@@ -56,9 +56,11 @@ def test_joints_break_at_the_same_step_from_the_same_forces():
     assert_close(a, b)
 
 
-def test_ode_fixed_joints_hold_as_under_the_dense_solve():
+@pytest.mark.parametrize("merge_rigid", [True, False])
+def test_rigid_joints_hold_as_under_the_dense_solve(merge_rigid):
+    # Rigid groups as one body (the default), or ODE fixed joints.
     robot = nb.structures.snake(8, half_rigid=True).with_controller(nb.SineController())
-    a, b = both(robot, UNBREAKABLE.replace(merge_rigid=False), 10.0, sample_every=0.5)
+    a, b = both(robot, UNBREAKABLE.replace(merge_rigid=merge_rigid), 10.0, sample_every=0.5)
     assert b.tree_steps == b.steps
     assert_close(a, b)
 

@@ -21,7 +21,8 @@ bool sweep(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::Vect
     for (int k = 0; k < sweeps; ++k) {
         double moved = 0, largest = 0;
         for (int i = 0; i < x.size(); ++i) {
-            const double next = std::clamp(x[i] + (b[i] - A.row(i).dot(x)) / A(i, i), lo[i], hi[i]);
+            // A is symmetric: its column, contiguous, is its row.
+            const double next = std::clamp(x[i] + (b[i] - A.col(i).dot(x)) / A(i, i), lo[i], hi[i]);
             moved = std::max(moved, std::abs(next - x[i]));
             largest = std::max(largest, std::abs(next));
             x[i] = next;

@@ -4,9 +4,9 @@
 // Each step (thesis ch. 5 and 6): controller (setpoints, jets, polarities) -> undocking of repelling
 // joints -> PID motors -> water, ballast, jets and external forces -> docking and magnets (when
 // Settings.magnets; which faces dock and undock is docking.hpp's, the ODE joints the World's) -> contacts -> dWorldStep
-// -> joint-break check -> guards -> sensors. dWorldStep (not QuickStep) is used because QuickStep reorders constraints
-// with ODE's global random generator, which would make results depend on what ran before and on thread timing; for
-// robots of a few dozen constraints it is also fast enough.
+// -> joint-break check -> guards -> sensors. dWorldStep is ODE's exact dense solve; QuickStep takes big clusters and
+// heaps (dense_joints, dense_contacts) with ODE's random generator reset each step, so that results stay the same in
+// every run; Settings.solver = tree solves dWorldStep's equations along the joint tree instead (tree_step.hpp).
 #pragma once
 
 #include "neubot/controllers/controller.hpp"

@@ -12,6 +12,7 @@ add_executable(test_physics
   test_sensors.cpp
   test_motor.cpp
   test_contact_patch.cpp
+  test_box_lcp.cpp
 )
 target_link_libraries(test_physics PRIVATE neubot_core GTest::gtest_main)
 if(NEUBOT_SANITIZE)
