@@ -205,7 +205,13 @@ JointFrames fixed_frames(dBodyID b1, dBodyID b2) {
 }
 
 TreeStep::TreeStep(std::vector<dBodyID> bodies) : ids_(std::move(bodies)), bodies_(ids_.size()) {
-    for (std::size_t i = 0; i < ids_.size(); ++i) index_[ids_[i]] = static_cast<int>(i);
+    for (std::size_t i = 0; i < ids_.size(); ++i) {
+        index_[ids_[i]] = static_cast<int>(i);
+        dMass m;  // fixed once the world is built (rigid groups merged; docks add joints, not mass)
+        dBodyGetMass(ids_[i], &m);
+        bodies_[i].mass = m.mass;
+        bodies_[i].I_body << m.I[0], m.I[1], m.I[2], m.I[4], m.I[5], m.I[6], m.I[8], m.I[9], m.I[10];
+    }
 }
 
 bool TreeStep::step(dWorldID world, const std::vector<TreeJoint>& joints, const std::vector<dContact>& contacts,
@@ -238,17 +244,11 @@ bool TreeStep::step(dWorldID world, const std::vector<TreeJoint>& joints, const 
     for (int i = 0; i < nb; ++i) {
         const dBodyID id = ids_[i];
         Body& b = bodies_[i];
-        dMass m;
-        dBodyGetMass(id, &m);
-        Mat3 I_body;
-        I_body << m.I[0], m.I[1], m.I[2], m.I[4], m.I[5], m.I[6], m.I[8], m.I[9], m.I[10];
         const Mat3 R = rotation(id);
-        b.mass = m.mass;
-        b.I = R * I_body * R.transpose();
-        b.inv_I = R * I_body.inverse() * R.transpose();
+        b.I = R * b.I_body * R.transpose();
         b.v << vec(dBodyGetLinearVel(id)), vec(dBodyGetAngularVel(id));
         Vec3 force = vec(dBodyGetForce(id)), torque = vec(dBodyGetTorque(id));
-        if (dBodyGetGravityMode(id)) force += m.mass * vec(gravity);
+        if (dBodyGetGravityMode(id)) force += b.mass * vec(gravity);
         if (dBodyGetGyroscopicMode(id)) torque += gyroscopic(b.I, b.v.tail<3>(), h);
         b.f << force, torque;
     }
@@ -412,10 +412,32 @@ bool TreeStep::factor() {
             node.D_inv = -node.D_inv;
         }
         if (node.parent < 0) continue;
-        node.E.noalias() = node.D_inv * node.H_up;
-        nodes_[node.parent].D.noalias() -= node.H_up.transpose() * node.E;
+        eliminate(node, i < nb, nodes_[node.parent].D);
     }
     return true;
+}
+
+// E = D^-1 H and the parent's D -= H^T E, for H the block between a node and its parent: a joint's rows
+// on a body, or their transpose. Every joint's rows share one shape on each of its bodies, [s I, X; 0, Y]
+// (three rows that hold a point, s = 1 on body a and -1 on body b; three that act on the rotation only:
+// ball_rows, hinge_rows, fixed_rows), which halves the products.
+void TreeStep::eliminate(Node& node, bool body, Mat6& D_parent) {
+    const double s = node.on_a ? 1.0 : -1.0;
+    const Mat6& Di = node.D_inv;
+    Mat6& E = node.E;
+    if (!body) {  // H = J = [s I, X; 0, Y] (joint rows x body columns)
+        const Mat3 X = node.H_up.block<3, 3>(0, 3), Y = node.H_up.block<3, 3>(3, 3);
+        E.leftCols<3>() = s * Di.leftCols<3>();
+        E.rightCols<3>().noalias() = Di.leftCols<3>() * X + Di.rightCols<3>() * Y;
+        D_parent.topRows<3>() -= s * E.topRows<3>();
+        D_parent.bottomRows<3>().noalias() -= X.transpose() * E.topRows<3>() + Y.transpose() * E.bottomRows<3>();
+    } else {  // H = J^T = [s I, 0; X^T, Y^T] (body rows x joint columns)
+        const Mat3 X = node.H_up.block<3, 3>(3, 0).transpose(), Y = node.H_up.block<3, 3>(3, 3).transpose();
+        E.leftCols<3>().noalias() = s * Di.leftCols<3>() + Di.rightCols<3>() * X.transpose();
+        E.rightCols<3>().noalias() = Di.rightCols<3>() * Y.transpose();
+        D_parent.topRows<3>().noalias() -= s * E.topRows<3>() + X * E.bottomRows<3>();
+        D_parent.bottomRows<3>().noalias() -= Y * E.bottomRows<3>();
+    }
 }
 
 void TreeStep::solve(std::vector<Vec6>& x) const {

@@ -68,8 +68,8 @@ public:
 private:
     struct Body {
         double mass;
-        Eigen::Matrix3d I, inv_I;  // world frame
-        Vec6 v, f;                 // (linear, angular) velocity; force and torque with gravity and gyroscopic
+        Eigen::Matrix3d I_body, I;  // the inertia in the body's frame, and in the world's
+        Vec6 v, f;                  // (linear, angular) velocity; force and torque with gravity and gyroscopic
     };
     // A node of the tree: a body (index < bodies) or a joint. D is its block of the factorisation, E =
     // D^-1 times its block with its parent.
@@ -82,8 +82,9 @@ private:
 
     bool order_tree();  // the elimination order, kept while the joints stay; false: a loop
     bool build_tree();
-    bool factor();                           // false: a block is not definite
-    void solve(std::vector<Vec6>& x) const;  // x: per node, right-hand side in, solution out
+    bool factor();                                          // false: a block is not definite
+    void eliminate(Node& node, bool body, Mat6& D_parent);  // the node out of its parent's block
+    void solve(std::vector<Vec6>& x) const;                 // x: per node, right-hand side in, solution out
     // Adds to x (the solve without contacts) the contact forces' effect, from their LCP.
     void solve_contacts(std::vector<Vec6>& x);
     double row_times(const Rows& r, int row, const std::vector<Vec6>& x) const;  // J_row . x (bodies)
