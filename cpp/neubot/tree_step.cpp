@@ -451,6 +451,36 @@ void TreeStep::solve(std::vector<Vec6>& x) const {
         if (nodes_[*it].parent >= 0) x[*it] -= nodes_[*it].E * x[nodes_[*it].parent];
 }
 
+void TreeStep::unit_responses() {
+    // The solve of solve(), for the six unit forces on one touched body at once (a 6x6 block a node),
+    // and only where it is not zero or is needed: forward from that body to its root, back from the
+    // root to the touched bodies.
+    const int n = static_cast<int>(nodes_.size()), nt = static_cast<int>(touched_.size());
+    needed_.assign(n, 0);
+    for (int t : touched_)
+        for (int k = t; k >= 0 && !needed_[k]; k = nodes_[k].parent) needed_[k] = 1;
+    X_.resize(n);
+    for (int beta = 0; beta < nt; ++beta) {
+        live_.assign(n, 0);
+        for (int i = 0; i < n; ++i) X_[i].setZero();
+        X_[touched_[beta]].setIdentity();
+        live_[touched_[beta]] = 1;
+        for (int i : order_) {
+            const int p = nodes_[i].parent;
+            if (!live_[i] || p < 0) continue;
+            X_[p].noalias() -= nodes_[i].E.transpose() * X_[i];
+            live_[p] = 1;
+        }
+        for (int i : order_)
+            if (live_[i]) X_[i] = (nodes_[i].D_inv * X_[i]).eval();
+        for (auto it = order_.rbegin(); it != order_.rend(); ++it) {
+            const int p = nodes_[*it].parent;
+            if (needed_[*it] && p >= 0) X_[*it].noalias() -= nodes_[*it].E * X_[p];
+        }
+        for (int alpha = 0; alpha < nt; ++alpha) P_[alpha * nt + beta] = X_[touched_[alpha]];
+    }
+}
+
 void TreeStep::solve_contacts(std::vector<Vec6>& x) {
     row_block_.clear();
     row_in_block_.clear();
@@ -475,15 +505,10 @@ void TreeStep::solve_contacts(std::vector<Vec6>& x) {
             }
     const int nt = static_cast<int>(touched_.size());
     P_.resize(static_cast<std::size_t>(nt) * nt);
+    unit_responses();
     std::vector<Vec6>& y = y_;
-    for (int beta = 0; beta < nt; ++beta)
-        for (int d = 0; d < 6; ++d) {
-            y.assign(nodes_.size(), Vec6::Zero());
-            y[touched_[beta]][d] = 1;
-            solve(y);
-            for (int alpha = 0; alpha < nt; ++alpha) P_[alpha * nt + beta].col(d) = y[touched_[alpha]];
-        }
-    // Each row's response at each touched body, then A_c: each row's reading of each response.
+    // Each row's response at each touched body, then A_c = J_c P J_c^T + S_c: each row's reading of
+    // each response (a row touches one or two bodies: sparse products, not dense ones).
     response_.resize(static_cast<std::size_t>(m) * nt);
     for (int r = 0; r < m; ++r) {
         const Rows& rows = contact_rows_[row_block_[r]];
@@ -500,11 +525,11 @@ void TreeStep::solve_contacts(std::vector<Vec6>& x) {
     for (int s = 0; s < m; ++s) {
         const Rows& rows = contact_rows_[row_block_[s]];
         const int i = row_in_block_[s];
-        for (int r = 0; r < m; ++r) {
+        for (int r = s; r < m; ++r) {  // A_c is symmetric, as P is
             double v = 0;
             if (rows.a >= 0) v += rows.Ja.row(i).dot(response_[r * nt + slot_[rows.a]]);
             if (rows.b >= 0) v += rows.Jb.row(i).dot(response_[r * nt + slot_[rows.b]]);
-            A(s, r) = v;
+            A(s, r) = A(r, s) = v;
         }
         A(s, s) += rows.cfm[i] / h_;
         b[s] = (rows.c[i] - row_velocity(rows, i)) / h_ - row_times(rows, i, x);

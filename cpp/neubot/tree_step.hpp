@@ -87,6 +87,7 @@ private:
     void solve(std::vector<Vec6>& x) const;                 // x: per node, right-hand side in, solution out
     // Adds to x (the solve without contacts) the contact forces' effect, from their LCP.
     void solve_contacts(std::vector<Vec6>& x);
+    void unit_responses();  // P_: the response at each touched body to unit forces on each
     double row_times(const Rows& r, int row, const std::vector<Vec6>& x) const;  // J_row . x (bodies)
     double row_velocity(const Rows& r, int row) const;                           // J_row . v before the step
 
@@ -104,7 +105,9 @@ private:
     std::vector<Mat6> P_;              // the response between touched bodies alpha, beta at alpha * nt + beta
     std::vector<Vec6> response_;       // each contact row's response at each touched body
     std::vector<Vec6> y_;              // a solve's scratch
-    Eigen::VectorXd lambda_;           // the contact rows' forces
+    std::vector<Mat6> X_;              // unit_responses' scratch: a block of six solves
+    std::vector<char> needed_, live_;
+    Eigen::VectorXd lambda_;  // the contact rows' forces
     std::vector<int> row_block_, row_in_block_;
 };
 
