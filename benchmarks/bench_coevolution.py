@@ -36,9 +36,10 @@ def rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
-def under(task: nb.Task, motor: str, broken: str, solver: str = "ode") -> nb.Task:
-    """`task` with the motor reading, broken-joint policy and solver of a profile (--profiles)."""
-    return task.replace(settings=task.settings.replace(motor=motor, solver=solver), broken=broken)
+def under(task: nb.Task, motor: str, broken: str, solver: str = "ode", contacts: str = "0") -> nb.Task:
+    """`task` with the motor reading, broken-joint policy, solver and contact points of a profile (--profiles)."""
+    settings = task.settings.replace(motor=motor, solver=solver, module_contacts=int(contacts))
+    return task.replace(settings=settings, broken=broken)
 
 
 def name(profile: tuple) -> str:
@@ -60,14 +61,17 @@ def main() -> None:
     p.add_argument(
         "--profiles",
         default="per_step:unbreakable,per_step:fail",
-        help="comma-separated MOTOR:BROKEN[:SOLVER] profiles (Settings.motor, Task.broken, Settings.solver, "
-        "ode by default) timed side by side, the default first (issue 17: stiffer or unbreakable joints can "
-        "cost ODE time; issue 21: per_step:unbreakable:tree)",
+        help="comma-separated MOTOR:BROKEN[:SOLVER[:K]] profiles (Settings.motor, Task.broken, Settings.solver, "
+        "ode by default, Settings.module_contacts, 0 by default) timed side by side, the default first (issue "
+        "17: stiffer or unbreakable joints can cost ODE time; issue 21: per_step:unbreakable:tree)",
     )
     args = p.parse_args()
     profiles = [tuple(x.split(":")) for x in args.profiles.split(",")]
-    if any(len(x) not in (2, 3) for x in profiles):
-        p.error(f"--profiles: MOTOR:BROKEN[:SOLVER] such as per_step:fail or per_step:fail:tree, got {args.profiles!r}")
+    if any(len(x) not in (2, 3, 4) for x in profiles):
+        p.error(
+            f"--profiles: MOTOR:BROKEN[:SOLVER[:K]] such as per_step:fail or per_step:fail:tree:4, "
+            f"got {args.profiles!r}"
+        )
 
     genome = nb.TreeGenome(init_modules=15, max_modules=15)
     task = nb.Task(settle=5.0, duration=30.0)  # ch. 11.3 (the tree genome's default task, spelt out)

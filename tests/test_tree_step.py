@@ -98,3 +98,17 @@ def test_a_trajectory_file_keeps_its_tree_steps(tmp_path):
 def test_an_unknown_solver_is_refused_by_name():
     with pytest.raises(ValueError, match="Settings.solver must be ode or tree"):
         nb.simulate(nb.structures.snake(3), nb.Settings(solver="dense"), duration=0.1)
+
+
+def test_blow_ups_end_as_statuses_under_the_tree_step():
+    # What the guards catch under ODE's step they catch under the tree's: no NaN reaches ODE.
+    s = nb.Settings(solver="tree")
+    lone = nb.Robot()
+    lone.add_module(external_force=(1e9, 0, 0))
+    assert nb.simulate(lone, s, duration=5.0).status in ("unstable", "nan")
+    bad = nb.structures.snake(3).with_controller(nb.SineController(amplitude=float("nan")))
+    assert nb.simulate(bad, s, duration=2.0).status == "nan"
+    wrenched = nb.structures.snake(6).with_controller(nb.SineController())
+    wrenched.modules[0].external_torque = (0.0, 0.0, 1e6)  # far past what the joints can carry
+    t = nb.simulate(wrenched, s, duration=5.0)
+    assert t.status in ("unstable", "nan") and t.tree_steps > 0 and t.t[-1] < 5.0

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <mutex>
 #include <stdexcept>
+#include <unordered_set>
 
 namespace neubot {
 namespace {
@@ -125,9 +126,10 @@ void World::build() {
     joints_.resize(spec_.robot.joints.size());
     for (std::size_t j = 0; j < spec_.robot.joints.size(); ++j) build_joint(static_cast<int>(j), spec_.robot.joints[j]);
     if (s.solver == Solver::tree) {
-        std::vector<dBodyID> bodies;  // each body once: a rigid group's modules share theirs
+        std::vector<dBodyID> bodies;  // each body once, in module order: a rigid group's modules share theirs
+        std::unordered_set<dBodyID> seen;
         for (const auto& m : modules_)
-            if (std::find(bodies.begin(), bodies.end(), m->body()) == bodies.end()) bodies.push_back(m->body());
+            if (seen.insert(m->body()).second) bodies.push_back(m->body());
         tree_ = std::make_unique<TreeStep>(std::move(bodies));
     }
     out_of_reach_.assign(static_cast<std::size_t>(m) * m, 0);
@@ -381,7 +383,7 @@ void World::collide(dGeomID a, dGeomID b) {
 
 void World::make_contact(const dContact& c) {
     if (tree_)
-        tree_contacts_.push_back(c);  // an ODE joint only if the tree step declines (step_with_ode)
+        tree_contacts_.push_back(c);  // an ODE joint only if the tree step declines (step_with_tree)
     else
         attach_contact(c);
     ++step_contacts_;
