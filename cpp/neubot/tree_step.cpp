@@ -277,6 +277,9 @@ bool TreeStep::step(dWorldID world, const std::vector<TreeJoint>& joints, const 
     }
     solve(x);
     solve_contacts(x);
+    // A solve that overflowed writes nothing: ODE's step takes the step, and the guards see what it gives.
+    for (const Vec6& v : x)
+        if (!v.allFinite()) return false;
 
     for (int i = 0; i < nb; ++i) {
         const dBodyID id = ids_[i];

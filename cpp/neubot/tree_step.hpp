@@ -49,7 +49,8 @@ public:
     explicit TreeStep(std::vector<dBodyID> bodies);
 
     // One step of dt. False, with nothing changed, where the tree step does not apply and dWorldStep
-    // must: the joints close a loop, a joint holds the world, or a motor has a finite force bound.
+    // must: the joints close a loop, a joint holds the world, a motor has a finite force bound, or
+    // rounding leaves a block not definite or the solve not finite.
     bool step(dWorldID world, const std::vector<TreeJoint>& joints, const std::vector<dContact>& contacts, double dt);
 
     using Vec6 = Eigen::Matrix<double, 6, 1>;
