@@ -18,7 +18,7 @@
 // the contact rows (3 a point) make a small dense LCP, A_c = J_c P J_c^T + S_c (P: the inverse mass under the joints),
 // solved exactly as ODE's Dantzig solver solves it (box_lcp.hpp): the normal rows first, without friction, whose forces
 // bound the friction rows; then all rows. The two steps solve the same equations and agree to rounding
-// (1e-15 m over a 35 s episode, tests/test_tree_step.py), not bit for bit.
+// (1e-14 m over a 35 s episode, tests/test_tree_step.py), not bit for bit.
 //
 // Everything else is ODE's dWorldStep as written in ODE 0.16 (step.cpp, joints/*.cpp): the rows, their
 // ERP and CFM, the implicit gyroscopic torque, gravity, friction bounded by mu times the normal force
