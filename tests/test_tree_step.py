@@ -46,6 +46,20 @@ def test_contacts_on_the_seabed_are_solved_as_odes_dantzig_solver_solves_them():
     assert_close(a, b)
 
 
+def test_two_robots_on_the_seabed_are_two_islands_each_solved_as_ode_solves_it():
+    # Each island's contacts make their own LCP, as ODE steps each island apart (a heap of lone modules
+    # is many small problems, not one big one).
+    a = nb.structures.snake(5).with_controller(nb.SineController())
+    b = nb.structures.snake(4).with_controller(nb.SineController(phase_lag=1.0))
+    for m in b.modules:
+        m.position = (m.position[0], m.position[1] + 0.6, m.position[2])
+    s = UNBREAKABLE.replace(seabed_z=-0.087, module_mass=1.3)
+    x, y = both(nb.Scene([a, b]), s, 10.0, sample_every=0.1)
+    assert y.tree_steps == y.steps
+    assert np.mean(y.contacts[1:]) > 15  # both on the seabed
+    assert_close(x, y)
+
+
 def test_joints_break_at_the_same_step_from_the_same_forces():
     robot = nb.structures.snake(6).with_controller(nb.SineController())
     a, b = both(robot, nb.Settings(joint_force_limit=1.5, joint_break_after=1.0), 10.0, sample_every=0.5)

@@ -485,31 +485,64 @@ void TreeStep::unit_responses() {
 }
 
 void TreeStep::solve_contacts(std::vector<Vec6>& x) {
-    row_block_.clear();
-    row_in_block_.clear();
-    for (std::size_t k = 0; k < contact_rows_.size(); ++k)
-        for (int i = 0; i < contact_rows_[k].n; ++i) {
-            row_block_.push_back(static_cast<int>(k));
-            row_in_block_.push_back(i);
-        }
-    const int m = static_cast<int>(row_block_.size());
-    if (m == 0) return;
-    // P, the bodies' response to forces through the joints (velocity change over h per unit force),
-    // between the bodies the contacts touch: six solves for each, a unit force along each of its axes.
-    // Two modules pressed together give up to 108 contact rows on two bodies: 12 solves, not 108.
+    if (contact_rows_.empty()) return;
+    // Islands: bodies that joints or contacts join. Each island's contacts make an LCP of their own, as
+    // ODE steps each island apart (a heap of lone modules is many small piles, not one big one).
     const int nb = static_cast<int>(ids_.size());
-    touched_.clear();
+    island_.resize(nb);
+    for (int i = 0; i < nb; ++i) island_[i] = i;
+    auto root = [&](int i) {
+        while (island_[i] != i) i = island_[i] = island_[island_[i]];
+        return i;
+    };
+    auto unite = [&](int a, int b) {
+        if (a >= 0 && b >= 0) island_[root(a)] = root(b);
+    };
+    for (const auto& [a, b] : links_) unite(a, b);
+    for (const Rows& rows : contact_rows_) unite(rows.a, rows.b);
+    by_island_.clear();  // (island, contact), in the contacts' order within each island
+    for (std::size_t k = 0; k < contact_rows_.size(); ++k) {
+        const Rows& rows = contact_rows_[k];
+        by_island_.emplace_back(root(rows.a >= 0 ? rows.a : rows.b), static_cast<int>(k));
+    }
+    std::stable_sort(by_island_.begin(), by_island_.end(),
+                     [](const auto& p, const auto& q) { return p.first < q.first; });
+    std::vector<Vec6>& y = y_;  // the contact forces, then their effect through the joints
+    y.assign(nodes_.size(), Vec6::Zero());
     slot_.assign(nb, -1);
-    for (const Rows& rows : contact_rows_)
+    for (std::size_t first = 0; first < by_island_.size();) {
+        std::size_t last = first;
+        row_block_.clear();
+        row_in_block_.clear();
+        for (; last < by_island_.size() && by_island_[last].first == by_island_[first].first; ++last)
+            for (int i = 0; i < contact_rows_[by_island_[last].second].n; ++i) {
+                row_block_.push_back(by_island_[last].second);
+                row_in_block_.push_back(i);
+            }
+        solve_island(x, y);
+        first = last;
+    }
+    solve(y);  // linear: one solve for every island's contact forces
+    for (std::size_t n = 0; n < x.size(); ++n) x[n] += y[n];
+}
+
+void TreeStep::solve_island(const std::vector<Vec6>& x, std::vector<Vec6>& y) {
+    const int m = static_cast<int>(row_block_.size());
+    // P, the bodies' response to forces through the joints (velocity change over h per unit force),
+    // between the bodies the island's contacts touch: six solves for each, a unit force along each of
+    // its axes. Two modules pressed together give up to 108 contact rows on two bodies: 12 solves.
+    touched_.clear();
+    for (int r = 0; r < m; ++r) {
+        const Rows& rows = contact_rows_[row_block_[r]];
         for (int body : {rows.a, rows.b})
             if (body >= 0 && slot_[body] < 0) {
                 slot_[body] = static_cast<int>(touched_.size());
                 touched_.push_back(body);
             }
+    }
     const int nt = static_cast<int>(touched_.size());
     P_.resize(static_cast<std::size_t>(nt) * nt);
     unit_responses();
-    std::vector<Vec6>& y = y_;
     // Each row's response at each touched body, then A_c = J_c P J_c^T + S_c: each row's reading of
     // each response (a row touches one or two bodies: sparse products, not dense ones).
     response_.resize(static_cast<std::size_t>(m) * nt);
@@ -569,16 +602,13 @@ void TreeStep::solve_contacts(std::vector<Vec6>& x) {
         }
     }
     solve_box_lcp(A, b, lo, hi, lambda_);
-    // The contact forces' effect through the joints: one more solve, as the system is linear.
-    y.assign(nodes_.size(), Vec6::Zero());
-    for (int r = 0; r < m; ++r) {
+    for (int r = 0; r < m; ++r) {  // the island's forces, on its bodies
         const Rows& rows = contact_rows_[row_block_[r]];
         const int i = row_in_block_[r];
         if (rows.a >= 0) y[rows.a] += lambda_[r] * rows.Ja.row(i).transpose();
         if (rows.b >= 0) y[rows.b] += lambda_[r] * rows.Jb.row(i).transpose();
     }
-    solve(y);
-    for (std::size_t n = 0; n < x.size(); ++n) x[n] += y[n];
+    for (int body : touched_) slot_[body] = -1;
 }
 
 }  // namespace neubot

@@ -88,6 +88,8 @@ private:
     void solve(std::vector<Vec6>& x) const;                 // x: per node, right-hand side in, solution out
     // Adds to x (the solve without contacts) the contact forces' effect, from their LCP.
     void solve_contacts(std::vector<Vec6>& x);
+    // The LCP of one island's contact rows (row_block_, row_in_block_); adds their forces to y.
+    void solve_island(const std::vector<Vec6>& x, std::vector<Vec6>& y);
     void unit_responses();  // P_: the response at each touched body to unit forces on each
     double row_times(const Rows& r, int row, const std::vector<Vec6>& x) const;  // J_row . x (bodies)
     double row_velocity(const Rows& r, int row) const;                           // J_row . v before the step
@@ -109,7 +111,9 @@ private:
     std::vector<Mat6> X_;              // unit_responses' scratch: a block of six solves
     std::vector<char> needed_, live_;
     Eigen::VectorXd lambda_;  // the contact rows' forces
-    std::vector<int> row_block_, row_in_block_;
+    std::vector<int> row_block_, row_in_block_;       // an island's contact rows: contact, row in it
+    std::vector<int> island_;                          // union-find over the bodies
+    std::vector<std::pair<int, int>> by_island_;       // (island, contact)
 };
 
 }  // namespace neubot
