@@ -13,12 +13,13 @@
 // joint is one 6-row block (a hinge's five rows and its motor row; a sixth row of zeros when the motor
 // is off), each body one 6x6 mass block.
 //
-// Contacts, whose rows are bounded, stay out of the tree: with the factorisation, six linear solves for
-// each body that contacts touch give the bodies' response to the contact forces through the joints, and
-// the contact rows (3 a point) make a small dense LCP, A_c = J_c P J_c^T + S_c (P: the inverse mass under the joints),
-// solved exactly as ODE's Dantzig solver solves it (box_lcp.hpp): the normal rows first, without friction, whose forces
-// bound the friction rows; then all rows. The two steps solve the same equations and agree to rounding
-// (1e-14 m over a 35 s episode, tests/test_tree_step.py), not bit for bit.
+// Contacts, whose rows are bounded, stay out of the tree. With the factorisation, one solve with six
+// right-hand sides for each body that a contact touches gives the bodies' response to contact forces
+// through the joints, P; the contact rows of each island (bodies that joints or contacts join, as ODE
+// steps islands apart) make a small dense LCP, A_c = J_c P J_c^T + S_c, solved exactly as ODE's Dantzig
+// solver solves it (box_lcp.hpp): the normal rows first, without friction, whose forces bound the
+// friction rows; then all rows. The two steps solve the same equations and agree to rounding (1e-14 m
+// over a 35 s episode, tests/test_tree_step.py), not bit for bit.
 //
 // Everything else is ODE's dWorldStep as written in ODE 0.16 (step.cpp, joints/*.cpp): the rows, their
 // ERP and CFM, the implicit gyroscopic torque, gravity, friction bounded by mu times the normal force
@@ -110,10 +111,10 @@ private:
     std::vector<Vec6> y_;              // a solve's scratch
     std::vector<Mat6> X_;              // unit_responses' scratch: a block of six solves
     std::vector<char> needed_, live_;
-    Eigen::VectorXd lambda_;  // the contact rows' forces
-    std::vector<int> row_block_, row_in_block_;       // an island's contact rows: contact, row in it
-    std::vector<int> island_;                          // union-find over the bodies
-    std::vector<std::pair<int, int>> by_island_;       // (island, contact)
+    Eigen::VectorXd lambda_;                      // the contact rows' forces
+    std::vector<int> row_block_, row_in_block_;   // an island's contact rows: contact, row in it
+    std::vector<int> island_;                     // union-find over the bodies
+    std::vector<std::pair<int, int>> by_island_;  // (island, contact)
 };
 
 }  // namespace neubot
