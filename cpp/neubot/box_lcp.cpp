@@ -8,11 +8,10 @@ namespace neubot {
 namespace {
 
 constexpr int kGuessSweeps = 10;      // sweeps before the first exact solve
+constexpr int kPolishSweeps = 3;      // and before each of the others
 constexpr int kPivots = 50;           // exact solves before giving up on them
 constexpr int kSweeps = 5000;         // the fallback's sweeps at most
 constexpr double kTolerance = 1e-13;  // relative, on w and on the sweeps' steps
-
-enum class At { lo, hi, free };
 
 // Sweeps of projected Gauss-Seidel from x; returns whether a sweep moved nothing by more than the
 // tolerance.
@@ -37,21 +36,21 @@ bool sweep(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::Vect
 void solve_box_lcp(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& lo,
                    const Eigen::VectorXd& hi, Eigen::VectorXd& x) {
     const int m = static_cast<int>(b.size());
-    x = Eigen::VectorXd::Zero(m).cwiseMax(lo).cwiseMin(hi);
-    if (sweep(A, b, lo, hi, x, kGuessSweeps)) return;
     const double scale = b.cwiseAbs().maxCoeff() + 1e-300;
-    std::vector<At> at(m);
-    for (int i = 0; i < m; ++i) at[i] = x[i] <= lo[i] ? At::lo : x[i] >= hi[i] ? At::hi : At::free;
+    auto energy = [&](const Eigen::VectorXd& v) { return 0.5 * v.dot(A * v) - b.dot(v); };
+    x = Eigen::VectorXd::Zero(m).cwiseMax(lo).cwiseMin(hi);
     std::vector<int> free;
     for (int pivot = 0; pivot < kPivots; ++pivot) {
+        // Sweeps guess which rows sit at a bound, and an exact solve of the others corrects the guess
+        // (Gauss-Seidel with subspace minimisation): done when the solve meets the conditions.
+        if (sweep(A, b, lo, hi, x, pivot == 0 ? kGuessSweeps : kPolishSweeps)) return;
         free.clear();
         Eigen::VectorXd fixed = Eigen::VectorXd::Zero(m);  // the rows at a bound, at it
         for (int i = 0; i < m; ++i) {
-            if (lo[i] == hi[i]) at[i] = At::lo;
-            if (at[i] == At::free)
+            if (lo[i] < x[i] && x[i] < hi[i])
                 free.push_back(i);
             else
-                fixed[i] = at[i] == At::lo ? lo[i] : hi[i];
+                fixed[i] = x[i] <= lo[i] ? lo[i] : hi[i];
         }
         const int nf = static_cast<int>(free.size());
         Eigen::MatrixXd Aff(nf, nf);
@@ -64,28 +63,24 @@ void solve_box_lcp(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eig
         const Eigen::VectorXd xf = Aff.llt().solve(rhs);
         Eigen::VectorXd next = fixed;
         for (int r = 0; r < nf; ++r) next[free[r]] = xf[r];
-        // A free row out of its bounds goes to the bound it crossed; a bound row pushed the wrong way is
-        // freed.
-        bool changed = false;
-        for (int r = 0; r < nf; ++r) {
-            const int i = free[r];
-            if (next[i] < lo[i])
-                at[i] = At::lo, changed = true;
-            else if (next[i] > hi[i])
-                at[i] = At::hi, changed = true;
-        }
-        if (!changed) {
+        if (!next.allFinite()) break;
+        // Solved if the free rows stay within their bounds and no row at a bound is pushed off it.
+        bool solved = true;
+        for (int r = 0; r < nf && solved; ++r) solved = lo[free[r]] <= next[free[r]] && next[free[r]] <= hi[free[r]];
+        if (solved) {
             const Eigen::VectorXd w = A * next - b;
-            for (int i = 0; i < m; ++i) {
-                if (lo[i] == hi[i]) continue;
-                if ((at[i] == At::lo && w[i] < -kTolerance * scale) || (at[i] == At::hi && w[i] > kTolerance * scale))
-                    at[i] = At::free, changed = true;
+            for (int i = 0; i < m && solved; ++i) {
+                if (lo[i] == hi[i] || (lo[i] < next[i] && next[i] < hi[i])) continue;
+                solved = next[i] <= lo[i] ? w[i] >= -kTolerance * scale : w[i] <= kTolerance * scale;
             }
         }
-        if (!changed && next.allFinite()) {
+        if (solved) {
             x = next;
             return;
         }
+        // Otherwise the solve projected into the box, where that lowers the objective, seeds the next sweeps.
+        const Eigen::VectorXd projected = next.cwiseMax(lo).cwiseMin(hi);
+        if (energy(projected) < energy(x)) x = projected;
     }
     sweep(A, b, lo, hi, x, kSweeps);
 }

@@ -2,9 +2,11 @@
 // w = A x - b, where w >= 0 at lo, w <= 0 at hi and w = 0 strictly between; for a symmetric positive
 // definite A (contact rows with CFM) it is the minimum of x'Ax/2 - b'x in the box, which is unique.
 //
-// ODE's Dantzig solver pivots to it exactly. Here: projected Gauss-Seidel sweeps guess which rows sit at
-// a bound, then exact solves of the free rows correct the guess (block principal pivoting) until the
-// conditions hold to rounding; should that not settle, the sweeps run on to a tolerance instead.
+// ODE's Dantzig solver pivots to it exactly. Here: sweeps of projected Gauss-Seidel guess which rows sit
+// at a bound, and an exact solve of the free rows, with the others at their bounds, corrects the guess;
+// where it does not meet the conditions, its projection into the box (when that lowers the objective)
+// seeds more sweeps, and so on (Gauss-Seidel with subspace minimisation). Should that not settle, the
+// sweeps run on to a tolerance instead.
 #pragma once
 
 #include <Eigen/Dense>
