@@ -388,6 +388,10 @@ bool TreeStep::build_tree() {
         }
     }
     std::reverse(order_.begin(), order_.end());  // breadth-first reversed: children before parents
+    rank_.assign(nb + nj, 0);
+    for (std::size_t k = 0; k < order_.size(); ++k) rank_[order_[k]] = static_cast<int>(k);
+    needed_.assign(nb + nj, 0);
+    live_.assign(nb + nj, 0);
     return true;
 }
 
@@ -456,32 +460,40 @@ void TreeStep::solve(std::vector<Vec6>& x) const {
 
 void TreeStep::unit_responses() {
     // The solve of solve(), for the six unit forces on one touched body at once (a 6x6 block a node),
-    // and only where it is not zero or is needed: forward from that body to its root, back from the
-    // root to the touched bodies.
-    const int n = static_cast<int>(nodes_.size()), nt = static_cast<int>(touched_.size());
-    needed_.assign(n, 0);
+    // and only where it is not zero or is needed: the touched bodies and their ancestors (forward from
+    // the body to its root, back from the root to the touched bodies). needed_ and live_ are all 0
+    // between calls.
+    const int nt = static_cast<int>(touched_.size());
+    needed_list_.clear();
     for (int t : touched_)
-        for (int k = t; k >= 0 && !needed_[k]; k = nodes_[k].parent) needed_[k] = 1;
-    X_.resize(n);
+        for (int k = t; k >= 0 && !needed_[k]; k = nodes_[k].parent) {
+            needed_[k] = 1;
+            needed_list_.push_back(k);
+        }
+    std::sort(needed_list_.begin(), needed_list_.end(), [&](int i, int j) { return rank_[i] < rank_[j]; });
+    X_.resize(nodes_.size());
     for (int beta = 0; beta < nt; ++beta) {
-        live_.assign(n, 0);
-        for (int i = 0; i < n; ++i) X_[i].setZero();
+        for (int k : needed_list_) {
+            X_[k].setZero();
+            live_[k] = 0;
+        }
         X_[touched_[beta]].setIdentity();
         live_[touched_[beta]] = 1;
-        for (int i : order_) {
+        for (int i : needed_list_) {  // children first
             const int p = nodes_[i].parent;
             if (!live_[i] || p < 0) continue;
             X_[p].noalias() -= nodes_[i].E.transpose() * X_[i];
             live_[p] = 1;
         }
-        for (int i : order_)
+        for (int i : needed_list_)
             if (live_[i]) X_[i] = (nodes_[i].D_inv * X_[i]).eval();
-        for (auto it = order_.rbegin(); it != order_.rend(); ++it) {
+        for (auto it = needed_list_.rbegin(); it != needed_list_.rend(); ++it) {
             const int p = nodes_[*it].parent;
-            if (needed_[*it] && p >= 0) X_[*it].noalias() -= nodes_[*it].E * X_[p];
+            if (p >= 0) X_[*it].noalias() -= nodes_[*it].E * X_[p];
         }
         for (int alpha = 0; alpha < nt; ++alpha) P_[alpha * nt + beta] = X_[touched_[alpha]];
     }
+    for (int k : needed_list_) needed_[k] = live_[k] = 0;
 }
 
 void TreeStep::solve_contacts(std::vector<Vec6>& x) {

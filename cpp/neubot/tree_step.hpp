@@ -104,16 +104,18 @@ private:
     std::vector<std::pair<int, int>> links_;  // the bodies of each joint when the tree was built
     bool built_ = false, tree_ok_ = false;
     std::vector<Vec6> x_;
-    std::vector<int> order_;           // every node after its children
-    std::vector<int> touched_, slot_;  // the bodies contacts touch; each body's place among them, or -1
-    std::vector<Mat6> P_;              // the response between touched bodies alpha, beta at alpha * nt + beta
-    std::vector<Vec6> response_;       // each contact row's response at each touched body
-    std::vector<Vec6> y_;              // a solve's scratch
-    std::vector<Mat6> X_;              // unit_responses' scratch: a block of six solves
-    std::vector<char> needed_, live_;
-    Eigen::VectorXd lambda_;                      // the contact rows' forces
-    std::vector<int> row_block_, row_in_block_;   // an island's contact rows: contact, row in it
-    std::vector<int> island_;                     // union-find over the bodies
+    std::vector<int> order_;                     // every node after its children
+    std::vector<int> touched_, slot_;            // the bodies contacts touch; each body's place among them, or -1
+    std::vector<Mat6> P_;                        // the response between touched bodies alpha, beta at alpha * nt + beta
+    std::vector<Vec6> response_;                 // each contact row's response at each touched body
+    std::vector<Vec6> y_;                        // a solve's scratch
+    std::vector<Mat6> X_;                        // unit_responses' scratch: a block of six solves
+    std::vector<char> needed_, live_;            // per node, for unit_responses
+    std::vector<int> needed_list_;               // the nodes it needs, children first
+    std::vector<int> rank_;                      // each node's place in order_
+    Eigen::VectorXd lambda_;                     // the contact rows' forces
+    std::vector<int> row_block_, row_in_block_;  // an island's contact rows: contact, row in it
+    std::vector<int> island_;                    // union-find over the bodies
     std::vector<std::pair<int, int>> by_island_;  // (island, contact)
 };
 
