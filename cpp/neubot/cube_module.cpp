@@ -1,6 +1,7 @@
 #include "neubot/cube_module.hpp"
 
 #include "neubot/faces.hpp"
+#include "neubot/ode_eigen.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,21 +30,9 @@ Module::~Module() {
     if (body_ && !shares_body_) dBodyDestroy(body_);  // a shared body goes with the world
 }
 
-namespace {
-
-Eigen::Matrix3d rotation(const dReal* r) {  // ODE's 3x4 row-major
-    Eigen::Matrix3d R;
-    R << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
-    return R;
-}
-
-Eigen::Vector3d vec(const dReal* v) { return {v[0], v[1], v[2]}; }
-
-}  // namespace
-
 void Module::join(dBodyID group) {
     const BodyState s = state();
-    const Eigen::Matrix3d Rg = rotation(dBodyGetRotation(group));
+    const Eigen::Matrix3d Rg = matrix3(dBodyGetRotation(group));
     offset_x_ = Rg.transpose() * (s.x - vec(dBodyGetPosition(group)));
     offset_R_ = Rg.transpose() * s.R;
     dQMultiply1(offset_q_, dBodyGetQuaternion(group), dBodyGetQuaternion(body_));
@@ -63,7 +52,7 @@ void Module::join(dBodyID group) {
 BodyState Module::state() const {
     BodyState s;
     s.x = vec(dBodyGetPosition(body_));
-    s.R = rotation(dBodyGetRotation(body_));
+    s.R = matrix3(dBodyGetRotation(body_));
     s.v = vec(dBodyGetLinearVel(body_));
     s.w = vec(dBodyGetAngularVel(body_));
     if (shares_body_) {  // the body's state moved to the module's centre and frame
@@ -77,7 +66,7 @@ BodyState Module::state() const {
 
 Eigen::Vector3d Module::centre() const {
     const Eigen::Vector3d x = vec(dBodyGetPosition(body_));
-    return shares_body_ ? Eigen::Vector3d(x + rotation(dBodyGetRotation(body_)) * offset_x_) : x;
+    return shares_body_ ? Eigen::Vector3d(x + matrix3(dBodyGetRotation(body_)) * offset_x_) : x;
 }
 
 void Module::pose(double position[3], double quaternion[4]) const {

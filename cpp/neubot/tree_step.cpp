@@ -1,6 +1,7 @@
 #include "neubot/tree_step.hpp"
 
 #include "neubot/box_lcp.hpp"
+#include "neubot/ode_eigen.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,16 +15,10 @@ using Mat3 = Eigen::Matrix3d;
 using Vec6 = TreeStep::Vec6;
 using Mat6 = TreeStep::Mat6;
 using Rows = TreeStep::Rows;
+using Body = TreeStep::Body;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Vec3 vec(const dReal* p) { return Vec3(p[0], p[1], p[2]); }
-
-Mat3 rotation(dBodyID b) {  // ODE's 3x4 row-major, padded
-    const dReal* R = dBodyGetRotation(b);
-    Mat3 m;
-    m << R[0], R[1], R[2], R[4], R[5], R[6], R[8], R[9], R[10];
-    return m;
-}
+Mat3 rotation(dBodyID b) { return matrix3(dBodyGetRotation(b)); }
 
 Eigen::Quaterniond quaternion(dBodyID b) {
     const dReal* q = dBodyGetQuaternion(b);
@@ -65,11 +60,10 @@ void ball_rows(Rows& r, const Vec3& x1, const Vec3& a1, const Vec3& x2, const Ve
 // A hinge (ODE's joints/hinge.cpp): three ball rows, two that keep the axes together and, when powered,
 // the motor's velocity row with its own CFM (dParamVel, dParamCFM; joint limits are not used here).
 // False for a motor with a finite force bound: a bounded row, which the tree does not take.
-bool hinge_rows(Rows& r, dJointID id, const JointFrames& fr, dBodyID b1, dBodyID b2, double fps, double erp) {
-    const Mat3 R1 = rotation(b1), R2 = rotation(b2);
+bool hinge_rows(Rows& r, dJointID id, const JointFrames& fr, const Body& b1, const Body& b2, double fps, double erp) {
     const double k = fps * erp;
-    ball_rows(r, vec(dBodyGetPosition(b1)), R1 * fr.anchor1, vec(dBodyGetPosition(b2)), R2 * fr.anchor2, k);
-    const Vec3 ax1 = R1 * fr.axis1, ax2 = R2 * fr.axis2;
+    ball_rows(r, b1.x, b1.R * fr.anchor1, b2.x, b2.R * fr.anchor2, k);
+    const Vec3 ax1 = b1.R * fr.axis1, ax2 = b2.R * fr.axis2;
     Vec3 p, q;
     plane_space(ax1, p, q);
     const Vec3 b = ax1.cross(ax2);
@@ -93,21 +87,19 @@ bool hinge_rows(Rows& r, dJointID id, const JointFrames& fr, dBodyID b1, dBodyID
 }
 
 // A fixed joint (ODE's joints/fixed.cpp and setFixedOrientation in joint.cpp).
-void fixed_rows(Rows& r, const JointFrames& fr, dBodyID b1, dBodyID b2, double fps, double erp) {
-    const Mat3 R1 = rotation(b1);
-    const Vec3 x1 = vec(dBodyGetPosition(b1)), x2 = vec(dBodyGetPosition(b2));
-    const Vec3 ofs = R1 * fr.offset;
+void fixed_rows(Rows& r, const JointFrames& fr, const Body& b1, const Body& b2, double fps, double erp) {
+    const Vec3 ofs = b1.R * fr.offset;
     const double k = fps * erp;
     for (int i = 0; i < 3; ++i) {
         const Vec3 e = Vec3::Unit(i);
         set_row(r.Ja, i, e, e.cross(ofs));
         set_row(r.Jb, i, -e, Vec3::Zero());
-        r.c[i] = k * (x2[i] - x1[i] + ofs[i]);
+        r.c[i] = k * (b2.x[i] - b1.x[i] + ofs[i]);
     }
     // The rotation error: body 2's rotation relative to body 1's, against the one recorded.
-    Eigen::Quaterniond err = (quaternion(b1).conjugate() * quaternion(b2)) * fr.relative.conjugate();
+    Eigen::Quaterniond err = (b1.q.conjugate() * b2.q) * fr.relative.conjugate();
     if (err.w() < 0) err.vec() = -err.vec();  // the short way round
-    const Vec3 e = R1 * err.vec();
+    const Vec3 e = b1.R * err.vec();
     for (int i = 0; i < 3; ++i) {
         set_row(r.Ja, 3 + i, Vec3::Zero(), Vec3::Unit(i));
         set_row(r.Jb, 3 + i, Vec3::Zero(), -Vec3::Unit(i));
@@ -118,11 +110,11 @@ void fixed_rows(Rows& r, const JointFrames& fr, dBodyID b1, dBodyID b2, double f
 
 // A contact point (ODE's joints/contact.cpp, for the surface modes the World uses: soft ERP and CFM,
 // Approx1 friction, bounce). b1, b2: the geoms' bodies, either may be the world (null).
-void contact_rows(Rows& r, const dContact& c, dBodyID b1, dBodyID b2, double fps, double world_cfm) {
+void contact_rows(Rows& r, const dContact& c, const Body* b1, const Body* b2, double fps, double world_cfm) {
     const dSurfaceParameters& s = c.surface;
     const Vec3 n = vec(c.geom.normal), at = vec(c.geom.pos);
-    const Vec3 c1 = b1 ? Vec3(at - vec(dBodyGetPosition(b1))) : Vec3::Zero();
-    const Vec3 c2 = b2 ? Vec3(at - vec(dBodyGetPosition(b2))) : Vec3::Zero();
+    const Vec3 c1 = b1 ? Vec3(at - b1->x) : Vec3::Zero();
+    const Vec3 c2 = b2 ? Vec3(at - b2->x) : Vec3::Zero();
     auto row = [&](int i, const Vec3& d) {
         set_row(r.Ja, i, d, c1.cross(d));
         set_row(r.Jb, i, -d, -c2.cross(d));
@@ -131,8 +123,8 @@ void contact_rows(Rows& r, const dContact& c, dBodyID b1, dBodyID b2, double fps
     double rhs = fps * s.soft_erp * std::max(0.0, c.geom.depth);
     if ((s.mode & dContactBounce) && s.bounce_vel >= 0) {
         double outgoing = 0;  // the normal velocity of 1 from 2, negative when they close
-        if (b1) outgoing += n.dot(vec(dBodyGetLinearVel(b1))) + c1.cross(n).dot(vec(dBodyGetAngularVel(b1)));
-        if (b2) outgoing -= n.dot(vec(dBodyGetLinearVel(b2))) + c2.cross(n).dot(vec(dBodyGetAngularVel(b2)));
+        if (b1) outgoing += n.dot(b1->v.head<3>()) + c1.cross(n).dot(b1->v.tail<3>());
+        if (b2) outgoing -= n.dot(b2->v.head<3>()) + c2.cross(n).dot(b2->v.tail<3>());
         if (-outgoing > s.bounce_vel) rhs = std::max(rhs, -s.bounce * outgoing);
     }
     r.c[0] = rhs;
@@ -210,7 +202,7 @@ TreeStep::TreeStep(std::vector<dBodyID> bodies) : ids_(std::move(bodies)), bodie
         dMass m;  // fixed once the world is built (rigid groups merged; docks add joints, not mass)
         dBodyGetMass(ids_[i], &m);
         bodies_[i].mass = m.mass;
-        bodies_[i].I_body << m.I[0], m.I[1], m.I[2], m.I[4], m.I[5], m.I[6], m.I[8], m.I[9], m.I[10];
+        bodies_[i].I_body = matrix3(m.I);
     }
 }
 
@@ -220,6 +212,22 @@ bool TreeStep::step(dWorldID world, const std::vector<TreeJoint>& joints, const 
     h_ = h;
     const double fps = 1.0 / h, erp = dWorldGetERP(world), world_cfm = dWorldGetCFM(world);
     auto index = [&](dBodyID b) { return b ? index_.at(b) : -1; };
+
+    dVector3 gravity;
+    dWorldGetGravity(world, gravity);
+    for (int i = 0; i < nb; ++i) {  // each body's state read once
+        const dBodyID id = ids_[i];
+        Body& b = bodies_[i];
+        b.x = vec(dBodyGetPosition(id));
+        b.R = rotation(id);
+        b.q = quaternion(id);
+        b.I = b.R * b.I_body * b.R.transpose();
+        b.v << vec(dBodyGetLinearVel(id)), vec(dBodyGetAngularVel(id));
+        Vec3 force = vec(dBodyGetForce(id)), torque = vec(dBodyGetTorque(id));
+        if (dBodyGetGravityMode(id)) force += b.mass * vec(gravity);
+        if (dBodyGetGyroscopicMode(id)) torque += gyroscopic(b.I, b.v.tail<3>(), h);
+        b.f << force, torque;
+    }
 
     joint_rows_.resize(joints.size());
     for (std::size_t j = 0; j < joints.size(); ++j) {
@@ -232,26 +240,12 @@ bool TreeStep::step(dWorldID world, const std::vector<TreeJoint>& joints, const 
         r.b = index(b2);
         r.cfm.setConstant(world_cfm);
         if (tj.frames->hinge) {
-            if (!hinge_rows(r, tj.id, *tj.frames, b1, b2, fps, erp)) return false;
+            if (!hinge_rows(r, tj.id, *tj.frames, bodies_[r.a], bodies_[r.b], fps, erp)) return false;
         } else {
-            fixed_rows(r, *tj.frames, b1, b2, fps, erp);
+            fixed_rows(r, *tj.frames, bodies_[r.a], bodies_[r.b], fps, erp);
         }
     }
     if (!order_tree()) return false;
-
-    dVector3 gravity;
-    dWorldGetGravity(world, gravity);
-    for (int i = 0; i < nb; ++i) {
-        const dBodyID id = ids_[i];
-        Body& b = bodies_[i];
-        const Mat3 R = rotation(id);
-        b.I = R * b.I_body * R.transpose();
-        b.v << vec(dBodyGetLinearVel(id)), vec(dBodyGetAngularVel(id));
-        Vec3 force = vec(dBodyGetForce(id)), torque = vec(dBodyGetTorque(id));
-        if (dBodyGetGravityMode(id)) force += b.mass * vec(gravity);
-        if (dBodyGetGyroscopicMode(id)) torque += gyroscopic(b.I, b.v.tail<3>(), h);
-        b.f << force, torque;
-    }
 
     contact_rows_.resize(contacts.size());
     for (std::size_t k = 0; k < contacts.size(); ++k) {
@@ -260,7 +254,7 @@ bool TreeStep::step(dWorldID world, const std::vector<TreeJoint>& joints, const 
         r = Rows{};
         r.a = index(b1);
         r.b = index(b2);
-        contact_rows(r, contacts[k], b1, b2, fps, world_cfm);
+        contact_rows(r, contacts[k], b1 ? &bodies_[r.a] : nullptr, b2 ? &bodies_[r.b] : nullptr, fps, world_cfm);
     }
 
     if (!factor()) return false;  // rounding has made a block singular: ODE's pivoting copes
@@ -283,13 +277,13 @@ bool TreeStep::step(dWorldID world, const std::vector<TreeJoint>& joints, const 
 
     for (int i = 0; i < nb; ++i) {
         const dBodyID id = ids_[i];
-        const Vec6 v = bodies_[i].v + h * x[i];
+        const Body& b = bodies_[i];
+        const Vec6 v = b.v + h * x[i];
         dBodySetLinearVel(id, v[0], v[1], v[2]);
         dBodySetAngularVel(id, v[3], v[4], v[5]);
-        const dReal* p = dBodyGetPosition(id);
-        dBodySetPosition(id, p[0] + h * v[0], p[1] + h * v[1], p[2] + h * v[2]);
+        dBodySetPosition(id, b.x[0] + h * v[0], b.x[1] + h * v[1], b.x[2] + h * v[2]);
         // ODE's infinitesimal rotation: q += h/2 (0, w) q, then normalised (dBodySetQuaternion does).
-        const Eigen::Quaterniond q = quaternion(id);
+        const Eigen::Quaterniond& q = b.q;
         const Eigen::Quaterniond dq = Eigen::Quaterniond(0, v[3], v[4], v[5]) * q;
         const dQuaternion next{q.w() + 0.5 * h * dq.w(), q.x() + 0.5 * h * dq.x(), q.y() + 0.5 * h * dq.y(),
                                q.z() + 0.5 * h * dq.z()};

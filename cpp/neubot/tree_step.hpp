@@ -67,12 +67,17 @@ public:
         int findex[6] = {-1, -1, -1, -1, -1, -1};
     };
 
-private:
+    // A body as the step reads it, once, at its start.
     struct Body {
         double mass;
         Eigen::Matrix3d I_body, I;  // the inertia in the body's frame, and in the world's
+        Eigen::Vector3d x;          // position
+        Eigen::Matrix3d R;          // rotation
+        Eigen::Quaterniond q;       // the same rotation as ODE's quaternion holds it
         Vec6 v, f;                  // (linear, angular) velocity; force and torque with gravity and gyroscopic
     };
+
+private:
     // A node of the tree: a body (index < bodies) or a joint. D is its block of the factorisation, E =
     // D^-1 times its block with its parent.
     struct Node {

@@ -5,6 +5,7 @@
 #include "neubot/cube_module.hpp"
 #include "neubot/geom_tag.hpp"
 #include "neubot/mesh_overlap.hpp"
+#include "neubot/ode_eigen.hpp"
 #include "neubot/ode_runtime.hpp"
 #include "neubot/propulsion.hpp"
 #include "neubot/rigid_group.hpp"
@@ -585,8 +586,7 @@ void World::break_overloaded_joints() {
         const dReal* f = joint.feedback.f1;
         const double force = spec_.settings.joint_break == JointBreak::total
                                  ? std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2])
-                                 : Eigen::Vector3d(f[0], f[1], f[2])
-                                       .dot(modules_[joint.spec.parent]->face_normal_world(joint.spec.parent_face));
+                                 : vec(f).dot(modules_[joint.spec.parent]->face_normal_world(joint.spec.parent_face));
         if (!(force > limit)) continue;  // NaN is left to the guards
         // Thesis 6.4: "in case of a too strong force which separates the modules, we break the joint".
         detach(static_cast<int>(j), EventKind::joint_broken, "force " + std::to_string(force) + " N");
