@@ -31,12 +31,13 @@ inline v4 load4(const double* p) {
 // ran 1.5x slower so). Each row still adds its sources in order, so the sums are the plain loop's, bit
 // for bit.
 template <int R>
-inline void derivative_rows(const double* __restrict x, const double* __restrict w, const double* __restrict input,
-                            const double* __restrict m, const double* __restrict inv_tau, double* __restrict dm, int n,
-                            int i0) {
+inline void derivative_rows(const double* __restrict x, const double* __restrict w, const int* __restrict sources,
+                            int n_sources, const double* __restrict input, const double* __restrict m,
+                            const double* __restrict inv_tau, double* __restrict dm, int n, int i0) {
     v4 acc[R];
     for (int r = 0; r < R; ++r) acc[r] = load4(input + i0 + 4 * r) - load4(m + i0 + 4 * r);
-    for (int j = 0; j < n; ++j) {
+    for (int k = 0; k < n_sources; ++k) {
+        const int j = sources[k];
         const double xj = x[j];
         const double* col = w + std::size_t(j) * n + i0;
         for (int r = 0; r < R; ++r) acc[r] += load4(col + 4 * r) * xj;
@@ -48,20 +49,26 @@ inline void derivative_rows(const double* __restrict x, const double* __restrict
 }
 
 inline void derivatives(const double* __restrict m, const double* __restrict x, const double* __restrict w,
-                        const double* __restrict input, const double* __restrict inv_tau, double* __restrict dm,
-                        int n) {
+                        const int* __restrict sources, int n_sources, const double* __restrict input,
+                        const double* __restrict inv_tau, double* __restrict dm, int n) {
     int i0 = 0;
-    for (; i0 + 32 <= n; i0 += 32) derivative_rows<8>(x, w, input, m, inv_tau, dm, n, i0);
-    for (; i0 + 16 <= n; i0 += 16) derivative_rows<4>(x, w, input, m, inv_tau, dm, n, i0);
-    for (; i0 + 4 <= n; i0 += 4) derivative_rows<1>(x, w, input, m, inv_tau, dm, n, i0);
+    for (; i0 + 32 <= n; i0 += 32) derivative_rows<8>(x, w, sources, n_sources, input, m, inv_tau, dm, n, i0);
+    for (; i0 + 16 <= n; i0 += 16) derivative_rows<4>(x, w, sources, n_sources, input, m, inv_tau, dm, n, i0);
+    for (; i0 + 4 <= n; i0 += 4) derivative_rows<1>(x, w, sources, n_sources, input, m, inv_tau, dm, n, i0);
     if (i0 == n) return;
-    for (int i = i0; i < n; ++i) dm[i] = input[i] - m[i];  // the last n % 4 rows
-    for (int j = 0; j < n; ++j) {
-        const double xj = x[j];
-        const double* col = w + std::size_t(j) * n;
-        for (int i = i0; i < n; ++i) dm[i] += col[i] * xj;
+    // The last n % 4 rows, as a vector sum too: -ffast-math may reorder a scalar loop's sum.
+    const int rest = n - i0;
+    double start[4] = {0.0, 0.0, 0.0, 0.0}, scale[4] = {0.0, 0.0, 0.0, 0.0};
+    for (int l = 0; l < rest; ++l) start[l] = input[i0 + l] - m[i0 + l], scale[l] = inv_tau[i0 + l];
+    v4 acc = load4(start);
+    for (int k = 0; k < n_sources; ++k) {
+        const int j = sources[k];
+        double column[4] = {0.0, 0.0, 0.0, 0.0};
+        for (int l = 0; l < rest; ++l) column[l] = w[std::size_t(j) * n + i0 + l];
+        acc += load4(column) * x[j];
     }
-    for (int i = i0; i < n; ++i) dm[i] *= inv_tau[i];
+    const v4 out = acc * load4(scale);
+    std::memcpy(dm + i0, &out, sizeof(double) * rest);
 }
 
 // The 8 x 8 product written with GCC vector types (two 4-wide accumulators): left to itself GCC
@@ -95,12 +102,13 @@ __attribute__((target_clones("avx2", "default"))) void sigmoid_layer(const doubl
 }
 
 __attribute__((target_clones("avx2", "default"))) void dense_derivative(const double* m, const double* x,
-                                                                        const double* w, const double* input,
+                                                                        const double* w, const int* sources,
+                                                                        int n_sources, const double* input,
                                                                         const double* inv_tau, double* dm, int n) {
     if (n == 8)
         derivatives8(m, x, w, input, inv_tau, dm);
     else
-        derivatives(m, x, w, input, inv_tau, dm, n);
+        derivatives(m, x, w, sources, n_sources, input, inv_tau, dm, n);
 }
 
 SlicedRows SlicedRows::from_rows(const std::vector<int>& row_start, const std::vector<int>& col,

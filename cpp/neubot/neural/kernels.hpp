@@ -12,11 +12,14 @@ namespace neubot::detail {
 void sigmoid_layer(const double* m, const double* bias, double* x, int n);
 
 // dm_i = (input_i - m_i + sum_j w[j * n + i] x_j) * inv_tau_i with the weights stored column by column
-// (w[j * n + i] = w_ij), so that the inner loop runs over targets i and vectorises. Each row adds its
-// sources in order, multiply then add, as the network's compressed rows do (bit for bit, zeros adding
-// nothing; test_kernels.cpp), except n == 8, whose own kernel splits the sums in two.
-void dense_derivative(const double* m, const double* x, const double* w_by_column, const double* input,
-                      const double* inv_tau, double* dm, int n);
+// (w[j * n + i] = w_ij), so that the inner loop runs over targets i and vectorises. Only the columns
+// `sources` (ascending; those with a non-zero weight) are read: in a CPG of the ch. 9.2.3 oscillator half
+// the neurons feed none (the motoneurons and the unconnected type-B neurons), and their columns of zeros
+// were half the product. Each row adds its sources in order, multiply then add, as the network's
+// compressed rows do (bit for bit, zeros adding nothing; test_kernels.cpp), except n == 8, whose own
+// kernel reads every column and splits the sums in two.
+void dense_derivative(const double* m, const double* x, const double* w_by_column, const int* sources, int n_sources,
+                      const double* input, const double* inv_tau, double* dm, int n);
 
 // The compressed rows of a sparse network in slices of 4 rows (SELL-4): slice s holds rows 4s..4s+3, its
 // k-th entry the k-th synapse of each (col, val at [4 (start[s] + k) + lane]), shorter rows padded at their

@@ -94,11 +94,20 @@ void LeakyNetwork::build(const std::vector<Synapse>& synapses) {
         row_start_[i + 1] = int(col_.size());
     }
     // The dense product or the sliced rows, whichever costs less by what they cost an RK4 step (2026-12-21,
-    // AVX2): ~0.5 ns an entry of the n x n matrix against ~20 ns a neuron plus ~1.9 ns a synapse. So every
+    // AVX2): ~0.5 ns an entry read of the n x n matrix against ~20 ns a neuron plus ~1.9 ns a synapse. So every
     // network of up to 40 neurons is dense (the 8-neuron oscillator; a co-evolved robot's coupled CPG of 4
     // oscillators, ~200 synapses, whose step took 1.25 us by the compressed rows, 0.53 us dense, 1.04 us
     // sliced), and a bigger one when about a sixth full (at 112 neurons: 3.4 us sliced at 5 %, 6.2 dense).
-    if (std::size_t(n_) * n_ <= 40 * std::size_t(n_) + 4 * col_.size()) {
+    // The product reads only the columns of neurons that feed another (dense_derivative), so it costs n
+    // times those.
+    sources_.clear();
+    for (int j = 0; j < n_; ++j)
+        for (int i = 0; i < n_; ++i)
+            if (dense[std::size_t(i) * n_ + j] != 0.0) {
+                sources_.push_back(j);
+                break;
+            }
+    if (std::size_t(n_) * sources_.size() <= 40 * std::size_t(n_) + 4 * col_.size()) {
         w_by_column_.assign(dense.size(), 0.0);
         for (int i = 0; i < n_; ++i)
             for (int j = 0; j < n_; ++j) w_by_column_[std::size_t(j) * n_ + i] = dense[std::size_t(i) * n_ + j];
@@ -182,7 +191,8 @@ void LeakyNetwork::derivative(const double* m, double* dm) const {
     double* x = x_.data();
     detail::sigmoid_layer(m, bias_.data(), x, n_);
     if (!w_by_column_.empty()) {
-        detail::dense_derivative(m, x, w_by_column_.data(), input_.data(), inv_tau_.data(), dm, n_);
+        detail::dense_derivative(m, x, w_by_column_.data(), sources_.data(), int(sources_.size()), input_.data(),
+                                 inv_tau_.data(), dm, n_);
         return;
     }
     detail::sliced_derivative(m, x, sliced_, input_.data(), inv_tau_.data(), dm, n_);

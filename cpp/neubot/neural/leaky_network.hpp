@@ -91,6 +91,7 @@ private:
     std::vector<int> row_start_, col_;  // compressed rows: synapses into i are [row_start_[i], row_start_[i+1])
     std::vector<double> val_;
     std::vector<double> w_by_column_;              // dense copy, column-major; empty for large sparse networks
+    std::vector<int> sources_;                     // the neurons with a synapse out, ascending
     detail::SlicedRows sliced_;                    // the rows in slices of 4, for the others (kernels.hpp)
     std::vector<double> m_, input_;                // state and tonic input sum_k d_ik s_k
     mutable std::vector<double> x_;                // scratch: firing rates of the stage being evaluated

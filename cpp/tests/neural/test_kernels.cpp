@@ -38,9 +38,25 @@ TEST(DenseDerivative, AddsEachRowsSourcesInOrderAsTheCompressedRowsDo) {
             m[i] = u(gen), x[i] = 0.5 + 0.25 * u(gen), input[i] = u(gen), inv_tau[i] = 10 + u(gen);
         for (double& v : w)
             if (u(gen) > 1.2) v = u(gen);  // a fifth of the weights, the density of an evolved CPG
-        neubot::detail::dense_derivative(m.data(), x.data(), w.data(), input.data(), inv_tau.data(), dm.data(), n);
+        std::vector<int> sources;          // every third neuron feeds none, as a CPG's motoneurons
+        for (int j = 0; j < n; ++j) {
+            bool feeds = false;
+            for (int i = 0; i < n; ++i) {
+                double& wij = w[std::size_t(j) * n + i];
+                if (j % 3 == 2) wij = 0.0;
+                feeds = feeds || wij != 0.0;
+            }
+            if (feeds) sources.push_back(j);
+        }
+        std::vector<int> every(n);  // reading the columns of zeros too changes nothing
+        for (int j = 0; j < n; ++j) every[j] = j;
         const std::vector<double> expected = by_rows(m, x, w, input, inv_tau, n);
-        for (int i = 0; i < n; ++i) EXPECT_EQ(dm[i], expected[i]) << "n " << n << ", row " << i;
+        for (const std::vector<int>* read : {&sources, &every}) {
+            neubot::detail::dense_derivative(m.data(), x.data(), w.data(), read->data(), int(read->size()),
+                                             input.data(), inv_tau.data(), dm.data(), n);
+            for (int i = 0; i < n; ++i)
+                EXPECT_EQ(dm[i], expected[i]) << "n " << n << ", row " << i << ", " << read->size() << " sources";
+        }
     }
 }
 
