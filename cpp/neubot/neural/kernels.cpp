@@ -14,13 +14,18 @@ namespace neubot::detail {
 
 namespace {
 
-inline void sigmoids(const double* __restrict m, const double* __restrict bias, double* __restrict x, int n) {
+// Every helper is inlined into the functions cloned for AVX2 below: one left out of line is compiled once,
+// for the baseline, and the AVX2 clone calls it. The dense product of a co-evolved robot's 40-neuron CPG
+// ran so, in SSE2 with its sums spilled to the stack: 9.5 us a physics step, half an evaluation.
+#define NEUBOT_KERNEL inline __attribute__((always_inline))
+
+NEUBOT_KERNEL void sigmoids(const double* __restrict m, const double* __restrict bias, double* __restrict x, int n) {
     for (int i = 0; i < n; ++i) x[i] = 1.0 / (1.0 + std::exp(-(m[i] + bias[i])));
 }
 
 typedef double v4 __attribute__((vector_size(32)));
 
-inline v4 load4(const double* p) {
+NEUBOT_KERNEL v4 load4(const double* p) {
     v4 v;
     std::memcpy(&v, p, sizeof v);
     return v;
@@ -31,9 +36,10 @@ inline v4 load4(const double* p) {
 // ran 1.5x slower so). Each row still adds its sources in order, so the sums are the plain loop's, bit
 // for bit.
 template <int R>
-inline void derivative_rows(const double* __restrict x, const double* __restrict w, const int* __restrict sources,
-                            int n_sources, const double* __restrict input, const double* __restrict m,
-                            const double* __restrict inv_tau, double* __restrict dm, int n, int i0) {
+NEUBOT_KERNEL void derivative_rows(const double* __restrict x, const double* __restrict w,
+                                   const int* __restrict sources, int n_sources, const double* __restrict input,
+                                   const double* __restrict m, const double* __restrict inv_tau, double* __restrict dm,
+                                   int n, int i0) {
     v4 acc[R];
     for (int r = 0; r < R; ++r) acc[r] = load4(input + i0 + 4 * r) - load4(m + i0 + 4 * r);
     for (int k = 0; k < n_sources; ++k) {
@@ -48,9 +54,9 @@ inline void derivative_rows(const double* __restrict x, const double* __restrict
     }
 }
 
-inline void derivatives(const double* __restrict m, const double* __restrict x, const double* __restrict w,
-                        const int* __restrict sources, int n_sources, const double* __restrict input,
-                        const double* __restrict inv_tau, double* __restrict dm, int n) {
+NEUBOT_KERNEL void derivatives(const double* __restrict m, const double* __restrict x, const double* __restrict w,
+                               const int* __restrict sources, int n_sources, const double* __restrict input,
+                               const double* __restrict inv_tau, double* __restrict dm, int n) {
     int i0 = 0;
     for (; i0 + 32 <= n; i0 += 32) derivative_rows<8>(x, w, sources, n_sources, input, m, inv_tau, dm, n, i0);
     for (; i0 + 16 <= n; i0 += 16) derivative_rows<4>(x, w, sources, n_sources, input, m, inv_tau, dm, n, i0);
@@ -74,8 +80,9 @@ inline void derivatives(const double* __restrict m, const double* __restrict x, 
 // The 8 x 8 product written with GCC vector types (two 4-wide accumulators): left to itself GCC
 // vectorises the unrolled loop with transposes and is several times slower.
 
-inline void derivatives8(const double* __restrict m, const double* __restrict x, const double* __restrict w,
-                         const double* __restrict input, const double* __restrict inv_tau, double* __restrict dm) {
+NEUBOT_KERNEL void derivatives8(const double* __restrict m, const double* __restrict x, const double* __restrict w,
+                                const double* __restrict input, const double* __restrict inv_tau,
+                                double* __restrict dm) {
     // Even and odd sources in separate sums: the RK4 stages are one long dependency chain, so halving the
     // chain of additions matters more than the count of operations.
     v4 lo = load4(input) - load4(m), hi = load4(input + 4) - load4(m + 4), lo2 = {}, hi2 = {};
