@@ -7,7 +7,8 @@
 namespace neubot {
 namespace {
 
-constexpr int kGuessSweeps = 10;      // sweeps before the first exact solve
+constexpr int kGuessSweeps = 3;       // sweeps before the first exact solve (1, 2, 3, 10: 190, 167, 162, 235 M
+                                      // instructions over four evolved robots' episodes, 2026-12-24)
 constexpr int kPolishSweeps = 3;      // and before each of the others
 constexpr int kPivots = 50;           // exact solves before giving up on them
 constexpr int kSweeps = 5000;         // the fallback's sweeps at most

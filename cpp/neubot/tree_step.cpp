@@ -549,72 +549,105 @@ void TreeStep::solve_island(const std::vector<Vec6>& x, std::vector<Vec6>& y) {
     const int nt = static_cast<int>(touched_.size());
     P_.resize(static_cast<std::size_t>(nt) * nt);
     unit_responses();
-    // Each row's response at each touched body, then A_c = J_c P J_c^T + S_c: each row's reading of
-    // each response (a row touches one or two bodies: sparse products, not dense ones).
+    // The rows' J, as contiguous vectors, and their bodies as slots among the touched.
+    row_a_.resize(m);
+    row_b_.resize(m);
+    Ja_.resize(m);
+    Jb_.resize(m);
     response_.resize(static_cast<std::size_t>(m) * nt);
+    responded_.assign(m, 0);
     for (int r = 0; r < m; ++r) {
         const Rows& rows = contact_rows_[row_block_[r]];
         const int i = row_in_block_[r];
-        for (int alpha = 0; alpha < nt; ++alpha) {
-            Vec6 u = Vec6::Zero();
-            if (rows.a >= 0) u += P_[alpha * nt + slot_[rows.a]] * rows.Ja.row(i).transpose();
-            if (rows.b >= 0) u += P_[alpha * nt + slot_[rows.b]] * rows.Jb.row(i).transpose();
-            response_[r * nt + alpha] = u;
-        }
+        row_a_[r] = rows.a >= 0 ? slot_[rows.a] : -1;
+        row_b_[r] = rows.b >= 0 ? slot_[rows.b] : -1;
+        Ja_[r] = rows.Ja.row(i).transpose();
+        Jb_[r] = rows.Jb.row(i).transpose();
     }
-    Eigen::MatrixXd A(m, m);
-    Eigen::VectorXd b(m);
+    Eigen::VectorXd &b = b_, &lo = lo_, &hi = hi_;
+    b.resize(m);
+    lo.resize(m);
+    hi.resize(m);
+    std::vector<int>& normal = normal_;
+    normal.clear();
     for (int s = 0; s < m; ++s) {
         const Rows& rows = contact_rows_[row_block_[s]];
         const int i = row_in_block_[s];
-        for (int r = s; r < m; ++r) {  // A_c is symmetric, as P is
-            double v = 0;
-            if (rows.a >= 0) v += rows.Ja.row(i).dot(response_[r * nt + slot_[rows.a]]);
-            if (rows.b >= 0) v += rows.Jb.row(i).dot(response_[r * nt + slot_[rows.b]]);
-            A(s, r) = A(r, s) = v;
-        }
-        A(s, s) += rows.cfm[i] / h_;
         b[s] = (rows.c[i] - row_velocity(rows, i)) / h_ - row_times(rows, i, x);
+        lo[s] = rows.lo[i];
+        hi[s] = rows.hi[i];
+        if (rows.findex[i] < 0) normal.push_back(s);
     }
     // As ODE's Dantzig solver does: the normal rows first, with no friction; their forces bound the
-    // friction rows (mu times the normal force: dContactApprox1); then all rows within those bounds.
-    Eigen::VectorXd lo(m), hi(m);
-    std::vector<int> normal;
-    for (int s = 0; s < m; ++s) {
-        const Rows& rows = contact_rows_[row_block_[s]];
-        lo[s] = rows.lo[row_in_block_[s]];
-        hi[s] = rows.hi[row_in_block_[s]];
-        if (rows.findex[row_in_block_[s]] < 0) normal.push_back(s);
-    }
+    // friction rows (mu times the normal force: dContactApprox1); then all rows within those bounds,
+    // but for the friction rows of contacts with no normal force, held at 0 by bounds of 0, which only
+    // cost time.
+    std::vector<int>& live = live_rows_;
+    live.clear();
     if (static_cast<int>(normal.size()) < m) {
-        const int nn = static_cast<int>(normal.size());
-        Eigen::MatrixXd An(nn, nn);
-        Eigen::VectorXd bn(nn), lon(nn), hin(nn), xn;
-        for (int r = 0; r < nn; ++r) {
-            bn[r] = b[normal[r]];
-            lon[r] = lo[normal[r]];
-            hin[r] = hi[normal[r]];
-            for (int c = 0; c < nn; ++c) An(r, c) = A(normal[r], normal[c]);
-        }
-        solve_box_lcp(An, bn, lon, hin, xn);
-        Eigen::VectorXd first = Eigen::VectorXd::Zero(m);
-        for (int r = 0; r < nn; ++r) first[normal[r]] = xn[r];
+        solve_rows(normal, nt, b, lo, hi, xn_);
+        first_.setZero(m);
+        for (std::size_t r = 0; r < normal.size(); ++r) first_[normal[r]] = xn_[r];
         for (int s = 0; s < m; ++s) {
             const Rows& rows = contact_rows_[row_block_[s]];
             const int i = row_in_block_[s];
-            if (rows.findex[i] < 0) continue;
-            hi[s] = std::abs(hi[s] * first[s - i + rows.findex[i]]);  // 0 with no normal force
-            lo[s] = -hi[s];
+            if (rows.findex[i] >= 0) {
+                hi[s] = std::abs(hi[s] * first_[s - i + rows.findex[i]]);  // 0 with no normal force
+                lo[s] = -hi[s];
+                if (lo[s] == hi[s]) continue;
+            }
+            live.push_back(s);
         }
+    } else {
+        for (int s = 0; s < m; ++s) live.push_back(s);
     }
-    solve_box_lcp(A, b, lo, hi, lambda_);
-    for (int r = 0; r < m; ++r) {  // the island's forces, on its bodies
+    solve_rows(live, nt, b, lo, hi, xn_);
+    for (std::size_t k = 0; k < live.size(); ++k) {  // the island's forces, on its bodies
+        const int r = live[k];
         const Rows& rows = contact_rows_[row_block_[r]];
         const int i = row_in_block_[r];
-        if (rows.a >= 0) y[rows.a] += lambda_[r] * rows.Ja.row(i).transpose();
-        if (rows.b >= 0) y[rows.b] += lambda_[r] * rows.Jb.row(i).transpose();
+        if (rows.a >= 0) y[rows.a] += xn_[k] * rows.Ja.row(i).transpose();
+        if (rows.b >= 0) y[rows.b] += xn_[k] * rows.Jb.row(i).transpose();
     }
     for (int body : touched_) slot_[body] = -1;
+}
+
+void TreeStep::solve_rows(const std::vector<int>& rows, int nt, const Eigen::VectorXd& b, const Eigen::VectorXd& lo,
+                          const Eigen::VectorXd& hi, Eigen::VectorXd& force) {
+    // Each row's response at each touched body (once an island: the second stage reuses the first's),
+    // then A_c = J_c P J_c^T + S_c of these rows: each row's reading of each other's response (a row
+    // touches one or two bodies: sparse products, not dense ones).
+    for (int r : rows) {
+        if (responded_[r]) continue;
+        responded_[r] = 1;
+        for (int alpha = 0; alpha < nt; ++alpha) {
+            Vec6 u = Vec6::Zero();
+            if (row_a_[r] >= 0) u += P_[alpha * nt + row_a_[r]] * Ja_[r];
+            if (row_b_[r] >= 0) u += P_[alpha * nt + row_b_[r]] * Jb_[r];
+            response_[r * nt + alpha] = u;
+        }
+    }
+    const int n = static_cast<int>(rows.size());
+    Eigen::MatrixXd& A = A_;
+    A.resize(n, n);
+    bn_.resize(n);
+    lon_.resize(n);
+    hin_.resize(n);
+    for (int p = 0; p < n; ++p) {
+        const int s = rows[p];
+        for (int q = p; q < n; ++q) {  // A_c is symmetric, as P is
+            const int r = rows[q];
+            double v = 0;
+            if (row_a_[s] >= 0) v += Ja_[s].dot(response_[r * nt + row_a_[s]]);
+            if (row_b_[s] >= 0) v += Jb_[s].dot(response_[r * nt + row_b_[s]]);
+            A(p, q) = A(q, p) = v;
+        }
+        A(p, p) += contact_rows_[row_block_[s]].cfm[row_in_block_[s]] / h_;
+        bn_[p] = b[s];
+        lon_[p] = lo[s];
+        hin_[p] = hi[s];
+    }
+    solve_box_lcp(A, bn_, lon_, hin_, force);
 }
 
 }  // namespace neubot

@@ -97,6 +97,9 @@ private:
     // The LCP of one island's contact rows (row_block_, row_in_block_); adds their forces to y.
     void solve_island(const std::vector<Vec6>& x, std::vector<Vec6>& y);
     void unit_responses();  // P_: the response at each touched body to unit forces on each
+    // The LCP of an island's contact rows `rows` (of b, lo, hi) alone, the others held at 0: their forces.
+    void solve_rows(const std::vector<int>& rows, int nt, const Eigen::VectorXd& b, const Eigen::VectorXd& lo,
+                    const Eigen::VectorXd& hi, Eigen::VectorXd& force);
     double row_times(const Rows& r, int row, const std::vector<Vec6>& x) const;  // J_row . x (bodies)
     double row_velocity(const Rows& r, int row) const;                           // J_row . v before the step
 
@@ -109,18 +112,23 @@ private:
     std::vector<std::pair<int, int>> links_;  // the bodies of each joint when the tree was built
     bool built_ = false, tree_ok_ = false;
     std::vector<Vec6> x_;
-    std::vector<int> order_;                     // every node after its children
-    std::vector<int> touched_, slot_;            // the bodies contacts touch; each body's place among them, or -1
-    std::vector<Mat6> P_;                        // the response between touched bodies alpha, beta at alpha * nt + beta
-    std::vector<Vec6> response_;                 // each contact row's response at each touched body
-    std::vector<Vec6> y_;                        // a solve's scratch
-    std::vector<Mat6> X_;                        // unit_responses' scratch: a block of six solves
-    std::vector<char> needed_, live_;            // per node, for unit_responses
-    std::vector<int> needed_list_;               // the nodes it needs, children first
-    std::vector<int> rank_;                      // each node's place in order_
-    Eigen::VectorXd lambda_;                     // the contact rows' forces
-    std::vector<int> row_block_, row_in_block_;  // an island's contact rows: contact, row in it
-    std::vector<int> island_;                    // union-find over the bodies
+    std::vector<int> order_;           // every node after its children
+    std::vector<int> touched_, slot_;  // the bodies contacts touch; each body's place among them, or -1
+    std::vector<Mat6> P_;              // the response between touched bodies alpha, beta at alpha * nt + beta
+    std::vector<Vec6> response_;       // each contact row's response at each touched body
+    std::vector<char> responded_;      // whether a contact row's is computed
+    std::vector<int> row_a_, row_b_;   // each contact row's bodies, as slots among the touched (-1: none)
+    std::vector<Vec6> Ja_, Jb_;        // and its J on each
+    Eigen::MatrixXd A_;                // A_c of the rows solve_rows solves
+    Eigen::VectorXd b_, lo_, hi_, bn_, lon_, hin_, xn_, first_;
+    std::vector<int> normal_, live_rows_;         // an island's normal rows; the rows its second stage solves
+    std::vector<Vec6> y_;                         // a solve's scratch
+    std::vector<Mat6> X_;                         // unit_responses' scratch: a block of six solves
+    std::vector<char> needed_, live_;             // per node, for unit_responses
+    std::vector<int> needed_list_;                // the nodes it needs, children first
+    std::vector<int> rank_;                       // each node's place in order_
+    std::vector<int> row_block_, row_in_block_;   // an island's contact rows: contact, row in it
+    std::vector<int> island_;                     // union-find over the bodies
     std::vector<std::pair<int, int>> by_island_;  // (island, contact)
 };
 

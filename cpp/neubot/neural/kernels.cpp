@@ -60,6 +60,7 @@ NEUBOT_KERNEL void derivatives(const double* __restrict m, const double* __restr
     int i0 = 0;
     for (; i0 + 32 <= n; i0 += 32) derivative_rows<8>(x, w, sources, n_sources, input, m, inv_tau, dm, n, i0);
     for (; i0 + 16 <= n; i0 += 16) derivative_rows<4>(x, w, sources, n_sources, input, m, inv_tau, dm, n, i0);
+    for (; i0 + 8 <= n; i0 += 8) derivative_rows<2>(x, w, sources, n_sources, input, m, inv_tau, dm, n, i0);
     for (; i0 + 4 <= n; i0 += 4) derivative_rows<1>(x, w, sources, n_sources, input, m, inv_tau, dm, n, i0);
     if (i0 == n) return;
     // The last n % 4 rows, as a vector sum too: -ffast-math may reorder a scalar loop's sum.
