@@ -94,12 +94,15 @@ void LeakyNetwork::build(const std::vector<Synapse>& synapses) {
         row_start_[i + 1] = int(col_.size());
     }
     // The dense product or the sliced rows, whichever costs less by what they cost an RK4 step (2026-12-21,
-    // AVX2): ~0.5 ns an entry read of the n x n matrix against ~20 ns a neuron plus ~1.9 ns a synapse. So every
+    // AVX2): ~0.5 ns an entry of the n x n matrix against ~20 ns a neuron plus ~1.9 ns a synapse. So every
     // network of up to 40 neurons is dense (the 8-neuron oscillator; a co-evolved robot's coupled CPG of 4
     // oscillators, ~200 synapses, whose step took 1.25 us by the compressed rows, 0.53 us dense, 1.04 us
     // sliced), and a bigger one when about a sixth full (at 112 neurons: 3.4 us sliced at 5 %, 6.2 dense).
-    // The product reads only the columns of neurons that feed another (dense_derivative), so it costs n
-    // times those.
+    // The product reads only the columns of neurons that feed another (dense_derivative): ~0.33 ns an
+    // entry of those columns against ~2.7 ns a synapse sliced (2026-12-24, fitted to two networks), which
+    // makes a 15-module robot's CPG (14 oscillators, 112 neurons, 1,226 synapses) dense and 1.3x faster;
+    // 12 uncoupled Table 9.3 oscillators (96 neurons, 36 that feed, 96 synapses) stay sliced, 1.45x faster
+    // than dense (bench_neural.py).
     sources_.clear();
     for (int j = 0; j < n_; ++j)
         for (int i = 0; i < n_; ++i)
@@ -107,7 +110,8 @@ void LeakyNetwork::build(const std::vector<Synapse>& synapses) {
                 sources_.push_back(j);
                 break;
             }
-    if (std::size_t(n_) * sources_.size() <= 40 * std::size_t(n_) + 4 * col_.size()) {
+    const std::size_t n = n_, count = col_.size();
+    if (n * n <= 40 * n + 4 * count || n * sources_.size() <= 8 * count) {
         w_by_column_.assign(dense.size(), 0.0);
         for (int i = 0; i < n_; ++i)
             for (int j = 0; j < n_; ++j) w_by_column_[std::size_t(j) * n_ + i] = dense[std::size_t(i) * n_ + j];
