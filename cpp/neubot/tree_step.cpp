@@ -235,7 +235,7 @@ bool TreeStep::step(dWorldID world, const std::vector<TreeJoint>& joints, const 
         const dBodyID b1 = dJointGetBody(tj.id, 0), b2 = dJointGetBody(tj.id, 1);
         if (!b1 || !b2) return false;
         Rows& r = joint_rows_[j];
-        r = Rows{};
+        r.clear();
         r.a = index(b1);
         r.b = index(b2);
         r.cfm.setConstant(world_cfm);
@@ -251,7 +251,7 @@ bool TreeStep::step(dWorldID world, const std::vector<TreeJoint>& joints, const 
     for (std::size_t k = 0; k < contacts.size(); ++k) {
         const dBodyID b1 = dGeomGetBody(contacts[k].geom.g1), b2 = dGeomGetBody(contacts[k].geom.g2);
         Rows& r = contact_rows_[k];
-        r = Rows{};
+        r.clear();
         r.a = index(b1);
         r.b = index(b2);
         contact_rows(r, contacts[k], b1 ? &bodies_[r.a] : nullptr, b2 ? &bodies_[r.b] : nullptr, fps, world_cfm);

@@ -31,6 +31,8 @@
 #include <ode/ode.h>
 #include <Eigen/Dense>
 
+#include <algorithm>
+#include <iterator>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -65,6 +67,19 @@ public:
         Mat6 Ja = Mat6::Zero(), Jb = Mat6::Zero();
         Vec6 c = Vec6::Zero(), cfm = Vec6::Zero(), lo = Vec6::Zero(), hi = Vec6::Zero();
         int findex[6] = {-1, -1, -1, -1, -1, -1};
+        // As a new Rows, in place: `r = Rows{}` zeroed a temporary and copied its 800 bytes over, a
+        // quarter of the step's own time on evolved robots (perf, 2026-12-24).
+        void clear() {
+            a = b = -1;
+            n = 0;
+            Ja.setZero();
+            Jb.setZero();
+            c.setZero();
+            cfm.setZero();
+            lo.setZero();
+            hi.setZero();
+            std::fill(std::begin(findex), std::end(findex), -1);
+        }
     };
 
     // A body as the step reads it, once, at its start.
