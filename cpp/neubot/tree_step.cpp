@@ -465,27 +465,40 @@ void TreeStep::unit_responses() {
             needed_list_.push_back(k);
         }
     std::sort(needed_list_.begin(), needed_list_.end(), [&](int i, int j) { return rank_[i] < rank_[j]; });
+    // A block not live is zero, and holds whatever it held: it is assigned, not cleared and then
+    // subtracted from (the clearing was a sixth of this function's time).
     X_.resize(nodes_.size());
     for (int beta = 0; beta < nt; ++beta) {
-        for (int k : needed_list_) {
-            X_[k].setZero();
-            live_[k] = 0;
-        }
+        for (int k : needed_list_) live_[k] = 0;
         X_[touched_[beta]].setIdentity();
         live_[touched_[beta]] = 1;
         for (int i : needed_list_) {  // children first
             const int p = nodes_[i].parent;
             if (!live_[i] || p < 0) continue;
-            X_[p].noalias() -= nodes_[i].E.transpose() * X_[i];
+            if (live_[p])
+                X_[p].noalias() -= nodes_[i].E.transpose() * X_[i];
+            else
+                X_[p].noalias() = -(nodes_[i].E.transpose() * X_[i]);
             live_[p] = 1;
         }
         for (int i : needed_list_)
             if (live_[i]) X_[i] = (nodes_[i].D_inv * X_[i]).eval();
         for (auto it = needed_list_.rbegin(); it != needed_list_.rend(); ++it) {
             const int p = nodes_[*it].parent;
-            if (p >= 0) X_[*it].noalias() -= nodes_[*it].E * X_[p];
+            if (p < 0 || !live_[p]) continue;  // another tree of the island: zero there
+            if (live_[*it])
+                X_[*it].noalias() -= nodes_[*it].E * X_[p];
+            else
+                X_[*it].noalias() = -(nodes_[*it].E * X_[p]);
+            live_[*it] = 1;
         }
-        for (int alpha = 0; alpha < nt; ++alpha) P_[alpha * nt + beta] = X_[touched_[alpha]];
+        for (int alpha = 0; alpha < nt; ++alpha) {
+            const int t = touched_[alpha];
+            if (live_[t])
+                P_[alpha * nt + beta] = X_[t];
+            else
+                P_[alpha * nt + beta].setZero();
+        }
     }
     for (int k : needed_list_) needed_[k] = live_[k] = 0;
 }
