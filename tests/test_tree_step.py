@@ -104,9 +104,31 @@ def test_the_tree_step_is_deterministic_across_threads():
         assert x.tree_steps == x.steps and np.array_equal(x.positions, y.positions)
 
 
-def test_a_trajectory_file_keeps_its_tree_steps(tmp_path):
+def test_where_odes_dense_lcp_fails_the_tree_step_solves_the_lcp_quickstep_converges_to():
+    # A module landing off-centre on another, frictionless: ODE's Dantzig pivoting reports "LCP internal
+    # error" (counted in Trajectory.lcp_errors) and its step leaves the LCP's solution, 0.3 mm at once.
+    # QuickStep's iterations, which solve the same frictionless LCP another way, agree with the tree
+    # step to rounding: the tree is right where the dense solve is not.
+    s = UNBREAKABLE.replace(seabed_z=-0.087, module_mass=1.3, module_mu=0.0)
+    bottom, top = nb.Robot(), nb.Robot()
+    bottom.add_module(position=(0.0, 0.0, 0.0))
+    top.add_module(position=(0.03, 0.02, 0.101))
+    scene = nb.Scene([bottom, top])
+    dense = nb.simulate(scene, s, duration=1.0, sample_every=0.075)
+    tree = nb.simulate(scene, s.replace(solver="tree"), duration=1.0, sample_every=0.075)
+    quick = nb.simulate(scene, s.replace(dense_contacts=1, quick_iterations=1000), duration=1.0, sample_every=0.075)
+    assert dense.lcp_errors > 0 and tree.lcp_errors == quick.lcp_errors == 0
+    assert tree.tree_steps == tree.steps and np.mean(tree.contacts[1:]) > 4
+    assert tree.positions[4, 1, 2] - tree.positions[4, 0, 2] > 0.07  # at 0.3 s, on the other (it slides off)
+    assert np.abs(tree.positions - quick.positions).max() < EXACT
+    assert np.abs(dense.positions - quick.positions).max() > 1e-5  # the dense solve: another motion
+
+
+def test_a_trajectory_file_keeps_its_tree_steps_and_lcp_errors(tmp_path):
     t = nb.simulate(nb.structures.snake(3), nb.Settings(solver="tree"), duration=0.5)
-    assert nb.Trajectory.load(t.save(tmp_path / "t.npz")).tree_steps == t.tree_steps == t.steps
+    back = nb.Trajectory.load(t.save(tmp_path / "t.npz"))
+    assert back.tree_steps == t.tree_steps == t.steps
+    assert back.lcp_errors == t.lcp_errors == 0
 
 
 def test_an_unknown_solver_is_refused_by_name():

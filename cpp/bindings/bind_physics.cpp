@@ -89,6 +89,7 @@ void bind_physics(py::module_& m) {
     result.def_readonly("status", &EpisodeResult::status)
         .def_readonly("steps", &EpisodeResult::steps)
         .def_readonly("tree_steps", &EpisodeResult::tree_steps)
+        .def_readonly("lcp_errors", &EpisodeResult::lcp_errors)
         .def_readonly("events", &EpisodeResult::events);
     py::list arrays;
 #define NEUBOT_SHAPE(...) __VA_ARGS__

@@ -119,6 +119,7 @@ EpisodeResult run_in_this_thread(const EpisodeSpec& spec, const KeepGoing& keep_
     }
     r.steps = world.steps();
     r.tree_steps = world.tree_steps();
+    r.lcp_errors = world.lcp_errors();
     r.events = world.events();
     return r;
 }

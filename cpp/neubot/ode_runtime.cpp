@@ -15,7 +15,12 @@ namespace {
     throw OdeError("ODE error " + std::to_string(errnum) + ": " + text);
 }
 
-void silent_message(int, const char*, va_list) {}
+thread_local int lcp_errors = 0;
+
+// ODE's messages are warnings it recovers from; the LCP's are counted (take_lcp_errors), none printed.
+void count_message(int errnum, const char*, va_list) {
+    if (errnum == d_ERR_LCP) ++lcp_errors;
+}
 
 void init_ode_once() {
     static std::once_flag once;
@@ -25,11 +30,17 @@ void init_ode_once() {
         // exception is the only way out (see OdeError).
         dSetErrorHandler(throw_ode);
         dSetDebugHandler(throw_ode);
-        dSetMessageHandler(silent_message);
+        dSetMessageHandler(count_message);
     });
 }
 
 }  // namespace
+
+int take_lcp_errors() {
+    const int n = lcp_errors;
+    lcp_errors = 0;
+    return n;
+}
 
 OdeThreadScope::OdeThreadScope() {
     init_ode_once();

@@ -26,6 +26,11 @@ public:
     OdeThreadScope& operator=(const OdeThreadScope&) = delete;
 };
 
+// ODE's dense LCP solver (dWorldStep's Dantzig pivoting) reports a pivot it cannot make ("LCP internal
+// error, s <= 0") through ODE's message handler and goes on with a solution that is not the LCP's. The
+// reports of this thread since the last call (a World steps on one thread, ODE's threading self-threaded).
+int take_lcp_errors();
+
 // Debian's ODE is built without thread-local storage: the trimesh colliders (OPCODE) and their caches are
 // process globals. Every creation, collision and destruction of a trimesh holds this lock.
 std::mutex& trimesh_mutex();

@@ -161,6 +161,7 @@ struct EpisodeResult {
     int n_joints = 0;
     long steps = 0;       // physics steps taken
     long tree_steps = 0;  // of which the tree step took (PhysicsSettings::solver); ODE the others
+    long lcp_errors = 0;  // of which dWorldStep's LCP solver could not pivot and solved inexactly
     int n_signals = 0;
     int n_sensors = 0;
 #define NEUBOT_ARRAY(name, shape, doc) std::vector<double> name;

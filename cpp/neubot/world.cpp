@@ -533,7 +533,9 @@ void World::step() {
         if (tree_ && step_with_tree(few_contacts)) {
             // stepped along the joint tree (tree_step.hpp), in time linear in the joints
         } else if (live_joints() <= s.dense_joints && few_contacts) {
+            take_lcp_errors();
             dWorldStep(world_, dt);
+            if (take_lcp_errors() > 0) ++lcp_errors_;
         } else {
             // A big docked cluster or a heap: the dense solve's cost grows with the cube of its constraint
             // rows (6 a joint, 3 a contact; a 64-module lattice took 61 ms a step, a heap of 64 lone

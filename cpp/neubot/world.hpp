@@ -56,6 +56,7 @@ public:
     long contacts_made() const { return contacts_made_; }
     // Steps the tree step took (Settings.solver = tree); ODE took the others.
     long tree_steps() const { return tree_steps_; }
+    long lcp_errors() const { return lcp_errors_; }  // steps whose dense LCP ODE could not solve (ode_runtime.hpp)
     Named<Status> status() const { return status_; }
     const std::vector<Event>& events() const { return events_; }
 
@@ -154,6 +155,7 @@ private:
     std::vector<TreeJoint> tree_joints_;
     std::vector<dContact> tree_contacts_;
     long tree_steps_ = 0;
+    long lcp_errors_ = 0;
 
     std::vector<Eigen::Vector3d> centres_;  // the modules' centres, for contacts_possible
     int step_contacts_ = 0;                 // contact joints made in this step (PhysicsSettings::dense_contacts)

@@ -1349,6 +1349,9 @@ class EpisodeResult:
         [S x J] the spec's joints: hinge angle since placement; NaN once broken or undocked
         """
     @property
+    def lcp_errors(self) -> int:
+        ...
+    @property
     def neural(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [S x n_signals] the controller's signals (CPG: each oscillator's output)

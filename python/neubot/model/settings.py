@@ -133,8 +133,8 @@ class Settings:
         "solver",
         None,
         "which step solves the constraints: 'ode' (ODE's exact dense solve, the default) or 'tree' (the same "
-        "equations along the joint tree in linear time, contacts in a small LCP: equal to 'ode' to rounding, "
-        "which a chaotic robot grows after seconds; Trajectory.tree_steps; docs/physics.md)",
+        "equations along the joint tree in linear time, contacts in a small LCP: equal to 'ode' to rounding "
+        "but where ODE's LCP solver fails, Trajectory.lcp_errors; Trajectory.tree_steps; docs/physics.md)",
     )
     shape: str = _f("", "shape", "Wavefront .obj file for the collision shape; empty: three boxes")
     # Reconfiguration (ch. 3.1, 6.4): magnets, docking, jets, ballast (docs/physics.md, "Magnets")

@@ -52,6 +52,7 @@ def _trajectory(result, robot, settings, lights, obstacles) -> Trajectory:
         status=result.status,
         steps=result.steps,
         tree_steps=result.tree_steps,
+        lcp_errors=result.lcp_errors,
         robot=robot,
         settings=settings,
         lights=tuple(lights or ()),

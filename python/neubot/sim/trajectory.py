@@ -62,7 +62,9 @@ class Trajectory:
     overlapping at placement, nothing simulated), "ode_error" (ODE itself reported an error: a last
     resort, see docs/physics.md). Fitness functions give such episodes 0, and robot genomes rank them last.
     steps: the physics steps taken; tree_steps: of them, those the tree solver took (Settings.solver =
-    "tree"; ODE steps the others, where the joints close a loop: docs/physics.md).
+    "tree"; ODE steps the others, where the joints close a loop: docs/physics.md); lcp_errors: of them,
+    those whose contacts ODE's dense solve (dWorldStep) could not solve ("LCP internal error": it goes on
+    with a solution that is not the LCP's; docs/physics.md), None where not counted (files written before).
     """
 
     t: np.ndarray
@@ -79,6 +81,7 @@ class Trajectory:
     status: str
     steps: int = 0
     tree_steps: int = 0
+    lcp_errors: int | None = None
     robot: Robot | None = field(default=None, repr=False)
     settings: Settings | None = field(default=None, repr=False)
     lights: tuple = ()  # the neubot.Light and neubot.Obstacle of the episode
@@ -155,6 +158,7 @@ class Trajectory:
                     "status": self.status,
                     "steps": self.steps,
                     "tree_steps": self.tree_steps,
+                    "lcp_errors": self.lcp_errors,
                     "robot": None if self.robot is None else self.robot.to_dict(),
                     "settings": None if self.settings is None else self.settings.dumps(),
                     "lights": [x.to_dict() for x in self.lights],
@@ -179,6 +183,7 @@ class Trajectory:
                 status=meta["status"],
                 steps=meta["steps"],
                 tree_steps=meta.get("tree_steps", 0),
+                lcp_errors=meta.get("lcp_errors"),
                 robot=None if meta["robot"] is None else Robot.from_dict(meta["robot"], str(path)),
                 settings=None if meta["settings"] is None else Settings.parse(meta["settings"], str(path)),
                 lights=tuple(Light(**x) for x in meta.get("lights", [])),
