@@ -203,6 +203,7 @@ TreeStep::TreeStep(std::vector<dBodyID> bodies) : ids_(std::move(bodies)), bodie
         dBodyGetMass(ids_[i], &m);
         bodies_[i].mass = m.mass;
         bodies_[i].I_body = matrix3(m.I);
+        bodies_[i].I_body_inv = bodies_[i].I_body.inverse();
     }
 }
 
@@ -374,6 +375,7 @@ bool TreeStep::build_tree() {
                 seen[node] = seen[other] = 1;
                 nodes_[node].parent = body;
                 nodes_[node].on_a = from_a;
+                nodes_[body].leaf = nodes_[node].leaf = false;
                 nodes_[other].parent = node;
                 nodes_[other].on_a = !from_a;
                 order_.push_back(node);
@@ -406,7 +408,12 @@ bool TreeStep::factor() {
     }
     for (int i : order_) {  // a body's block is positive definite, a joint's negative definite
         Node& node = nodes_[i];
-        if (i < nb) {
+        if (i < nb && node.leaf) {  // diag(m I, I_w), inverted by blocks: I_w^-1 = R I_body^-1 R^T
+            const Body& b = bodies_[i];
+            node.D_inv.setZero();
+            node.D_inv.topLeftCorner<3, 3>().diagonal().setConstant(1.0 / b.mass);
+            node.D_inv.bottomRightCorner<3, 3>() = b.R * b.I_body_inv * b.R.transpose();
+        } else if (i < nb) {
             if (!spd_inverse(node.D, node.D_inv)) return false;
         } else {
             if (!spd_inverse(-node.D, node.D_inv)) return false;

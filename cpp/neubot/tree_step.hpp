@@ -85,11 +85,12 @@ public:
     // A body as the step reads it, once, at its start.
     struct Body {
         double mass;
-        Eigen::Matrix3d I_body, I;  // the inertia in the body's frame, and in the world's
-        Eigen::Vector3d x;          // position
-        Eigen::Matrix3d R;          // rotation
-        Eigen::Quaterniond q;       // the same rotation as ODE's quaternion holds it
-        Vec6 v, f;                  // (linear, angular) velocity; force and torque with gravity and gyroscopic
+        Eigen::Matrix3d I_body, I;   // the inertia in the body's frame, and in the world's
+        Eigen::Matrix3d I_body_inv;  // the body frame's inverse, for a leaf's block
+        Eigen::Vector3d x;           // position
+        Eigen::Matrix3d R;           // rotation
+        Eigen::Quaterniond q;        // the same rotation as ODE's quaternion holds it
+        Vec6 v, f;                   // (linear, angular) velocity; force and torque with gravity and gyroscopic
     };
 
 private:
@@ -98,6 +99,7 @@ private:
     struct Node {
         int parent = -1;
         bool on_a = false;  // a joint's parent is its body a; a body is its parent joint's a
+        bool leaf = true;   // no node below: a body's block is its mass matrix
         Mat6 H_up;          // the system's block between this node (rows) and its parent (columns)
         Mat6 D, D_inv, E;
     };
