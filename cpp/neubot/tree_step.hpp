@@ -133,7 +133,7 @@ private:
     std::vector<int> touched_, slot_;  // the bodies contacts touch; each body's place among them, or -1
     std::vector<Mat6> P_;              // the response between touched bodies alpha, beta at alpha * nt + beta
     std::vector<Vec6> response_;       // each contact row's response at each touched body
-    std::vector<char> responded_;      // whether a contact row's is computed
+    std::vector<char> responded_;      // whether a contact row's response is computed yet
     std::vector<int> row_a_, row_b_;   // each contact row's bodies, as slots among the touched (-1: none)
     std::vector<Vec6> Ja_, Jb_;        // and its J on each
     Eigen::MatrixXd A_;                // A_c of the rows solve_rows solves
