@@ -27,6 +27,11 @@ def gap(a: nb.Trajectory, b: nb.Trajectory) -> float:
     return float(np.abs(a.positions[:n] - b.positions[:n]).max())
 
 
+def score(task: nb.Task, t: nb.Trajectory) -> float:
+    """Table 10.1 no. 1 of the task's scored part; NaN for an episode that did not end "ok"."""
+    return nb.fitness.generic(task.scored(t)) if t.ok else np.nan
+
+
 def random_trees(n: int, threads: int) -> None:
     genome = nb.TreeGenome(init_modules=15, max_modules=15)
     physics = nb.Task(settle=5.0, duration=30.0).physics  # the study's profile (joints that do not break)
@@ -44,7 +49,8 @@ def random_trees(n: int, threads: int) -> None:
     for i, (a, b, c) in enumerate(zip(ode, tree, nudged)):
         print(
             f"  {i:2d} ({robots[i].n_modules:2d} modules) {a.status:>8s} {b.status:>8s} {c.status:>8s}  "
-            f"pivots {a.lcp_errors:3d} ({c.lcp_errors:3d})  tree vs ODE {gap(a, b):.1e}, nudged ODE vs ODE {gap(a, c):.1e}"
+            f"pivots {a.lcp_errors:3d} ({c.lcp_errors:3d})  tree vs ODE {gap(a, b):.1e}, "
+            f"nudged ODE vs ODE {gap(a, c):.1e}"
         )
 
 
@@ -74,15 +80,12 @@ def main() -> None:
         )
         figures.append((f"{store}: episodes with a failed pivot", 100 * np.mean(errors > 0), "%"))
 
-        def score(t):
-            return nb.fitness.generic(task.scored(t)) if t.ok else np.nan
-
         for label, chosen in (("without one", errors == 0), ("with one or more", errors > 0)):
             pairs = [(a, b) for a, b, c in zip(ode, tree, chosen) if c]
             if not pairs:
                 continue
             gaps = np.array([gap(a, b) for a, b in pairs])
-            fa, fb = np.array([score(a) for a, _ in pairs]), np.array([score(b) for _, b in pairs])
+            fa, fb = (np.array([score(task, t) for t in side]) for side in zip(*pairs))
             both = np.isfinite(fa) & np.isfinite(fb) & (fa != 0)
             rel = np.abs(fa - fb)[both] / np.abs(fa[both])
             print(
