@@ -5,10 +5,11 @@ dense solve fails").
 
 Each robot of a run store's last population runs its task's whole episode (settle + duration) under
 ODE's step and under the tree's, on 2 threads. Prints, for the episodes with and without a failed pivot,
-how far the two solvers' positions part (largest gap over the samples) and their fitnesses (the task's
-scored part, Table 10.1 no. 1). --random N runs N random trees of bench_coevolution.py's kind (not
-stacked) under the study's task, each also under ODE's step with module_cfm one part in 10^12 larger,
-and prints each one's failed pivots and gaps. Asserts nothing.
+how far the two solvers' positions part (largest gap over the samples), their fitnesses (the task's
+scored part, Table 10.1 no. 1) and their speeds (Trajectory.speeds()["speed"] of that part).
+--random N runs N random trees of bench_coevolution.py's kind (not stacked) under the study's task,
+each also under ODE's step with module_cfm one part in 10^12 larger, and prints each one's failed
+pivots and gaps. Asserts nothing.
 Run: .venv/bin/python benchmarks/lcp_errors.py [STORE ...] [--random 20]
 """
 
@@ -88,10 +89,14 @@ def main() -> None:
             fa, fb = (np.array([score(task, t) for t in side]) for side in zip(*pairs))
             both = np.isfinite(fa) & np.isfinite(fb) & (fa != 0)
             rel = np.abs(fa - fb)[both] / np.abs(fa[both])
+            ok = [(a, b) for a, b in pairs if a.ok and b.ok]
+            va, vb = (np.array([task.scored(t).speeds()["speed"] for t in side]) for side in zip(*ok))
             print(
                 f"  {len(pairs):3d} episodes {label}: the solvers' positions part by {np.median(gaps):.1e} m at the "
                 f"median, {gaps.max():.1e} at most ({np.sum(gaps < 1e-9)} within 1e-9 m); fitness by "
-                f"{np.median(rel):.1e} (relative) at the median, {rel.max():.1e} at most"
+                f"{np.median(rel):.1e} (relative) at the median, {rel.max():.1e} at most; speed (net 3-D, the "
+                f"scored part, {len(ok)} ok under both) {va.mean():.3f} m/min under ODE's step, {vb.mean():.3f} "
+                f"under the tree's ({np.mean(vb - va):+.3f} on average, {np.mean(np.abs(vb - va)):.3f} apart)"
             )
             figures.append((f"{store}: episodes {label} within 1e-9 m of the tree's", float(np.mean(gaps < 1e-9)), ""))
     record.write("lcp_errors", figures)
