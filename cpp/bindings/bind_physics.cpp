@@ -88,8 +88,9 @@ void bind_physics(py::module_& m) {
     py::class_<EpisodeResult> result(m, "EpisodeResult");
     result.def_readonly("status", &EpisodeResult::status)
         .def_readonly("steps", &EpisodeResult::steps)
-        .def_readonly("tree_steps", &EpisodeResult::tree_steps)
-        .def_readonly("lcp_errors", &EpisodeResult::lcp_errors)
+        .def_readonly("tree_steps", &EpisodeResult::tree_steps, "of the steps, those the tree solver took")
+        .def_readonly("lcp_errors", &EpisodeResult::lcp_errors,
+                      "of the steps, those whose contacts ODE's dense LCP solver could not solve (a failed pivot)")
         .def_readonly("events", &EpisodeResult::events);
     py::list arrays;
 #define NEUBOT_SHAPE(...) __VA_ARGS__

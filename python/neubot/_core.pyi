@@ -1350,7 +1350,9 @@ class EpisodeResult:
         """
     @property
     def lcp_errors(self) -> int:
-        ...
+        """
+        of the steps, those whose contacts ODE's dense LCP solver could not solve (a failed pivot)
+        """
     @property
     def neural(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -1399,7 +1401,9 @@ class EpisodeResult:
         """
     @property
     def tree_steps(self) -> int:
-        ...
+        """
+        of the steps, those the tree solver took
+        """
 def check_physics(settings: PhysicsSettings) -> None:
     """
     Raise ValueError naming the field if the settings are outside the bounds ODE can take.

@@ -132,7 +132,7 @@ class Settings:
     solver: str = _physics(
         "solver",
         None,
-        "which step solves the constraints: 'ode' (ODE's exact dense solve, the default) or 'tree' (the same "
+        "which step solves the constraints: 'ode' (ODE's dense solve, the default) or 'tree' (the same "
         "equations along the joint tree in linear time, contacts in a small LCP: equal to 'ode' to rounding "
         "but where ODE's LCP solver fails, Trajectory.lcp_errors; Trajectory.tree_steps; docs/physics.md)",
     )
