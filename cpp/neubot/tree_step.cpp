@@ -625,9 +625,8 @@ void TreeStep::solve_island(const std::vector<Vec6>& x, std::vector<Vec6>& y) {
     for (std::size_t k = 0; k < live.size(); ++k) {  // the island's forces, on its bodies
         const int r = live[k];
         const Rows& rows = contact_rows_[row_block_[r]];
-        const int i = row_in_block_[r];
-        if (rows.a >= 0) y[rows.a] += xn_[k] * rows.Ja.row(i).transpose();
-        if (rows.b >= 0) y[rows.b] += xn_[k] * rows.Jb.row(i).transpose();
+        if (rows.a >= 0) y[rows.a] += xn_[k] * Ja_[r];
+        if (rows.b >= 0) y[rows.b] += xn_[k] * Jb_[r];
     }
     for (int body : touched_) slot_[body] = -1;
 }

@@ -63,11 +63,12 @@ public:
     // Ja.row(r) (v_a, w_a) + Jb.row(r) (v_b, w_b) = c[r] - cfm[r] l[r], l[r] in [lo[r], hi[r]]; a
     // friction row (findex[r] >= 0) scales its bounds by the force of row findex[r].
     struct Rows {
-        int a = -1, b = -1, n = 0;
-        Mat6 Ja = Mat6::Zero(), Jb = Mat6::Zero();
-        Vec6 c = Vec6::Zero(), cfm = Vec6::Zero(), lo = Vec6::Zero(), hi = Vec6::Zero();
-        int findex[6] = {-1, -1, -1, -1, -1, -1};
-        // As a new Rows, in place: `r = Rows{}` zeroed a temporary and copied its 800 bytes over, a
+        int a, b, n;
+        Mat6 Ja, Jb;
+        Vec6 c, cfm, lo, hi;
+        int findex[6];
+        Rows() { clear(); }
+        // Back to no rows, in place: `r = Rows{}` zeroed a temporary and copied its 800 bytes over, a
         // quarter of the step's own time on evolved robots (perf, 2026-12-24).
         void clear() {
             a = b = -1;
