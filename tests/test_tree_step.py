@@ -4,6 +4,8 @@ It solves the same equations as dWorldStep, so each test runs both solvers on on
 that the tree step took every step it should (Trajectory.tree_steps) and that the two agree to rounding.
 """
 
+import json
+
 import numpy as np
 import pytest
 
@@ -129,6 +131,15 @@ def test_a_trajectory_file_keeps_its_tree_steps_and_lcp_errors(tmp_path):
     back = nb.Trajectory.load(t.save(tmp_path / "t.npz"))
     assert back.tree_steps == t.tree_steps == t.steps
     assert back.lcp_errors == t.lcp_errors == 0
+    # A file whose counts were damaged is refused by name; one that counted nothing reads None.
+    arrays = dict(np.load(tmp_path / "t.npz", allow_pickle=False))
+    meta = json.loads(str(arrays["meta"]))
+    for key, bad in (("lcp_errors", "x"), ("lcp_errors", -3), ("tree_steps", 1.5), ("steps", True)):
+        np.savez(tmp_path / "bad.npz", **{**arrays, "meta": np.array(json.dumps({**meta, key: bad}))})
+        with pytest.raises(ValueError, match=rf"bad\.npz: meta '{key}' must be an integer >= 0"):
+            nb.Trajectory.load(tmp_path / "bad.npz")
+    np.savez(tmp_path / "old.npz", **{**arrays, "meta": np.array(json.dumps({**meta, "lcp_errors": None}))})
+    assert nb.Trajectory.load(tmp_path / "old.npz").lcp_errors is None
 
 
 def test_an_unknown_solver_is_refused_by_name():

@@ -6,11 +6,12 @@ import json
 import os
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 
 from neubot import _core
+from neubot._types import is_int
 from neubot.model.environment import Light, Obstacle
 from neubot.model.robot import Robot
 from neubot.model.settings import Settings
@@ -181,9 +182,9 @@ class Trajectory:
                 sensors={k[len("sensor_") :]: z[k] for k in z.files if k.startswith("sensor_")},
                 events=tuple(_event(json.loads(e)) for e in z["events"]),
                 status=meta["status"],
-                steps=meta["steps"],
-                tree_steps=meta.get("tree_steps", 0),
-                lcp_errors=meta.get("lcp_errors"),
+                steps=_count(meta, "steps", path),
+                tree_steps=_count(meta, "tree_steps", path, 0),
+                lcp_errors=_count(meta, "lcp_errors", path, None),
                 robot=None if meta["robot"] is None else Robot.from_dict(meta["robot"], str(path)),
                 settings=None if meta["settings"] is None else Settings.parse(meta["settings"], str(path)),
                 lights=tuple(Light(**x) for x in meta.get("lights", [])),
@@ -195,6 +196,17 @@ class Trajectory:
             f"Trajectory(status={self.status!r}, samples={len(self.t)}, modules={self.positions.shape[1]}, "
             f"duration={self.duration:g} s, speed={self.speed_m_per_min:.3g} m/min, events={len(self.events)})"
         )
+
+
+def _count(meta: dict, key: str, path, default=...):
+    """A count of steps from a trajectory file's meta: an integer >= 0, or `default` where it is absent
+    (files written before it) or null (not counted); without a default it is required."""
+    v: Any = meta.get(key)
+    if v is None and default is not ...:
+        return default
+    if not (is_int(v) and v >= 0):
+        raise ValueError(f"{path}: meta {key!r} must be an integer >= 0, got {v!r}")
+    return v
 
 
 def _event(d: dict) -> Event:
