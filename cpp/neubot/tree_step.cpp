@@ -1,6 +1,7 @@
 #include "neubot/tree_step.hpp"
 
 #include "neubot/box_lcp.hpp"
+#include "neubot/definite_inverse.hpp"
 #include "neubot/ode_eigen.hpp"
 
 #include <algorithm>
@@ -146,26 +147,6 @@ void contact_rows(Rows& r, const dContact& c, const Body* b1, const Body* b2, do
     }
 }
 
-// The inverse of a symmetric positive definite 6x6 matrix by Gauss-Jordan elimination, which needs no
-// pivoting for such a matrix (every pivot is a Schur complement's diagonal, positive), each elimination
-// a rank-one update (Eigen's solvers take their general, blocked path at this size: 5x the
-// instructions). False where a pivot is not positive: not positive definite, to rounding.
-bool spd_inverse(const Mat6& A, Mat6& M) {
-    M = A;
-    for (int k = 0; k < 6; ++k) {
-        const double pivot = M(k, k);
-        if (!(pivot > 0)) return false;
-        Vec6 column = M.col(k);
-        column[k] = 0;
-        M.col(k).setZero();
-        M(k, k) = 1;
-        M.row(k) *= 1.0 / pivot;
-        const Eigen::Matrix<double, 1, 6> row = M.row(k);
-        M.noalias() -= column * row;
-    }
-    return true;
-}
-
 // Lacoursière's implicit gyroscopic torque (2006), as dWorldStep adds it: the torque that, applied
 // explicitly with the old inertia, gives the semi-implicit update of the angular momentum.
 Vec3 gyroscopic(const Mat3& I, const Vec3& w, double h) {
@@ -264,11 +245,9 @@ bool TreeStep::step(dWorldID world, const std::vector<TreeJoint>& joints, const 
     std::vector<Vec6>& x = x_;
     x.resize(nodes_.size());
     for (int i = 0; i < nb; ++i) x[i] = bodies_[i].f;
-    for (std::size_t j = 0; j < joint_rows_.size(); ++j) {
+    for (std::size_t j = 0; j < joint_rows_.size(); ++j) {  // a joint's rows past r.n are zeros: their d is 0
         const Rows& r = joint_rows_[j];
-        Vec6 d = Vec6::Zero();
-        for (int k = 0; k < r.n; ++k) d[k] = (r.c[k] - row_velocity(r, k)) * fps;
-        x[nb + j] = d;
+        x[nb + j] = (r.c - (r.Ja * bodies_[r.a].v + r.Jb * bodies_[r.b].v)) * fps;
     }
     solve(x);
     solve_contacts(x);
@@ -413,11 +392,8 @@ bool TreeStep::factor() {
             node.D_inv.setZero();
             node.D_inv.topLeftCorner<3, 3>().diagonal().setConstant(1.0 / b.mass);
             node.D_inv.bottomRightCorner<3, 3>() = b.R * b.I_body_inv * b.R.transpose();
-        } else if (i < nb) {
-            if (!spd_inverse(node.D, node.D_inv)) return false;
-        } else {
-            if (!spd_inverse(-node.D, node.D_inv)) return false;
-            node.D_inv = -node.D_inv;
+        } else if (!definite_inverse(node.D, i < nb ? 1.0 : -1.0, node.D_inv)) {
+            return false;
         }
         if (node.parent < 0) continue;
         eliminate(node, i < nb, nodes_[node.parent].D);

@@ -13,6 +13,7 @@ add_executable(test_physics
   test_motor.cpp
   test_contact_patch.cpp
   test_box_lcp.cpp
+  test_definite_inverse.cpp
 )
 target_link_libraries(test_physics PRIVATE neubot_core GTest::gtest_main)
 if(NEUBOT_SANITIZE)
