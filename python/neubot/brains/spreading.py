@@ -88,8 +88,12 @@ def spread(classes, distances, ranges) -> list[tuple[int, int, int, int, float]]
         raise ValueError(f"need ranges of shape ({n_osc}, {len(classes)}), got {ranges.shape}")
     couplings: list[tuple[int, int, int, int, float]] = []  # (source osc, neuron, target osc, neuron, w)
     for o in range(n_osc):
+        # the other oscillators in ascending order, with their distances (plain ints: this loop is a
+        # sixth of a co-evolved robot's decode)
+        others = [(int(v), int(distances[o, v])) for v in np.flatnonzero(distances[o] >= 1)]
         for c, synapses in enumerate(classes):
             r = int(ranges[o, c])
-            for other in np.flatnonzero((distances[o] >= 1) & (distances[o] <= r)):
-                couplings.extend((o, s, int(other), t, w) for s, t, w in synapses)
+            for other, d in others:
+                if d <= r:
+                    couplings.extend([(o, s, other, t, w) for s, t, w in synapses])
     return couplings

@@ -89,14 +89,14 @@ def check_sensor(k: int, s: Sensor) -> None:
 
 def make_module(
     i: int,
-    position=(0, 0, 0),
-    orientation=(1, 0, 0, 0),
-    velocity=(0, 0, 0),
-    angular_velocity=(0, 0, 0),
+    position=(0.0, 0.0, 0.0),  # floats: _vec keeps tuples of floats as they are, without numpy
+    orientation=(1.0, 0.0, 0.0, 0.0),
+    velocity=(0.0, 0.0, 0.0),
+    angular_velocity=(0.0, 0.0, 0.0),
     mass=None,
     side=DEFAULT_SIDE,
-    external_force=(0, 0, 0),
-    external_torque=(0, 0, 0),
+    external_force=(0.0, 0.0, 0.0),
+    external_torque=(0.0, 0.0, 0.0),
 ) -> Module:
     """Module number `i` from user values: checked against the C++ bounds (errors name the module),
     vectors as tuples of floats, the orientation normalised."""
