@@ -36,9 +36,12 @@ def rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
-def under(task: nb.Task, motor: str, broken: str, solver: str = "ode", contacts: str = "0") -> nb.Task:
-    """`task` with the motor reading, broken-joint policy, solver and contact points of a profile (--profiles)."""
-    settings = task.settings.replace(motor=motor, solver=solver, module_contacts=int(contacts))
+def under(
+    task: nb.Task, motor: str, broken: str, solver: str = "ode", contacts: str = "0", cpg_dt: str = "0.0025"
+) -> nb.Task:
+    """`task` with the motor reading, broken-joint policy, solver, contact points and oscillators' step of a
+    profile (--profiles)."""
+    settings = task.settings.replace(motor=motor, solver=solver, module_contacts=int(contacts), cpg_dt=float(cpg_dt))
     return task.replace(settings=settings, broken=broken)
 
 
@@ -61,15 +64,16 @@ def main() -> None:
     p.add_argument(
         "--profiles",
         default="per_step:unbreakable,per_step:fail",
-        help="comma-separated MOTOR:BROKEN[:SOLVER[:K]] profiles (Settings.motor, Task.broken, Settings.solver, "
-        "ode by default, Settings.module_contacts, 0 by default) timed side by side, the default first (issue "
-        "17: stiffer or unbreakable joints can cost ODE time; issue 21: per_step:unbreakable:tree)",
+        help="comma-separated MOTOR:BROKEN[:SOLVER[:K[:CPG_DT]]] profiles (Settings.motor, Task.broken, "
+        "Settings.solver, ode by default, Settings.module_contacts, 0 by default, Settings.cpg_dt, 0.0025 by "
+        "default) timed side by side, the default first (issue 17: stiffer or unbreakable joints can cost ODE "
+        "time; issue 21: per_step:unbreakable:tree, per_step:unbreakable:tree:0:0.0075)",
     )
     args = p.parse_args()
     profiles = [tuple(x.split(":")) for x in args.profiles.split(",")]
-    if any(len(x) not in (2, 3, 4) for x in profiles):
+    if any(len(x) not in (2, 3, 4, 5) for x in profiles):
         p.error(
-            f"--profiles: MOTOR:BROKEN[:SOLVER[:K]] such as per_step:fail or per_step:fail:tree:4, "
+            f"--profiles: MOTOR:BROKEN[:SOLVER[:K[:CPG_DT]]] such as per_step:fail or per_step:fail:tree:4:0.0075, "
             f"got {args.profiles!r}"
         )
 

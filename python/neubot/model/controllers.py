@@ -110,6 +110,29 @@ class SineController:
         return spec
 
 
+def _plain_coupling(c) -> bool:
+    # The common case, spelt out: a co-evolved robot's CPG holds some 200-1,000 couplings, and the general
+    # test below cost a third of its decode.
+    if type(c) is not tuple or len(c) != 5:
+        return False
+    a, b, d, e, w = c
+    return (
+        type(a) is int
+        and type(b) is int
+        and type(d) is int
+        and type(e) is int
+        and 0 <= a < 2**31
+        and 0 <= b < 2**31
+        and 0 <= d < 2**31
+        and 0 <= e < 2**31
+        and type(w) is float
+    )
+
+
+def _coupling(c) -> bool:
+    return len(c) == 5 and all(is_int(i) and 0 <= i < 2**31 for i in c[:4]) and is_real(c[4])
+
+
 def _floats(x) -> tuple:
     return tuple(float(v) for v in np.asarray(x, dtype=float).reshape(-1))
 
@@ -123,7 +146,8 @@ class CpgController:
     The unit is stored as plain arrays (tau [s], bias, weights n x n with w[target, source], drive_weights
     n x n_drive) so that the controller pickles and goes to JSON. couplings: (from_osc, source, to_osc,
     target, weight) tuples, neurons numbered inside the unit. drive: the tonic levels (BS_l, BS_r) given to
-    every oscillator. gain None: Settings.force (Table A.4, "usually 5"). Build one with from_network().
+    every oscillator. gain None: Settings.force (Table A.4, "usually 5"). dt: the network's RK4 step [s],
+    None: Settings.cpg_dt (three steps a physics step by default). Build one with from_network().
 
     Sensory feedback (ch. 12's future work; cpp/neubot/controllers/sensory_drive.hpp): with `feedback`,
     n_drive x n_sensors gains row-major (the robot's sensors in Robot.sensors order), every step drive
@@ -141,7 +165,7 @@ class CpgController:
     drive: tuple = (1.0, 1.0)
     offsets: tuple = ()
     gain: float | None = None
-    dt: float = _CPG.dt
+    dt: float | None = None
     seed: int = 0
     feedback: tuple = ()
     feedback_normalise: bool = False
@@ -159,15 +183,15 @@ class CpgController:
         if not (len(left_right) == 2 and all(is_int(m) and 0 <= m < n for m in left_right)):
             raise ValueError(f"CpgController.motoneurons must be two neuron indices in [0, {n}), got {left_right!r}")
         for c in self.couplings:
-            if not (len(c) == 5 and all(is_int(i) and 0 <= i < 2**31 for i in c[:4]) and is_real(c[4])):
+            if not (_plain_coupling(c) or _coupling(c)):
                 raise ValueError(
                     "CpgController.couplings must be (from_osc, source, to_osc, target, weight) tuples of "
                     f"indices >= 0 and a real weight, got {c!r}"
                 )
         if not (self.gain is None or is_real(self.gain)):
             raise ValueError(f"CpgController.gain must be None or a real number, got {self.gain!r}")
-        if not (is_real(self.dt) and self.dt > 0):
-            raise ValueError(f"CpgController.dt must be a real number > 0 [s], got {self.dt!r}")
+        if not (self.dt is None or (is_real(self.dt) and self.dt > 0)):
+            raise ValueError(f"CpgController.dt must be None or a real number > 0 [s], got {self.dt!r}")
         if not (is_int(self.seed) and 0 <= self.seed < 2**64):
             raise ValueError(f"CpgController.seed must be an integer in [0, 2**64), got {self.seed!r}")
         feedback = _bounded("CpgController.feedback", tuple(self.feedback), _core.CpgSpec, "feedback")
@@ -238,7 +262,7 @@ class CpgController:
         return cls(**d)
 
     def cpg_spec(self, settings):
-        """The C++ CpgSpec (gain None: Settings.force)."""
+        """The C++ CpgSpec (gain None: Settings.force; dt None: Settings.cpg_dt)."""
         cpg = _core.CpgSpec()
         cpg.tau, cpg.bias = list(self.tau), list(self.bias)
         cpg.weights, cpg.drive_weights = list(self.weights), list(self.drive_weights)
@@ -247,7 +271,7 @@ class CpgController:
         cpg.couplings = [_core.CpgCoupling(*c) for c in self.couplings]
         cpg.drive, cpg.offsets = list(self.drive), list(self.offsets)
         cpg.gain = settings.force if self.gain is None else self.gain
-        cpg.dt, cpg.seed = self.dt, self.seed
+        cpg.dt, cpg.seed = settings.cpg_dt if self.dt is None else self.dt, self.seed
         cpg.feedback, cpg.feedback_normalise = list(self.feedback), self.feedback_normalise
         cpg.drive_min, cpg.drive_max = self.drive_range
         return cpg

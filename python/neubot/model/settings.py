@@ -136,6 +136,14 @@ class Settings:
         "equations along the joint tree in linear time, contacts in a small LCP: equal to 'ode' to rounding "
         "but where ODE's LCP solver fails, Trajectory.lcp_errors; Trajectory.tree_steps; docs/physics.md)",
     )
+    cpg_dt: float = _f(
+        0.0025,
+        None,
+        "the oscillators' RK4 step [s] for every CpgController whose dt is None (its default): 0.0025 by "
+        "default, three a physics step; 0.0075, one, as Table A.4's single time step reads, at a third of the "
+        "network's cost and a few parts in a thousand of the fitness (docs/oscillators.md, 'The network's "
+        "step'); a step longer than the physics step is cut to it",
+    )
     shape: str = _f("", "shape", "Wavefront .obj file for the collision shape; empty: three boxes")
     # Reconfiguration (ch. 3.1, 6.4): magnets, docking, jets, ballast (docs/physics.md, "Magnets")
     magnets: bool = _physics("magnets", None, "magnetic faces and docking during the run; off in Part II")
@@ -159,6 +167,8 @@ class Settings:
             test, what = _TYPE_CHECKS[str(f.type)]  # annotations are strings (from __future__)
             if not test(getattr(self, f.name)):
                 raise ValueError(f"Settings.{f.name} must be {what}, got {getattr(self, f.name)!r}")
+        if not (math.isfinite(self.cpg_dt) and self.cpg_dt > 0):
+            raise ValueError(f"Settings.cpg_dt must be a finite number > 0 [s], got {self.cpg_dt!r}")
         b = _core.BOUNDS
         if self.module_mass is not None and not b["min_mass"] <= self.module_mass <= b["max_mass"]:
             raise ValueError(
