@@ -56,6 +56,8 @@ PROFILES = {
     "perstep-fail": (PER_STEP, FAIL, {}, {}),
     "perstep-pieces": (PER_STEP, PIECES, {}, {}),
     "perstep-unbreakable": (PER_STEP, UNBREAKABLE, {}, {}),
+    # the same, under the tree solver, whose LCP does not fail where ODE's dense one does (docs/physics.md)
+    "perstep-unbreakable-tree": ({**PER_STEP, "solver": "tree"}, UNBREAKABLE, {}, {}),
     "kd0.35-fail": ({**LITERAL, "kd": 0.035}, FAIL, {}, {}),
     "kd0.175-fail": ({**LITERAL, "kd": 0.0175}, FAIL, {}, {}),
     "torque-onoff-fail": (LITERAL, FAIL, {}, TORQUE_ONOFF),
