@@ -11,10 +11,23 @@
 
 #include <Eigen/Dense>
 
+#include <vector>
+
 namespace neubot {
 
-// x: the solution. lo may be -inf and hi +inf; rows with lo == hi stay at that value.
-void solve_box_lcp(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& lo,
-                   const Eigen::VectorXd& hi, Eigen::VectorXd& x);
+class BoxLcp {
+public:
+    // x (of b's size): the solution. lo may be -inf and hi +inf; rows with lo == hi stay at that value.
+    void solve(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& b,
+               const Eigen::Ref<const Eigen::VectorXd>& lo, const Eigen::Ref<const Eigen::VectorXd>& hi,
+               Eigen::Ref<Eigen::VectorXd> x);
+
+private:
+    // The solve's vectors and its matrix of free rows, in storage that only grows: a tree step solves two
+    // LCPs an island, of other sizes each time, and Eigen's own vectors were freed and allocated anew for
+    // each (2 % of an evolved robot's episode in malloc and free).
+    std::vector<double> store_;
+    std::vector<int> free_;
+};
 
 }  // namespace neubot

@@ -608,7 +608,7 @@ void TreeStep::solve_island(const std::vector<Vec6>& x, std::vector<Vec6>& y) {
 }
 
 void TreeStep::solve_rows(const std::vector<int>& rows, int nt, const Eigen::VectorXd& b, const Eigen::VectorXd& lo,
-                          const Eigen::VectorXd& hi, Eigen::VectorXd& force) {
+                          const Eigen::VectorXd& hi, std::vector<double>& force) {
     // Each row's response at each touched body (once an island: the second stage reuses the first's),
     // then A_c = J_c P J_c^T + S_c of these rows: each row's reading of each other's response (a row
     // touches one or two bodies: sparse products, not dense ones).
@@ -623,11 +623,10 @@ void TreeStep::solve_rows(const std::vector<int>& rows, int nt, const Eigen::Vec
         }
     }
     const int n = static_cast<int>(rows.size());
-    Eigen::MatrixXd& A = A_;
-    A.resize(n, n);
-    bn_.resize(n);
-    lon_.resize(n);
-    hin_.resize(n);
+    lcp_store_.resize(static_cast<std::size_t>(n) * (n + 3));  // grows only: the islands' sizes vary
+    Eigen::Map<Eigen::MatrixXd> A(lcp_store_.data(), n, n);
+    Eigen::Map<Eigen::VectorXd> bn(A.data() + n * n, n), lon(bn.data() + n, n), hin(lon.data() + n, n);
+    force.resize(n);
     for (int p = 0; p < n; ++p) {
         const int s = rows[p];
         for (int q = p; q < n; ++q) {  // A_c is symmetric, as P is
@@ -638,11 +637,11 @@ void TreeStep::solve_rows(const std::vector<int>& rows, int nt, const Eigen::Vec
             A(p, q) = A(q, p) = v;
         }
         A(p, p) += contact_rows_[row_block_[s]].cfm[row_in_block_[s]] / h_;
-        bn_[p] = b[s];
-        lon_[p] = lo[s];
-        hin_[p] = hi[s];
+        bn[p] = b[s];
+        lon[p] = lo[s];
+        hin[p] = hi[s];
     }
-    solve_box_lcp(A, bn_, lon_, hin_, force);
+    lcp_.solve(A, bn, lon, hin, Eigen::Map<Eigen::VectorXd>(force.data(), n));
 }
 
 }  // namespace neubot

@@ -26,6 +26,7 @@
 // (dContactApprox1), the bounce rule, the feedback and the integration of positions and quaternions.
 #pragma once
 
+#include "neubot/box_lcp.hpp"
 #include "neubot/joint_frames.hpp"
 
 #include <ode/ode.h>
@@ -117,7 +118,7 @@ private:
     void unit_responses();  // P_: the response at each touched body to unit forces on each
     // The LCP of an island's contact rows `rows` (of b, lo, hi) alone, the others held at 0: their forces.
     void solve_rows(const std::vector<int>& rows, int nt, const Eigen::VectorXd& b, const Eigen::VectorXd& lo,
-                    const Eigen::VectorXd& hi, Eigen::VectorXd& force);
+                    const Eigen::VectorXd& hi, std::vector<double>& force);
     double row_times(const Rows& r, int row, const std::vector<Vec6>& x) const;  // J_row . x (bodies)
     double row_velocity(const Rows& r, int row) const;                           // J_row . v before the step
 
@@ -137,8 +138,10 @@ private:
     std::vector<char> responded_;      // whether a contact row's response is computed yet
     std::vector<int> row_a_, row_b_;   // each contact row's bodies, as slots among the touched (-1: none)
     std::vector<Vec6> Ja_, Jb_;        // and its J on each
-    Eigen::MatrixXd A_;                // A_c of the rows solve_rows solves
-    Eigen::VectorXd b_, lo_, hi_, bn_, lon_, hin_, xn_, first_;
+    std::vector<double> lcp_store_;    // A_c of the rows solve_rows solves, and their b, lo, hi
+    BoxLcp lcp_;
+    Eigen::VectorXd b_, lo_, hi_, first_;
+    std::vector<double> xn_;                      // the forces of the rows solve_rows solves
     std::vector<int> normal_, live_rows_;         // an island's normal rows; the rows its second stage solves
     std::vector<Vec6> y_;                         // a solve's scratch
     std::vector<Mat6> X_;                         // unit_responses' scratch: a block of six solves

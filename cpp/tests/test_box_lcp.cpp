@@ -52,14 +52,14 @@ bool settled_by_sweeps(const MatrixXd& A, const VectorXd& b, const VectorXd& lo,
 
 TEST(BoxLcp, SmallCasesHaveTheirKnownSolutions) {
     const MatrixXd A = (MatrixXd(2, 2) << 2, 0, 0, 2).finished();
-    VectorXd x;
-    solve_box_lcp(A, (VectorXd(2) << 2, 4).finished(), VectorXd::Constant(2, -kInf), VectorXd::Constant(2, kInf), x);
+    VectorXd x(2);
+    BoxLcp().solve(A, (VectorXd(2) << 2, 4).finished(), VectorXd::Constant(2, -kInf), VectorXd::Constant(2, kInf), x);
     EXPECT_NEAR(x[0], 1, 1e-12);  // within its bounds: A x = b
     EXPECT_NEAR(x[1], 2, 1e-12);
-    solve_box_lcp(A, (VectorXd(2) << -2, 4).finished(), VectorXd::Zero(2), VectorXd::Constant(2, 1.0), x);
+    BoxLcp().solve(A, (VectorXd(2) << -2, 4).finished(), VectorXd::Zero(2), VectorXd::Constant(2, 1.0), x);
     EXPECT_EQ(x[0], 0);  // pushed below its lower bound: held there
     EXPECT_EQ(x[1], 1);  // and above its upper one
-    solve_box_lcp(A, (VectorXd(2) << 2, 4).finished(), VectorXd::Constant(2, 0.5), VectorXd::Constant(2, 0.5), x);
+    BoxLcp().solve(A, (VectorXd(2) << 2, 4).finished(), VectorXd::Constant(2, 0.5), VectorXd::Constant(2, 0.5), x);
     EXPECT_EQ(x[0], 0.5);  // lo == hi: fixed
     EXPECT_EQ(x[1], 0.5);
 }
@@ -84,8 +84,8 @@ TEST(BoxLcp, CoupledContactLikeProblemsMeetTheirConditions) {
             lo[i] = normal_row ? 0.0 : -0.3;
             hi[i] = normal_row ? kInf : 0.3;
         }
-        VectorXd x;
-        solve_box_lcp(A, b, lo, hi, x);
+        VectorXd x(m);
+        BoxLcp().solve(A, b, lo, hi, x);
         expect_solved(A, b, lo, hi, x, 1e-9);
         hard += !settled_by_sweeps(A, b, lo, hi, 10);
     }
