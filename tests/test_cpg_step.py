@@ -39,12 +39,14 @@ def test_one_step_a_physics_step_moves_the_gait_by_little_but_not_by_nothing():
     assert np.array_equal(longer.neural, coarse.neural)
 
 
-@pytest.mark.parametrize("bad", [0.0, -0.0025, float("nan"), float("inf")])
+@pytest.mark.parametrize("bad", [0.0, -0.0025, 1e-9, float("nan"), float("inf")])
 def test_a_step_that_is_not_a_positive_finite_number_is_refused_by_name(bad):
     with pytest.raises(ValueError, match="Settings.cpg_dt"):
         nb.Settings(cpg_dt=bad)
     with pytest.raises(ValueError, match="CpgController.dt"):
         dataclasses.replace(_snake_with_cpg().controller, dt="fast")
+    with pytest.raises(ValueError, match="CpgController.dt"):
+        dataclasses.replace(_snake_with_cpg().controller, dt=bad)
 
 
 def test_a_stored_task_from_before_the_setting_reads_the_step_it_ran_at():

@@ -142,7 +142,7 @@ class Settings:
         "the oscillators' RK4 step [s] for every CpgController whose dt is None (its default): 0.0025 by "
         "default, three a physics step; 0.0075, one, as Table A.4's single time step reads, at a third of the "
         "network's cost and a few parts in a thousand of the fitness (docs/oscillators.md, 'The network's "
-        "step'); a step longer than the physics step is cut to it",
+        "step'); a step longer than the physics step is cut to it; at least 1e-6 s",
     )
     shape: str = _f("", "shape", "Wavefront .obj file for the collision shape; empty: three boxes")
     # Reconfiguration (ch. 3.1, 6.4): magnets, docking, jets, ballast (docs/physics.md, "Magnets")
@@ -167,9 +167,10 @@ class Settings:
             test, what = _TYPE_CHECKS[str(f.type)]  # annotations are strings (from __future__)
             if not test(getattr(self, f.name)):
                 raise ValueError(f"Settings.{f.name} must be {what}, got {getattr(self, f.name)!r}")
-        if not (math.isfinite(self.cpg_dt) and self.cpg_dt > 0):
-            raise ValueError(f"Settings.cpg_dt must be a finite number > 0 [s], got {self.cpg_dt!r}")
         b = _core.BOUNDS
+        # a step far below the physics step would take minutes a physics step, where Ctrl-C is not checked
+        if not (math.isfinite(self.cpg_dt) and self.cpg_dt >= b["min_dt"]):
+            raise ValueError(f"Settings.cpg_dt must be finite and >= {b['min_dt']:g} s, got {self.cpg_dt!r}")
         if self.module_mass is not None and not b["min_mass"] <= self.module_mass <= b["max_mass"]:
             raise ValueError(
                 f"Settings.module_mass must be None or in [{b['min_mass']:g}, {b['max_mass']:g}] kg, "
