@@ -10,12 +10,19 @@ the best of --repeats; both run the same physics: the literal motor reading and 
     git worktree add -f /tmp/wt-old f2e07be && cd /tmp/wt-old && \\
         /path/to/.venv/bin/python -m pip install -q --no-build-isolation --no-deps --target /tmp/old-site .
     .venv/bin/python benchmarks/bench_against.py /tmp/old-site [--repeats 7] [--store runs/set1/seed1/ga.sqlite]
+        [--settings solver=tree] [--also cpg_dt=0.0075]
+
+--settings changes the store's settings under both builds; --also adds a third run of this build with
+more changes (a setting the other build may lack), so that a setting's gain and the build's are seen in
+one run.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import os
+import statistics
 import subprocess
 import sys
 from pathlib import Path
@@ -39,25 +46,26 @@ print(version("neubot"), round(best))
 """
 
 # Prints the version, then the evaluations per second of a stored run's last population on 1 and 2 threads
-# (the best of `repeats` passes each) and the sum of its fitnesses, to compare the builds' physics.
+# (the best of `repeats` passes each) and a hash of its fitnesses, to compare the builds' physics.
 POPULATION = """
-import sys, time
+import hashlib, json, sys, time
 from concurrent.futures import ThreadPoolExecutor
 from importlib.metadata import version
 import neubot as nb
 from neubot.evolution.learning import assess
 stored = nb.GA.resume(sys.argv[2], read_only=True)
 genes = [ind.genes for ind in stored.population]
+task = stored.task.replace(settings=stored.task.settings.replace(**json.loads(sys.argv[3])))
 rates, total = [], None
 for threads in (1, 2):
     best = 0.0
     for _ in range(int(sys.argv[1])):
         with ThreadPoolExecutor(threads) as pool:
             t0 = time.perf_counter()
-            futures = [pool.submit(assess, stored.genome, stored.task, g, nb.fitness.generic) for g in genes]
+            futures = [pool.submit(assess, stored.genome, task, g, nb.fitness.generic) for g in genes]
             fitness = [f.result().fitness for f in futures]
             best = max(best, len(genes) / (time.perf_counter() - t0))
-        total = repr(sum(fitness))
+        total = hashlib.sha256(repr(fitness).encode()).hexdigest()[:16]  # a sum would be -inf for all
     rates.append(round(best, 1))
 print(version("neubot"), *rates, total)
 """
@@ -79,27 +87,49 @@ def steps_per_second(site: str | None, repeats: int) -> tuple[str, float]:
     return out[0], float(out[1])
 
 
-def population(sites: dict, store: str, turns: int, repeats: int) -> list[tuple]:
-    """Both builds on the store's last population, taking turns; the figures for record.write."""
+def settings_changes(text: str) -> dict:
+    """'solver=tree,cpg_dt=0.0075' as Settings.replace's keywords (numbers as numbers)."""
+    out = {}
+    for item in filter(None, text.split(",")):
+        key, _, value = item.partition("=")
+        try:
+            out[key] = int(value)
+        except ValueError:
+            try:
+                out[key] = float(value)
+            except ValueError:
+                out[key] = value
+    return out
+
+
+def population(sites: dict, store: str, turns: int, repeats: int, changes: dict) -> list[tuple]:
+    """The builds on the store's last population, taking turns, each under its task's settings with its
+    changes; the figures for record.write."""
     best = {who: [0.0, 0.0] for who in sites}
+    seen: dict = {who: [] for who in sites}  # each turn's 2-thread figure
     sums = {}
-    for _ in range(turns):
-        for who, site in sites.items():
-            name, one, two, sums[who] = run_in(site, POPULATION, str(repeats), store)
+    for turn in range(turns):
+        for who, site in sites.items() if turn % 2 == 0 else reversed(sites.items()):
+            name, one, two, sums[who] = run_in(site, POPULATION, str(repeats), store, json.dumps(changes[who]))
             best[who] = [max(best[who][0], float(one)), max(best[who][1], float(two))]
+            seen[who].append(float(two))
             print(
                 f"  {who:5} (neubot {name}): {float(one):.1f} evaluations/s on 1 thread, {float(two):.1f} on 2",
                 flush=True,
             )
     alike = "the same fitnesses, bit for bit" if len(set(sums.values())) == 1 else f"different fitnesses: {sums}"
-    print(
-        f"the population of {store}, best of {turns} x {repeats} passes: this {best['this'][0]:.1f} / "
-        f"{best['this'][1]:.1f} evaluations/s on 1 / 2 threads, the other {best['other'][0]:.1f} / "
-        f"{best['other'][1]:.1f} ({best['this'][1] / best['other'][1]:.3f} on 2 threads); {alike}"
-    )
+    print(f"the population of {store}, best of {turns} x {repeats} passes ({alike}):")
+    for who in sites:
+        print(
+            f"  {who:5} {json.dumps(changes[who])}: {best[who][0]:.1f} / {best[who][1]:.1f} evaluations/s on 1 / 2 "
+            f"threads ({best[who][1] / best['other'][1]:.3f} of the other's on 2; the turns' median on 2: "
+            f"{statistics.median(seen[who]):.1f})"
+        )
     return [
-        (f"evolved population, this neubot, {k + 1} thread(s)", best["this"][k], "evaluations/s") for k in (0, 1)
-    ] + [(f"evolved population, the other build, {k + 1} thread(s)", best["other"][k], "evaluations/s") for k in (0, 1)]
+        (f"evolved population, {who} {json.dumps(changes[who])}, {k + 1} thread(s)", best[who][k], "evaluations/s")
+        for who in sites
+        for k in (0, 1)
+    ]
 
 
 def main() -> None:
@@ -109,6 +139,12 @@ def main() -> None:
     p.add_argument("--turns", type=int, default=3, help="turns each build takes, alternating")
     p.add_argument("--store", help="also time this GA run store's last population under both builds")
     p.add_argument("--passes", type=int, default=2, help="passes over the population a turn, the best counts")
+    p.add_argument("--settings", default="", help="changes to the store's settings under both builds, e.g. solver=tree")
+    p.add_argument(
+        "--also",
+        default="",
+        help="a third run of this build with more changes, e.g. cpg_dt=0.0075 (a setting the other build lacks)",
+    )
     args = p.parse_args()
     print(f"{record.versions()}; {record.machine()}")
     here = str(Path(__file__).resolve().parents[1] / "python") if os.environ.get("PYTHONPATH") else None
@@ -132,7 +168,11 @@ def main() -> None:
         ("ratio", ratio, "1"),
     ]
     if args.store:
-        figures += population({"this": here, "other": args.other}, args.store, args.turns, args.passes)
+        both = settings_changes(args.settings)
+        sites, changes = {"this": here, "other": args.other}, {"this": both, "other": both}
+        if args.also:
+            sites["also"], changes["also"] = here, {**both, **settings_changes(args.also)}
+        figures += population(sites, args.store, args.turns, args.passes, changes)
     record.write("bench_against", figures)
 
 
