@@ -3,7 +3,8 @@ the default three (2.5 ms), and what it saves.
 
 Each robot of a run store's last population is assessed under its own task (the solver as --solver
 gives it) with the brain stepped at each cpg_dt, on --threads threads, the steps interleaved so that
-load on the machine falls on both alike. Prints the evaluations/s of each, and how the fitnesses (Table
+load on the machine falls on both alike (this VM's speed moves by up to 2x within a minute: repeat). Prints
+the evaluations/s of each run, their median and best, and how the fitnesses (Table
 10.1 no. 1 of the scored part) move: the median and largest relative change of the robots scored at both,
 the mean, the rank correlation, the statuses that differ, the best fitness of each. Asserts nothing.
 Run: .venv/bin/python benchmarks/cpg_step.py STORE [STORE ...] [--solver tree] [--threads 2] [--repeat 2]
@@ -40,8 +41,11 @@ def one_store(store: str, solver: str, threads: int, repeat: int, figures: list)
             outcomes[dt] = evaluate(stored.genome, task, genes, threads)
             walls[dt].append(time.perf_counter() - t0)
     for dt in STEPS:
-        rates = ", ".join(f"{len(genes) / w:.1f}" for w in walls[dt])
-        print(f"  cpg_dt {dt}: {rates} evaluations/s")
+        rates = [len(genes) / w for w in walls[dt]]
+        print(
+            f"  cpg_dt {dt}: {', '.join(f'{r:.1f}' for r in rates)} evaluations/s (median {np.median(rates):.1f}, "
+            f"best {max(rates):.1f})"
+        )
         figures.append(
             (f"{store}, cpg_dt {dt}, {solver}, {threads} thread(s)", len(genes) / min(walls[dt]), "evaluations/s")
         )

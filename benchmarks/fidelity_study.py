@@ -58,6 +58,9 @@ PROFILES = {
     "perstep-unbreakable": (PER_STEP, UNBREAKABLE, {}, {}),
     # the same, under the tree solver, whose LCP does not fail where ODE's dense one does (docs/physics.md)
     "perstep-unbreakable-tree": ({**PER_STEP, "solver": "tree"}, UNBREAKABLE, {}, {}),
+    # and with the network stepped once a physics step (Settings.cpg_dt; docs/oscillators.md): the fastest
+    # profile, issue 21's one-run budget
+    "perstep-unbreakable-tree-cpg7.5": ({**PER_STEP, "solver": "tree", "cpg_dt": 0.0075}, UNBREAKABLE, {}, {}),
     "kd0.35-fail": ({**LITERAL, "kd": 0.035}, FAIL, {}, {}),
     "kd0.175-fail": ({**LITERAL, "kd": 0.0175}, FAIL, {}, {}),
     "torque-onoff-fail": (LITERAL, FAIL, {}, TORQUE_ONOFF),
