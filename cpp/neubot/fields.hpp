@@ -116,7 +116,9 @@
     X(std::vector<double>, drive, {}, any, 0, 0, "n_drive tonic levels (BS_l, BS_r), every oscillator's") \
     X(std::vector<double>, offsets, {}, any, 0, 0, "one per oscillator [rad]")                            \
     X(double, gain, 5.0, any, 0, 0, "Table A.4 'force': the output's amplification (appendix A.3)")       \
-    X(double, dt, LeakyNetwork::kDefaultDt, any, 0, 0, "the network's own integration step [s]")          \
+    X(double, dt, LeakyNetwork::kDefaultDt, closed, kMinDt, kHuge,                                        \
+      "the network's own integration step [s], as small as the physics step's bound: far below it one "   \
+      "physics step would take minutes, between Ctrl-C's checks")                                         \
     X(std::uint64_t, seed, 0, any, 0, 0, "the small asymmetry every episode starts from")                 \
     X(std::vector<double>, feedback, {}, closed, -kMaxFeedbackGain, kMaxFeedbackGain,                     \
       "n_drive x n_sensors gains, row-major (empty: the constant drive of the thesis)")                   \

@@ -630,7 +630,7 @@ class SineSpec:
     def ramp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class CpgSpec:
-    bounds: typing.ClassVar[dict] = {'tau': ('any', 0.0, 0.0), 'bias': ('any', 0.0, 0.0), 'weights': ('any', 0.0, 0.0), 'drive_weights': ('any', 0.0, 0.0), 'n_drive': ('any', 0.0, 0.0), 'motor_left': ('any', 0.0, 0.0), 'motor_right': ('any', 0.0, 0.0), 'couplings': ('any', 0.0, 0.0), 'drive': ('any', 0.0, 0.0), 'offsets': ('any', 0.0, 0.0), 'gain': ('any', 0.0, 0.0), 'dt': ('any', 0.0, 0.0), 'seed': ('any', 0.0, 0.0), 'feedback': ('closed', -1000000.0, 1000000.0), 'feedback_normalise': ('any', 0.0, 1.0), 'drive_min': ('closed', -1.7976931348623157e+308, 1.7976931348623157e+308), 'drive_max': ('closed', -1.7976931348623157e+308, 1.7976931348623157e+308)}
+    bounds: typing.ClassVar[dict] = {'tau': ('any', 0.0, 0.0), 'bias': ('any', 0.0, 0.0), 'weights': ('any', 0.0, 0.0), 'drive_weights': ('any', 0.0, 0.0), 'n_drive': ('any', 0.0, 0.0), 'motor_left': ('any', 0.0, 0.0), 'motor_right': ('any', 0.0, 0.0), 'couplings': ('any', 0.0, 0.0), 'drive': ('any', 0.0, 0.0), 'offsets': ('any', 0.0, 0.0), 'gain': ('any', 0.0, 0.0), 'dt': ('closed', 1e-06, 1.7976931348623157e+308), 'seed': ('any', 0.0, 0.0), 'feedback': ('closed', -1000000.0, 1000000.0), 'feedback_normalise': ('any', 0.0, 1.0), 'drive_min': ('closed', -1.7976931348623157e+308, 1.7976931348623157e+308), 'drive_max': ('closed', -1.7976931348623157e+308, 1.7976931348623157e+308)}
     defaults: typing.ClassVar[dict] = {'tau': list(), 'bias': list(), 'weights': list(), 'drive_weights': list(), 'n_drive': 2, 'motor_left': 0, 'motor_right': 4, 'couplings': list(), 'drive': list(), 'offsets': list(), 'gain': 5.0, 'dt': 0.0025, 'seed': 0, 'feedback': list(), 'feedback_normalise': False, 'drive_min': 0.8, 'drive_max': 1.3}
     fields: typing.ClassVar[tuple] = ('tau', 'bias', 'weights', 'drive_weights', 'n_drive', 'motor_left', 'motor_right', 'couplings', 'drive', 'offsets', 'gain', 'dt', 'seed', 'feedback', 'feedback_normalise', 'drive_min', 'drive_max')
     def __init__(self) -> None:
@@ -684,7 +684,7 @@ class CpgSpec:
     @property
     def dt(self) -> float:
         """
-        the network's own integration step [s]
+        the network's own integration step [s], as small as the physics step's bound: far below it one physics step would take minutes, between Ctrl-C's checks
         """
     @dt.setter
     def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:

@@ -21,7 +21,6 @@ from neubot.model.polarity import POLARITIES, polarity_code
 
 # The C++ CpgSpec's defaults (spec.hpp), written there once.
 _CPG = _core.CpgSpec()
-_MIN_DT = _core.BOUNDS["min_dt"]  # as the physics step's: far below it a step would take minutes
 
 
 def _described(number: str, check: str, lo: float, hi: float) -> str:
@@ -191,8 +190,8 @@ class CpgController:
                 )
         if not (self.gain is None or is_real(self.gain)):
             raise ValueError(f"CpgController.gain must be None or a real number, got {self.gain!r}")
-        if not (self.dt is None or (is_real(self.dt) and math.isfinite(self.dt) and self.dt >= _MIN_DT)):
-            raise ValueError(f"CpgController.dt must be None or finite and >= {_MIN_DT:g} s, got {self.dt!r}")
+        if self.dt is not None:
+            _bounded("CpgController.dt", self.dt, _core.CpgSpec, "dt")
         if not (is_int(self.seed) and 0 <= self.seed < 2**64):
             raise ValueError(f"CpgController.seed must be an integer in [0, 2**64), got {self.seed!r}")
         feedback = _bounded("CpgController.feedback", tuple(self.feedback), _core.CpgSpec, "feedback")

@@ -168,9 +168,9 @@ class Settings:
             if not test(getattr(self, f.name)):
                 raise ValueError(f"Settings.{f.name} must be {what}, got {getattr(self, f.name)!r}")
         b = _core.BOUNDS
-        # a step far below the physics step would take minutes a physics step, where Ctrl-C is not checked
-        if not (math.isfinite(self.cpg_dt) and self.cpg_dt >= b["min_dt"]):
-            raise ValueError(f"Settings.cpg_dt must be finite and >= {b['min_dt']:g} s, got {self.cpg_dt!r}")
+        low = _core.CpgSpec.bounds["dt"][1]  # the CPG's own step's bound (fields.hpp)
+        if not (math.isfinite(self.cpg_dt) and self.cpg_dt >= low):
+            raise ValueError(f"Settings.cpg_dt must be finite and at least {low:g} s, got {self.cpg_dt!r}")
         if self.module_mass is not None and not b["min_mass"] <= self.module_mass <= b["max_mass"]:
             raise ValueError(
                 f"Settings.module_mass must be None or in [{b['min_mass']:g}, {b['max_mass']:g}] kg, "
