@@ -1,5 +1,7 @@
 #include "neubot/box_lcp.hpp"
 
+#include "neubot/grow_only.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -43,8 +45,7 @@ void BoxLcp::solve(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<
     const Eigen::Index m = b.size();
     if (A.rows() != m || A.cols() != m || lo.size() != m || hi.size() != m || x.size() != m)
         throw std::invalid_argument("BoxLcp::solve: A must be m x m and b, lo, hi and x of size m");
-    store_.resize(static_cast<std::size_t>(m) * (m + 6));
-    double* at = store_.data();
+    double* at = grown(store_, static_cast<std::size_t>(m) * (m + 6));
     Vector fixed(at, m), pushed(at + m, m), next(at + 2 * m, m), w(at + 3 * m, m), projected(at + 4 * m, m);
     double* rhs_at = at + 5 * m;
     double* free_at = at + 6 * m;  // the free rows' block of A, nf x nf

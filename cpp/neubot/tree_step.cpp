@@ -2,6 +2,7 @@
 
 #include "neubot/box_lcp.hpp"
 #include "neubot/definite_inverse.hpp"
+#include "neubot/grow_only.hpp"
 #include "neubot/ode_eigen.hpp"
 
 #include <algorithm>
@@ -623,10 +624,9 @@ void TreeStep::solve_rows(const std::vector<int>& rows, int nt, const Eigen::Vec
         }
     }
     const int n = static_cast<int>(rows.size());
-    lcp_store_.resize(static_cast<std::size_t>(n) * (n + 3));  // grows only: the islands' sizes vary
-    Eigen::Map<Eigen::MatrixXd> A(lcp_store_.data(), n, n);
+    Eigen::Map<Eigen::MatrixXd> A(grown(lcp_store_, static_cast<std::size_t>(n) * (n + 3)), n, n);
     Eigen::Map<Eigen::VectorXd> bn(A.data() + n * n, n), lon(bn.data() + n, n), hin(lon.data() + n, n);
-    force.resize(n);
+    grown(force, n);  // the caller reads the first n
     for (int p = 0; p < n; ++p) {
         const int s = rows[p];
         for (int q = p; q < n; ++q) {  // A_c is symmetric, as P is
