@@ -56,7 +56,7 @@ from neubot.evolution.learning import assess
 stored = nb.GA.resume(sys.argv[2], read_only=True)
 genes = [ind.genes for ind in stored.population]
 task = stored.task.replace(settings=stored.task.settings.replace(**json.loads(sys.argv[3])))
-rates, total = [], None
+rates, digest = [], None
 for threads in (1, 2):
     best = 0.0
     for _ in range(int(sys.argv[1])):
@@ -65,9 +65,9 @@ for threads in (1, 2):
             futures = [pool.submit(assess, stored.genome, task, g, nb.fitness.generic) for g in genes]
             fitness = [f.result().fitness for f in futures]
             best = max(best, len(genes) / (time.perf_counter() - t0))
-        total = hashlib.sha256(repr(fitness).encode()).hexdigest()[:16]  # a sum would be -inf for all
+        digest = hashlib.sha256(repr(fitness).encode()).hexdigest()[:16]  # a sum would be -inf for all
     rates.append(round(best, 1))
-print(version("neubot"), *rates, total)
+print(version("neubot"), *rates, digest)
 """
 
 
@@ -107,17 +107,17 @@ def population(sites: dict, store: str, turns: int, repeats: int, changes: dict)
     changes; the figures for record.write."""
     best = {who: [0.0, 0.0] for who in sites}
     seen: dict = {who: [] for who in sites}  # each turn's 2-thread figure
-    sums = {}
+    digests = {}  # each build's hash of the fitnesses
     for turn in range(turns):
         for who, site in sites.items() if turn % 2 == 0 else reversed(sites.items()):
-            name, one, two, sums[who] = run_in(site, POPULATION, str(repeats), store, json.dumps(changes[who]))
+            name, one, two, digests[who] = run_in(site, POPULATION, str(repeats), store, json.dumps(changes[who]))
             best[who] = [max(best[who][0], float(one)), max(best[who][1], float(two))]
             seen[who].append(float(two))
             print(
                 f"  {who:5} (neubot {name}): {float(one):.1f} evaluations/s on 1 thread, {float(two):.1f} on 2",
                 flush=True,
             )
-    alike = "the same fitnesses, bit for bit" if len(set(sums.values())) == 1 else f"different fitnesses: {sums}"
+    alike = "the same fitnesses, bit for bit" if len(set(digests.values())) == 1 else f"different fitnesses: {digests}"
     print(f"the population of {store}, best of {turns} x {repeats} passes ({alike}):")
     for who in sites:
         print(

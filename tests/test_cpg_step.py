@@ -40,7 +40,7 @@ def test_one_step_a_physics_step_moves_the_gait_by_little_but_not_by_nothing():
 
 
 @pytest.mark.parametrize("bad", [0.0, -0.0025, 1e-9, float("nan"), float("inf")])
-def test_a_step_that_is_not_a_positive_finite_number_is_refused_by_name(bad):
+def test_a_step_that_is_not_finite_and_at_least_a_microsecond_is_refused_by_name(bad):
     with pytest.raises(ValueError, match="Settings.cpg_dt"):
         nb.Settings(cpg_dt=bad)
     with pytest.raises(ValueError, match="CpgController.dt"):
