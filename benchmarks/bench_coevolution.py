@@ -4,7 +4,9 @@ Each evaluation is what the GA does for one robot: decode a random tree of up to
 init_modules=15), place it (stacked trees stop there), simulate 5 s + 30 s at dt 0.0075 and score the last
 30 s with Table 10.1 no. 1. Evaluations go through the GA's executor, a thread pool (episodes release the
 GIL), on 1 and 2 threads. A second figure runs the GA itself (N 100, C 50: selection, crossover, mutation,
-the SQLite store) for a few generations from a first population of such trees.
+the SQLite store) for a few generations from a first population of such trees. With --store, the last
+population of a run is timed the same way, and then the GA resumed from a copy of that run for the same
+generations, with the share of the time its two workers were busy (what a whole run's budget rests on).
 
 Target (issue 8): >= 30 evaluations/s on 2 threads (the thesis's run of 100 + 1000 x 50 evaluations in under
 28 minutes), and resident memory growing by under 10 MB over 20,000 evaluations. Prints; asserts nothing.
@@ -16,6 +18,7 @@ from __future__ import annotations
 import argparse
 import collections
 import resource
+import shutil
 import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -47,6 +50,25 @@ def under(
 
 def name(profile: tuple) -> str:
     return ":".join(profile)
+
+
+class Timed:
+    """A thread pool that adds up the time its workers spend in the calls it is given: with the wall
+    clock, the share of the cores the GA keeps busy (breeding, the store and each generation's last
+    episode leave them idle)."""
+
+    def __init__(self, pool: ThreadPoolExecutor):
+        self.pool, self.busy = pool, 0.0
+
+    def submit(self, fn, /, *args, **kwargs):
+        def timed():
+            t0 = time.perf_counter()
+            try:
+                return fn(*args, **kwargs)
+            finally:
+                self.busy += time.perf_counter() - t0  # a float's += under the GIL: no update is lost
+
+        return self.pool.submit(timed)
 
 
 def evaluate(genome, task, trees, threads: int):
@@ -151,6 +173,23 @@ def main() -> None:
                 figures.append(
                     (f"evolved population, {threads} thread(s), {name(profile)}", len(evolved) / wall, "evaluations/s")
                 )
+        with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(2) as pool:
+            copy = Path(tmp) / "run.sqlite"
+            shutil.copyfile(args.store, copy)
+            timed = Timed(pool)
+            ga = nb.GA.resume(copy, executor=timed, progress=False)
+            t0 = time.perf_counter()
+            ga.run(args.generations)
+            wall = time.perf_counter() - t0
+            rate = args.generations * ga.children / wall
+            print(
+                f"  the GA resumed from it (N {ga.population_size}, C {ga.children}, its own task and store), 2 "
+                f"threads: {rate:6.1f} evaluations/s over {args.generations} generations "
+                f"({wall / args.generations:.2f} s/generation; the workers busy {timed.busy / (2 * wall):.1%} "
+                "of the time)"
+            )
+            figures.append(("GA resumed from the evolved population, 2 threads", rate, "evaluations/s"))
+            figures.append(("GA resumed from the evolved population, workers busy", timed.busy / (2 * wall), "share"))
     print(
         "targets: >= 30 evaluations/s on 2 threads (issue 8: 50,100 evaluations in < 28 min); an evolved "
         "population >= 45 on 2 threads (issue 21: the thesis's run in < 20 min)"

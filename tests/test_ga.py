@@ -191,3 +191,50 @@ def test_initial_gene_sets_the_genome_refuses():
     tree = nb.TreeGenome(init_modules=3)
     with pytest.raises(ValueError, match=r"initial\[0\].*tree genes must be a dict"):
         nb.GA(tree, fitness=sphere, population=4, children=2, initial=[[1.0, 2.0]])
+
+
+def test_breeding_gives_breeds_children_and_draws_however_many_are_taken():
+    """An odd count: the last crossover's second child is mutated and dropped, as breed() always did."""
+    from neubot.evolution.ga import Individual, breed, breeding
+
+    g = toy_genome()
+    pop = [Individual(g.random(np.random.default_rng(k)), 0.0, g, k, 0, (), ("random",)) for k in range(6)]
+
+    def run(make, n):
+        rng = np.random.default_rng(3)
+        kids = list(make(g, rng, lambda: (pop[int(rng.integers(6))], pop[int(rng.integers(6))]), n))
+        return kids, rng.bit_generator.state
+
+    for n in (1, 5, 6):
+        (a, state_a), (b, state_b) = run(breed, n), run(breeding, n)
+        assert len(a) == len(b) == n and state_a == state_b
+        assert all(np.array_equal(x[0], y[0]) and x[1:] == y[1:] for x, y in zip(a, b))
+
+
+def test_the_ga_evaluates_children_while_it_breeds_the_others():
+    """Each child goes to the executor as soon as its crossover's pair is mutated, not after the whole
+    generation is bred (one core used to sit idle for the breeding); the history is the same."""
+    from neubot.evolution.ga import SerialExecutor
+
+    g = toy_genome()
+    mutated = []
+    mutate = g.mutate
+    g.mutate = lambda genes, rng, ops=None: mutated.append(1) or mutate(genes, rng, ops=ops)
+
+    class Recording(SerialExecutor):
+        def __init__(self):
+            self.mutated_at_submit = []
+
+        def submit(self, fn, /, *args, **kwargs):
+            self.mutated_at_submit.append(len(mutated))
+            return super().submit(fn, *args, **kwargs)
+
+    executor = Recording()
+    ga = nb.GA(genome=g, fitness=sphere, population=8, children=6, seed=2, executor=executor, progress=False)
+    ga.initialise()
+    executor.mutated_at_submit.clear()
+    ga.run(1)
+    assert executor.mutated_at_submit == [2, 2, 4, 4, 6, 6]  # not [6] * 6
+    plain = nb.GA(genome=toy_genome(), fitness=sphere, population=8, children=6, seed=2, progress=False)
+    plain.run(1)
+    assert np.array_equal(plain.history.best, ga.history.best) and np.array_equal(plain.best.genes, ga.best.genes)

@@ -413,3 +413,46 @@ def test_a_torque_driven_joint_turns_alike_alone_in_a_scene_and_under_a_schedule
         nb.ScheduleController([nb.Command.drive(0.0, 0.0)], base=spinner.controller)
     )  # drive 0 from the start: no torque, the free pair stays put
     assert np.all(nb.simulate(halted, duration=3.0, sample_every=1.0).joint_angles == 0.0)
+
+
+def test_operators_copy_plain_data_as_deepcopy_and_clip_as_numpy(monkeypatch):
+    """The genome's own copy and clip (tree._copied, tree._clipped: half of breeding's time saved) give
+    the children, bit for bit, that copy.deepcopy and np.clip gave, and share no list or dict with the
+    parents."""
+    import copy
+
+    from neubot.evolution.genome import tree
+
+    g = TreeGenome(init_modules=5, feedback=True, encode_pmut=True, operators=TreeOperators(p_struct=0.3))
+
+    def children(seed):
+        rng = np.random.default_rng(seed)
+        pop = [g.random(rng) for _ in range(6)]
+        out = []
+        for _ in range(40):
+            a, b = pop[rng.integers(len(pop))], pop[rng.integers(len(pop))]
+            kids = [g.mutate(k, rng) for k in g.crossover(a, b, rng)]
+            out.append(json.dumps(kids))
+            pop[rng.integers(len(pop))] = kids[0]
+        return out, rng.bit_generator.state
+
+    fast = children(5)
+    with monkeypatch.context() as m:
+        m.setattr(tree, "_copied", copy.deepcopy)
+        m.setattr(tree, "_clipped", lambda x, low, high: float(np.clip(x, low, high)))
+        assert children(5) == fast
+
+    genes = g.random(np.random.default_rng(1))
+    copied = tree._copied(genes)
+    assert copied == genes and json.dumps(copied) == json.dumps(genes)
+
+    def containers(x):
+        if isinstance(x, dict):
+            return [x, *(c for v in x.values() for c in containers(v))]
+        if isinstance(x, list):
+            return [x, *(c for v in x for c in containers(v))]
+        return []
+
+    assert not {id(c) for c in containers(genes)} & {id(c) for c in containers(copied)}
+    assert tree._clipped(-0.5, 0.0, 1.0) == 0.0 and tree._clipped(2.0, 0.0, 1.0) == 1.0
+    assert type(tree._clipped(np.float64(0.5), 0.0, 1.0)) is float

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import Future
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -97,17 +97,27 @@ class History:
         self.mean = np.append(self.mean, finite.mean() if finite.size else np.nan)
 
 
-def breed(genome: Genome, rng: np.random.Generator, parents: Callable, n: int) -> list[tuple[Any, tuple, tuple]]:
-    """n children as (genes, parent ids, operator names): two parents from parents(), the genome's
-    crossover, then its mutation of each child (the GA's step, and MAP-Elites' from its archive)."""
-    kids: list = []
-    while len(kids) < n:
+def breeding(genome: Genome, rng: np.random.Generator, parents: Callable, n: int) -> Iterator[tuple[Any, tuple, tuple]]:
+    """n children as (genes, parent ids, operator names), given as they are made: two parents from
+    parents(), the genome's crossover, then its mutation of each child (the GA's step, and MAP-Elites'
+    from its archive). Both children of a crossover are mutated before the first is given, the last
+    one too when only one is needed, so the draws are the same however the children are taken."""
+    given = 0
+    while given < n:
         a, b = parents()
         ops: list = []
+        kids = []
         for child in genome.crossover(a.genes, b.genes, rng, ops=ops):
             child_ops = list(ops)
             kids.append((genome.mutate(child, rng, ops=child_ops), (a.id, b.id), tuple(child_ops)))
-    return kids[:n]
+        for kid in kids[: n - given]:
+            given += 1
+            yield kid
+
+
+def breed(genome: Genome, rng: np.random.Generator, parents: Callable, n: int) -> list[tuple[Any, tuple, tuple]]:
+    """breeding()'s n children, in a list."""
+    return list(breeding(genome, rng, parents, n))
 
 
 def collect(futures: list, describe: Callable[[int], str]) -> list:
@@ -316,26 +326,42 @@ class GA:
             )
             self._unrecorded = []
 
-    def _evaluate_all(self, made: list[tuple[Any, tuple, tuple]]) -> list[Individual]:
+    def _evaluate_all(self, bred: Iterable[tuple[Any, tuple, tuple]]) -> list[Individual]:
         """Evaluate (genes, parents, ops) triples through the executor; Individuals in submission order.
 
-        A fitness that raises stops the generation with an error naming the individual; one that gives
-        NaN or +inf ranks that individual last (as a failed episode's -inf does), is counted in
-        `nonfinite` and warned about once per GA. Futures not yet started are cancelled on any error
-        (Ctrl-C included), so that the executor stops soon."""
+        Without learning each child is submitted as it comes from `bred` (GA._offspring's breeding), so
+        the workers evaluate the first children while the others are made. A fitness that raises stops
+        the generation with an error naming the individual; one that gives NaN or +inf ranks that
+        individual last (as a failed episode's -inf does), is counted in `nonfinite` and warned about
+        once per GA. Futures not yet started are cancelled on any error (Ctrl-C included), so that the
+        executor stops soon."""
+        made: list[tuple[Any, tuple, tuple]] = []
 
         def describe(k: int) -> str:
             parents = made[k][1]
             of = f" (child of {parents[0]} and {parents[1]})" if len(parents) == 2 else ""
             return f"generation {self.generation}, individual {self.evaluations + k}{of}"
 
-        def assessed() -> list:
-            futures = [self.executor.submit(assess, self.genome, self.task, g, self.fitness) for g, _, _ in made]
-            return collect(futures, describe)
+        def submitted(items: Iterable[tuple[Any, tuple, tuple]]) -> list[Future]:
+            futures: list[Future] = []
+            try:
+                for genes, _, _ in items:
+                    futures.append(self.executor.submit(assess, self.genome, self.task, genes, self.fitness))
+            except BaseException:  # breeding raised, or Ctrl-C: what was submitted must not run on
+                for f in futures:
+                    f.cancel()
+                raise
+            return futures
+
+        def kept(items: Iterable[tuple[Any, tuple, tuple]]) -> Iterator[tuple[Any, tuple, tuple]]:
+            for item in items:
+                made.append(item)
+                yield item
 
         if self.learning is None:
-            results = assessed()
-        else:  # one seed a body, drawn here: the loops' trials are the same on any executor
+            results = collect(submitted(kept(bred)), describe)
+        else:  # one seed a body, drawn here after every child: the loops' trials are the same on any executor
+            made.extend(bred)
             seeds = [int(seed) for seed in self.rng.integers(2**63, size=len(made))]
             learning = self.learning
 
@@ -346,7 +372,7 @@ class GA:
             if learning.share == 1:
                 results = collect([loop_of(k) for k in range(len(made))], describe)
             else:  # every body's inherited brain first, then the loops of the best (Learning.share)
-                firsts = assessed()
+                firsts = collect(submitted(made), describe)
                 results = [unlearned(self.genome, g, first) for (g, _, _), first in zip(made, firsts)]
                 learners = chosen(firsts, learning)
                 loops = collect([loop_of(k, firsts[k]) for k in learners], lambda i: describe(learners[i]))
@@ -387,10 +413,10 @@ class GA:
         picks = self.rng.integers(len(self.population), size=self.tournament)
         return max((self.population[i] for i in picks), key=lambda ind: _rank_key(ind.fitness))
 
-    def _offspring(self) -> list[tuple[Any, tuple, tuple]]:
-        """The children of this generation: (genes, parent ids, operator names)."""
+    def _offspring(self) -> Iterator[tuple[Any, tuple, tuple]]:
+        """The children of this generation, as they are made: (genes, parent ids, operator names)."""
         weights = self._selection_weights()
-        return breed(self.genome, self.rng, lambda: (self._select(weights), self._select(weights)), self.children)
+        return breeding(self.genome, self.rng, lambda: (self._select(weights), self._select(weights)), self.children)
 
     def _keep_best(self, individuals: list[Individual]) -> None:
         # Stable sort: among equal fitnesses the older individual (listed first) survives.

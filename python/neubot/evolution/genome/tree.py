@@ -444,7 +444,7 @@ class TreeGenome(Genome):
         return x, np.array([s[2] for s in slots]), np.array([s[3] for s in slots])
 
     def with_brain(self, genes, x) -> dict:
-        g = copy.deepcopy(self.check(genes))
+        g = _copied(self.check(genes))
         slots = self._brain_slots(g)
         if len(x) != len(slots):
             raise ValueError(f"this body has {len(slots)} brain genes, got a vector of {len(x)}")
@@ -454,7 +454,7 @@ class TreeGenome(Genome):
 
     # --- operators (Table 11.1) ---------------------------------------------------------------------
     def mutate(self, genes, rng: np.random.Generator, ops: list | None = None) -> dict:
-        g = copy.deepcopy(genes)
+        g = _copied(genes)
         p_struct, p_mut, _ = self._probabilities(g)
         for name, operator in (
             ("destructive", self._destructive),
@@ -540,8 +540,7 @@ class TreeGenome(Genome):
                 steps = rng.normal(0.0, self.sigma_range, len(node["ranges"]))
                 if hit.any():
                     node["ranges"] = [
-                        float(np.clip(r + s, 0.0, self.max_range)) if h else r
-                        for r, s, h in zip(node["ranges"], steps, hit)
+                        _clipped(r + s, 0.0, self.max_range) if h else r for r, s, h in zip(node["ranges"], steps, hit)
                     ]
                     changed = True
             if rng.random() < p_mut:
@@ -560,24 +559,24 @@ class TreeGenome(Genome):
         changed = False
         for k in range(2):
             if rng.random() < p_mut:
-                g["drive"][k] = float(np.clip(g["drive"][k] + rng.normal(0.0, self.sigma_drive), *DRIVE_RANGE))
+                g["drive"][k] = _clipped(g["drive"][k] + rng.normal(0.0, self.sigma_drive), *DRIVE_RANGE)
                 changed = True
         if "p" in g:
             for k in range(3):
                 if rng.random() < p_mut:
-                    g["p"][k] = float(np.clip(g["p"][k] + rng.normal(0.0, self.sigma_p), 0.0, 1.0))
+                    g["p"][k] = _clipped(g["p"][k] + rng.normal(0.0, self.sigma_p), 0.0, 1.0)
                     changed = True
         if "gains" in g:
             for k in range(len(g["gains"])):
                 if rng.random() < p_mut:
                     step = g["gains"][k] + rng.normal(0.0, self.sigma_gain)
-                    g["gains"][k] = float(np.clip(step, -self.max_gain, self.max_gain))
+                    g["gains"][k] = _clipped(step, -self.max_gain, self.max_gain)
                     changed = True
         return changed
 
     def crossover(self, a, b, rng: np.random.Generator, ops: list | None = None) -> tuple:
         _, _, p_cross = self._probabilities(a)
-        a, b = copy.deepcopy(a), copy.deepcopy(b)
+        a, b = _copied(a), _copied(b)
         if rng.random() < p_cross:
             for _ in range(self.crossover_tries):
                 pa = _occupied(a["tree"])
@@ -742,6 +741,27 @@ def _contains(tree, node) -> bool:
 
 def _wrap(angle: float) -> float:
     return float(math.remainder(angle, 2.0 * math.pi))
+
+
+def _clipped(x: float, low: float, high: float) -> float:
+    """x within [low, high], as float(np.clip(x, low, high)) gives it, without numpy's call on a scalar."""
+    return float(low if x < low else high if x > high else x)
+
+
+def _copied(genes):
+    """A copy of plain-data genes: every dict and list anew, the numbers, strings and None shared (they
+    are immutable). copy.deepcopy gives the same at three times the cost (it records every object it
+    copies), half of a generation's breeding; anything else is left to it."""
+    if isinstance(genes, dict):
+        return {k: v if type(v) in _SHARED else _copied(v) for k, v in genes.items()}
+    if isinstance(genes, list):  # a node's eight ranges: shared without a call each
+        return [v if type(v) in _SHARED else _copied(v) for v in genes]
+    if isinstance(genes, (bool, int, float, str)):
+        return genes
+    return copy.deepcopy(genes)
+
+
+_SHARED = frozenset((type(None), bool, int, float, str))  # what _copied returns as it is
 
 
 def shape(genes) -> str:
