@@ -238,3 +238,36 @@ def test_the_ga_evaluates_children_while_it_breeds_the_others():
     plain = nb.GA(genome=toy_genome(), fitness=sphere, population=8, children=6, seed=2, progress=False)
     plain.run(1)
     assert np.array_equal(plain.history.best, ga.history.best) and np.array_equal(plain.best.genes, ga.best.genes)
+
+
+def test_a_child_that_fails_to_breed_cancels_the_evaluations_already_submitted():
+    """Breeding that raises mid-generation (here the fourth mutation) cancels what went to the executor
+    and leaves the GA as it was, so that run() repeats the generation from the same random state."""
+    from concurrent.futures import Future
+
+    g = toy_genome()
+    calls = []
+    mutate = g.mutate
+
+    def failing(genes, rng, ops=None):
+        calls.append(1)
+        if len(calls) == 4:
+            raise RuntimeError("a genome's bug")
+        return mutate(genes, rng, ops=ops)
+
+    class Pending:  # futures that no worker has started yet
+        def __init__(self):
+            self.futures = []
+
+        def submit(self, fn, /, *args, **kwargs):
+            self.futures.append(Future())
+            return self.futures[-1]
+
+    ga = nb.GA(genome=g, fitness=sphere, population=8, children=6, seed=2, progress=False)
+    ga.initialise()
+    state, population = ga.rng.bit_generator.state, list(ga.population)
+    g.mutate, ga.executor = failing, Pending()
+    with pytest.raises(RuntimeError, match="a genome's bug"):
+        ga.run(1)
+    assert len(ga.executor.futures) == 2 and all(f.cancelled() for f in ga.executor.futures)
+    assert ga.generation == 0 and ga.rng.bit_generator.state == state and ga.population == population
