@@ -20,6 +20,7 @@ import collections
 import resource
 import shutil
 import tempfile
+import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -58,7 +59,7 @@ class Timed:
     episode leave them idle)."""
 
     def __init__(self, pool: ThreadPoolExecutor):
-        self.pool, self.busy = pool, 0.0
+        self.pool, self.busy, self.lock = pool, 0.0, threading.Lock()
 
     def submit(self, fn, /, *args, **kwargs):
         def timed():
@@ -66,7 +67,8 @@ class Timed:
             try:
                 return fn(*args, **kwargs)
             finally:
-                self.busy += time.perf_counter() - t0  # a float's += under the GIL: no update is lost
+                with self.lock:  # += reads, adds and stores: two workers could interleave there
+                    self.busy += time.perf_counter() - t0
 
         return self.pool.submit(timed)
 
