@@ -193,7 +193,7 @@ def test_initial_gene_sets_the_genome_refuses():
         nb.GA(tree, fitness=sphere, population=4, children=2, initial=[[1.0, 2.0]])
 
 
-def test_breeding_gives_breeds_children_and_draws_however_many_are_taken():
+def test_breeding_gives_the_children_and_draws_of_breed_however_many_are_taken():
     """An odd count: the last crossover's second child is mutated and dropped, as breed() always did."""
     from neubot.evolution.ga import Individual, breed, breeding
 
