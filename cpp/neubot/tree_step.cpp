@@ -20,6 +20,55 @@ using Rows = TreeStep::Rows;
 using Body = TreeStep::Body;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// A_c = J_c P J_c^T + S_c of an island's contact rows (solve_rows), as BoxLcp reads it (box_lcp.hpp):
+// never written out but for the free rows' block. Row p is the island's row rows[p], with its J on one
+// or two of the nt touched bodies (slot_a, slot_b; -1: none) and its response P J^T at each of them (6
+// nt values). (A x)_p = S_p x_p + J_p . V, where V = P J_c^T x is the touched bodies' response to the
+// forces x, which the sweeps keep as x moves: 12 + 6 nt products a row where a dense row has one a row.
+struct ContactLcpMatrix {
+    const int* rows;
+    int n, nt;
+    const int *slot_a, *slot_b;
+    const Vec6 *Ja, *Jb, *response;  // response at r * nt + alpha
+    const double* soft;              // S_c: CFM over h
+    double* V;                       // 6 nt
+
+    using Span = Eigen::Map<Eigen::VectorXd>;
+    using ConstSpan = Eigen::Map<const Eigen::VectorXd>;
+    // J_c P J_c^T between island rows s and r: row s's J on row r's response.
+    double entry(int s, int r) const {
+        double v = 0;
+        if (slot_a[s] >= 0) v += Ja[s].dot(response[r * nt + slot_a[s]]);
+        if (slot_b[s] >= 0) v += Jb[s].dot(response[r * nt + slot_b[s]]);
+        return v;
+    }
+    double diagonal(int p) const { return entry(rows[p], rows[p]) + soft[p]; }
+    ConstSpan response_of(int p) const { return ConstSpan(response[rows[p] * nt].data(), 6 * nt); }
+    void start(const double* x) {
+        Span(V, 6 * nt).setZero();
+        for (int p = 0; p < n; ++p)
+            if (x[p] != 0) Span(V, 6 * nt) += x[p] * response_of(p);
+    }
+    double row(int p, const double* x) const {
+        const int s = rows[p];
+        double v = soft[p] * x[p];
+        if (slot_a[s] >= 0) v += Ja[s].dot(Eigen::Map<const Vec6>(V + 6 * slot_a[s]));
+        if (slot_b[s] >= 0) v += Jb[s].dot(Eigen::Map<const Vec6>(V + 6 * slot_b[s]));
+        return v;
+    }
+    void moved(int p, double delta) { Span(V, 6 * nt) += delta * response_of(p); }
+    void product(const double* x, double* out) {
+        start(x);
+        for (int p = 0; p < n; ++p) out[p] = row(p, x);
+    }
+    void block(const int* free, int nf, double* out) const {  // A_c symmetric, as P is
+        for (int i = 0; i < nf; ++i) {
+            for (int j = i; j < nf; ++j) out[j * nf + i] = out[i * nf + j] = entry(rows[free[i]], rows[free[j]]);
+            out[i * nf + i] += soft[free[i]];
+        }
+    }
+};
+
 Mat3 rotation(dBodyID b) { return matrix3(dBodyGetRotation(b)); }
 
 Eigen::Quaterniond quaternion(dBodyID b) {
@@ -426,7 +475,6 @@ void TreeStep::eliminate(Node& node, bool body, Mat6& D_parent) {
 }
 
 void TreeStep::solve(std::vector<Vec6>& x) const {
-    const int nb = static_cast<int>(ids_.size());
     for (int i : order_)  // forward: each node's right-hand side reduced by its children's
         if (nodes_[i].parent >= 0) x[nodes_[i].parent] -= nodes_[i].E.transpose() * x[i];
     for (int i : order_) {
@@ -610,9 +658,7 @@ void TreeStep::solve_island(const std::vector<Vec6>& x, std::vector<Vec6>& y) {
 
 void TreeStep::solve_rows(const std::vector<int>& rows, int nt, const Eigen::VectorXd& b, const Eigen::VectorXd& lo,
                           const Eigen::VectorXd& hi, std::vector<double>& force) {
-    // Each row's response at each touched body (once an island: the second stage reuses the first's),
-    // then A_c = J_c P J_c^T + S_c of these rows: each row's reading of each other's response (a row
-    // touches one or two bodies: sparse products, not dense ones).
+    // Each row's response at each touched body (once an island: the second stage reuses the first's).
     for (int r : rows) {
         if (responded_[r]) continue;
         responded_[r] = 1;
@@ -624,24 +670,19 @@ void TreeStep::solve_rows(const std::vector<int>& rows, int nt, const Eigen::Vec
         }
     }
     const int n = static_cast<int>(rows.size());
-    Eigen::Map<Eigen::MatrixXd> A(grown(lcp_store_, static_cast<std::size_t>(n) * (n + 3)), n, n);
-    Eigen::Map<Eigen::VectorXd> bn(A.data() + n * n, n), lon(bn.data() + n, n), hin(lon.data() + n, n);
+    double* at = grown(lcp_store_, static_cast<std::size_t>(n) * 4 + 6 * nt);
+    Eigen::Map<Eigen::VectorXd> bn(at, n), lon(at + n, n), hin(at + 2 * n, n), soft(at + 3 * n, n);
     grown(force, n);  // the caller reads the first n
     for (int p = 0; p < n; ++p) {
         const int s = rows[p];
-        for (int q = p; q < n; ++q) {  // A_c is symmetric, as P is
-            const int r = rows[q];
-            double v = 0;
-            if (row_a_[s] >= 0) v += Ja_[s].dot(response_[r * nt + row_a_[s]]);
-            if (row_b_[s] >= 0) v += Jb_[s].dot(response_[r * nt + row_b_[s]]);
-            A(p, q) = A(q, p) = v;
-        }
-        A(p, p) += contact_rows_[row_block_[s]].cfm[row_in_block_[s]] / h_;
+        soft[p] = contact_rows_[row_block_[s]].cfm[row_in_block_[s]] / h_;
         bn[p] = b[s];
         lon[p] = lo[s];
         hin[p] = hi[s];
     }
-    lcp_.solve(A, bn, lon, hin, Eigen::Map<Eigen::VectorXd>(force.data(), n));
+    ContactLcpMatrix A{rows.data(),      n,           nt,        row_a_.data(), row_b_.data(), Ja_.data(), Jb_.data(),
+                       response_.data(), soft.data(), at + 4 * n};
+    lcp_.solve_operator(A, bn, lon, hin, Eigen::Map<Eigen::VectorXd>(force.data(), n));
 }
 
 }  // namespace neubot

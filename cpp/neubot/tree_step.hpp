@@ -117,6 +117,7 @@ private:
     void solve_island(const std::vector<Vec6>& x, std::vector<Vec6>& y);
     void unit_responses();  // P_: the response at each touched body to unit forces on each
     // The LCP of an island's contact rows `rows` (of b, lo, hi) alone, the others held at 0: their forces.
+    // A_c is given to the solver through the rows' responses (ContactLcpMatrix, tree_step.cpp).
     void solve_rows(const std::vector<int>& rows, int nt, const Eigen::VectorXd& b, const Eigen::VectorXd& lo,
                     const Eigen::VectorXd& hi, std::vector<double>& force);
     double row_times(const Rows& r, int row, const std::vector<Vec6>& x) const;  // J_row . x (bodies)
@@ -138,7 +139,7 @@ private:
     std::vector<char> responded_;      // whether a contact row's response is computed yet
     std::vector<int> row_a_, row_b_;   // each contact row's bodies, as slots among the touched (-1: none)
     std::vector<Vec6> Ja_, Jb_;        // and its J on each
-    std::vector<double> lcp_store_;    // A_c of the rows solve_rows solves, and their b, lo, hi
+    std::vector<double> lcp_store_;    // the b, lo, hi and S_c of the rows solve_rows solves, and its V
     BoxLcp lcp_;
     Eigen::VectorXd b_, lo_, hi_, first_;
     std::vector<double> xn_;                      // the forces of the rows solve_rows solves

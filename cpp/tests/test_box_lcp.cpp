@@ -91,3 +91,59 @@ TEST(BoxLcp, CoupledContactLikeProblemsMeetTheirConditions) {
     }
     EXPECT_GT(hard, 25);  // most need more than the first guess: the exact solves ran
 }
+
+namespace {
+
+// A = diag(s) + U U^T, read through the state V = U^T x, as the tree step's contacts give theirs.
+struct LowRankMatrix {
+    const VectorXd& s;
+    const MatrixXd& U;
+    VectorXd V;
+    double diagonal(int i) const { return s[i] + U.row(i).squaredNorm(); }
+    void start(const double* x) { V = U.transpose() * Eigen::Map<const VectorXd>(x, U.rows()); }
+    double row(int i, const double* x) const { return s[i] * x[i] + U.row(i).dot(V); }
+    void moved(int i, double delta) { V += delta * U.row(i).transpose(); }
+    void product(const double* x, double* out) {
+        start(x);
+        for (int i = 0; i < U.rows(); ++i) out[i] = row(i, x);
+    }
+    void block(const int* rows, int n, double* out) const {
+        for (int c = 0; c < n; ++c)
+            for (int r = 0; r < n; ++r)
+                out[c * n + r] = U.row(rows[r]).dot(U.row(rows[c])) + (r == c ? s[rows[r]] : 0.0);
+    }
+};
+
+}  // namespace
+
+TEST(BoxLcp, AnOperatorThatKeepsItsProductGivesTheDenseSolution) {
+    // Many more rows than the rank, as two modules pressed together give: the solution through the
+    // operator is the one of A written out, to rounding, and meets the conditions.
+    std::mt19937 rng(11);
+    std::normal_distribution<double> normal;
+    int free = 0, at_bound = 0;
+    for (int trial = 0; trial < 20; ++trial) {
+        const int m = 30 + 6 * trial, k = 12 + 6 * (trial % 4);
+        MatrixXd U(m, k);
+        for (int i = 0; i < m; ++i)
+            for (int j = 0; j < k; ++j) U(i, j) = normal(rng) / std::sqrt(k);
+        VectorXd s(m), b(m), lo(m), hi(m);
+        for (int i = 0; i < m; ++i) {
+            const bool normal_row = i % 3 == 0;
+            s[i] = normal_row ? 1.0 : 0.05;
+            b[i] = normal(rng);
+            lo[i] = normal_row ? 0.0 : -0.3;
+            hi[i] = normal_row ? kInf : 0.3;
+        }
+        const MatrixXd A = MatrixXd(s.asDiagonal()) + U * U.transpose();
+        VectorXd dense(m), through(m);
+        BoxLcp().solve(A, b, lo, hi, dense);
+        LowRankMatrix op{s, U, VectorXd()};
+        BoxLcp().solve_operator(op, b, lo, hi, through);
+        expect_solved(A, b, lo, hi, through, 1e-9);
+        EXPECT_LT((through - dense).cwiseAbs().maxCoeff(), 1e-10) << trial;
+        for (int i = 0; i < m; ++i) (lo[i] < through[i] && through[i] < hi[i] ? free : at_bound) += 1;
+    }
+    EXPECT_GT(free, 200);  // both kinds of rows, in numbers: the exact solves had work to do
+    EXPECT_GT(at_bound, 200);
+}
