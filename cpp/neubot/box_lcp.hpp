@@ -10,7 +10,7 @@
 //
 // The solver reads A through an operator, so that A need not be written out: the contacts' A is
 // S + J P J^T, of rank at most 6 a touched body plus a diagonal, and its rows are many more than that
-// rank (2-7 bodies, up to 400 rows in the evolved robots of a run); its operator (tree_step.cpp) keeps
+// rank (2-7 bodies, up to 133 rows in 20 evolved robots of a run); its operator (tree_step.cpp) keeps
 // the bodies' response P J^T x for the sweeps and writes out only the free rows' block. An operator has:
 //     double diagonal(int i) const;                      // A_ii
 //     void start(const double* x);                        // x is the vector that row() is asked of
@@ -66,8 +66,10 @@ public:
                         const Eigen::Ref<const Eigen::VectorXd>& hi, Eigen::Ref<Eigen::VectorXd> x);
 
 private:
-    static constexpr int kGuessSweeps = 3;       // sweeps before the first exact solve (1, 2, 3, 10: 190, 167,
-                                                 // 162, 235 M instructions over four evolved robots, 2026-12-24)
+    // Sweeps before the first exact solve. Steps of 20 children of a run's generation 151 and of four
+    // evolved robots, in G instructions (2026-12-24), through the contacts' operator: 3: 7.62 and 1.512,
+    // 4: 7.51 and 1.517, 6: 7.49 and 1.539, 10: 7.56 and 1.569.
+    static constexpr int kGuessSweeps = 4;
     static constexpr int kPolishSweeps = 3;      // and before each of the others
     static constexpr int kPivots = 50;           // exact solves before giving up on them
     static constexpr int kSweeps = 5000;         // the fallback's sweeps at most

@@ -16,9 +16,11 @@
 // Contacts, whose rows are bounded, stay out of the tree. With the factorisation, one solve with six
 // right-hand sides for each body that a contact touches gives the bodies' response to contact forces
 // through the joints, P; the contact rows of each island (bodies that joints or contacts join, as ODE
-// steps islands apart) make a small dense LCP, A_c = J_c P J_c^T + S_c, solved exactly as ODE's Dantzig
-// solver solves it (box_lcp.hpp): the normal rows first, without friction, whose forces bound the
-// friction rows; then all rows. The two steps solve the same equations and agree to rounding (1e-14 m
+// steps islands apart) make a small LCP, A_c = J_c P J_c^T + S_c, of rank at most 6 a touched body
+// plus the diagonal S_c, which the solver reads through the rows' responses P J_c^T without writing A_c
+// out (ContactLcpMatrix, tree_step.cpp), and solves exactly as ODE's Dantzig solver solves it
+// (box_lcp.hpp): the normal rows first, without friction, whose forces bound the friction rows; then
+// all rows. The two steps solve the same equations and agree to rounding (1e-14 m
 // over a 35 s episode, tests/test_tree_step.py), not bit for bit.
 //
 // Everything else is ODE's dWorldStep as written in ODE 0.16 (step.cpp, joints/*.cpp): the rows, their
