@@ -13,9 +13,9 @@
 // rank (2-7 bodies, up to 133 rows in 20 evolved robots of a run); its operator (tree_step.cpp) keeps
 // the bodies' response P J^T x for the sweeps and writes out only the free rows' block. An operator has:
 //     double diagonal(int i) const;                      // A_ii
-//     void start(const double* x);                        // x is the vector that row() is asked of
-//     double row(int i, const double* x) const;           // (A x)_i
-//     void moved(int i, double delta);                     // x_i moved by delta since start or the last move
+//     void start(const double* x);                        // x is the vector whose rows row() gives
+//     double row(int i, const double* x) const;           // (A x)_i, x as start() and the moves since left it
+//     void moved(int i, double delta);                     // x_i moved by delta
 //     void product(const double* x, double* out);         // out = A x (it may restart the state)
 //     void block(const int* rows, int n, double* out) const;  // A of those rows, n x n, column-major
 #pragma once
