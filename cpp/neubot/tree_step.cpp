@@ -24,7 +24,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // never written out but for the free rows' block. Row p is the island's row rows[p], with its J on one
 // or two of the nt touched bodies (slot_a, slot_b; -1: none) and its response P J^T at each of them (6
 // nt values). (A x)_p = S_p x_p + J_p . V, where V = P J_c^T x is the touched bodies' response to the
-// forces x, which the sweeps keep as x moves: 12 + 6 nt products a row where a dense row has one a row.
+// forces x, which the sweeps keep as x moves: 12 + 6 nt products a row, where a written-out row costs n.
 struct ContactLcpMatrix {
     const int* rows;
     int n, nt;
