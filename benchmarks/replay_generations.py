@@ -17,8 +17,6 @@ Prints; asserts nothing, writes no CSV (the figures are for a comparison made in
 from __future__ import annotations
 
 import argparse
-import json
-import sqlite3
 import time
 from pathlib import Path
 
@@ -38,29 +36,24 @@ def main() -> None:
     print(f"{record.versions()}; {record.machine()}; neubot from {Path(nb.__file__).parent}")
     total, counts = 0.0, {"the same": 0, "within 1e-9": 0, "parted": 0}
     parted = []
-    with sqlite3.connect(f"file:{args.store}?mode=ro", uri=True) as db:
-        for generation in generations:
-            rows = db.execute(
-                "select id, genes, fitness from individuals where generation = ? order by id", (generation,)
-            ).fetchall()
-            start = time.perf_counter()
-            outcomes = [
-                assess(stored.genome, stored.task, json.loads(genes), nb.fitness.generic) for _, genes, _ in rows
-            ]
-            took = time.perf_counter() - start
-            total += took
-            for (ident, _, was), outcome in zip(rows, outcomes):
-                if was is None:  # stored as NULL: -inf or NaN
-                    continue
-                now = outcome.fitness
-                if now == was:
-                    counts["the same"] += 1
-                elif abs(now - was) <= 1e-9 * abs(was):
-                    counts["within 1e-9"] += 1
-                else:
-                    counts["parted"] += 1
-                    parted.append(f"id {ident}: {was:.6g} -> {now:.6g}")
-            print(f"  generation {generation}: {len(rows)} children in {took:.2f} s")
+    for generation in generations:
+        children = stored.store.individuals(generation)
+        start = time.perf_counter()
+        outcomes = [assess(stored.genome, stored.task, child["genes"], nb.fitness.generic) for child in children]
+        took = time.perf_counter() - start
+        total += took
+        for child, outcome in zip(children, outcomes):
+            was, now = child["fitness"], outcome.fitness
+            if was is None:  # stored as NULL: -inf or NaN
+                continue
+            if now == was:
+                counts["the same"] += 1
+            elif abs(now - was) <= 1e-9 * abs(was):
+                counts["within 1e-9"] += 1
+            else:
+                counts["parted"] += 1
+                parted.append(f"id {child['id']}: {was:.6g} -> {now:.6g}")
+        print(f"  generation {generation}: {len(children)} children in {took:.2f} s")
     print(f"{len(generations)} generations in {total:.2f} s on one thread")
     print("scored children against the store: " + ", ".join(f"{v} {k}" for k, v in counts.items()))
     for line in parted:
