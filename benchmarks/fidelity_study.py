@@ -61,6 +61,14 @@ PROFILES = {
     # and with the network stepped once a physics step (Settings.cpg_dt; docs/oscillators.md): the fastest
     # profile, issue 21's one-run budget
     "perstep-unbreakable-tree-cpg7.5": ({**PER_STEP, "solver": "tree", "cpg_dt": 0.0075}, UNBREAKABLE, {}, {}),
+    # and with 8 contact points a pair of modules (Settings.module_contacts; docs/physics.md, "Fewer contact
+    # points"): a change of model, timed against the 20 minutes
+    "perstep-unbreakable-tree-cpg7.5-contacts8": (
+        {**PER_STEP, "solver": "tree", "cpg_dt": 0.0075, "module_contacts": 8},
+        UNBREAKABLE,
+        {},
+        {},
+    ),
     "kd0.35-fail": ({**LITERAL, "kd": 0.035}, FAIL, {}, {}),
     "kd0.175-fail": ({**LITERAL, "kd": 0.0175}, FAIL, {}, {}),
     "torque-onoff-fail": (LITERAL, FAIL, {}, TORQUE_ONOFF),
