@@ -39,7 +39,7 @@ def main() -> None:
     for generation in generations:
         children = stored.store.individuals(generation)
         start = time.perf_counter()
-        outcomes = [assess(stored.genome, stored.task, child["genes"], nb.fitness.generic) for child in children]
+        outcomes = [assess(stored.genome, stored.task, child["genes"], stored.fitness) for child in children]
         took = time.perf_counter() - start
         total += took
         for child, outcome in zip(children, outcomes):
